@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(ZermeloNavigator VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Time-optimal navigation in a wind field (Zermelo's problem)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ZERMELO_BUILD_UI "Build the Qt user interface and the application" ON)
+option(ZERMELO_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_library(zermelo_warnings INTERFACE)
+target_compile_options(zermelo_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(ZERMELO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+if(ZERMELO_BUILD_UI)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
+if(ZERMELO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(ZERMELO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+/// Solvers of Zermelo's problem: the closed form for the linear shear, shooting for any field,
+/// and the dispatcher that picks the right one. None needs an initial guess.
+#pragma once
+
+#include "zermelo/scenario.hpp"
+#include "zermelo/solution.hpp"
+
+#include <atomic>
+#include <cstddef>
+
+namespace zermelo {
+
+enum class MethodChoice { Automatic, ClosedForm, Shooting };
+
+/// Tolerances and bounds shared by the solvers. Defaults give T to ~1e-9 relative.
+struct SolverOptions {
+    MethodChoice method = MethodChoice::Automatic;
+    /// Longest flight considered (h). 0 picks one automatically from |B − A|, V and the wind.
+    double maxTime = 0.0;
+    /// Step limit of each single integration.
+    std::size_t maxSteps = 200000;
+    /// Initial headings scanned by the shooting solver over [0, 2π) before refining.
+    int headingSamples = 120;
+    /// Integration tolerances of the refining stage (the scan uses looser ones).
+    double relTol = 1e-12;
+    double absTol = 1e-13;
+    /// Samples of each returned path.
+    int pathSamples = 400;
+    /// When set and true, the solver gives up and returns SolveStatus::Cancelled.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+/// The automatic flight-time bound used when options.maxTime is 0.
+double automaticMaxTime(const Scenario& scenario);
+
+/// Closed form for the linear shear u = −(V/h)·y with B on the line y = 0 (MATH.md): every
+/// extremal through A and B on both heading branches, found by bracketing the one-dimensional
+/// equation left after eliminating the headings, refined to full double precision.
+/// Returns InvalidInput when the field is not a LinearShearField or B is off the line y = 0.
+Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options = {});
+
+/// Shooting for any field: scans the initial heading over the whole circle, measures a signed
+/// miss of B at closest approach, brackets every sign change and refines it. Every extremal
+/// found is returned, fastest first. Bounded by options.maxTime and options.maxSteps.
+Solution solveShooting(const Scenario& scenario, const SolverOptions& options = {});
+
+/// Picks the method: closed form for the linear shear with B on y = 0, and for calm and uniform
+/// wind (straight line, constant heading; Unreachable when the wind leaves no way to B);
+/// shooting otherwise. Validates the scenario first (InvalidInput with a message).
+Solution solve(const Scenario& scenario, const SolverOptions& options = {});
+
+/// Uniform wind w0 (calm when w0 = 0): T is the positive root of |B − A − w0·T| = V·T; the
+/// smallest such root, or NaN when none exists (the start is in the unreachable cone).
+double uniformWindTime(const Vec2& start, const Vec2& target, double airspeed, const Vec2& wind);
+
+} // namespace zermelo

@@ -1,0 +1,156 @@
+/// Stationary 2-D wind fields w(x, y) = (u, v): the interface, the presets and a factory by name.
+#pragma once
+
+#include "zermelo/types.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace zermelo {
+
+/// Named numeric parameters of a field, e.g. {"h": 1.0}.
+using ParameterMap = std::map<std::string, double, std::less<>>;
+
+/// A stationary wind field. Immutable and thread-safe: every method is const and pure.
+/// Units: positions in km, velocities in km/h, Jacobian entries in 1/h.
+class WindField {
+public:
+    virtual ~WindField() = default;
+
+    /// Wind velocity w = (u, v) at p.
+    virtual Vec2 velocity(const Vec2& p) const = 0;
+
+    /// Jacobian J = [[∂u/∂x, ∂u/∂y], [∂v/∂x, ∂v/∂y]] at p.
+    virtual Mat2 jacobian(const Vec2& p) const = 0;
+
+    /// Preset name as used by the factory and the command line ("linear-shear", …).
+    virtual std::string name() const = 0;
+
+    /// The parameters the field was built from (the airspeed is not among them).
+    virtual ParameterMap parameters() const = 0;
+};
+
+using WindFieldPtr = std::shared_ptr<const WindField>;
+
+/// w = 0.
+class CalmField final : public WindField {
+public:
+    Vec2 velocity(const Vec2&) const override { return Vec2::Zero(); }
+    Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
+    std::string name() const override { return "calm"; }
+    ParameterMap parameters() const override { return {}; }
+};
+
+/// w = (u0, v0) everywhere.
+class UniformField final : public WindField {
+public:
+    UniformField(double u0, double v0);
+    Vec2 velocity(const Vec2&) const override { return m_w; }
+    Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
+    std::string name() const override { return "uniform"; }
+    ParameterMap parameters() const override;
+    const Vec2& wind() const { return m_w; }
+
+private:
+    Vec2 m_w;
+};
+
+/// The seed paper's field u = −(V/h)·y, v = 0 (eq. 4.3–4.4). The wind is zero on y = 0 and exceeds
+/// the airspeed V wherever |y| > |h|. Coupled to the airspeed V as in the paper.
+class LinearShearField final : public WindField {
+public:
+    /// Throws std::invalid_argument unless V > 0, h ≠ 0 and both are finite.
+    LinearShearField(double airspeed, double h);
+    Vec2 velocity(const Vec2& p) const override { return {-m_rate * p.y(), 0.0}; }
+    Mat2 jacobian(const Vec2&) const override;
+    std::string name() const override { return "linear-shear"; }
+    ParameterMap parameters() const override { return {{"h", m_h}}; }
+    double airspeed() const { return m_airspeed; }
+    double h() const { return m_h; }
+    /// The shear rate V/h in 1/h.
+    double rate() const { return m_rate; }
+
+private:
+    double m_airspeed, m_h, m_rate;
+};
+
+/// Solid-body rotation w = ω·(−(y − cy), x − cx), counter-clockwise for ω > 0.
+class RotationField final : public WindField {
+public:
+    RotationField(double omega, double cx, double cy);
+    Vec2 velocity(const Vec2& p) const override;
+    Mat2 jacobian(const Vec2& p) const override;
+    std::string name() const override { return "rotation"; }
+    ParameterMap parameters() const override;
+
+private:
+    double m_omega;
+    Vec2 m_c;
+};
+
+/// Smooth vortex w = k·(−(y − cy), x − cx)·exp(−r²/r0²), r² = (x − cx)² + (y − cy)².
+class VortexField final : public WindField {
+public:
+    /// Throws std::invalid_argument unless r0 > 0.
+    VortexField(double k, double r0, double cx, double cy);
+    Vec2 velocity(const Vec2& p) const override;
+    Mat2 jacobian(const Vec2& p) const override;
+    std::string name() const override { return "vortex"; }
+    ParameterMap parameters() const override;
+
+private:
+    double m_k, m_r0;
+    Vec2 m_c;
+};
+
+/// Sinusoidal jet u = U·sin(π·y/L), v = 0.
+class JetField final : public WindField {
+public:
+    /// Throws std::invalid_argument unless L ≠ 0.
+    JetField(double U, double L);
+    Vec2 velocity(const Vec2& p) const override;
+    Mat2 jacobian(const Vec2& p) const override;
+    std::string name() const override { return "jet"; }
+    ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
+
+private:
+    double m_U, m_L;
+};
+
+/// One parameter of a preset: its key, meaning, default and allowed range [minValue, maxValue].
+struct ParameterSpec {
+    std::string key;
+    std::string description; ///< with units, e.g. "shear length scale (km)"
+    double defaultValue = 0.0;
+    double minValue = -1e6;
+    double maxValue = 1e6;
+    bool nonZero = false; ///< the value 0 is refused (e.g. h of the linear shear)
+};
+
+/// A named preset with its parameters.
+struct FieldPreset {
+    std::string name;        ///< "linear-shear"
+    std::string title;       ///< "Linear shear"
+    std::string description; ///< formula, e.g. "u = −(V/h)·y, v = 0"
+    std::vector<ParameterSpec> parameters;
+};
+
+/// Every preset, in menu order: calm, uniform, linear-shear, rotation, vortex, jet.
+const std::vector<FieldPreset>& fieldPresets();
+
+/// The preset of that name, or nullptr.
+const FieldPreset* findPreset(std::string_view name);
+
+/// Builds a preset. Missing parameters take their defaults; unknown keys, values out of range,
+/// non-finite values and an unknown name throw std::invalid_argument with a message naming the
+/// offending key. The airspeed is used only by "linear-shear" and must then be finite and > 0.
+WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double airspeed);
+
+/// Central-difference Jacobian of field.velocity at p with step `step` (km); for checks and for
+/// fields without an analytic Jacobian.
+Mat2 numericJacobian(const WindField& field, const Vec2& p, double step);
+
+} // namespace zermelo

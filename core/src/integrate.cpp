@@ -1,0 +1,69 @@
+#include "zermelo/integrate.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace zermelo {
+
+namespace odeint = boost::numeric::odeint;
+
+IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
+                                 double direction, const IntegrationOptions& options)
+{
+    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
+        throw std::invalid_argument("integration duration must be positive and finite");
+    if (options.samples < 2)
+        throw std::invalid_argument("an integrated path needs at least 2 samples");
+
+    IntegratedPath out;
+    out.path.reserve(static_cast<std::size_t>(options.samples));
+    const ExtremalRhs rhs{&field, airspeed, direction};
+    auto stepper = odeint::make_dense_output(options.absTol, options.relTol,
+                                             odeint::runge_kutta_dopri5<ExtremalState>());
+    ExtremalState state{p0.x(), p0.y(), beta0};
+    const double scale = std::max(1.0, airspeed + field.velocity(p0).norm());
+    stepper.initialize(state, 0.0, std::min(options.duration / options.samples, 0.01 / scale));
+
+    const auto emit = [&](double t, const ExtremalState& s) {
+        out.path.push_back({t, s[0], s[1], s[2]});
+        return options.bounds && !options.bounds->contains({s[0], s[1]});
+    };
+    if (emit(0.0, state)) {
+        out.leftBounds = true;
+        return out;
+    }
+    const double dtSample = options.duration / (options.samples - 1);
+    int next = 1;
+    std::size_t steps = 0;
+    ExtremalState s{};
+    while (next < options.samples) {
+        if (++steps > options.maxSteps) {
+            out.failed = true;
+            return out;
+        }
+        const auto [t0, t1] = stepper.do_step(rhs);
+        (void)t0;
+        const ExtremalState& cur = stepper.current_state();
+        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2])) {
+            out.failed = true;
+            return out;
+        }
+        while (next < options.samples) {
+            const double tk = next == options.samples - 1 ? options.duration : next * dtSample;
+            if (tk > t1)
+                break;
+            stepper.calc_state(tk, s);
+            ++next;
+            if (emit(tk, s)) {
+                out.leftBounds = true;
+                return out;
+            }
+        }
+    }
+    out.completed = true;
+    return out;
+}
+
+} // namespace zermelo

@@ -1,0 +1,29 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Core tests link only the core: no Qt.
+file(GLOB ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.test.cpp)
+add_executable(core_tests core_main.cpp ${ZERMELO_CORE_TESTS})
+target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 zermelo_warnings)
+target_compile_definitions(core_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
+
+if(ZERMELO_BUILD_UI)
+  file(GLOB ZERMELO_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.test.cpp)
+  add_executable(ui_tests ui_main.cpp ${ZERMELO_UI_TESTS} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+  set_target_properties(ui_tests PROPERTIES AUTORCC ON)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  target_link_libraries(ui_tests PRIVATE zermelo::ui Qt6::Test Catch2::Catch2 zermelo_warnings)
+  target_compile_definitions(ui_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(ui_tests TEST_PREFIX "ui: " PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+  # The command line, run as a process.
+  file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)
+  add_executable(app_tests core_main.cpp ${ZERMELO_APP_TESTS})
+  target_link_libraries(app_tests PRIVATE zermelo::core Qt6::Core Catch2::Catch2 zermelo_warnings)
+  target_compile_definitions(app_tests PRIVATE
+    ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ZERMELO_APP_PATH="$<TARGET_FILE:zermelo-navigator>")
+  add_dependencies(app_tests zermelo-navigator)
+  catch_discover_tests(app_tests TEST_PREFIX "app: " PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
