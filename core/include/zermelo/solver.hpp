@@ -24,7 +24,7 @@ struct SolverOptions {
     /// Integration tolerances of the refining stage (the scan uses looser ones).
     double relTol = 1e-12;
     double absTol = 1e-13;
-    /// Samples of each returned path.
+    /// Samples of each returned path; 0 returns no paths (faster, for tables).
     int pathSamples = 400;
     /// When set and true, the solver gives up and returns SolveStatus::Cancelled.
     const std::atomic<bool>* cancel = nullptr;
@@ -43,6 +43,10 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
 /// miss of B at closest approach, brackets every sign change and refines it. Every extremal
 /// found is returned, fastest first. Bounded by options.maxTime and options.maxSteps.
 Solution solveShooting(const Scenario& scenario, const SolverOptions& options = {});
+
+/// Closed form for calm and uniform wind: constant heading, straight ground track, both roots of
+/// |B − A − w·T| = V·T when the wind is faster than V; Unreachable when there is none.
+Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options = {});
 
 /// Picks the method: closed form for the linear shear with B on y = 0, and for calm and uniform
 /// wind (straight line, constant heading; Unreachable when the wind leaves no way to B);

@@ -1,0 +1,298 @@
+// Closed-form solutions: the seed's linear shear (MATH.md, "The seed's case") and uniform wind.
+#include "zermelo/solver.hpp"
+
+#include "solver_detail.hpp"
+
+#include <boost/math/tools/roots.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <sstream>
+
+namespace zermelo {
+
+using detail::cancelled;
+using detail::failure;
+using detail::finishSolution;
+
+namespace {
+
+// --- Linear shear u = −k·y, k = V/h > 0, B at the origin -------------------------------------
+//
+// Along an extremal dβ/dt = k cos²β, so tan β − tan β_B = k (t − t_B) and β stays on one branch,
+// σ = sign(cos β) = +1 for (−π/2, π/2) and −1 for (π/2, 3π/2). With p = tan β_A, q = tan β_B and
+// sec β = σ√(1 + tan²β), artanh(sin β) = σ asinh(tan β):
+//   y_A = σ h (√(1+p²) − √(1+q²))
+//   x_A = σ (h/2) [asinh p − asinh q − q√(1+q²) + 2p√(1+q²) − p√(1+p²)]
+//   k T = q − p =: s > 0.
+// For a given s the y-equation has exactly one solution: with η = σ y_A / h and the midpoint
+// m = (p + q)/2, squaring a − b = η, a + b = −2ms/η (a, b the square roots) gives
+//   m = −sign(η) (|η|/2) √((4 + s² − η²) / (s² − η²)),   s > |η|,
+// so every extremal is a root of the one-dimensional residual F(s) = x_A(s) − x_A on a branch.
+
+struct ShearPair {
+    double p, q;
+};
+
+ShearPair shearHeadings(double s, double eta)
+{
+    double m = 0.0;
+    if (eta != 0.0) {
+        const double e2 = eta * eta;
+        m = -std::copysign(0.5 * std::abs(eta), eta) * std::sqrt((4.0 + s * s - e2) / ((s - std::abs(eta)) * (s + std::abs(eta))));
+    }
+    return {m - 0.5 * s, m + 0.5 * s};
+}
+
+/// x(β) − x(β_B) along an extremal of branch σ with tan β = p, tan β_B = q (B at the origin).
+double shearX(double p, double q, double sigma, double h)
+{
+    const double a = std::sqrt(1.0 + p * p), b = std::sqrt(1.0 + q * q);
+    return sigma * 0.5 * h * (std::asinh(p) - std::asinh(q) - q * b + 2.0 * p * b - p * a);
+}
+
+/// y(β) − y(β_B).
+double shearY(double p, double q, double sigma, double h)
+{
+    return sigma * h * (std::sqrt(1.0 + p * p) - std::sqrt(1.0 + q * q));
+}
+
+double branchHeading(double tanBeta, double sigma)
+{
+    return wrapAngle(std::atan(tanBeta) + (sigma < 0.0 ? kPi : 0.0));
+}
+
+struct ShearRoot {
+    double s;      // k·T
+    double sigma;  // branch; 0 for the singular vertical extremal
+};
+
+/// Every root of F on both branches, for h > 0, start (X, Y) relative to B.
+std::vector<ShearRoot> shearRoots(double X, double Y, double h, double sMax)
+{
+    std::vector<ShearRoot> roots;
+    const auto tol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 1);
+    for (const double sigma : {1.0, -1.0}) {
+        const double eta = sigma * Y / h;
+        const double s0 = std::abs(eta);
+        const auto F = [&](double s) {
+            const auto [p, q] = shearHeadings(s, eta);
+            return shearX(p, q, sigma, h) - X;
+        };
+        // Far out x_A ~ −σ h s²/4, so F takes the sign −σ for large s; look for the first s
+        // beyond which it surely keeps that sign, then scan geometrically in s − s0.
+        double sHi = s0 + 2.0 + 4.0 * std::sqrt(std::abs(X) / h);
+        for (int i = 0; i < 60 && F(sHi) * -sigma <= 0.0; ++i)
+            sHi = s0 + 2.0 * (sHi - s0);
+        sHi = std::min(sHi, sMax);
+        if (!(sHi > s0))
+            continue;
+        const double dLo = 1e-13 * (1.0 + s0), dHi = sHi - s0;
+        if (dHi <= dLo)
+            continue;
+        constexpr int kScan = 40;
+        const double ratio = std::pow(dHi / dLo, 1.0 / kScan);
+        double sPrev = s0 + dLo, fPrev = F(sPrev);
+        double d = dLo;
+        for (int i = 1; i <= kScan; ++i) {
+            d = i == kScan ? dHi : d * ratio;
+            const double s = s0 + d, f = F(s);
+            if (f == 0.0) {
+                roots.push_back({s, sigma});
+            } else if (fPrev != 0.0 && (f > 0.0) != (fPrev > 0.0)) {
+                std::uintmax_t iters = 200;
+                const auto [lo, hi] = boost::math::tools::toms748_solve(F, sPrev, s, fPrev, f, tol, iters);
+                roots.push_back({0.5 * (lo + hi), sigma});
+            }
+            sPrev = s;
+            fPrev = f;
+        }
+    }
+    return roots;
+}
+
+std::vector<PathSample> shearPath(const ShearRoot& r, double X, double Y, double h, double k, int samples)
+{
+    std::vector<PathSample> path;
+    if (samples < 2)
+        return path;
+    path.reserve(static_cast<std::size_t>(samples));
+    const double T = r.s / k;
+    if (r.sigma == 0.0) { // vertical flight, β ≡ ∓π/2 (dβ/dt = k cos²β = 0)
+        const double dir = Y > 0.0 ? -1.0 : 1.0, V = k * h;
+        for (int i = 0; i < samples; ++i) {
+            const double t = i == samples - 1 ? T : T * i / (samples - 1);
+            const double y = Y + dir * V * t;
+            const double x = X - k * (Y * t + dir * 0.5 * V * t * t);
+            path.push_back({t, x, y, wrapAngle(dir * 0.5 * kPi)});
+        }
+        return path;
+    }
+    const auto [p, q] = shearHeadings(r.s, r.sigma * Y / h);
+    for (int i = 0; i < samples; ++i) {
+        const double t = i == samples - 1 ? T : T * i / (samples - 1);
+        const double tb = i == samples - 1 ? q : p + k * t; // tan β(t), eq. 4.6
+        path.push_back({t, shearX(tb, q, r.sigma, h), shearY(tb, q, r.sigma, h), branchHeading(tb, r.sigma)});
+    }
+    // The closed form is exact at both ends; pin them to A and B against round-off.
+    path.front().x = X;
+    path.front().y = Y;
+    path.back().x = 0.0;
+    path.back().y = 0.0;
+    return path;
+}
+
+} // namespace
+
+Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options)
+{
+    if (auto err = validateScenario(scenario))
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm, *err);
+    const auto* shear = dynamic_cast<const LinearShearField*>(scenario.field.get());
+    if (!shear)
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                       "the closed form applies only to the linear shear field");
+    const Vec2& B = scenario.target;
+    if (std::abs(B.y()) > 1e-12 * (1.0 + B.norm()))
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                       "the closed form needs the target B on the zero-wind line y = 0");
+    if (std::abs(shear->airspeed() - scenario.airspeed) > 1e-12 * scenario.airspeed)
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                       "the linear shear was built for a different airspeed than the scenario's");
+    if (cancelled(options))
+        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, "cancelled");
+
+    // h < 0 is the mirror image y → −y, β → −β of the case |h|.
+    const double mirror = shear->h() < 0.0 ? -1.0 : 1.0;
+    const double h = std::abs(shear->h());
+    const double V = scenario.airspeed, k = V / h;
+    const double X = scenario.start.x() - B.x(), Y = mirror * scenario.start.y();
+    const double tMax = options.maxTime > 0.0 ? options.maxTime : std::numeric_limits<double>::infinity();
+
+    std::vector<ShearRoot> roots = shearRoots(X, Y, h, k * tMax);
+    // The singular extremal β ≡ ∓π/2 between the branches: straight vertical flight, which
+    // reaches B exactly when X = sign(Y)·Y²/(2h).
+    if (Y != 0.0 && std::abs(X - std::copysign(Y * Y / (2.0 * h), Y)) <= 1e-12 * (std::abs(X) + std::abs(Y) + h)
+        && std::abs(Y) / V <= tMax)
+        roots.push_back({k * std::abs(Y) / V, 0.0});
+
+    Solution sol;
+    sol.method = SolveMethod::ClosedForm;
+    for (const auto& r : roots) {
+        Extremal e;
+        e.time = r.s / k;
+        if (r.sigma == 0.0) {
+            e.headingStart = e.headingEnd = wrapAngle((Y > 0.0 ? -0.5 : 0.5) * kPi);
+        } else {
+            const auto [p, q] = shearHeadings(r.s, r.sigma * Y / h);
+            e.headingStart = branchHeading(p, r.sigma);
+            e.headingEnd = branchHeading(q, r.sigma);
+            const Vec2 a(shearX(p, q, r.sigma, h), shearY(p, q, r.sigma, h));
+            e.miss = (a - Vec2(X, Y)).norm(); // the residual at A, carried to B by the flow
+        }
+        e.path = shearPath(r, X, Y, h, k, options.pathSamples);
+        if (mirror < 0.0) {
+            e.headingStart = wrapAngle(-e.headingStart);
+            e.headingEnd = wrapAngle(-e.headingEnd);
+        }
+        for (auto& sample : e.path) {
+            sample.x += B.x();
+            sample.y *= mirror;
+            if (mirror < 0.0)
+                sample.beta = wrapAngle(-sample.beta);
+        }
+        sol.candidates.push_back(std::move(e));
+    }
+    finishSolution(sol);
+    if (!sol) {
+        // Every start is reachable in the linear shear (one can always fly towards y = 0, where the
+        // wind vanishes), so only the time bound can leave us without an extremal.
+        std::ostringstream os;
+        os << "no extremal of the linear shear reaches B within the time bound T_max = " << tMax << " h";
+        sol.status = SolveStatus::NotFound;
+        sol.message = os.str();
+    }
+    return sol;
+}
+
+// --- Uniform wind (and calm) ---------------------------------------------------------------
+// With constant w the heading is constant and the ground track straight: B − A = (V e_β + w) T.
+// Squaring |D − w T| = V T gives (|w|² − V²) T² − 2 (D·w) T + |D|² = 0.
+
+namespace {
+
+std::vector<double> uniformWindTimes(const Vec2& start, const Vec2& target, double V, const Vec2& w)
+{
+    const Vec2 D = target - start;
+    const double a = w.squaredNorm() - V * V, b = -2.0 * D.dot(w), c = D.squaredNorm();
+    std::vector<double> roots;
+    if (std::abs(a) <= 1e-14 * V * V) {
+        if (b < 0.0)
+            roots.push_back(-c / b);
+    } else {
+        const double disc = b * b - 4.0 * a * c;
+        if (disc >= 0.0) {
+            const double qq = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+            for (const double r : {qq / a, qq != 0.0 ? c / qq : kNaN})
+                if (std::isfinite(r) && r > 0.0)
+                    roots.push_back(r);
+        }
+    }
+    std::sort(roots.begin(), roots.end());
+    return roots;
+}
+
+} // namespace
+
+double uniformWindTime(const Vec2& start, const Vec2& target, double airspeed, const Vec2& wind)
+{
+    const auto roots = uniformWindTimes(start, target, airspeed, wind);
+    return roots.empty() ? kNaN : roots.front();
+}
+
+Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options)
+{
+    if (auto err = validateScenario(scenario))
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm, *err);
+    Vec2 w = Vec2::Zero();
+    if (const auto* uniform = dynamic_cast<const UniformField*>(scenario.field.get()))
+        w = uniform->wind();
+    else if (!dynamic_cast<const CalmField*>(scenario.field.get()))
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                       "the straight-line closed form applies only to calm and uniform wind");
+    Solution sol;
+    sol.method = SolveMethod::ClosedForm;
+    const double V = scenario.airspeed;
+    const double tMax = options.maxTime > 0.0 ? options.maxTime : std::numeric_limits<double>::infinity();
+    const Vec2 D = scenario.target - scenario.start;
+    for (const double T : uniformWindTimes(scenario.start, scenario.target, V, w)) {
+        if (T > tMax)
+            continue;
+        Extremal e;
+        e.time = T;
+        const Vec2 air = D / T - w;
+        e.headingStart = e.headingEnd = wrapAngle(std::atan2(air.y(), air.x()));
+        for (int i = 0; i < options.pathSamples && options.pathSamples >= 2; ++i) {
+            const double t = i == options.pathSamples - 1 ? T : T * i / (options.pathSamples - 1);
+            const Vec2 p = i == options.pathSamples - 1 ? scenario.target : Vec2(scenario.start + D * (t / T));
+            e.path.push_back({t, p.x(), p.y(), e.headingStart});
+        }
+        sol.candidates.push_back(std::move(e));
+    }
+    finishSolution(sol);
+    if (!sol) {
+        std::ostringstream os;
+        if (w.norm() >= V) {
+            sol.status = SolveStatus::Unreachable;
+            os << "unreachable: the wind (" << w.norm() << " km/h) is at least as fast as the airspeed V = " << V
+               << " km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)";
+        } else {
+            sol.status = SolveStatus::NotFound;
+            os << "the straight flight takes longer than the time bound T_max = " << tMax << " h";
+        }
+        sol.message = os.str();
+    }
+    return sol;
+}
+
+} // namespace zermelo

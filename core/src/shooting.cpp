@@ -1,0 +1,323 @@
+// Shooting for any field: a one-dimensional search over the initial heading β_A (MATH.md).
+#include "zermelo/solver.hpp"
+
+#include "solver_detail.hpp"
+#include "zermelo/integrate.hpp"
+
+#include <boost/math/tools/roots.hpp>
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <sstream>
+
+namespace zermelo {
+
+namespace odeint = boost::numeric::odeint;
+using detail::cancelled;
+using detail::failure;
+
+namespace {
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Closest approach of one forward extremal to B over [0, tMax].
+struct Approach {
+    bool failed = false;
+    double distance = kNaN;
+    double signedMiss = kNaN; ///< ±distance, the sign of (f × (x − B)): which side B is passed on
+    double time = kNaN;
+    double betaEnd = kNaN;
+    Vec2 point{kNaN, kNaN}; ///< the closest point
+};
+
+struct Shot {
+    const WindField& field;
+    double V;
+    Vec2 A, B;
+    double tMax;
+    double escapeRadius; ///< a path this far from B is taken as gone
+    std::size_t maxSteps;
+
+    /// Integrates from A with heading beta0 and returns the global minimum of |x(t) − B| over the
+    /// local minima (where g = (x − B)·f crosses zero upwards) and the two ends.
+    Approach operator()(double beta0, double relTol, double absTol) const
+    {
+        const ExtremalRhs rhs{&field, V, 1.0};
+        auto stepper = odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<ExtremalState>());
+        ExtremalState s{A.x(), A.y(), beta0};
+        const double d0 = (A - B).norm();
+        stepper.initialize(s, 0.0, std::min(tMax / 50.0, 0.05 * d0 / (V + field.velocity(A).norm())));
+
+        Approach best;
+        const auto consider = [&](double t, const ExtremalState& st) {
+            const Vec2 x(st[0], st[1]);
+            const double d = (x - B).norm();
+            if (!(d < best.distance) && std::isfinite(best.distance))
+                return;
+            const Vec2 f = groundVelocity(field, V, x, st[2]);
+            best.distance = d;
+            best.signedMiss = std::copysign(d, cross(f, x - B));
+            best.time = t;
+            best.betaEnd = st[2];
+            best.point = x;
+        };
+        const auto g = [&](const ExtremalState& st) {
+            const Vec2 x(st[0], st[1]);
+            return (x - B).dot(groundVelocity(field, V, x, st[2]));
+        };
+
+        double gPrev = g(s);
+        if (gPrev >= 0.0)
+            consider(0.0, s); // moving away from B at once: the start is the closest point so far
+        std::size_t steps = 0;
+        ExtremalState tmp{};
+        const auto tol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 3);
+        while (stepper.current_time() < tMax) {
+            if (++steps > maxSteps) {
+                best.failed = true;
+                return best;
+            }
+            const auto [t0, t1] = stepper.do_step(rhs);
+            const ExtremalState& cur = stepper.current_state();
+            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2])) {
+                best.failed = true;
+                return best;
+            }
+            const double tEnd = std::min(t1, tMax);
+            double gCur;
+            if (t1 > tMax) {
+                stepper.calc_state(tMax, tmp);
+                gCur = g(tmp);
+            } else {
+                gCur = g(cur);
+            }
+            if (gPrev < 0.0 && gCur >= 0.0) {
+                // A local minimum of the distance inside [t0, tEnd]: locate g = 0 on the dense output.
+                const auto gt = [&](double t) {
+                    stepper.calc_state(t, tmp);
+                    return g(tmp);
+                };
+                std::uintmax_t iters = 100;
+                const auto [lo, hi] = boost::math::tools::toms748_solve(gt, t0, tEnd, gPrev, gCur, tol, iters);
+                const double tStar = 0.5 * (lo + hi);
+                stepper.calc_state(tStar, tmp);
+                consider(tStar, tmp);
+            }
+            gPrev = gCur;
+            if (gCur > 0.0 && (Vec2(cur[0], cur[1]) - B).norm() > escapeRadius)
+                break; // receding and far away: the closest approach is behind
+            if (t1 >= tMax && gCur < 0.0) {
+                stepper.calc_state(tMax, tmp);
+                consider(tMax, tmp); // still approaching when time runs out
+            }
+        }
+        return best;
+    }
+};
+
+} // namespace
+
+double automaticMaxTime(const Scenario& scenario)
+{
+    // Ten times the calm-air flight time, stretched when the wind near A or B is strong, so the
+    // long detours strong winds force (e.g. the linear shear far from y = 0) stay inside.
+    const double d0 = (scenario.target - scenario.start).norm();
+    const double V = scenario.airspeed;
+    double wind = 0.0;
+    if (scenario.field)
+        wind = std::max(scenario.field->velocity(scenario.start).norm(), scenario.field->velocity(scenario.target).norm());
+    if (!std::isfinite(wind))
+        wind = 0.0;
+    return 10.0 * d0 / V * (1.0 + wind / V);
+}
+
+Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
+{
+    if (auto err = validateScenario(scenario))
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
+    if (options.headingSamples < 8 || options.headingSamples > 100000)
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "headingSamples must lie in [8, 100000]");
+    const double tMax = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
+    if (!std::isfinite(tMax))
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be finite");
+
+    const Vec2 A = scenario.start, B = scenario.target;
+    const double d0 = (B - A).norm();
+    // Paths are followed until they recede beyond a radius that grows with the wind at A and B
+    // (strong winds force long detours, e.g. the linear shear far from y = 0).
+    const double windAB = std::max(scenario.field->velocity(A).norm(), scenario.field->velocity(B).norm());
+    const double escape = d0 * (3.0 + 2.0 * windAB / scenario.airspeed);
+    const Shot shot{*scenario.field, scenario.airspeed, A, B, tMax, escape, options.maxSteps};
+    // The scan and the first refinement use loose tolerances; the last refinement the fine ones.
+    const double coarseRel = 1e-7, coarseAbs = 1e-9 * std::max(d0, 1e-3);
+    const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
+    const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
+    const auto fine = [&](double b) { return shot(b, fineRel, fineAbs); };
+
+    const int n = options.headingSamples;
+    const double dBeta = kTwoPi / n;
+    std::vector<double> headings(n);
+    std::vector<Approach> scan(n);
+    int failed = 0;
+    for (int i = 0; i < n; ++i) {
+        if (cancelled(options))
+            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        headings[i] = i * dBeta;
+        scan[i] = coarse(headings[i]);
+        failed += scan[i].failed ? 1 : 0;
+    }
+    if (failed == n)
+        return failure(SolveStatus::IntegrationFailed, SolveMethod::Shooting,
+                       "the integration failed for every initial heading (step limit or non-finite wind)");
+
+    // Brackets of sign changes of the signed miss. The closest approach can jump between local
+    // minima, and in strong winds every path through B may start inside a sliver of headings far
+    // narrower than the scan step, so an interval is split until the fan of paths is resolved
+    // near B: its two closest points must lie within a fraction of their distance from B.
+    struct Bracket {
+        double lo, hi;
+        double mLo, mHi;
+    };
+    std::vector<Bracket> brackets;
+    struct Interval {
+        double b0, b1;
+        Approach a0, a1;
+    };
+    std::vector<Interval> stack;
+    for (int i = n - 1; i >= 0; --i)
+        stack.push_back({headings[i], headings[i] + dBeta, scan[i], scan[(i + 1) % n]});
+    constexpr double kMinWidth = 1e-10;  // rad
+    constexpr int kSplitBudget = 4000;   // extra shots, bounding the work in pathological fields
+    int budget = kSplitBudget;
+    while (!stack.empty()) {
+        if (cancelled(options))
+            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        const Interval iv = stack.back();
+        stack.pop_back();
+        const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
+        const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
+        const double near = std::min(iv.a0.distance, iv.a1.distance);
+        const bool unresolved = usable && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
+        if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
+            const double bm = 0.5 * (iv.b0 + iv.b1);
+            const Approach am = coarse(bm);
+            --budget;
+            stack.push_back({bm, iv.b1, am, iv.a1});
+            stack.push_back({iv.b0, bm, iv.a0, am});
+            continue;
+        }
+        if (signChange)
+            brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
+    }
+
+    Solution sol;
+    sol.method = SolveMethod::Shooting;
+    int rejectedMargin = 0;
+    const auto betaTol = boost::math::tools::eps_tolerance<double>(30);
+    const double acceptMiss = 1e-7 * d0 + 1e-12;
+    for (const auto& br : brackets) {
+        if (cancelled(options))
+            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        // Stage 1: loose tolerance to ~1e-9 in β.
+        const auto mCoarse = [&](double b) { return coarse(b).signedMiss; };
+        std::uintmax_t iters = 60;
+        auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, betaTol, iters);
+        // Stage 2: fine tolerance, secant steps from the coarse root kept inside a bracket that
+        // is widened until it holds a sign change (it does not when the coarse "root" was a jump).
+        Approach hit;
+        const auto fineShot = [&](double b) {
+            const Approach a = fine(b);
+            if (!a.failed && (!std::isfinite(hit.distance) || a.distance < hit.distance)) {
+                hit = a;
+            }
+            return a;
+        };
+        double beta0 = 0.5 * (lo + hi);
+        double bestBeta = beta0;
+        {
+            double width = std::max(1e-8, hi - lo);
+            double a = kNaN, b = kNaN, fa = kNaN, fb = kNaN;
+            for (int attempt = 0; attempt < 4 && !std::isfinite(a); ++attempt, width *= 30.0) {
+                a = std::max(br.lo, beta0 - width);
+                b = std::min(br.hi, beta0 + width);
+                fa = fineShot(a).signedMiss;
+                fb = fineShot(b).signedMiss;
+                if (!(std::isfinite(fa) && std::isfinite(fb) && (fa > 0.0) != (fb > 0.0)))
+                    a = kNaN;
+            }
+            if (!std::isfinite(a))
+                continue; // a jump of the closest approach, not a path through B
+            bestBeta = std::abs(fa) < std::abs(fb) ? a : b;
+            double bestMiss = std::min(std::abs(fa), std::abs(fb));
+            for (int it = 0; it < 40 && bestMiss > 1e-14 * d0 && b - a > 4e-16 * (1.0 + std::abs(a)); ++it) {
+                // Secant (regula falsi with the Illinois-free safeguard of bisection every third step).
+                double c = (it % 3 == 2) ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
+                if (!(c > a && c < b))
+                    c = 0.5 * (a + b);
+                const double fc = fineShot(c).signedMiss;
+                if (!std::isfinite(fc))
+                    break;
+                if (std::abs(fc) < bestMiss) {
+                    bestMiss = std::abs(fc);
+                    bestBeta = c;
+                }
+                if ((fc > 0.0) == (fa > 0.0)) {
+                    a = c;
+                    fa = fc;
+                } else {
+                    b = c;
+                    fb = fc;
+                }
+            }
+        }
+        beta0 = bestBeta;
+        if (hit.failed || !(hit.distance <= acceptMiss) || !(hit.time > 0.0))
+            continue;
+
+        Extremal e;
+        e.time = hit.time;
+        e.headingStart = wrapAngle(beta0);
+        e.headingEnd = wrapAngle(hit.betaEnd);
+        e.miss = hit.distance;
+        if (options.pathSamples >= 2) {
+            IntegrationOptions io;
+            io.duration = hit.time;
+            io.relTol = fineRel;
+            io.absTol = fineAbs;
+            io.maxSteps = options.maxSteps;
+            io.samples = options.pathSamples;
+            IntegratedPath ip = integrateExtremal(*scenario.field, scenario.airspeed, A, beta0, 1.0, io);
+            if (!ip.completed)
+                continue;
+            for (auto& p : ip.path)
+                p.beta = wrapAngle(p.beta);
+            e.path = std::move(ip.path);
+            // Time-optimal extremals need V + w·e_β > 0 all along (the minimum principle); where it
+            // fails the extremal maximises the Hamiltonian instead.
+            const bool margin = std::all_of(e.path.begin(), e.path.end(), [&](const PathSample& p) {
+                return headingSpeedMargin(*scenario.field, scenario.airspeed, p.position(), p.beta) > 0.0;
+            });
+            if (!margin) {
+                ++rejectedMargin;
+                continue;
+            }
+        }
+        sol.candidates.push_back(std::move(e));
+    }
+    detail::finishSolution(sol);
+    if (!sol) {
+        std::ostringstream os;
+        os << "no extremal from A reaches B within T_max = " << tMax << " h (" << n
+           << " initial headings scanned); B may be unreachable from A";
+        if (rejectedMargin > 0)
+            os << " (" << rejectedMargin << " path(s) through B violate the minimum principle)";
+        if (failed > 0)
+            os << "; the integration failed for " << failed << " headings";
+        sol.status = SolveStatus::NotFound;
+        sol.message = os.str();
+    }
+    return sol;
+}
+
+} // namespace zermelo
