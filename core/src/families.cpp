@@ -1,0 +1,475 @@
+#include "zermelo/families.hpp"
+
+#include "zermelo/integrate.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace zermelo {
+
+namespace {
+
+constexpr int kMaxMembers = 100000;
+constexpr int kMaxSamples = 100000;
+constexpr double kMaxFamilyPoints = 5e7; // members × samples
+
+bool cancelled(const std::atomic<bool>* cancel)
+{
+    return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+void requireScenario(const Scenario& scenario)
+{
+    if (const auto problem = validateScenario(scenario))
+        throw std::invalid_argument(*problem);
+}
+
+// Closed form of the extremals of the linear shear u = −r·y, v = 0 with r = V_field/h (MATH.md).
+// Zermelo's equation reduces to dβ/dt = r cos²β, so along an extremal tan β − tan β0 = r (t − t0) and
+// β stays on the branch of β0 (sec β keeps its sign σ). With h = V/r (V the scenario's airspeed):
+//   y − y0 = h (sec β − sec β0),
+//   x − x0 = (h/2)[artanh(sin β) − artanh(sin β0) − sec β0 tan β0 + 2 sec β0 tan β − sec β tan β]
+//            − y0 (tan β − tan β0),
+// the last term appearing when the reference point is off the zero-wind line. Near β0 = ±π/2 the
+// secants are huge and the printed form cancels catastrophically, so it is evaluated in the
+// algebraically equal form below, with a = tan β0, b = tan β, d = b − a, sa = sec β0, sb = sec β:
+//   sb − sa = d (a + b) / (sa + sb),
+//   −sa a + 2 sa b − sb b = d [1 − d (a + b) + P] / (sa + sb),   P = sa sb − a b = (1 + a² + b²)/(sa sb + a b),
+//   artanh(sin β) = σ asinh(tan β).
+// Every term is then a product or a sum of like-signed quantities.
+class ShearExtremal {
+public:
+    ShearExtremal(const Vec2& p0, double beta0, double rate, double airspeed)
+        : m_p0(p0), m_beta0(beta0), m_rate(rate), m_h(airspeed / rate)
+    {
+        double c = std::cos(beta0);
+        const double s = std::sin(beta0);
+        if (std::abs(c) < 1e-150) // never for a double angle, but keeps a, sa finite regardless
+            c = std::copysign(1e-150, c == 0.0 ? 1.0 : c);
+        m_sigma = c > 0.0 ? 1.0 : -1.0;
+        m_a = s / c;
+        m_sa = 1.0 / c;
+        m_asinhA = std::asinh(m_a);
+        m_atanA = std::atan(m_a);
+    }
+
+    /// The point where tan β has changed by d = r·(t − t0).
+    PathSample at(double d, double t) const
+    {
+        const double a = m_a, sa = m_sa, b = a + d;
+        const double sb = m_sigma * std::sqrt(1.0 + b * b);
+        const double ab = a * b;
+        const double p = ab >= 0.0 ? (1.0 + a * a + b * b) / (sa * sb + ab) : sa * sb - ab;
+        const double inv = 1.0 / (sa + sb);
+        const double dy = m_h * d * (a + b) * inv;
+        const double e = d * (1.0 - d * (a + b) + p) * inv;
+        const double dx = 0.5 * m_h * (m_sigma * (std::asinh(b) - m_asinhA) + e) - m_p0.y() * d;
+        return {t, m_p0.x() + dx, m_p0.y() + dy, m_beta0 + (std::atan(b) - m_atanA)};
+    }
+
+private:
+    Vec2 m_p0;
+    double m_beta0, m_rate, m_h;
+    double m_sigma = 1.0, m_a = 0.0, m_sa = 1.0, m_asinhA = 0.0, m_atanA = 0.0;
+};
+
+struct MemberRequest {
+    int samples = 200;
+    double duration = 1.0;
+    std::optional<Box> bounds;
+    double relTol = 1e-8;
+    double absTol = 1e-10;
+    std::size_t maxSteps = 100000;
+};
+
+// Appends a sample; true when the member must stop (it left the bounds or stopped being finite).
+// The first sample outside the bounds is kept, as integrateExtremal does.
+bool pushSample(std::vector<PathSample>& path, const PathSample& s, const std::optional<Box>& bounds)
+{
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.beta))
+        return true;
+    path.push_back(s);
+    return bounds && !bounds->contains(s.position());
+}
+
+double sampleTime(int k, const MemberRequest& req)
+{
+    return k == req.samples - 1 ? req.duration : req.duration * k / (req.samples - 1);
+}
+
+// One extremal from (p0, β0), forward (direction +1, t = time since p0) or backward (direction −1,
+// t = time-to-go to p0), sampled uniformly in t. Calm and uniform wind have straight extremals with
+// constant heading, p = p0 ± (V e_β + w) t; the linear shear has the closed form above; any other
+// field is integrated with Boost.Odeint.
+std::vector<PathSample> member(const Scenario& scenario, const Vec2& p0, double beta0, double direction,
+                               const MemberRequest& req)
+{
+    std::vector<PathSample> path;
+    const WindField& field = *scenario.field;
+    const double v = scenario.airspeed;
+
+    const UniformField* uniform = dynamic_cast<const UniformField*>(&field);
+    if (uniform || dynamic_cast<const CalmField*>(&field)) {
+        const Vec2 w = uniform ? uniform->wind() : Vec2::Zero();
+        const Vec2 g = direction * (v * headingVector(beta0) + w);
+        path.reserve(static_cast<std::size_t>(req.samples));
+        for (int k = 0; k < req.samples; ++k) {
+            const double t = sampleTime(k, req);
+            const Vec2 p = p0 + g * t;
+            if (pushSample(path, {t, p.x(), p.y(), beta0}, req.bounds))
+                break;
+        }
+        return path;
+    }
+    if (const auto* shear = dynamic_cast<const LinearShearField*>(&field)) {
+        const ShearExtremal extremal(p0, beta0, shear->rate(), v);
+        path.reserve(static_cast<std::size_t>(req.samples));
+        for (int k = 0; k < req.samples; ++k) {
+            const double t = sampleTime(k, req);
+            if (pushSample(path, extremal.at(direction * shear->rate() * t, t), req.bounds))
+                break;
+        }
+        return path;
+    }
+
+    IntegrationOptions io;
+    io.duration = req.duration;
+    io.samples = req.samples;
+    io.bounds = req.bounds;
+    io.relTol = req.relTol;
+    io.absTol = req.absTol;
+    io.maxSteps = req.maxSteps;
+    return integrateExtremal(field, v, p0, beta0, direction, io).path;
+}
+
+int workerCount(std::size_t jobs)
+{
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    return static_cast<int>(std::min<std::size_t>({2u, hw, std::max<std::size_t>(1, jobs / 32)}));
+}
+
+// Runs job(i) for i in [0, n) on up to two threads, each taking the next index; stops taking new
+// indices once cancel is set. Returns, for each index, whether it ran to the end.
+template <class Job>
+std::vector<char> runParallel(int n, const std::atomic<bool>* cancel, const Job& job)
+{
+    std::vector<char> done(static_cast<std::size_t>(n), 0);
+    std::atomic<int> next{0};
+    const auto work = [&] {
+        for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+            if (cancelled(cancel))
+                return;
+            job(i);
+            done[static_cast<std::size_t>(i)] = 1;
+        }
+    };
+    const int workers = workerCount(static_cast<std::size_t>(n));
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w)
+        threads.emplace_back(work);
+    work();
+    for (auto& t : threads)
+        t.join();
+    return done;
+}
+
+Family family(const Scenario& scenario, const FamilyOptions& options, bool backward)
+{
+    requireScenario(scenario);
+    if (options.count < 1 || options.count > kMaxMembers)
+        throw std::invalid_argument("a family needs between 1 and " + std::to_string(kMaxMembers) + " members");
+    if (options.samples < 2 || options.samples > kMaxSamples)
+        throw std::invalid_argument("a family member needs between 2 and " + std::to_string(kMaxSamples) + " samples");
+    if (static_cast<double>(options.count) * options.samples > kMaxFamilyPoints)
+        throw std::invalid_argument("a family of that many members × samples is absurdly large");
+    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
+        throw std::invalid_argument("the duration of a family must be positive and finite");
+    if (options.bounds && !options.bounds->valid())
+        throw std::invalid_argument("the bounds of a family must be a valid box");
+
+    MemberRequest req{options.samples, options.duration, options.bounds,
+                      options.relTol, options.absTol, options.maxSteps};
+    const Vec2 origin = backward ? scenario.target : scenario.start;
+    const double direction = backward ? -1.0 : 1.0;
+
+    Family out;
+    out.duration = options.duration;
+    std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
+    const auto done = runParallel(options.count, options.cancel, [&](int i) {
+        auto& m = members[static_cast<std::size_t>(i)];
+        m.heading = kTwoPi * i / options.count;
+        m.path = member(scenario, origin, m.heading, direction, req);
+    });
+    // On cancellation keep the members finished in heading order, up to the first one missing, so
+    // that neighbours in the result are neighbours in heading.
+    const auto firstMissing = std::find(done.begin(), done.end(), 0) - done.begin();
+    members.resize(static_cast<std::size_t>(firstMissing));
+    out.members = std::move(members);
+    return out;
+}
+
+} // namespace
+
+Family backwardFamily(const Scenario& scenario, const FamilyOptions& options)
+{
+    return family(scenario, options, true);
+}
+
+Family forwardFan(const Scenario& scenario, const FamilyOptions& options)
+{
+    return family(scenario, options, false);
+}
+
+std::vector<Wavefront> wavefronts(const Family& family, const std::vector<double>& times, double maxGap)
+{
+    const std::size_t n = family.members.size();
+    const bool gapTest = maxGap > 0.0 && std::isfinite(maxGap);
+
+    // The front closes on itself when the members go all the way round: the step from the last
+    // heading back to the first (through 2π) is no larger than the largest step between members.
+    bool closes = false;
+    if (n >= 3) {
+        double largest = 0.0;
+        for (std::size_t i = 1; i < n; ++i)
+            largest = std::max(largest, family.members[i].heading - family.members[i - 1].heading);
+        const double wrap = family.members.front().heading + kTwoPi - family.members.back().heading;
+        closes = wrap > 0.0 && wrap <= 1.5 * largest;
+    }
+
+    std::vector<Wavefront> out;
+    out.reserve(times.size());
+    std::vector<std::optional<Vec2>> points(n);
+    for (const double tau : times) {
+        Wavefront front;
+        front.time = tau;
+        const double slack = 1e-12 * std::max(1.0, std::abs(family.duration));
+        // Linear interpolation in time between the samples that bracket τ.
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& path = family.members[i].path;
+            points[i].reset();
+            if (path.empty() || !std::isfinite(tau) || tau < path.front().t - slack || tau > path.back().t + slack)
+                continue;
+            const auto hi = std::upper_bound(path.begin(), path.end(), tau,
+                                             [](double t, const PathSample& s) { return t < s.t; });
+            if (hi == path.begin()) {
+                points[i] = path.front().position();
+            } else if (hi == path.end()) {
+                points[i] = path.back().position();
+            } else {
+                const PathSample& a = *(hi - 1);
+                const PathSample& b = *hi;
+                const double u = b.t > a.t ? (tau - a.t) / (b.t - a.t) : 0.0;
+                points[i] = (1.0 - u) * a.position() + u * b.position();
+            }
+        }
+        const auto linked = [&](std::size_t i, std::size_t j) {
+            return points[i] && points[j] && (!gapTest || (*points[i] - *points[j]).norm() <= maxGap);
+        };
+
+        std::size_t start = 0;
+        bool cyclic = false;
+        if (closes) {
+            std::size_t breakAt = n;
+            for (std::size_t i = 0; i < n; ++i)
+                if (!linked(i, (i + 1) % n)) {
+                    breakAt = i;
+                    break;
+                }
+            if (breakAt == n) {
+                std::vector<Vec2> ring;
+                ring.reserve(n + 1);
+                for (std::size_t i = 0; i < n; ++i)
+                    ring.push_back(*points[i]);
+                ring.push_back(*points[0]);
+                front.segments.push_back(std::move(ring));
+                out.push_back(std::move(front));
+                continue;
+            }
+            start = (breakAt + 1) % n;
+            cyclic = true;
+        }
+        std::vector<Vec2> current;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = cyclic ? (start + k) % n : k;
+            if (!points[i])
+                continue;
+            current.push_back(*points[i]);
+            const bool last = k + 1 == n;
+            if (last || !linked(i, (i + 1) % n)) {
+                front.segments.push_back(std::move(current));
+                current.clear();
+            }
+        }
+        out.push_back(std::move(front));
+    }
+    return out;
+}
+
+namespace {
+
+// Min-composites the time-to-go of one triangle onto the cell centres it covers: T is interpolated
+// linearly with barycentric coordinates (the extremals carry T exactly at the vertices).
+class Rasteriser {
+public:
+    explicit Rasteriser(const GridSpec& grid)
+        : m_grid(grid), m_dx(grid.box.width() / grid.nx), m_dy(grid.box.height() / grid.ny),
+          m_values(static_cast<std::size_t>(grid.nx) * grid.ny, std::numeric_limits<double>::infinity())
+    {
+    }
+
+    void triangle(const Vec2& p0, double t0, const Vec2& p1, double t1, const Vec2& p2, double t2)
+    {
+        const double area2 = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
+        const double scale = (p1 - p0).squaredNorm() + (p2 - p0).squaredNorm();
+        if (!(std::abs(area2) > 1e-14 * scale))
+            return; // degenerate (e.g. two vertices at B)
+        // Cell centres (i + ½, j + ½) inside the triangle's bounding box.
+        const double x0 = std::min({p0.x(), p1.x(), p2.x()}), x1 = std::max({p0.x(), p1.x(), p2.x()});
+        const double y0 = std::min({p0.y(), p1.y(), p2.y()}), y1 = std::max({p0.y(), p1.y(), p2.y()});
+        const int iMin = std::max(0, static_cast<int>(std::ceil((x0 - m_grid.box.xMin) / m_dx - 0.5)));
+        const int iMax = std::min(m_grid.nx - 1, static_cast<int>(std::floor((x1 - m_grid.box.xMin) / m_dx - 0.5)));
+        const int jMin = std::max(0, static_cast<int>(std::ceil((y0 - m_grid.box.yMin) / m_dy - 0.5)));
+        const int jMax = std::min(m_grid.ny - 1, static_cast<int>(std::floor((y1 - m_grid.box.yMin) / m_dy - 0.5)));
+        if (iMin > iMax || jMin > jMax)
+            return;
+        const double inv = 1.0 / area2;
+        const double eps = -1e-12; // closes cracks along shared edges
+        for (int j = jMin; j <= jMax; ++j) {
+            const double y = m_grid.box.yMin + (j + 0.5) * m_dy;
+            for (int i = iMin; i <= iMax; ++i) {
+                const double x = m_grid.box.xMin + (i + 0.5) * m_dx;
+                const double l1 = ((x - p0.x()) * (p2.y() - p0.y()) - (y - p0.y()) * (p2.x() - p0.x())) * inv;
+                const double l2 = ((p1.x() - p0.x()) * (y - p0.y()) - (p1.y() - p0.y()) * (x - p0.x())) * inv;
+                const double l0 = 1.0 - l1 - l2;
+                if (l0 < eps || l1 < eps || l2 < eps)
+                    continue;
+                const double t = l0 * t0 + l1 * t1 + l2 * t2;
+                double& cell = m_values[static_cast<std::size_t>(j) * m_grid.nx + i];
+                cell = std::min(cell, t);
+            }
+        }
+    }
+
+    std::vector<double>& values() { return m_values; }
+
+private:
+    const GridSpec& m_grid;
+    double m_dx, m_dy;
+    std::vector<double> m_values;
+};
+
+} // namespace
+
+TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options)
+{
+    if (grid.nx < 1 || grid.nx > 4096 || grid.ny < 1 || grid.ny > 4096)
+        throw std::invalid_argument("a time-to-go grid needs between 1 and 4096 cells a side");
+    if (!grid.box.valid())
+        throw std::invalid_argument("the box of a time-to-go grid must be finite with xMin < xMax and yMin < yMax");
+    requireScenario(scenario);
+    if (options.headings < 3 || options.headings > kMaxMembers)
+        throw std::invalid_argument("a time-to-go map needs between 3 and " + std::to_string(kMaxMembers) + " headings");
+    if (options.samples < 2 || options.samples > kMaxSamples)
+        throw std::invalid_argument("a time-to-go map needs between 2 and " + std::to_string(kMaxSamples) + " samples per extremal");
+    if (static_cast<double>(options.headings) * options.samples > kMaxFamilyPoints)
+        throw std::invalid_argument("a time-to-go map of that many headings × samples is absurdly large");
+    if (!(options.horizon >= 0.0) || !std::isfinite(options.horizon))
+        throw std::invalid_argument("the horizon of a time-to-go map must be finite and non-negative");
+
+    const Box& box = grid.box;
+    const double diagonal = std::hypot(box.width(), box.height());
+    TimeToGoMap out;
+    out.grid = grid;
+    // Automatic horizon: three times the time to cross the box at airspeed, measured from B to the
+    // farthest corner when B lies outside the box (so that the far side is still reached).
+    double horizon = options.horizon;
+    if (horizon == 0.0) {
+        double reach = diagonal;
+        for (const Vec2& corner : {Vec2(box.xMin, box.yMin), Vec2(box.xMax, box.yMin), Vec2(box.xMin, box.yMax),
+                                  Vec2(box.xMax, box.yMax)})
+            reach = std::max(reach, (corner - scenario.target).norm());
+        horizon = 3.0 * reach / scenario.airspeed;
+    }
+    out.horizon = horizon;
+    out.values.assign(static_cast<std::size_t>(grid.nx) * grid.ny, kNaN);
+    if (horizon == 0.0)
+        return out;
+
+    // The backward extremals from B, one per arrival heading, each stopped where it leaves the box
+    // grown by its own size on every side (farther out it could only re-enter after a long detour).
+    const int n = options.headings;
+    MemberRequest req;
+    req.samples = options.samples;
+    req.duration = horizon;
+    req.bounds = Box{box.xMin - box.width(), box.xMax + box.width(), box.yMin - box.height(), box.yMax + box.height()};
+    std::vector<std::vector<PathSample>> paths(static_cast<std::size_t>(n));
+    const auto done = runParallel(n, options.cancel, [&](int i) {
+        paths[static_cast<std::size_t>(i)] = member(scenario, scenario.target, kTwoPi * i / n, -1.0, req);
+    });
+    bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+
+    // T(x) is the least time-to-go over the extremals through x. Between neighbouring extremals
+    // i, i+1 and neighbouring samples k, k+1 the surface T is approximated by two linear triangles.
+    // Triangles whose sides between members are long (the neighbours have separated: a shadow, a
+    // caustic, a member that has run off) would smear T over regions no extremal visits, so they are
+    // skipped; sides along a member may be longer (fast ground speed) but not arbitrarily so.
+    const double maxCross = 0.05 * diagonal;
+    const double maxAlong = 0.25 * diagonal;
+    const int workers = workerCount(static_cast<std::size_t>(n));
+    std::vector<Rasteriser> rasters;
+    rasters.reserve(static_cast<std::size_t>(workers));
+    for (int w = 0; w < workers; ++w)
+        rasters.emplace_back(grid);
+    std::atomic<bool> stopped{false};
+    const auto rasterise = [&](int w) {
+        Rasteriser& r = rasters[static_cast<std::size_t>(w)];
+        for (int i = w; i < n; i += workers) {
+            if (cancelled(options.cancel)) {
+                stopped = true;
+                return;
+            }
+            const auto& a = paths[static_cast<std::size_t>(i)];
+            const auto& b = paths[static_cast<std::size_t>((i + 1) % n)];
+            const std::size_t len = std::min(a.size(), b.size());
+            for (std::size_t k = 0; k + 1 < len; ++k) {
+                const Vec2 a0 = a[k].position(), a1 = a[k + 1].position();
+                const Vec2 b0 = b[k].position(), b1 = b[k + 1].position();
+                if ((a1 - a0).norm() > maxAlong || (b1 - b0).norm() > maxAlong)
+                    continue;
+                const bool near0 = (b0 - a0).norm() <= maxCross, near1 = (b1 - a1).norm() <= maxCross;
+                if (near0 && near1 && (b1 - a0).norm() <= maxCross + maxAlong) {
+                    r.triangle(a0, a[k].t, a1, a[k + 1].t, b1, b[k + 1].t);
+                    r.triangle(a0, a[k].t, b1, b[k + 1].t, b0, b[k].t);
+                }
+            }
+        }
+    };
+    if (complete) {
+        std::vector<std::thread> threads;
+        for (int w = 1; w < workers; ++w)
+            threads.emplace_back(rasterise, w);
+        rasterise(0);
+        for (auto& t : threads)
+            t.join();
+        complete = !stopped;
+    }
+
+    if (complete) {
+        for (std::size_t c = 0; c < out.values.size(); ++c) {
+            double t = std::numeric_limits<double>::infinity();
+            for (auto& r : rasters)
+                t = std::min(t, r.values()[c]);
+            out.values[c] = std::isfinite(t) ? t : kNaN;
+        }
+    }
+    out.complete = complete;
+    return out;
+}
+
+} // namespace zermelo
