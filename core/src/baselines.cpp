@@ -1,0 +1,294 @@
+#include "zermelo/baselines.hpp"
+
+#include "zermelo/solver.hpp"
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace zermelo {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+constexpr int kMaxBaselineSamples = 1000000;
+constexpr std::size_t kMaxPursuitSteps = 1000000;
+
+std::string at(const Vec2& p)
+{
+    std::ostringstream s;
+    s.precision(6);
+    s << "(" << p.x() << ", " << p.y() << ")";
+    return s.str();
+}
+
+std::string hours(double t)
+{
+    std::ostringstream s;
+    s.precision(6);
+    s << t << " h";
+    return s.str();
+}
+
+// Common checks; an empty string when the scenario and options can be flown.
+std::string problem(const Scenario& scenario, const BaselineOptions& options)
+{
+    if (const auto message = validateScenario(scenario))
+        return *message;
+    if (options.samples < 2 || options.samples > kMaxBaselineSamples)
+        return "a baseline path needs between 2 and " + std::to_string(kMaxBaselineSamples) + " samples";
+    if (!(options.maxTime >= 0.0) || !std::isfinite(options.maxTime))
+        return "the maximum flight time must be finite and non-negative (0 picks it automatically)";
+    return {};
+}
+
+// A node of a flown path with the ground velocity there, for cubic Hermite resampling.
+struct Node {
+    double t;
+    Vec2 p, v;
+};
+
+// Resamples nodes (increasing t) uniformly in time over [t0, tEnd] by cubic Hermite interpolation,
+// which keeps the drawn path as smooth as the integrator's own steps.
+std::vector<Vec2> resample(const std::vector<Node>& nodes, int samples, std::vector<double>& times)
+{
+    std::vector<Vec2> out;
+    times.clear();
+    if (nodes.empty())
+        return out;
+    const double t0 = nodes.front().t, t1 = nodes.back().t;
+    if (nodes.size() == 1 || !(t1 > t0)) {
+        out.push_back(nodes.front().p);
+        times.push_back(t0);
+        return out;
+    }
+    out.reserve(static_cast<std::size_t>(samples));
+    std::size_t seg = 0;
+    for (int k = 0; k < samples; ++k) {
+        const double t = k == samples - 1 ? t1 : t0 + (t1 - t0) * k / (samples - 1);
+        while (seg + 2 < nodes.size() && nodes[seg + 1].t < t)
+            ++seg;
+        const Node& a = nodes[seg];
+        const Node& b = nodes[seg + 1];
+        const double h = b.t - a.t;
+        const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 0.0;
+        const double s2 = s * s, s3 = s2 * s;
+        const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+        out.push_back(h00 * a.p + h10 * h * a.v + h01 * b.p + h11 * h * b.v);
+        times.push_back(t);
+    }
+    return out;
+}
+
+double headingTowards(const Vec2& from, const Vec2& to, double fallback)
+{
+    const Vec2 d = to - from;
+    return d.squaredNorm() > 0.0 ? wrapAngle(std::atan2(d.y(), d.x())) : fallback;
+}
+
+} // namespace
+
+BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& options)
+{
+    BaselineResult out;
+    out.kind = BaselineKind::Pursuit;
+    if (auto message = problem(scenario, options); !message.empty()) {
+        out.message = std::move(message);
+        return out;
+    }
+    const WindField& field = *scenario.field;
+    const double v = scenario.airspeed;
+    const Vec2 a = scenario.start, b = scenario.target;
+    const double length = (b - a).norm();
+    double maxTime = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
+    if (!(maxTime > 0.0) || !std::isfinite(maxTime))
+        maxTime = 100.0 * length / v; // a fallback that still bounds the flight
+
+    // Pursuit: the heading always points at B, so dx/dt = V (B − x)/|B − x| + w(x). The direction field
+    // is singular at B; the flight stops within a radius ε of B and the last stretch is flown at the
+    // closing speed V + w·e there, e the unit vector towards B.
+    const double radius = 1e-9 * length + 1e-12;
+    const double farAway = 100.0 * length;
+    using State = std::array<double, 2>;
+    const auto rhs = [&](const State& s, State& ds, double) {
+        const Vec2 p(s[0], s[1]);
+        const Vec2 d = b - p;
+        const double r = d.norm();
+        const Vec2 w = field.velocity(p);
+        const Vec2 e = r > 0.0 ? Vec2(d / r) : Vec2::Zero();
+        ds[0] = v * e.x() + w.x();
+        ds[1] = v * e.y() + w.y();
+    };
+    const auto velocity = [&](const Vec2& p) {
+        State ds{};
+        rhs(State{p.x(), p.y()}, ds, 0.0);
+        return Vec2(ds[0], ds[1]);
+    };
+
+    auto stepper = odeint::make_controlled(1e-12, 1e-10, odeint::runge_kutta_dopri5<State>());
+    State s{a.x(), a.y()};
+    double t = 0.0;
+    double dt = std::min(maxTime, length / (v + field.velocity(a).norm())) * 1e-2;
+    std::vector<Node> nodes{{0.0, a, velocity(a)}};
+    std::size_t steps = 0;
+    for (;;) {
+        const Vec2 p(s[0], s[1]);
+        const double r = (b - p).norm();
+        if (r <= radius) {
+            const Vec2 e = r > 0.0 ? Vec2((b - p) / r) : Vec2::Zero();
+            const double closing = v + field.velocity(p).dot(e);
+            const double rest = closing > 0.0 ? r / closing : 0.0;
+            out.arrived = true;
+            out.time = t + rest;
+            nodes.push_back({out.time, b, velocity(p)});
+            break;
+        }
+        if (r > farAway) {
+            out.message = "blown away: pursuit drifted more than 100·|AB| from B by t = " + hours(t) + ", at " + at(p);
+            break;
+        }
+        if (t >= maxTime) {
+            out.message = "pursuit did not reach B within T_max = " + hours(maxTime) + " (closest now at " + at(p) + ")";
+            break;
+        }
+        if (++steps > kMaxPursuitSteps) {
+            out.message = "pursuit integration stopped after " + std::to_string(kMaxPursuitSteps) + " steps at " + at(p);
+            break;
+        }
+        // No step may carry the airship farther than half the remaining distance: it cannot then
+        // jump across B, where the heading reverses.
+        const double speed = v + field.velocity(p).norm();
+        dt = std::min({dt, 0.5 * r / speed, maxTime - t});
+        const State before = s;
+        const double tBefore = t;
+        int rejected = 0;
+        while (stepper.try_step(rhs, s, t, dt) == odeint::fail) {
+            if (++rejected > 500 || !(dt > 0.0))
+                break;
+        }
+        if (rejected > 500 || !std::isfinite(s[0]) || !std::isfinite(s[1]) || !(t > tBefore)) {
+            s = before;
+            out.message = "pursuit integration failed at " + at({before[0], before[1]});
+            break;
+        }
+        const Vec2 q(s[0], s[1]);
+        nodes.push_back({t, q, velocity(q)});
+    }
+
+    std::vector<double> times;
+    const auto points = resample(nodes, options.samples, times);
+    out.path.reserve(points.size());
+    double beta = headingTowards(a, b, 0.0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        beta = headingTowards(points[k], b, beta);
+        out.path.push_back({times[k], points[k].x(), points[k].y(), beta});
+    }
+    if (out.arrived && !out.path.empty()) {
+        out.path.back().x = b.x();
+        out.path.back().y = b.y();
+    }
+    return out;
+}
+
+BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions& options)
+{
+    BaselineResult out;
+    out.kind = BaselineKind::StraightTrack;
+    if (auto message = problem(scenario, options); !message.empty()) {
+        out.message = std::move(message);
+        return out;
+    }
+    const WindField& field = *scenario.field;
+    const double v = scenario.airspeed;
+    const Vec2 a = scenario.start, b = scenario.target;
+    const double length = (b - a).norm();
+    const Vec2 e = (b - a) / length;  // along the track
+    const Vec2 n(-e.y(), e.x());      // across it
+
+    // At a point of the segment decompose w = w∥ e + w⊥ n. The heading that keeps the ground velocity
+    // on the track has V e_β = √(V² − w⊥²) e − w⊥ n, which needs |w⊥| ≤ V; the ground speed is then
+    // s = w∥ + √(V² − w⊥²), which must stay positive. The flight time is T = ∫₀ᴸ dℓ / s(ℓ).
+    std::string failure;
+    const auto groundSpeed = [&](double ell) {
+        const Vec2 p = a + ell * e;
+        const Vec2 w = field.velocity(p);
+        const double along = w.dot(e), across = w.dot(n);
+        if (!std::isfinite(along) || !std::isfinite(across)) {
+            failure = "the wind is not finite at " + at(p);
+            return kNaN;
+        }
+        if (std::abs(across) > v) {
+            failure = "the cross wind exceeds the airspeed at " + at(p);
+            return kNaN;
+        }
+        const double s = along + std::sqrt(v * v - across * across);
+        if (!(s > 1e-9 * v)) {
+            failure = "the head wind leaves no ground speed towards B at " + at(p);
+            return kNaN;
+        }
+        return s;
+    };
+
+    // Cumulative time over K equal pieces of the segment, each by 10-point Gauss–Legendre; the
+    // piece ends and the Gauss nodes also serve as the scan for points where the track is impossible.
+    const int pieces = std::max(2 * options.samples, 512);
+    const double dl = length / pieces;
+    std::vector<double> ell{0.0}, time{0.0};
+    ell.reserve(static_cast<std::size_t>(pieces) + 1);
+    time.reserve(static_cast<std::size_t>(pieces) + 1);
+    groundSpeed(0.0);
+    for (int k = 0; k < pieces && failure.empty(); ++k) {
+        const double l0 = k * dl, l1 = k + 1 == pieces ? length : (k + 1) * dl;
+        bool bad = false;
+        const double piece = boost::math::quadrature::gauss<double, 10>::integrate(
+            [&](double l) {
+                const double s = groundSpeed(l);
+                if (std::isnan(s)) {
+                    bad = true;
+                    return 0.0;
+                }
+                return 1.0 / s;
+            },
+            l0, l1);
+        if (bad || std::isnan(groundSpeed(l1)))
+            break;
+        ell.push_back(l1);
+        time.push_back(time.back() + piece);
+    }
+
+    if (failure.empty()) {
+        out.arrived = true;
+        out.time = time.back();
+    } else {
+        out.message = failure;
+    }
+
+    // Samples uniform in time: ℓ(t) by linear interpolation of the cumulative table.
+    const double tEnd = time.back();
+    const int samples = tEnd > 0.0 ? options.samples : 1;
+    out.path.reserve(static_cast<std::size_t>(samples));
+    std::size_t seg = 0;
+    for (int k = 0; k < samples; ++k) {
+        const double t = samples == 1 ? 0.0 : (k == samples - 1 ? tEnd : tEnd * k / (samples - 1));
+        while (seg + 2 < time.size() && time[seg + 1] < t)
+            ++seg;
+        double l = 0.0;
+        if (time.size() >= 2) {
+            const double u = time[seg + 1] > time[seg] ? (t - time[seg]) / (time[seg + 1] - time[seg]) : 0.0;
+            l = ell[seg] + std::clamp(u, 0.0, 1.0) * (ell[seg + 1] - ell[seg]);
+        }
+        const Vec2 p = (out.arrived && k == samples - 1) ? b : Vec2(a + l * e);
+        const Vec2 w = field.velocity(a + l * e);
+        const double across = std::clamp(w.dot(n), -v, v);
+        const Vec2 air = std::sqrt(v * v - across * across) * e - across * n;
+        out.path.push_back({t, p.x(), p.y(), wrapAngle(std::atan2(air.y(), air.x()))});
+    }
+    return out;
+}
+
+} // namespace zermelo
