@@ -1,0 +1,65 @@
+#include "zermelo/baselines.hpp"
+#include "zermelo/families.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+zermelo::Scenario scenario(const char* field, zermelo::ParameterMap params = {})
+{
+    zermelo::Scenario s;
+    s.airspeed = 10.0;
+    s.start = {1.0, 1.0};
+    s.target = {0.0, 0.0};
+    s.field = zermelo::makeField(field, params, s.airspeed);
+    return s;
+}
+
+void family(benchmark::State& state, const zermelo::Scenario& s)
+{
+    zermelo::FamilyOptions o;
+    o.count = 360;
+    o.samples = 200;
+    o.duration = 0.5;
+    o.bounds = zermelo::Box{-4.0, 4.0, -4.0, 4.0};
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::backwardFamily(s, o));
+}
+
+} // namespace
+
+// 360 backward extremals × 200 samples over 0.5 h (goal ≤ 5 ms).
+static void BM_BackwardFamilyLinearShear(benchmark::State& state) { family(state, scenario("linear-shear")); }
+BENCHMARK(BM_BackwardFamilyLinearShear)->Unit(benchmark::kMillisecond);
+
+static void BM_BackwardFamilyJet(benchmark::State& state) { family(state, scenario("jet")); }
+BENCHMARK(BM_BackwardFamilyJet)->Unit(benchmark::kMillisecond);
+
+// 256 × 256 time-to-go map of the linear shear V = 10, h = 1 over [−2, 2]² (goal ≤ 200 ms).
+static void BM_TimeToGoMapLinearShear(benchmark::State& state)
+{
+    const auto s = scenario("linear-shear");
+    zermelo::GridSpec grid;
+    grid.box = zermelo::Box{-2.0, 2.0, -2.0, 2.0};
+    grid.nx = grid.ny = 256;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::timeToGoMap(s, grid));
+}
+BENCHMARK(BM_TimeToGoMapLinearShear)->Unit(benchmark::kMillisecond);
+
+// The baselines on the default scenario: linear shear h = 1, V = 10, A = (1, 1), B = (0, 0).
+static void BM_Pursuit(benchmark::State& state)
+{
+    const auto s = scenario("linear-shear");
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::flyPursuit(s));
+}
+BENCHMARK(BM_Pursuit)->Unit(benchmark::kMicrosecond);
+
+static void BM_StraightTrack(benchmark::State& state)
+{
+    const auto s = scenario("linear-shear");
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::flyStraightTrack(s));
+}
+BENCHMARK(BM_StraightTrack)->Unit(benchmark::kMicrosecond);
