@@ -41,7 +41,9 @@ struct Shot {
 
     /// Integrates from A with heading beta0 and returns the global minimum of |x(t) − B| over the
     /// local minima (where g = (x − B)·f crosses zero upwards) and the two ends.
-    Approach operator()(double beta0, double relTol, double absTol) const
+    Approach operator()(double beta0, double relTol, double absTol) const { return shoot(beta0, relTol, absTol, tMax); }
+
+    Approach shoot(double beta0, double relTol, double absTol, double tMax) const
     {
         const ExtremalRhs rhs{&field, V, 1.0};
         auto stepper = odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<ExtremalState>());
@@ -120,7 +122,7 @@ struct Shot {
 
 double automaticMaxTime(const Scenario& scenario)
 {
-    // Ten times the calm-air flight time, stretched when the wind near A or B is strong, so the
+    // Four times the calm-air flight time, stretched when the wind near A or B is strong, so the
     // long detours strong winds force (e.g. the linear shear far from y = 0) stay inside.
     const double d0 = (scenario.target - scenario.start).norm();
     const double V = scenario.airspeed;
@@ -129,7 +131,7 @@ double automaticMaxTime(const Scenario& scenario)
         wind = std::max(scenario.field->velocity(scenario.start).norm(), scenario.field->velocity(scenario.target).norm());
     if (!std::isfinite(wind))
         wind = 0.0;
-    return 10.0 * d0 / V * (1.0 + wind / V);
+    return 4.0 * d0 / V * (1.0 + wind / V);
 }
 
 Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
@@ -149,11 +151,10 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     const double windAB = std::max(scenario.field->velocity(A).norm(), scenario.field->velocity(B).norm());
     const double escape = d0 * (3.0 + 2.0 * windAB / scenario.airspeed);
     const Shot shot{*scenario.field, scenario.airspeed, A, B, tMax, escape, options.maxSteps};
-    // The scan and the first refinement use loose tolerances; the last refinement the fine ones.
-    const double coarseRel = 1e-7, coarseAbs = 1e-9 * std::max(d0, 1e-3);
+    // The scan and the first refinement use loose tolerances, the last refinement the fine ones.
+    const double coarseRel = 1e-6, coarseAbs = 1e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
-    const auto fine = [&](double b) { return shot(b, fineRel, fineAbs); };
 
     const int n = options.headingSamples;
     const double dBeta = kTwoPi / n;
@@ -225,9 +226,13 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
         auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, betaTol, iters);
         // Stage 2: fine tolerance, secant steps from the coarse root kept inside a bracket that
         // is widened until it holds a sign change (it does not when the coarse "root" was a jump).
+        // The path through B meets it near the coarse closest-approach time, so the fine shots
+        // need not fly much longer than that.
+        const Approach coarseHit = coarse(0.5 * (lo + hi));
+        const double fineHorizon = std::isfinite(coarseHit.time) ? std::min(tMax, 1.25 * coarseHit.time + 1e-3 * tMax) : tMax;
         Approach hit;
         const auto fineShot = [&](double b) {
-            const Approach a = fine(b);
+            const Approach a = shot.shoot(b, fineRel, fineAbs, fineHorizon);
             if (!a.failed && (!std::isfinite(hit.distance) || a.distance < hit.distance)) {
                 hit = a;
             }
