@@ -1,0 +1,332 @@
+#include "cli.h"
+
+#include "zermelo/solver.hpp"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace zermelo::cli {
+
+namespace {
+
+constexpr const char* kDefaultField = "linear-shear";
+constexpr double kDefaultSpeed = 10.0;
+
+bool isOneOf(const char* arg, std::initializer_list<const char*> names)
+{
+    for (const char* n : names) {
+        const std::size_t len = std::strlen(n);
+        if (std::strncmp(arg, n, len) == 0 && (arg[len] == '\0' || arg[len] == '='))
+            return true;
+    }
+    return false;
+}
+
+/// A strictly parsed finite double ("1e3", "-0.5"; not "", "abc", "nan", "1,5").
+std::optional<double> parseNumber(const QString& text)
+{
+    bool ok = false;
+    const double v = text.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        return std::nullopt;
+    return v;
+}
+
+std::optional<Vec2> parsePoint(const QString& text)
+{
+    const QStringList parts = text.split(QLatin1Char(','));
+    if (parts.size() != 2)
+        return std::nullopt;
+    const auto x = parseNumber(parts[0]), y = parseNumber(parts[1]);
+    if (!x || !y)
+        return std::nullopt;
+    return Vec2(*x, *y);
+}
+
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// The problem described by the flags, without the start point.
+struct Problem {
+    Scenario scenario;
+    SolverOptions options;
+};
+
+Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
+{
+    Problem pr;
+    const std::string field = p.isSet("field") ? p.value("field").toStdString() : kDefaultField;
+    double speed = kDefaultSpeed;
+    if (p.isSet("speed")) {
+        const auto v = parseNumber(p.value("speed"));
+        if (!v)
+            throw BadInput("--speed: '" + p.value("speed").toStdString() + "' is not a finite number");
+        speed = *v;
+    }
+    if (!(speed > 0.0))
+        throw BadInput("--speed: the airspeed V must be positive");
+    ParameterMap params;
+    for (const QString& kv : p.values("param")) {
+        const qsizetype eq = kv.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            throw BadInput("--param: expected KEY=VALUE, got '" + kv.toStdString() + "'");
+        const QString key = kv.left(eq).trimmed();
+        const auto value = parseNumber(kv.mid(eq + 1));
+        if (!value)
+            throw BadInput("--param " + key.toStdString() + ": '" + kv.mid(eq + 1).toStdString()
+                           + "' is not a finite number");
+        params[key.toStdString()] = *value;
+    }
+    try {
+        pr.scenario.field = makeField(field, params, speed);
+    } catch (const std::invalid_argument& e) {
+        throw BadInput(e.what());
+    }
+    pr.scenario.airspeed = speed;
+    pr.scenario.target = Vec2::Zero();
+    if (p.isSet("to")) {
+        const auto to = parsePoint(p.value("to"));
+        if (!to)
+            throw BadInput("--to: expected X,Y with finite numbers, got '" + p.value("to").toStdString() + "'");
+        pr.scenario.target = *to;
+    }
+    if (needStart) {
+        if (!p.isSet("from"))
+            throw BadInput("--solve needs the start point: --from X,Y (km)");
+        const auto from = parsePoint(p.value("from"));
+        if (!from)
+            throw BadInput("--from: expected X,Y with finite numbers, got '" + p.value("from").toStdString() + "'");
+        pr.scenario.start = *from;
+    }
+    return pr;
+}
+
+QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QByteArray solutionJson(const Solution& s)
+{
+    QJsonObject o;
+    o["status"] = QString::fromLatin1(statusName(s.status));
+    o["message"] = QString::fromStdString(s.message);
+    o["time"] = jsonNumber(s.travelTime);
+    o["heading_start"] = jsonNumber(s.headingAtStart);
+    o["heading_end"] = jsonNumber(s.headingAtTarget);
+    o["method"] = QString::fromLatin1(methodName(s.method));
+    QJsonArray list;
+    for (const auto& e : s.candidates)
+        list.append(QJsonObject{{"time", jsonNumber(e.time)},
+                                {"heading_start", jsonNumber(e.headingStart)},
+                                {"heading_end", jsonNumber(e.headingEnd)}});
+    o["extremals"] = list;
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+double degrees(double rad) { return rad * 180.0 / kPi; }
+
+std::string solutionText(const Scenario& sc, const Solution& s)
+{
+    char buf[512];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "Field %s, V = %g km/h, A = (%g, %g) km, B = (%g, %g) km\n",
+                  sc.field ? sc.field->name().c_str() : "?", sc.airspeed, sc.start.x(), sc.start.y(),
+                  sc.target.x(), sc.target.y());
+    out += buf;
+    if (!s) {
+        std::snprintf(buf, sizeof buf, "No path (%s, %s): %s\n", statusName(s.status), methodName(s.method),
+                      s.message.c_str());
+        return out + buf;
+    }
+    std::snprintf(buf, sizeof buf, "Minimum time: %.10g h (%.4f min), by the %s method\n", s.travelTime,
+                  60.0 * s.travelTime, methodName(s.method));
+    out += buf;
+    std::snprintf(buf, sizeof buf, "Heading at A: %.6f° (%.10g rad); on arrival at B: %.6f° (%.10g rad)\n",
+                  degrees(s.headingAtStart), s.headingAtStart, degrees(s.headingAtTarget), s.headingAtTarget);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "Extremals through A and B: %zu\n", s.candidates.size());
+    out += buf;
+    for (std::size_t i = 0; i < s.candidates.size(); ++i) {
+        const auto& e = s.candidates[i];
+        std::snprintf(buf, sizeof buf, "  %zu. T = %.10g h, heading at A %.4f°, at B %.4f°%s\n", i + 1, e.time,
+                      degrees(e.headingStart), degrees(e.headingEnd), i == 0 ? "  (fastest)" : "");
+        out += buf;
+    }
+    return out;
+}
+
+int runSolve(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
+{
+    Problem pr = problemFromFlags(p, true);
+    const Solution s = solve(pr.scenario, pr.options);
+    if (s.status == SolveStatus::InvalidInput)
+        std::fprintf(err, "zermelo-navigator: invalid input: %s\n", s.message.c_str());
+    if (p.isSet("json")) {
+        const QByteArray json = solutionJson(s);
+        std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), out);
+    } else {
+        std::fputs(solutionText(pr.scenario, s).c_str(), out);
+    }
+    if (s.status == SolveStatus::InvalidInput)
+        return ExitBadInput;
+    return s ? ExitOk : ExitNoPath;
+}
+
+void appendNumber(std::string& line, double v)
+{
+    if (std::isfinite(v)) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.15g", v);
+        line += buf;
+    }
+}
+
+int runBatch(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
+{
+    Problem pr = problemFromFlags(p, false);
+    pr.options.pathSamples = 0; // tables need no paths
+    QFile file(p.value("solve-batch"));
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        std::fprintf(err, "zermelo-navigator: --solve-batch: cannot read '%s': %s\n",
+                     qPrintable(file.fileName()), qPrintable(file.errorString()));
+        return ExitBadInput;
+    }
+    std::string buffer = "x,y,status,time,heading_start,heading_end,n_extremals\n";
+    int lineNo = 0;
+    while (!file.atEnd()) {
+        const QString raw = QString::fromUtf8(file.readLine()).trimmed();
+        ++lineNo;
+        if (raw.isEmpty())
+            continue;
+        const QStringList cells = raw.split(QLatin1Char(','));
+        std::optional<double> x, y;
+        if (cells.size() == 2) {
+            x = parseNumber(cells[0]);
+            y = parseNumber(cells[1]);
+        }
+        if (lineNo == 1 && (!x || !y) && cells.size() == 2 && !cells[0].isEmpty() && cells[0][0].isLetter())
+            continue; // a header line
+        std::string line;
+        if (!x || !y) {
+            // Keep the row, quoted, so the output still lines up with the input.
+            QString cell = raw;
+            cell.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+            line = "\"" + cell.toStdString() + "\",,invalid-input,,,,0\n";
+            std::fprintf(err, "zermelo-navigator: %s line %d: expected x,y with finite numbers\n",
+                         qPrintable(file.fileName()), lineNo);
+            buffer += line;
+            continue;
+        }
+        pr.scenario.start = Vec2(*x, *y);
+        const Solution s = solve(pr.scenario, pr.options);
+        appendNumber(line, *x);
+        line += ',';
+        appendNumber(line, *y);
+        line += ',';
+        line += statusName(s.status);
+        line += ',';
+        appendNumber(line, s.travelTime);
+        line += ',';
+        appendNumber(line, s.headingAtStart);
+        line += ',';
+        appendNumber(line, s.headingAtTarget);
+        line += ',';
+        line += std::to_string(s.candidates.size());
+        line += '\n';
+        buffer += line;
+        if (buffer.size() > (1u << 16)) {
+            std::fwrite(buffer.data(), 1, buffer.size(), out);
+            buffer.clear();
+        }
+    }
+    std::fwrite(buffer.data(), 1, buffer.size(), out);
+    return ExitOk;
+}
+
+QString fieldHelp()
+{
+    QString text = QStringLiteral("Wind fields (--field NAME, parameters with --param KEY=VALUE):\n");
+    for (const auto& preset : fieldPresets()) {
+        text += QStringLiteral("  %1: %2\n").arg(QString::fromStdString(preset.name), QString::fromStdString(preset.description));
+        for (const auto& ps : preset.parameters)
+            text += QStringLiteral("      %1 = %2 (default): %3\n")
+                        .arg(QString::fromStdString(ps.key))
+                        .arg(ps.defaultValue)
+                        .arg(QString::fromStdString(ps.description));
+    }
+    return text;
+}
+
+} // namespace
+
+bool wantsCommandLine(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i)
+        if (isOneOf(argv[i], {"--solve", "--solve-batch", "--help", "-h", "--help-all", "--version", "-v"}))
+            return true;
+    return false;
+}
+
+int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a stationary "
+        "wind field. Without options it opens the window.\n\n")
+        + fieldHelp());
+    p.addOptions({
+        {"solve", "Solve one start point (--from) and print the result."},
+        {"solve-batch", "Solve every start point x,y of FILE.csv; writes CSV to standard output.", "FILE.csv"},
+        {"field", "Wind field preset (default linear-shear).", "NAME"},
+        {"param", "Field parameter, repeatable (e.g. h=1).", "KEY=VALUE"},
+        {"speed", "Airspeed V in km/h (default 10).", "V"},
+        {"from", "Start point A in km.", "X,Y"},
+        {"to", "Target point B in km (default 0,0).", "X,Y"},
+        {"json", "With --solve: print the result as JSON."},
+    });
+    const QCommandLineOption help = p.addHelpOption();
+    const QCommandLineOption version = p.addVersionOption();
+    if (!p.parse(arguments)) {
+        std::fprintf(err, "zermelo-navigator: %s\n", qPrintable(p.errorText()));
+        return ExitBadInput;
+    }
+    if (p.isSet(help)) {
+        std::fputs(qPrintable(p.helpText()), out);
+        return ExitOk;
+    }
+    if (p.isSet(version)) {
+        std::fprintf(out, "zermelo-navigator %s\n", ZERMELO_VERSION);
+        return ExitOk;
+    }
+    if (!p.positionalArguments().isEmpty()) {
+        std::fprintf(err, "zermelo-navigator: unexpected argument '%s'\n", qPrintable(p.positionalArguments().front()));
+        return ExitBadInput;
+    }
+    if (p.isSet("solve") && p.isSet("solve-batch")) {
+        std::fputs("zermelo-navigator: --solve and --solve-batch exclude each other\n", err);
+        return ExitBadInput;
+    }
+    try {
+        if (p.isSet("solve"))
+            return runSolve(p, out, err);
+        if (p.isSet("solve-batch"))
+            return runBatch(p, out, err);
+    } catch (const BadInput& e) {
+        std::fprintf(err, "zermelo-navigator: %s\n", e.what());
+        return ExitBadInput;
+    }
+    std::fputs("zermelo-navigator: nothing to do (use --solve or --solve-batch; see --help)\n", err);
+    return ExitBadInput;
+}
+
+} // namespace zermelo::cli

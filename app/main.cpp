@@ -1,1 +1,68 @@
-int main() { return 0; }
+// zermelo-navigator: the command line when asked for it, the window otherwise. Wiring only.
+#include "cli.h"
+#include "main_window.h"
+
+#include <QApplication>
+#include <QCoreApplication>
+#include <QDir>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+/// No X11 or Wayland display and no platform chosen: the window cannot be shown.
+bool noDisplay()
+{
+#if defined(Q_OS_LINUX)
+    return qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")
+        && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+#else
+    return false;
+#endif
+}
+
+void setIdentity()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("ZermeloNavigator"));
+    QCoreApplication::setApplicationName(QStringLiteral("zermelo-navigator"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ZERMELO_VERSION));
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    if (zermelo::cli::wantsCommandLine(argc, argv)) {
+        QCoreApplication app(argc, argv);
+        setIdentity();
+        return zermelo::cli::run(QCoreApplication::arguments(), stdout, stderr);
+    }
+
+    const bool headless = noDisplay();
+    if (headless)
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    setIdentity();
+    Q_INIT_RESOURCE(resources);
+
+    zermelo::ui::MainWindow window;
+    if (headless) {
+        // Render the default view with the window's own drawing code and say where it went.
+        window.resetToDefaultScenario();
+        const QString path = QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("default-view.png"));
+        std::fputs("zermelo-navigator: no display found (DISPLAY and WAYLAND_DISPLAY are unset), so the window "
+                   "cannot open; rendering the default view to a PNG instead.\n",
+                   stdout);
+        QString error;
+        if (!window.exportView(path, QSize(1600, 1000), &error)) {
+            std::fprintf(stderr, "zermelo-navigator: could not write %s: %s\n", qPrintable(path), qPrintable(error));
+            return 1;
+        }
+        std::fprintf(stdout, "View written to %s\n\n%s\n", qPrintable(QDir::toNativeSeparators(path)),
+                     qPrintable(window.solutionSummary()));
+        return 0;
+    }
+    window.show();
+    return app.exec();
+}
