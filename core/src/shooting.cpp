@@ -199,7 +199,11 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
         const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
         const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
         const double near = std::min(iv.a0.distance, iv.a1.distance);
-        const bool unresolved = usable && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
+        // The closest distance D(β) is continuous even where its point jumps from one local
+        // minimum to another; equal distances across a narrow interval mark such a jump, which
+        // hides no root unless D dips in between, so it counts as resolved.
+        const bool tie = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near && iv.b1 - iv.b0 < dBeta / 64.0;
+        const bool unresolved = usable && !tie && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
         if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
             const double bm = 0.5 * (iv.b0 + iv.b1);
             const Approach am = coarse(bm);
