@@ -402,25 +402,84 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         return out;
 
     // The backward extremals from B, one per arrival heading, each stopped where it leaves the box
-    // grown by its own size on every side (farther out it could only re-enter after a long detour).
-    const int n = options.headings;
+    // grown by three times its size on every side (optimal paths in strong winds make wide detours:
+    // in the linear shear over [−5, 5]² some reach x = −15.4; farther out they are not followed).
     MemberRequest req;
     req.samples = options.samples;
     req.duration = horizon;
-    req.bounds = Box{box.xMin - box.width(), box.xMax + box.width(), box.yMin - box.height(), box.yMax + box.height()};
-    std::vector<std::vector<PathSample>> paths(static_cast<std::size_t>(n));
-    const auto done = runParallel(n, options.cancel, [&](int i) {
-        paths[static_cast<std::size_t>(i)] = member(scenario, scenario.target, kTwoPi * i / n, -1.0, req);
-    });
-    bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+    req.bounds = Box{box.xMin - 3.0 * box.width(), box.xMax + 3.0 * box.width(), box.yMin - 3.0 * box.height(),
+                     box.yMax + 3.0 * box.height()};
+    const auto ray = [&](double heading) { return member(scenario, scenario.target, heading, -1.0, req); };
 
     // T(x) is the least time-to-go over the extremals through x. Between neighbouring extremals
     // i, i+1 and neighbouring samples k, k+1 the surface T is approximated by two linear triangles.
-    // Triangles whose sides between members are long (the neighbours have separated: a shadow, a
-    // caustic, a member that has run off) would smear T over regions no extremal visits, so they are
-    // skipped; sides along a member may be longer (fast ground speed) but not arbitrarily so.
+    // Triangles whose sides between members are long would smear T over regions no extremal visits,
+    // so they are skipped; sides along a member may be longer (fast ground speed) but not arbitrarily.
     const double maxCross = 0.05 * diagonal;
     const double maxAlong = 0.25 * diagonal;
+
+    std::vector<double> headings(static_cast<std::size_t>(options.headings));
+    for (int i = 0; i < options.headings; ++i)
+        headings[static_cast<std::size_t>(i)] = kTwoPi * i / options.headings;
+    std::vector<std::vector<PathSample>> paths(headings.size());
+    auto done = runParallel(options.headings, options.cancel,
+                            [&](int i) { paths[static_cast<std::size_t>(i)] = ray(headings[static_cast<std::size_t>(i)]); });
+    bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+
+    // Neighbours may diverge strongly (the extremals depend smoothly but steeply on β_B, e.g. where
+    // the linear shear outruns the airship), leaving holes between them. Wherever two neighbours
+    // separate by more than maxCross near the grid, the member with the mid heading is added, down
+    // to 1/64 of the initial heading step and up to four times the initial number of members.
+    const Box near{box.xMin - maxCross, box.xMax + maxCross, box.yMin - maxCross, box.yMax + maxCross};
+    const auto separated = [&](const std::vector<PathSample>& a, const std::vector<PathSample>& b) {
+        const std::size_t len = std::min(a.size(), b.size());
+        for (std::size_t k = 1; k < len; ++k) {
+            const Vec2 pa = a[k].position(), pb = b[k].position();
+            if ((near.contains(pa) || near.contains(pb)) && (pa - pb).norm() > maxCross)
+                return true;
+        }
+        return false;
+    };
+    const double finestStep = kTwoPi / options.headings / 64.0;
+    const std::size_t budget = 4 * static_cast<std::size_t>(options.headings);
+    while (complete && headings.size() < budget) {
+        std::vector<std::size_t> split; // intervals (i, i+1) to halve, in heading order
+        for (std::size_t i = 0; i < headings.size(); ++i) {
+            const std::size_t j = (i + 1) % headings.size();
+            const double step = j == 0 ? headings[0] + kTwoPi - headings[i] : headings[j] - headings[i];
+            if (step > 1.5 * finestStep && separated(paths[i], paths[j]))
+                split.push_back(i);
+        }
+        if (split.empty())
+            break;
+        split.resize(std::min(split.size(), budget - headings.size()));
+        std::vector<double> added(split.size());
+        std::vector<std::vector<PathSample>> addedPaths(split.size());
+        for (std::size_t m = 0; m < split.size(); ++m) {
+            const std::size_t i = split[m], j = (i + 1) % headings.size();
+            added[m] = 0.5 * (headings[i] + (j == 0 ? headings[0] + kTwoPi : headings[j]));
+        }
+        done = runParallel(static_cast<int>(split.size()), options.cancel, [&](int m) {
+            addedPaths[static_cast<std::size_t>(m)] = ray(added[static_cast<std::size_t>(m)]);
+        });
+        complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+        std::vector<double> mergedHeadings;
+        std::vector<std::vector<PathSample>> mergedPaths;
+        mergedHeadings.reserve(headings.size() + split.size());
+        mergedPaths.reserve(headings.size() + split.size());
+        for (std::size_t i = 0, m = 0; i < headings.size(); ++i) {
+            mergedHeadings.push_back(headings[i]);
+            mergedPaths.push_back(std::move(paths[i]));
+            if (m < split.size() && split[m] == i) {
+                mergedHeadings.push_back(added[m]); // after the last member it lies past 2π: still in order
+                mergedPaths.push_back(std::move(addedPaths[m]));
+                ++m;
+            }
+        }
+        headings = std::move(mergedHeadings);
+        paths = std::move(mergedPaths);
+    }
+    const int n = static_cast<int>(headings.size());
     const int workers = workerCount(static_cast<std::size_t>(n));
     std::vector<Rasteriser> rasters;
     rasters.reserve(static_cast<std::size_t>(workers));

@@ -97,7 +97,9 @@ TEST_CASE("Baselines: uniform wind slower than V", "[core][baselines]")
         // With r = |x − B|, e_r = (x − B)/r and ẋ = −V e_r + w: ṙ = −V + w·e_r and w·ẋ = −V w·e_r + |w|²,
         // so d/dt (V r + w·(x − B)) = |w|² − V², a constant rate: the time follows from the start alone.
         const double exact = (v * (a - b).norm() + w.dot(a - b)) / (v * v - w.squaredNorm());
-        const auto r = flyPursuit(s);
+        BaselineOptions o;
+        o.maxTime = 10.0; // pursuit into a head wind may take longer than the automatic bound
+        const auto r = flyPursuit(s, o);
         REQUIRE(r.arrived);
         CHECK_THAT(r.time, WithinRel(exact, 1e-7));
         checkPath(r, s, BaselineOptions{}.samples);

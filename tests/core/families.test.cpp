@@ -1,6 +1,7 @@
 #include "zermelo/dynamics.hpp"
 #include "zermelo/families.hpp"
 #include "zermelo/integrate.hpp"
+#include "zermelo/solver.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -503,4 +504,35 @@ TEST_CASE("Time-to-go map: bad grids throw, cancellation returns promptly", "[co
         CHECK_FALSE(map.complete);
         CHECK(elapsed < std::chrono::seconds(2));
     }
+}
+
+TEST_CASE("Time-to-go map: agrees with the solver", "[core][families][map]")
+{
+    // The map takes the least time-to-go over backward extremals; solve() finds the extremals through
+    // each start independently (closed form for the linear shear, shooting for the jet). In the
+    // linear shear over [−5, 5]² the wind outruns the airship wherever |y| > 1, so the optimal paths
+    // there make wide detours.
+    const std::string name = GENERATE(as<std::string>{}, "linear-shear", "jet");
+    const double v = 10.0;
+    const auto field = makeField(name, {}, v);
+    const double half = name == "jet" ? 2.0 : 5.0;
+    GridSpec grid;
+    grid.box = Box{-half, half, -half, half};
+    grid.nx = grid.ny = 128;
+    auto s = scenarioWith(field, {0.0, 0.0}, v);
+    const auto map = timeToGoMap(s, grid);
+    REQUIRE(map.complete);
+    const int stride = name == "jet" ? 16 : 8;
+    int compared = 0;
+    for (int j = stride / 2; j < grid.ny; j += stride)
+        for (int i = stride / 2; i < grid.nx; i += stride) {
+            s.start = grid.cellCentre(i, j);
+            const Solution sol = solve(s);
+            INFO(name << " at (" << s.start.x() << ", " << s.start.y() << "): " << sol.message);
+            REQUIRE(sol);
+            REQUIRE(std::isfinite(map.at(i, j)));
+            CHECK_THAT(map.at(i, j), WithinAbs(sol.travelTime, 1e-4 + 2e-3 * sol.travelTime));
+            ++compared;
+        }
+    CHECK(compared >= 64);
 }
