@@ -22,8 +22,13 @@ void family(benchmark::State& state, const zermelo::Scenario& s)
     o.samples = 200;
     o.duration = 0.5;
     o.bounds = zermelo::Box{-4.0, 4.0, -4.0, 4.0};
-    for (auto _ : state)
-        benchmark::DoNotOptimize(zermelo::backwardFamily(s, o));
+    // The previous family stays alive until the next one is built, as in the UI: freeing it first
+    // would hand its pages back to the system and time the page faults of the next allocation.
+    zermelo::Family previous;
+    for (auto _ : state) {
+        previous = zermelo::backwardFamily(s, o);
+        benchmark::DoNotOptimize(previous);
+    }
 }
 
 } // namespace
@@ -42,8 +47,11 @@ static void BM_TimeToGoMapLinearShear(benchmark::State& state)
     zermelo::GridSpec grid;
     grid.box = zermelo::Box{-2.0, 2.0, -2.0, 2.0};
     grid.nx = grid.ny = 256;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(zermelo::timeToGoMap(s, grid));
+    zermelo::TimeToGoMap previous;
+    for (auto _ : state) {
+        previous = zermelo::timeToGoMap(s, grid);
+        benchmark::DoNotOptimize(previous);
+    }
 }
 BENCHMARK(BM_TimeToGoMapLinearShear)->Unit(benchmark::kMillisecond);
 

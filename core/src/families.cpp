@@ -106,11 +106,11 @@ double sampleTime(int k, const MemberRequest& req)
 // One extremal from (p0, β0), forward (direction +1, t = time since p0) or backward (direction −1,
 // t = time-to-go to p0), sampled uniformly in t. Calm and uniform wind have straight extremals with
 // constant heading, p = p0 ± (V e_β + w) t; the linear shear has the closed form above; any other
-// field is integrated with Boost.Odeint.
-std::vector<PathSample> member(const Scenario& scenario, const Vec2& p0, double beta0, double direction,
-                               const MemberRequest& req)
+// field is integrated with Boost.Odeint. Fills path, keeping its capacity.
+void member(const Scenario& scenario, const Vec2& p0, double beta0, double direction, const MemberRequest& req,
+            std::vector<PathSample>& path)
 {
-    std::vector<PathSample> path;
+    path.clear();
     const WindField& field = *scenario.field;
     const double v = scenario.airspeed;
 
@@ -125,7 +125,7 @@ std::vector<PathSample> member(const Scenario& scenario, const Vec2& p0, double 
             if (pushSample(path, {t, p.x(), p.y(), beta0}, req.bounds))
                 break;
         }
-        return path;
+        return;
     }
     if (const auto* shear = dynamic_cast<const LinearShearField*>(&field)) {
         const ShearExtremal extremal(p0, beta0, shear->rate(), v);
@@ -135,7 +135,7 @@ std::vector<PathSample> member(const Scenario& scenario, const Vec2& p0, double 
             if (pushSample(path, extremal.at(direction * shear->rate() * t, t), req.bounds))
                 break;
         }
-        return path;
+        return;
     }
 
     IntegrationOptions io;
@@ -145,7 +145,8 @@ std::vector<PathSample> member(const Scenario& scenario, const Vec2& p0, double 
     io.relTol = req.relTol;
     io.absTol = req.absTol;
     io.maxSteps = req.maxSteps;
-    return integrateExtremal(field, v, p0, beta0, direction, io).path;
+    const auto integrated = integrateExtremal(field, v, p0, beta0, direction, io);
+    path.assign(integrated.path.begin(), integrated.path.end());
 }
 
 int workerCount(std::size_t jobs)
@@ -200,11 +201,15 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
 
     Family out;
     out.duration = options.duration;
+    // The storage is reserved here rather than in the workers: memory taken from a worker thread's
+    // malloc arena is returned to the system when the family is freed and faulted in again next time.
     std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
+    for (auto& m : members)
+        m.path.reserve(static_cast<std::size_t>(options.samples));
     const auto done = runParallel(options.count, options.cancel, [&](int i) {
         auto& m = members[static_cast<std::size_t>(i)];
         m.heading = kTwoPi * i / options.count;
-        m.path = member(scenario, origin, m.heading, direction, req);
+        member(scenario, origin, m.heading, direction, req, m.path);
     });
     // On cancellation keep the members finished in heading order, up to the first one missing, so
     // that neighbours in the result are neighbours in heading.
@@ -409,7 +414,15 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     req.duration = horizon;
     req.bounds = Box{box.xMin - 3.0 * box.width(), box.xMax + 3.0 * box.width(), box.yMin - 3.0 * box.height(),
                      box.yMax + 3.0 * box.height()};
-    const auto ray = [&](double heading) { return member(scenario, scenario.target, heading, -1.0, req); };
+    const auto ray = [&](double heading, std::vector<PathSample>& path) {
+        member(scenario, scenario.target, heading, -1.0, req, path);
+    };
+    const auto storage = [&](std::size_t count) {
+        std::vector<std::vector<PathSample>> paths(count);
+        for (auto& p : paths)
+            p.reserve(static_cast<std::size_t>(req.samples));
+        return paths;
+    };
 
     // T(x) is the least time-to-go over the extremals through x. Between neighbouring extremals
     // i, i+1 and neighbouring samples k, k+1 the surface T is approximated by two linear triangles.
@@ -421,9 +434,10 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     std::vector<double> headings(static_cast<std::size_t>(options.headings));
     for (int i = 0; i < options.headings; ++i)
         headings[static_cast<std::size_t>(i)] = kTwoPi * i / options.headings;
-    std::vector<std::vector<PathSample>> paths(headings.size());
-    auto done = runParallel(options.headings, options.cancel,
-                            [&](int i) { paths[static_cast<std::size_t>(i)] = ray(headings[static_cast<std::size_t>(i)]); });
+    auto paths = storage(headings.size());
+    auto done = runParallel(options.headings, options.cancel, [&](int i) {
+        ray(headings[static_cast<std::size_t>(i)], paths[static_cast<std::size_t>(i)]);
+    });
     bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
 
     // Neighbours may diverge strongly (the extremals depend smoothly but steeply on β_B, e.g. where
@@ -454,13 +468,13 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
             break;
         split.resize(std::min(split.size(), budget - headings.size()));
         std::vector<double> added(split.size());
-        std::vector<std::vector<PathSample>> addedPaths(split.size());
+        auto addedPaths = storage(split.size());
         for (std::size_t m = 0; m < split.size(); ++m) {
             const std::size_t i = split[m], j = (i + 1) % headings.size();
             added[m] = 0.5 * (headings[i] + (j == 0 ? headings[0] + kTwoPi : headings[j]));
         }
         done = runParallel(static_cast<int>(split.size()), options.cancel, [&](int m) {
-            addedPaths[static_cast<std::size_t>(m)] = ray(added[static_cast<std::size_t>(m)]);
+            ray(added[static_cast<std::size_t>(m)], addedPaths[static_cast<std::size_t>(m)]);
         });
         complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
         std::vector<double> mergedHeadings;

@@ -1,4 +1,5 @@
 #include "zermelo/baselines.hpp"
+#include "zermelo/solver.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -217,4 +218,29 @@ TEST_CASE("Baselines: bounds and bad input", "[core][baselines]")
         o.maxTime = -1.0;
         CHECK_FALSE(flyPursuit(s, o).message.empty());
     }
+}
+
+TEST_CASE("Baselines: the optimal time is never beaten", "[core][baselines][solver]")
+{
+    // solve() returns the least time over every extremal through A and B; a baseline is one
+    // admissible control among all, so when it arrives it cannot be faster.
+    const std::string name = GENERATE(as<std::string>{}, "calm", "uniform", "linear-shear", "rotation", "vortex", "jet");
+    const Vec2 a = GENERATE(Vec2(1.0, 1.0), Vec2(-0.8, 0.3), Vec2(0.4, -0.9), Vec2(-0.5, -0.5));
+    const double v = 10.0;
+    const auto s = scenarioWith(makeField(name, {}, v), a, {0.0, 0.0}, v);
+    const Solution optimal = solve(s);
+    INFO(name << " from (" << a.x() << ", " << a.y() << "): " << optimal.message);
+    REQUIRE(optimal);
+    BaselineOptions o;
+    o.maxTime = 20.0 * optimal.travelTime;
+    int arrivals = 0;
+    for (const auto& r : {flyPursuit(s, o), flyStraightTrack(s, o)}) {
+        INFO((r.kind == BaselineKind::Pursuit ? "pursuit: " : "straight track: ") << r.message);
+        if (!r.arrived)
+            continue;
+        ++arrivals;
+        CHECK(r.time >= optimal.travelTime * (1.0 - 1e-7));
+    }
+    if (name == "calm" || name == "uniform")
+        CHECK(arrivals == 2);
 }
