@@ -1,6 +1,7 @@
 # zermelo_ui: Qt6 Widgets + QCustomPlot views and the document model over the core.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Concurrent Svg)
-find_package(QCustomPlotQt6 CONFIG REQUIRED)
+# GLOBAL: app/ and tests/ link these imported targets too.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets PrintSupport Concurrent Svg GLOBAL)
+find_package(QCustomPlotQt6 CONFIG REQUIRED GLOBAL)
 
 file(GLOB ZERMELO_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 

@@ -1,0 +1,151 @@
+#include "scenario_document.h"
+
+#include "test_support.h"
+
+#include <zermelo/solver.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace zermelo;
+using namespace zermelo::ui;
+
+TEST_CASE("ScenarioDocument: the default scenario has a curved optimal path", "[ui][document]")
+{
+    ScenarioDocument doc;
+    REQUIRE(doc.solution());
+    const Extremal& best = *doc.solution().best();
+    CHECK(best.path.front().x == Approx(doc.state().start.x()).margin(1e-9));
+    CHECK(best.path.back().x == Approx(0.0).margin(1e-6));
+    CHECK(best.path.back().y == Approx(0.0).margin(1e-6));
+    // Curved: the heading turns by more than 20° along the way.
+    CHECK(std::abs(best.path.back().beta - best.path.front().beta) > 20.0 * kPi / 180.0);
+    // The wind matters: the time differs from the straight flight through calm air.
+    CHECK(std::abs(doc.solution().travelTime - doc.state().start.norm() / 10.0) > 1e-3);
+}
+
+TEST_CASE("ScenarioDocument: edits in one interaction merge into one undo step", "[ui][document][undo]")
+{
+    ScenarioDocument doc;
+    const Vec2 a0 = doc.state().start;
+    const double t0 = doc.solution().travelTime;
+    const int before = doc.undoStack()->count();
+
+    doc.beginInteraction();
+    for (int k = 1; k <= 20; ++k)
+        doc.setStart(a0 + Vec2(0.02 * k, -0.01 * k));
+    doc.endInteraction();
+    CHECK(doc.undoStack()->count() == before + 1);
+    CHECK(doc.state().start.x() == Approx(a0.x() + 0.4));
+    const double t1 = doc.solution().travelTime;
+    CHECK(std::abs(t1 - t0) > 1e-4);
+
+    // A second drag is a second step.
+    doc.beginInteraction();
+    doc.setStart(Vec2(-1.0, 0.5));
+    doc.setStart(Vec2(-1.1, 0.5));
+    doc.endInteraction();
+    CHECK(doc.undoStack()->count() == before + 2);
+
+    doc.undoStack()->undo();
+    CHECK(doc.state().start.x() == Approx(a0.x() + 0.4));
+    CHECK(doc.solution().travelTime == Approx(t1));
+    doc.undoStack()->undo();
+    CHECK(doc.state().start.x() == Approx(a0.x()));
+    CHECK(doc.solution().travelTime == Approx(t0));
+    doc.undoStack()->redo();
+    CHECK(doc.state().start.y() == Approx(a0.y() - 0.2));
+    CHECK(doc.solution().travelTime == Approx(t1));
+
+    // Outside an interaction every edit is its own step (the redo of the second drag is dropped).
+    doc.setAirspeed(12.0);
+    doc.setAirspeed(14.0);
+    CHECK(doc.undoStack()->count() == before + 3);
+    CHECK(doc.undoStack()->index() == before + 3);
+}
+
+TEST_CASE("ScenarioDocument: T scales as 1/V in the linear shear at fixed h", "[ui][document]")
+{
+    ScenarioDocument doc;
+    const double t10 = doc.solution().travelTime;
+    const double v = GENERATE(5.0, 20.0, 37.0);
+    doc.setAirspeed(v);
+    REQUIRE(doc.solution());
+    CHECK(doc.solution().travelTime == Approx(t10 * 10.0 / v).epsilon(1e-7));
+}
+
+TEST_CASE("ScenarioDocument: background solves deliver only the latest request", "[ui][document][async]")
+{
+    ScenarioDocument doc;
+    ScenarioState s = doc.state();
+    s.fieldName = "vortex";
+    s.parameters = {{"k", 10.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
+    s.start = Vec2(1.5, 1.2);
+    doc.loadState(s, QStringLiteral("vortex"));
+    CHECK(doc.solving());
+    CHECK_FALSE(doc.solution());
+    // A burst of moves while the first solve runs: only the last one may land.
+    doc.beginInteraction();
+    for (int k = 0; k < 10; ++k)
+        doc.setStart(Vec2(1.5 - 0.1 * k, 1.2));
+    doc.endInteraction();
+    REQUIRE(doc.waitForIdle(60000));
+    REQUIRE(doc.solution());
+    CHECK_FALSE(doc.solving());
+    const auto& path = doc.solution().best()->path;
+    CHECK(path.front().x == Approx(0.6).margin(1e-9));
+    CHECK(path.front().y == Approx(1.2).margin(1e-9));
+    CHECK(path.back().position().norm() < 1e-3);
+    CHECK(doc.stalePath().empty());
+}
+
+TEST_CASE("ScenarioDocument: invalid parameters and unreachable starts leave no path", "[ui][document]")
+{
+    ScenarioDocument doc;
+    SECTION("h = 0 is refused by the field")
+    {
+        doc.setParameter("h", 0.0);
+        CHECK_FALSE(doc.field());
+        CHECK_FALSE(doc.fieldError().isEmpty());
+        CHECK(doc.solution().status == SolveStatus::InvalidInput);
+        CHECK(doc.solution().candidates.empty());
+        doc.undoStack()->undo();
+        CHECK(doc.field());
+        CHECK(doc.solution());
+    }
+    SECTION("uniform wind faster than V, A downwind")
+    {
+        doc.setFieldName("uniform");
+        doc.setParameter("u0", 15.0);
+        doc.setStart(Vec2(2.0, 0.3));
+        CHECK(doc.solution().status == SolveStatus::Unreachable);
+        CHECK(doc.solution().candidates.empty());
+        REQUIRE(doc.waitForIdle());
+        REQUIRE(doc.flights().pursuit);
+        CHECK_FALSE(doc.flights().pursuit->arrived);
+    }
+}
+
+TEST_CASE("ScenarioDocument: overlays are computed in the background", "[ui][document][async]")
+{
+    ScenarioDocument doc;
+    Overlays o = doc.state().overlays;
+    o.backwardFamily = o.forwardFan = o.wavefronts = o.timeToGo = true;
+    doc.setOverlays(o);
+    REQUIRE(doc.waitForIdle(120000));
+    CHECK(doc.backwardFamily().members.size() >= 36);
+    CHECK(doc.flights().fan.members.size() >= 36);
+    CHECK(doc.flights().fronts.size() == 4);
+    REQUIRE(doc.mapResults().map);
+    CHECK_FALSE(doc.mapResults().isochrones.empty());
+    REQUIRE(doc.flights().pursuit);
+    // The map agrees with the solver at A to within a cell's worth of time.
+    const TimeToGoMap& map = *doc.mapResults().map;
+    const Vec2 a = doc.state().start;
+    const int i = static_cast<int>((a.x() - map.grid.box.xMin) / map.grid.box.width() * map.grid.nx);
+    const int j = static_cast<int>((a.y() - map.grid.box.yMin) / map.grid.box.height() * map.grid.ny);
+    CHECK(map.at(i, j) == Approx(doc.solution().travelTime).epsilon(0.05));
+    // Switching an overlay off drops its result.
+    o.timeToGo = false;
+    doc.setOverlays(o);
+    CHECK_FALSE(doc.mapResults().map);
+}

@@ -1,0 +1,74 @@
+#include "scenario_state.h"
+
+#include <QJsonDocument>
+
+#include <catch2/catch.hpp>
+
+using namespace zermelo;
+using namespace zermelo::ui;
+
+TEST_CASE("ScenarioState: JSON round trip and refusals", "[ui][state]")
+{
+    ScenarioState s = ScenarioState::defaults();
+    s.fieldName = "vortex";
+    s.parameters = {{"k", 12.0}, {"r0", 0.8}, {"cx", 0.1}, {"cy", -0.2}};
+    s.airspeed = 7.5;
+    s.start = Vec2(1.25, -0.5);
+    s.extraStarts = {{0.5, 0.5}, {-1.0, 2.0}};
+    s.overlays.timeToGo = true;
+    s.overlays.quiver = false;
+    s.wavefrontTimes = {0.1, 0.2};
+    s.view = Box{-3, 3, -2, 2};
+    s.title = QStringLiteral("test");
+
+    SECTION("round trip")
+    {
+        const QByteArray bytes = QJsonDocument(s.toJson()).toJson();
+        QString error;
+        const auto back = ScenarioState::fromJson(QJsonDocument::fromJson(bytes).object(), &error);
+        REQUIRE(back);
+        CHECK(error.isEmpty());
+        CHECK(*back == s);
+    }
+    SECTION("unknown field names the key")
+    {
+        QJsonObject j = s.toJson();
+        j["field"] = "hurricane";
+        QString error;
+        CHECK_FALSE(ScenarioState::fromJson(j, &error));
+        CHECK(error.contains("field"));
+    }
+    SECTION("out-of-range parameter is refused")
+    {
+        QJsonObject j = s.toJson();
+        QJsonObject p = j["parameters"].toObject();
+        p["r0"] = -1.0;
+        j["parameters"] = p;
+        QString error;
+        CHECK_FALSE(ScenarioState::fromJson(j, &error));
+        CHECK(error.contains("r0"));
+    }
+    SECTION("wrong version and wrong types")
+    {
+        QJsonObject j = s.toJson();
+        j["version"] = 99;
+        CHECK_FALSE(ScenarioState::fromJson(j, nullptr));
+        j = s.toJson();
+        j["start"] = "here";
+        QString error;
+        CHECK_FALSE(ScenarioState::fromJson(j, &error));
+        CHECK(error.contains("start"));
+    }
+}
+
+TEST_CASE("ScenarioState: wavefront times parse", "[ui][state]")
+{
+    const auto t = parseTimes(QStringLiteral(" 0.1, 0.25;0.5 1"));
+    REQUIRE(t);
+    CHECK(t->size() == 4);
+    CHECK((*t)[1] == Approx(0.25));
+    CHECK(parseTimes(QString())->empty());
+    CHECK_FALSE(parseTimes(QStringLiteral("0.1, -2")));
+    CHECK_FALSE(parseTimes(QStringLiteral("abc")));
+    CHECK(*parseTimes(formatTimes(*t)) == *t);
+}

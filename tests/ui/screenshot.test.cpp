@@ -1,0 +1,68 @@
+// Not a test: renders the window and the view to PNGs for a person to look at (and the README's
+// screenshot). Run explicitly: ui_tests "[.screenshot]"; files go to $ZERMELO_SCREENSHOT_DIR or /tmp.
+#include "main_window.h"
+
+#include "plane_view.h"
+#include "test_support.h"
+
+#include <QDir>
+#include <QTest>
+
+#include <catch2/catch.hpp>
+
+using namespace zermelo;
+using namespace zermelo::ui;
+
+namespace {
+
+QString outDir()
+{
+    const QByteArray env = qgetenv("ZERMELO_SCREENSHOT_DIR");
+    return env.isEmpty() ? QStringLiteral("/tmp") : QString::fromLocal8Bit(env);
+}
+
+void save(MainWindow& w, const QString& name)
+{
+    w.document()->waitForIdle(120000);
+    QTest::qWait(50);
+    const QString path = QDir(outDir()).filePath(name);
+    REQUIRE(w.grab().save(path));
+    WARN("wrote " << path.toStdString());
+}
+
+} // namespace
+
+TEST_CASE("Screenshots of the window", "[.screenshot]")
+{
+    test::IsolatedSettings settings;
+    MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    w.resetToDefaultScenario();
+    save(w, QStringLiteral("zermelo-default.png"));
+
+    Overlays o = w.document()->state().overlays;
+    o.backwardFamily = true;
+    o.wavefronts = true;
+    w.document()->setOverlays(o);
+    w.planeView()->setAnimationTime(0.5 * w.document()->solution().travelTime);
+    save(w, QStringLiteral("zermelo-overlays.png"));
+
+    o.backwardFamily = false;
+    o.wavefronts = false;
+    o.forwardFan = true;
+    o.timeToGo = true;
+    w.document()->setOverlays(o);
+    save(w, QStringLiteral("zermelo-map.png"));
+
+    for (const char* id : {"experiment_shear-h1-quadrants", "experiment_shear-h0.1-x-axis", "experiment_uniform-unreachable",
+                           "experiment_vortex", "experiment_jet"}) {
+        auto* a = w.findChild<QAction*>(QString::fromLatin1(id));
+        REQUIRE(a);
+        a->trigger();
+        save(w, QStringLiteral("zermelo-%1.png").arg(QString::fromLatin1(id).mid(11)));
+    }
+    w.setPresentationMode(true);
+    w.resetToDefaultScenario();
+    save(w, QStringLiteral("zermelo-presentation.png"));
+}

@@ -1,0 +1,258 @@
+#include "control_panel.h"
+
+#include "slider_spin.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace zermelo::ui {
+
+namespace {
+
+QDoubleSpinBox* coordinateBox(QWidget* parent, const QString& tip)
+{
+    auto* box = new QDoubleSpinBox(parent);
+    box->setRange(-10000.0, 10000.0);
+    box->setDecimals(3);
+    box->setSingleStep(0.1);
+    box->setSuffix(QObject::tr(" km"));
+    box->setKeyboardTracking(false);
+    box->setToolTip(tip);
+    return box;
+}
+
+/// The slider's sweep for a parameter: a window around the default within the allowed range.
+SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
+{
+    const double d = spec.defaultValue;
+    const double span = 4.0 * std::max(1.0, std::abs(d));
+    double lo = std::max(spec.minValue, d - span), hi = std::min(spec.maxValue, d + span);
+    bool log = false;
+    if (spec.key == "h" || spec.key == "r0" || (spec.minValue > 0.0 && d > 0.0)) {
+        lo = std::max(spec.minValue > 0 ? spec.minValue : 1e-3, d / 20.0);
+        hi = std::min(spec.maxValue, d * 20.0);
+        log = true;
+    }
+    if (!(hi > lo))
+        hi = lo + 1.0;
+    auto* w = new SliderSpin(lo, hi, log, spec.minValue, spec.maxValue, 3, QString(), parent);
+    w->setToolTip(QString::fromStdString(spec.description));
+    return w;
+}
+
+} // namespace
+
+ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
+    : QWidget(parent)
+    , m_doc(document)
+{
+    setObjectName(QStringLiteral("controlPanel"));
+    auto* layout = new QVBoxLayout(this);
+
+    auto* fieldGroup = new QGroupBox(tr("Wind field"), this);
+    auto* fieldLayout = new QVBoxLayout(fieldGroup);
+    m_fieldCombo = new QComboBox(fieldGroup);
+    m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
+    m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
+    for (const FieldPreset& p : fieldPresets())
+        m_fieldCombo->addItem(tr(p.title.c_str()), QString::fromStdString(p.name));
+    m_formula = new QLabel(fieldGroup);
+    m_formula->setWordWrap(true);
+    m_formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_paramLayout = new QFormLayout();
+    fieldLayout->addWidget(m_fieldCombo);
+    fieldLayout->addWidget(m_formula);
+    fieldLayout->addLayout(m_paramLayout);
+    layout->addWidget(fieldGroup);
+
+    auto* shipGroup = new QGroupBox(tr("Airship and points"), this);
+    auto* grid = new QGridLayout(shipGroup);
+    m_airspeed = new SliderSpin(1.0, 50.0, false, 0.01, 10000.0, 2, tr(" km/h"), shipGroup);
+    m_airspeed->setObjectName(QStringLiteral("airspeed"));
+    m_airspeed->setToolTip(tr("Airspeed V: the airship's speed relative to the air (km/h)"));
+    grid->addWidget(new QLabel(tr("V"), shipGroup), 0, 0);
+    grid->addWidget(m_airspeed, 0, 1, 1, 3);
+    m_ax = coordinateBox(shipGroup, tr("Start A, x (km)"));
+    m_ay = coordinateBox(shipGroup, tr("Start A, y (km)"));
+    m_bx = coordinateBox(shipGroup, tr("Target B, x (km)"));
+    m_by = coordinateBox(shipGroup, tr("Target B, y (km)"));
+    m_ax->setObjectName(QStringLiteral("startX"));
+    m_ay->setObjectName(QStringLiteral("startY"));
+    m_bx->setObjectName(QStringLiteral("targetX"));
+    m_by->setObjectName(QStringLiteral("targetY"));
+    grid->addWidget(new QLabel(tr("A"), shipGroup), 1, 0);
+    grid->addWidget(m_ax, 1, 1);
+    grid->addWidget(m_ay, 1, 2);
+    grid->addWidget(new QLabel(tr("B"), shipGroup), 2, 0);
+    grid->addWidget(m_bx, 2, 1);
+    grid->addWidget(m_by, 2, 2);
+    layout->addWidget(shipGroup);
+
+    auto* overlayGroup = new QGroupBox(tr("Show"), this);
+    auto* ov = new QGridLayout(overlayGroup);
+    const auto check = [&](const char* name, const QString& text, const QString& tip, int row, int col) {
+        auto* c = new QCheckBox(text, overlayGroup);
+        c->setObjectName(QString::fromLatin1(name));
+        c->setToolTip(tip);
+        ov->addWidget(c, row, col);
+        connect(c, &QCheckBox::toggled, this, &ControlPanel::pushOverlays);
+        return c;
+    };
+    m_quiver = check("showQuiver", tr("Wind arrows"), tr("The wind as a quiver of arrows"), 0, 0);
+    m_speed = check("showWindSpeed", tr("Wind speed map"), tr("Colour map of the wind speed |w|"), 0, 1);
+    m_fast = check("showFastRegion", tr("|w| > V region"), tr("Hatch the region where the wind is faster than the airship"), 1, 0);
+    m_others = check("showOtherExtremals", tr("Other extremals"), tr("Extremals through A and B that are not the fastest"), 1, 1);
+    m_backward = check("showBackwardFamily", tr("Extremals into B"), tr("The backward family of extremals ending at B"), 2, 0);
+    m_fan = check("showForwardFan", tr("Extremals from A"), tr("The forward fan of extremals starting at A"), 2, 1);
+    m_fronts = check("showWavefronts", tr("Wavefronts"), tr("Points reachable from A at the chosen times (fronts of the forward fan)"), 3, 0);
+    m_map = check("showTimeToGo", tr("Time-to-go map"), tr("The least time to B from every point, with isochrones (computed in the background)"), 3, 1);
+    m_baselines = check("showBaselines", tr("Baselines"), tr("Pursuit (always point at B) and straight ground track"), 4, 0);
+    auto* timesRow = new QHBoxLayout();
+    timesRow->addWidget(new QLabel(tr("Wavefront times"), overlayGroup));
+    m_times = new QLineEdit(overlayGroup);
+    m_times->setObjectName(QStringLiteral("wavefrontTimes"));
+    m_times->setPlaceholderText(tr("auto: T/4, T/2, 3T/4, T"));
+    m_times->setToolTip(tr("Times in hours, separated by commas; empty for quarters of the optimal time"));
+    timesRow->addWidget(m_times, 1);
+    timesRow->addWidget(new QLabel(tr("h"), overlayGroup));
+    ov->addLayout(timesRow, 5, 0, 1, 2);
+    m_timesError = new QLabel(overlayGroup);
+    m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
+    m_timesError->setVisible(false);
+    ov->addWidget(m_timesError, 6, 0, 1, 2);
+    layout->addWidget(overlayGroup);
+    layout->addStretch(1);
+
+    connect(m_fieldCombo, &QComboBox::currentIndexChanged, this, [this](int index) {
+        m_doc->setFieldName(m_fieldCombo->itemData(index).toString().toStdString());
+    });
+    connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &ScenarioDocument::setAirspeed);
+    connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
+    connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+    connect(m_ax, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(v, m_doc->state().start.y())); });
+    connect(m_ay, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(m_doc->state().start.x(), v)); });
+    connect(m_bx, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(v, m_doc->state().target.y())); });
+    connect(m_by, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(m_doc->state().target.x(), v)); });
+    connect(m_times, &QLineEdit::editingFinished, this, [this] {
+        const auto times = parseTimes(m_times->text());
+        m_timesError->setVisible(!times);
+        if (!times) {
+            m_timesError->setText(tr("Enter positive times in hours, e.g. 0.05, 0.1, 0.2"));
+            return;
+        }
+        m_doc->setWavefrontTimes(*times);
+    });
+    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
+    syncFromDocument();
+}
+
+SliderSpin* ControlPanel::parameterControl(const std::string& key) const
+{
+    const auto it = m_params.find(key);
+    return it == m_params.end() ? nullptr : it->second;
+}
+
+QCheckBox* ControlPanel::overlayBox(const QString& objectName) const { return findChild<QCheckBox*>(objectName); }
+
+void ControlPanel::rebuildParameters()
+{
+    const ScenarioState& st = m_doc->state();
+    if (m_paramsFor == st.fieldName)
+        return;
+    m_paramsFor = st.fieldName;
+    while (m_paramLayout->rowCount() > 0)
+        m_paramLayout->removeRow(0);
+    m_params.clear();
+    const FieldPreset* preset = findPreset(st.fieldName);
+    m_formula->setText(preset ? QString::fromStdString(preset->description) : QString());
+    if (!preset)
+        return;
+    for (const ParameterSpec& spec : preset->parameters) {
+        SliderSpin* w = parameterWidget(spec, this);
+        w->setObjectName(QStringLiteral("param_%1").arg(QString::fromStdString(spec.key)));
+        const std::string key = spec.key;
+        connect(w, &SliderSpin::valueEdited, this, [this, key](double v) { m_doc->setParameter(key, v); });
+        connect(w, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
+        connect(w, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+        auto* label = new QLabel(QString::fromStdString(spec.key), this);
+        label->setToolTip(QString::fromStdString(spec.description));
+        m_paramLayout->addRow(label, w);
+        m_params[key] = w;
+    }
+}
+
+void ControlPanel::syncFromDocument()
+{
+    const ScenarioState& st = m_doc->state();
+    {
+        const QSignalBlocker block(m_fieldCombo);
+        m_fieldCombo->setCurrentIndex(m_fieldCombo->findData(QString::fromStdString(st.fieldName)));
+    }
+    rebuildParameters();
+    for (auto& [key, w] : m_params) {
+        const auto it = st.parameters.find(key);
+        const FieldPreset* preset = findPreset(st.fieldName);
+        double v = 0.0;
+        if (it != st.parameters.end())
+            v = it->second;
+        else if (preset)
+            for (const ParameterSpec& p : preset->parameters)
+                if (p.key == key)
+                    v = p.defaultValue;
+        if (!w->slider()->isSliderDown())
+            w->setValue(v);
+    }
+    if (!m_airspeed->slider()->isSliderDown())
+        m_airspeed->setValue(st.airspeed);
+    const auto setBox = [](QDoubleSpinBox* b, double v) {
+        if (b->hasFocus() && std::abs(b->value() - v) < 1e-9)
+            return;
+        const QSignalBlocker block(b);
+        b->setValue(v);
+    };
+    setBox(m_ax, st.start.x());
+    setBox(m_ay, st.start.y());
+    setBox(m_bx, st.target.x());
+    setBox(m_by, st.target.y());
+    const Overlays& o = st.overlays;
+    const std::pair<QCheckBox*, bool> flags[] = {{m_quiver, o.quiver},         {m_speed, o.windSpeed},
+                                                 {m_fast, o.fastRegion},       {m_others, o.otherExtremals},
+                                                 {m_backward, o.backwardFamily}, {m_fan, o.forwardFan},
+                                                 {m_fronts, o.wavefronts},     {m_map, o.timeToGo},
+                                                 {m_baselines, o.baselines}};
+    for (const auto& [box, on] : flags) {
+        const QSignalBlocker block(box);
+        box->setChecked(on);
+    }
+    if (!m_times->hasFocus())
+        m_times->setText(formatTimes(st.wavefrontTimes));
+}
+
+void ControlPanel::pushOverlays()
+{
+    Overlays o;
+    o.quiver = m_quiver->isChecked();
+    o.windSpeed = m_speed->isChecked();
+    o.fastRegion = m_fast->isChecked();
+    o.otherExtremals = m_others->isChecked();
+    o.backwardFamily = m_backward->isChecked();
+    o.forwardFan = m_fan->isChecked();
+    o.wavefronts = m_fronts->isChecked();
+    o.timeToGo = m_map->isChecked();
+    o.baselines = m_baselines->isChecked();
+    m_doc->setOverlays(o);
+}
+
+} // namespace zermelo::ui

@@ -1,0 +1,109 @@
+#include "csv_export.h"
+
+#include <zermelo/dynamics.hpp>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QSaveFile>
+#include <QTextStream>
+
+namespace zermelo::ui {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("zermelo::ui::CsvExport", text); }
+
+QString num(double v) { return std::isfinite(v) ? QString::number(v, 'g', 12) : QString(); }
+double deg(double rad) { return wrapAngleSigned(rad) * 180.0 / kPi; }
+
+bool finish(QSaveFile& file, const QString& path, QString* error)
+{
+    if (!file.commit()) {
+        if (error)
+            *error = tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool open(QSaveFile& file, const QString& path, QString* error)
+{
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
+        if (error)
+            *error = tr("Could not open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* error)
+{
+    const Solution& s = doc.solution();
+    if (!s || !s.best() || !doc.field()) {
+        if (error)
+            *error = tr("There is no optimal path to export.");
+        return false;
+    }
+    QSaveFile file(path);
+    if (!open(file, path, error))
+        return false;
+    QTextStream out(&file);
+    out << "t,x,y,beta,u,v,ground_speed,H\n";
+    const WindField& field = *doc.field();
+    const double V = doc.state().airspeed;
+    for (const PathSample& p : s.best()->path) {
+        const Vec2 w = field.velocity(p.position());
+        const double g = groundVelocity(field, V, p.position(), p.beta).norm();
+        out << num(p.t) << ',' << num(p.x) << ',' << num(p.y) << ',' << num(deg(p.beta)) << ',' << num(w.x()) << ','
+            << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta)) << '\n';
+    }
+    out.flush();
+    return finish(file, path, error);
+}
+
+bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error)
+{
+    QSaveFile file(path);
+    if (!open(file, path, error))
+        return false;
+    QTextStream out(&file);
+    out << "kind,member,heading,t,x,y\n";
+    const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p) {
+        for (const PathSample& s : p)
+            out << kind << ',' << member << ',' << (std::isfinite(heading) ? num(deg(heading)) : QString()) << ','
+                << num(s.t) << ',' << num(s.x) << ',' << num(s.y) << '\n';
+    };
+    const Overlays& ov = doc.state().overlays;
+    const Solution& s = doc.solution();
+    for (std::size_t k = 0; k < s.candidates.size(); ++k)
+        if (k == 0 || ov.otherExtremals)
+            writePath(k == 0 ? "optimal" : "other", k, s.candidates[k].headingStart, s.candidates[k].path);
+    if (ov.backwardFamily)
+        for (std::size_t k = 0; k < doc.backwardFamily().members.size(); ++k)
+            writePath("backward", k, doc.backwardFamily().members[k].heading, doc.backwardFamily().members[k].path);
+    const FlightResults& fl = doc.flights();
+    if (ov.forwardFan)
+        for (std::size_t k = 0; k < fl.fan.members.size(); ++k)
+            writePath("forward", k, fl.fan.members[k].heading, fl.fan.members[k].path);
+    if (ov.wavefronts) {
+        std::size_t member = 0;
+        for (const Wavefront& w : fl.fronts)
+            for (const auto& segment : w.segments) {
+                for (const Vec2& p : segment)
+                    out << "wavefront," << member << ",," << num(w.time) << ',' << num(p.x()) << ',' << num(p.y()) << '\n';
+                ++member;
+            }
+    }
+    if (ov.baselines) {
+        if (fl.pursuit)
+            writePath("pursuit", 0, kNaN, fl.pursuit->path);
+        if (fl.straightTrack)
+            writePath("straight", 0, kNaN, fl.straightTrack->path);
+    }
+    out.flush();
+    return finish(file, path, error);
+}
+
+} // namespace zermelo::ui

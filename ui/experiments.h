@@ -1,0 +1,23 @@
+/// The seed paper's experiments (V = 10 km/h; h = 1, 10, 0.1 km; starts on the x axis, on the
+/// y axis, in the four quadrants) and a few further showcases, as ready scenarios.
+#pragma once
+
+#include "scenario_state.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace zermelo::ui {
+
+struct Experiment {
+    QString id;     ///< stable, e.g. "shear-h1-x-axis"
+    QString title;  ///< menu text
+    QString group;  ///< submenu
+    ScenarioState state;
+};
+
+/// In menu order.
+const std::vector<Experiment>& experiments();
+
+} // namespace zermelo::ui

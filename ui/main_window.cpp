@@ -1,0 +1,416 @@
+#include "main_window.h"
+
+#include "control_panel.h"
+#include "csv_export.h"
+#include "experiments.h"
+#include "plane_view.h"
+#include "results_panel.h"
+#include "settings.h"
+#include "time_plot.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <cmath>
+
+namespace zermelo::ui {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent)
+    , m_doc(new ScenarioDocument(this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    Settings settings;
+    if (const auto last = settings.lastScenario())
+        m_doc->loadState(*last, tr("Restore session"));
+    m_doc->undoStack()->clear();
+
+    m_plane = new PlaneView(m_doc, this);
+    setCentralWidget(m_plane);
+
+    m_controls = new ControlPanel(m_doc, this);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(m_controls);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
+    auto* controlsDock = new QDockWidget(tr("Scenario"), this);
+    controlsDock->setObjectName(QStringLiteral("scenarioDock"));
+    controlsDock->setWidget(scroll);
+    addDockWidget(Qt::LeftDockWidgetArea, controlsDock);
+
+    m_results = new ResultsPanel(m_doc, this);
+    auto* resultsDock = new QDockWidget(tr("Results"), this);
+    resultsDock->setObjectName(QStringLiteral("resultsDock"));
+    resultsDock->setWidget(m_results);
+    addDockWidget(Qt::RightDockWidgetArea, resultsDock);
+
+    m_timePlot = new TimePlot(m_doc, this);
+    auto* plotDock = new QDockWidget(tr("Heading and ground speed"), this);
+    plotDock->setObjectName(QStringLiteral("timePlotDock"));
+    plotDock->setWidget(m_timePlot);
+    addDockWidget(Qt::RightDockWidgetArea, plotDock);
+    resizeDocks({resultsDock, plotDock}, {420, 300}, Qt::Vertical);
+    resizeDocks({resultsDock}, {330}, Qt::Horizontal);
+
+    m_cursorLabel = new QLabel(this);
+    m_busyLabel = new QLabel(this);
+    statusBar()->addPermanentWidget(m_busyLabel);
+    statusBar()->addPermanentWidget(m_cursorLabel);
+    connect(m_plane, &PlaneView::cursorMoved, this, [this](const QPointF& p) {
+        m_cursorLabel->setText(std::isfinite(p.x()) ? tr("x = %1 km, y = %2 km").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3)
+                                                    : QString());
+    });
+    connect(m_doc, &ScenarioDocument::busyChanged, this,
+            [this](bool busy) { m_busyLabel->setText(busy ? tr("computing in the background…") : QString()); });
+
+    buildAnimationBar();
+    buildMenus();
+    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &ScenarioDocument::solutionChanged, this, &MainWindow::onSolutionChanged);
+    connect(&m_animTimer, &QTimer::timeout, this, &MainWindow::tick);
+    m_animTimer.setInterval(30);
+
+    m_animSeconds = settings.animationSeconds();
+    resize(1500, 940);
+    restoreGeometry(settings.windowGeometry());
+    restoreState(settings.windowState());
+    setPresentationMode(settings.presentationMode());
+    updateTitle();
+    onSolutionChanged();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* defaults = file->addAction(tr("&Default scenario"), this, &MainWindow::resetToDefaultScenario);
+    defaults->setShortcut(QKeySequence::New);
+    defaults->setToolTip(tr("The linear shear of the paper with h = 1 km, V = 10 km/h"));
+    file->addSeparator();
+    QAction* exportView = file->addAction(tr("&Export view…"), this, &MainWindow::exportViewInteractive);
+    exportView->setShortcut(QKeySequence(tr("Ctrl+E")));
+    file->addAction(tr("Export optimal path as &CSV…"), this, &MainWindow::exportPathCsvInteractive)
+        ->setShortcut(QKeySequence(tr("Ctrl+Shift+E")));
+    file->addAction(tr("Export families and &wavefronts as CSV…"), this, &MainWindow::exportFamiliesCsvInteractive);
+    file->addAction(tr("Co&py view to clipboard"), this, &MainWindow::copyView)->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(tr("Zoom &in"), this, [this] { m_plane->zoomBy(0.8); })->setShortcut(QKeySequence::ZoomIn);
+    view->addAction(tr("Zoom &out"), this, [this] { m_plane->zoomBy(1.25); })->setShortcut(QKeySequence::ZoomOut);
+    view->addAction(tr("&Reset view"), this, [this] { m_plane->resetView(); })->setShortcut(QKeySequence(tr("Ctrl+0")));
+    view->addSeparator();
+    QAction* legendAction = view->addAction(tr("Show &legend"));
+    legendAction->setCheckable(true);
+    legendAction->setChecked(true);
+    connect(legendAction, &QAction::toggled, m_plane, &PlaneView::setLegendShown);
+    m_presentationAction = view->addAction(tr("&Presentation mode"));
+    m_presentationAction->setCheckable(true);
+    m_presentationAction->setShortcut(QKeySequence(tr("F5")));
+    m_presentationAction->setToolTip(tr("Large fonts and thick lines for a projector"));
+    connect(m_presentationAction, &QAction::toggled, this, &MainWindow::setPresentationMode);
+    view->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        view->addAction(dock->toggleViewAction());
+
+    QMenu* exp = menuBar()->addMenu(tr("E&xperiments"));
+    QMenu* group = nullptr;
+    QString groupName;
+    for (const Experiment& e : experiments()) {
+        if (e.group != groupName) {
+            groupName = e.group;
+            group = exp->addMenu(groupName);
+        }
+        QAction* a = group->addAction(e.title);
+        a->setObjectName(QStringLiteral("experiment_%1").arg(e.id));
+        connect(a, &QAction::triggered, this, [this, state = e.state, title = e.title] {
+            m_doc->loadState(state, tr("Experiment: %1").arg(title));
+        });
+    }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Zermelo Navigator"), this, [this] {
+        QMessageBox::about(this, tr("About Zermelo Navigator"),
+                           tr("<h3>Zermelo Navigator</h3><p>Time-optimal navigation of an airship in a stationary "
+                              "wind field (Zermelo's problem).</p><p>Drag A and B, change the wind and the airspeed, "
+                              "and compare the optimal path with the naive strategies.</p>"));
+    });
+}
+
+void MainWindow::buildAnimationBar()
+{
+    auto* bar = new QToolBar(tr("Animation"), this);
+    bar->setObjectName(QStringLiteral("animationBar"));
+    m_playAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("Fly"));
+    m_playAction->setToolTip(tr("Fly the airship along the optimal path (Space)"));
+    m_playAction->setShortcut(QKeySequence(Qt::Key_Space));
+    m_playAction->setShortcutContext(Qt::WindowShortcut);
+    connect(m_playAction, &QAction::triggered, this, &MainWindow::togglePlay);
+    QAction* stop = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), tr("Stop"));
+    stop->setToolTip(tr("Stop and hide the airship"));
+    connect(stop, &QAction::triggered, this, [this] {
+        m_animTimer.stop();
+        setAnimationTime(std::nullopt);
+    });
+    m_animSlider = new QSlider(Qt::Horizontal, bar);
+    m_animSlider->setObjectName(QStringLiteral("animationSlider"));
+    m_animSlider->setRange(0, 1000);
+    m_animSlider->setMinimumWidth(300);
+    m_animSlider->setToolTip(tr("Scrub along the optimal flight"));
+    bar->addWidget(m_animSlider);
+    m_animLabel = new QLabel(bar);
+    m_animLabel->setMinimumWidth(220);
+    bar->addWidget(m_animLabel);
+    connect(m_animSlider, &QSlider::sliderMoved, this, [this](int pos) {
+        const Solution& s = m_doc->solution();
+        if (!s)
+            return;
+        m_animTimer.stop();
+        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+        setAnimationTime(s.travelTime * pos / 1000.0);
+    });
+    addToolBar(Qt::BottomToolBarArea, bar);
+}
+
+void MainWindow::setAnimationTime(std::optional<double> t)
+{
+    const Solution& s = m_doc->solution();
+    if (!s)
+        t.reset();
+    m_animTime = t;
+    m_plane->setAnimationTime(t);
+    m_timePlot->setCursorTime(t);
+    if (t) {
+        const QSignalBlocker block(m_animSlider);
+        m_animSlider->setValue(static_cast<int>(std::lround(1000.0 * *t / std::max(s.travelTime, 1e-300))));
+        m_animLabel->setText(tr("t = %1 h of %2 h").arg(*t, 0, 'f', 4).arg(s.travelTime, 0, 'f', 4));
+    } else {
+        const QSignalBlocker block(m_animSlider);
+        m_animSlider->setValue(0);
+        m_animLabel->setText(s ? tr("T = %1 h").arg(s.travelTime, 0, 'f', 4) : QString());
+    }
+    if (!m_animTimer.isActive())
+        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+}
+
+void MainWindow::togglePlay()
+{
+    const Solution& s = m_doc->solution();
+    if (m_animTimer.isActive()) {
+        m_animTimer.stop();
+        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+        return;
+    }
+    if (!s) {
+        showStatus(tr("There is no optimal path to fly."), true);
+        return;
+    }
+    if (!m_animTime || *m_animTime >= s.travelTime)
+        setAnimationTime(0.0);
+    m_animClock.start();
+    m_animTimer.start();
+    m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+}
+
+void MainWindow::tick()
+{
+    const Solution& s = m_doc->solution();
+    if (!s || !m_animTime) {
+        m_animTimer.stop();
+        setAnimationTime(std::nullopt);
+        return;
+    }
+    const double dt = m_animClock.restart() / 1000.0;
+    const double t = *m_animTime + s.travelTime * dt / m_animSeconds;
+    if (t >= s.travelTime) {
+        m_animTimer.stop();
+        setAnimationTime(s.travelTime);
+        return;
+    }
+    setAnimationTime(t);
+}
+
+void MainWindow::onSolutionChanged()
+{
+    const Solution& s = m_doc->solution();
+    if (!s) {
+        m_animTimer.stop();
+        setAnimationTime(std::nullopt);
+        return;
+    }
+    setAnimationTime(m_animTime ? std::optional<double>(std::min(*m_animTime, s.travelTime)) : std::nullopt);
+}
+
+void MainWindow::updateTitle()
+{
+    const ScenarioState& st = m_doc->state();
+    const FieldPreset* preset = findPreset(st.fieldName);
+    const QString what = !st.title.isEmpty() ? st.title : preset ? tr(preset->title.c_str()) : QString();
+    setWindowTitle(tr("%1 — Zermelo Navigator").arg(what));
+}
+
+void MainWindow::setPresentationMode(bool on)
+{
+    if (m_presentationAction && m_presentationAction->isChecked() != on) {
+        m_presentationAction->setChecked(on); // re-enters through toggled
+        return;
+    }
+    m_plane->setPresentationMode(on);
+    m_timePlot->setPresentationMode(on);
+    m_results->setPresentationMode(on);
+    QFont f = QApplication::font();
+    if (on)
+        f.setPointSizeF(f.pointSizeF() * 1.5);
+    m_controls->setFont(f);
+}
+
+QImage MainWindow::renderView(const QSize& size) { return m_plane->render(size); }
+
+bool MainWindow::exportView(const QString& path, const QSize& size, QString* error)
+{
+    return m_plane->exportTo(path, size, error);
+}
+
+QString MainWindow::solutionSummary() const { return resultSummary(*m_doc); }
+
+void MainWindow::resetToDefaultScenario()
+{
+    m_doc->loadState(ScenarioState::defaults(), tr("Default scenario"));
+}
+
+void MainWindow::saveSession()
+{
+    Settings settings;
+    ScenarioState st = m_doc->state();
+    st.view = m_plane->visibleBox();
+    settings.setLastScenario(st);
+    settings.setWindowGeometry(saveGeometry());
+    settings.setWindowState(saveState());
+    settings.setPresentationMode(m_plane->presentationMode());
+    settings.setAnimationSeconds(m_animSeconds);
+    settings.sync();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    saveSession();
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::showStatus(const QString& text, bool error)
+{
+    statusBar()->setStyleSheet(error ? QStringLiteral("QStatusBar { color: #a00000; }") : QString());
+    statusBar()->showMessage(text, 8000);
+}
+
+QString MainWindow::askSavePath(const QString& title, const QString& filter, const QString& suggested)
+{
+    Settings settings;
+    QString dir = settings.exportDirectory();
+    if (dir.isEmpty() || !QDir(dir).exists())
+        dir = QDir::homePath();
+    const QString path = QFileDialog::getSaveFileName(this, title, QDir(dir).filePath(suggested), filter);
+    if (!path.isEmpty())
+        settings.setExportDirectory(QFileInfo(path).absolutePath());
+    return path;
+}
+
+void MainWindow::exportViewInteractive()
+{
+    QString path = askSavePath(tr("Export view"), tr("PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)"),
+                               QStringLiteral("zermelo.png"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".png");
+    Settings settings;
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Export size"));
+    auto* form = new QFormLayout(&dialog);
+    auto* width = new QSpinBox(&dialog);
+    auto* height = new QSpinBox(&dialog);
+    width->setRange(16, 20000);
+    height->setRange(16, 20000);
+    width->setSuffix(tr(" px"));
+    height->setSuffix(tr(" px"));
+    width->setValue(settings.exportSize().width());
+    height->setValue(settings.exportSize().height());
+    form->addRow(tr("Width"), width);
+    form->addRow(tr("Height"), height);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const QSize size(width->value(), height->value());
+    settings.setExportSize(size);
+    QString error;
+    if (exportView(path, size, &error))
+        showStatus(tr("Exported %1").arg(QDir::toNativeSeparators(path)), false);
+    else
+        showStatus(error, true);
+}
+
+void MainWindow::exportPathCsvInteractive()
+{
+    const QString path = askSavePath(tr("Export optimal path"), tr("CSV table (*.csv)"), QStringLiteral("optimal_path.csv"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (writePathCsv(*m_doc, path, &error))
+        showStatus(tr("Exported %1").arg(QDir::toNativeSeparators(path)), false);
+    else
+        showStatus(error, true);
+}
+
+void MainWindow::exportFamiliesCsvInteractive()
+{
+    const QString path = askSavePath(tr("Export families and wavefronts"), tr("CSV table (*.csv)"), QStringLiteral("families.csv"));
+    if (path.isEmpty())
+        return;
+    m_doc->waitForIdle(60000);
+    QString error;
+    if (writeFamiliesCsv(*m_doc, path, &error))
+        showStatus(tr("Exported %1").arg(QDir::toNativeSeparators(path)), false);
+    else
+        showStatus(error, true);
+}
+
+void MainWindow::copyView()
+{
+    QApplication::clipboard()->setImage(renderView(m_plane->size()));
+    showStatus(tr("The view was copied to the clipboard."), false);
+}
+
+} // namespace zermelo::ui

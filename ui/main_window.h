@@ -1,0 +1,88 @@
+/// The main window: plane view, controls, results, heading plot, animation, menus and exports.
+#pragma once
+
+#include "scenario_document.h"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QMainWindow>
+#include <QSize>
+#include <QString>
+#include <QTimer>
+
+#include <optional>
+
+class QAction;
+class QLabel;
+class QSlider;
+
+namespace zermelo::ui {
+
+class ControlPanel;
+class PlaneView;
+class ResultsPanel;
+class TimePlot;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    /// Restores the last session (scenario, layout, presentation mode) or the default scenario.
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ScenarioDocument* document() const { return m_doc; }
+    /// The plane view as shown, rendered at that size (the window's drawing code).
+    QImage renderView(const QSize& size);
+    /// .png, .pdf or .svg by the extension; false with a message in *error.
+    bool exportView(const QString& path, const QSize& size, QString* error);
+    /// Plain text: field, V, A, B, status, T (h and min), β_A and β_B (degrees), extremals, baselines.
+    QString solutionSummary() const;
+    /// The default scenario, ignoring anything restored from the settings.
+    void resetToDefaultScenario();
+
+    PlaneView* planeView() const { return m_plane; }
+    TimePlot* timePlot() const { return m_timePlot; }
+    ControlPanel* controlPanel() const { return m_controls; }
+    ResultsPanel* resultsPanel() const { return m_results; }
+    void setPresentationMode(bool on);
+    /// Writes the scenario and the layout to the settings (also done on close).
+    void saveSession();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildAnimationBar();
+    void updateTitle();
+    void onSolutionChanged();
+    void setAnimationTime(std::optional<double> t);
+    void togglePlay();
+    void tick();
+    void exportViewInteractive();
+    void exportPathCsvInteractive();
+    void exportFamiliesCsvInteractive();
+    void copyView();
+    QString askSavePath(const QString& title, const QString& filter, const QString& suggested);
+    void showStatus(const QString& text, bool error);
+
+    ScenarioDocument* m_doc;
+    PlaneView* m_plane;
+    TimePlot* m_timePlot;
+    ControlPanel* m_controls;
+    ResultsPanel* m_results;
+    QLabel* m_cursorLabel;
+    QLabel* m_busyLabel;
+
+    QAction* m_playAction = nullptr;
+    QAction* m_presentationAction = nullptr;
+    QSlider* m_animSlider = nullptr;
+    QLabel* m_animLabel = nullptr;
+    QTimer m_animTimer;
+    QElapsedTimer m_animClock;
+    std::optional<double> m_animTime;
+    double m_animSeconds = 8.0;
+};
+
+} // namespace zermelo::ui

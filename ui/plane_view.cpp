@@ -1,0 +1,793 @@
+#include "plane_view.h"
+
+#include <zermelo/dynamics.hpp>
+
+#include <QFileInfo>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QSvgGenerator>
+
+#include <algorithm>
+#include <cmath>
+
+namespace zermelo::ui {
+
+namespace {
+
+QVector<QPointF> toPoints(const std::vector<PathSample>& path)
+{
+    QVector<QPointF> out;
+    out.reserve(static_cast<qsizetype>(path.size()));
+    for (const PathSample& s : path)
+        out.push_back(QPointF(s.x, s.y));
+    return out;
+}
+
+Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings)
+{
+    Polyline line;
+    line.points = toPoints(path);
+    if (headings)
+        for (const PathSample& s : path)
+            line.headings.push_back(s.beta);
+    line.label = label;
+    return line;
+}
+
+QString hours(double t) { return PlaneView::tr("%1 h").arg(QString::number(t, 'f', t < 0.1 ? 4 : 3)); }
+
+QColor withAlpha(QColor c, int alpha)
+{
+    c.setAlpha(alpha);
+    return c;
+}
+
+} // namespace
+
+PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
+    : QCustomPlot(parent)
+    , m_doc(document)
+{
+    setObjectName(QStringLiteral("planeView"));
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setMinimumSize(320, 240);
+    setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    setNoAntialiasingOnDrag(false);
+    setToolTip(tr("Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.\n"
+                  "Keys: arrows pan, + and − zoom, Home resets the view."));
+    xAxis->setLabel(tr("x (km)"));
+    yAxis->setLabel(tr("y (km)"));
+    xAxis2->setVisible(true);
+    yAxis2->setVisible(true);
+    xAxis2->setTickLabels(false);
+    yAxis2->setTickLabels(false);
+    connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), xAxis2, qOverload<const QCPRange&>(&QCPAxis::setRange));
+    connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), yAxis2, qOverload<const QCPRange&>(&QCPAxis::setRange));
+
+    // Bottom to top.
+    m_speedMap = new QCPColorMap(xAxis, yAxis);
+    m_speedMap->setName(tr("Wind speed |w| (km/h)"));
+    m_speedMap->setInterpolate(true);
+    QCPColorGradient speedGradient;
+    speedGradient.setColorStopAt(0.0, QColor(250, 250, 255));
+    speedGradient.setColorStopAt(0.5, QColor(190, 215, 240));
+    speedGradient.setColorStopAt(1.0, QColor(245, 205, 160));
+    m_speedMap->setGradient(speedGradient);
+    m_speedScale = new QCPColorScale(this);
+    m_speedScale->setType(QCPAxis::atRight);
+    m_speedScale->setGradient(speedGradient);
+    m_speedScale->axis()->setLabel(tr("|w| (km/h)"));
+    m_speedMap->setColorScale(m_speedScale); // the scale joins the layout while the map is shown
+    m_speedScale->setVisible(false);
+
+    m_timeMap = new QCPColorMap(xAxis, yAxis);
+    m_timeMap->setName(tr("Time-to-go map"));
+    m_timeMap->setInterpolate(true);
+    QCPColorGradient timeGradient;
+    timeGradient.setColorStopAt(0.0, QColor(255, 250, 215));
+    timeGradient.setColorStopAt(0.5, QColor(200, 230, 200));
+    timeGradient.setColorStopAt(1.0, QColor(175, 195, 235));
+    timeGradient.setNanHandling(QCPColorGradient::nhTransparent);
+    m_timeMap->setGradient(timeGradient);
+
+    m_region = new FastRegion(xAxis, yAxis);
+    m_region->setName(tr("|w| > V: the wind is faster than the airship"));
+    m_quiver = new QuiverPlot(xAxis, yAxis);
+    m_quiver->setName(tr("Wind w"));
+    m_isochrones = new PolylineSet(xAxis, yAxis);
+    m_isochrones->setName(tr("Isochrones of the time to go"));
+    m_backward = new PolylineSet(xAxis, yAxis);
+    m_backward->setName(tr("Extremals into B"));
+    m_fan = new PolylineSet(xAxis, yAxis);
+    m_fan->setName(tr("Extremals from A"));
+    m_fronts = new PolylineSet(xAxis, yAxis);
+    m_fronts->setName(tr("Wavefronts from A"));
+    m_pursuit = new PolylineSet(xAxis, yAxis);
+    m_pursuit->setName(tr("Pursuit (always point at B)"));
+    m_straight = new PolylineSet(xAxis, yAxis);
+    m_straight->setName(tr("Straight ground track"));
+    m_others = new PolylineSet(xAxis, yAxis);
+    m_others->setName(tr("Other extremals through A and B"));
+    m_extras = new PolylineSet(xAxis, yAxis);
+    m_extras->setName(tr("Optimal paths from the other starts"));
+    m_ghost = new PolylineSet(xAxis, yAxis);
+    m_ghost->setName(tr("Previous path (updating)"));
+    m_optimal = new PolylineSet(xAxis, yAxis);
+    m_optimal->setName(tr("Optimal path, arrows = heading β"));
+    m_markers = new MarkerSet(xAxis, yAxis);
+    m_markers->setName(tr("Start A, target B"));
+    m_airship = new AirshipItem(xAxis, yAxis);
+    m_airship->setName(tr("Airship"));
+    m_airship->setVisible(false);
+
+    m_message = new QCPItemText(this);
+    m_message->setClipToAxisRect(true);
+    m_message->position->setType(QCPItemPosition::ptAxisRectRatio);
+    m_message->position->setCoords(0.5, 0.03);
+    m_message->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+    m_message->setTextAlignment(Qt::AlignCenter);
+    m_message->setBrush(QColor(255, 240, 235, 235));
+    m_message->setPen(QPen(Palette::target, 1.5));
+    m_message->setColor(QColor(140, 0, 0));
+    m_message->setVisible(false);
+
+    m_busy = new QCPItemText(this);
+    m_busy->setClipToAxisRect(true);
+    m_busy->position->setType(QCPItemPosition::ptAxisRectRatio);
+    m_busy->position->setCoords(0.99, 0.01);
+    m_busy->setPositionAlignment(Qt::AlignTop | Qt::AlignRight);
+    m_busy->setBrush(QColor(255, 255, 255, 200));
+    m_busy->setColor(QColor(90, 90, 90));
+    m_busy->setText(tr("computing…"));
+    m_busy->setVisible(false);
+
+    legend->setVisible(true);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    legend->setBrush(QColor(255, 255, 255, 215));
+    legend->setBorderPen(QPen(QColor(170, 170, 170)));
+
+    m_viewTimer.setSingleShot(true);
+    m_viewTimer.setInterval(250);
+    connect(&m_viewTimer, &QTimer::timeout, this, [this] { m_doc->setView(visibleBox()); });
+    connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, &PlaneView::onRangeChanged);
+    connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, &PlaneView::onRangeChanged);
+    connect(this, &QCustomPlot::beforeReplot, this, &PlaneView::updateSpeedMap);
+
+    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &PlaneView::onScenarioChanged);
+    connect(m_doc, &ScenarioDocument::solutionChanged, this, &PlaneView::onSolutionChanged);
+    connect(m_doc, &ScenarioDocument::overlaysChanged, this, &PlaneView::onOverlaysChanged);
+    connect(m_doc, &ScenarioDocument::viewChanged, this, &PlaneView::onDocumentViewChanged);
+    connect(m_doc, &ScenarioDocument::busyChanged, this, [this](bool busy) {
+        m_busy->setVisible(busy);
+        refresh();
+    });
+
+    applyStyle();
+    m_box = m_doc->state().view;
+    fitBox(m_box);
+    onScenarioChanged();
+    onSolutionChanged();
+    onOverlaysChanged();
+}
+
+void PlaneView::refresh() { replot(QCustomPlot::rpQueuedReplot); }
+
+void PlaneView::applyStyle()
+{
+    m_s = m_presentation ? 2.0 : 1.0;
+    const double s = m_s;
+    QFont base = font();
+    const auto sized = [&base](double pt, bool bold = false) {
+        QFont f = base;
+        f.setPointSizeF(pt);
+        f.setBold(bold);
+        return f;
+    };
+    const QFont tickFont = sized(m_presentation ? 17 : 9.5);
+    const QFont labelFont = sized(m_presentation ? 20 : 11);
+    const QFont smallFont = sized(m_presentation ? 15 : 8.5);
+    const QFont markerFont = sized(m_presentation ? 19 : 10, true);
+    for (QCPAxis* a : {xAxis, yAxis, xAxis2, yAxis2}) {
+        a->setTickLabelFont(tickFont);
+        a->setLabelFont(labelFont);
+        a->setBasePen(QPen(Qt::black, s));
+        a->setTickPen(QPen(Qt::black, s));
+        a->setSubTickPen(QPen(Qt::black, 0.7 * s));
+        a->grid()->setPen(QPen(QColor(0, 0, 0, 30), 1, Qt::SolidLine));
+        a->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 80), 1));
+    }
+    m_speedScale->axis()->setTickLabelFont(tickFont);
+    m_speedScale->axis()->setLabelFont(labelFont);
+    legend->setFont(smallFont);
+    legend->setIconSize(QSize(static_cast<int>(26 * s), static_cast<int>(12 * s)));
+
+    m_quiver->setPen(QPen(QColor(70, 70, 85, 200), 1.1 * s));
+    m_quiver->setSpacing(m_presentation ? 70 : 46);
+    m_quiver->setKeyFont(smallFont);
+    m_region->setBrush(Palette::fast);
+    m_isochrones->setPen(QPen(withAlpha(Palette::isochrone, 200), 1.0 * s));
+    m_isochrones->setLabelFont(smallFont);
+    m_backward->setPen(QPen(withAlpha(Palette::backward, 120), 0.9 * s));
+    m_fan->setPen(QPen(withAlpha(Palette::fan, 120), 0.9 * s));
+    m_fronts->setPen(QPen(withAlpha(Palette::front, 230), 1.8 * s, Qt::DashLine));
+    m_fronts->setLabelFont(smallFont);
+    m_fronts->setLabelPosition(0.5);
+    m_pursuit->setPen(QPen(withAlpha(Palette::pursuit, 230), 2.0 * s, Qt::DashLine));
+    m_pursuit->setLabelFont(smallFont);
+    m_pursuit->setLabelPosition(0.6);
+    m_straight->setPen(QPen(withAlpha(Palette::straight, 230), 2.0 * s, Qt::DashDotLine));
+    m_straight->setLabelFont(smallFont);
+    m_straight->setLabelPosition(0.4);
+    m_others->setPen(QPen(withAlpha(Palette::other, 170), 1.6 * s, Qt::DashLine));
+    m_others->setLabelFont(smallFont);
+    m_others->setLabelPosition(0.55);
+    m_extras->setPen(QPen(withAlpha(Palette::optimal, 210), 2.0 * s));
+    m_extras->setLabelFont(smallFont);
+    m_extras->setLabelPosition(0.15);
+    m_extras->setHeadingArrows(false);
+    m_ghost->setPen(QPen(QColor(120, 120, 120, 130), 2.0 * s, Qt::DotLine));
+    m_optimal->setPen(QPen(Palette::optimal, 3.0 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    m_optimal->setHeadingArrows(true, 75 * s, 20 * s);
+    m_optimal->setLabelFont(sized(m_presentation ? 17 : 10, true));
+    m_optimal->setLabelPosition(0.45);
+    m_markers->setSizeScale(s);
+    m_markers->setLabelFont(markerFont);
+    m_airship->setSizeScale(m_presentation ? 1.6 : 1.0);
+    m_airship->setLabelFont(smallFont);
+    m_message->setFont(sized(m_presentation ? 20 : 11, true));
+    m_message->setPadding(QMargins(10, 6, 10, 6));
+    m_busy->setFont(smallFont);
+    m_busy->setPadding(QMargins(6, 3, 6, 3));
+}
+
+void PlaneView::setPresentationMode(bool on)
+{
+    if (on == m_presentation)
+        return;
+    m_presentation = on;
+    applyStyle();
+    refresh();
+}
+
+void PlaneView::setLegendShown(bool on)
+{
+    m_legendShown = on;
+    updateLegend();
+    refresh();
+}
+
+void PlaneView::onScenarioChanged()
+{
+    const ScenarioState& st = m_doc->state();
+    const Overlays& ov = st.overlays;
+    m_quiver->setField(m_doc->field(), st.airspeed);
+    m_quiver->setVisible(ov.quiver && m_doc->field());
+    m_region->setField(m_doc->field(), st.airspeed);
+    m_region->setVisible(ov.fastRegion && m_doc->field());
+    const bool speedShown = ov.windSpeed && m_doc->field();
+    m_speedMap->setVisible(speedShown);
+    const bool scaleInLayout = plotLayout()->hasElement(0, 1);
+    if (speedShown && !scaleInLayout) {
+        plotLayout()->addElement(0, 1, m_speedScale);
+        m_speedScale->setVisible(true);
+    } else if (!speedShown && scaleInLayout) {
+        plotLayout()->take(m_speedScale);
+        plotLayout()->simplify();
+        m_speedScale->setVisible(false);
+    }
+    m_speedDirty = true;
+    m_timeMap->setVisible(ov.timeToGo);
+    m_isochrones->setVisible(ov.timeToGo);
+    m_backward->setVisible(ov.backwardFamily);
+    m_fan->setVisible(ov.forwardFan);
+    m_fronts->setVisible(ov.wavefronts);
+    m_pursuit->setVisible(ov.baselines);
+    m_straight->setVisible(ov.baselines);
+    m_others->setVisible(ov.otherExtremals);
+    updateMarkers();
+    updateMessage();
+    updateLegend();
+    refresh();
+}
+
+void PlaneView::updateMarkers()
+{
+    const ScenarioState& st = m_doc->state();
+    QVector<MarkerSet::Marker> markers;
+    const auto& extras = m_doc->extraSolutions();
+    for (std::size_t k = 0; k < st.extraStarts.size(); ++k) {
+        const bool failed = k < extras.size() && !extras[k].solution;
+        markers.push_back({QPointF(st.extraStarts[k].x(), st.extraStarts[k].y()), QString(),
+                           failed ? MarkerSet::Style::Failed : MarkerSet::Style::Extra});
+    }
+    markers.push_back({QPointF(st.target.x(), st.target.y()), tr("B"), MarkerSet::Style::Target});
+    markers.push_back({QPointF(st.start.x(), st.start.y()), tr("A"), MarkerSet::Style::Start});
+    m_markers->setMarkers(markers);
+}
+
+void PlaneView::onSolutionChanged()
+{
+    const Solution& sol = m_doc->solution();
+    QVector<Polyline> optimal, others, extras, ghost;
+    if (sol && sol.best()) {
+        optimal.push_back(pathLine(sol.best()->path, tr("T = %1").arg(hours(sol.travelTime)), true));
+        for (std::size_t k = 1; k < sol.candidates.size(); ++k)
+            others.push_back(pathLine(sol.candidates[k].path, hours(sol.candidates[k].time), false));
+    }
+    if (m_doc->solving() && !m_doc->stalePath().empty())
+        ghost.push_back(pathLine(m_doc->stalePath(), QString(), false));
+    const bool severalStarts = m_doc->extraSolutions().size() > 0;
+    for (const StartSolution& e : m_doc->extraSolutions())
+        if (e.solution && e.solution.best())
+            extras.push_back(pathLine(e.solution.best()->path, severalStarts ? hours(e.solution.travelTime) : QString(), false));
+    m_optimal->setLines(optimal);
+    m_others->setLines(others);
+    m_extras->setLines(extras);
+    m_ghost->setLines(ghost);
+    if (!sol)
+        m_airship->setVisible(false);
+    updateMarkers();
+    updateMessage();
+    updateLegend();
+    refresh();
+}
+
+void PlaneView::onOverlaysChanged()
+{
+    const FlightResults& fl = m_doc->flights();
+    const auto baseline = [](const std::optional<BaselineResult>& r, const QString& name) {
+        QVector<Polyline> lines;
+        if (r && r->path.size() >= 2) {
+            const QString label = r->arrived ? tr("%1: %2").arg(name, hours(r->time)) : tr("%1: never arrives").arg(name);
+            lines.push_back(pathLine(r->path, label, false));
+        }
+        return lines;
+    };
+    m_pursuit->setLines(baseline(fl.pursuit, tr("pursuit")));
+    m_straight->setLines(baseline(fl.straightTrack, tr("straight track")));
+
+    QVector<Polyline> fan;
+    const auto& members = fl.fan.members;
+    const std::size_t fanStep = std::max<std::size_t>(1, members.size() / 72);
+    for (std::size_t k = 0; k < members.size(); k += fanStep)
+        fan.push_back(pathLine(members[k].path, QString(), false));
+    m_fan->setLines(fan);
+
+    QVector<Polyline> fronts;
+    for (const Wavefront& w : fl.fronts) {
+        std::size_t longest = 0;
+        for (std::size_t k = 0; k < w.segments.size(); ++k)
+            if (w.segments[k].size() > w.segments[longest].size())
+                longest = k;
+        for (std::size_t k = 0; k < w.segments.size(); ++k) {
+            Polyline line;
+            for (const Vec2& p : w.segments[k])
+                line.points.push_back(QPointF(p.x(), p.y()));
+            if (k == longest)
+                line.label = tr("t = %1").arg(hours(w.time));
+            fronts.push_back(line);
+        }
+    }
+    m_fronts->setLines(fronts);
+
+    QVector<Polyline> backward;
+    const auto& bm = m_doc->backwardFamily().members;
+    const std::size_t backStep = std::max<std::size_t>(1, bm.size() / 72);
+    for (std::size_t k = 0; k < bm.size(); k += backStep)
+        backward.push_back(pathLine(bm[k].path, QString(), false));
+    m_backward->setLines(backward);
+
+    const MapResults& mr = m_doc->mapResults();
+    QVector<Polyline> iso;
+    if (mr.map) {
+        const TimeToGoMap& map = *mr.map;
+        const GridSpec& g = map.grid;
+        m_timeMap->data()->setSize(g.nx, g.ny);
+        const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
+        m_timeMap->data()->setRange(QCPRange(g.box.xMin + 0.5 * dx, g.box.xMax - 0.5 * dx),
+                                    QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
+        double maxValue = 0.0;
+        for (int j = 0; j < g.ny; ++j)
+            for (int i = 0; i < g.nx; ++i) {
+                const double v = map.at(i, j);
+                m_timeMap->data()->setCell(i, j, v);
+                if (std::isfinite(v))
+                    maxValue = std::max(maxValue, v);
+            }
+        m_timeMap->setDataRange(QCPRange(0.0, maxValue > 0 ? maxValue : 1.0));
+        for (const Isoline& l : mr.isochrones) {
+            // One label per level, on the segment nearest the view's centre-right.
+            std::size_t labelAt = l.segments.size();
+            double best = 1e300;
+            for (std::size_t k = 0; k < l.segments.size(); ++k) {
+                const Vec2 m = 0.5 * (l.segments[k][0] + l.segments[k][1]);
+                const double d = std::abs(m.y() - g.box.yMin - 0.5 * g.box.height()) + std::abs(m.x() - g.box.xMax + 0.3 * g.box.width());
+                if (d < best) {
+                    best = d;
+                    labelAt = k;
+                }
+            }
+            for (std::size_t k = 0; k < l.segments.size(); ++k) {
+                Polyline line;
+                line.points = {QPointF(l.segments[k][0].x(), l.segments[k][0].y()),
+                               QPointF(l.segments[k][1].x(), l.segments[k][1].y())};
+                if (k == labelAt)
+                    line.label = hours(l.level);
+                iso.push_back(line);
+            }
+        }
+        m_timeMap->setVisible(m_doc->state().overlays.timeToGo);
+    } else {
+        m_timeMap->setVisible(false);
+    }
+    m_isochrones->setLines(iso);
+    updateLegend();
+    refresh();
+}
+
+void PlaneView::updateMessage()
+{
+    const Solution& sol = m_doc->solution();
+    QString text;
+    if (!m_doc->field()) {
+        text = tr("Invalid wind field: %1").arg(m_doc->fieldError());
+    } else if (!sol && !m_doc->solving()) {
+        const QString why = QString::fromStdString(sol.message);
+        switch (sol.status) {
+        case SolveStatus::Unreachable:
+            text = tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
+            break;
+        case SolveStatus::NotFound:
+            text = tr("No extremal from A reaches B.\n%1").arg(why);
+            break;
+        case SolveStatus::InvalidInput:
+            text = tr("Invalid scenario: %1").arg(why);
+            break;
+        case SolveStatus::IntegrationFailed:
+            text = tr("The integration failed: %1").arg(why);
+            break;
+        case SolveStatus::Cancelled:
+        case SolveStatus::Converged:
+            text = why;
+            break;
+        }
+    }
+    m_message->setText(text.trimmed());
+    m_message->setVisible(!text.isEmpty());
+}
+
+void PlaneView::updateLegend()
+{
+    const auto entry = [this](QCPAbstractPlottable* p, bool wanted) {
+        if (wanted && m_legendShown)
+            p->addToLegend();
+        else
+            p->removeFromLegend();
+    };
+    const auto hasLines = [](const PolylineSet* s) { return s->visible() && !s->lines().isEmpty(); };
+    // Rebuild in a fixed order.
+    legend->clearItems();
+    entry(m_optimal, hasLines(m_optimal));
+    entry(m_extras, hasLines(m_extras));
+    entry(m_others, hasLines(m_others));
+    entry(m_ghost, hasLines(m_ghost));
+    entry(m_pursuit, hasLines(m_pursuit));
+    entry(m_straight, hasLines(m_straight));
+    entry(m_fan, hasLines(m_fan));
+    entry(m_fronts, hasLines(m_fronts));
+    entry(m_backward, hasLines(m_backward));
+    entry(m_isochrones, hasLines(m_isochrones));
+    entry(m_quiver, m_quiver->visible());
+    entry(m_region, m_region->visible());
+    entry(m_airship, m_airship->visible());
+    legend->setVisible(m_legendShown && legend->itemCount() > 0);
+}
+
+void PlaneView::updateSpeedMap()
+{
+    if (!m_speedMap->visible() || !m_doc->field() || !m_speedDirty)
+        return;
+    m_speedDirty = false;
+    const QCPRange xr = xAxis->range(), yr = yAxis->range();
+    const int nx = 160, ny = std::clamp(static_cast<int>(160 * yr.size() / xr.size()), 16, 400);
+    m_speedMap->data()->setSize(nx, ny);
+    m_speedMap->data()->setRange(xr, yr);
+    double maxSpeed = 0.0;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            double x = 0, y = 0;
+            m_speedMap->data()->cellToCoord(i, j, &x, &y);
+            const double s = m_doc->field()->velocity(Vec2(x, y)).norm();
+            m_speedMap->data()->setCell(i, j, s);
+            if (std::isfinite(s))
+                maxSpeed = std::max(maxSpeed, s);
+        }
+    m_speedMap->setDataRange(QCPRange(0.0, maxSpeed > 0 ? maxSpeed : 1.0));
+}
+
+void PlaneView::setAnimationTime(std::optional<double> t)
+{
+    m_animationTime = t;
+    const Solution& sol = m_doc->solution();
+    const bool show = t && sol && sol.best() && m_doc->field();
+    if (show) {
+        const auto& path = sol.best()->path;
+        const double tt = std::clamp(*t, 0.0, path.back().t);
+        auto it = std::lower_bound(path.begin(), path.end(), tt, [](const PathSample& s, double v) { return s.t < v; });
+        PathSample s = it == path.end() ? path.back() : *it;
+        if (it != path.begin() && it != path.end()) {
+            const PathSample& a = *(it - 1);
+            const double f = (tt - a.t) / std::max(it->t - a.t, 1e-300);
+            s.x = a.x + f * (it->x - a.x);
+            s.y = a.y + f * (it->y - a.y);
+            s.beta = a.beta + f * (it->beta - a.beta);
+        }
+        const Vec2 w = m_doc->field()->velocity(s.position());
+        m_airship->setState(QPointF(s.x, s.y), s.beta, QPointF(w.x(), w.y()), m_doc->state().airspeed);
+    }
+    if (show != m_airship->visible()) {
+        m_airship->setVisible(show);
+        updateLegend();
+    }
+    refresh();
+}
+
+// --- view box -------------------------------------------------------------------------------
+
+Box PlaneView::visibleBox() const
+{
+    return Box{xAxis->range().lower, xAxis->range().upper, yAxis->range().lower, yAxis->range().upper};
+}
+
+void PlaneView::fitBox(const Box& box)
+{
+    if (!box.valid())
+        return;
+    const QRect r = axisRect()->rect();
+    const double w = std::max(r.width(), 10), h = std::max(r.height(), 10);
+    const double kmPerPx = std::max(box.width() / w, box.height() / h);
+    const double cx = 0.5 * (box.xMin + box.xMax), cy = 0.5 * (box.yMin + box.yMax);
+    const bool wasFitting = std::exchange(m_fitting, true);
+    xAxis->setRange(cx - 0.5 * w * kmPerPx, cx + 0.5 * w * kmPerPx);
+    yAxis->setRange(cy - 0.5 * h * kmPerPx, cy + 0.5 * h * kmPerPx);
+    m_fitting = wasFitting;
+}
+
+void PlaneView::enforceAspect()
+{
+    const QRect r = axisRect()->rect();
+    if (r.width() < 10 || r.height() < 10)
+        return;
+    const double sx = xAxis->range().size() / r.width(), sy = yAxis->range().size() / r.height();
+    if (std::abs(sx - sy) > 1e-4 * std::max(sx, sy))
+        fitBox(m_box);
+}
+
+void PlaneView::updateLayout()
+{
+    QCustomPlot::updateLayout();
+    enforceAspect();
+}
+
+void PlaneView::onRangeChanged()
+{
+    m_speedDirty = true;
+    if (!m_fitting)
+        m_box = visibleBox();
+    m_viewTimer.start();
+}
+
+void PlaneView::onDocumentViewChanged()
+{
+    m_box = m_doc->state().view;
+    fitBox(m_box);
+    refresh();
+}
+
+void PlaneView::resetView()
+{
+    m_box = ScenarioState::defaults().view;
+    const ScenarioState& st = m_doc->state();
+    if (!st.extraStarts.empty() || !st.title.isEmpty())
+        m_box = st.view;
+    // Make sure A and B are inside.
+    for (const Vec2& p : {st.start, st.target}) {
+        const double m = 0.15 * std::max(m_box.width(), m_box.height());
+        m_box.xMin = std::min(m_box.xMin, p.x() - m);
+        m_box.xMax = std::max(m_box.xMax, p.x() + m);
+        m_box.yMin = std::min(m_box.yMin, p.y() - m);
+        m_box.yMax = std::max(m_box.yMax, p.y() + m);
+    }
+    fitBox(m_box);
+    m_box = visibleBox();
+    refresh();
+}
+
+void PlaneView::zoomBy(double factor)
+{
+    xAxis->scaleRange(factor, xAxis->range().center());
+    yAxis->scaleRange(factor, yAxis->range().center());
+    refresh();
+}
+
+void PlaneView::panBy(double fx, double fy)
+{
+    xAxis->moveRange(fx * xAxis->range().size());
+    yAxis->moveRange(fy * yAxis->range().size());
+    refresh();
+}
+
+// --- mouse and keys -------------------------------------------------------------------------
+
+QPoint PlaneView::pixelOf(const Vec2& p) const
+{
+    return QPoint(static_cast<int>(std::lround(xAxis->coordToPixel(p.x()))),
+                  static_cast<int>(std::lround(yAxis->coordToPixel(p.y()))));
+}
+
+Vec2 PlaneView::coordOf(const QPointF& pixel) const
+{
+    return Vec2(xAxis->pixelToCoord(pixel.x()), yAxis->pixelToCoord(pixel.y()));
+}
+
+PlaneView::Drag PlaneView::hit(const QPointF& pixel) const
+{
+    const double radius = 14.0 * m_s;
+    const auto near = [&](const Vec2& p) {
+        const QPointF d = pixel - QPointF(xAxis->coordToPixel(p.x()), yAxis->coordToPixel(p.y()));
+        return std::hypot(d.x(), d.y()) <= radius;
+    };
+    if (near(m_doc->state().start))
+        return Drag::Start;
+    if (near(m_doc->state().target))
+        return Drag::Target;
+    return Drag::None;
+}
+
+void PlaneView::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton) {
+        m_drag = hit(event->position());
+        if (m_drag != Drag::None) {
+            m_doc->beginInteraction();
+            setCursor(Qt::ClosedHandCursor);
+            event->accept();
+            return;
+        }
+    }
+    QCustomPlot::mousePressEvent(event);
+}
+
+void PlaneView::mouseMoveEvent(QMouseEvent* event)
+{
+    const Vec2 p = coordOf(event->position());
+    emit cursorMoved(QPointF(p.x(), p.y()));
+    if (m_drag != Drag::None) {
+        if (m_drag == Drag::Start)
+            m_doc->setStart(p);
+        else
+            m_doc->setTarget(p);
+        event->accept();
+        return;
+    }
+    if (!(event->buttons() & Qt::LeftButton))
+        setCursor(hit(event->position()) != Drag::None ? Qt::OpenHandCursor : Qt::CrossCursor);
+    QCustomPlot::mouseMoveEvent(event);
+}
+
+void PlaneView::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (m_drag != Drag::None && event->button() == Qt::LeftButton) {
+        const Vec2 p = coordOf(event->position());
+        if (m_drag == Drag::Start)
+            m_doc->setStart(p);
+        else
+            m_doc->setTarget(p);
+        m_doc->endInteraction();
+        m_drag = Drag::None;
+        setCursor(Qt::OpenHandCursor);
+        event->accept();
+        return;
+    }
+    QCustomPlot::mouseReleaseEvent(event);
+}
+
+void PlaneView::leaveEvent(QEvent* event)
+{
+    emit cursorMoved(QPointF(qQNaN(), qQNaN()));
+    QCustomPlot::leaveEvent(event);
+}
+
+void PlaneView::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_Left: panBy(-0.1, 0); break;
+    case Qt::Key_Right: panBy(0.1, 0); break;
+    case Qt::Key_Up: panBy(0, 0.1); break;
+    case Qt::Key_Down: panBy(0, -0.1); break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoomBy(0.8); break;
+    case Qt::Key_Minus: zoomBy(1.25); break;
+    case Qt::Key_Home: resetView(); break;
+    default: QCustomPlot::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+// --- queries and export ---------------------------------------------------------------------
+
+QString PlaneView::messageText() const { return m_message->visible() ? m_message->text() : QString(); }
+bool PlaneView::messageShown() const { return m_message->visible(); }
+
+int PlaneView::optimalPathPoints() const
+{
+    int n = 0;
+    for (const Polyline& l : m_optimal->lines())
+        n += static_cast<int>(l.points.size());
+    return n;
+}
+
+QImage PlaneView::render(const QSize& size)
+{
+    const QSize s = size.isValid() ? size : this->size();
+    const Box keep = m_box;
+    const bool wasFitting = m_fitting;
+    m_fitting = true; // the export's ranges must not become the requested box
+    m_box = visibleBox();
+    QImage image = toPixmap(s.width(), s.height()).toImage();
+    m_box = keep;
+    m_fitting = wasFitting;
+    fitBox(m_box);
+    replot(QCustomPlot::rpQueuedReplot);
+    return image.convertToFormat(QImage::Format_RGB32);
+}
+
+bool PlaneView::exportTo(const QString& path, const QSize& size, QString* error)
+{
+    const auto fail = [error](const QString& m) {
+        if (error)
+            *error = m;
+        return false;
+    };
+    if (size.width() < 16 || size.height() < 16 || size.width() > 20000 || size.height() > 20000)
+        return fail(tr("The size %1 × %2 is out of range (16 to 20000 pixels).").arg(size.width()).arg(size.height()));
+    const QString ext = QFileInfo(path).suffix().toLower();
+    const Box keep = m_box;
+    m_box = visibleBox();
+    bool ok = false;
+    if (ext == QLatin1String("png")) {
+        ok = render(size).save(path, "PNG");
+    } else if (ext == QLatin1String("pdf")) {
+        m_fitting = true;
+        ok = savePdf(path, size.width(), size.height(), QCP::epNoCosmetic, tr("Zermelo Navigator"),
+                     tr("Zermelo navigation: plane view"));
+        m_fitting = false;
+    } else if (ext == QLatin1String("svg")) {
+        QSvgGenerator gen;
+        gen.setFileName(path);
+        gen.setSize(size);
+        gen.setViewBox(QRect(QPoint(0, 0), size));
+        gen.setTitle(tr("Zermelo navigation: plane view"));
+        gen.setDescription(tr("Exported by Zermelo Navigator"));
+        QCPPainter painter;
+        if (painter.begin(&gen)) {
+            m_fitting = true;
+            toPainter(&painter, size.width(), size.height());
+            m_fitting = false;
+            painter.end();
+            ok = QFileInfo(path).size() > 0;
+        }
+    } else {
+        m_box = keep;
+        return fail(tr("Unknown export format \"%1\": use .png, .pdf or .svg.").arg(ext));
+    }
+    m_box = keep;
+    fitBox(m_box);
+    replot(QCustomPlot::rpQueuedReplot);
+    if (!ok)
+        return fail(tr("Could not write %1.").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+} // namespace zermelo::ui

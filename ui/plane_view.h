@@ -1,0 +1,110 @@
+/// The plane view: wind, A and B, the optimal path and every overlay, with mouse dragging of A
+/// and B, pan and zoom, and exports of exactly what is shown.
+#pragma once
+
+#include "plot_items.h"
+#include "scenario_document.h"
+
+#include <qcustomplot.h>
+
+#include <QImage>
+#include <QTimer>
+
+#include <optional>
+
+namespace zermelo::ui {
+
+class PlaneView : public QCustomPlot {
+    Q_OBJECT
+
+public:
+    explicit PlaneView(ScenarioDocument* document, QWidget* parent = nullptr);
+
+    /// Large fonts, thick lines, big markers (classroom projector).
+    void setPresentationMode(bool on);
+    bool presentationMode() const { return m_presentation; }
+    void setLegendShown(bool on);
+
+    /// Shows the airship at time t (h) of the optimal flight, or hides it.
+    void setAnimationTime(std::optional<double> t);
+
+    void resetView();               ///< the scenario's default box
+    void zoomBy(double factor);     ///< < 1 zooms in, about the centre
+    void panBy(double fx, double fy); ///< by fractions of the visible width and height
+
+    /// The view as shown, rendered at `size` (the drawing code of the window, equal aspect kept).
+    QImage render(const QSize& size);
+    /// PNG, PDF or SVG by the extension of `path`.
+    bool exportTo(const QString& path, const QSize& size, QString* error);
+
+    // For tests and the status bar.
+    QString messageText() const;
+    bool messageShown() const;
+    int optimalPathPoints() const;
+    QPoint pixelOf(const Vec2& p) const;
+    Vec2 coordOf(const QPointF& pixel) const;
+    Box visibleBox() const;
+
+signals:
+    void cursorMoved(const QPointF& km);
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+    void updateLayout() override;
+
+private:
+    enum class Drag { None, Start, Target };
+
+    void onScenarioChanged();
+    void onSolutionChanged();
+    void onOverlaysChanged();
+    void onDocumentViewChanged();
+    void onRangeChanged();
+    void applyStyle();
+    void updateMarkers();
+    void updateMessage();
+    void updateLegend();
+    void updateSpeedMap();
+    void fitBox(const Box& box);
+    void enforceAspect();
+    Drag hit(const QPointF& pixel) const;
+    void refresh();
+
+    ScenarioDocument* m_doc;
+    bool m_presentation = false;
+    bool m_legendShown = true;
+    double m_s = 1.0; ///< style scale
+
+    QCPColorMap* m_speedMap = nullptr;
+    QCPColorScale* m_speedScale = nullptr;
+    QCPColorMap* m_timeMap = nullptr;
+    FastRegion* m_region = nullptr;
+    QuiverPlot* m_quiver = nullptr;
+    PolylineSet* m_backward = nullptr;
+    PolylineSet* m_fan = nullptr;
+    PolylineSet* m_fronts = nullptr;
+    PolylineSet* m_isochrones = nullptr;
+    PolylineSet* m_pursuit = nullptr;
+    PolylineSet* m_straight = nullptr;
+    PolylineSet* m_others = nullptr;
+    PolylineSet* m_extras = nullptr;
+    PolylineSet* m_ghost = nullptr;
+    PolylineSet* m_optimal = nullptr;
+    MarkerSet* m_markers = nullptr;
+    AirshipItem* m_airship = nullptr;
+    QCPItemText* m_message = nullptr;
+    QCPItemText* m_busy = nullptr;
+
+    Box m_box;               ///< the requested box; the visible one contains it with equal scales
+    bool m_fitting = false;
+    bool m_speedDirty = true;
+    Drag m_drag = Drag::None;
+    std::optional<double> m_animationTime;
+    QTimer m_viewTimer;
+};
+
+} // namespace zermelo::ui

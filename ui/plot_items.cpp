@@ -1,0 +1,473 @@
+#include "plot_items.h"
+
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace zermelo::ui {
+
+namespace {
+
+double niceStep(double raw)
+{
+    if (!(raw > 0.0) || !std::isfinite(raw))
+        return 1.0;
+    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 2.5, 5.0})
+        if (m * mag >= raw)
+            return m * mag;
+    return 10.0 * mag;
+}
+
+/// Text with a translucent white box behind it, so it stays readable over lines and colour.
+void drawLabel(QCPPainter* painter, const QRectF& rect, const QString& text, const QColor& color)
+{
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(255, 255, 255, 210));
+    painter->drawRoundedRect(rect.adjusted(-2, -1, 2, 1), 3, 3);
+    painter->setPen(color);
+    painter->drawText(rect, Qt::AlignCenter, text);
+}
+
+} // namespace
+
+QCPRange PlainPlottable::getKeyRange(bool& foundRange, QCP::SignDomain) const
+{
+    foundRange = false;
+    return {};
+}
+
+QCPRange PlainPlottable::getValueRange(bool& foundRange, QCP::SignDomain, const QCPRange&) const
+{
+    foundRange = false;
+    return {};
+}
+
+QPointF PlainPlottable::pixelDirection(double beta) const
+{
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const double sx = x->coordToPixel(1.0) - x->coordToPixel(0.0);
+    const double sy = y->coordToPixel(1.0) - y->coordToPixel(0.0);
+    QPointF d(std::cos(beta) * sx, std::sin(beta) * sy);
+    const double n = std::hypot(d.x(), d.y());
+    return n > 0.0 ? d / n : QPointF(1.0, 0.0);
+}
+
+void PlainPlottable::drawArrow(QCPPainter* painter, const QPointF& from, const QPointF& to, double head)
+{
+    const QPointF d = to - from;
+    const double len = std::hypot(d.x(), d.y());
+    if (len < 1e-9)
+        return;
+    const QPointF u = d / len, n(-u.y(), u.x());
+    const double h = std::min(head, 0.6 * len);
+    const QPointF base = to - u * h;
+    painter->drawLine(from, base + u * 0.3 * h);
+    QPolygonF tip;
+    tip << to << base + n * 0.45 * h << base - n * 0.45 * h;
+    const QBrush old = painter->brush();
+    painter->setBrush(painter->pen().color());
+    QPen outline = painter->pen();
+    outline.setWidthF(1.0);
+    outline.setStyle(Qt::SolidLine);
+    const QPen keep = painter->pen();
+    painter->setPen(outline);
+    painter->drawPolygon(tip);
+    painter->setPen(keep);
+    painter->setBrush(old);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+PolylineSet::PolylineSet(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void PolylineSet::setHeadingArrows(bool on, double spacing, double length)
+{
+    m_arrows = on;
+    m_arrowSpacing = spacing;
+    m_arrowLength = length;
+}
+
+void PolylineSet::draw(QCPPainter* painter)
+{
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const QRectF clip = clipRect();
+    QVector<QRectF> placed;
+    painter->setFont(m_labelFont);
+    const QFontMetricsF fm(m_labelFont);
+    QVector<QPointF> px;
+    for (const Polyline& line : m_lines) {
+        if (line.points.size() < 2)
+            continue;
+        px.resize(line.points.size());
+        for (qsizetype k = 0; k < line.points.size(); ++k)
+            px[k] = QPointF(x->coordToPixel(line.points[k].x()), y->coordToPixel(line.points[k].y()));
+        QPen pen = mPen;
+        if (line.color.isValid()) {
+            QColor c = line.color;
+            c.setAlpha(mPen.color().alpha());
+            pen.setColor(c);
+        }
+        painter->setPen(pen);
+        painter->setBrush(Qt::NoBrush);
+        painter->drawPolyline(px.constData(), static_cast<int>(px.size()));
+
+        if (m_arrows && line.headings.size() == line.points.size()) {
+            QPen arrowPen = pen;
+            arrowPen.setWidthF(std::max(1.5, 0.7 * pen.widthF()));
+            arrowPen.setStyle(Qt::SolidLine);
+            painter->setPen(arrowPen);
+            double travelled = 0.5 * m_arrowSpacing;
+            for (qsizetype k = 1; k < px.size(); ++k) {
+                const QPointF d = px[k] - px[k - 1];
+                travelled += std::hypot(d.x(), d.y());
+                if (travelled < m_arrowSpacing || k + 1 == px.size())
+                    continue;
+                travelled = 0.0;
+                if (!clip.contains(px[k]))
+                    continue;
+                const QPointF dir = pixelDirection(line.headings[k]);
+                drawArrow(painter, px[k], px[k] + dir * m_arrowLength, 0.45 * m_arrowLength);
+            }
+        }
+
+        if (!line.label.isEmpty()) {
+            const QSizeF size = fm.size(Qt::TextSingleLine, line.label) + QSizeF(6, 2);
+            const double tries[] = {m_labelFraction, 0.35, 0.65, 0.2, 0.8, 0.5, 0.1, 0.9};
+            for (double f : tries) {
+                const auto k = std::clamp<qsizetype>(static_cast<qsizetype>(f * (px.size() - 1)), 0, px.size() - 1);
+                const QRectF r(px[k] + QPointF(6, -size.height() - 4), size);
+                if (!clip.contains(r))
+                    continue;
+                const bool overlaps = std::any_of(placed.begin(), placed.end(),
+                                                  [&r](const QRectF& o) { return o.intersects(r); });
+                if (overlaps)
+                    continue;
+                placed.push_back(r);
+                QColor c = pen.color();
+                c.setAlpha(255);
+                drawLabel(painter, r, line.label, c.darker(130));
+                break;
+            }
+        }
+    }
+}
+
+void PolylineSet::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    painter->setPen(mPen);
+    painter->drawLine(QLineF(rect.left(), rect.center().y(), rect.right(), rect.center().y()));
+    if (m_arrows) {
+        QPen p = mPen;
+        p.setWidthF(1.5);
+        painter->setPen(p);
+        drawArrow(painter, rect.center(), rect.center() + QPointF(0, -rect.height() * 0.5), 5);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+QuiverPlot::QuiverPlot(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void QuiverPlot::setField(WindFieldPtr field, double airspeed)
+{
+    m_field = std::move(field);
+    m_airspeed = airspeed;
+}
+
+void QuiverPlot::draw(QCPPainter* painter)
+{
+    m_scale = 0.0;
+    if (!m_field)
+        return;
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const QRectF rect = clipRect();
+    const double pxPerKm = std::abs(x->coordToPixel(1.0) - x->coordToPixel(0.0));
+    if (!(pxPerKm > 0.0))
+        return;
+    const double step = niceStep(m_spacing / pxPerKm);
+    const QCPRange xr = x->range(), yr = y->range();
+    const double i0 = std::ceil(xr.lower / step), i1 = std::floor(xr.upper / step);
+    const double j0 = std::ceil(yr.lower / step), j1 = std::floor(yr.upper / step);
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) > 40000)
+        return;
+    struct Sample {
+        QPointF at;
+        Vec2 w;
+    };
+    std::vector<Sample> samples;
+    double maxSpeed = 0.0;
+    for (double i = i0; i <= i1; ++i)
+        for (double j = j0; j <= j1; ++j) {
+            const Vec2 p(i * step, j * step);
+            const Vec2 w = m_field->velocity(p);
+            if (!isFinite(w))
+                continue;
+            maxSpeed = std::max(maxSpeed, w.norm());
+            samples.push_back({QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y())), w});
+        }
+    const double spacingPx = step * pxPerKm;
+    const double head = std::clamp(0.28 * spacingPx, 5.0, 11.0);
+    const double lineWidth = mPen.widthF() > 0 ? mPen.widthF() : 1.2;
+    if (maxSpeed <= 1e-12) {
+        m_scale = 0.0;
+    } else {
+        m_scale = 0.9 * spacingPx / maxSpeed;
+        const QColor slow = mPen.color();
+        QColor fast = Palette::fast.darker(115);
+        fast.setAlpha(slow.alpha());
+        for (const Sample& s : samples) {
+            const double speed = s.w.norm();
+            QPen pen(speed > m_airspeed ? fast : slow, lineWidth);
+            pen.setCapStyle(Qt::RoundCap);
+            painter->setPen(pen);
+            painter->setBrush(pen.color());
+            const QPointF d(s.w.x() * m_scale * (x->coordToPixel(1.0) > x->coordToPixel(0.0) ? 1 : -1),
+                            -s.w.y() * m_scale * (y->coordToPixel(1.0) < y->coordToPixel(0.0) ? 1 : -1));
+            const double len = std::hypot(d.x(), d.y());
+            if (len < 2.5) {
+                painter->drawEllipse(s.at, 1.2, 1.2);
+                continue;
+            }
+            // Centred on the grid point, like a weather map.
+            drawArrow(painter, s.at - 0.5 * d, s.at + 0.5 * d, std::min(head, 0.45 * len));
+        }
+    }
+
+    // Scale key: an arrow of V km/h (or of the fastest wind in view) at the bottom right.
+    const double keySpeed = m_scale > 0.0 ? std::min(m_airspeed, maxSpeed > 0 ? maxSpeed * 1.0 : m_airspeed) : 0.0;
+    if (keySpeed > 0.0) {
+        const QString text = QObject::tr("%1 km/h").arg(QString::number(keySpeed, 'g', 3));
+        painter->setFont(m_keyFont);
+        const QFontMetricsF fm(m_keyFont);
+        const double len = keySpeed * m_scale;
+        const double w = len + fm.horizontalAdvance(text) + 28, h = fm.height() + 12;
+        const QRectF box(rect.right() - w - 10, rect.bottom() - h - 10, w, h);
+        painter->setPen(QPen(QColor(150, 150, 150), 1));
+        painter->setBrush(QColor(255, 255, 255, 225));
+        painter->drawRoundedRect(box, 4, 4);
+        QPen pen(mPen.color(), lineWidth);
+        painter->setPen(pen);
+        const QPointF a(box.left() + 10, box.center().y());
+        drawArrow(painter, a, a + QPointF(len, 0), head);
+        painter->setPen(Qt::black);
+        painter->drawText(QRectF(a.x() + len + 8, box.top(), fm.horizontalAdvance(text) + 8, box.height()),
+                          Qt::AlignVCenter | Qt::AlignLeft, text);
+    }
+}
+
+void QuiverPlot::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    QPen pen = mPen;
+    pen.setWidthF(1.5);
+    painter->setPen(pen);
+    drawArrow(painter, QPointF(rect.left() + 2, rect.center().y()), QPointF(rect.right() - 2, rect.center().y()), 7);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+FastRegion::FastRegion(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void FastRegion::setField(WindFieldPtr field, double airspeed)
+{
+    m_field = std::move(field);
+    m_airspeed = airspeed;
+    m_cacheKey.clear();
+}
+
+void FastRegion::draw(QCPPainter* painter)
+{
+    if (!m_field)
+        return;
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const QRect rect = clipRect();
+    if (rect.width() < 2 || rect.height() < 2)
+        return;
+    const QString key = QStringLiteral("%1 %2 %3 %4 %5 %6")
+                            .arg(rect.width())
+                            .arg(rect.height())
+                            .arg(x->range().lower, 0, 'g', 12)
+                            .arg(x->range().upper, 0, 'g', 12)
+                            .arg(y->range().lower, 0, 'g', 12)
+                            .arg(y->range().upper, 0, 'g', 12);
+    if (key != m_cacheKey) {
+        m_cacheKey = key;
+        // The mask on 3-pixel cells, then tint plus diagonal hatching at full resolution.
+        constexpr int cell = 3;
+        const int cw = (rect.width() + cell - 1) / cell, ch = (rect.height() + cell - 1) / cell;
+        std::vector<unsigned char> mask(static_cast<std::size_t>(cw) * ch);
+        for (int j = 0; j < ch; ++j)
+            for (int i = 0; i < cw; ++i) {
+                const Vec2 p(x->pixelToCoord(rect.left() + (i + 0.5) * cell),
+                             y->pixelToCoord(rect.top() + (j + 0.5) * cell));
+                const Vec2 w = m_field->velocity(p);
+                mask[static_cast<std::size_t>(j) * cw + i] = isFinite(w) && w.norm() > m_airspeed;
+            }
+        m_cache = QImage(rect.size(), QImage::Format_ARGB32_Premultiplied);
+        m_cache.fill(Qt::transparent);
+        const QColor base = mBrush.color().isValid() ? mBrush.color() : Palette::fast;
+        const auto premul = [](const QColor& c, int alpha) {
+            return qRgba(c.red() * alpha / 255, c.green() * alpha / 255, c.blue() * alpha / 255, alpha);
+        };
+        const QRgb tint = premul(base, 34), hatch = premul(base, 110);
+        for (int py = 0; py < rect.height(); ++py) {
+            auto* line = reinterpret_cast<QRgb*>(m_cache.scanLine(py));
+            const unsigned char* row = &mask[static_cast<std::size_t>(py / cell) * cw];
+            for (int pxi = 0; pxi < rect.width(); ++pxi)
+                if (row[pxi / cell])
+                    line[pxi] = ((pxi + py) % 12 < 2) ? hatch : tint;
+        }
+    }
+    painter->drawImage(rect.topLeft(), m_cache);
+}
+
+void FastRegion::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    QColor c = Palette::fast;
+    c.setAlpha(60);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(c);
+    painter->drawRect(rect);
+    c.setAlpha(150);
+    painter->setBrush(QBrush(c, Qt::BDiagPattern));
+    painter->drawRect(rect);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+MarkerSet::MarkerSet(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void MarkerSet::draw(QCPPainter* painter)
+{
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    painter->setFont(m_font);
+    const QFontMetricsF fm(m_font);
+    for (const Marker& m : m_markers) {
+        const QPointF p(x->coordToPixel(m.position.x()), y->coordToPixel(m.position.y()));
+        const double r = 7.0 * m_sizeScale;
+        switch (m.style) {
+        case Style::Start:
+            painter->setPen(QPen(Qt::white, 2.0 * m_sizeScale));
+            painter->setBrush(Palette::start);
+            painter->drawEllipse(p, r, r);
+            break;
+        case Style::Target:
+            painter->setPen(QPen(Palette::target, 2.5 * m_sizeScale));
+            painter->setBrush(Qt::white);
+            painter->drawEllipse(p, r * 1.15, r * 1.15);
+            painter->setBrush(Palette::target);
+            painter->setPen(Qt::NoPen);
+            painter->drawEllipse(p, r * 0.45, r * 0.45);
+            break;
+        case Style::Extra:
+            painter->setPen(QPen(Qt::white, 1.5 * m_sizeScale));
+            painter->setBrush(Palette::start.darker(120));
+            painter->drawEllipse(p, r * 0.7, r * 0.7);
+            break;
+        case Style::Failed: {
+            painter->setPen(QPen(Palette::target, 2.0 * m_sizeScale));
+            const double a = r * 0.7;
+            painter->drawLine(p + QPointF(-a, -a), p + QPointF(a, a));
+            painter->drawLine(p + QPointF(-a, a), p + QPointF(a, -a));
+            break;
+        }
+        }
+        if (!m.label.isEmpty()) {
+            const QSizeF size = fm.size(Qt::TextSingleLine, m.label) + QSizeF(6, 2);
+            const QRectF box(p + QPointF(r + 3, -r - size.height()), size);
+            drawLabel(painter, box, m.label, m.style == Style::Target ? Palette::target : QColor(20, 90, 40));
+        }
+    }
+}
+
+void MarkerSet::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    painter->setPen(QPen(Qt::white, 1.5));
+    painter->setBrush(Palette::start);
+    painter->drawEllipse(rect.center(), 5, 5);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+AirshipItem::AirshipItem(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void AirshipItem::setState(const QPointF& position, double beta, const QPointF& wind, double airspeed)
+{
+    m_pos = position;
+    m_beta = beta;
+    m_wind = wind;
+    m_airspeed = airspeed;
+}
+
+void AirshipItem::draw(QCPPainter* painter)
+{
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const QPointF p(x->coordToPixel(m_pos.x()), y->coordToPixel(m_pos.y()));
+    const double s = m_sizeScale;
+    const double perSpeed = 70.0 * s / std::max(m_airspeed, 1e-9); // pixels per km/h
+    const QPointF e = pixelDirection(m_beta);
+    const double windBeta = std::atan2(m_wind.y(), m_wind.x());
+    const double windLen = std::hypot(m_wind.x(), m_wind.y());
+    const QPointF we = windLen > 0 ? pixelDirection(windBeta) * windLen : QPointF();
+    const QPointF vHead = e * m_airspeed * perSpeed, vWind = we * perSpeed, vGround = vHead + vWind;
+
+    painter->setFont(m_font);
+    const auto arrow = [&](const QPointF& v, const QColor& c, double width, const QString& label) {
+        if (std::hypot(v.x(), v.y()) < 1.0)
+            return;
+        painter->setPen(QPen(c, width * s, Qt::SolidLine, Qt::RoundCap));
+        drawArrow(painter, p, p + v, 11 * s);
+        const QPointF n = v / std::hypot(v.x(), v.y());
+        const QPointF at = p + v + n * 12 * s;
+        painter->setPen(c);
+        painter->drawText(QRectF(at - QPointF(30, 10) * s, QSizeF(60, 20) * s), Qt::AlignCenter, label);
+    };
+    arrow(vWind, Palette::wind, 2.5, QObject::tr("w"));
+    arrow(vHead, Palette::heading, 2.5, QObject::tr("V"));
+    arrow(vGround, Palette::ground, 3.0, QObject::tr("ground"));
+
+    // The hull: an ellipse along the heading with fins.
+    painter->save();
+    painter->translate(p);
+    painter->rotate(std::atan2(e.y(), e.x()) * 180.0 / kPi);
+    painter->setPen(QPen(QColor(60, 60, 60), 1.2 * s));
+    painter->setBrush(QColor(235, 235, 240));
+    painter->drawEllipse(QPointF(0, 0), 17 * s, 6.5 * s);
+    painter->setBrush(QColor(120, 120, 130));
+    QPolygonF fin;
+    fin << QPointF(-12 * s, 0) << QPointF(-19 * s, -8 * s) << QPointF(-17 * s, 0) << QPointF(-19 * s, 8 * s);
+    painter->drawPolygon(fin);
+    painter->drawRect(QRectF(-3 * s, 5 * s, 7 * s, 3 * s));
+    painter->restore();
+}
+
+void AirshipItem::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    painter->setPen(QPen(QColor(60, 60, 60), 1.2));
+    painter->setBrush(QColor(235, 235, 240));
+    painter->drawEllipse(rect.center(), rect.width() * 0.4, rect.height() * 0.3);
+}
+
+} // namespace zermelo::ui

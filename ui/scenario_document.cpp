@@ -1,0 +1,476 @@
+#include "scenario_document.h"
+
+#include <zermelo/solver.hpp>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <QUndoCommand>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace zermelo::ui {
+
+namespace {
+
+/// Replaces the document's state; consecutive commands of the same kind carrying the same
+/// non-zero interaction token merge, so a whole drag is one undo step.
+class StateCommand final : public QUndoCommand {
+public:
+    StateCommand(ScenarioDocument* doc, ScenarioState before, ScenarioState after, const QString& text,
+                 ScenarioDocument::EditKind kind, quint64 token, bool affectsView)
+        : QUndoCommand(text)
+        , m_doc(doc)
+        , m_before(std::move(before))
+        , m_after(std::move(after))
+        , m_kind(kind)
+        , m_token(token)
+        , m_affectsView(affectsView)
+    {
+    }
+
+    void undo() override { m_doc->applyState(m_before, m_affectsView); }
+    void redo() override { m_doc->applyState(m_after, m_affectsView); }
+    int id() const override { return m_token != 0 ? static_cast<int>(m_kind) : -1; }
+
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* o = dynamic_cast<const StateCommand*>(other);
+        if (!o || o->m_token != m_token || o->m_kind != m_kind || o->m_affectsView != m_affectsView)
+            return false;
+        m_after = o->m_after;
+        return true;
+    }
+
+private:
+    ScenarioDocument* m_doc;
+    ScenarioState m_before, m_after;
+    ScenarioDocument::EditKind m_kind;
+    quint64 m_token;
+    bool m_affectsView;
+};
+
+bool sameBox(const Box& a, const Box& b)
+{
+    return a.xMin == b.xMin && a.xMax == b.xMax && a.yMin == b.yMin && a.yMax == b.yMax;
+}
+
+double diagonal(const Box& b) { return std::hypot(b.width(), b.height()); }
+
+Solution failure(SolveStatus status, const std::string& message)
+{
+    Solution s;
+    s.status = status;
+    s.message = message;
+    return s;
+}
+
+} // namespace
+
+Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel)
+{
+    try {
+        SolverOptions options;
+        options.cancel = cancel;
+        return solve(scenario, options);
+    } catch (const std::exception& e) {
+        return failure(SolveStatus::InvalidInput, e.what());
+    }
+}
+
+bool hasClosedForm(const ScenarioState& state)
+{
+    return state.fieldName == "calm" || state.fieldName == "uniform"
+        || (state.fieldName == "linear-shear" && state.target.y() == 0.0);
+}
+
+ScenarioDocument::ScenarioDocument(QObject* parent)
+    : QObject(parent)
+    , m_solveJob(this, [this](SolveResults&& r) { acceptSolutions(std::move(r.main), std::move(r.extras)); })
+    , m_flightJob(this,
+                  [this](FlightResults&& r) {
+                      m_flights = std::move(r);
+                      m_flightsCurrent = true;
+                      emit overlaysChanged();
+                      updateBusy();
+                  })
+    , m_backwardJob(this,
+                    [this](Family&& f) {
+                        m_backward = std::move(f);
+                        emit overlaysChanged();
+                        updateBusy();
+                    })
+    , m_mapJob(this, [this](MapResults&& m) {
+        m_map = std::move(m);
+        emit overlaysChanged();
+        updateBusy();
+    })
+{
+    m_undo.setUndoLimit(500);
+    m_state.fieldName.clear(); // forces the first applyState to build everything
+    applyState(ScenarioState::defaults(), true);
+}
+
+ScenarioDocument::~ScenarioDocument()
+{
+    m_solveJob.cancelAndWait();
+    m_flightJob.cancelAndWait();
+    m_backwardJob.cancelAndWait();
+    m_mapJob.cancelAndWait();
+}
+
+bool ScenarioDocument::busy() const
+{
+    return m_solveJob.busy() || m_flightJob.busy() || m_backwardJob.busy() || m_mapJob.busy();
+}
+
+bool ScenarioDocument::waitForIdle(int timeoutMs)
+{
+    QElapsedTimer timer;
+    timer.start();
+    while (busy()) {
+        if (timer.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        if (busy())
+            QThread::msleep(1);
+    }
+    QCoreApplication::processEvents();
+    return true;
+}
+
+void ScenarioDocument::updateBusy()
+{
+    const bool b = busy();
+    if (b != m_lastBusy) {
+        m_lastBusy = b;
+        emit busyChanged(b);
+    }
+}
+
+void ScenarioDocument::beginInteraction() { m_token = ++m_tokenCounter; }
+void ScenarioDocument::endInteraction() { m_token = 0; }
+
+void ScenarioDocument::push(ScenarioState next, const QString& text, EditKind kind, bool affectsView)
+{
+    if (!affectsView)
+        next.view = m_state.view;
+    if (next == m_state)
+        return;
+    m_undo.push(new StateCommand(this, m_state, std::move(next), text, kind, m_token, affectsView));
+}
+
+void ScenarioDocument::setStart(const Vec2& p)
+{
+    ScenarioState n = m_state;
+    n.start = p;
+    push(std::move(n), tr("Move A"), EditKind::Start);
+}
+
+void ScenarioDocument::setTarget(const Vec2& p)
+{
+    ScenarioState n = m_state;
+    n.target = p;
+    push(std::move(n), tr("Move B"), EditKind::Target);
+}
+
+void ScenarioDocument::setAirspeed(double v)
+{
+    ScenarioState n = m_state;
+    n.airspeed = v;
+    push(std::move(n), tr("Change airspeed"), EditKind::Airspeed);
+}
+
+void ScenarioDocument::setFieldName(const std::string& name)
+{
+    const FieldPreset* preset = findPreset(name);
+    if (!preset || name == m_state.fieldName)
+        return;
+    ScenarioState n = m_state;
+    n.fieldName = name;
+    n.parameters.clear();
+    for (const ParameterSpec& p : preset->parameters)
+        n.parameters[p.key] = p.defaultValue;
+    push(std::move(n), tr("Change wind field"), EditKind::Field);
+}
+
+void ScenarioDocument::setParameter(const std::string& key, double value)
+{
+    ScenarioState n = m_state;
+    n.parameters[key] = value;
+    push(std::move(n), tr("Change %1").arg(QString::fromStdString(key)), EditKind::Parameter);
+}
+
+void ScenarioDocument::setOverlays(const Overlays& overlays)
+{
+    ScenarioState n = m_state;
+    n.overlays = overlays;
+    push(std::move(n), tr("Change overlays"), EditKind::Overlays);
+}
+
+void ScenarioDocument::setWavefrontTimes(const std::vector<double>& times)
+{
+    ScenarioState n = m_state;
+    n.wavefrontTimes = times;
+    push(std::move(n), tr("Change wavefront times"), EditKind::Wavefronts);
+}
+
+void ScenarioDocument::loadState(const ScenarioState& state, const QString& undoText)
+{
+    push(state, undoText, EditKind::Whole, true);
+}
+
+void ScenarioDocument::setView(const Box& view)
+{
+    if (!view.valid() || sameBox(view, m_state.view))
+        return;
+    m_state.view = view;
+    if (m_state.overlays.forwardFan || m_state.overlays.wavefronts)
+        startFlights();
+    startBackward();
+    startMap();
+}
+
+void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
+{
+    ScenarioState s = next;
+    if (!affectsView)
+        s.view = m_state.view;
+    const ScenarioState old = std::exchange(m_state, s);
+    const bool first = old.fieldName.empty();
+
+    const bool fieldChanged
+        = first || old.fieldName != s.fieldName || old.parameters != s.parameters || old.airspeed != s.airspeed;
+    if (fieldChanged) {
+        try {
+            m_field = buildField(s);
+            m_fieldError.clear();
+        } catch (const std::exception& e) {
+            m_field.reset();
+            m_fieldError = QString::fromStdString(e.what());
+        }
+    }
+    const bool viewMoved = first || !sameBox(old.view, s.view);
+    const bool targetMoved = first || old.target != s.target;
+    const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts;
+    const bool flightInputs = old.overlays.forwardFan != s.overlays.forwardFan
+        || old.overlays.wavefronts != s.overlays.wavefronts || old.wavefrontTimes != s.wavefrontTimes;
+
+    emit scenarioChanged();
+    if (viewMoved && affectsView)
+        emit viewChanged();
+
+    if (solveInputs)
+        resolve();
+    else if (flightInputs || (viewMoved && (s.overlays.forwardFan || s.overlays.wavefronts)))
+        startFlights();
+    if (fieldChanged || targetMoved || viewMoved || old.overlays.backwardFamily != s.overlays.backwardFamily)
+        startBackward();
+    if (fieldChanged || targetMoved || viewMoved || old.overlays.timeToGo != s.overlays.timeToGo)
+        startMap();
+    updateBusy();
+}
+
+void ScenarioDocument::resolve()
+{
+    if (!m_field) {
+        m_solveJob.cancel();
+        acceptSolutions(failure(SolveStatus::InvalidInput, m_fieldError.toStdString()), {});
+        return;
+    }
+    if (hasClosedForm(m_state)) {
+        m_solveJob.cancel();
+        Solution main = solveSafely(coreScenario(m_state, m_field, m_state.start), nullptr);
+        std::vector<StartSolution> extras;
+        for (const Vec2& p : m_state.extraStarts)
+            extras.push_back({p, solveSafely(coreScenario(m_state, m_field, p), nullptr)});
+        acceptSolutions(std::move(main), std::move(extras));
+        return;
+    }
+    if (m_solution && m_solution.best())
+        m_stalePath = m_solution.best()->path;
+    m_solution = failure(SolveStatus::NotFound, tr("Solving…").toStdString());
+    m_extraSolutions.clear();
+    m_solving = true;
+    m_flightsCurrent = false;
+    emit solutionChanged();
+    const ScenarioState state = m_state;
+    const WindFieldPtr field = m_field;
+    m_solveJob.start([state, field](const std::atomic<bool>& cancel) {
+        SolveResults r;
+        r.main = solveSafely(coreScenario(state, field, state.start), &cancel);
+        for (const Vec2& p : state.extraStarts) {
+            if (cancel.load())
+                break;
+            r.extras.push_back({p, solveSafely(coreScenario(state, field, p), &cancel)});
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::acceptSolutions(Solution main, std::vector<StartSolution> extras)
+{
+    m_solution = std::move(main);
+    m_extraSolutions = std::move(extras);
+    m_solving = false;
+    m_stalePath.clear();
+    emit solutionChanged();
+    startFlights();
+    updateBusy();
+}
+
+Box ScenarioDocument::overlayBounds() const
+{
+    const Box& v = m_state.view;
+    const double mx = 0.25 * v.width(), my = 0.25 * v.height();
+    return Box{v.xMin - mx, v.xMax + mx, v.yMin - my, v.yMax + my};
+}
+
+std::vector<double> ScenarioDocument::wavefrontTimesInUse() const
+{
+    if (!m_state.wavefrontTimes.empty())
+        return m_state.wavefrontTimes;
+    const double base = m_solution ? m_solution.travelTime
+                                   : 0.5 * diagonal(m_state.view) / std::max(m_state.airspeed, 1e-9);
+    if (!(base > 0.0) || !std::isfinite(base))
+        return {};
+    return {0.25 * base, 0.5 * base, 0.75 * base, base};
+}
+
+void ScenarioDocument::startFlights()
+{
+    m_flightsCurrent = false;
+    if (!m_field || m_solving) {
+        m_flightJob.cancel();
+        if (!m_field) {
+            m_flights = {};
+            m_flightsCurrent = true;
+            emit overlaysChanged();
+        }
+        updateBusy();
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    const bool fan = m_state.overlays.forwardFan, fronts = m_state.overlays.wavefronts;
+    const std::vector<double> times = fronts ? wavefrontTimesInUse() : std::vector<double>{};
+    const Box bounds = overlayBounds();
+    const double crossing = diagonal(m_state.view) / std::max(m_state.airspeed, 1e-9);
+    double duration = m_solution ? 1.3 * m_solution.travelTime : crossing;
+    if (!times.empty())
+        duration = std::max(duration, *std::max_element(times.begin(), times.end()) * 1.001);
+    duration = std::clamp(duration, 1e-6, 50.0 * crossing);
+    const double maxGap = 0.12 * diagonal(m_state.view);
+
+    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap](const std::atomic<bool>& cancel) {
+        FlightResults r;
+        if (validateScenario(scenario))
+            return r;
+        try {
+            r.pursuit = flyPursuit(scenario);
+            if (cancel.load())
+                return r;
+            r.straightTrack = flyStraightTrack(scenario);
+            if ((fan || fronts) && !cancel.load()) {
+                FamilyOptions o;
+                o.count = fronts ? 360 : 72;
+                o.samples = 160;
+                o.duration = duration;
+                o.bounds = bounds;
+                o.cancel = &cancel;
+                r.fan = zermelo::forwardFan(scenario, o);
+                if (fronts && !cancel.load()) {
+                    std::vector<double> usable;
+                    for (double t : times)
+                        if (t <= r.fan.duration)
+                            usable.push_back(t);
+                    r.fronts = wavefronts(r.fan, usable, maxGap);
+                }
+                if (!fan) {
+                    // Only the fronts were asked for: the members themselves are not drawn.
+                    r.fan.members.clear();
+                }
+            }
+        } catch (const std::exception&) {
+            // An expected numerical failure of an overlay leaves it empty; the solution reports errors.
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::startBackward()
+{
+    if (!m_state.overlays.backwardFamily || !m_field) {
+        m_backwardJob.cancel();
+        if (!m_backward.members.empty()) {
+            m_backward = {};
+            emit overlaysChanged();
+        }
+        updateBusy();
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    const Box bounds = overlayBounds();
+    const double duration = 2.0 * diagonal(bounds) / std::max(m_state.airspeed, 1e-9);
+    m_backwardJob.start([scenario, bounds, duration](const std::atomic<bool>& cancel) {
+        FamilyOptions o;
+        o.count = 72;
+        o.samples = 200;
+        o.duration = duration;
+        o.bounds = bounds;
+        o.cancel = &cancel;
+        try {
+            return zermelo::backwardFamily(scenario, o);
+        } catch (const std::exception&) {
+            return Family{};
+        }
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::startMap()
+{
+    if (!m_state.overlays.timeToGo || !m_field) {
+        m_mapJob.cancel();
+        if (m_map.map) {
+            m_map = {};
+            emit overlaysChanged();
+        }
+        updateBusy();
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    GridSpec grid;
+    grid.box = m_state.view;
+    const double aspect = grid.box.height() / grid.box.width();
+    grid.nx = aspect <= 1.0 ? 120 : std::max(8, static_cast<int>(120 / aspect));
+    grid.ny = aspect <= 1.0 ? std::max(8, static_cast<int>(120 * aspect)) : 120;
+    m_mapJob.start([scenario, grid](const std::atomic<bool>& cancel) {
+        MapResults r;
+        try {
+            MapOptions o;
+            o.cancel = &cancel;
+            TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
+            double maxValue = 0.0;
+            for (double v : map.values)
+                if (std::isfinite(v))
+                    maxValue = std::max(maxValue, v);
+            const double dx = grid.box.width() / grid.nx, dy = grid.box.height() / grid.ny;
+            for (double level : niceLevels(maxValue, 8)) {
+                if (cancel.load())
+                    break;
+                r.isochrones.push_back(isoline(map.values, grid.nx, grid.ny, grid.box.xMin + 0.5 * dx,
+                                               grid.box.yMin + 0.5 * dy, dx, dy, level));
+            }
+            r.map = std::move(map);
+        } catch (const std::exception&) {
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+} // namespace zermelo::ui

@@ -1,0 +1,155 @@
+/// The document of the window: the scenario being edited, its undo stack, and everything computed
+/// from it (the optimal path, the baselines, the families, the wavefronts, the time-to-go map).
+#pragma once
+
+#include "async_job.h"
+#include "contour.h"
+#include "scenario_state.h"
+
+#include <zermelo/baselines.hpp>
+#include <zermelo/families.hpp>
+#include <zermelo/solution.hpp>
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace zermelo::ui {
+
+/// A start point's answer: the extra start points of the experiments each get one.
+struct StartSolution {
+    Vec2 start;
+    Solution solution;
+};
+
+/// What the A-dependent background job produces.
+struct FlightResults {
+    std::optional<BaselineResult> pursuit;
+    std::optional<BaselineResult> straightTrack;
+    Family fan;
+    std::vector<Wavefront> fronts;
+};
+
+/// The time-to-go map and its isochrones.
+struct MapResults {
+    std::optional<TimeToGoMap> map;
+    std::vector<Isoline> isochrones;
+};
+
+/// Owns the ScenarioState and the QUndoStack. Every edit is a command; edits of the same kind
+/// between beginInteraction() and endInteraction() (a mouse drag, a slider drag) merge into one
+/// undo step. The optimal path is solved on every change: synchronously where a closed form
+/// applies (linear shear with B on y = 0, calm, uniform wind: microseconds), otherwise in the
+/// background. Families, wavefronts, baselines and the map always run in the background.
+class ScenarioDocument : public QObject {
+    Q_OBJECT
+
+public:
+    /// Edit kinds; commands of the same kind within one interaction merge.
+    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole };
+
+    explicit ScenarioDocument(QObject* parent = nullptr);
+    ~ScenarioDocument() override;
+
+    const ScenarioState& state() const { return m_state; }
+    QUndoStack* undoStack() { return &m_undo; }
+
+    /// The wind field, or null when the parameters are invalid (see fieldError()).
+    const WindFieldPtr& field() const { return m_field; }
+    const QString& fieldError() const { return m_fieldError; }
+
+    /// The solution for A. While a background solve runs, status is Cancelled-free NotFound with
+    /// solving() true and the path of the previous solution in stalePath() (drawn as a ghost).
+    const Solution& solution() const { return m_solution; }
+    bool solving() const { return m_solving; }
+    const std::vector<PathSample>& stalePath() const { return m_stalePath; }
+    const std::vector<StartSolution>& extraSolutions() const { return m_extraSolutions; }
+
+    const FlightResults& flights() const { return m_flights; }
+    bool flightsCurrent() const { return m_flightsCurrent; }
+    const Family& backwardFamily() const { return m_backward; }
+    const MapResults& mapResults() const { return m_map; }
+    /// The wavefront times in use: the chosen ones, or quarters of the optimal time.
+    std::vector<double> wavefrontTimesInUse() const;
+
+    /// Some background computation is running or queued.
+    bool busy() const;
+    /// Processes events until no background work is left (tests, exports); false on timeout.
+    bool waitForIdle(int timeoutMs = 30000);
+
+    // Edits. Each pushes one undoable command (nothing when the value is unchanged).
+    void beginInteraction();
+    void endInteraction();
+    bool interacting() const { return m_token != 0; }
+    void setStart(const Vec2& p);
+    void setTarget(const Vec2& p);
+    void setAirspeed(double v);
+    void setFieldName(const std::string& name);    ///< switches preset, its parameters at their defaults
+    void setParameter(const std::string& key, double value);
+    void setOverlays(const Overlays& overlays);
+    void setWavefrontTimes(const std::vector<double>& times);
+    /// Replaces the whole scenario (experiments, reset, loading) as one undo step, view included.
+    void loadState(const ScenarioState& state, const QString& undoText);
+
+    /// Not undoable: the visible box (km) as the view reports it. Recomputes view-bounded overlays.
+    void setView(const Box& view);
+
+    /// Used by the undo commands only.
+    void applyState(const ScenarioState& state, bool affectsView);
+
+signals:
+    void scenarioChanged();  ///< the state changed (edit, undo, redo, load)
+    void viewChanged();      ///< the view box changed by the document (load, undo of a load), not by setView()
+    void solutionChanged();  ///< solution(), extraSolutions() changed
+    void overlaysChanged();  ///< flights(), backwardFamily(), mapResults() changed
+    void busyChanged(bool busy);
+
+private:
+    void push(ScenarioState next, const QString& text, EditKind kind, bool affectsView = false);
+    void resolve();
+    void acceptSolutions(Solution main, std::vector<StartSolution> extras);
+    void startFlights();
+    void startBackward();
+    void startMap();
+    void updateBusy();
+    Box overlayBounds() const;
+
+    ScenarioState m_state;
+    QUndoStack m_undo;
+    quint64 m_token = 0;
+    quint64 m_tokenCounter = 0;
+
+    WindFieldPtr m_field;
+    QString m_fieldError;
+
+    Solution m_solution;
+    bool m_solving = false;
+    std::vector<PathSample> m_stalePath;
+    std::vector<StartSolution> m_extraSolutions;
+
+    FlightResults m_flights;
+    bool m_flightsCurrent = false;
+    Family m_backward;
+    MapResults m_map;
+    bool m_lastBusy = false;
+
+    struct SolveResults {
+        Solution main;
+        std::vector<StartSolution> extras;
+    };
+    AsyncJob<SolveResults> m_solveJob;
+    AsyncJob<FlightResults> m_flightJob;
+    AsyncJob<Family> m_backwardJob;
+    AsyncJob<MapResults> m_mapJob;
+};
+
+/// Solves one start without throwing (exceptions become InvalidInput).
+Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel);
+/// True where the core answers in closed form (linear shear with B on y = 0, calm, uniform).
+bool hasClosedForm(const ScenarioState& state);
+
+} // namespace zermelo::ui

@@ -1,0 +1,71 @@
+/// The editable state of one navigation problem as the window shows it: field, airspeed, start,
+/// target, extra start points, overlays and view. A plain value with a versioned JSON form.
+#pragma once
+
+#include <zermelo/scenario.hpp>
+#include <zermelo/wind_field.hpp>
+
+#include <QCoreApplication>
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace zermelo::ui {
+
+/// Which layers of the plane view are drawn.
+struct Overlays {
+    bool quiver = true;          ///< wind arrows
+    bool windSpeed = false;      ///< colour map of |w|
+    bool fastRegion = true;      ///< where |w| > V
+    bool otherExtremals = true;  ///< non-optimal extremals through A and B
+    bool backwardFamily = false; ///< extremals into B
+    bool forwardFan = false;     ///< extremals from A
+    bool wavefronts = false;     ///< fronts of the forward fan at chosen times
+    bool timeToGo = false;       ///< time-to-go map with isochrones
+    bool baselines = true;       ///< pursuit and straight-track flights
+    bool operator==(const Overlays&) const = default;
+};
+
+/// Everything the user edits. Invariant: none (validation happens when the core Scenario is built).
+struct ScenarioState {
+    Q_DECLARE_TR_FUNCTIONS(ScenarioState)
+
+public:
+    std::string fieldName = "linear-shear";
+    ParameterMap parameters{{"h", 1.0}};
+    double airspeed = 10.0;              ///< km/h
+    Vec2 start{1.5, 1.0};                ///< km
+    Vec2 target{0.0, 0.0};               ///< km
+    std::vector<Vec2> extraStarts;       ///< further start points drawn with their optimal paths (experiments)
+    Overlays overlays;
+    std::vector<double> wavefrontTimes;  ///< h; empty → quarters of the optimal time
+    Box view{-2.5, 2.5, -2.5, 2.5};      ///< km
+    QString title;                       ///< shown in the window title, e.g. the experiment's name
+
+    bool operator==(const ScenarioState& other) const;
+
+    /// The default scenario of the application (MATH.md's linear shear, h = 1 km, V = 10 km/h).
+    static ScenarioState defaults();
+
+    /// Versioned JSON ({"version": 1, ...}).
+    QJsonObject toJson() const;
+    /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key) on any
+    /// malformed, missing or out-of-range value.
+    static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error);
+};
+
+/// Builds the field of a state (throws std::invalid_argument with the core's message).
+WindFieldPtr buildField(const ScenarioState& state);
+
+/// The core scenario for start point `start` (throws like buildField).
+Scenario coreScenario(const ScenarioState& state, const WindFieldPtr& field, const Vec2& start);
+
+/// Parses "0.1, 0.25 0.5" into times (h). Returns std::nullopt on a malformed or non-positive entry.
+std::optional<std::vector<double>> parseTimes(const QString& text);
+/// The inverse of parseTimes.
+QString formatTimes(const std::vector<double>& times);
+
+} // namespace zermelo::ui

@@ -1,0 +1,57 @@
+/// The typed facade over QSettings: every key of the application in one place.
+#pragma once
+
+#include "scenario_state.h"
+
+#include <QByteArray>
+#include <QSize>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+class QSettings;
+
+namespace zermelo::ui {
+
+class Settings {
+public:
+    /// The application's settings (QSettings with the organisation and application names), or the
+    /// INI file given to useStorageFile().
+    Settings();
+    ~Settings();
+    Settings(const Settings&) = delete;
+    Settings& operator=(const Settings&) = delete;
+
+    /// Redirects every Settings object created afterwards to an INI file (tests, portable use);
+    /// an empty path restores the default store.
+    static void useStorageFile(const QString& iniPath);
+
+    std::optional<ScenarioState> lastScenario() const;
+    void setLastScenario(const ScenarioState& state);
+
+    QByteArray windowGeometry() const;
+    void setWindowGeometry(const QByteArray& geometry);
+    QByteArray windowState() const;
+    void setWindowState(const QByteArray& state);
+
+    bool presentationMode() const;
+    void setPresentationMode(bool on);
+
+    QString exportDirectory() const;
+    void setExportDirectory(const QString& dir);
+    QSize exportSize() const;
+    void setExportSize(const QSize& size);
+
+    /// Seconds of wall-clock time the animation takes to fly the whole optimal path.
+    double animationSeconds() const;
+    void setAnimationSeconds(double seconds);
+
+    void clear();
+    void sync();
+
+private:
+    std::unique_ptr<QSettings> m_settings;
+};
+
+} // namespace zermelo::ui

@@ -1,0 +1,42 @@
+/// A slider for quick sweeps coupled to a spin box for exact values.
+#pragma once
+
+#include <QWidget>
+
+class QSlider;
+class QDoubleSpinBox;
+
+namespace zermelo::ui {
+
+class SliderSpin : public QWidget {
+    Q_OBJECT
+
+public:
+    /// The slider covers [softMin, softMax] (logarithmically when `logarithmic`, which needs
+    /// softMin > 0); the spin box accepts anything in [hardMin, hardMax].
+    SliderSpin(double softMin, double softMax, bool logarithmic, double hardMin, double hardMax, int decimals,
+               const QString& suffix, QWidget* parent = nullptr);
+
+    double value() const;
+    /// Sets the value without emitting valueEdited.
+    void setValue(double v);
+    QSlider* slider() const { return m_slider; }
+    QDoubleSpinBox* spinBox() const { return m_spin; }
+
+signals:
+    void valueEdited(double value);   ///< by the user, through either widget
+    void interactionStarted();        ///< the slider was grabbed
+    void interactionFinished();       ///< the slider was released
+
+private:
+    int toSlider(double v) const;
+    double fromSlider(int pos) const;
+
+    QSlider* m_slider;
+    QDoubleSpinBox* m_spin;
+    double m_softMin, m_softMax;
+    bool m_log;
+    bool m_updating = false;
+};
+
+} // namespace zermelo::ui

@@ -1,0 +1,116 @@
+#include "time_plot.h"
+
+#include <zermelo/dynamics.hpp>
+
+#include <cmath>
+
+namespace zermelo::ui {
+
+TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
+    : QCustomPlot(parent)
+    , m_doc(document)
+{
+    setObjectName(QStringLiteral("timePlot"));
+    setMinimumHeight(160);
+    setToolTip(tr("The heading β of the optimal path (left axis) and the ground speed (right axis) "
+                  "against the time since A."));
+    xAxis->setLabel(tr("t (h)"));
+    yAxis->setLabel(tr("β (°)"));
+    yAxis2->setVisible(true);
+    yAxis2->setLabel(tr("ground speed (km/h)"));
+    m_heading = addGraph(xAxis, yAxis);
+    m_heading->setName(tr("heading β"));
+    m_speed = addGraph(xAxis, yAxis2);
+    m_speed->setName(tr("ground speed"));
+    m_cursor = new QCPItemStraightLine(this);
+    m_cursor->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
+    m_cursor->setVisible(false);
+    m_empty = new QCPItemText(this);
+    m_empty->position->setType(QCPItemPosition::ptAxisRectRatio);
+    m_empty->position->setCoords(0.5, 0.5);
+    m_empty->setText(tr("No optimal path"));
+    m_empty->setColor(QColor(120, 120, 120));
+    legend->setVisible(true);
+    legend->setBrush(QColor(255, 255, 255, 210));
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    setPresentationMode(false);
+    connect(m_doc, &ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    rebuild();
+}
+
+void TimePlot::setPresentationMode(bool on)
+{
+    m_presentation = on;
+    const double s = on ? 2.0 : 1.0;
+    QFont tick = font(), label = font(), small = font();
+    tick.setPointSizeF(on ? 15 : 9);
+    label.setPointSizeF(on ? 17 : 10);
+    small.setPointSizeF(on ? 14 : 8.5);
+    for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
+        a->setTickLabelFont(tick);
+        a->setLabelFont(label);
+    }
+    yAxis->setLabelColor(QColor(0, 90, 200));
+    yAxis->setTickLabelColor(QColor(0, 90, 200));
+    yAxis2->setLabelColor(QColor(200, 100, 0));
+    yAxis2->setTickLabelColor(QColor(200, 100, 0));
+    legend->setFont(small);
+    m_heading->setPen(QPen(QColor(0, 90, 200), 2.2 * s));
+    m_speed->setPen(QPen(QColor(200, 100, 0), 2.2 * s, Qt::DashLine));
+    m_empty->setFont(label);
+    replot(rpQueuedReplot);
+}
+
+void TimePlot::rebuild()
+{
+    const Solution& sol = m_doc->solution();
+    QVector<double> t, beta, speed;
+    if (sol && sol.best() && m_doc->field()) {
+        const auto& path = sol.best()->path;
+        // Unwrapped heading, in degrees, continuous along the path.
+        double prev = 0.0, offset = 0.0;
+        for (std::size_t k = 0; k < path.size(); ++k) {
+            double b = wrapAngleSigned(path[k].beta);
+            if (k > 0) {
+                while (b + offset - prev > kPi)
+                    offset -= kTwoPi;
+                while (b + offset - prev < -kPi)
+                    offset += kTwoPi;
+            }
+            prev = b + offset;
+            t.push_back(path[k].t);
+            beta.push_back(prev * 180.0 / kPi);
+            speed.push_back(groundVelocity(*m_doc->field(), m_doc->state().airspeed, path[k].position(), path[k].beta).norm());
+        }
+    }
+    m_heading->setData(t, beta, true);
+    m_speed->setData(t, speed, true);
+    m_empty->setText(m_doc->solving() ? tr("Solving…") : tr("No optimal path"));
+    m_empty->setVisible(t.isEmpty());
+    if (!t.isEmpty()) {
+        xAxis->setRange(0.0, t.back() > 0 ? t.back() : 1.0);
+        bool found = false;
+        QCPRange br = m_heading->getValueRange(found);
+        if (br.size() < 2.0)
+            br = QCPRange(br.center() - 1.0, br.center() + 1.0);
+        yAxis->setRange(br.lower - 0.06 * br.size(), br.upper + 0.06 * br.size());
+        QCPRange sr = m_speed->getValueRange(found);
+        const double lo = std::min(0.0, sr.lower);
+        yAxis2->setRange(lo, sr.upper > lo ? sr.upper * 1.08 : lo + 1.0);
+    }
+    replot(rpQueuedReplot);
+}
+
+void TimePlot::setCursorTime(std::optional<double> t)
+{
+    m_cursor->setVisible(t.has_value() && !m_heading->data()->isEmpty());
+    if (t) {
+        m_cursor->point1->setCoords(*t, 0.0);
+        m_cursor->point2->setCoords(*t, 1.0);
+    }
+    replot(rpQueuedReplot);
+}
+
+int TimePlot::headingPoints() const { return m_heading->dataCount(); }
+
+} // namespace zermelo::ui

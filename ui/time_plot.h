@@ -1,0 +1,33 @@
+/// The second plot: the optimal heading β(t) (degrees) and the ground speed (km/h) against time (h).
+#pragma once
+
+#include "scenario_document.h"
+
+#include <qcustomplot.h>
+
+#include <optional>
+
+namespace zermelo::ui {
+
+class TimePlot : public QCustomPlot {
+    Q_OBJECT
+
+public:
+    explicit TimePlot(ScenarioDocument* document, QWidget* parent = nullptr);
+    void setPresentationMode(bool on);
+    /// The animation's current time (h), drawn as a vertical cursor, or none.
+    void setCursorTime(std::optional<double> t);
+    int headingPoints() const;
+
+private:
+    void rebuild();
+
+    ScenarioDocument* m_doc;
+    QCPGraph* m_heading = nullptr;
+    QCPGraph* m_speed = nullptr;
+    QCPItemStraightLine* m_cursor = nullptr;
+    QCPItemText* m_empty = nullptr;
+    bool m_presentation = false;
+};
+
+} // namespace zermelo::ui
