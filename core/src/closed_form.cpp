@@ -260,6 +260,8 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
     else if (!dynamic_cast<const CalmField*>(scenario.field.get()))
         return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
                        "the straight-line closed form applies only to calm and uniform wind");
+    if (cancelled(options))
+        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, "cancelled");
     Solution sol;
     sol.method = SolveMethod::ClosedForm;
     const double V = scenario.airspeed;

@@ -156,7 +156,12 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
 
-    const int n = options.headingSamples;
+    // Where the wind at A or B is much faster than V, the paths through B can start in a sliver of
+    // headings far narrower than the scan step, and between two samples whose closest approach is
+    // the same early local minimum near A the late approach through B stays hidden (the splitting
+    // below never sees it): scan more densely in proportion to |w|/V.
+    const int density = std::clamp(static_cast<int>(std::ceil(windAB / (4.0 * scenario.airspeed))), 1, 16);
+    const int n = std::min(100000, options.headingSamples * density);
     const double dBeta = kTwoPi / n;
     std::vector<double> headings(n);
     std::vector<Approach> scan(n);
@@ -235,10 +240,12 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
         const Approach coarseHit = coarse(0.5 * (lo + hi));
         const double fineHorizon = std::isfinite(coarseHit.time) ? std::min(tMax, 1.25 * coarseHit.time + 1e-3 * tMax) : tMax;
         Approach hit;
+        double hitBeta = kNaN;
         const auto fineShot = [&](double b) {
             const Approach a = shot.shoot(b, fineRel, fineAbs, fineHorizon);
             if (!a.failed && (!std::isfinite(hit.distance) || a.distance < hit.distance)) {
                 hit = a;
+                hitBeta = b;
             }
             return a;
         };
@@ -255,8 +262,14 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
                 if (!(std::isfinite(fa) && std::isfinite(fb) && (fa > 0.0) != (fb > 0.0)))
                     a = kNaN;
             }
-            if (!std::isfinite(a))
-                continue; // a jump of the closest approach, not a path through B
+            if (!std::isfinite(a)) {
+                if (!(hit.distance <= acceptMiss))
+                    continue; // a jump of the closest approach, not a path through B
+                // A fine shot already hit B: the bracket ends on the root itself (a scan heading
+                // straight through B, whose miss has the sign of round-off), so no sign change.
+                a = b = hitBeta;
+                fa = fb = hit.signedMiss;
+            }
             bestBeta = std::abs(fa) < std::abs(fb) ? a : b;
             double bestMiss = std::min(std::abs(fa), std::abs(fb));
             for (int it = 0; it < 40 && bestMiss > 1e-14 * d0 && b - a > 4e-16 * (1.0 + std::abs(a)); ++it) {

@@ -1,0 +1,160 @@
+// Shooting against the closed form on the seed's experiments (V = 10, h ∈ {0.1, 1, 10}, starts on
+// both axes and in all four quadrants), with the returned paths checked as extremals on their own.
+#include "zermelo/solver.hpp"
+#include "zermelo/wind_field.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+using namespace zermelo;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+double angleDiff(double a, double b) { return std::atan2(std::sin(a - b), std::cos(a - b)); }
+
+/// The returned path is a time-optimal extremal from A to B: it starts at A, ends at B, its finite
+/// differences satisfy x' = V e_β + w and Zermelo's equation (written out here), H = 1 + λ·f = 0
+/// with λ = −e_β/(V + w·e_β) > 0-denominator, and for fields independent of x the conserved
+/// momentum λ_x stays constant.
+void checkExtremalPath(const WindField& field, double V, const Extremal& e, const Vec2& A, const Vec2& B,
+                       bool xInvariant)
+{
+    const auto& path = e.path;
+    REQUIRE(path.size() >= 3);
+    const double d0 = (B - A).norm();
+    CHECK(path.front().t == 0.0);
+    CHECK_THAT(path.front().x, WithinAbs(A.x(), 1e-12 * (1.0 + A.norm())));
+    CHECK_THAT(path.front().y, WithinAbs(A.y(), 1e-12 * (1.0 + A.norm())));
+    CHECK_THAT(path.back().t, WithinRel(e.time, 1e-12));
+    CHECK_THAT((path.back().position() - B).norm(), WithinAbs(0.0, 1e-6 * d0));
+    CHECK(e.miss <= 1e-6 * d0);
+    double lambdaX0 = 0.0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+        const PathSample& s = path[k];
+        const Vec2 p = s.position();
+        const Vec2 eb(std::cos(s.beta), std::sin(s.beta));
+        const Vec2 w = field.velocity(p);
+        const double denom = V + w.dot(eb);
+        REQUIRE(denom > 0.0); // the minimum principle
+        const Vec2 lambda = -eb / denom;
+        const Vec2 f = V * eb + w;
+        CHECK_THAT(1.0 + lambda.dot(f), WithinAbs(0.0, 1e-12));
+        if (xInvariant) {
+            if (k == 0)
+                lambdaX0 = lambda.x();
+            CHECK_THAT(lambda.x(), WithinAbs(lambdaX0, 1e-7 * std::abs(lambdaX0) + 1e-12));
+        }
+        if (k > 0) {
+            CHECK(s.t > path[k - 1].t);
+        }
+        if (k > 0 && k + 1 < path.size()) {
+            const PathSample& a = path[k - 1];
+            const PathSample& b = path[k + 1];
+            const double dt = b.t - a.t;
+            const Mat2 J = field.jacobian(p);
+            const double sn = eb.y(), cs = eb.x();
+            const double rate = J(1, 0) * sn * sn + (J(0, 0) - J(1, 1)) * sn * cs - J(0, 1) * cs * cs;
+            // Central differences over ±δ, δ = dt/2: error δ²/6 · (third derivative), bounded by
+            // δ²·(V + |w|)·(1 + |J|)² for the position and δ²·(1 + |J|)³ for the heading.
+            const double d2 = 0.25 * dt * dt, j1 = 1.0 + J.norm();
+            const double tolX = 1e-3 * (V + w.norm()) + d2 * (V + w.norm()) * j1 * j1;
+            CHECK_THAT((b.x - a.x) / dt, WithinAbs(f.x(), tolX));
+            CHECK_THAT((b.y - a.y) / dt, WithinAbs(f.y(), tolX));
+            CHECK_THAT(angleDiff(b.beta, a.beta) / dt, WithinAbs(rate, 1e-3 * j1 + d2 * j1 * j1 * j1));
+        }
+    }
+}
+
+std::vector<Vec2> seedStarts(double r)
+{
+    const double q = r / std::sqrt(2.0);
+    return {{r, 0.0}, {-r, 0.0},  {0.0, r},  {0.0, -r}, // "Osa X", "Osa Y"
+            {q, q},   {-q, 0.6 * q}, {-0.8 * q, -q}, {q, -0.5 * q}}; // "Kvadranty"
+}
+
+} // namespace
+
+TEST_CASE("Shooting: matches closed form in linear shear", "[core][shooting][closed-form]")
+{
+    const double V = 10.0;
+    const double h = GENERATE(0.1, 1.0, 10.0);
+    const double r = GENERATE(0.3, 1.0, 2.0);
+    for (const Vec2& a : seedStarts(r)) {
+        INFO("h = " << h << ", A = (" << a.x() << ", " << a.y() << ")");
+        Scenario s;
+        s.start = a;
+        s.airspeed = V;
+        s.field = std::make_shared<LinearShearField>(V, h);
+        const Solution exact = solveLinearShear(s);
+        REQUIRE(exact);
+        const Solution shot = solveShooting(s);
+        INFO("shooting: " << shot.message);
+        REQUIRE(shot.status == SolveStatus::Converged);
+        CHECK(shot.method == SolveMethod::Shooting);
+        CHECK(shot.message.empty());
+        CHECK_THAT(shot.travelTime, WithinRel(exact.travelTime, 1e-9));
+        CHECK_THAT(angleDiff(shot.headingAtStart, exact.headingAtStart), WithinAbs(0.0, 1e-7));
+        CHECK_THAT(angleDiff(shot.headingAtTarget, exact.headingAtTarget), WithinAbs(0.0, 1e-6));
+        // Every extremal the shooting finds is one of the closed form's, fastest first.
+        for (std::size_t i = 0; i < shot.candidates.size(); ++i) {
+            const Extremal& e = shot.candidates[i];
+            INFO("shooting candidate " << i << ": T = " << e.time << ", beta_A = " << e.headingStart);
+            if (i > 0)
+                CHECK(e.time >= shot.candidates[i - 1].time);
+            bool matched = false;
+            for (const Extremal& c : exact.candidates)
+                matched = matched
+                    || (std::abs(e.time - c.time) <= 1e-8 * c.time
+                        && std::abs(angleDiff(e.headingStart, c.headingStart)) <= 1e-6);
+            CHECK(matched);
+            checkExtremalPath(*s.field, V, e, a, s.target, true);
+        }
+    }
+}
+
+TEST_CASE("Shooting: general targets and fields", "[core][shooting][general]")
+{
+    const double V = 10.0;
+    SECTION("the linear shear with B off the zero-wind line: the ODE path is an extremal through B")
+    {
+        for (const Vec2& b : {Vec2(0.3, 0.4), Vec2(-1.0, -0.2)}) {
+            Scenario s;
+            s.start = {1.0, -0.5};
+            s.target = b;
+            s.airspeed = V;
+            s.field = std::make_shared<LinearShearField>(V, 1.0);
+            const Solution sol = solveShooting(s);
+            REQUIRE(sol);
+            for (const Extremal& e : sol.candidates)
+                checkExtremalPath(*s.field, V, e, s.start, b, true);
+            // |dy/dt| ≤ V.
+            CHECK(sol.travelTime >= std::abs(b.y() - s.start.y()) / V);
+        }
+    }
+    SECTION("option checks")
+    {
+        Scenario s;
+        s.start = {1.0, 0.5};
+        s.airspeed = V;
+        s.field = std::make_shared<LinearShearField>(V, 1.0);
+        SolverOptions o;
+        o.headingSamples = 4;
+        CHECK(solveShooting(s, o).status == SolveStatus::InvalidInput);
+        o.headingSamples = 120;
+        o.pathSamples = 0;
+        const Solution bare = solveShooting(s, o);
+        REQUIRE(bare);
+        CHECK(bare.best()->path.empty());
+        // A time bound below the |y_A|/V lower bound leaves nothing to find.
+        o.maxTime = 0.5 * 0.5 / V;
+        const Solution none = solveShooting(s, o);
+        CHECK(none.status == SolveStatus::NotFound);
+        CHECK_FALSE(none.message.empty());
+        CHECK(none.candidates.empty());
+        CHECK(std::isnan(none.travelTime));
+    }
+}
