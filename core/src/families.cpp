@@ -319,12 +319,13 @@ std::vector<Wavefront> wavefronts(const Family& family, const std::vector<double
 namespace {
 
 // Min-composites the time-to-go of one triangle onto the cell centres it covers: T is interpolated
-// linearly with barycentric coordinates (the extremals carry T exactly at the vertices).
+// linearly with barycentric coordinates (the extremals carry T exactly at the vertices). Each
+// rasteriser writes only the rows [rowBegin, rowEnd) of the shared values, so two can run at once.
 class Rasteriser {
 public:
-    explicit Rasteriser(const GridSpec& grid)
-        : m_grid(grid), m_dx(grid.box.width() / grid.nx), m_dy(grid.box.height() / grid.ny),
-          m_values(static_cast<std::size_t>(grid.nx) * grid.ny, std::numeric_limits<double>::infinity())
+    Rasteriser(const GridSpec& grid, std::vector<double>& values, int rowBegin, int rowEnd)
+        : m_grid(grid), m_dx(grid.box.width() / grid.nx), m_dy(grid.box.height() / grid.ny), m_values(values),
+          m_rowBegin(rowBegin), m_rowEnd(rowEnd)
     {
     }
 
@@ -339,8 +340,8 @@ public:
         const double y0 = std::min({p0.y(), p1.y(), p2.y()}), y1 = std::max({p0.y(), p1.y(), p2.y()});
         const int iMin = std::max(0, static_cast<int>(std::ceil((x0 - m_grid.box.xMin) / m_dx - 0.5)));
         const int iMax = std::min(m_grid.nx - 1, static_cast<int>(std::floor((x1 - m_grid.box.xMin) / m_dx - 0.5)));
-        const int jMin = std::max(0, static_cast<int>(std::ceil((y0 - m_grid.box.yMin) / m_dy - 0.5)));
-        const int jMax = std::min(m_grid.ny - 1, static_cast<int>(std::floor((y1 - m_grid.box.yMin) / m_dy - 0.5)));
+        const int jMin = std::max(m_rowBegin, static_cast<int>(std::ceil((y0 - m_grid.box.yMin) / m_dy - 0.5)));
+        const int jMax = std::min(m_rowEnd - 1, static_cast<int>(std::floor((y1 - m_grid.box.yMin) / m_dy - 0.5)));
         if (iMin > iMax || jMin > jMax)
             return;
         const double inv = 1.0 / area2;
@@ -361,12 +362,11 @@ public:
         }
     }
 
-    std::vector<double>& values() { return m_values; }
-
 private:
     const GridSpec& m_grid;
     double m_dx, m_dy;
-    std::vector<double> m_values;
+    std::vector<double>& m_values;
+    int m_rowBegin, m_rowEnd;
 };
 
 } // namespace
@@ -495,14 +495,11 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     }
     const int n = static_cast<int>(headings.size());
     const int workers = workerCount(static_cast<std::size_t>(n));
-    std::vector<Rasteriser> rasters;
-    rasters.reserve(static_cast<std::size_t>(workers));
-    for (int w = 0; w < workers; ++w)
-        rasters.emplace_back(grid);
+    std::vector<double> values(out.values.size(), std::numeric_limits<double>::infinity());
     std::atomic<bool> stopped{false};
     const auto rasterise = [&](int w) {
-        Rasteriser& r = rasters[static_cast<std::size_t>(w)];
-        for (int i = w; i < n; i += workers) {
+        Rasteriser r(grid, values, grid.ny * w / workers, grid.ny * (w + 1) / workers);
+        for (int i = 0; i < n; ++i) {
             if (cancelled(options.cancel)) {
                 stopped = true;
                 return;
@@ -533,14 +530,9 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         complete = !stopped;
     }
 
-    if (complete) {
-        for (std::size_t c = 0; c < out.values.size(); ++c) {
-            double t = std::numeric_limits<double>::infinity();
-            for (auto& r : rasters)
-                t = std::min(t, r.values()[c]);
-            out.values[c] = std::isfinite(t) ? t : kNaN;
-        }
-    }
+    if (complete)
+        for (std::size_t c = 0; c < out.values.size(); ++c)
+            out.values[c] = std::isfinite(values[c]) ? values[c] : kNaN;
     out.complete = complete;
     return out;
 }

@@ -440,8 +440,9 @@ TEST_CASE("Time-to-go map: satisfies the HJB equation V|∇T| = 1 + w·∇T", "[
     std::sort(residuals.begin(), residuals.end());
     INFO(name << ": median residual " << residuals[residuals.size() / 2] << ", 95th percentile "
               << residuals[residuals.size() * 95 / 100]);
-    CHECK(residuals[residuals.size() / 2] < 0.01);
-    CHECK(residuals[residuals.size() * 95 / 100] < 0.05);
+    // (a map that ignored the wind would leave residuals of order |w|/V ≈ 0.1–0.5 here)
+    CHECK(residuals[residuals.size() / 2] < 2e-3);
+    CHECK(residuals[residuals.size() * 95 / 100] < 1e-2);
 }
 
 TEST_CASE("Time-to-go map: bad grids throw, cancellation returns promptly", "[core][families][map]")

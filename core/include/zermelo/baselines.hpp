@@ -24,11 +24,23 @@ struct BaselineResult {
 };
 
 struct BaselineOptions {
-    double maxTime = 0.0;          ///< h; 0 → automaticMaxTime(scenario)
-    int samples = 400;
+    /// h; 0 → automaticMaxTime(scenario). Bounds the pursuit flight only (a baseline may well take
+    /// longer than that bound, which is meant for optimal flights); the straight track's time is a
+    /// quadrature and is reported whatever its length.
+    double maxTime = 0.0;
+    int samples = 400;             ///< samples of the path, uniform in time, in [2, 1e6]
 };
 
+/// Pursuit: β always points at B. Integrated (Dormand–Prince, rel. tol. 1e-10) until within
+/// 1e-9·|AB| + 1e-12 km of B, the rest flown at the closing speed there. Does not arrive when it
+/// drifts more than 100·|AB| from B ("blown away"), exceeds maxTime or fails to integrate.
+/// Never throws: an invalid scenario or options gives arrived = false with the reason.
 BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& options = {});
+
+/// Straight ground track A → B: V e_β = √(V² − w⊥²) e − w⊥ n with w = w∥ e + w⊥ n along and across
+/// the track; needs |w⊥| ≤ V and ground speed w∥ + √(V² − w⊥²) > 0 all along, checked at the
+/// quadrature nodes (10-point Gauss–Legendre on max(2·samples, 512) pieces). T = ∫ dℓ / s.
+/// Never throws: an invalid scenario or options gives arrived = false with the reason.
 BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions& options = {});
 
 } // namespace zermelo

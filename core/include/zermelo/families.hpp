@@ -24,11 +24,13 @@ struct Family {
     std::vector<FamilyMember> members;
 };
 
+/// Options of backwardFamily / forwardFan. count in [1, 100000], samples in [2, 100000] and
+/// count × samples ≤ 5e7; otherwise std::invalid_argument.
 struct FamilyOptions {
     int count = 360;         ///< members, uniformly spaced headings
     int samples = 200;       ///< samples per member, uniform in time over [0, duration]
     double duration = 1.0;   ///< h, > 0
-    std::optional<Box> bounds; ///< members stop where they leave this box
+    std::optional<Box> bounds; ///< members stop where they leave this box (the first sample outside is kept)
     double relTol = 1e-8;
     double absTol = 1e-10;
     std::size_t maxSteps = 100000;
@@ -36,6 +38,9 @@ struct FamilyOptions {
 };
 
 /// The backward family of extremals into the target (the optimal synthesis), one per β_B.
+/// Calm and uniform wind use straight lines and the linear shear its closed form (MATH.md); other
+/// fields are integrated. Throws std::invalid_argument for an invalid scenario (validateScenario)
+/// or options. When cancelled, returns the members finished so far in heading order (a prefix).
 Family backwardFamily(const Scenario& scenario, const FamilyOptions& options);
 
 /// The forward fan of extremals from the start, one per β_A.
@@ -48,7 +53,11 @@ struct Wavefront {
     std::vector<std::vector<Vec2>> segments;
 };
 
-/// Wavefronts of a family at the given times (each 0 ≤ τ ≤ family.duration).
+/// Wavefronts of a family at the given times (each 0 ≤ τ ≤ family.duration), one per time, in order.
+/// Positions are interpolated linearly in time between samples. maxGap ≤ 0 (or not finite) disables
+/// the gap test. When the family goes all the way round and nothing breaks the front, it is one
+/// closed polyline (the first point repeated at the end). A segment may be a single point. A time
+/// that no member reaches gives a front with no segments.
 std::vector<Wavefront> wavefronts(const Family& family, const std::vector<double>& times, double maxGap);
 
 /// A regular grid over a box: nx × ny cell centres.
@@ -72,15 +81,26 @@ struct TimeToGoMap {
     bool complete = true; ///< false when cancelled before the end
 };
 
+/// Options of timeToGoMap. headings in [3, 100000], samples in [2, 100000], horizon ≥ 0.
 struct MapOptions {
-    double horizon = 0.0;    ///< h; 0 picks the time to cross the box at airspeed, times 3
-    int headings = 720;      ///< backward extremals used
+    /// h; 0 picks the time to cross the box at airspeed, times 3 (the box diagonal, or the distance
+    /// from B to the farthest corner when that is longer, divided by V)
+    double horizon = 0.0;
+    /// backward extremals used, uniformly spaced in β_B; more are inserted between neighbours that
+    /// separate by more than 5 % of the box diagonal inside the box (up to 64-fold in heading, at
+    /// most four times as many in all)
+    int headings = 720;
     int samples = 400;       ///< samples per extremal
     const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The time-to-go map on a grid (throws std::invalid_argument for a bad grid: non-positive or
-/// more than 4096 cells a side, or an invalid box).
+/// more than 4096 cells a side, or an invalid box; also for an invalid scenario or options).
+/// Between neighbouring extremals and samples T is interpolated linearly over triangles and the
+/// least value kept; accurate to O(spacing²) where T is smooth, e.g. to ~1e-4 relative for the
+/// linear shear on [−2, 2]² with the defaults. Extremals are followed until they leave the box
+/// grown by three times its size on every side. When cancelled, complete is false and the values
+/// are NaN.
 TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options = {});
 
 } // namespace zermelo
