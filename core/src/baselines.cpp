@@ -153,7 +153,11 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
             break;
         }
         if (t >= maxTime) {
-            out.message = "pursuit did not reach B within T_max = " + hours(maxTime) + " (closest now at " + at(p) + ")";
+            std::ostringstream d;
+            d.precision(6);
+            d << r;
+            out.message = "pursuit did not reach B within T_max = " + hours(maxTime) + " (at " + at(p) + " then, "
+                + d.str() + " km from B)";
             break;
         }
         if (++steps > kMaxPursuitSteps) {
