@@ -31,9 +31,12 @@ struct Approach {
     Vec2 point{kNaN, kNaN}; ///< the closest point
 };
 
+/// Extremals from `A` (forward in time, direction +1) or from the target backward in time
+/// (direction −1, with `A` then the target and `B` the start), and their closest approach to `B`.
 struct Shot {
     const WindField& field;
     double V;
+    double direction;
     Vec2 A, B;
     double tMax;
     double escapeRadius; ///< a path this far from B is taken as gone
@@ -45,7 +48,7 @@ struct Shot {
 
     Approach shoot(double beta0, double relTol, double absTol, double tMax) const
     {
-        const ExtremalRhs rhs{&field, V, 1.0};
+        const ExtremalRhs rhs{&field, V, direction};
         auto stepper = odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<ExtremalState>());
         ExtremalState s{A.x(), A.y(), beta0};
         const double d0 = (A - B).norm();
@@ -57,7 +60,7 @@ struct Shot {
             const double d = (x - B).norm();
             if (!(d < best.distance) && std::isfinite(best.distance))
                 return;
-            const Vec2 f = groundVelocity(field, V, x, st[2]);
+            const Vec2 f = direction * groundVelocity(field, V, x, st[2]);
             best.distance = d;
             best.signedMiss = std::copysign(d, cross(f, x - B));
             best.time = t;
@@ -66,7 +69,7 @@ struct Shot {
         };
         const auto g = [&](const ExtremalState& st) {
             const Vec2 x(st[0], st[1]);
-            return (x - B).dot(groundVelocity(field, V, x, st[2]));
+            return (x - B).dot(direction * groundVelocity(field, V, x, st[2]));
         };
 
         double gPrev = g(s);
@@ -120,67 +123,107 @@ struct Shot {
 
 } // namespace
 
+namespace {
+
+/// Time of the straight-ground-track flight A → B (an upper bound of the optimal time), or NaN
+/// where the wind does not allow it: midpoint rule for ∫ dℓ / s with s = w∥ + √(V² − w⊥²).
+double straightTrackEstimate(const Scenario& sc)
+{
+    const Vec2 D = sc.target - sc.start;
+    const double L = D.norm();
+    const Vec2 e = D / L, n(-e.y(), e.x());
+    constexpr int kPieces = 64;
+    double T = 0.0;
+    for (int k = 0; k < kPieces; ++k) {
+        const Vec2 w = sc.field->velocity(sc.start + (k + 0.5) / kPieces * D);
+        const double across = w.dot(n), along = w.dot(e);
+        if (!(std::abs(across) < sc.airspeed))
+            return kNaN;
+        const double speed = along + std::sqrt(sc.airspeed * sc.airspeed - across * across);
+        if (!(speed > 0.05 * sc.airspeed))
+            return kNaN;
+        T += L / kPieces / speed;
+    }
+    return T;
+}
+
+} // namespace
+
 double automaticMaxTime(const Scenario& scenario)
 {
     // Four times the calm-air flight time, stretched when the wind near A or B is strong, so the
-    // long detours strong winds force (e.g. the linear shear far from y = 0) stay inside.
+    // long detours strong winds force (e.g. the linear shear far from y = 0) stay inside; and at
+    // least twice the straight-track time where that strategy works, since the optimum is never
+    // slower than it (head winds close to V).
     const double d0 = (scenario.target - scenario.start).norm();
     const double V = scenario.airspeed;
-    double wind = 0.0;
-    if (scenario.field)
-        wind = std::max(scenario.field->velocity(scenario.start).norm(), scenario.field->velocity(scenario.target).norm());
+    if (!scenario.field || !(d0 > 0.0) || !(V > 0.0))
+        return 4.0 * d0 / V;
+    double wind = std::max(scenario.field->velocity(scenario.start).norm(), scenario.field->velocity(scenario.target).norm());
     if (!std::isfinite(wind))
         wind = 0.0;
-    return 4.0 * d0 / V * (1.0 + wind / V);
+    const double heuristic = 4.0 * d0 / V * (1.0 + wind / V);
+    const double track = straightTrackEstimate(scenario);
+    return std::isfinite(track) ? std::max(heuristic, 2.0 * track) : heuristic;
 }
 
-Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
-{
-    if (auto err = validateScenario(scenario))
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
-    if (options.headingSamples < 8 || options.headingSamples > 100000)
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "headingSamples must lie in [8, 100000]");
-    const double tMax = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
-    if (!std::isfinite(tMax))
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be finite");
+namespace {
 
-    const Vec2 A = scenario.start, B = scenario.target;
-    const double d0 = (B - A).norm();
+/// What one search direction found.
+struct Search {
+    std::vector<Extremal> found;
+    int scanned = 0;
+    int failed = 0;
+    int rejectedMargin = 0;
+    bool cancelled = false;
+};
+
+/// The one-dimensional search over the heading at one end: forward from A over β_A, or backward
+/// from B over β_B (which is better conditioned where the wind at A is strong and at B weak).
+Search searchFrom(const Scenario& scenario, const SolverOptions& options, double tMax, bool backward)
+{
+    Search out;
+    const Vec2 origin = backward ? scenario.target : scenario.start;
+    const Vec2 goal = backward ? scenario.start : scenario.target;
+    const double direction = backward ? -1.0 : 1.0;
+    const double d0 = (goal - origin).norm();
     // Paths are followed until they recede beyond a radius that grows with the wind at A and B
     // (strong winds force long detours, e.g. the linear shear far from y = 0).
-    const double windAB = std::max(scenario.field->velocity(A).norm(), scenario.field->velocity(B).norm());
+    const double windAB = std::max(scenario.field->velocity(origin).norm(), scenario.field->velocity(goal).norm());
     const double escape = d0 * (3.0 + 2.0 * windAB / scenario.airspeed);
-    const Shot shot{*scenario.field, scenario.airspeed, A, B, tMax, escape, options.maxSteps};
+    const Shot shot{*scenario.field, scenario.airspeed, direction, origin, goal, tMax, escape, options.maxSteps};
     // The scan and the first refinement use loose tolerances, the last refinement the fine ones.
     const double coarseRel = 1e-6, coarseAbs = 1e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
 
-    // Where the wind at A or B is much faster than V, the paths through B can start in a sliver of
-    // headings far narrower than the scan step, and between two samples whose closest approach is
-    // the same early local minimum near A the late approach through B stays hidden (the splitting
-    // below never sees it): scan more densely in proportion to |w|/V.
+    // Where the wind at the far end is much faster than V, the paths through the goal can start
+    // in a sliver of headings far narrower than the scan step, and between two samples whose
+    // closest approach is the same early local minimum the late approach stays hidden (the
+    // splitting below never sees it): scan more densely in proportion to |w|/V.
     const int density = std::clamp(static_cast<int>(std::ceil(windAB / (4.0 * scenario.airspeed))), 1, 16);
     const int n = std::min(100000, options.headingSamples * density);
+    out.scanned = n;
     const double dBeta = kTwoPi / n;
     std::vector<double> headings(n);
     std::vector<Approach> scan(n);
-    int failed = 0;
     for (int i = 0; i < n; ++i) {
-        if (cancelled(options))
-            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        if (cancelled(options)) {
+            out.cancelled = true;
+            return out;
+        }
         headings[i] = i * dBeta;
         scan[i] = coarse(headings[i]);
-        failed += scan[i].failed ? 1 : 0;
+        out.failed += scan[i].failed ? 1 : 0;
     }
-    if (failed == n)
-        return failure(SolveStatus::IntegrationFailed, SolveMethod::Shooting,
-                       "the integration failed for every initial heading (step limit or non-finite wind)");
+    if (out.failed == n)
+        return out;
 
     // Brackets of sign changes of the signed miss. The closest approach can jump between local
-    // minima, and in strong winds every path through B may start inside a sliver of headings far
-    // narrower than the scan step, so an interval is split until the fan of paths is resolved
-    // near B: its two closest points must lie within a fraction of their distance from B.
+    // minima, and in strong winds every path through the goal may start inside a sliver of
+    // headings far narrower than the scan step, so an interval is split until the fan of paths
+    // is resolved near the goal: its two closest points must lie within a fraction of their
+    // distance from it.
     struct Bracket {
         double lo, hi;
         double mLo, mHi;
@@ -193,12 +236,14 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     std::vector<Interval> stack;
     for (int i = n - 1; i >= 0; --i)
         stack.push_back({headings[i], headings[i] + dBeta, scan[i], scan[(i + 1) % n]});
-    constexpr double kMinWidth = 1e-10;  // rad
-    constexpr int kSplitBudget = 4000;   // extra shots, bounding the work in pathological fields
+    constexpr double kMinWidth = 1e-10; // rad
+    constexpr int kSplitBudget = 4000;  // extra shots, bounding the work in pathological fields
     int budget = kSplitBudget;
     while (!stack.empty()) {
-        if (cancelled(options))
-            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        if (cancelled(options)) {
+            out.cancelled = true;
+            return out;
+        }
         const Interval iv = stack.back();
         stack.pop_back();
         const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
@@ -221,22 +266,22 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
             brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
     }
 
-    Solution sol;
-    sol.method = SolveMethod::Shooting;
-    int rejectedMargin = 0;
     const auto betaTol = boost::math::tools::eps_tolerance<double>(30);
+    const auto fullTol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 4);
     const double acceptMiss = 1e-7 * d0 + 1e-12;
     for (const auto& br : brackets) {
-        if (cancelled(options))
-            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        if (cancelled(options)) {
+            out.cancelled = true;
+            return out;
+        }
         // Stage 1: loose tolerance to ~1e-9 in β.
         const auto mCoarse = [&](double b) { return coarse(b).signedMiss; };
         std::uintmax_t iters = 60;
         auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, betaTol, iters);
-        // Stage 2: fine tolerance, secant steps from the coarse root kept inside a bracket that
-        // is widened until it holds a sign change (it does not when the coarse "root" was a jump).
-        // The path through B meets it near the coarse closest-approach time, so the fine shots
-        // need not fly much longer than that.
+        // Stage 2: fine tolerance inside a bracket around the coarse root, widened until it holds
+        // a sign change (it does not when the coarse "root" was a jump). The path through the
+        // goal meets it near the coarse closest-approach time, so the fine shots need not fly
+        // much longer than that.
         const Approach coarseHit = coarse(0.5 * (lo + hi));
         const double fineHorizon = std::isfinite(coarseHit.time) ? std::min(tMax, 1.25 * coarseHit.time + 1e-3 * tMax) : tMax;
         Approach hit;
@@ -249,58 +294,31 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
             }
             return a;
         };
-        double beta0 = 0.5 * (lo + hi);
-        double bestBeta = beta0;
-        {
-            double width = std::max(1e-8, hi - lo);
-            double a = kNaN, b = kNaN, fa = kNaN, fb = kNaN;
-            for (int attempt = 0; attempt < 4 && !std::isfinite(a); ++attempt, width *= 30.0) {
-                a = std::max(br.lo, beta0 - width);
-                b = std::min(br.hi, beta0 + width);
-                fa = fineShot(a).signedMiss;
-                fb = fineShot(b).signedMiss;
-                if (!(std::isfinite(fa) && std::isfinite(fb) && (fa > 0.0) != (fb > 0.0)))
-                    a = kNaN;
-            }
-            if (!std::isfinite(a)) {
-                if (!(hit.distance <= acceptMiss))
-                    continue; // a jump of the closest approach, not a path through B
-                // A fine shot already hit B: the bracket ends on the root itself (a scan heading
-                // straight through B, whose miss has the sign of round-off), so no sign change.
-                a = b = hitBeta;
-                fa = fb = hit.signedMiss;
-            }
-            bestBeta = std::abs(fa) < std::abs(fb) ? a : b;
-            double bestMiss = std::min(std::abs(fa), std::abs(fb));
-            for (int it = 0; it < 40 && bestMiss > 1e-14 * d0 && b - a > 4e-16 * (1.0 + std::abs(a)); ++it) {
-                // Secant (regula falsi with the Illinois-free safeguard of bisection every third step).
-                double c = (it % 3 == 2) ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
-                if (!(c > a && c < b))
-                    c = 0.5 * (a + b);
-                const double fc = fineShot(c).signedMiss;
-                if (!std::isfinite(fc))
-                    break;
-                if (std::abs(fc) < bestMiss) {
-                    bestMiss = std::abs(fc);
-                    bestBeta = c;
-                }
-                if ((fc > 0.0) == (fa > 0.0)) {
-                    a = c;
-                    fa = fc;
-                } else {
-                    b = c;
-                    fb = fc;
-                }
-            }
+        const double mid = 0.5 * (lo + hi);
+        double width = std::max(1e-8, hi - lo);
+        double a = kNaN, b = kNaN, fa = kNaN, fb = kNaN;
+        for (int attempt = 0; attempt < 4 && !std::isfinite(a); ++attempt, width *= 30.0) {
+            a = std::max(br.lo, mid - width);
+            b = std::min(br.hi, mid + width);
+            fa = fineShot(a).signedMiss;
+            fb = fineShot(b).signedMiss;
+            if (!(std::isfinite(fa) && std::isfinite(fb) && (fa > 0.0) != (fb > 0.0)))
+                a = kNaN;
         }
-        beta0 = bestBeta;
+        // When no sign change turns up but a fine shot already hit the goal, the bracket ends on
+        // the root itself (a scan heading straight through it, whose miss has the sign of
+        // round-off); otherwise the coarse "root" was a jump of the closest approach.
+        if (std::isfinite(a)) {
+            iters = 40;
+            boost::math::tools::toms748_solve([&](double x) { return fineShot(x).signedMiss; }, a, b, fa, fb, fullTol, iters);
+        }
         if (hit.failed || !(hit.distance <= acceptMiss) || !(hit.time > 0.0))
             continue;
 
         Extremal e;
         e.time = hit.time;
-        e.headingStart = wrapAngle(beta0);
-        e.headingEnd = wrapAngle(hit.betaEnd);
+        e.headingStart = wrapAngle(backward ? hit.betaEnd : hitBeta);
+        e.headingEnd = wrapAngle(backward ? hitBeta : hit.betaEnd);
         e.miss = hit.distance;
         if (options.pathSamples >= 2) {
             IntegrationOptions io;
@@ -309,9 +327,18 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
             io.absTol = fineAbs;
             io.maxSteps = options.maxSteps;
             io.samples = options.pathSamples;
-            IntegratedPath ip = integrateExtremal(*scenario.field, scenario.airspeed, A, beta0, 1.0, io);
+            IntegratedPath ip = integrateExtremal(*scenario.field, scenario.airspeed, origin, hitBeta, direction, io);
             if (!ip.completed)
                 continue;
+            if (backward) {
+                // Flown from B back to A: reverse it into a flight from A, with t from A.
+                std::reverse(ip.path.begin(), ip.path.end());
+                for (auto& p : ip.path)
+                    p.t = hit.time - p.t;
+                // The residual of a backward shot lies at A; pin the start onto A (it is within
+                // `miss` of it) so the invariant path.front() = A holds for every extremal.
+                ip.path.front() = {0.0, scenario.start.x(), scenario.start.y(), ip.path.front().beta};
+            }
             for (auto& p : ip.path)
                 p.beta = wrapAngle(p.beta);
             e.path = std::move(ip.path);
@@ -321,19 +348,58 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
                 return headingSpeedMargin(*scenario.field, scenario.airspeed, p.position(), p.beta) > 0.0;
             });
             if (!margin) {
-                ++rejectedMargin;
+                ++out.rejectedMargin;
                 continue;
             }
         }
-        sol.candidates.push_back(std::move(e));
+        out.found.push_back(std::move(e));
     }
+    return out;
+}
+
+} // namespace
+
+Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
+{
+    if (auto err = validateScenario(scenario))
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
+    if (options.headingSamples < 8 || options.headingSamples > 100000)
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "headingSamples must lie in [8, 100000]");
+    const double tMax = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
+    if (!std::isfinite(tMax) || !(tMax > 0.0))
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be positive and finite");
+
+    // Forward from A always; backward from B too where the wind at A is at least V (there the
+    // paths through B leave A within a sliver of headings) or when the forward search found none.
+    Search forward = searchFrom(scenario, options, tMax, false);
+    if (forward.cancelled)
+        return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+    const double windA = scenario.field->velocity(scenario.start).norm();
+    Search backward;
+    const bool tryBackward = forward.found.empty() || windA >= scenario.airspeed;
+    if (tryBackward) {
+        backward = searchFrom(scenario, options, tMax, true);
+        if (backward.cancelled)
+            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+    }
+    if (forward.failed == forward.scanned && (!tryBackward || backward.failed == backward.scanned))
+        return failure(SolveStatus::IntegrationFailed, SolveMethod::Shooting,
+                       "the integration failed for every heading (step limit or non-finite wind)");
+
+    Solution sol;
+    sol.method = SolveMethod::Shooting;
+    sol.candidates = std::move(forward.found);
+    for (auto& e : backward.found)
+        sol.candidates.push_back(std::move(e));
     detail::finishSolution(sol);
     if (!sol) {
         std::ostringstream os;
-        os << "no extremal from A reaches B within T_max = " << tMax << " h (" << n
-           << " initial headings scanned); B may be unreachable from A";
-        if (rejectedMargin > 0)
-            os << " (" << rejectedMargin << " path(s) through B violate the minimum principle)";
+        os << "no extremal from A reaches B within T_max = " << tMax << " h (" << forward.scanned
+           << " headings scanned from A" << (tryBackward ? " and as many from B" : "") << "); B may be unreachable from A";
+        const int rejected = forward.rejectedMargin + backward.rejectedMargin;
+        if (rejected > 0)
+            os << " (" << rejected << " path(s) through B violate the minimum principle)";
+        const int failed = forward.failed + backward.failed;
         if (failed > 0)
             os << "; the integration failed for " << failed << " headings";
         sol.status = SolveStatus::NotFound;

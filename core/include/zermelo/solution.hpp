@@ -20,7 +20,8 @@ struct Extremal {
     double time = kNaN;           ///< flight time A → B (h)
     double headingStart = kNaN;   ///< β_A in [0, 2π)
     double headingEnd = kNaN;     ///< β_B in [0, 2π)
-    double miss = 0.0;            ///< distance of the computed arrival point from B (km), a residual
+    double miss = 0.0;            ///< residual (km): how far the computed path's far end lies from the
+                                  ///< point it must reach (B when shot from A, A when shot back from B)
     std::vector<PathSample> path; ///< densely sampled, increasing t
 };
 
