@@ -408,12 +408,16 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
 
     // The backward extremals from B, one per arrival heading, each stopped where it leaves the box
     // grown by three times its size on every side (optimal paths in strong winds make wide detours:
-    // in the linear shear over [−5, 5]² some reach x = −15.4; farther out they are not followed).
+    // in the linear shear over [−5, 5]² some reach x = −15.4; farther out they are not followed),
+    // and stretched to take in B, with a margin, when B lies outside.
     MemberRequest req;
     req.samples = options.samples;
     req.duration = horizon;
-    req.bounds = Box{box.xMin - 3.0 * box.width(), box.xMax + 3.0 * box.width(), box.yMin - 3.0 * box.height(),
-                     box.yMax + 3.0 * box.height()};
+    const Vec2& b = scenario.target;
+    req.bounds = Box{std::min(box.xMin - 3.0 * box.width(), b.x() - box.width()),
+                     std::max(box.xMax + 3.0 * box.width(), b.x() + box.width()),
+                     std::min(box.yMin - 3.0 * box.height(), b.y() - box.height()),
+                     std::max(box.yMax + 3.0 * box.height(), b.y() + box.height())};
     const auto ray = [&](double heading, std::vector<PathSample>& path) {
         member(scenario, scenario.target, heading, -1.0, req, path);
     };

@@ -392,6 +392,17 @@ TEST_CASE("Time-to-go map: analytic fields", "[core][families][map]")
         CHECK(inside > 50);
         CHECK(outside > 1000);
     }
+    SECTION("B far outside the box")
+    {
+        const Vec2 far(40.0, -25.0);
+        const auto map = timeToGoMap(scenarioWith(std::make_shared<CalmField>(), far, v), grid);
+        CHECK(map.horizon >= (Vec2(grid.box.xMin, grid.box.yMax) - far).norm() / v);
+        for (int j = 0; j < grid.ny; j += 5)
+            for (int i = 0; i < grid.nx; i += 5) {
+                REQUIRE(std::isfinite(map.at(i, j)));
+                CHECK_THAT(map.at(i, j), WithinRel((grid.cellCentre(i, j) - far).norm() / v, 1e-4));
+            }
+    }
     SECTION("beyond the horizon: NaN")
     {
         MapOptions mo;
