@@ -152,6 +152,11 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
             out.message = "blown away: pursuit drifted more than 100·|AB| from B by t = " + hours(t) + ", at " + at(p);
             break;
         }
+        if (t >= maxTime && velocity(p).norm() <= 1e-6 * v) {
+            // an equilibrium of the pursuit: the wind there is exactly opposite to the heading at B
+            out.message = "pursuit stalls at " + at(p) + ", where the wind cancels the airspeed, and never reaches B";
+            break;
+        }
         if (t >= maxTime) {
             std::ostringstream d;
             d.precision(6);

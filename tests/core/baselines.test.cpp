@@ -191,6 +191,21 @@ TEST_CASE("Baselines: bounds and bad input", "[core][baselines]")
         REQUIRE_FALSE(r.path.empty());
         CHECK_THAT(r.path.back().t, WithinAbs(0.05, 1e-12));
     }
+    SECTION("a pursuit that stalls where the wind cancels the airspeed")
+    {
+        // w = ω·(−y, x − cx) with ω = 30 is 15 km/h > V at B, and the pursuit from (1, 1) settles at
+        // an equilibrium where V·e + w = 0, e the unit vector towards B: the result must say so and
+        // end at such a point (checked here from the field directly).
+        const auto rot = makeField("rotation", {{"omega", 30.0}, {"cx", 0.5}, {"cy", 0.0}}, 10.0);
+        const auto s = scenarioWith(rot, {1.0, 1.0}, {0.0, 0.0});
+        const auto r = flyPursuit(s);
+        CHECK_FALSE(r.arrived);
+        CHECK_THAT(r.message, Contains("stalls"));
+        REQUIRE_FALSE(r.path.empty());
+        const Vec2 end = r.path.back().position();
+        const Vec2 ground = 10.0 * (s.target - end).normalized() + rot->velocity(end);
+        CHECK(ground.norm() < 1e-4);
+    }
     SECTION("invalid scenarios are reported, not thrown")
     {
         auto s = scenarioWith(calm, {1.0, 0.0}, {0.0, 0.0});
