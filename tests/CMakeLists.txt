@@ -17,6 +17,10 @@ if(ZERMELO_BUILD_UI)
   target_compile_definitions(ui_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(ui_tests TEST_PREFIX "ui: " PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+  # Responsiveness of dragging A (prints median and p95 per mouse move); not a ctest test.
+  add_executable(ui_drag_bench ui/drag_benchmark.cpp)
+  target_link_libraries(ui_drag_bench PRIVATE zermelo::ui Qt6::Test zermelo_warnings)
+
   # The command line, run as a process.
   file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)
   add_executable(app_tests core_main.cpp ${ZERMELO_APP_TESTS})

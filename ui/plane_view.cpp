@@ -121,7 +121,17 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_airship->setName(tr("Airship"));
     m_airship->setVisible(false);
 
+    // Everything that moves while A is dragged lives on its own buffered layer, so a drag redraws
+    // only that layer; the wind, the region, the maps and the backward family stay cached below.
+    addLayer(QStringLiteral("dynamic"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
+    m_dynamicLayer = layer(QStringLiteral("dynamic"));
+    m_dynamicLayer->setMode(QCPLayer::lmBuffered);
+    for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras,
+                                                               m_ghost, m_optimal, m_markers, m_airship})
+        l->setLayer(m_dynamicLayer);
+
     m_message = new QCPItemText(this);
+    m_message->setLayer(m_dynamicLayer);
     m_message->setClipToAxisRect(true);
     m_message->position->setType(QCPItemPosition::ptAxisRectRatio);
     m_message->position->setCoords(0.5, 0.03);
@@ -133,6 +143,7 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_message->setVisible(false);
 
     m_busy = new QCPItemText(this);
+    m_busy->setLayer(m_dynamicLayer);
     m_busy->setClipToAxisRect(true);
     m_busy->position->setType(QCPItemPosition::ptAxisRectRatio);
     m_busy->position->setCoords(0.99, 0.01);
@@ -147,6 +158,9 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     legend->setBrush(QColor(255, 255, 255, 215));
     legend->setBorderPen(QPen(QColor(170, 170, 170)));
 
+    m_refreshTimer.setSingleShot(true);
+    m_refreshTimer.setInterval(0);
+    connect(&m_refreshTimer, &QTimer::timeout, this, &PlaneView::doRefresh);
     m_viewTimer.setSingleShot(true);
     m_viewTimer.setInterval(250);
     connect(&m_viewTimer, &QTimer::timeout, this, [this] { m_doc->setView(visibleBox()); });
@@ -160,7 +174,7 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     connect(m_doc, &ScenarioDocument::viewChanged, this, &PlaneView::onDocumentViewChanged);
     connect(m_doc, &ScenarioDocument::busyChanged, this, [this](bool busy) {
         m_busy->setVisible(busy);
-        refresh();
+        refresh(false);
     });
 
     applyStyle();
@@ -171,7 +185,28 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     onOverlaysChanged();
 }
 
-void PlaneView::refresh() { replot(QCustomPlot::rpQueuedReplot); }
+void PlaneView::refresh(bool full)
+{
+    m_fullRefresh = m_fullRefresh || full;
+    m_refreshTimer.start();
+}
+
+void PlaneView::doRefresh()
+{
+    if (m_fullRefresh) {
+        m_fullRefresh = false;
+        ++m_fullCount;
+        replot(QCustomPlot::rpRefreshHint);
+    } else {
+        ++m_layerCount;
+        // While A or B is dragged the faint families are drawn without antialiasing (the costliest
+        // part of a frame); the frame after the release is drawn in full quality again.
+        const bool smooth = !m_doc->interacting();
+        for (PolylineSet* p : {m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras})
+            p->setAntialiased(smooth);
+        m_dynamicLayer->replot();
+    }
+}
 
 void PlaneView::applyStyle()
 {
@@ -288,7 +323,11 @@ void PlaneView::onScenarioChanged()
     updateMarkers();
     updateMessage();
     updateLegend();
-    refresh();
+    const bool staticChanged = m_doc->field().get() != m_drawnField || st.airspeed != m_drawnAirspeed || !(ov == m_drawnOverlays);
+    m_drawnField = m_doc->field().get();
+    m_drawnAirspeed = st.airspeed;
+    m_drawnOverlays = ov;
+    refresh(staticChanged);
 }
 
 void PlaneView::updateMarkers()
@@ -330,7 +369,7 @@ void PlaneView::onSolutionChanged()
     updateMarkers();
     updateMessage();
     updateLegend();
-    refresh();
+    refresh(false);
 }
 
 void PlaneView::onOverlaysChanged()
@@ -423,7 +462,12 @@ void PlaneView::onOverlaysChanged()
     }
     m_isochrones->setLines(iso);
     updateLegend();
-    refresh();
+    const void* backwardData = bm.empty() ? nullptr : bm.data();
+    const bool staticChanged = backwardData != m_drawnBackward || bm.size() != m_drawnBackwardSize || mr.map.has_value() || m_drawnMap;
+    m_drawnBackward = backwardData;
+    m_drawnBackwardSize = bm.size();
+    m_drawnMap = mr.map.has_value();
+    refresh(staticChanged);
 }
 
 void PlaneView::updateMessage()
@@ -459,28 +503,29 @@ void PlaneView::updateMessage()
 
 void PlaneView::updateLegend()
 {
-    const auto entry = [this](QCPAbstractPlottable* p, bool wanted) {
-        if (wanted && m_legendShown)
-            p->addToLegend();
-        else
-            p->removeFromLegend();
-    };
     const auto hasLines = [](const PolylineSet* s) { return s->visible() && !s->lines().isEmpty(); };
-    // Rebuild in a fixed order.
+    const std::pair<QCPAbstractPlottable*, bool> entries[] = {
+        {m_optimal, hasLines(m_optimal)},   {m_extras, hasLines(m_extras)},       {m_others, hasLines(m_others)},
+        {m_ghost, hasLines(m_ghost)},       {m_pursuit, hasLines(m_pursuit)},     {m_straight, hasLines(m_straight)},
+        {m_fan, hasLines(m_fan)},           {m_fronts, hasLines(m_fronts)},       {m_backward, hasLines(m_backward)},
+        {m_isochrones, hasLines(m_isochrones)}, {m_quiver, m_quiver->visible()}, {m_region, m_region->visible()},
+        {m_airship, m_airship->visible()}};
+    QStringList names;
+    if (m_legendShown)
+        for (const auto& [p, wanted] : entries)
+            if (wanted)
+                names << p->name();
+    // Legend items are layerables: recreating them invalidates the cached layers, so the legend
+    // is rebuilt only when its entries change.
+    if (names == m_drawnLegend && legend->itemCount() == names.size())
+        return;
+    m_drawnLegend = names;
+    m_fullRefresh = true;
     legend->clearItems();
-    entry(m_optimal, hasLines(m_optimal));
-    entry(m_extras, hasLines(m_extras));
-    entry(m_others, hasLines(m_others));
-    entry(m_ghost, hasLines(m_ghost));
-    entry(m_pursuit, hasLines(m_pursuit));
-    entry(m_straight, hasLines(m_straight));
-    entry(m_fan, hasLines(m_fan));
-    entry(m_fronts, hasLines(m_fronts));
-    entry(m_backward, hasLines(m_backward));
-    entry(m_isochrones, hasLines(m_isochrones));
-    entry(m_quiver, m_quiver->visible());
-    entry(m_region, m_region->visible());
-    entry(m_airship, m_airship->visible());
+    if (m_legendShown)
+        for (const auto& [p, wanted] : entries)
+            if (wanted)
+                p->addToLegend();
     legend->setVisible(m_legendShown && legend->itemCount() > 0);
 }
 
@@ -530,7 +575,7 @@ void PlaneView::setAnimationTime(std::optional<double> t)
         m_airship->setVisible(show);
         updateLegend();
     }
-    refresh();
+    refresh(false);
 }
 
 // --- view box -------------------------------------------------------------------------------
@@ -573,6 +618,7 @@ void PlaneView::updateLayout()
 void PlaneView::onRangeChanged()
 {
     m_speedDirty = true;
+    m_fullRefresh = true;
     if (!m_fitting)
         m_box = visibleBox();
     m_viewTimer.start();
@@ -686,6 +732,7 @@ void PlaneView::mouseReleaseEvent(QMouseEvent* event)
             m_doc->setTarget(p);
         m_doc->endInteraction();
         m_drag = Drag::None;
+        refresh(false); // once more with antialiasing
         setCursor(Qt::OpenHandCursor);
         event->accept();
         return;

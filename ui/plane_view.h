@@ -44,6 +44,9 @@ public:
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;
     Box visibleBox() const;
+    /// Redraws so far: of everything, and of the dynamic layer alone.
+    int fullRedraws() const { return m_fullCount; }
+    int layerRedraws() const { return m_layerCount; }
 
 signals:
     void cursorMoved(const QPointF& km);
@@ -72,7 +75,10 @@ private:
     void fitBox(const Box& box);
     void enforceAspect();
     Drag hit(const QPointF& pixel) const;
-    void refresh();
+    /// Schedules a redraw: of the dynamic layer only (paths, markers: what moves during a drag of
+    /// A) unless something static (wind, region, maps, backward family, axes) changed too.
+    void refresh(bool full = true);
+    void doRefresh();
 
     ScenarioDocument* m_doc;
     bool m_presentation = false;
@@ -105,6 +111,18 @@ private:
     Drag m_drag = Drag::None;
     std::optional<double> m_animationTime;
     QTimer m_viewTimer;
+    QTimer m_refreshTimer;
+    bool m_fullRefresh = true;
+    int m_fullCount = 0, m_layerCount = 0;
+    QCPLayer* m_dynamicLayer = nullptr;
+    // What the static layer was drawn from.
+    const WindField* m_drawnField = nullptr;
+    double m_drawnAirspeed = 0.0;
+    Overlays m_drawnOverlays;
+    QStringList m_drawnLegend;
+    const void* m_drawnBackward = nullptr;
+    std::size_t m_drawnBackwardSize = 0;
+    bool m_drawnMap = false;
 };
 
 } // namespace zermelo::ui

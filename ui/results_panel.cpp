@@ -115,9 +115,14 @@ ResultsPanel::ResultsPanel(ScenarioDocument* document, QWidget* parent)
     m_label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     layout->addWidget(m_label);
     layout->addStretch(1);
-    connect(m_doc, &ScenarioDocument::solutionChanged, this, &ResultsPanel::rebuild);
-    connect(m_doc, &ScenarioDocument::overlaysChanged, this, &ResultsPanel::rebuild);
-    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &ResultsPanel::rebuild);
+    // Several document signals per edit collapse into one rebuild per pass of the event loop.
+    m_pending.setSingleShot(true);
+    m_pending.setInterval(0);
+    connect(&m_pending, &QTimer::timeout, this, &ResultsPanel::rebuild);
+    const auto schedule = [this] { m_pending.start(); };
+    connect(m_doc, &ScenarioDocument::solutionChanged, this, schedule);
+    connect(m_doc, &ScenarioDocument::overlaysChanged, this, schedule);
+    connect(m_doc, &ScenarioDocument::scenarioChanged, this, schedule);
     rebuild();
 }
 
@@ -139,7 +144,8 @@ void ResultsPanel::rebuild()
                          key ? QStringLiteral("</b>") : QString());
     }
     html += QStringLiteral("</table>");
-    m_label->setText(html);
+    if (html != m_label->text())
+        m_label->setText(html);
 }
 
 } // namespace zermelo::ui

@@ -4,6 +4,7 @@
 #include "scenario_document.h"
 
 #include <QString>
+#include <QTimer>
 #include <QWidget>
 
 #include <utility>
@@ -26,12 +27,15 @@ public:
     explicit ResultsPanel(ScenarioDocument* document, QWidget* parent = nullptr);
     void setPresentationMode(bool on);
     QString text() const;
+    /// Applies pending updates now (tests).
+    void flush() { rebuild(); }
 
 private:
     void rebuild();
 
     ScenarioDocument* m_doc;
     QLabel* m_label;
+    QTimer m_pending;
     bool m_presentation = false;
 };
 

@@ -151,7 +151,12 @@ void ScenarioDocument::updateBusy()
 }
 
 void ScenarioDocument::beginInteraction() { m_token = ++m_tokenCounter; }
-void ScenarioDocument::endInteraction() { m_token = 0; }
+void ScenarioDocument::endInteraction()
+{
+    m_token = 0;
+    if (m_flightsCoarse && !m_solving)
+        startFlights(); // refine what was computed coarsely during the drag
+}
 
 void ScenarioDocument::push(ScenarioState next, const QString& text, EditKind kind, bool affectsView)
 {
@@ -363,8 +368,11 @@ void ScenarioDocument::startFlights()
         duration = std::max(duration, *std::max_element(times.begin(), times.end()) * 1.001);
     duration = std::clamp(duration, 1e-6, 50.0 * crossing);
     const double maxGap = 0.12 * diagonal(m_state.view);
+    // During a drag the fronts use fewer extremals, so the pool keeps up; refined on release.
+    m_flightsCoarse = interacting() && fronts;
+    const int count = fronts ? (m_flightsCoarse ? 120 : 360) : 72;
 
-    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap](const std::atomic<bool>& cancel) {
+    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap, count](const std::atomic<bool>& cancel) {
         FlightResults r;
         if (validateScenario(scenario))
             return r;
@@ -375,7 +383,7 @@ void ScenarioDocument::startFlights()
             r.straightTrack = flyStraightTrack(scenario);
             if ((fan || fronts) && !cancel.load()) {
                 FamilyOptions o;
-                o.count = fronts ? 360 : 72;
+                o.count = count;
                 o.samples = 160;
                 o.duration = duration;
                 o.bounds = bounds;

@@ -133,6 +133,7 @@ private:
 
     FlightResults m_flights;
     bool m_flightsCurrent = false;
+    bool m_flightsCoarse = false;
     Family m_backward;
     MapResults m_map;
     bool m_lastBusy = false;

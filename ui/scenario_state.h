@@ -37,7 +37,7 @@ public:
     std::string fieldName = "linear-shear";
     ParameterMap parameters{{"h", 1.0}};
     double airspeed = 10.0;              ///< km/h
-    Vec2 start{1.5, 1.0};                ///< km
+    Vec2 start{-2.0, 0.8};               ///< km; against the wind, so the optimum dips into the favourable shear
     Vec2 target{0.0, 0.0};               ///< km
     std::vector<Vec2> extraStarts;       ///< further start points drawn with their optimal paths (experiments)
     Overlays overlays;

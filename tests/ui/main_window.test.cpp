@@ -70,7 +70,7 @@ TEST_CASE("MainWindow: dragging A with the mouse moves A, re-solves, and is one 
     const QPoint from = w.view().pixelOf(a0);
     REQUIRE(w.view().rect().contains(from));
 
-    const QPoint to = from + QPoint(-120, 60);
+    const QPoint to = from + QPoint(150, 90);
     QTest::mousePress(&w.view(), Qt::LeftButton, Qt::NoModifier, from);
     double lastT = t0;
     int changes = 0;
@@ -89,7 +89,7 @@ TEST_CASE("MainWindow: dragging A with the mouse moves A, re-solves, and is one 
     const Vec2 expected = w.view().coordOf(QPointF(to));
     CHECK(w.doc().state().start.x() == Approx(expected.x()).margin(1e-9));
     CHECK(w.doc().state().start.y() == Approx(expected.y()).margin(1e-9));
-    CHECK(w.doc().state().start.x() < a0.x() - 0.3);
+    CHECK(w.doc().state().start.x() > a0.x() + 0.3);
     REQUIRE(w.doc().solution());
     CHECK(std::abs(w.doc().solution().travelTime - t0) > 1e-3);
     // The view's path is the new one.

@@ -1,0 +1,114 @@
+// ui_drag_bench: replays 200 mouse moves dragging A across a 1280 × 800 window on the offscreen
+// platform with every overlay but the time-to-go map on, and prints the per-event time (the
+// synchronous solve, the widget updates and the redraw). Background jobs (fan, wavefronts,
+// baselines) keep running meanwhile, as they would for a user.
+#include "main_window.h"
+#include "plane_view.h"
+#include "settings.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+
+struct Stats {
+    double median = 0, p95 = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const auto at = [&v](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
+    return {at(0.5), at(0.95), v.back()};
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    if (!std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("ZermeloNavigatorBench"));
+    QTemporaryDir dir;
+    zermelo::ui::Settings::useStorageFile(dir.filePath(QStringLiteral("settings.ini")));
+
+    using namespace zermelo;
+    using namespace zermelo::ui;
+    MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    w.resetToDefaultScenario();
+    ScenarioDocument& doc = *w.document();
+    Overlays o;
+    o.quiver = o.windSpeed = o.fastRegion = o.otherExtremals = true;
+    o.backwardFamily = o.forwardFan = o.wavefronts = o.baselines = true;
+    o.timeToGo = false;
+    // --light: only the optimal path, to tell the overlays' share.
+    if (QCoreApplication::arguments().contains(QStringLiteral("--light")))
+        o = Overlays{};
+    doc.setOverlays(o);
+    doc.waitForIdle(120000);
+    PlaneView& view = *w.planeView();
+    // --plane-only hides the docks, to tell the plane view's share from the panels'.
+    if (QCoreApplication::arguments().contains(QStringLiteral("--plane-only")))
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+            dock->hide();
+    view.setPlottingHint(QCP::phImmediateRefresh, true);
+    view.replot();
+    QApplication::processEvents();
+
+    int events = 200;
+    if (const int at = static_cast<int>(QCoreApplication::arguments().indexOf(QStringLiteral("--events"))); at > 0)
+        events = std::max(10, QCoreApplication::arguments().value(at + 1).toInt());
+    const QPoint a = view.pixelOf(doc.state().start);
+    std::vector<double> total, solveOnly, redrawOnly;
+    QElapsedTimer clock;
+    const int undoBefore = doc.undoStack()->count();
+    const int full0 = view.fullRedraws(), layer0 = view.layerRedraws();
+    int replots = 0;
+    QObject::connect(&view, &QCustomPlot::afterReplot, &view, [&replots] { ++replots; });
+    QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, a);
+    for (int k = 1; k <= events; ++k) {
+        // A loop of radius 150 px through A and back, 200 events.
+        const double phi = 2.0 * kPi * k / events;
+        const QPoint p = a + QPoint(static_cast<int>(std::lround(150.0 * std::sin(phi))),
+                                    static_cast<int>(std::lround(-150.0 * (1.0 - std::cos(phi)) * 0.5)));
+        clock.start();
+        QTest::mouseMove(&view, p);
+        const double afterMove = clock.nsecsElapsed() * 1e-6;
+        QApplication::processEvents();
+        total.push_back(clock.nsecsElapsed() * 1e-6);
+        solveOnly.push_back(afterMove);
+    }
+    QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, a);
+    const int undoSteps = doc.undoStack()->count() - undoBefore;
+    const int fullDuring = view.fullRedraws() - full0, layerDuring = view.layerRedraws() - layer0;
+    const int replotsDuring = replots;
+    for (int k = 0; k < 50; ++k) {
+        clock.start();
+        view.replot(QCustomPlot::rpImmediateRefresh);
+        redrawOnly.push_back(clock.nsecsElapsed() * 1e-6);
+    }
+    doc.waitForIdle(120000);
+
+    const Stats t = stats(total), s = stats(solveOnly), r = stats(redrawOnly);
+    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: all but the map\n", events);
+    std::printf("  per event (solve + widgets + redraw): median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.median, t.p95, t.max);
+    std::printf("  of which the move handler (closed-form solve, signals): median %.3f ms, p95 %.3f ms\n", s.median, s.p95);
+    std::printf("  a full redraw alone: median %.2f ms, p95 %.2f ms\n", r.median, r.p95);
+    std::printf("  redraws during the drag: %d of the moving layer only, %d full (%d whole-plot replots ran)\n",
+                layerDuring, fullDuring, replotsDuring);
+    std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
+    std::printf("  goal: median <= 16 ms: %s\n", t.median <= 16.0 ? "met" : "NOT met");
+    return t.median <= 16.0 && undoSteps == 1 ? 0 : 1;
+}
