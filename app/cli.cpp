@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include "zermelo/expression_field.hpp"
 #include "zermelo/solver.hpp"
 
 #include <QCommandLineParser>
@@ -10,6 +11,7 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -21,6 +23,10 @@ namespace zermelo::cli {
 namespace {
 
 constexpr const char* kDefaultField = "linear-shear";
+constexpr const char* kExpressionField = "expr";
+// The names the parser knows --u and --v by: "v" is taken by -v, --version.
+constexpr const char* kUOption = "u-expression";
+constexpr const char* kVOption = "v-expression";
 constexpr double kDefaultSpeed = 10.0;
 
 bool isOneOf(const char* arg, std::initializer_list<const char*> names)
@@ -64,10 +70,48 @@ struct Problem {
     SolverOptions options;
 };
 
+/// The index of the code point `position` in UTF-8 text, as a byte offset (clamped to the end).
+std::size_t byteOffset(const std::string& text, int position)
+{
+    std::size_t i = 0;
+    for (int cp = 0; cp < position && i < text.size(); ++cp) {
+        ++i;
+        while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80)
+            ++i;
+    }
+    return i;
+}
+
+/// "--u "1+foo": unknown name 'foo' (…) at position 2", then the text (a window of it when long)
+/// with a caret under the offending character.
+std::string expressionMessage(const ExpressionError& e, const std::string& u, const std::string& v)
+{
+    if (e.which != "u" && e.which != "v")
+        return "--param: " + e.message;
+    const std::string& text = e.which == "u" ? u : v;
+    std::string out = "--" + e.which + " \"" + (text.size() > 60 ? text.substr(0, byteOffset(text, 57)) + "..." : text)
+                    + "\": " + e.message;
+    if (e.position < 0)
+        return out;
+    out += " at position " + std::to_string(e.position);
+    // The window of at most 70 code points around the position, on one line (tabs and newlines
+    // become spaces so that the caret lines up).
+    const int from = std::max(0, e.position - 35);
+    const std::size_t b0 = byteOffset(text, from), b1 = byteOffset(text, from + 70);
+    std::string window = text.substr(b0, b1 - b0);
+    std::replace_if(window.begin(), window.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
+    out += "\n    " + std::string(from > 0 ? "..." : "") + window + (b1 < text.size() ? "..." : "");
+    out += "\n    " + std::string(static_cast<std::size_t>(e.position - from + (from > 0 ? 3 : 0)), ' ') + "^";
+    return out;
+}
+
 Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
 {
     Problem pr;
-    const std::string field = p.isSet("field") ? p.value("field").toStdString() : kDefaultField;
+    const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
+    const std::string field = p.isSet("field") ? p.value("field").toStdString()
+                                               : (hasExpressions ? kExpressionField : kDefaultField);
+    const bool isExpression = field == kExpressionField;
     double speed = kDefaultSpeed;
     if (p.isSet("speed")) {
         const auto v = parseNumber(p.value("speed"));
@@ -89,10 +133,17 @@ Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
                            + "' is not a finite number");
         params[key.toStdString()] = *value;
     }
-    try {
-        pr.scenario.field = makeField(field, params, speed);
-    } catch (const std::invalid_argument& e) {
-        throw BadInput(e.what());
+    if (isExpression) {
+        if (!p.isSet(kUOption) || !p.isSet(kVOption))
+            throw BadInput("--field expr needs both --u EXPR and --v EXPR (the wind in km/h as functions of x, y in km)");
+    } else if (hasExpressions) {
+        throw BadInput("--u and --v give the wind of --field expr, not of --field " + field);
+    } else {
+        try {
+            pr.scenario.field = makeField(field, params, speed);
+        } catch (const std::invalid_argument& e) {
+            throw BadInput(e.what());
+        }
     }
     pr.scenario.airspeed = speed;
     pr.scenario.target = Vec2::Zero();
@@ -109,6 +160,15 @@ Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
         if (!from)
             throw BadInput("--from: expected X,Y with finite numbers, got '" + p.value("from").toStdString() + "'");
         pr.scenario.start = *from;
+    }
+    if (isExpression) {
+        // The Jacobian's finite-difference step follows the size of the problem.
+        const double size = pr.scenario.target.norm() + (needStart ? (pr.scenario.start - pr.scenario.target).norm() : 0.0);
+        const std::string u = p.value(kUOption).toStdString(), v = p.value(kVOption).toStdString();
+        const ExpressionFieldResult r = ExpressionField::create(u, v, params, defaultJacobianStep(size));
+        if (!r)
+            throw BadInput(expressionMessage(*r.error, u, v));
+        pr.scenario.field = r.field;
     }
     return pr;
 }
@@ -143,6 +203,14 @@ std::string solutionText(const Scenario& sc, const Solution& s)
                   sc.field ? sc.field->name().c_str() : "?", sc.airspeed, sc.start.x(), sc.start.y(),
                   sc.target.x(), sc.target.y());
     out += buf;
+    if (const auto* expr = dynamic_cast<const ExpressionField*>(sc.field.get())) {
+        out += "Wind: u = " + expr->uExpression() + ", v = " + expr->vExpression();
+        for (const auto& [key, value] : expr->parameters()) {
+            std::snprintf(buf, sizeof buf, ", %s = %.15g", key.c_str(), value);
+            out += buf;
+        }
+        out += '\n';
+    }
     if (!s) {
         std::snprintf(buf, sizeof buf, "No path (%s, %s): %s\n", statusName(s.status), methodName(s.method),
                       s.message.c_str());
@@ -221,7 +289,9 @@ int runBatch(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
             // Keep the row, quoted, so the output still lines up with the input.
             QString cell = raw;
             cell.replace(QLatin1Char('"'), QStringLiteral("\"\""));
-            line = "\"" + cell.toStdString() + "\",,invalid-input,,,,0\n";
+            line = '"';
+            line += cell.toStdString();
+            line += "\",,invalid-input,,,,0\n";
             std::fprintf(err, "zermelo-navigator: %s line %d: expected x,y with finite numbers\n",
                          qPrintable(file.fileName()), lineNo);
             buffer += line;
@@ -264,7 +334,45 @@ QString fieldHelp()
                         .arg(ps.defaultValue)
                         .arg(QString::fromStdString(ps.description));
     }
+    text += QStringLiteral(
+        "  expr: your own wind, u = --u EXPR, v = --v EXPR (km/h), in x and y (km), the constants pi and e\n"
+        "      and the --param KEY=VALUE names, e.g. --field expr --u \"-k*y\" --v \"0\" --param k=10;\n"
+        "      + - * / ^, comparisons, && ||, c ? a : b and the functions sin cos tan asin acos atan atan2\n"
+        "      sinh cosh tanh asinh acosh atanh exp log (= ln) log10 log2 sqrt abs sign rint floor ceil\n"
+        "      hypot pow min max sum avg\n");
     return text;
+}
+
+/// --u and --v under the parser's names for them (QCommandLineParser reserves "v" for -v,
+/// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
+QStringList withExpressionOptions(const QStringList& arguments)
+{
+    static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v"};
+    QStringList out;
+    bool value = false, positional = false;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        QString a = arguments[i];
+        if (i == 0 || value || positional) {
+            value = false;
+            out << a;
+            continue;
+        }
+        if (a == QLatin1String("--")) {
+            positional = true;
+            out << a;
+            continue;
+        }
+        if (a.startsWith(QLatin1String("--"))) {
+            const QString name = a.mid(2).section(QLatin1Char('='), 0, 0);
+            const bool inlineValue = a.contains(QLatin1Char('='));
+            if (name == QLatin1String("u") || name == QLatin1String("v"))
+                a = QStringLiteral("--%1%2").arg(QLatin1String(name == QLatin1String("u") ? kUOption : kVOption),
+                                                 inlineValue ? a.mid(a.indexOf(QLatin1Char('='))) : QString());
+            value = !inlineValue && valued.contains(name);
+        }
+        out << a;
+    }
+    return out;
 }
 
 } // namespace
@@ -294,9 +402,16 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
         {"to", "Target point B in km (default 0,0).", "X,Y"},
         {"json", "With --solve: print the result as JSON."},
     });
+    // Documented in the description above as --u EXPR and --v EXPR.
+    for (const char* name : {kUOption, kVOption}) {
+        QCommandLineOption o(QString::fromLatin1(name), QStringLiteral("With --field expr: u(x, y) or v(x, y)."),
+                             QStringLiteral("EXPR"));
+        o.setFlags(QCommandLineOption::HiddenFromHelp);
+        p.addOption(o);
+    }
     const QCommandLineOption help = p.addHelpOption();
     const QCommandLineOption version = p.addVersionOption();
-    if (!p.parse(arguments)) {
+    if (!p.parse(withExpressionOptions(arguments))) {
         std::fprintf(err, "zermelo-navigator: %s\n", qPrintable(p.errorText()));
         return ExitBadInput;
     }

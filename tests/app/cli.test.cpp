@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -176,4 +177,109 @@ TEST_CASE("CLI --help and --version", "[app][cli]")
     const Run v = runApp({"--version"});
     CHECK(v.exitCode == 0);
     CHECK(v.out.contains(ZERMELO_VERSION));
+}
+
+TEST_CASE("CLI --field expr: the shear as an expression gives the preset's time", "[app][cli][expr]")
+{
+    // u = -(V/h)·y with V = 10, h = 1 is the preset; the expression goes through the shooting solver.
+    const Run preset = runApp({"--solve", "--field", "linear-shear", "--param", "h=1", "--from", "1.5,1", "--json"});
+    REQUIRE(preset.exitCode == 0);
+    const double T = json(preset)["time"].toDouble();
+    const Run expr = runApp({"--solve", "--field", "expr", "--u", "-(10/1)*y", "--v", "0", "--from", "1.5,1", "--json"});
+    INFO(expr.err.toStdString());
+    REQUIRE(expr.exitCode == 0);
+    const QJsonObject o = json(expr);
+    CHECK(o["status"].toString() == "ok");
+    CHECK(o["method"].toString() == "shooting");
+    CHECK_THAT(o["time"].toDouble(), WithinRel(T, 1e-7));
+    CHECK_THAT(o["heading_start"].toDouble(), WithinAbs(json(preset)["heading_start"].toDouble(), 1e-6));
+    SECTION("--param names, pi and the --v=EXPR spelling; without --json the text shows the wind")
+    {
+        const Run named = runApp({"--solve", "--field", "expr", "--u=-(V/h)*y*pi/pi", "--v=0*x", "--param", "V=10",
+                                  "--param", "h=1", "--from", "1.5,1", "--json"});
+        INFO(named.err.toStdString());
+        REQUIRE(named.exitCode == 0);
+        CHECK_THAT(json(named)["time"].toDouble(), WithinRel(T, 1e-7));
+        const Run text = runApp({"--solve", "--u", "-k*y", "--v", "0", "--param", "k=10", "--from", "1.5,1"});
+        REQUIRE(text.exitCode == 0);
+        CHECK(text.out.contains("Field expr"));
+        CHECK(text.out.contains("Wind: u = -k*y, v = 0, k = 10"));
+        CHECK(text.out.contains("Minimum time"));
+    }
+    SECTION("--solve-batch")
+    {
+        QTemporaryDir dir;
+        REQUIRE(dir.isValid());
+        const QString path = dir.filePath("starts.csv");
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::WriteOnly));
+        f.write("x,y\n1.5,1\n0,0\n");
+        f.close();
+        const Run r = runApp({"--solve-batch", path, "--field", "expr", "--u", "-k*y", "--v", "0", "--param", "k=10"});
+        INFO(r.err.toStdString());
+        REQUIRE(r.exitCode == 0);
+        const QStringList rows = csvRows(r.out);
+        REQUIRE(rows.size() == 3);
+        CHECK(rows[1].split(',')[2] == "ok");
+        CHECK_THAT(rows[1].split(',')[3].toDouble(), WithinRel(T, 1e-7));
+        CHECK(rows[2].split(',')[2] == "invalid-input");
+    }
+}
+
+TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and the position", "[app][cli][expr]")
+{
+    struct Case {
+        QStringList args;
+        const char* says;
+    };
+    const std::vector<Case> cases = {
+        {{"--u", "1+foo", "--v", "0"}, "--u \"1+foo\": unknown name 'foo'"},
+        {{"--u", "0", "--v", "sin(x"}, "--v \"sin(x\": '(' is never closed at position 3"},
+        {{"--u", "x +* y", "--v", "0"}, "at position 3"},
+        {{"--u", "k*y", "--v", "0"}, "unknown name 'k'"},
+        {{"--u", "0"}, "--field expr needs both --u EXPR and --v EXPR"},
+        {{"--v", "0"}, "needs both"},
+        {{"--u", "", "--v", "0"}, "empty"},
+        {{"--u", "x", "--v", "y", "--param", "sin=2"}, "--param: parameter 'sin'"},
+        {{"--u", "x", "--v", "y", "--param", "k=nan"}, "--param k"},
+    };
+    for (const Case& c : cases) {
+        for (const char* mode : {"--solve", "--solve-batch"}) {
+            QStringList args = {mode};
+            if (QLatin1String(mode) == QLatin1String("--solve-batch"))
+                args << "/nonexistent/but/not/read.csv";
+            else
+                args << "--from" << "1,1";
+            args << "--field" << "expr" << c.args;
+            INFO(args.join(' ').toStdString());
+            const Run r = runApp(args);
+            INFO(r.err.toStdString());
+            CHECK(r.exitCode == 2);
+            CHECK(r.err.contains(c.says));
+            CHECK(r.out.isEmpty());
+        }
+    }
+    SECTION("the caret points at the position")
+    {
+        const Run r = runApp({"--solve", "--from", "1,1", "--field", "expr", "--u", "x + 2*bogus", "--v", "0"});
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.contains("at position 6\n    x + 2*bogus\n          ^\n"));
+    }
+    SECTION("--u and --v belong to --field expr only")
+    {
+        const Run r = runApp({"--solve", "--from", "1,1", "--field", "calm", "--u", "x", "--v", "y"});
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.contains("--field expr"));
+    }
+    SECTION("-v and --version still print the version")
+    {
+        for (const char* flag : {"-v", "--version"}) {
+            const Run r = runApp({flag});
+            CHECK(r.exitCode == 0);
+            CHECK(r.out.contains(ZERMELO_VERSION));
+        }
+        const Run help = runApp({"--help"});
+        CHECK(help.out.contains("--u EXPR"));
+        CHECK(help.out.contains("expr"));
+    }
 }
