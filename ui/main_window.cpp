@@ -51,7 +51,7 @@ MainWindow::MainWindow(QWidget* parent)
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(m_controls);
     scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     scroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
     auto* controlsDock = new QDockWidget(tr("Scenario"), this);
     controlsDock->setObjectName(QStringLiteral("scenarioDock"));

@@ -56,7 +56,9 @@ QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineRe
     QString text = duration(r->time);
     const Solution& s = doc.solution();
     if (s && r->time > 0.0) {
-        const double saving = 100.0 * (r->time - s.travelTime) / r->time;
+        double saving = 100.0 * (r->time - s.travelTime) / r->time;
+        if (std::abs(saving) < 0.05)
+            saving = 0.0; // no "-0.0 %" where the baseline is itself optimal
         text += tr("; the optimum saves %1 %").arg(number(saving, 1));
     }
     return text;

@@ -58,6 +58,9 @@ void TimePlot::setPresentationMode(bool on)
     m_heading->setPen(QPen(QColor(0, 90, 200), 2.2 * s));
     m_speed->setPen(QPen(QColor(200, 100, 0), 2.2 * s, Qt::DashLine));
     m_empty->setFont(label);
+    xAxis->ticker()->setTickCount(on ? 3 : 4);
+    yAxis->ticker()->setTickCount(on ? 4 : 5);
+    yAxis2->ticker()->setTickCount(on ? 4 : 5);
     replot(rpQueuedReplot);
 }
 

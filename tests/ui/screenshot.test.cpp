@@ -45,8 +45,9 @@ TEST_CASE("Screenshots of the window", "[.screenshot]")
     o.backwardFamily = true;
     o.wavefronts = true;
     w.document()->setOverlays(o);
-    w.planeView()->setAnimationTime(0.5 * w.document()->solution().travelTime);
+    w.planeView()->setAnimationTime(0.55 * w.document()->solution().travelTime);
     save(w, QStringLiteral("zermelo-overlays.png"));
+    w.planeView()->setAnimationTime(std::nullopt);
 
     o.backwardFamily = false;
     o.wavefronts = false;
