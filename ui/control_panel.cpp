@@ -1,6 +1,9 @@
 #include "control_panel.h"
 
+#include "expression_edit.h"
 #include "slider_spin.h"
+
+#include <zermelo/expression_field.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -68,6 +71,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
     for (const FieldPreset& p : fieldPresets())
         m_fieldCombo->addItem(tr(p.title.c_str()), QString::fromStdString(p.name));
+    m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
     m_formula->setWordWrap(true);
     m_formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -75,6 +79,71 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     fieldLayout->addWidget(m_fieldCombo);
     fieldLayout->addWidget(m_formula);
     fieldLayout->addLayout(m_paramLayout);
+
+    m_custom = new QWidget(fieldGroup);
+    m_custom->setObjectName(QStringLiteral("customWind"));
+    auto* custom = new QGridLayout(m_custom);
+    custom->setContentsMargins(0, 0, 0, 0);
+    custom->setVerticalSpacing(2);
+    const auto errorLabel = [this](const char* name) {
+        auto* l = new QLabel(m_custom);
+        l->setObjectName(QString::fromLatin1(name));
+        l->setStyleSheet(QStringLiteral("color: #a00000"));
+        l->setWordWrap(true);
+        l->setTextFormat(Qt::PlainText);
+        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        l->setVisible(false);
+        return l;
+    };
+    m_uEdit = new ExpressionEdit(m_custom);
+    m_uEdit->setObjectName(QStringLiteral("uExpression"));
+    m_uEdit->setToolTip(tr("The eastward wind u(x, y) in km/h, with x and y in km"));
+    m_vEdit = new ExpressionEdit(m_custom);
+    m_vEdit->setObjectName(QStringLiteral("vExpression"));
+    m_vEdit->setToolTip(tr("The northward wind v(x, y) in km/h, with x and y in km"));
+    m_paramsEdit = new QLineEdit(m_custom);
+    m_paramsEdit->setObjectName(QStringLiteral("expressionParameters"));
+    m_paramsEdit->setPlaceholderText(tr("e.g. k = 8, r0 = 1"));
+    m_paramsEdit->setToolTip(tr("Named constants for the expressions: name = value, separated by commas"));
+    m_uError = errorLabel("uExpressionError");
+    m_vError = errorLabel("vExpressionError");
+    m_paramsError = errorLabel("expressionParametersError");
+    m_exprWarning = new QLabel(m_custom);
+    m_exprWarning->setObjectName(QStringLiteral("expressionWarning"));
+    m_exprWarning->setStyleSheet(QStringLiteral("color: #9a5b00"));
+    m_exprWarning->setWordWrap(true);
+    m_exprWarning->setVisible(false);
+    auto* hint = new QLabel(tr("x, y in km, wind in km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, "
+                               "atan2(y, x), hypot(a, b), min, max, c ? a : b"),
+                            m_custom);
+    hint->setWordWrap(true);
+    hint->setStyleSheet(QStringLiteral("color: palette(mid)"));
+    custom->addWidget(new QLabel(tr("u ="), m_custom), 0, 0, Qt::AlignTop);
+    custom->addWidget(m_uEdit, 0, 1);
+    custom->addWidget(m_uError, 1, 1);
+    custom->addWidget(new QLabel(tr("v ="), m_custom), 2, 0, Qt::AlignTop);
+    custom->addWidget(m_vEdit, 2, 1);
+    custom->addWidget(m_vError, 3, 1);
+    custom->addWidget(new QLabel(tr("with"), m_custom), 4, 0);
+    custom->addWidget(m_paramsEdit, 4, 1);
+    custom->addWidget(m_paramsError, 5, 1);
+    custom->addWidget(m_exprWarning, 6, 0, 1, 2);
+    custom->addWidget(hint, 7, 0, 1, 2);
+    custom->setColumnStretch(1, 1);
+    fieldLayout->addWidget(m_custom);
+    m_synced = CustomWind{QString::fromLatin1(DefaultExpressions::u), QString::fromLatin1(DefaultExpressions::v),
+                          DefaultExpressions::parameters()};
+    m_uEdit->setTextSilently(m_synced.u);
+    m_vEdit->setTextSilently(m_synced.v);
+    m_paramsEdit->setText(formatParameterText(m_synced.parameters));
+    m_validateTimer.setSingleShot(true);
+    m_validateTimer.setInterval(kValidationDelayMs);
+    connect(&m_validateTimer, &QTimer::timeout, this, &ControlPanel::validateCustom);
+    const auto edited = [this] { m_validateTimer.start(); };
+    connect(m_uEdit, &QPlainTextEdit::textChanged, this, edited);
+    connect(m_vEdit, &QPlainTextEdit::textChanged, this, edited);
+    connect(m_paramsEdit, &QLineEdit::textEdited, this, edited);
+    connect(m_doc, &ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
     layout->addWidget(fieldGroup);
 
     auto* shipGroup = new QGroupBox(tr("Airship and points"), this);
@@ -136,7 +205,16 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     layout->addStretch(1);
 
     connect(m_fieldCombo, &QComboBox::currentIndexChanged, this, [this](int index) {
-        m_doc->setFieldName(m_fieldCombo->itemData(index).toString().toStdString());
+        const std::string name = m_fieldCombo->itemData(index).toString().toStdString();
+        if (name != kExpressionFieldName) {
+            m_doc->setFieldName(name);
+            return;
+        }
+        // The last valid custom wind; text still being typed is validated as usual.
+        if (!m_doc->setExpressions(m_synced.u.toStdString(), m_synced.v.toStdString(), m_synced.parameters))
+            syncFromDocument();
+        if (m_validateTimer.isActive() || m_uEdit->text() != m_synced.u || m_vEdit->text() != m_synced.v)
+            validateCustom();
     });
     connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &ScenarioDocument::setAirspeed);
     connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
@@ -201,6 +279,7 @@ void ControlPanel::syncFromDocument()
         m_fieldCombo->setCurrentIndex(m_fieldCombo->findData(QString::fromStdString(st.fieldName)));
     }
     rebuildParameters();
+    syncCustom();
     for (auto& [key, w] : m_params) {
         const auto it = st.parameters.find(key);
         const FieldPreset* preset = findPreset(st.fieldName);
@@ -238,6 +317,94 @@ void ControlPanel::syncFromDocument()
     }
     if (!m_times->hasFocus())
         m_times->setText(formatTimes(st.wavefrontTimes));
+}
+
+QString ControlPanel::uErrorText() const { return m_uError->text(); }
+QString ControlPanel::vErrorText() const { return m_vError->text(); }
+QString ControlPanel::parametersErrorText() const { return m_paramsError->text(); }
+QString ControlPanel::expressionWarningText() const { return m_exprWarning->text(); }
+
+void ControlPanel::syncCustom()
+{
+    const ScenarioState& st = m_doc->state();
+    m_custom->setVisible(st.isExpression());
+    updateExpressionWarning();
+    if (!st.isExpression())
+        return;
+    const CustomWind current{QString::fromStdString(st.uExpression), QString::fromStdString(st.vExpression), st.parameters};
+    if (current == m_synced)
+        return; // the editors may hold newer text that is not valid yet: keep it
+    m_synced = current;
+    m_validateTimer.stop();
+    m_uEdit->setTextSilently(current.u);
+    m_vEdit->setTextSilently(current.v);
+    m_paramsEdit->setText(formatParameterText(current.parameters));
+    showCustomErrors(-1, {}, -1, {}, -1, {});
+}
+
+void ControlPanel::showCustomErrors(int uPos, const QString& uText, int vPos, const QString& vText, int pPos,
+                                    const QString& pText)
+{
+    const QString kept = m_doc->state().isExpression() ? tr("The last valid wind stays in effect.") : QString();
+    const auto show = [&kept](QLabel* label, const QString& text) {
+        label->setText(text.isEmpty() || kept.isEmpty() ? text : text + QLatin1Char('\n') + kept);
+        label->setVisible(!text.isEmpty());
+    };
+    show(m_uError, uText);
+    show(m_vError, vText);
+    show(m_paramsError, pText);
+    m_uEdit->setErrorPosition(uPos);
+    m_vEdit->setErrorPosition(vPos);
+    if (pPos >= 0 && !pText.isEmpty()) {
+        m_paramsEdit->setStyleSheet(QStringLiteral("QLineEdit { border: 1px solid #c00000; }"));
+    } else {
+        m_paramsEdit->setStyleSheet(QString());
+    }
+}
+
+void ControlPanel::validateCustom()
+{
+    m_validateTimer.stop();
+    const QString u = m_uEdit->text(), v = m_vEdit->text();
+    const ParameterText params = parseParameterText(m_paramsEdit->text());
+    if (!params) {
+        showCustomErrors(-1, {}, -1, {}, params.errorPosition,
+                         tr("parameters, position %1: %2").arg(params.errorPosition).arg(params.error));
+        return;
+    }
+    const ExpressionFieldResult r = ExpressionField::create(u.toStdString(), v.toStdString(), params.parameters);
+    if (!r) {
+        const ExpressionError& e = *r.error;
+        const QString message = QString::fromStdString(e.message);
+        const QString which = QString::fromStdString(e.which);
+        if (e.which == "u" || e.which == "v") {
+            const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.position).arg(message)
+                                                 : tr("%1: %2").arg(which, message);
+            if (e.which == "u")
+                showCustomErrors(e.position, text, -1, {}, -1, {});
+            else
+                showCustomErrors(-1, {}, e.position, text, -1, {});
+        } else {
+            showCustomErrors(-1, {}, -1, {}, 0, tr("parameters: %1").arg(message));
+        }
+        return;
+    }
+    showCustomErrors(-1, {}, -1, {}, -1, {});
+    if (!m_doc->state().isExpression())
+        return;
+    const CustomWind next{u, v, params.parameters};
+    if (next == m_synced)
+        return;
+    m_synced = next;
+    m_doc->setExpressions(u.toStdString(), v.toStdString(), params.parameters);
+}
+
+void ControlPanel::updateExpressionWarning()
+{
+    const QString& w = m_doc->fieldWarning();
+    const bool show = m_doc->state().isExpression() && !w.isEmpty();
+    m_exprWarning->setText(show ? tr("In the current view %1; paths through there cannot be flown.").arg(w) : QString());
+    m_exprWarning->setVisible(show);
 }
 
 void ControlPanel::pushOverlays()

@@ -3,6 +3,7 @@
 
 #include "scenario_document.h"
 
+#include <QTimer>
 #include <QWidget>
 
 #include <map>
@@ -17,6 +18,7 @@ class QLineEdit;
 
 namespace zermelo::ui {
 
+class ExpressionEdit;
 class SliderSpin;
 
 class ControlPanel : public QWidget {
@@ -36,7 +38,34 @@ public:
     QDoubleSpinBox* targetY() const { return m_by; }
     QCheckBox* overlayBox(const QString& objectName) const;
 
+    /// The custom wind's editors (shown for the field "expr"). Edits are validated
+    /// kValidationDelayMs after the last keystroke; a valid result is committed to the document.
+    static constexpr int kValidationDelayMs = 200;
+    ExpressionEdit* uEdit() const { return m_uEdit; }
+    ExpressionEdit* vEdit() const { return m_vEdit; }
+    QLineEdit* parametersEdit() const { return m_paramsEdit; }
+    /// The error under the u editor, the v editor and the parameters (empty when none).
+    QString uErrorText() const;
+    QString vErrorText() const;
+    QString parametersErrorText() const;
+    /// The non-finite-in-view flag of the custom wind (empty when none).
+    QString expressionWarningText() const;
+    /// A keystroke is waiting for validation.
+    bool validationPending() const { return m_validateTimer.isActive(); }
+    /// Validates the editors now instead of after the delay (tests, Enter).
+    void validateNow() { validateCustom(); }
+
 private:
+    struct CustomWind {
+        QString u, v;
+        ParameterMap parameters;
+        bool operator==(const CustomWind&) const = default;
+    };
+    void validateCustom();
+    void syncCustom();
+    void updateExpressionWarning();
+    void showCustomErrors(int uPos, const QString& uText, int vPos, const QString& vText, int pPos, const QString& pText);
+
     void syncFromDocument();
     void rebuildParameters();
     void pushOverlays();
@@ -52,6 +81,14 @@ private:
     QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines;
     QLineEdit* m_times;
     QLabel* m_timesError;
+
+    QWidget* m_custom;
+    ExpressionEdit *m_uEdit, *m_vEdit;
+    QLineEdit* m_paramsEdit;
+    QLabel *m_uError, *m_vError, *m_paramsError, *m_exprWarning;
+    QTimer m_validateTimer;
+    /// The custom wind the editors last agreed with the document on (the last valid one).
+    CustomWind m_synced;
 };
 
 } // namespace zermelo::ui

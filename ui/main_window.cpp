@@ -275,7 +275,10 @@ void MainWindow::updateTitle()
 {
     const ScenarioState& st = m_doc->state();
     const FieldPreset* preset = findPreset(st.fieldName);
-    const QString what = !st.title.isEmpty() ? st.title : preset ? tr(preset->title.c_str()) : QString();
+    const QString what = !st.title.isEmpty() ? st.title
+        : preset                             ? tr(preset->title.c_str())
+        : st.isExpression()                  ? tr("Custom wind")
+                                             : QString();
     setWindowTitle(tr("%1 — Zermelo Navigator").arg(what));
 }
 

@@ -1,5 +1,6 @@
 #include "scenario_document.h"
 
+#include <zermelo/expression_field.hpp>
 #include <zermelo/solver.hpp>
 
 #include <QCoreApplication>
@@ -208,6 +209,19 @@ void ScenarioDocument::setParameter(const std::string& key, double value)
     push(std::move(n), tr("Change %1").arg(QString::fromStdString(key)), EditKind::Parameter);
 }
 
+bool ScenarioDocument::setExpressions(const std::string& u, const std::string& v, const ParameterMap& parameters)
+{
+    if (!ExpressionField::create(u, v, parameters))
+        return false;
+    ScenarioState n = m_state;
+    n.fieldName = kExpressionFieldName;
+    n.uExpression = u;
+    n.vExpression = v;
+    n.parameters = parameters;
+    push(std::move(n), m_state.isExpression() ? tr("Edit custom wind") : tr("Custom wind"), EditKind::Expression);
+    return true;
+}
+
 void ScenarioDocument::setOverlays(const Overlays& overlays)
 {
     ScenarioState n = m_state;
@@ -232,6 +246,7 @@ void ScenarioDocument::setView(const Box& view)
     if (!view.valid() || sameBox(view, m_state.view))
         return;
     m_state.view = view;
+    scanField();
     if (m_state.overlays.forwardFan || m_state.overlays.wavefronts)
         startFlights();
     startBackward();
@@ -246,8 +261,9 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     const ScenarioState old = std::exchange(m_state, s);
     const bool first = old.fieldName.empty();
 
-    const bool fieldChanged
-        = first || old.fieldName != s.fieldName || old.parameters != s.parameters || old.airspeed != s.airspeed;
+    const bool fieldChanged = first || old.fieldName != s.fieldName || old.parameters != s.parameters
+        || old.airspeed != s.airspeed
+        || (s.isExpression() && (old.uExpression != s.uExpression || old.vExpression != s.vExpression));
     if (fieldChanged) {
         try {
             m_field = buildField(s);
@@ -258,6 +274,8 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
         }
     }
     const bool viewMoved = first || !sameBox(old.view, s.view);
+    if (fieldChanged || viewMoved)
+        scanField();
     const bool targetMoved = first || old.target != s.target;
     const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts;
     const bool flightInputs = old.overlays.forwardFan != s.overlays.forwardFan
@@ -276,6 +294,19 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     if (fieldChanged || targetMoved || viewMoved || old.overlays.timeToGo != s.overlays.timeToGo)
         startMap();
     updateBusy();
+}
+
+void ScenarioDocument::scanField()
+{
+    QString warning;
+    if (m_field && m_state.isExpression() && m_state.view.valid()) {
+        if (const auto where = scanForNonFinite(*m_field, m_state.view, 49))
+            warning = QString::fromStdString(*where);
+    }
+    if (warning != m_fieldWarning) {
+        m_fieldWarning = warning;
+        emit fieldWarningChanged();
+    }
 }
 
 void ScenarioDocument::resolve()

@@ -50,7 +50,7 @@ class ScenarioDocument : public QObject {
 
 public:
     /// Edit kinds; commands of the same kind within one interaction merge.
-    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole };
+    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole, Expression };
 
     explicit ScenarioDocument(QObject* parent = nullptr);
     ~ScenarioDocument() override;
@@ -61,6 +61,9 @@ public:
     /// The wind field, or null when the parameters are invalid (see fieldError()).
     const WindFieldPtr& field() const { return m_field; }
     const QString& fieldError() const { return m_fieldError; }
+    /// For a custom wind, "the wind is not finite at (x, y)" for a sample of the view where it is
+    /// NaN or infinite (a 49 × 49 scan, redone when the field or the view changes); else empty.
+    const QString& fieldWarning() const { return m_fieldWarning; }
 
     /// The solution for A. While a background solve runs, status is Cancelled-free NotFound with
     /// solving() true and the path of the previous solution in stalePath() (drawn as a ghost).
@@ -90,6 +93,10 @@ public:
     void setAirspeed(double v);
     void setFieldName(const std::string& name);    ///< switches preset, its parameters at their defaults
     void setParameter(const std::string& key, double value);
+    /// Switches to (or edits) the custom wind u(x, y), v(x, y) with these named constants, as one
+    /// undo step. Expressions the core refuses are refused here too (false, nothing pushed), so the
+    /// field in effect stays the last good one; the caller shows the error.
+    bool setExpressions(const std::string& u, const std::string& v, const ParameterMap& parameters);
     void setOverlays(const Overlays& overlays);
     void setWavefrontTimes(const std::vector<double>& times);
     /// Replaces the whole scenario (experiments, reset, loading) as one undo step, view included.
@@ -107,6 +114,7 @@ signals:
     void solutionChanged();  ///< solution(), extraSolutions() changed
     void overlaysChanged();  ///< flights(), backwardFamily(), mapResults() changed
     void busyChanged(bool busy);
+    void fieldWarningChanged(); ///< fieldWarning() changed
 
 private:
     void push(ScenarioState next, const QString& text, EditKind kind, bool affectsView = false);
@@ -116,6 +124,7 @@ private:
     void startBackward();
     void startMap();
     void updateBusy();
+    void scanField();
     Box overlayBounds() const;
 
     ScenarioState m_state;
@@ -125,6 +134,7 @@ private:
 
     WindFieldPtr m_field;
     QString m_fieldError;
+    QString m_fieldWarning;
 
     Solution m_solution;
     bool m_solving = false;

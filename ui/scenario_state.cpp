@@ -1,9 +1,12 @@
 #include "scenario_state.h"
 
+#include <zermelo/expression_field.hpp>
+
 #include <QJsonArray>
 #include <QRegularExpression>
 #include <QStringList>
 
+#include <algorithm>
 #include <cmath>
 
 namespace zermelo::ui {
@@ -30,7 +33,8 @@ bool ScenarioState::operator==(const ScenarioState& o) const
     return fieldName == o.fieldName && parameters == o.parameters && airspeed == o.airspeed && start == o.start
         && target == o.target && extraStarts == o.extraStarts && overlays == o.overlays
         && wavefrontTimes == o.wavefrontTimes && view.xMin == o.view.xMin && view.xMax == o.view.xMax
-        && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title;
+        && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title
+        && (!isExpression() || (uExpression == o.uExpression && vExpression == o.vExpression));
 }
 
 ScenarioState ScenarioState::defaults() { return ScenarioState{}; }
@@ -55,7 +59,7 @@ QJsonObject ScenarioState::toJson() const
                          {"wavefronts", overlays.wavefronts},
                          {"timeToGo", overlays.timeToGo},
                          {"baselines", overlays.baselines}};
-    return QJsonObject{{"version", kVersion},
+    QJsonObject json{{"version", kVersion},
                        {"field", QString::fromStdString(fieldName)},
                        {"parameters", params},
                        {"airspeed", airspeed},
@@ -66,6 +70,10 @@ QJsonObject ScenarioState::toJson() const
                        {"wavefrontTimes", times},
                        {"view", QJsonArray{view.xMin, view.xMax, view.yMin, view.yMax}},
                        {"title", title}};
+    if (isExpression())
+        json.insert("expressions", QJsonObject{{"u", QString::fromStdString(uExpression)},
+                                               {"v", QString::fromStdString(vExpression)}});
+    return json;
 }
 
 std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QString* error)
@@ -79,7 +87,7 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         return fail(tr("key \"version\": expected %1").arg(kVersion));
     ScenarioState s;
     const QString field = json.value("field").toString();
-    if (!findPreset(field.toStdString()))
+    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName))
         return fail(tr("key \"field\": unknown field \"%1\"").arg(field));
     s.fieldName = field.toStdString();
     s.parameters.clear();
@@ -125,6 +133,28 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
             return fail(tr("key \"view\": expected [xMin, xMax, yMin, yMax] with min < max"));
     }
     s.title = json.value("title").toString();
+    if (s.isExpression()) {
+        const QJsonValue expressions = json.value("expressions");
+        if (!expressions.isObject())
+            return fail(tr("key \"expressions\": expected {\"u\": \"…\", \"v\": \"…\"} for the field \"expr\""));
+        for (const char* which : {"u", "v"}) {
+            const QJsonValue text = expressions.toObject().value(QLatin1String(which));
+            if (!text.isString())
+                return fail(tr("key \"expressions.%1\": expected a string").arg(QLatin1String(which)));
+            (which[0] == 'u' ? s.uExpression : s.vExpression) = text.toString().toStdString();
+        }
+        const ExpressionFieldResult r = ExpressionField::create(s.uExpression, s.vExpression, s.parameters);
+        if (!r) {
+            const ExpressionError& e = *r.error;
+            const QString message = QString::fromStdString(e.message);
+            if (e.which != "u" && e.which != "v")
+                return fail(tr("key \"parameters\": %1").arg(message));
+            const QString key = QStringLiteral("expressions.%1").arg(QString::fromStdString(e.which));
+            if (e.position < 0)
+                return fail(tr("key \"%1\": %2").arg(key, message));
+            return fail(tr("key \"%1\": position %2: %3").arg(key).arg(e.position).arg(message));
+        }
+    }
     try {
         buildField(s);
     } catch (const std::exception& e) {
@@ -135,6 +165,10 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
 
 WindFieldPtr buildField(const ScenarioState& state)
 {
+    if (state.isExpression()) {
+        const double scale = state.view.valid() ? std::max(state.view.width(), state.view.height()) : 1.0;
+        return makeExpressionField(state.uExpression, state.vExpression, state.parameters, defaultJacobianStep(scale));
+    }
     return makeField(state.fieldName, state.parameters, state.airspeed);
 }
 

@@ -29,13 +29,28 @@ struct Overlays {
     bool operator==(const Overlays&) const = default;
 };
 
+/// The field name of a wind given by expressions (not a preset).
+inline constexpr const char* kExpressionFieldName = "expr";
+
+/// The custom wind offered first: a gentle vortex, k·(−y, x)·exp(−r²/r0²), written out.
+struct DefaultExpressions {
+    static constexpr const char* u = "-k*y*exp(-(x^2 + y^2)/r0^2)";
+    static constexpr const char* v = "k*x*exp(-(x^2 + y^2)/r0^2)";
+    static ParameterMap parameters() { return {{"k", 8.0}, {"r0", 1.0}}; }
+};
+
 /// Everything the user edits. Invariant: none (validation happens when the core Scenario is built).
 struct ScenarioState {
     Q_DECLARE_TR_FUNCTIONS(ScenarioState)
 
 public:
-    std::string fieldName = "linear-shear";
+    std::string fieldName = "linear-shear"; ///< a preset's name, or kExpressionFieldName
+    /// For fieldName "expr" the named constants of the expressions, otherwise the preset's parameters.
     ParameterMap parameters{{"h", 1.0}};
+    /// u(x, y) and v(x, y) in km/h of fieldName "expr" (muParser syntax, see ExpressionField);
+    /// ignored, and not saved, for a preset.
+    std::string uExpression = DefaultExpressions::u;
+    std::string vExpression = DefaultExpressions::v;
     double airspeed = 10.0;              ///< km/h
     Vec2 start{-2.0, 0.8};               ///< km; against the wind, so the optimum dips into the favourable shear
     Vec2 target{0.0, 0.0};               ///< km
@@ -45,19 +60,24 @@ public:
     Box view{-2.5, 2.5, -2.5, 2.5};      ///< km
     QString title;                       ///< shown in the window title, e.g. the experiment's name
 
+    /// Compares the expressions only when both states are "expr".
     bool operator==(const ScenarioState& other) const;
+    bool isExpression() const { return fieldName == kExpressionFieldName; }
 
     /// The default scenario of the application (MATH.md's linear shear, h = 1 km, V = 10 km/h).
     static ScenarioState defaults();
 
-    /// Versioned JSON ({"version": 1, ...}).
+    /// Versioned JSON ({"version": 1, ...}); a custom wind adds "expressions": {"u": …, "v": …}
+    /// beside "parameters".
     QJsonObject toJson() const;
     /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key) on any
-    /// malformed, missing or out-of-range value.
+    /// malformed, missing or out-of-range value; a refused expression names "expressions.u" or
+    /// "expressions.v" and the position of the offending character.
     static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error);
 };
 
-/// Builds the field of a state (throws std::invalid_argument with the core's message).
+/// Builds the field of a state (throws std::invalid_argument with the core's message). A custom
+/// wind gets the Jacobian step defaultJacobianStep(larger side of state.view).
 WindFieldPtr buildField(const ScenarioState& state);
 
 /// The core scenario for start point `start` (throws like buildField).
