@@ -1,6 +1,8 @@
 // zermelo-navigator: the command line when asked for it, the window otherwise. Wiring only.
 #include "cli.h"
+#include "language.h"
 #include "main_window.h"
+#include "settings.h"
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -45,6 +47,7 @@ int main(int argc, char* argv[])
     QApplication app(argc, argv);
     setIdentity();
     Q_INIT_RESOURCE(resources);
+    zermelo::ui::applyLanguage(zermelo::ui::Settings().language()); // the window only: the command line stays English
 
     zermelo::ui::MainWindow window;
     if (headless) {

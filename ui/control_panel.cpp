@@ -1,5 +1,6 @@
 #include "control_panel.h"
 
+#include "core_text.h"
 #include "expression_edit.h"
 #include "slider_spin.h"
 
@@ -51,7 +52,7 @@ SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
     if (!(hi > lo))
         hi = lo + 1.0;
     auto* w = new SliderSpin(lo, hi, log, spec.minValue, spec.maxValue, 3, QString(), parent);
-    w->setToolTip(QString::fromStdString(spec.description));
+    w->setToolTip(coreText(spec.description));
     return w;
 }
 
@@ -70,7 +71,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
     for (const FieldPreset& p : fieldPresets())
-        m_fieldCombo->addItem(tr(p.title.c_str()), QString::fromStdString(p.name));
+        m_fieldCombo->addItem(coreText(p.title), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
     m_formula->setWordWrap(true);
@@ -254,7 +255,7 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
-    m_formula->setText(preset ? QString::fromStdString(preset->description) : QString());
+    m_formula->setText(preset ? coreText(preset->description) : QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
@@ -265,7 +266,7 @@ void ControlPanel::rebuildParameters()
         connect(w, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
         connect(w, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
         auto* label = new QLabel(QString::fromStdString(spec.key), this);
-        label->setToolTip(QString::fromStdString(spec.description));
+        label->setToolTip(coreText(spec.description));
         m_paramLayout->addRow(label, w);
         m_params[key] = w;
     }

@@ -11,7 +11,10 @@ namespace zermelo::ui {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("zermelo::ui::CsvExport", text); }
+/// The translation context of the CSV export messages.
+struct CsvExport {
+    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::CsvExport)
+};
 
 QString num(double v) { return std::isfinite(v) ? QString::number(v, 'g', 12) : QString(); }
 double deg(double rad) { return wrapAngleSigned(rad) * 180.0 / kPi; }
@@ -20,7 +23,7 @@ bool finish(QSaveFile& file, const QString& path, QString* error)
 {
     if (!file.commit()) {
         if (error)
-            *error = tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+            *error = CsvExport::tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
         return false;
     }
     return true;
@@ -30,7 +33,7 @@ bool open(QSaveFile& file, const QString& path, QString* error)
 {
     if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
         if (error)
-            *error = tr("Could not open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+            *error = CsvExport::tr("Could not open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
         return false;
     }
     return true;
@@ -43,7 +46,7 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
     const Solution& s = doc.solution();
     if (!s || !s.best() || !doc.field()) {
         if (error)
-            *error = tr("There is no optimal path to export.");
+            *error = CsvExport::tr("There is no optimal path to export.");
         return false;
     }
     QSaveFile file(path);

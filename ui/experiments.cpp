@@ -6,7 +6,10 @@ namespace zermelo::ui {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("zermelo::ui::Experiments", text); }
+/// The translation context of the experiment names.
+struct ExperimentText {
+    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::Experiments)
+};
 
 ScenarioState shear(double h, std::vector<Vec2> starts)
 {
@@ -32,29 +35,29 @@ std::vector<Experiment> build()
                                       {0.7, 0.5}, {-0.7, 0.5}, {-0.7, -0.5}, {0.7, -0.5}};
     for (double h : {1.0, 10.0, 0.1}) {
         const QString hs = QString::number(h);
-        const QString group = tr("Linear shear, V = 10 km/h, h = %1 km").arg(hs);
+        const QString group = ExperimentText::tr("Linear shear, V = 10 km/h, h = %1 km").arg(hs);
         const struct {
             const char* key;
             QString title;
             const std::vector<Vec2>& starts;
-        } sets[] = {{"x-axis", tr("Starts on the x axis"), xAxis},
-                    {"y-axis", tr("Starts on the y axis"), yAxis},
-                    {"quadrants", tr("Starts in the four quadrants"), quadrants}};
+        } sets[] = {{"x-axis", ExperimentText::tr("Starts on the x axis"), xAxis},
+                    {"y-axis", ExperimentText::tr("Starts on the y axis"), yAxis},
+                    {"quadrants", ExperimentText::tr("Starts in the four quadrants"), quadrants}};
         for (const auto& set : sets) {
             Experiment e;
             e.id = QStringLiteral("shear-h%1-%2").arg(hs, QString::fromLatin1(set.key));
             e.title = set.title;
             e.group = group;
             e.state = shear(h, set.starts);
-            e.state.title = tr("h = %1 km: %2").arg(hs, set.title.toLower());
+            e.state.title = ExperimentText::tr("h = %1 km: %2").arg(hs, set.title.toLower());
             out.push_back(e);
         }
     }
     {
         Experiment e;
         e.id = QStringLiteral("uniform-unreachable");
-        e.title = tr("Uniform wind faster than the airship (unreachable cone)");
-        e.group = tr("More");
+        e.title = ExperimentText::tr("Uniform wind faster than the airship (unreachable cone)");
+        e.group = ExperimentText::tr("More");
         e.state.fieldName = "uniform";
         e.state.parameters = {{"u0", 15.0}, {"v0", 0.0}};
         e.state.airspeed = 10.0;
@@ -67,8 +70,8 @@ std::vector<Experiment> build()
     {
         Experiment e;
         e.id = QStringLiteral("vortex");
-        e.title = tr("Smooth vortex");
-        e.group = tr("More");
+        e.title = ExperimentText::tr("Smooth vortex");
+        e.group = ExperimentText::tr("More");
         e.state.fieldName = "vortex";
         e.state.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
         e.state.start = Vec2(1.8, 1.2);
@@ -79,8 +82,8 @@ std::vector<Experiment> build()
     {
         Experiment e;
         e.id = QStringLiteral("jet");
-        e.title = tr("Sinusoidal jet");
-        e.group = tr("More");
+        e.title = ExperimentText::tr("Sinusoidal jet");
+        e.group = ExperimentText::tr("More");
         e.state.fieldName = "jet";
         e.state.parameters = {{"U", 8.0}, {"L", 1.0}};
         e.state.start = Vec2(-2.0, 1.2);
@@ -93,10 +96,6 @@ std::vector<Experiment> build()
 
 } // namespace
 
-const std::vector<Experiment>& experiments()
-{
-    static const std::vector<Experiment> all = build();
-    return all;
-}
+std::vector<Experiment> experiments() { return build(); }
 
 } // namespace zermelo::ui

@@ -17,7 +17,8 @@ struct Experiment {
     ScenarioState state;
 };
 
-/// In menu order.
-const std::vector<Experiment>& experiments();
+/// In menu order, with the titles in the current language (built anew on each call, so that a
+/// change of language shows).
+std::vector<Experiment> experiments();
 
 } // namespace zermelo::ui

@@ -1,14 +1,17 @@
 #include "main_window.h"
 
 #include "control_panel.h"
+#include "core_text.h"
 #include "csv_export.h"
 #include "experiments.h"
+#include "language.h"
 #include "plane_view.h"
 #include "results_panel.h"
 #include "settings.h"
 #include "time_plot.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
@@ -16,6 +19,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -48,24 +52,25 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(m_plane);
 
     m_controls = new ControlPanel(m_doc, this);
-    auto* scroll = new QScrollArea(this);
+    m_controlsScroll = new QScrollArea(this);
+    auto* scroll = m_controlsScroll;
     scroll->setWidget(m_controls);
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     scroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
-    auto* controlsDock = new QDockWidget(tr("Scenario"), this);
+    auto* controlsDock = new QDockWidget(this);
     controlsDock->setObjectName(QStringLiteral("scenarioDock"));
     controlsDock->setWidget(scroll);
     addDockWidget(Qt::LeftDockWidgetArea, controlsDock);
 
     m_results = new ResultsPanel(m_doc, this);
-    auto* resultsDock = new QDockWidget(tr("Results"), this);
+    auto* resultsDock = new QDockWidget(this);
     resultsDock->setObjectName(QStringLiteral("resultsDock"));
     resultsDock->setWidget(m_results);
     addDockWidget(Qt::RightDockWidgetArea, resultsDock);
 
     m_timePlot = new TimePlot(m_doc, this);
-    auto* plotDock = new QDockWidget(tr("Heading and ground speed"), this);
+    auto* plotDock = new QDockWidget(this);
     plotDock->setObjectName(QStringLiteral("timePlotDock"));
     plotDock->setWidget(m_timePlot);
     addDockWidget(Qt::RightDockWidgetArea, plotDock);
@@ -95,7 +100,7 @@ MainWindow::MainWindow(QWidget* parent)
     restoreGeometry(settings.windowGeometry());
     restoreState(settings.windowState());
     setPresentationMode(settings.presentationMode());
-    updateTitle();
+    retranslateUi();
     onSolutionChanged();
 }
 
@@ -118,9 +123,9 @@ void MainWindow::buildMenus()
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+    QAction* undo = m_doc->undoStack()->createUndoAction(edit, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = m_doc->undoStack()->createRedoAction(edit, tr("&Redo"));
     redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
     edit->addAction(undo);
     edit->addAction(redo);
@@ -132,13 +137,15 @@ void MainWindow::buildMenus()
     view->addSeparator();
     QAction* legendAction = view->addAction(tr("Show &legend"));
     legendAction->setCheckable(true);
-    legendAction->setChecked(true);
+    legendAction->setChecked(m_plane->legendShown());
     connect(legendAction, &QAction::toggled, m_plane, &PlaneView::setLegendShown);
     m_presentationAction = view->addAction(tr("&Presentation mode"));
     m_presentationAction->setCheckable(true);
+    m_presentationAction->setChecked(m_plane->presentationMode());
     m_presentationAction->setShortcut(QKeySequence(tr("F5")));
     m_presentationAction->setToolTip(tr("Large fonts and thick lines for a projector"));
     connect(m_presentationAction, &QAction::toggled, this, &MainWindow::setPresentationMode);
+    buildLanguageMenu(view);
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
@@ -167,17 +174,76 @@ void MainWindow::buildMenus()
     });
 }
 
+void MainWindow::buildLanguageMenu(QMenu* view)
+{
+    QMenu* menu = view->addMenu(tr("&Language"));
+    menu->setObjectName(QStringLiteral("languageMenu"));
+    auto* group = new QActionGroup(menu);
+    const Language chosen = Settings().language();
+    // The languages by their own names, so that one can find one's way back from either.
+    const std::pair<Language, QString> entries[] = {{Language::System, tr("&System default")},
+                                                    {Language::English, QStringLiteral("&English")},
+                                                    {Language::Czech, QStringLiteral("Če&ština")}};
+    for (const auto& [language, text] : entries) {
+        QAction* a = menu->addAction(text);
+        a->setObjectName(QStringLiteral("language_%1").arg(languageCode(language)));
+        a->setCheckable(true);
+        a->setChecked(language == chosen);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [language] {
+            Settings().setLanguage(language);
+            applyLanguage(language); // QEvent::LanguageChange follows through the event loop
+        });
+    }
+    menu->actions().constFirst()->setToolTip(tr("Czech for a Czech or Slovak system locale, English otherwise"));
+}
+
+void MainWindow::retranslateUi()
+{
+    const std::pair<const char*, QString> docks[] = {{"scenarioDock", tr("Scenario")},
+                                                     {"resultsDock", tr("Results")},
+                                                     {"timePlotDock", tr("Heading and ground speed")}};
+    for (const auto& [name, title] : docks)
+        if (auto* dock = findChild<QDockWidget*>(QLatin1String(name)))
+            dock->setWindowTitle(title);
+    m_animationBar->setWindowTitle(tr("Animation"));
+    m_playAction->setText(tr("Fly"));
+    m_playAction->setToolTip(tr("Fly the airship along the optimal path (Space)"));
+    m_stopAction->setText(tr("Stop"));
+    m_stopAction->setToolTip(tr("Stop and hide the airship"));
+    m_animSlider->setToolTip(tr("Scrub along the optimal flight"));
+    updateTitle();
+}
+
+void MainWindow::changeEvent(QEvent* event)
+{
+    QMainWindow::changeEvent(event);
+    if (event->type() != QEvent::LanguageChange)
+        return;
+    // The menus are built anew (their texts, the experiments, the recent files), and so are the
+    // controls, which hold no state of their own beyond what syncs from the document.
+    const QList<QMenu*> menus = menuBar()->findChildren<QMenu*>(QString(), Qt::FindDirectChildrenOnly);
+    menuBar()->clear();
+    qDeleteAll(menus);
+    buildMenus();
+    m_controls = new ControlPanel(m_doc, m_controlsScroll);
+    m_controlsScroll->setWidget(m_controls); // deletes the old panel
+    setPresentationMode(m_plane->presentationMode());
+    retranslateUi();
+    setAnimationTime(m_animTime);
+}
+
 void MainWindow::buildAnimationBar()
 {
-    auto* bar = new QToolBar(tr("Animation"), this);
+    auto* bar = new QToolBar(this);
+    m_animationBar = bar;
     bar->setObjectName(QStringLiteral("animationBar"));
-    m_playAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("Fly"));
-    m_playAction->setToolTip(tr("Fly the airship along the optimal path (Space)"));
+    m_playAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), QString());
     m_playAction->setShortcut(QKeySequence(Qt::Key_Space));
     m_playAction->setShortcutContext(Qt::WindowShortcut);
     connect(m_playAction, &QAction::triggered, this, &MainWindow::togglePlay);
-    QAction* stop = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), tr("Stop"));
-    stop->setToolTip(tr("Stop and hide the airship"));
+    QAction* stop = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), QString());
+    m_stopAction = stop;
     connect(stop, &QAction::triggered, this, [this] {
         m_animTimer.stop();
         setAnimationTime(std::nullopt);
@@ -186,7 +252,6 @@ void MainWindow::buildAnimationBar()
     m_animSlider->setObjectName(QStringLiteral("animationSlider"));
     m_animSlider->setRange(0, 1000);
     m_animSlider->setMinimumWidth(300);
-    m_animSlider->setToolTip(tr("Scrub along the optimal flight"));
     bar->addWidget(m_animSlider);
     m_animLabel = new QLabel(bar);
     m_animLabel->setMinimumWidth(220);
@@ -276,7 +341,7 @@ void MainWindow::updateTitle()
     const ScenarioState& st = m_doc->state();
     const FieldPreset* preset = findPreset(st.fieldName);
     const QString what = !st.title.isEmpty() ? st.title
-        : preset                             ? tr(preset->title.c_str())
+        : preset                             ? coreText(preset->title)
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
     setWindowTitle(tr("%1 — Zermelo Navigator").arg(what));

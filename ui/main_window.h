@@ -14,7 +14,10 @@
 
 class QAction;
 class QLabel;
+class QMenu;
+class QScrollArea;
 class QSlider;
+class QToolBar;
 
 namespace zermelo::ui {
 
@@ -51,9 +54,15 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    /// QEvent::LanguageChange: menus and the controls are rebuilt, the other texts retranslated.
+    void changeEvent(QEvent* event) override;
 
 private:
     void buildMenus();
+    /// View → Language: System default, English, Čeština (applied at once and remembered).
+    void buildLanguageMenu(QMenu* view);
+    /// Dock and tool bar titles, the animation controls and the window title.
+    void retranslateUi();
     void buildAnimationBar();
     void updateTitle();
     void onSolutionChanged();
@@ -71,11 +80,14 @@ private:
     PlaneView* m_plane;
     TimePlot* m_timePlot;
     ControlPanel* m_controls;
+    QScrollArea* m_controlsScroll;
     ResultsPanel* m_results;
     QLabel* m_cursorLabel;
     QLabel* m_busyLabel;
 
     QAction* m_playAction = nullptr;
+    QAction* m_stopAction = nullptr;
+    QToolBar* m_animationBar = nullptr;
     QAction* m_presentationAction = nullptr;
     QSlider* m_animSlider = nullptr;
     QLabel* m_animLabel = nullptr;

@@ -1,5 +1,7 @@
 #include "plane_view.h"
 
+#include "core_text.h"
+
 #include <zermelo/dynamics.hpp>
 
 #include <QFileInfo>
@@ -54,10 +56,6 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     setMinimumSize(320, 240);
     setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     setNoAntialiasingOnDrag(false);
-    setToolTip(tr("Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.\n"
-                  "Keys: arrows pan, + and − zoom, Home resets the view."));
-    xAxis->setLabel(tr("x (km)"));
-    yAxis->setLabel(tr("y (km)"));
     xAxis2->setVisible(true);
     yAxis2->setVisible(true);
     xAxis2->setTickLabels(false);
@@ -67,7 +65,6 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
 
     // Bottom to top.
     m_speedMap = new QCPColorMap(xAxis, yAxis);
-    m_speedMap->setName(tr("Wind speed |w| (km/h)"));
     m_speedMap->setInterpolate(true);
     QCPColorGradient speedGradient;
     speedGradient.setColorStopAt(0.0, QColor(250, 250, 255));
@@ -77,12 +74,10 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_speedScale = new QCPColorScale(this);
     m_speedScale->setType(QCPAxis::atRight);
     m_speedScale->setGradient(speedGradient);
-    m_speedScale->axis()->setLabel(tr("|w| (km/h)"));
     m_speedMap->setColorScale(m_speedScale); // the scale joins the layout while the map is shown
     m_speedScale->setVisible(false);
 
     m_timeMap = new QCPColorMap(xAxis, yAxis);
-    m_timeMap->setName(tr("Time-to-go map"));
     m_timeMap->setInterpolate(true);
     QCPColorGradient timeGradient;
     timeGradient.setColorStopAt(0.0, QColor(255, 250, 215));
@@ -92,33 +87,19 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_timeMap->setGradient(timeGradient);
 
     m_region = new FastRegion(xAxis, yAxis);
-    m_region->setName(tr("|w| > V: the wind is faster than the airship"));
     m_quiver = new QuiverPlot(xAxis, yAxis);
-    m_quiver->setName(tr("Wind w"));
     m_isochrones = new PolylineSet(xAxis, yAxis);
-    m_isochrones->setName(tr("Isochrones of the time to go"));
     m_backward = new PolylineSet(xAxis, yAxis);
-    m_backward->setName(tr("Extremals into B"));
     m_fan = new PolylineSet(xAxis, yAxis);
-    m_fan->setName(tr("Extremals from A"));
     m_fronts = new PolylineSet(xAxis, yAxis);
-    m_fronts->setName(tr("Wavefronts from A"));
     m_pursuit = new PolylineSet(xAxis, yAxis);
-    m_pursuit->setName(tr("Pursuit (always point at B)"));
     m_straight = new PolylineSet(xAxis, yAxis);
-    m_straight->setName(tr("Straight ground track"));
     m_others = new PolylineSet(xAxis, yAxis);
-    m_others->setName(tr("Other extremals through A and B"));
     m_extras = new PolylineSet(xAxis, yAxis);
-    m_extras->setName(tr("Optimal paths from the other starts"));
     m_ghost = new PolylineSet(xAxis, yAxis);
-    m_ghost->setName(tr("Previous path (updating)"));
     m_optimal = new PolylineSet(xAxis, yAxis);
-    m_optimal->setName(tr("Optimal path, arrows = heading β"));
     m_markers = new MarkerSet(xAxis, yAxis);
-    m_markers->setName(tr("Start A, target B"));
     m_airship = new AirshipItem(xAxis, yAxis);
-    m_airship->setName(tr("Airship"));
     m_airship->setVisible(false);
 
     // Everything that moves while A is dragged lives on its own buffered layer, so a drag redraws
@@ -150,7 +131,6 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_busy->setPositionAlignment(Qt::AlignTop | Qt::AlignRight);
     m_busy->setBrush(QColor(255, 255, 255, 200));
     m_busy->setColor(QColor(90, 90, 90));
-    m_busy->setText(tr("computing…"));
     m_busy->setVisible(false);
 
     legend->setVisible(true);
@@ -177,12 +157,51 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
         refresh(false);
     });
 
+    retranslateUi();
     applyStyle();
     m_box = m_doc->state().view;
     fitBox(m_box);
     onScenarioChanged();
     onSolutionChanged();
     onOverlaysChanged();
+}
+
+void PlaneView::retranslateUi()
+{
+    setToolTip(tr("Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.\n"
+                  "Keys: arrows pan, + and − zoom, Home resets the view."));
+    xAxis->setLabel(tr("x (km)"));
+    yAxis->setLabel(tr("y (km)"));
+    m_speedMap->setName(tr("Wind speed |w| (km/h)"));
+    m_speedScale->axis()->setLabel(tr("|w| (km/h)"));
+    m_timeMap->setName(tr("Time-to-go map"));
+    m_region->setName(tr("|w| > V: the wind is faster than the airship"));
+    m_quiver->setName(tr("Wind w"));
+    m_isochrones->setName(tr("Isochrones of the time to go"));
+    m_backward->setName(tr("Extremals into B"));
+    m_fan->setName(tr("Extremals from A"));
+    m_fronts->setName(tr("Wavefronts from A"));
+    m_pursuit->setName(tr("Pursuit (always point at B)"));
+    m_straight->setName(tr("Straight ground track"));
+    m_others->setName(tr("Other extremals through A and B"));
+    m_extras->setName(tr("Optimal paths from the other starts"));
+    m_ghost->setName(tr("Previous path (updating)"));
+    m_optimal->setName(tr("Optimal path, arrows = heading β"));
+    m_markers->setName(tr("Start A, target B"));
+    m_airship->setName(tr("Airship"));
+    m_busy->setText(tr("computing…"));
+}
+
+void PlaneView::changeEvent(QEvent* event)
+{
+    QCustomPlot::changeEvent(event);
+    if (event->type() != QEvent::LanguageChange)
+        return;
+    retranslateUi();
+    onScenarioChanged();
+    onSolutionChanged();
+    onOverlaysChanged();
+    refresh(true);
 }
 
 void PlaneView::refresh(bool full)
@@ -475,9 +494,9 @@ void PlaneView::updateMessage()
     const Solution& sol = m_doc->solution();
     QString text;
     if (!m_doc->field()) {
-        text = tr("Invalid wind field: %1").arg(m_doc->fieldError());
+        text = tr("Invalid wind field: %1").arg(coreText(m_doc->fieldError()));
     } else if (!sol && !m_doc->solving()) {
-        const QString why = QString::fromStdString(sol.message);
+        const QString why = coreText(sol.message);
         switch (sol.status) {
         case SolveStatus::Unreachable:
             text = tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
@@ -599,20 +618,25 @@ void PlaneView::fitBox(const Box& box)
     m_fitting = wasFitting;
 }
 
-void PlaneView::enforceAspect()
+bool PlaneView::enforceAspect()
 {
     const QRect r = axisRect()->rect();
     if (r.width() < 10 || r.height() < 10)
-        return;
+        return false;
     const double sx = xAxis->range().size() / r.width(), sy = yAxis->range().size() / r.height();
-    if (std::abs(sx - sy) > 1e-4 * std::max(sx, sy))
-        fitBox(m_box);
+    if (std::abs(sx - sy) <= 1e-4 * std::max(sx, sy))
+        return false;
+    fitBox(m_box);
+    return true;
 }
 
 void PlaneView::updateLayout()
 {
     QCustomPlot::updateLayout();
-    enforceAspect();
+    // The layout pass set up the tick vectors for the old ranges; lay out again for the new ones,
+    // or the ticks (and their labels) would cover only the part of the axes seen before.
+    if (enforceAspect())
+        QCustomPlot::updateLayout();
 }
 
 void PlaneView::onRangeChanged()

@@ -24,6 +24,7 @@ public:
     void setPresentationMode(bool on);
     bool presentationMode() const { return m_presentation; }
     void setLegendShown(bool on);
+    bool legendShown() const { return m_legendShown; }
 
     /// Shows the airship at time t (h) of the optimal flight, or hides it.
     void setAnimationTime(std::optional<double> t);
@@ -57,6 +58,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void changeEvent(QEvent* event) override;
     void updateLayout() override;
 
 private:
@@ -68,12 +70,15 @@ private:
     void onDocumentViewChanged();
     void onRangeChanged();
     void applyStyle();
+    /// The legend names, axis labels and tool tip in the current language.
+    void retranslateUi();
     void updateMarkers();
     void updateMessage();
     void updateLegend();
     void updateSpeedMap();
     void fitBox(const Box& box);
-    void enforceAspect();
+    /// Restores 1 km = 1 km on both axes; true when it had to change the ranges.
+    bool enforceAspect();
     Drag hit(const QPointF& pixel) const;
     /// Schedules a redraw: of the dynamic layer only (paths, markers: what moves during a drag of
     /// A) unless something static (wind, region, maps, backward family, axes) changed too.

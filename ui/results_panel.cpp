@@ -1,5 +1,8 @@
 #include "results_panel.h"
 
+#include "core_text.h"
+
+#include <QEvent>
 #include <QLabel>
 #include <QStringList>
 #include <QVBoxLayout>
@@ -10,12 +13,10 @@ namespace zermelo::ui {
 
 namespace {
 
-QString tr(const char* text) { return ResultsPanel::tr(text); }
-
 QString number(double v, int decimals = 3) { return QString::number(v, 'f', decimals); }
-QString degrees(double rad) { return tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, 2)); }
-QString point(const Vec2& p) { return tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
-QString duration(double h) { return tr("%1 h = %2 min").arg(number(h, 4), number(h * 60.0, 2)); }
+QString degrees(double rad) { return ResultsPanel::tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, 2)); }
+QString point(const Vec2& p) { return ResultsPanel::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
+QString duration(double h) { return ResultsPanel::tr("%1 h = %2 min").arg(number(h, 4), number(h * 60.0, 2)); }
 
 QString fieldText(const ScenarioState& st)
 {
@@ -23,7 +24,9 @@ QString fieldText(const ScenarioState& st)
     QStringList params;
     for (const auto& [key, value] : st.parameters)
         params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), QString::number(value, 'g', 6));
-    QString text = preset ? tr(preset->title.c_str()) : QString::fromStdString(st.fieldName);
+    QString text = preset ? coreText(preset->title)
+        : st.isExpression() ? ResultsPanel::tr("Custom wind")
+                            : QString::fromStdString(st.fieldName);
     if (!params.isEmpty())
         text += QStringLiteral(" (%1)").arg(params.join(QStringLiteral(", ")));
     return text;
@@ -32,15 +35,15 @@ QString fieldText(const ScenarioState& st)
 QString statusText(const ScenarioDocument& doc)
 {
     if (doc.solving())
-        return tr("solving…");
+        return ResultsPanel::tr("solving…");
     const Solution& s = doc.solution();
     switch (s.status) {
-    case SolveStatus::Converged: return tr("optimal path found (%1)").arg(QString::fromLatin1(methodName(s.method)));
-    case SolveStatus::Unreachable: return tr("unreachable");
-    case SolveStatus::NotFound: return tr("no extremal found");
-    case SolveStatus::IntegrationFailed: return tr("integration failed");
-    case SolveStatus::InvalidInput: return tr("invalid input");
-    case SolveStatus::Cancelled: return tr("cancelled");
+    case SolveStatus::Converged: return ResultsPanel::tr("optimal path found (%1)").arg(coreText(std::string(methodName(s.method))));
+    case SolveStatus::Unreachable: return ResultsPanel::tr("unreachable");
+    case SolveStatus::NotFound: return ResultsPanel::tr("no extremal found");
+    case SolveStatus::IntegrationFailed: return ResultsPanel::tr("integration failed");
+    case SolveStatus::InvalidInput: return ResultsPanel::tr("invalid input");
+    case SolveStatus::Cancelled: return ResultsPanel::tr("cancelled");
     }
     return {};
 }
@@ -48,18 +51,18 @@ QString statusText(const ScenarioDocument& doc)
 QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineResult>& r)
 {
     if (!doc.flightsCurrent() && !r)
-        return tr("computing…");
+        return ResultsPanel::tr("computing…");
     if (!r)
-        return tr("not flown");
+        return ResultsPanel::tr("not flown");
     if (!r->arrived)
-        return tr("never arrives: %1").arg(QString::fromStdString(r->message));
+        return ResultsPanel::tr("never arrives: %1").arg(coreText(r->message));
     QString text = duration(r->time);
     const Solution& s = doc.solution();
     if (s && r->time > 0.0) {
         double saving = 100.0 * (r->time - s.travelTime) / r->time;
         if (std::abs(saving) < 0.05)
             saving = 0.0; // no "-0.0 %" where the baseline is itself optimal
-        text += tr("; the optimum saves %1 %").arg(number(saving, 1));
+        text += ResultsPanel::tr("; the optimum saves %1 %").arg(number(saving, 1));
     }
     return text;
 }
@@ -71,26 +74,26 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
     const ScenarioState& st = doc.state();
     const Solution& s = doc.solution();
     std::vector<std::pair<QString, QString>> rows;
-    rows.emplace_back(tr("Field"), fieldText(st));
-    rows.emplace_back(tr("V"), tr("%1 km/h").arg(number(st.airspeed, 3)));
-    rows.emplace_back(tr("A"), point(st.start));
-    rows.emplace_back(tr("B"), point(st.target));
-    rows.emplace_back(tr("Status"), statusText(doc));
+    rows.emplace_back(ResultsPanel::tr("Field"), fieldText(st));
+    rows.emplace_back(ResultsPanel::tr("V"), ResultsPanel::tr("%1 km/h").arg(number(st.airspeed, 3)));
+    rows.emplace_back(ResultsPanel::tr("A"), point(st.start));
+    rows.emplace_back(ResultsPanel::tr("B"), point(st.target));
+    rows.emplace_back(ResultsPanel::tr("Status"), statusText(doc));
     if (s) {
-        rows.emplace_back(tr("T"), duration(s.travelTime));
-        rows.emplace_back(tr("β_A"), degrees(s.headingAtStart));
-        rows.emplace_back(tr("β_B"), degrees(s.headingAtTarget));
+        rows.emplace_back(ResultsPanel::tr("T"), duration(s.travelTime));
+        rows.emplace_back(ResultsPanel::tr("β_A"), degrees(s.headingAtStart));
+        rows.emplace_back(ResultsPanel::tr("β_B"), degrees(s.headingAtTarget));
     } else if (!doc.solving()) {
-        rows.emplace_back(tr("Why"), QString::fromStdString(s.message));
+        rows.emplace_back(ResultsPanel::tr("Why"), coreText(s.message));
     }
-    rows.emplace_back(tr("Extremals"), doc.solving() ? tr("…") : QString::number(s.candidates.size()));
-    rows.emplace_back(tr("Pursuit"), baselineText(doc, doc.flights().pursuit));
-    rows.emplace_back(tr("Straight track"), baselineText(doc, doc.flights().straightTrack));
+    rows.emplace_back(ResultsPanel::tr("Extremals"), doc.solving() ? ResultsPanel::tr("…") : QString::number(s.candidates.size()));
+    rows.emplace_back(ResultsPanel::tr("Pursuit"), baselineText(doc, doc.flights().pursuit));
+    rows.emplace_back(ResultsPanel::tr("Straight track"), baselineText(doc, doc.flights().straightTrack));
     if (!doc.extraSolutions().empty()) {
         int solved = 0;
         for (const StartSolution& e : doc.extraSolutions())
             solved += e.solution ? 1 : 0;
-        rows.emplace_back(tr("Other starts"), tr("%1 of %2 solved").arg(solved).arg(doc.extraSolutions().size()));
+        rows.emplace_back(ResultsPanel::tr("Other starts"), ResultsPanel::tr("%1 of %2 solved").arg(solved).arg(doc.extraSolutions().size()));
     }
     return rows;
 }
@@ -134,13 +137,20 @@ void ResultsPanel::setPresentationMode(bool on)
     rebuild();
 }
 
+void ResultsPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange)
+        rebuild();
+}
+
 QString ResultsPanel::text() const { return resultSummary(*m_doc); }
 
 void ResultsPanel::rebuild()
 {
     QString html = QStringLiteral("<table cellspacing='2' style='font-size:%1pt'>").arg(m_presentation ? 16 : 10);
     for (const auto& [name, value] : resultRows(*m_doc)) {
-        const bool key = name == tr("T") || name == tr("Status");
+        const bool key = name == ResultsPanel::tr("T") || name == ResultsPanel::tr("Status");
         html += QStringLiteral("<tr><td style='padding-right:8px'><b>%1</b></td><td>%2%3%4</td></tr>")
                     .arg(name.toHtmlEscaped(), key ? QStringLiteral("<b>") : QString(), value.toHtmlEscaped(),
                          key ? QStringLiteral("</b>") : QString());

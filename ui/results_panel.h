@@ -30,6 +30,9 @@ public:
     /// Applies pending updates now (tests).
     void flush() { rebuild(); }
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void rebuild();
 

@@ -15,6 +15,7 @@ constexpr auto presentation = "view/presentationMode";
 constexpr auto exportDir = "export/directory";
 constexpr auto exportSize = "export/size";
 constexpr auto animationSeconds = "animation/seconds";
+constexpr auto language = "ui/language";
 } // namespace Key
 
 QString& storageFile()
@@ -75,6 +76,12 @@ double Settings::animationSeconds() const
     return s >= 1.0 && s <= 120.0 ? s : 8.0;
 }
 void Settings::setAnimationSeconds(double seconds) { m_settings->setValue(Key::animationSeconds, seconds); }
+
+Language Settings::language() const
+{
+    return languageFromCode(m_settings->value(Key::language, QStringLiteral("system")).toString());
+}
+void Settings::setLanguage(Language language) { m_settings->setValue(Key::language, languageCode(language)); }
 
 void Settings::clear() { m_settings->clear(); }
 void Settings::sync() { m_settings->sync(); }

@@ -1,6 +1,7 @@
 /// The typed facade over QSettings: every key of the application in one place.
 #pragma once
 
+#include "language.h"
 #include "scenario_state.h"
 
 #include <QByteArray>
@@ -46,6 +47,10 @@ public:
     /// Seconds of wall-clock time the animation takes to fly the whole optimal path.
     double animationSeconds() const;
     void setAnimationSeconds(double seconds);
+
+    /// The language chosen in the menu; System (follow the locale) until one is chosen.
+    Language language() const;
+    void setLanguage(Language language);
 
     void clear();
     void sync();

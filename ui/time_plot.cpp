@@ -12,29 +12,43 @@ TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
 {
     setObjectName(QStringLiteral("timePlot"));
     setMinimumHeight(160);
-    setToolTip(tr("The heading β of the optimal path (left axis) and the ground speed (right axis) "
-                  "against the time since A."));
-    xAxis->setLabel(tr("t (h)"));
-    yAxis->setLabel(tr("β (°)"));
     yAxis2->setVisible(true);
-    yAxis2->setLabel(tr("ground speed (km/h)"));
     m_heading = addGraph(xAxis, yAxis);
-    m_heading->setName(tr("heading β"));
     m_speed = addGraph(xAxis, yAxis2);
-    m_speed->setName(tr("ground speed"));
     m_cursor = new QCPItemStraightLine(this);
     m_cursor->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
     m_cursor->setVisible(false);
     m_empty = new QCPItemText(this);
     m_empty->position->setType(QCPItemPosition::ptAxisRectRatio);
     m_empty->position->setCoords(0.5, 0.5);
-    m_empty->setText(tr("No optimal path"));
     m_empty->setColor(QColor(120, 120, 120));
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    retranslateUi();
     setPresentationMode(false);
     connect(m_doc, &ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    rebuild();
+}
+
+void TimePlot::retranslateUi()
+{
+    setToolTip(tr("The heading β of the optimal path (left axis) and the ground speed (right axis) "
+                  "against the time since A."));
+    xAxis->setLabel(tr("t (h)"));
+    yAxis->setLabel(tr("β (°)"));
+    yAxis2->setLabel(tr("ground speed (km/h)"));
+    m_heading->setName(tr("heading β"));
+    m_speed->setName(tr("ground speed"));
+    m_empty->setText(tr("No optimal path"));
+}
+
+void TimePlot::changeEvent(QEvent* event)
+{
+    QCustomPlot::changeEvent(event);
+    if (event->type() != QEvent::LanguageChange)
+        return;
+    retranslateUi();
     rebuild();
 }
 

@@ -19,8 +19,13 @@ public:
     void setCursorTime(std::optional<double> t);
     int headingPoints() const;
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void rebuild();
+    /// Axis labels, legend names and the tool tip in the current language.
+    void retranslateUi();
 
     ScenarioDocument* m_doc;
     QCPGraph* m_heading = nullptr;

@@ -1,0 +1,88 @@
+#include "language.h"
+
+#include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QTranslator>
+
+#include <memory>
+
+namespace zermelo::ui {
+
+namespace {
+
+struct Installed {
+    std::unique_ptr<QTranslator> app;
+    std::unique_ptr<QTranslator> qt;
+    Language language = Language::English;
+};
+
+Installed& installed()
+{
+    static Installed state;
+    return state;
+}
+
+void remove(std::unique_ptr<QTranslator>& translator)
+{
+    if (translator) {
+        QCoreApplication::removeTranslator(translator.get());
+        translator.reset();
+    }
+}
+
+} // namespace
+
+QString languageCode(Language language)
+{
+    switch (language) {
+    case Language::English: return QStringLiteral("en");
+    case Language::Czech: return QStringLiteral("cs");
+    case Language::System: break;
+    }
+    return QStringLiteral("system");
+}
+
+Language languageFromCode(const QString& code)
+{
+    if (code == QLatin1String("en"))
+        return Language::English;
+    if (code == QLatin1String("cs"))
+        return Language::Czech;
+    return Language::System;
+}
+
+Language resolveLanguage(Language choice, const QLocale& system)
+{
+    if (choice != Language::System)
+        return choice;
+    const QLocale::Language l = system.language();
+    return l == QLocale::Czech || l == QLocale::Slovak ? Language::Czech : Language::English;
+}
+
+bool applyLanguage(Language choice)
+{
+    Installed& s = installed();
+    const Language target = resolveLanguage(choice);
+    remove(s.app);
+    remove(s.qt);
+    s.language = Language::English;
+    if (target != Language::Czech)
+        return true;
+    auto app = std::make_unique<QTranslator>();
+    if (!app->load(QStringLiteral(":/i18n/zermelo_cs.qm")))
+        return false;
+    auto qt = std::make_unique<QTranslator>();
+    if (qt->load(QStringLiteral("qtbase_cs"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt.get());
+    else
+        qt.reset();
+    QCoreApplication::installTranslator(app.get());
+    s.app = std::move(app);
+    s.qt = std::move(qt);
+    s.language = Language::Czech;
+    return true;
+}
+
+Language currentLanguage() { return installed().language; }
+
+} // namespace zermelo::ui

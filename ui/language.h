@@ -1,0 +1,31 @@
+/// The language of the interface: English (the source texts) or Czech (zermelo_cs.qm, embedded
+/// under :/i18n), chosen from the system locale or by the user, switchable while running.
+#pragma once
+
+#include <QLocale>
+#include <QString>
+
+namespace zermelo::ui {
+
+/// What the user chose; System follows QLocale::system().
+enum class Language { System, English, Czech };
+
+/// "system", "en", "cs": the form kept in the settings.
+QString languageCode(Language language);
+/// The inverse of languageCode(); anything else is System.
+Language languageFromCode(const QString& code);
+
+/// The language shown for a choice: System is Czech for a Czech or Slovak locale (the paper's
+/// readers), English otherwise.
+Language resolveLanguage(Language choice, const QLocale& system = QLocale::system());
+
+/// Installs the translators of the resolved language into the application (the program's and,
+/// where the system has it, Qt's own qtbase_cs for the standard dialogs) and removes the previous
+/// ones; every widget then receives QEvent::LanguageChange. False if the Czech catalogue could not
+/// be loaded (the interface then stays English).
+bool applyLanguage(Language choice);
+
+/// The language applied last (English before any applyLanguage()).
+Language currentLanguage();
+
+} // namespace zermelo::ui
