@@ -1,1477 +1,1481 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
-    <context>
-        <name>ParameterText</name>
-        <message>
-            <source>expected name = value</source>
-            <translation>očekává se název = hodnota</translation>
-        </message>
-        <message>
-            <source>a name is a letter or _ followed by letters, digits or _</source>
-            <translation>název je písmeno nebo _ a za ním písmena, číslice nebo _</translation>
-        </message>
-        <message>
-            <source>the value of %1 is not a number</source>
-            <translation>hodnota %1 není číslo</translation>
-        </message>
-        <message>
-            <source>%1 is given twice</source>
-            <translation>%1 je zadán dvakrát</translation>
-        </message>
-    </context>
-    <context>
-        <name>QObject</name>
-        <message>
-            <source> km</source>
-            <translation> km</translation>
-        </message>
-        <message>
-            <source>%1 km/h</source>
-            <translation>%1 km/h</translation>
-        </message>
-        <message>
-            <source>w</source>
-            <translation>w</translation>
-        </message>
-        <message>
-            <source>V</source>
-            <translation>V</translation>
-        </message>
-        <message>
-            <source>ground</source>
-            <translation>vůči zemi</translation>
-        </message>
-    </context>
-    <context>
-        <name>ScenarioState</name>
-        <message>
-            <source>nothing (the key is missing)</source>
-            <translation>nic (klíč chybí)</translation>
-        </message>
-        <message>
-            <source>null</source>
-            <translation>null</translation>
-        </message>
-        <message>
-            <source>the string "%1"</source>
-            <translation>řetězec „%1“</translation>
-        </message>
-        <message numerus="yes">
-            <source>a list of %n value(s)</source>
-            <translation>
-                <numerusform>seznam s %n hodnotou</numerusform>
-                <numerusform>seznam s %n hodnotami</numerusform>
-                <numerusform>seznam s %n hodnotami</numerusform>
-            </translation>
-        </message>
-        <message>
-            <source>an object</source>
-            <translation>objekt</translation>
-        </message>
-        <message>
-            <source>key "%1": expected %2, got %3</source>
-            <translation>klíč „%1“: očekává se %2, zadáno %3</translation>
-        </message>
-        <message>
-            <source>the name of a wind field</source>
-            <translation>název větrného pole</translation>
-        </message>
-        <message>
-            <source>key "field": unknown field "%1" (known: %2)</source>
-            <translation>klíč „field“: neznámé pole „%1“ (známá: %2)</translation>
-        </message>
-        <message>
-            <source>an object of numbers</source>
-            <translation>objekt s čísly</translation>
-        </message>
-        <message>
-            <source>key "%1": expected a number, got %2</source>
-            <translation>klíč „%1“: očekává se číslo, zadáno %2</translation>
-        </message>
-        <message>
-            <source>key "%1": %2</source>
-            <translation>klíč „%1“: %2</translation>
-        </message>
-        <message>
-            <source>the airspeed V in km/h</source>
-            <translation>vlastní rychlost V v km/h</translation>
-        </message>
-        <message>
-            <source>key "airspeed": the airspeed V must be positive and at most %1 km/h, got %2</source>
-            <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
-        </message>
-        <message>
-            <source>[x, y] in km with |x|, |y| ≤ %1</source>
-            <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
-        </message>
-        <message>
-            <source>a list of [x, y]</source>
-            <translation>seznam [x, y]</translation>
-        </message>
-        <message>
-            <source>key "extraStarts[%1]": expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
-            <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
-        </message>
-        <message>
-            <source>an object of true/false switches</source>
-            <translation>objekt s přepínači true/false</translation>
-        </message>
-        <message>
-            <source>key "overlays.%1": unknown overlay</source>
-            <translation>klíč „overlays.%1“: neznámá vrstva</translation>
-        </message>
-        <message>
-            <source>key "overlays.%1": expected true or false, got %2</source>
-            <translation>klíč „overlays.%1“: očekává se true nebo false, zadáno %2</translation>
-        </message>
-        <message>
-            <source>a list of positive times in h</source>
-            <translation>seznam kladných časů v h</translation>
-        </message>
-        <message>
-            <source>key "wavefrontTimes[%1]": expected a positive time in h, got %2</source>
-            <translation>klíč „wavefrontTimes[%1]“: očekává se kladný čas v h, zadáno %2</translation>
-        </message>
-        <message>
-            <source>[xMin, xMax, yMin, yMax] in km with min &lt; max</source>
-            <translation>[xMin, xMax, yMin, yMax] v km, kde min &lt; max</translation>
-        </message>
-        <message>
-            <source>a string</source>
-            <translation>řetězec</translation>
-        </message>
-        <message>
-            <source>key "expressions": expected {"u": "…", "v": "…"} for the field "expr"</source>
-            <translation>klíč „expressions“: pro pole „expr“ se očekává {"u": "…", "v": "…"}</translation>
-        </message>
-        <message>
-            <source>key "expressions.%1": expected a string</source>
-            <translation>klíč „expressions.%1“: očekává se řetězec</translation>
-        </message>
-        <message>
-            <source>key "parameters": %1</source>
-            <translation>klíč „parameters“: %1</translation>
-        </message>
-        <message>
-            <source>key "%1": position %2: %3</source>
-            <translation>klíč „%1“: pozice %2: %3</translation>
-        </message>
-        <message>
-            <source>key "start": %1</source>
-            <translation>klíč „start“: %1</translation>
-        </message>
-        <message>
-            <source>key "extraStarts[%1]": %2</source>
-            <translation>klíč „extraStarts[%1]“: %2</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui</name>
-        <message>
-            <source>%1: cannot read the file: %2</source>
-            <translation>%1: soubor nelze přečíst: %2</translation>
-        </message>
-        <message>
-            <source>%1: the file is too large to be a scenario (%2 bytes)</source>
-            <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
-        </message>
-        <message>
-            <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
-            <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
-        </message>
-        <message>
-            <source>%1: expected a JSON object {"version": 1, "field": …}, got %2</source>
-            <translation>%1: očekává se objekt JSON {"version": 1, "field": …}, zadáno %2</translation>
-        </message>
-        <message>
-            <source>a list</source>
-            <translation>seznam</translation>
-        </message>
-        <message>
-            <source>a single value</source>
-            <translation>jediná hodnota</translation>
-        </message>
-        <message>
-            <source>%1: %2</source>
-            <translation>%1: %2</translation>
-        </message>
-        <message>
-            <source>%1: cannot write the file: %2</source>
-            <translation>%1: soubor nelze zapsat: %2</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::ControlPanel</name>
-        <message>
-            <source>Wind field</source>
-            <translation>Větrné pole</translation>
-        </message>
-        <message>
-            <source>The stationary wind w(x, y) = (u, v)</source>
-            <translation>Stacionární vítr w(x, y) = (u, v)</translation>
-        </message>
-        <message>
-            <source>Custom: u(x, y), v(x, y)</source>
-            <translation>Vlastní: u(x, y), v(x, y)</translation>
-        </message>
-        <message>
-            <source>The eastward wind u(x, y) in km/h, with x and y in km</source>
-            <translation>Složka větru u(x, y) k východu v km/h, x a y v km</translation>
-        </message>
-        <message>
-            <source>The northward wind v(x, y) in km/h, with x and y in km</source>
-            <translation>Složka větru v(x, y) k severu v km/h, x a y v km</translation>
-        </message>
-        <message>
-            <source>e.g. k = 8, r0 = 1</source>
-            <translation>např. k = 8, r0 = 1</translation>
-        </message>
-        <message>
-            <source>Named constants for the expressions: name = value, separated by commas</source>
-            <translation>Pojmenované konstanty pro výrazy: název = hodnota, oddělené čárkami</translation>
-        </message>
-        <message>
-            <source>x, y in km, wind in km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</source>
-            <translation>x, y v km, vítr v km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</translation>
-        </message>
-        <message>
-            <source>u =</source>
-            <translation>u =</translation>
-        </message>
-        <message>
-            <source>v =</source>
-            <translation>v =</translation>
-        </message>
-        <message>
-            <source>with</source>
-            <translation>kde</translation>
-        </message>
-        <message>
-            <source>Airship and points</source>
-            <translation>Vzducholoď a body</translation>
-        </message>
-        <message>
-            <source> km/h</source>
-            <translation> km/h</translation>
-        </message>
-        <message>
-            <source>Airspeed V: the airship's speed relative to the air (km/h)</source>
-            <translation>Vlastní rychlost V: rychlost vzducholodi vůči vzduchu (km/h)</translation>
-        </message>
-        <message>
-            <source>V</source>
-            <translation>V</translation>
-        </message>
-        <message>
-            <source>Start A, x (km)</source>
-            <translation>Start A, souřadnice x (km)</translation>
-        </message>
-        <message>
-            <source>Start A, y (km)</source>
-            <translation>Start A, souřadnice y (km)</translation>
-        </message>
-        <message>
-            <source>Target B, x (km)</source>
-            <translation>Cíl B, souřadnice x (km)</translation>
-        </message>
-        <message>
-            <source>Target B, y (km)</source>
-            <translation>Cíl B, souřadnice y (km)</translation>
-        </message>
-        <message>
-            <source>A</source>
-            <translation>A</translation>
-        </message>
-        <message>
-            <source>B</source>
-            <translation>B</translation>
-        </message>
-        <message>
-            <source>Show</source>
-            <translation>Zobrazit</translation>
-        </message>
-        <message>
-            <source>Wind arrows</source>
-            <translation>Šipky větru</translation>
-        </message>
-        <message>
-            <source>The wind as a quiver of arrows</source>
-            <translation>Vítr jako pole šipek</translation>
-        </message>
-        <message>
-            <source>Wind speed map</source>
-            <translation>Mapa rychlosti větru</translation>
-        </message>
-        <message>
-            <source>Colour map of the wind speed |w|</source>
-            <translation>Barevná mapa rychlosti větru |w|</translation>
-        </message>
-        <message>
-            <source>|w| &gt; V region</source>
-            <translation>Oblast |w| &gt; V</translation>
-        </message>
-        <message>
-            <source>Hatch the region where the wind is faster than the airship</source>
-            <translation>Vyšrafovat oblast, kde je vítr rychlejší než vzducholoď</translation>
-        </message>
-        <message>
-            <source>Other extremals</source>
-            <translation>Další extremály</translation>
-        </message>
-        <message>
-            <source>Extremals through A and B that are not the fastest</source>
-            <translation>Extremály procházející A a B, které nejsou nejrychlejší</translation>
-        </message>
-        <message>
-            <source>Extremals into B</source>
-            <translation>Extremály do B</translation>
-        </message>
-        <message>
-            <source>The backward family of extremals ending at B</source>
-            <translation>Zpětná rodina extremál končících v B</translation>
-        </message>
-        <message>
-            <source>Extremals from A</source>
-            <translation>Extremály z A</translation>
-        </message>
-        <message>
-            <source>The forward fan of extremals starting at A</source>
-            <translation>Vějíř extremál vycházejících z A</translation>
-        </message>
-        <message>
-            <source>Wavefronts</source>
-            <translation>Vlnoplochy</translation>
-        </message>
-        <message>
-            <source>Points reachable from A at the chosen times (fronts of the forward fan)</source>
-            <translation>Body dosažitelné z A ve zvolených časech (čela vějíře extremál)</translation>
-        </message>
-        <message>
-            <source>Time-to-go map</source>
-            <translation>Mapa zbývajícího času</translation>
-        </message>
-        <message>
-            <source>The least time to B from every point, with isochrones (computed in the background)</source>
-            <translation>Nejkratší čas letu do B z každého bodu, s izochronami (počítá se na pozadí)</translation>
-        </message>
-        <message>
-            <source>Baselines</source>
-            <translation>Srovnávací strategie</translation>
-        </message>
-        <message>
-            <source>Pursuit (always point at B) and straight ground track</source>
-            <translation>Stíhací křivka (míří stále na B) a přímá trať</translation>
-        </message>
-        <message>
-            <source>Wavefront times</source>
-            <translation>Časy vlnoploch</translation>
-        </message>
-        <message>
-            <source>auto: T/4, T/2, 3T/4, T</source>
-            <translation>automaticky: T/4, T/2, 3T/4, T</translation>
-        </message>
-        <message>
-            <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>
-            <translation>Časy v hodinách oddělené čárkami; prázdné pole znamená čtvrtiny optimálního času</translation>
-        </message>
-        <message>
-            <source>h</source>
-            <translation>h</translation>
-        </message>
-        <message>
-            <source>Enter positive times in hours, e.g. 0.05, 0.1, 0.2</source>
-            <translation>Zadejte kladné časy v hodinách, např. 0.05, 0.1, 0.2</translation>
-        </message>
-        <message>
-            <source>The last valid wind stays in effect.</source>
-            <translation>Platí dál poslední správně zadaný vítr.</translation>
-        </message>
-        <message>
-            <source>parameters, position %1: %2</source>
-            <translation>parametry, pozice %1: %2</translation>
-        </message>
-        <message>
-            <source>%1, position %2: %3</source>
-            <translation>%1, pozice %2: %3</translation>
-        </message>
-        <message>
-            <source>%1: %2</source>
-            <translation>%1: %2</translation>
-        </message>
-        <message>
-            <source>parameters: %1</source>
-            <translation>parametry: %1</translation>
-        </message>
-        <message>
-            <source>In the current view %1; paths through there cannot be flown.</source>
-            <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::CoreText</name>
-        <message>
-            <source>Calm</source>
-            <translation>Bezvětří</translation>
-        </message>
-        <message>
-            <source>Uniform wind</source>
-            <translation>Stálý vítr</translation>
-        </message>
-        <message>
-            <source>Linear shear (the paper)</source>
-            <translation>Lineární střih větru (článek)</translation>
-        </message>
-        <message>
-            <source>Solid-body rotation</source>
-            <translation>Rotace jako tuhé těleso</translation>
-        </message>
-        <message>
-            <source>Smooth vortex</source>
-            <translation>Hladký vír</translation>
-        </message>
-        <message>
-            <source>Sinusoidal jet</source>
-            <translation>Sinusové proudění</translation>
-        </message>
-        <message>
-            <source>w = 0</source>
-            <translation>w = 0 (všude bezvětří)</translation>
-        </message>
-        <message>
-            <source>u = u0, v = v0</source>
-            <translation>u = u0, v = v0 (všude stejný vítr)</translation>
-        </message>
-        <message>
-            <source>u = -(V/h)·y, v = 0</source>
-            <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
-        </message>
-        <message>
-            <source>w = ω·(-(y - cy), x - cx)</source>
-            <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
-        </message>
-        <message>
-            <source>w = k·(-(y - cy), x - cx)·exp(-r²/r0²)</source>
-            <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
-        </message>
-        <message>
-            <source>u = U·sin(π·y/L), v = 0</source>
-            <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
-        </message>
-        <message>
-            <source>wind towards +x (km/h)</source>
-            <translation>vítr ve směru +x (km/h)</translation>
-        </message>
-        <message>
-            <source>wind towards +y (km/h)</source>
-            <translation>vítr ve směru +y (km/h)</translation>
-        </message>
-        <message>
-            <source>shear length: |u| = V at |y| = h (km)</source>
-            <translation>délka střihu: |u| = V při |y| = h (km)</translation>
-        </message>
-        <message>
-            <source>angular velocity, counter-clockwise &gt; 0 (1/h)</source>
-            <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
-        </message>
-        <message>
-            <source>centre x (km)</source>
-            <translation>střed x (km)</translation>
-        </message>
-        <message>
-            <source>centre y (km)</source>
-            <translation>střed y (km)</translation>
-        </message>
-        <message>
-            <source>strength (1/h)</source>
-            <translation>síla víru (1/h)</translation>
-        </message>
-        <message>
-            <source>core radius (km)</source>
-            <translation>poloměr jádra (km)</translation>
-        </message>
-        <message>
-            <source>peak wind speed (km/h)</source>
-            <translation>největší rychlost větru (km/h)</translation>
-        </message>
-        <message>
-            <source>half wavelength (km)</source>
-            <translation>poloviční vlnová délka (km)</translation>
-        </message>
-        <message>
-            <source>closed-form</source>
-            <translation>analytické řešení</translation>
-        </message>
-        <message>
-            <source>shooting</source>
-            <translation>metoda střelby</translation>
-        </message>
-        <message>
-            <source>no wind field is set</source>
-            <translation>není zadáno žádné větrné pole</translation>
-        </message>
-        <message>
-            <source>the airspeed V must be a finite number</source>
-            <translation>vlastní rychlost V musí být konečné číslo</translation>
-        </message>
-        <message>
-            <source>the airspeed V must be positive</source>
-            <translation>vlastní rychlost V musí být kladná</translation>
-        </message>
-        <message>
-            <source>the airspeed V is absurdly large (more than 1e6 km/h)</source>
-            <translation>vlastní rychlost V je nesmyslně velká (přes 1e6 km/h)</translation>
-        </message>
-        <message>
-            <source>the start A must have finite coordinates</source>
-            <translation>start A musí mít konečné souřadnice</translation>
-        </message>
-        <message>
-            <source>the target B must have finite coordinates</source>
-            <translation>cíl B musí mít konečné souřadnice</translation>
-        </message>
-        <message>
-            <source>coordinates beyond ±1e6 km are not supported</source>
-            <translation>souřadnice za ±1e6 km nejsou podporovány</translation>
-        </message>
-        <message>
-            <source>the start A is at the target B: there is nothing to fly</source>
-            <translation>start A leží v cíli B: není kam letět</translation>
-        </message>
-        <message>
-            <source>the wind is not finite at the start or at the target</source>
-            <translation>vítr ve startu nebo v cíli není konečný</translation>
-        </message>
-        <message>
-            <source>cancelled</source>
-            <translation>zrušeno</translation>
-        </message>
-        <message>
-            <source>headingSamples must lie in [8, 100000]</source>
-            <translation>headingSamples musí ležet v [8, 100000]</translation>
-        </message>
-        <message>
-            <source>the time bound must be positive and finite</source>
-            <translation>časová mez musí být kladná a konečná</translation>
-        </message>
-        <message>
-            <source>the integration failed for every heading (step limit or non-finite wind)</source>
-            <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
-        </message>
-        <message>
-            <source>the closed form applies only to the linear shear field</source>
-            <translation>analytické řešení platí jen pro lineární střih větru</translation>
-        </message>
-        <message>
-            <source>the closed form needs the target B on the zero-wind line y = 0</source>
-            <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
-        </message>
-        <message>
-            <source>the linear shear was built for a different airspeed than the scenario's</source>
-            <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
-        </message>
-        <message>
-            <source>the straight-line closed form applies only to calm and uniform wind</source>
-            <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
-        </message>
-        <message>
-            <source>the maximum flight time must be finite and non-negative (0 picks it automatically)</source>
-            <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
-        </message>
-        <message>
-            <source>the airspeed V</source>
-            <translation>vlastní rychlost V</translation>
-        </message>
-        <message>
-            <source>h must not be zero (the shear u = -(V/h)·y would be infinite)</source>
-            <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
-        </message>
-        <message>
-            <source>r0 must be positive</source>
-            <translation>r0 musí být kladné</translation>
-        </message>
-        <message>
-            <source>L must not be zero</source>
-            <translation>L nesmí být nula</translation>
-        </message>
-        <message>
-            <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B may be unreachable from A%3</source>
-            <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B možná z A nelze dosáhnout%3</translation>
-        </message>
-        <message>
-            <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be unreachable from A%3</source>
-            <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B možná z A nelze dosáhnout%3</translation>
-        </message>
-        <message>
-            <source> (%1 path(s) through B violate the minimum principle)%2</source>
-            <translation> (trasy přes B porušující princip minima: %1)%2</translation>
-        </message>
-        <message>
-            <source>; the integration failed for %1 headings</source>
-            <translation>; integrace selhala pro %1 směrů letu</translation>
-        </message>
-        <message>
-            <source>there is no closed form for the field '%1' with this target (only calm, uniform, and linear shear with B on y = 0)</source>
-            <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
-        </message>
-        <message>
-            <source>no extremal of the linear shear reaches B within the time bound T_max = %1 h</source>
-            <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
-        </message>
-        <message>
-            <source>unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)</source>
-            <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
-        </message>
-        <message>
-            <source>the straight flight takes longer than the time bound T_max = %1 h</source>
-            <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
-        </message>
-        <message>
-            <source>a baseline path needs between 2 and %1 samples</source>
-            <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
-        </message>
-        <message>
-            <source>blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2</source>
-            <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
-        </message>
-        <message>
-            <source>pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B</source>
-            <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
-        </message>
-        <message>
-            <source>pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)</source>
-            <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
-        </message>
-        <message>
-            <source>pursuit integration stopped after %1 steps at %2</source>
-            <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
-        </message>
-        <message>
-            <source>pursuit integration failed at %1</source>
-            <translation>integrace stíhací křivky selhala v %1</translation>
-        </message>
-        <message>
-            <source>the wind is not finite at %1</source>
-            <translation>vítr v %1 není konečný</translation>
-        </message>
-        <message>
-            <source>the cross wind exceeds the airspeed at %1</source>
-            <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
-        </message>
-        <message>
-            <source>the head wind leaves no ground speed towards B at %1</source>
-            <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
-        </message>
-        <message>
-            <source>unknown wind field '%1' (known: %2)</source>
-            <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
-        </message>
-        <message>
-            <source>unknown parameter '%1' for field '%2' (it takes none)</source>
-            <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
-        </message>
-        <message>
-            <source>unknown parameter '%1' for field '%2' (known: %3)</source>
-            <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
-        </message>
-        <message>
-            <source>parameter '%1' of field '%2' must be a finite number</source>
-            <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
-        </message>
-        <message>
-            <source>parameter '%1' of field '%2' must lie in [%3, %4], got %5</source>
-            <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
-        </message>
-        <message>
-            <source>parameter '%1' of field '%2' must not be zero</source>
-            <translation>parametr „%1“ pole „%2“ nesmí být nula</translation>
-        </message>
-        <message>
-            <source>%1 must be a finite number</source>
-            <translation>%1 musí být konečné číslo</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::CsvExport</name>
-        <message>
-            <source>Could not write %1: %2</source>
-            <translation>Nelze zapsat %1: %2</translation>
-        </message>
-        <message>
-            <source>Could not open %1: %2</source>
-            <translation>Nelze otevřít %1: %2</translation>
-        </message>
-        <message>
-            <source>There is no optimal path to export.</source>
-            <translation>Není žádná optimální trasa k exportu.</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::Experiments</name>
-        <message>
-            <source>Linear shear, V = 10 km/h, h = %1 km</source>
-            <translation>Lineární střih větru, V = 10 km/h, h = %1 km</translation>
-        </message>
-        <message>
-            <source>Starts on the x axis</source>
-            <translation>Starty na ose x</translation>
-        </message>
-        <message>
-            <source>The seed's linear shear u = -(V/h)·y with h = %1 km: six starts on the x axis, where the wind is calm</source>
-            <translation>Lineární střih větru z článku, u = −(V/h)·y, h = %1 km: šest startů na ose x, kde je bezvětří</translation>
-        </message>
-        <message>
-            <source>Starts on the y axis</source>
-            <translation>Starty na ose y</translation>
-        </message>
-        <message>
-            <source>The seed's linear shear with h = %1 km: six starts on the y axis, across the shear</source>
-            <translation>Lineární střih větru z článku, h = %1 km: šest startů na ose y, napříč střihem</translation>
-        </message>
-        <message>
-            <source>Starts in the four quadrants</source>
-            <translation>Starty ve čtyřech kvadrantech</translation>
-        </message>
-        <message>
-            <source>The seed's linear shear with h = %1 km: eight starts in the four quadrants</source>
-            <translation>Lineární střih větru z článku, h = %1 km: osm startů ve čtyřech kvadrantech</translation>
-        </message>
-        <message>
-            <source>h = %1 km: %2</source>
-            <translation>h = %1 km: %2</translation>
-        </message>
-        <message>
-            <source>Uniform wind faster than the airship (unreachable cone)</source>
-            <translation>Stálý vítr rychlejší než vzducholoď (kužel nedosažitelnosti)</translation>
-        </message>
-        <message>
-            <source>A uniform 15 km/h wind against V = 10 km/h: only starts inside the upwind cone can reach B, as the time-to-go map shows</source>
-            <translation>Stálý vítr 15 km/h proti V = 10 km/h: B dosáhnou jen starty uvnitř kužele proti větru, jak ukazuje mapa zbývajícího času</translation>
-        </message>
-        <message>
-            <source>More</source>
-            <translation>Další</translation>
-        </message>
-        <message>
-            <source>Smooth vortex</source>
-            <translation>Hladký vír</translation>
-        </message>
-        <message>
-            <source>A smooth vortex beside B: the extremals into B curl around its core</source>
-            <translation>Hladký vír vedle B: extremály do B se stáčejí kolem jeho jádra</translation>
-        </message>
-        <message>
-            <source>Sinusoidal jet</source>
-            <translation>Sinusové proudění</translation>
-        </message>
-        <message>
-            <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
-            <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::MainWindow</name>
-        <message>
-            <source>Restore session</source>
-            <translation>Obnovit relaci</translation>
-        </message>
-        <message>
-            <source>Dismiss the message</source>
-            <translation>Zavřít zprávu</translation>
-        </message>
-        <message>
-            <source>x = %1 km, y = %2 km</source>
-            <translation>x = %1 km, y = %2 km</translation>
-        </message>
-        <message>
-            <source>computing in the background…</source>
-            <translation>počítá se na pozadí…</translation>
-        </message>
-        <message>
-            <source>&amp;File</source>
-            <translation>&amp;Soubor</translation>
-        </message>
-        <message>
-            <source>&amp;Default scenario</source>
-            <translation>Výchozí &amp;scénář</translation>
-        </message>
-        <message>
-            <source>The linear shear of the paper with h = 1 km, V = 10 km/h</source>
-            <translation>Lineární střih větru z článku s h = 1 km, V = 10 km/h</translation>
-        </message>
-        <message>
-            <source>&amp;Open…</source>
-            <translation>&amp;Otevřít…</translation>
-        </message>
-        <message>
-            <source>Open &amp;recent</source>
-            <translation>Otevřít &amp;nedávné</translation>
-        </message>
-        <message>
-            <source>Open &amp;library</source>
-            <translation>Otevřít z &amp;knihovny</translation>
-        </message>
-        <message>
-            <source>&amp;Save</source>
-            <translation>&amp;Uložit</translation>
-        </message>
-        <message>
-            <source>Save &amp;as…</source>
-            <translation>Uložit &amp;jako…</translation>
-        </message>
-        <message>
-            <source>Ctrl+Shift+S</source>
-            <translation>Ctrl+Shift+S</translation>
-        </message>
-        <message>
-            <source>&amp;Export view…</source>
-            <translation>&amp;Exportovat pohled…</translation>
-        </message>
-        <message>
-            <source>Ctrl+E</source>
-            <translation>Ctrl+E</translation>
-        </message>
-        <message>
-            <source>Export optimal path as &amp;CSV…</source>
-            <translation>Exportovat optimální trasu jako &amp;CSV…</translation>
-        </message>
-        <message>
-            <source>Ctrl+Shift+E</source>
-            <translation>Ctrl+Shift+E</translation>
-        </message>
-        <message>
-            <source>Export families and &amp;wavefronts as CSV…</source>
-            <translation>Exportovat rodiny extremál a &amp;vlnoplochy jako CSV…</translation>
-        </message>
-        <message>
-            <source>Co&amp;py view to clipboard</source>
-            <translation>Zkopírovat &amp;pohled do schránky</translation>
-        </message>
-        <message>
-            <source>Ctrl+Shift+C</source>
-            <translation>Ctrl+Shift+C</translation>
-        </message>
-        <message>
-            <source>&amp;Quit</source>
-            <translation>Ukonči&amp;t</translation>
-        </message>
-        <message>
-            <source>&amp;Edit</source>
-            <translation>Úpr&amp;avy</translation>
-        </message>
-        <message>
-            <source>&amp;Undo</source>
-            <translation>&amp;Zpět</translation>
-        </message>
-        <message>
-            <source>&amp;Redo</source>
-            <translation>Z&amp;novu</translation>
-        </message>
-        <message>
-            <source>Ctrl+Shift+Z</source>
-            <translation>Ctrl+Shift+Z</translation>
-        </message>
-        <message>
-            <source>Ctrl+Y</source>
-            <translation>Ctrl+Y</translation>
-        </message>
-        <message>
-            <source>&amp;View</source>
-            <translation>&amp;Zobrazení</translation>
-        </message>
-        <message>
-            <source>Zoom &amp;in</source>
-            <translation>Př&amp;iblížit</translation>
-        </message>
-        <message>
-            <source>Zoom &amp;out</source>
-            <translation>&amp;Oddálit</translation>
-        </message>
-        <message>
-            <source>&amp;Reset view</source>
-            <translation>&amp;Výchozí pohled</translation>
-        </message>
-        <message>
-            <source>Ctrl+0</source>
-            <translation>Ctrl+0</translation>
-        </message>
-        <message>
-            <source>Show &amp;legend</source>
-            <translation>Zobrazit &amp;legendu</translation>
-        </message>
-        <message>
-            <source>&amp;Presentation mode</source>
-            <translation>&amp;Prezentační režim</translation>
-        </message>
-        <message>
-            <source>F5</source>
-            <translation>F5</translation>
-        </message>
-        <message>
-            <source>Large fonts and thick lines for a projector</source>
-            <translation>Velké písmo a silné čáry pro projektor</translation>
-        </message>
-        <message>
-            <source>E&amp;xperiments</source>
-            <translation>E&amp;xperimenty</translation>
-        </message>
-        <message>
-            <source>Experiment: %1</source>
-            <translation>Experiment: %1</translation>
-        </message>
-        <message>
-            <source>&amp;Help</source>
-            <translation>&amp;Nápověda</translation>
-        </message>
-        <message>
-            <source>&amp;About Zermelo Navigator</source>
-            <translation>&amp;O programu Zermelo Navigator</translation>
-        </message>
-        <message>
-            <source>About Zermelo Navigator</source>
-            <translation>O programu Zermelo Navigator</translation>
-        </message>
-        <message>
-            <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo's problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
-            <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
-        </message>
-        <message>
-            <source>&amp;Language</source>
-            <translation>&amp;Jazyk</translation>
-        </message>
-        <message>
-            <source>&amp;System default</source>
-            <translation>Podle &amp;systému</translation>
-        </message>
-        <message>
-            <source>Czech for a Czech or Slovak system locale, English otherwise</source>
-            <translation>Čeština pro české nebo slovenské národní prostředí systému, jinak angličtina</translation>
-        </message>
-        <message>
-            <source>Scenario</source>
-            <translation>Scénář</translation>
-        </message>
-        <message>
-            <source>Results</source>
-            <translation>Výsledky</translation>
-        </message>
-        <message>
-            <source>Heading and ground speed</source>
-            <translation>Směr letu a rychlost vůči zemi</translation>
-        </message>
-        <message>
-            <source>Animation</source>
-            <translation>Animace</translation>
-        </message>
-        <message>
-            <source>Fly</source>
-            <translation>Letět</translation>
-        </message>
-        <message>
-            <source>Fly the airship along the optimal path (Space)</source>
-            <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
-        </message>
-        <message>
-            <source>Stop</source>
-            <translation>Zastavit</translation>
-        </message>
-        <message>
-            <source>Stop and hide the airship</source>
-            <translation>Zastavit a skrýt vzducholoď</translation>
-        </message>
-        <message>
-            <source>Scrub along the optimal flight</source>
-            <translation>Posun po optimálním letu</translation>
-        </message>
-        <message>
-            <source>t = %1 h of %2 h</source>
-            <translation>t = %1 h z %2 h</translation>
-        </message>
-        <message>
-            <source>T = %1 h</source>
-            <translation>T = %1 h</translation>
-        </message>
-        <message>
-            <source>There is no optimal path to fly.</source>
-            <translation>Není žádná optimální trasa, po které letět.</translation>
-        </message>
-        <message>
-            <source>Custom wind</source>
-            <translation>Vlastní vítr</translation>
-        </message>
-        <message>
-            <source>%1 (%2)</source>
-            <translation>%1 (%2)</translation>
-        </message>
-        <message>
-            <source>%1 — Zermelo Navigator</source>
-            <translation>%1 — Zermelo Navigator</translation>
-        </message>
-        <message>
-            <source>Default scenario</source>
-            <translation>Výchozí scénář</translation>
-        </message>
-        <message>
-            <source>Open %1</source>
-            <translation>Otevřít %1</translation>
-        </message>
-        <message>
-            <source>Opened %1</source>
-            <translation>Otevřeno: %1</translation>
-        </message>
-        <message>
-            <source>Opened %1: %2</source>
-            <translation>Otevřeno %1: %2</translation>
-        </message>
-        <message>
-            <source>Saved %1</source>
-            <translation>Uloženo: %1</translation>
-        </message>
-        <message>
-            <source>&amp;%1 %2</source>
-            <translation>&amp;%1 %2</translation>
-        </message>
-        <message>
-            <source>No recent files</source>
-            <translation>Žádné nedávné soubory</translation>
-        </message>
-        <message>
-            <source>&amp;Clear the list</source>
-            <translation>&amp;Vymazat seznam</translation>
-        </message>
-        <message>
-            <source>Open scenario</source>
-            <translation>Otevřít scénář</translation>
-        </message>
-        <message>
-            <source>Zermelo scenario (*.json);;All files (*)</source>
-            <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
-        </message>
-        <message>
-            <source>Save scenario</source>
-            <translation>Uložit scénář</translation>
-        </message>
-        <message>
-            <source>Zermelo scenario (*.json)</source>
-            <translation>Scénář Zermelo (*.json)</translation>
-        </message>
-        <message>
-            <source>Export view</source>
-            <translation>Exportovat pohled</translation>
-        </message>
-        <message>
-            <source>PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)</source>
-            <translation>Obrázek PNG (*.png);;Dokument PDF (*.pdf);;Kresba SVG (*.svg)</translation>
-        </message>
-        <message>
-            <source>Export size</source>
-            <translation>Velikost exportu</translation>
-        </message>
-        <message>
-            <source> px</source>
-            <translation> px</translation>
-        </message>
-        <message>
-            <source>Width</source>
-            <translation>Šířka</translation>
-        </message>
-        <message>
-            <source>Height</source>
-            <translation>Výška</translation>
-        </message>
-        <message>
-            <source>Exported %1</source>
-            <translation>Exportováno: %1</translation>
-        </message>
-        <message>
-            <source>Export optimal path</source>
-            <translation>Exportovat optimální trasu</translation>
-        </message>
-        <message>
-            <source>CSV table (*.csv)</source>
-            <translation>Tabulka CSV (*.csv)</translation>
-        </message>
-        <message>
-            <source>Export families and wavefronts</source>
-            <translation>Exportovat rodiny extremál a vlnoplochy</translation>
-        </message>
-        <message>
-            <source>The view was copied to the clipboard.</source>
-            <translation>Pohled byl zkopírován do schránky.</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::PlaneView</name>
-        <message>
-            <source>%1 h</source>
-            <translation>%1 h</translation>
-        </message>
-        <message>
-            <source>Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.
+<context>
+    <name>ParameterText</name>
+    <message>
+        <source>expected name = value</source>
+        <translation>očekává se název = hodnota</translation>
+    </message>
+    <message>
+        <source>a name is a letter or _ followed by letters, digits or _</source>
+        <translation>název je písmeno nebo _ a za ním písmena, číslice nebo _</translation>
+    </message>
+    <message>
+        <source>the value of %1 is not a number</source>
+        <translation>hodnota %1 není číslo</translation>
+    </message>
+    <message>
+        <source>%1 is given twice</source>
+        <translation>%1 je zadán dvakrát</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source> km</source>
+        <translation> km</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 km/h</translation>
+    </message>
+    <message>
+        <source>w</source>
+        <translation>w</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>ground</source>
+        <translation>vůči zemi</translation>
+    </message>
+</context>
+<context>
+    <name>ScenarioState</name>
+    <message>
+        <source>nothing (the key is missing)</source>
+        <translation>nic (klíč chybí)</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>the string &quot;%1&quot;</source>
+        <translation>řetězec „%1“</translation>
+    </message>
+    <message numerus="yes">
+        <source>a list of %n value(s)</source>
+        <translation>
+            <numerusform>seznam s %n hodnotou</numerusform>
+            <numerusform>seznam s %n hodnotami</numerusform>
+            <numerusform>seznam s %n hodnotami</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>objekt</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: expected %2, got %3</source>
+        <translation>klíč „%1“: očekává se %2, zadáno %3</translation>
+    </message>
+    <message>
+        <source>the name of a wind field</source>
+        <translation>název větrného pole</translation>
+    </message>
+    <message>
+        <source>key &quot;field&quot;: unknown field &quot;%1&quot; (known: %2)</source>
+        <translation>klíč „field“: neznámé pole „%1“ (známá: %2)</translation>
+    </message>
+    <message>
+        <source>an object of numbers</source>
+        <translation>objekt s čísly</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: expected a number, got %2</source>
+        <translation>klíč „%1“: očekává se číslo, zadáno %2</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: %2</source>
+        <translation>klíč „%1“: %2</translation>
+    </message>
+    <message>
+        <source>the airspeed V in km/h</source>
+        <translation>vlastní rychlost V v km/h</translation>
+    </message>
+    <message>
+        <source>key &quot;airspeed&quot;: the airspeed V must be positive and at most %1 km/h, got %2</source>
+        <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
+    </message>
+    <message>
+        <source>[x, y] in km with |x|, |y| ≤ %1</source>
+        <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
+    </message>
+    <message>
+        <source>a list of [x, y]</source>
+        <translation>seznam [x, y]</translation>
+    </message>
+    <message>
+        <source>key &quot;extraStarts[%1]&quot;: expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
+        <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
+    </message>
+    <message>
+        <source>an object of true/false switches</source>
+        <translation>objekt s přepínači true/false</translation>
+    </message>
+    <message>
+        <source>key &quot;overlays.%1&quot;: unknown overlay</source>
+        <translation>klíč „overlays.%1“: neznámá vrstva</translation>
+    </message>
+    <message>
+        <source>key &quot;overlays.%1&quot;: expected true or false, got %2</source>
+        <translation>klíč „overlays.%1“: očekává se true nebo false, zadáno %2</translation>
+    </message>
+    <message>
+        <source>a list of positive times in h</source>
+        <translation>seznam kladných časů v h</translation>
+    </message>
+    <message>
+        <source>key &quot;wavefrontTimes[%1]&quot;: expected a positive time in h, got %2</source>
+        <translation>klíč „wavefrontTimes[%1]“: očekává se kladný čas v h, zadáno %2</translation>
+    </message>
+    <message>
+        <source>[xMin, xMax, yMin, yMax] in km with min &lt; max</source>
+        <translation>[xMin, xMax, yMin, yMax] v km, kde min &lt; max</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>řetězec</translation>
+    </message>
+    <message>
+        <source>key &quot;expressions&quot;: expected {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;} for the field &quot;expr&quot;</source>
+        <translation>klíč „expressions“: pro pole „expr“ se očekává {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;}</translation>
+    </message>
+    <message>
+        <source>key &quot;expressions.%1&quot;: expected a string</source>
+        <translation>klíč „expressions.%1“: očekává se řetězec</translation>
+    </message>
+    <message>
+        <source>key &quot;parameters&quot;: %1</source>
+        <translation>klíč „parameters“: %1</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: position %2: %3</source>
+        <translation>klíč „%1“: pozice %2: %3</translation>
+    </message>
+    <message>
+        <source>key &quot;start&quot;: %1</source>
+        <translation>klíč „start“: %1</translation>
+    </message>
+    <message>
+        <source>key &quot;extraStarts[%1]&quot;: %2</source>
+        <translation>klíč „extraStarts[%1]“: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ControlPanel</name>
+    <message>
+        <source>Wind field</source>
+        <translation>Větrné pole</translation>
+    </message>
+    <message>
+        <source>The stationary wind w(x, y) = (u, v)</source>
+        <translation>Stacionární vítr w(x, y) = (u, v)</translation>
+    </message>
+    <message>
+        <source>Custom: u(x, y), v(x, y)</source>
+        <translation>Vlastní: u(x, y), v(x, y)</translation>
+    </message>
+    <message>
+        <source>The eastward wind u(x, y) in km/h, with x and y in km</source>
+        <translation>Složka větru u(x, y) k východu v km/h, x a y v km</translation>
+    </message>
+    <message>
+        <source>The northward wind v(x, y) in km/h, with x and y in km</source>
+        <translation>Složka větru v(x, y) k severu v km/h, x a y v km</translation>
+    </message>
+    <message>
+        <source>e.g. k = 8, r0 = 1</source>
+        <translation>např. k = 8, r0 = 1</translation>
+    </message>
+    <message>
+        <source>Named constants for the expressions: name = value, separated by commas</source>
+        <translation>Pojmenované konstanty pro výrazy: název = hodnota, oddělené čárkami</translation>
+    </message>
+    <message>
+        <source>x, y in km, wind in km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</source>
+        <translation>x, y v km, vítr v km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</translation>
+    </message>
+    <message>
+        <source>u =</source>
+        <translation>u =</translation>
+    </message>
+    <message>
+        <source>v =</source>
+        <translation>v =</translation>
+    </message>
+    <message>
+        <source>with</source>
+        <translation>kde</translation>
+    </message>
+    <message>
+        <source>Airship and points</source>
+        <translation>Vzducholoď a body</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source>Airspeed V: the airship&apos;s speed relative to the air (km/h)</source>
+        <translation>Vlastní rychlost V: rychlost vzducholodi vůči vzduchu (km/h)</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>Start A, x (km)</source>
+        <translation>Start A, souřadnice x (km)</translation>
+    </message>
+    <message>
+        <source>Start A, y (km)</source>
+        <translation>Start A, souřadnice y (km)</translation>
+    </message>
+    <message>
+        <source>Target B, x (km)</source>
+        <translation>Cíl B, souřadnice x (km)</translation>
+    </message>
+    <message>
+        <source>Target B, y (km)</source>
+        <translation>Cíl B, souřadnice y (km)</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Zobrazit</translation>
+    </message>
+    <message>
+        <source>Wind arrows</source>
+        <translation>Šipky větru</translation>
+    </message>
+    <message>
+        <source>The wind as a quiver of arrows</source>
+        <translation>Vítr jako pole šipek</translation>
+    </message>
+    <message>
+        <source>Wind speed map</source>
+        <translation>Mapa rychlosti větru</translation>
+    </message>
+    <message>
+        <source>Colour map of the wind speed |w|</source>
+        <translation>Barevná mapa rychlosti větru |w|</translation>
+    </message>
+    <message>
+        <source>|w| &gt; V region</source>
+        <translation>Oblast |w| &gt; V</translation>
+    </message>
+    <message>
+        <source>Hatch the region where the wind is faster than the airship</source>
+        <translation>Vyšrafovat oblast, kde je vítr rychlejší než vzducholoď</translation>
+    </message>
+    <message>
+        <source>Other extremals</source>
+        <translation>Další extremály</translation>
+    </message>
+    <message>
+        <source>Extremals through A and B that are not the fastest</source>
+        <translation>Extremály procházející A a B, které nejsou nejrychlejší</translation>
+    </message>
+    <message>
+        <source>Extremals into B</source>
+        <translation>Extremály do B</translation>
+    </message>
+    <message>
+        <source>The backward family of extremals ending at B</source>
+        <translation>Zpětná rodina extremál končících v B</translation>
+    </message>
+    <message>
+        <source>Extremals from A</source>
+        <translation>Extremály z A</translation>
+    </message>
+    <message>
+        <source>The forward fan of extremals starting at A</source>
+        <translation>Vějíř extremál vycházejících z A</translation>
+    </message>
+    <message>
+        <source>Wavefronts</source>
+        <translation>Vlnoplochy</translation>
+    </message>
+    <message>
+        <source>Points reachable from A at the chosen times (fronts of the forward fan)</source>
+        <translation>Body dosažitelné z A ve zvolených časech (čela vějíře extremál)</translation>
+    </message>
+    <message>
+        <source>Time-to-go map</source>
+        <translation>Mapa zbývajícího času</translation>
+    </message>
+    <message>
+        <source>The least time to B from every point, with isochrones (computed in the background)</source>
+        <translation>Nejkratší čas letu do B z každého bodu, s izochronami (počítá se na pozadí)</translation>
+    </message>
+    <message>
+        <source>Baselines</source>
+        <translation>Srovnávací strategie</translation>
+    </message>
+    <message>
+        <source>Pursuit (always point at B) and straight ground track</source>
+        <translation>Stíhací křivka (míří stále na B) a přímá trať</translation>
+    </message>
+    <message>
+        <source>Wavefront times</source>
+        <translation>Časy vlnoploch</translation>
+    </message>
+    <message>
+        <source>auto: T/4, T/2, 3T/4, T</source>
+        <translation>automaticky: T/4, T/2, 3T/4, T</translation>
+    </message>
+    <message>
+        <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>
+        <translation>Časy v hodinách oddělené čárkami; prázdné pole znamená čtvrtiny optimálního času</translation>
+    </message>
+    <message>
+        <source>h</source>
+        <translation>h</translation>
+    </message>
+    <message>
+        <source>Enter positive times in hours, e.g. 0.05, 0.1, 0.2</source>
+        <translation>Zadejte kladné časy v hodinách, např. 0.05, 0.1, 0.2</translation>
+    </message>
+    <message>
+        <source>The last valid wind stays in effect.</source>
+        <translation>Platí dál poslední správně zadaný vítr.</translation>
+    </message>
+    <message>
+        <source>parameters, position %1: %2</source>
+        <translation>parametry, pozice %1: %2</translation>
+    </message>
+    <message>
+        <source>%1, position %2: %3</source>
+        <translation>%1, pozice %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>parameters: %1</source>
+        <translation>parametry: %1</translation>
+    </message>
+    <message>
+        <source>In the current view %1; paths through there cannot be flown.</source>
+        <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::CoreText</name>
+    <message>
+        <source>Calm</source>
+        <translation>Bezvětří</translation>
+    </message>
+    <message>
+        <source>Uniform wind</source>
+        <translation>Stálý vítr</translation>
+    </message>
+    <message>
+        <source>Linear shear (the paper)</source>
+        <translation>Lineární střih větru (článek)</translation>
+    </message>
+    <message>
+        <source>Solid-body rotation</source>
+        <translation>Rotace jako tuhé těleso</translation>
+    </message>
+    <message>
+        <source>Smooth vortex</source>
+        <translation>Hladký vír</translation>
+    </message>
+    <message>
+        <source>Sinusoidal jet</source>
+        <translation>Sinusové proudění</translation>
+    </message>
+    <message>
+        <source>w = 0</source>
+        <translation>w = 0 (všude bezvětří)</translation>
+    </message>
+    <message>
+        <source>u = u0, v = v0</source>
+        <translation>u = u0, v = v0 (všude stejný vítr)</translation>
+    </message>
+    <message>
+        <source>u = -(V/h)·y, v = 0</source>
+        <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
+    </message>
+    <message>
+        <source>w = ω·(-(y - cy), x - cx)</source>
+        <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
+    </message>
+    <message>
+        <source>w = k·(-(y - cy), x - cx)·exp(-r²/r0²)</source>
+        <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
+    </message>
+    <message>
+        <source>u = U·sin(π·y/L), v = 0</source>
+        <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
+    </message>
+    <message>
+        <source>wind towards +x (km/h)</source>
+        <translation>vítr ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>wind towards +y (km/h)</source>
+        <translation>vítr ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>shear length: |u| = V at |y| = h (km)</source>
+        <translation>délka střihu: |u| = V při |y| = h (km)</translation>
+    </message>
+    <message>
+        <source>angular velocity, counter-clockwise &gt; 0 (1/h)</source>
+        <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
+    </message>
+    <message>
+        <source>centre x (km)</source>
+        <translation>střed x (km)</translation>
+    </message>
+    <message>
+        <source>centre y (km)</source>
+        <translation>střed y (km)</translation>
+    </message>
+    <message>
+        <source>strength (1/h)</source>
+        <translation>síla víru (1/h)</translation>
+    </message>
+    <message>
+        <source>core radius (km)</source>
+        <translation>poloměr jádra (km)</translation>
+    </message>
+    <message>
+        <source>peak wind speed (km/h)</source>
+        <translation>největší rychlost větru (km/h)</translation>
+    </message>
+    <message>
+        <source>half wavelength (km)</source>
+        <translation>poloviční vlnová délka (km)</translation>
+    </message>
+    <message>
+        <source>closed-form</source>
+        <translation>analytické řešení</translation>
+    </message>
+    <message>
+        <source>shooting</source>
+        <translation>metoda střelby</translation>
+    </message>
+    <message>
+        <source>no wind field is set</source>
+        <translation>není zadáno žádné větrné pole</translation>
+    </message>
+    <message>
+        <source>the airspeed V must be a finite number</source>
+        <translation>vlastní rychlost V musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>the airspeed V must be positive</source>
+        <translation>vlastní rychlost V musí být kladná</translation>
+    </message>
+    <message>
+        <source>the airspeed V is absurdly large (more than 1e6 km/h)</source>
+        <translation>vlastní rychlost V je nesmyslně velká (přes 1e6 km/h)</translation>
+    </message>
+    <message>
+        <source>the start A must have finite coordinates</source>
+        <translation>start A musí mít konečné souřadnice</translation>
+    </message>
+    <message>
+        <source>the target B must have finite coordinates</source>
+        <translation>cíl B musí mít konečné souřadnice</translation>
+    </message>
+    <message>
+        <source>coordinates beyond ±1e6 km are not supported</source>
+        <translation>souřadnice za ±1e6 km nejsou podporovány</translation>
+    </message>
+    <message>
+        <source>the start A is at the target B: there is nothing to fly</source>
+        <translation>start A leží v cíli B: není kam letět</translation>
+    </message>
+    <message>
+        <source>the wind is not finite at the start or at the target</source>
+        <translation>vítr ve startu nebo v cíli není konečný</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>headingSamples must lie in [8, 100000]</source>
+        <translation>headingSamples musí ležet v [8, 100000]</translation>
+    </message>
+    <message>
+        <source>the time bound must be positive and finite</source>
+        <translation>časová mez musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>the integration failed for every heading (step limit or non-finite wind)</source>
+        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
+    </message>
+    <message>
+        <source>the closed form applies only to the linear shear field</source>
+        <translation>analytické řešení platí jen pro lineární střih větru</translation>
+    </message>
+    <message>
+        <source>the closed form needs the target B on the zero-wind line y = 0</source>
+        <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
+    </message>
+    <message>
+        <source>the linear shear was built for a different airspeed than the scenario&apos;s</source>
+        <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
+    </message>
+    <message>
+        <source>the straight-line closed form applies only to calm and uniform wind</source>
+        <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
+    </message>
+    <message>
+        <source>the maximum flight time must be finite and non-negative (0 picks it automatically)</source>
+        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
+    </message>
+    <message>
+        <source>the airspeed V</source>
+        <translation>vlastní rychlost V</translation>
+    </message>
+    <message>
+        <source>h must not be zero (the shear u = -(V/h)·y would be infinite)</source>
+        <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
+    </message>
+    <message>
+        <source>r0 must be positive</source>
+        <translation>r0 musí být kladné</translation>
+    </message>
+    <message>
+        <source>L must not be zero</source>
+        <translation>L nesmí být nula</translation>
+    </message>
+    <message>
+        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B may be unreachable from A%3</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B možná z A nelze dosáhnout%3</translation>
+    </message>
+    <message>
+        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be unreachable from A%3</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B možná z A nelze dosáhnout%3</translation>
+    </message>
+    <message>
+        <source> (%1 path(s) through B violate the minimum principle)%2</source>
+        <translation> (trasy přes B porušující princip minima: %1)%2</translation>
+    </message>
+    <message>
+        <source>; the integration failed for %1 headings</source>
+        <translation>; integrace selhala pro %1 směrů letu</translation>
+    </message>
+    <message>
+        <source>there is no closed form for the field &apos;%1&apos; with this target (only calm, uniform, and linear shear with B on y = 0)</source>
+        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
+    </message>
+    <message>
+        <source>no extremal of the linear shear reaches B within the time bound T_max = %1 h</source>
+        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)</source>
+        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
+    </message>
+    <message>
+        <source>the straight flight takes longer than the time bound T_max = %1 h</source>
+        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>a baseline path needs between 2 and %1 samples</source>
+        <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
+    </message>
+    <message>
+        <source>blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2</source>
+        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
+    </message>
+    <message>
+        <source>pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B</source>
+        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
+    </message>
+    <message>
+        <source>pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)</source>
+        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
+    </message>
+    <message>
+        <source>pursuit integration stopped after %1 steps at %2</source>
+        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
+    </message>
+    <message>
+        <source>pursuit integration failed at %1</source>
+        <translation>integrace stíhací křivky selhala v %1</translation>
+    </message>
+    <message>
+        <source>the wind is not finite at %1</source>
+        <translation>vítr v %1 není konečný</translation>
+    </message>
+    <message>
+        <source>the cross wind exceeds the airspeed at %1</source>
+        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>the head wind leaves no ground speed towards B at %1</source>
+        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
+    </message>
+    <message>
+        <source>unknown wind field &apos;%1&apos; (known: %2)</source>
+        <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
+    </message>
+    <message>
+        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (it takes none)</source>
+        <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
+    </message>
+    <message>
+        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (known: %3)</source>
+        <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
+    </message>
+    <message>
+        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must be a finite number</source>
+        <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must lie in [%3, %4], got %5</source>
+        <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
+    </message>
+    <message>
+        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must not be zero</source>
+        <translation>parametr „%1“ pole „%2“ nesmí být nula</translation>
+    </message>
+    <message>
+        <source>%1 must be a finite number</source>
+        <translation>%1 musí být konečné číslo</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::CsvExport</name>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Nelze zapsat %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>Nelze otevřít %1: %2</translation>
+    </message>
+    <message>
+        <source>There is no optimal path to export.</source>
+        <translation>Není žádná optimální trasa k exportu.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::Experiments</name>
+    <message>
+        <source>Linear shear, V = 10 km/h, h = %1 km</source>
+        <translation>Lineární střih větru, V = 10 km/h, h = %1 km</translation>
+    </message>
+    <message>
+        <source>Starts on the x axis</source>
+        <translation>Starty na ose x</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear u = -(V/h)·y with h = %1 km: six starts on the x axis, where the wind is calm</source>
+        <translation>Lineární střih větru z článku, u = −(V/h)·y, h = %1 km: šest startů na ose x, kde je bezvětří</translation>
+    </message>
+    <message>
+        <source>Starts on the y axis</source>
+        <translation>Starty na ose y</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear with h = %1 km: six starts on the y axis, across the shear</source>
+        <translation>Lineární střih větru z článku, h = %1 km: šest startů na ose y, napříč střihem</translation>
+    </message>
+    <message>
+        <source>Starts in the four quadrants</source>
+        <translation>Starty ve čtyřech kvadrantech</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear with h = %1 km: eight starts in the four quadrants</source>
+        <translation>Lineární střih větru z článku, h = %1 km: osm startů ve čtyřech kvadrantech</translation>
+    </message>
+    <message>
+        <source>h = %1 km: %2</source>
+        <translation>h = %1 km: %2</translation>
+    </message>
+    <message>
+        <source>Uniform wind faster than the airship (unreachable cone)</source>
+        <translation>Stálý vítr rychlejší než vzducholoď (kužel nedosažitelnosti)</translation>
+    </message>
+    <message>
+        <source>A uniform 15 km/h wind against V = 10 km/h: only starts inside the upwind cone can reach B, as the time-to-go map shows</source>
+        <translation>Stálý vítr 15 km/h proti V = 10 km/h: B dosáhnou jen starty uvnitř kužele proti větru, jak ukazuje mapa zbývajícího času</translation>
+    </message>
+    <message>
+        <source>More</source>
+        <translation>Další</translation>
+    </message>
+    <message>
+        <source>Smooth vortex</source>
+        <translation>Hladký vír</translation>
+    </message>
+    <message>
+        <source>A smooth vortex beside B: the extremals into B curl around its core</source>
+        <translation>Hladký vír vedle B: extremály do B se stáčejí kolem jeho jádra</translation>
+    </message>
+    <message>
+        <source>Sinusoidal jet</source>
+        <translation>Sinusové proudění</translation>
+    </message>
+    <message>
+        <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
+        <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::MainWindow</name>
+    <message>
+        <source>Restore session</source>
+        <translation>Obnovit relaci</translation>
+    </message>
+    <message>
+        <source>Dismiss the message</source>
+        <translation>Zavřít zprávu</translation>
+    </message>
+    <message>
+        <source>x = %1 km, y = %2 km</source>
+        <translation>x = %1 km, y = %2 km</translation>
+    </message>
+    <message>
+        <source>computing in the background…</source>
+        <translation>počítá se na pozadí…</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Soubor</translation>
+    </message>
+    <message>
+        <source>&amp;Default scenario</source>
+        <translation>Výchozí &amp;scénář</translation>
+    </message>
+    <message>
+        <source>The linear shear of the paper with h = 1 km, V = 10 km/h</source>
+        <translation>Lineární střih větru z článku s h = 1 km, V = 10 km/h</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Otevřít…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Otevřít &amp;nedávné</translation>
+    </message>
+    <message>
+        <source>Open &amp;library</source>
+        <translation>Otevřít z &amp;knihovny</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Uložit</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>Uložit &amp;jako…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Ctrl+Shift+S</translation>
+    </message>
+    <message>
+        <source>&amp;Export view…</source>
+        <translation>&amp;Exportovat pohled…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Export optimal path as &amp;CSV…</source>
+        <translation>Exportovat optimální trasu jako &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
+        <source>Export families and &amp;wavefronts as CSV…</source>
+        <translation>Exportovat rodiny extremál a &amp;vlnoplochy jako CSV…</translation>
+    </message>
+    <message>
+        <source>Co&amp;py view to clipboard</source>
+        <translation>Zkopírovat &amp;pohled do schránky</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+C</source>
+        <translation>Ctrl+Shift+C</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>Ukonči&amp;t</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>Úpr&amp;avy</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Zpět</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>Z&amp;novu</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <source>Ctrl+Y</source>
+        <translation>Ctrl+Y</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Zobrazení</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;in</source>
+        <translation>Př&amp;iblížit</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;out</source>
+        <translation>&amp;Oddálit</translation>
+    </message>
+    <message>
+        <source>&amp;Reset view</source>
+        <translation>&amp;Výchozí pohled</translation>
+    </message>
+    <message>
+        <source>Ctrl+0</source>
+        <translation>Ctrl+0</translation>
+    </message>
+    <message>
+        <source>Show &amp;legend</source>
+        <translation>Zobrazit &amp;legendu</translation>
+    </message>
+    <message>
+        <source>&amp;Presentation mode</source>
+        <translation>&amp;Prezentační režim</translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation>F5</translation>
+    </message>
+    <message>
+        <source>Large fonts and thick lines for a projector</source>
+        <translation>Velké písmo a silné čáry pro projektor</translation>
+    </message>
+    <message>
+        <source>E&amp;xperiments</source>
+        <translation>E&amp;xperimenty</translation>
+    </message>
+    <message>
+        <source>Experiment: %1</source>
+        <translation>Experiment: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Nápověda</translation>
+    </message>
+    <message>
+        <source>&amp;About Zermelo Navigator</source>
+        <translation>&amp;O programu Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Jazyk</translation>
+    </message>
+    <message>
+        <source>&amp;System default</source>
+        <translation>Podle &amp;systému</translation>
+    </message>
+    <message>
+        <source>Czech for a Czech or Slovak system locale, English otherwise</source>
+        <translation>Čeština pro české nebo slovenské národní prostředí systému, jinak angličtina</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Scénář</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Výsledky</translation>
+    </message>
+    <message>
+        <source>Heading and ground speed</source>
+        <translation>Směr letu a rychlost vůči zemi</translation>
+    </message>
+    <message>
+        <source>Animation</source>
+        <translation>Animace</translation>
+    </message>
+    <message>
+        <source>Fly</source>
+        <translation>Letět</translation>
+    </message>
+    <message>
+        <source>Fly the airship along the optimal path (Space)</source>
+        <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Zastavit</translation>
+    </message>
+    <message>
+        <source>Stop and hide the airship</source>
+        <translation>Zastavit a skrýt vzducholoď</translation>
+    </message>
+    <message>
+        <source>Scrub along the optimal flight</source>
+        <translation>Posun po optimálním letu</translation>
+    </message>
+    <message>
+        <source>t = %1 h of %2 h</source>
+        <translation>t = %1 h z %2 h</translation>
+    </message>
+    <message>
+        <source>T = %1 h</source>
+        <translation>T = %1 h</translation>
+    </message>
+    <message>
+        <source>There is no optimal path to fly.</source>
+        <translation>Není žádná optimální trasa, po které letět.</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 — Zermelo Navigator</source>
+        <translation>%1 — Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>Default scenario</source>
+        <translation>Výchozí scénář</translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Otevřít %1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Otevřeno: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <translation>Otevřeno %1: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Uloženo: %1</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Žádné nedávné soubory</translation>
+    </message>
+    <message>
+        <source>&amp;Clear the list</source>
+        <translation>&amp;Vymazat seznam</translation>
+    </message>
+    <message>
+        <source>Open scenario</source>
+        <translation>Otevřít scénář</translation>
+    </message>
+    <message>
+        <source>Zermelo scenario (*.json);;All files (*)</source>
+        <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>Uložit scénář</translation>
+    </message>
+    <message>
+        <source>Zermelo scenario (*.json)</source>
+        <translation>Scénář Zermelo (*.json)</translation>
+    </message>
+    <message>
+        <source>Export view</source>
+        <translation>Exportovat pohled</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)</source>
+        <translation>Obrázek PNG (*.png);;Dokument PDF (*.pdf);;Kresba SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export size</source>
+        <translation>Velikost exportu</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Šířka</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Výška</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportováno: %1</translation>
+    </message>
+    <message>
+        <source>Export optimal path</source>
+        <translation>Exportovat optimální trasu</translation>
+    </message>
+    <message>
+        <source>CSV table (*.csv)</source>
+        <translation>Tabulka CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export families and wavefronts</source>
+        <translation>Exportovat rodiny extremál a vlnoplochy</translation>
+    </message>
+    <message>
+        <source>The view was copied to the clipboard.</source>
+        <translation>Pohled byl zkopírován do schránky.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::PlaneView</name>
+    <message>
+        <source>%1 h</source>
+        <translation>%1 h</translation>
+    </message>
+    <message>
+        <source>Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.
 Keys: arrows pan, + and − zoom, Home resets the view.</source>
-            <translation>Přetažením posunete A (zelený) nebo B (červený). Tažením pozadí posunete pohled, kolečkem myši jej zvětšíte.
+        <translation>Přetažením posunete A (zelený) nebo B (červený). Tažením pozadí posunete pohled, kolečkem myši jej zvětšíte.
 Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation>
-        </message>
-        <message>
-            <source>x (km)</source>
-            <translation>x (km)</translation>
-        </message>
-        <message>
-            <source>y (km)</source>
-            <translation>y (km)</translation>
-        </message>
-        <message>
-            <source>Wind speed |w| (km/h)</source>
-            <translation>Rychlost větru |w| (km/h)</translation>
-        </message>
-        <message>
-            <source>|w| (km/h)</source>
-            <translation>|w| (km/h)</translation>
-        </message>
-        <message>
-            <source>Time-to-go map</source>
-            <translation>Mapa zbývajícího času</translation>
-        </message>
-        <message>
-            <source>|w| &gt; V: the wind is faster than the airship</source>
-            <translation>|w| &gt; V: vítr je rychlejší než vzducholoď</translation>
-        </message>
-        <message>
-            <source>Wind w</source>
-            <translation>Vítr w</translation>
-        </message>
-        <message>
-            <source>Isochrones of the time to go</source>
-            <translation>Izochrony zbývajícího času</translation>
-        </message>
-        <message>
-            <source>Extremals into B</source>
-            <translation>Extremály do B</translation>
-        </message>
-        <message>
-            <source>Extremals from A</source>
-            <translation>Extremály z A</translation>
-        </message>
-        <message>
-            <source>Wavefronts from A</source>
-            <translation>Vlnoplochy z A</translation>
-        </message>
-        <message>
-            <source>Pursuit (always point at B)</source>
-            <translation>Stíhací křivka (míří stále na B)</translation>
-        </message>
-        <message>
-            <source>Straight ground track</source>
-            <translation>Přímá trať</translation>
-        </message>
-        <message>
-            <source>Other extremals through A and B</source>
-            <translation>Další extremály přes A a B</translation>
-        </message>
-        <message>
-            <source>Optimal paths from the other starts</source>
-            <translation>Optimální trasy z dalších startů</translation>
-        </message>
-        <message>
-            <source>Previous path (updating)</source>
-            <translation>Předchozí trasa (přepočítává se)</translation>
-        </message>
-        <message>
-            <source>Optimal path, arrows = heading β</source>
-            <translation>Optimální trasa, šipky = směr letu β</translation>
-        </message>
-        <message>
-            <source>Start A, target B</source>
-            <translation>Start A, cíl B</translation>
-        </message>
-        <message>
-            <source>Airship</source>
-            <translation>Vzducholoď</translation>
-        </message>
-        <message>
-            <source>computing…</source>
-            <translation>počítá se…</translation>
-        </message>
-        <message>
-            <source>B</source>
-            <translation>B</translation>
-        </message>
-        <message>
-            <source>A</source>
-            <translation>A</translation>
-        </message>
-        <message>
-            <source>T = %1</source>
-            <translation>T = %1</translation>
-        </message>
-        <message>
-            <source>%1: %2</source>
-            <translation>%1: %2</translation>
-        </message>
-        <message>
-            <source>%1: never arrives</source>
-            <translation>%1: nedoletí</translation>
-        </message>
-        <message>
-            <source>pursuit</source>
-            <translation>stíhací křivka</translation>
-        </message>
-        <message>
-            <source>straight track</source>
-            <translation>přímá trať</translation>
-        </message>
-        <message>
-            <source>t = %1</source>
-            <translation>t = %1</translation>
-        </message>
-        <message>
-            <source>Invalid wind field: %1</source>
-            <translation>Neplatné větrné pole: %1</translation>
-        </message>
-        <message>
-            <source>A cannot reach B: the wind is too strong.
+    </message>
+    <message>
+        <source>x (km)</source>
+        <translation>x (km)</translation>
+    </message>
+    <message>
+        <source>y (km)</source>
+        <translation>y (km)</translation>
+    </message>
+    <message>
+        <source>Wind speed |w| (km/h)</source>
+        <translation>Rychlost větru |w| (km/h)</translation>
+    </message>
+    <message>
+        <source>|w| (km/h)</source>
+        <translation>|w| (km/h)</translation>
+    </message>
+    <message>
+        <source>Time-to-go map</source>
+        <translation>Mapa zbývajícího času</translation>
+    </message>
+    <message>
+        <source>|w| &gt; V: the wind is faster than the airship</source>
+        <translation>|w| &gt; V: vítr je rychlejší než vzducholoď</translation>
+    </message>
+    <message>
+        <source>Wind w</source>
+        <translation>Vítr w</translation>
+    </message>
+    <message>
+        <source>Isochrones of the time to go</source>
+        <translation>Izochrony zbývajícího času</translation>
+    </message>
+    <message>
+        <source>Extremals into B</source>
+        <translation>Extremály do B</translation>
+    </message>
+    <message>
+        <source>Extremals from A</source>
+        <translation>Extremály z A</translation>
+    </message>
+    <message>
+        <source>Wavefronts from A</source>
+        <translation>Vlnoplochy z A</translation>
+    </message>
+    <message>
+        <source>Pursuit (always point at B)</source>
+        <translation>Stíhací křivka (míří stále na B)</translation>
+    </message>
+    <message>
+        <source>Straight ground track</source>
+        <translation>Přímá trať</translation>
+    </message>
+    <message>
+        <source>Other extremals through A and B</source>
+        <translation>Další extremály přes A a B</translation>
+    </message>
+    <message>
+        <source>Optimal paths from the other starts</source>
+        <translation>Optimální trasy z dalších startů</translation>
+    </message>
+    <message>
+        <source>Previous path (updating)</source>
+        <translation>Předchozí trasa (přepočítává se)</translation>
+    </message>
+    <message>
+        <source>Optimal path, arrows = heading β</source>
+        <translation>Optimální trasa, šipky = směr letu β</translation>
+    </message>
+    <message>
+        <source>Start A, target B</source>
+        <translation>Start A, cíl B</translation>
+    </message>
+    <message>
+        <source>Airship</source>
+        <translation>Vzducholoď</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>počítá se…</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>T = %1</source>
+        <translation>T = %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: never arrives</source>
+        <translation>%1: nedoletí</translation>
+    </message>
+    <message>
+        <source>pursuit</source>
+        <translation>stíhací křivka</translation>
+    </message>
+    <message>
+        <source>straight track</source>
+        <translation>přímá trať</translation>
+    </message>
+    <message>
+        <source>t = %1</source>
+        <translation>t = %1</translation>
+    </message>
+    <message>
+        <source>Invalid wind field: %1</source>
+        <translation>Neplatné větrné pole: %1</translation>
+    </message>
+    <message>
+        <source>A cannot reach B: the wind is too strong.
 %1</source>
-            <translation>Z A nelze doletět do B: vítr je příliš silný.
+        <translation>Z A nelze doletět do B: vítr je příliš silný.
 %1</translation>
-        </message>
-        <message>
-            <source>No extremal from A reaches B.
+    </message>
+    <message>
+        <source>No extremal from A reaches B.
 %1</source>
-            <translation>Žádná extremála z A nedosáhne B.
+        <translation>Žádná extremála z A nedosáhne B.
 %1</translation>
-        </message>
-        <message>
-            <source>Invalid scenario: %1</source>
-            <translation>Neplatný scénář: %1</translation>
-        </message>
-        <message>
-            <source>The integration failed: %1</source>
-            <translation>Integrace selhala: %1</translation>
-        </message>
-        <message>
-            <source>The size %1 × %2 is out of range (16 to 20000 pixels).</source>
-            <translation>Velikost %1 × %2 je mimo rozsah (16 až 20000 pixelů).</translation>
-        </message>
-        <message>
-            <source>Zermelo Navigator</source>
-            <translation>Zermelo Navigator</translation>
-        </message>
-        <message>
-            <source>Zermelo navigation: plane view</source>
-            <translation>Zermelova navigace: pohled na rovinu</translation>
-        </message>
-        <message>
-            <source>Exported by Zermelo Navigator</source>
-            <translation>Exportováno programem Zermelo Navigator</translation>
-        </message>
-        <message>
-            <source>Unknown export format "%1": use .png, .pdf or .svg.</source>
-            <translation>Neznámý formát exportu „%1“: použijte .png, .pdf nebo .svg.</translation>
-        </message>
-        <message>
-            <source>Could not write %1.</source>
-            <translation>Nelze zapsat %1.</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::ResultsPanel</name>
-        <message>
-            <source>%1°</source>
-            <translation>%1°</translation>
-        </message>
-        <message>
-            <source>(%1, %2) km</source>
-            <translation>(%1, %2) km</translation>
-        </message>
-        <message>
-            <source>%1 h = %2 min</source>
-            <translation>%1 h = %2 min</translation>
-        </message>
-        <message>
-            <source>solving…</source>
-            <translation>řeší se…</translation>
-        </message>
-        <message>
-            <source>optimal path found (%1)</source>
-            <translation>optimální trasa nalezena (%1)</translation>
-        </message>
-        <message>
-            <source>unreachable</source>
-            <translation>nedosažitelné</translation>
-        </message>
-        <message>
-            <source>no extremal found</source>
-            <translation>extremála nenalezena</translation>
-        </message>
-        <message>
-            <source>integration failed</source>
-            <translation>integrace selhala</translation>
-        </message>
-        <message>
-            <source>invalid input</source>
-            <translation>neplatný vstup</translation>
-        </message>
-        <message>
-            <source>cancelled</source>
-            <translation>zrušeno</translation>
-        </message>
-        <message>
-            <source>computing…</source>
-            <translation>počítá se…</translation>
-        </message>
-        <message>
-            <source>not flown</source>
-            <translation>nepočítáno</translation>
-        </message>
-        <message>
-            <source>never arrives: %1</source>
-            <translation>nedoletí: %1</translation>
-        </message>
-        <message>
-            <source>; the optimum saves %1 %</source>
-            <translation>; optimum ušetří %1 %</translation>
-        </message>
-        <message>
-            <source>Field</source>
-            <translation>Pole</translation>
-        </message>
-        <message>
-            <source>V</source>
-            <translation>V</translation>
-        </message>
-        <message>
-            <source>%1 km/h</source>
-            <translation>%1 km/h</translation>
-        </message>
-        <message>
-            <source>A</source>
-            <translation>A</translation>
-        </message>
-        <message>
-            <source>B</source>
-            <translation>B</translation>
-        </message>
-        <message>
-            <source>Status</source>
-            <translation>Stav</translation>
-        </message>
-        <message>
-            <source>T</source>
-            <translation>T</translation>
-        </message>
-        <message>
-            <source>β_A</source>
-            <translation>β_A</translation>
-        </message>
-        <message>
-            <source>β_B</source>
-            <translation>β_B</translation>
-        </message>
-        <message>
-            <source>Why</source>
-            <translation>Proč</translation>
-        </message>
-        <message>
-            <source>Extremals</source>
-            <translation>Extremály</translation>
-        </message>
-        <message>
-            <source>…</source>
-            <translation>…</translation>
-        </message>
-        <message>
-            <source>Pursuit</source>
-            <translation>Stíhací křivka</translation>
-        </message>
-        <message>
-            <source>Straight track</source>
-            <translation>Přímá trať</translation>
-        </message>
-        <message>
-            <source>Other starts</source>
-            <translation>Další starty</translation>
-        </message>
-        <message>
-            <source>%1 of %2 solved</source>
-            <translation>vyřešeno %1 z %2</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::ScenarioDocument</name>
-        <message>
-            <source>Move A</source>
-            <translation>Posunout A</translation>
-        </message>
-        <message>
-            <source>Move B</source>
-            <translation>Posunout B</translation>
-        </message>
-        <message>
-            <source>Change airspeed</source>
-            <translation>Změnit vlastní rychlost</translation>
-        </message>
-        <message>
-            <source>Change wind field</source>
-            <translation>Změnit větrné pole</translation>
-        </message>
-        <message>
-            <source>Change %1</source>
-            <translation>Změnit %1</translation>
-        </message>
-        <message>
-            <source>Edit custom wind</source>
-            <translation>Upravit vlastní vítr</translation>
-        </message>
-        <message>
-            <source>Custom wind</source>
-            <translation>Vlastní vítr</translation>
-        </message>
-        <message>
-            <source>Change overlays</source>
-            <translation>Změnit zobrazení</translation>
-        </message>
-        <message>
-            <source>Change wavefront times</source>
-            <translation>Změnit časy vlnoploch</translation>
-        </message>
-        <message>
-            <source>Solving…</source>
-            <translation>Řeší se…</translation>
-        </message>
-    </context>
-    <context>
-        <name>zermelo::ui::TimePlot</name>
-        <message>
-            <source>The heading β of the optimal path (left axis) and the ground speed (right axis) against the time since A.</source>
-            <translation>Směr letu β na optimální trase (levá osa) a rychlost vůči zemi (pravá osa) v závislosti na čase od startu z A.</translation>
-        </message>
-        <message>
-            <source>t (h)</source>
-            <translation>t (h)</translation>
-        </message>
-        <message>
-            <source>β (°)</source>
-            <translation>β (°)</translation>
-        </message>
-        <message>
-            <source>ground speed (km/h)</source>
-            <translation>rychlost vůči zemi (km/h)</translation>
-        </message>
-        <message>
-            <source>heading β</source>
-            <translation>směr letu β</translation>
-        </message>
-        <message>
-            <source>ground speed</source>
-            <translation>rychlost vůči zemi</translation>
-        </message>
-        <message>
-            <source>No optimal path</source>
-            <translation>Žádná optimální trasa</translation>
-        </message>
-        <message>
-            <source>Solving…</source>
-            <translation>Řeší se…</translation>
-        </message>
-    </context>
+    </message>
+    <message>
+        <source>Invalid scenario: %1</source>
+        <translation>Neplatný scénář: %1</translation>
+    </message>
+    <message>
+        <source>The integration failed: %1</source>
+        <translation>Integrace selhala: %1</translation>
+    </message>
+    <message>
+        <source>The size %1 × %2 is out of range (16 to 20000 pixels).</source>
+        <translation>Velikost %1 × %2 je mimo rozsah (16 až 20000 pixelů).</translation>
+    </message>
+    <message>
+        <source>Zermelo Navigator</source>
+        <translation>Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>Zermelo navigation: plane view</source>
+        <translation>Zermelova navigace: pohled na rovinu</translation>
+    </message>
+    <message>
+        <source>Exported by Zermelo Navigator</source>
+        <translation>Exportováno programem Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>Unknown export format &quot;%1&quot;: use .png, .pdf or .svg.</source>
+        <translation>Neznámý formát exportu „%1“: použijte .png, .pdf nebo .svg.</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>Nelze zapsat %1.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ResultsPanel</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>(%1, %2) km</source>
+        <translation>(%1, %2) km</translation>
+    </message>
+    <message>
+        <source>%1 h = %2 min</source>
+        <translation>%1 h = %2 min</translation>
+    </message>
+    <message>
+        <source>solving…</source>
+        <translation>řeší se…</translation>
+    </message>
+    <message>
+        <source>optimal path found (%1)</source>
+        <translation>optimální trasa nalezena (%1)</translation>
+    </message>
+    <message>
+        <source>unreachable</source>
+        <translation>nedosažitelné</translation>
+    </message>
+    <message>
+        <source>no extremal found</source>
+        <translation>extremála nenalezena</translation>
+    </message>
+    <message>
+        <source>integration failed</source>
+        <translation>integrace selhala</translation>
+    </message>
+    <message>
+        <source>invalid input</source>
+        <translation>neplatný vstup</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>počítá se…</translation>
+    </message>
+    <message>
+        <source>not flown</source>
+        <translation>nepočítáno</translation>
+    </message>
+    <message>
+        <source>never arrives: %1</source>
+        <translation>nedoletí: %1</translation>
+    </message>
+    <message>
+        <source>; the optimum saves %1 %</source>
+        <translation>; optimum ušetří %1 %</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Pole</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 km/h</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stav</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>β_A</source>
+        <translation>β_A</translation>
+    </message>
+    <message>
+        <source>β_B</source>
+        <translation>β_B</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Proč</translation>
+    </message>
+    <message>
+        <source>Extremals</source>
+        <translation>Extremály</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Pursuit</source>
+        <translation>Stíhací křivka</translation>
+    </message>
+    <message>
+        <source>Straight track</source>
+        <translation>Přímá trať</translation>
+    </message>
+    <message>
+        <source>Other starts</source>
+        <translation>Další starty</translation>
+    </message>
+    <message>
+        <source>%1 of %2 solved</source>
+        <translation>vyřešeno %1 z %2</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ScenarioDocument</name>
+    <message>
+        <source>Move A</source>
+        <translation>Posunout A</translation>
+    </message>
+    <message>
+        <source>Move B</source>
+        <translation>Posunout B</translation>
+    </message>
+    <message>
+        <source>Change airspeed</source>
+        <translation>Změnit vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>Change wind field</source>
+        <translation>Změnit větrné pole</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Změnit %1</translation>
+    </message>
+    <message>
+        <source>Edit custom wind</source>
+        <translation>Upravit vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Change overlays</source>
+        <translation>Změnit zobrazení</translation>
+    </message>
+    <message>
+        <source>Change wavefront times</source>
+        <translation>Změnit časy vlnoploch</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Řeší se…</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ScenarioFile</name>
+    <message>
+        <source>%1: cannot read the file: %2</source>
+        <translation>%1: soubor nelze přečíst: %2</translation>
+    </message>
+    <message>
+        <source>%1: the file is too large to be a scenario (%2 bytes)</source>
+        <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
+        <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
+    </message>
+    <message>
+        <source>%1: expected a JSON object {&quot;version&quot;: 1, &quot;field&quot;: …}, got %2</source>
+        <translation>%1: očekává se objekt JSON {&quot;version&quot;: 1, &quot;field&quot;: …}, zadáno %2</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>seznam</translation>
+    </message>
+    <message>
+        <source>a single value</source>
+        <translation>jediná hodnota</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the file: %2</source>
+        <translation>%1: soubor nelze zapsat: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::TimePlot</name>
+    <message>
+        <source>The heading β of the optimal path (left axis) and the ground speed (right axis) against the time since A.</source>
+        <translation>Směr letu β na optimální trase (levá osa) a rychlost vůči zemi (pravá osa) v závislosti na čase od startu z A.</translation>
+    </message>
+    <message>
+        <source>t (h)</source>
+        <translation>t (h)</translation>
+    </message>
+    <message>
+        <source>β (°)</source>
+        <translation>β (°)</translation>
+    </message>
+    <message>
+        <source>ground speed (km/h)</source>
+        <translation>rychlost vůči zemi (km/h)</translation>
+    </message>
+    <message>
+        <source>heading β</source>
+        <translation>směr letu β</translation>
+    </message>
+    <message>
+        <source>ground speed</source>
+        <translation>rychlost vůči zemi</translation>
+    </message>
+    <message>
+        <source>No optimal path</source>
+        <translation>Žádná optimální trasa</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Řeší se…</translation>
+    </message>
+</context>
 </TS>

@@ -183,6 +183,7 @@ QStringList trLiterals(const QString& source)
 }
 
 struct Catalogue {
+    QSet<QString> contexts;
     QSet<QString> sources;
     QStringList unfinished;
 };
@@ -197,7 +198,9 @@ Catalogue readCatalogue()
     bool inTranslation = false, empty = true, unfinished = false;
     while (!xml.atEnd()) {
         xml.readNext();
-        if (xml.isStartElement() && xml.name() == QLatin1String("source")) {
+        if (xml.isStartElement() && xml.name() == QLatin1String("name")) {
+            c.contexts.insert(xml.readElementText());
+        } else if (xml.isStartElement() && xml.name() == QLatin1String("source")) {
             source = xml.readElementText();
             c.sources.insert(source);
         } else if (xml.isStartElement() && xml.name() == QLatin1String("translation")) {
@@ -247,6 +250,10 @@ TEST_CASE("Translation: the catalogue is complete and up to date", "[ui][transla
     REQUIRE(c.sources.size() > 200);
     INFO("unfinished or empty: " << c.unfinished.join(QStringLiteral(" | ")).toStdString());
     CHECK(c.unfinished.isEmpty());
+
+    // A tr() in a free function lands in the namespace's context, which no lookup at runtime uses:
+    // call Class::tr or a Q_DECLARE_TR_FUNCTIONS struct's tr instead.
+    CHECK_FALSE(c.contexts.contains(QStringLiteral("zermelo::ui")));
 
     // A tr() added after the last lupdate run is missing from the catalogue: run the lupdate target.
     QStringList missing;
