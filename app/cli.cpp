@@ -3,9 +3,20 @@
 #include "zermelo/expression_field.hpp"
 #include "zermelo/solver.hpp"
 
+#include "csv_export.h"
+#include "main_window.h"
+#include "plane_view.h"
+#include "scenario_file.h"
+#include "settings.h"
+
+#include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -107,6 +118,7 @@ std::string expressionMessage(const ExpressionError& e, const std::string& u, co
 
 Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
 {
+    // Without --scenario: exactly the interface of the core issue.
     Problem pr;
     const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
     const std::string field = p.isSet("field") ? p.value("field").toStdString()
@@ -173,6 +185,180 @@ Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
     return pr;
 }
 
+constexpr int kIdleTimeoutMs = 60000; // background jobs before an export is rendered
+constexpr int kMaxExportSide = 8000;  // pixels
+constexpr int kMinExportSide = 16;    // pixels, as the window's export
+const QSize kDefaultExportSize(1280, 800);
+
+/// The scenario of --scenario FILE|NAME (or the default one) with the flags given on top of it:
+/// --field, --param, --u, --v, --speed, --from and --to override the file's values.
+ui::ScenarioState stateFromScenario(const QCommandLineParser& p)
+{
+    ui::ScenarioState s = ui::ScenarioState::defaults();
+    QString source;
+    if (p.isSet("scenario")) {
+        const QString arg = p.value("scenario");
+        const std::optional<QString> path = ui::resolveScenario(arg);
+        if (!path) {
+            QStringList names;
+            for (const ui::LibraryEntry& e : ui::libraryScenarios())
+                names << e.name;
+            throw BadInput("--scenario: '" + arg.toStdString() + "' is neither a readable file nor a bundled scenario ("
+                           + names.join(QStringLiteral(", ")).toStdString() + ")");
+        }
+        const ui::ScenarioFileResult r = ui::readScenarioFile(*path);
+        if (!r)
+            throw BadInput(r.error.toStdString());
+        s = *r.state;
+        source = ui::displayName(*path);
+    }
+    const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
+    if (p.isSet("field") || hasExpressions) {
+        const std::string field = p.isSet("field") ? p.value("field").toStdString() : kExpressionField;
+        if (field != kExpressionField && hasExpressions)
+            throw BadInput("--u and --v give the wind of --field expr, not of --field " + field);
+        if (field != kExpressionField && !findPreset(field))
+            throw BadInput("--field: unknown wind field '" + field + "'");
+        if (field != s.fieldName) {
+            if (field == kExpressionField && (!p.isSet(kUOption) || !p.isSet(kVOption)))
+                throw BadInput("--field expr needs both --u EXPR and --v EXPR (the wind in km/h as functions of x, y in km)");
+            s.parameters.clear();
+            if (const FieldPreset* preset = findPreset(field))
+                for (const ParameterSpec& ps : preset->parameters)
+                    s.parameters[ps.key] = ps.defaultValue;
+            s.fieldName = field;
+        }
+        if (p.isSet(kUOption))
+            s.uExpression = p.value(kUOption).toStdString();
+        if (p.isSet(kVOption))
+            s.vExpression = p.value(kVOption).toStdString();
+    }
+    for (const QString& kv : p.values("param")) {
+        const qsizetype eq = kv.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            throw BadInput("--param: expected KEY=VALUE, got '" + kv.toStdString() + "'");
+        const QString key = kv.left(eq).trimmed();
+        const auto value = parseNumber(kv.mid(eq + 1));
+        if (!value)
+            throw BadInput("--param " + key.toStdString() + ": '" + kv.mid(eq + 1).toStdString()
+                           + "' is not a finite number");
+        s.parameters[key.toStdString()] = *value;
+    }
+    if (p.isSet("speed")) {
+        const auto v = parseNumber(p.value("speed"));
+        if (!v)
+            throw BadInput("--speed: '" + p.value("speed").toStdString() + "' is not a finite number");
+        if (!(*v > 0.0))
+            throw BadInput("--speed: the airspeed V must be positive");
+        s.airspeed = *v;
+    }
+    for (const auto& [flag, point] : {std::pair{"from", &s.start}, std::pair{"to", &s.target}}) {
+        if (!p.isSet(flag))
+            continue;
+        const auto v = parsePoint(p.value(flag));
+        if (!v)
+            throw BadInput(std::string("--") + flag + ": expected X,Y with finite numbers, got '"
+                           + p.value(flag).toStdString() + "'");
+        *point = *v;
+    }
+    // The whole state once more, as a file would be checked, so every combination is refused alike.
+    QString error;
+    if (!ui::ScenarioState::fromJson(s.toJson(), &error)) {
+        const QString what = source.isEmpty() ? QStringLiteral("the scenario given by the options")
+                                              : QStringLiteral("%1 with the options given").arg(source);
+        throw BadInput((what + QStringLiteral(": ") + error).toStdString());
+    }
+    return s;
+}
+
+/// --solve and --solve-batch: the flags alone (the core issue's interface), or on top of --scenario.
+Problem problem(const QCommandLineParser& p, bool needStart)
+{
+    if (!p.isSet("scenario"))
+        return problemFromFlags(p, needStart);
+    const ui::ScenarioState s = stateFromScenario(p);
+    Problem pr;
+    try {
+        pr.scenario = ui::coreScenario(s, ui::buildField(s), s.start);
+    } catch (const std::invalid_argument& e) {
+        throw BadInput(e.what());
+    }
+    return pr;
+}
+
+QSize exportSize(const QCommandLineParser& p)
+{
+    if (!p.isSet("size"))
+        return kDefaultExportSize;
+    static const QRegularExpression pattern(QStringLiteral("^\\s*(\\d{1,9})\\s*[xX×]\\s*(\\d{1,9})\\s*$"));
+    const QRegularExpressionMatch m = pattern.match(p.value("size"));
+    const int w = m.hasMatch() ? m.captured(1).toInt() : 0, h = m.hasMatch() ? m.captured(2).toInt() : 0;
+    if (w < kMinExportSide || h < kMinExportSide || w > kMaxExportSide || h > kMaxExportSide)
+        throw BadInput("--size: expected WxH in pixels with each side from " + std::to_string(kMinExportSide) + " to "
+                       + std::to_string(kMaxExportSide) + ", got '" + p.value("size").toStdString() + "'");
+    return QSize(w, h);
+}
+
+/// Renders the scenario with the window's own drawing code: an unshown MainWindow with its plane
+/// view at the export size, every background job finished, then MainWindow::exportView.
+int runExports(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
+{
+    const struct {
+        const char* option;
+        const char* suffix;
+    } images[] = {{"export-png", "png"}, {"export-pdf", "pdf"}, {"export-svg", "svg"}};
+    for (const auto& image : images)
+        if (p.isSet(image.option) && QFileInfo(p.value(image.option)).suffix().toLower() != QLatin1String(image.suffix))
+            throw BadInput(std::string("--") + image.option + ": the file name must end in ." + image.suffix + ", got '"
+                           + p.value(image.option).toStdString() + "'");
+    const QSize size = exportSize(p);
+    const ui::ScenarioState state = stateFromScenario(p);
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+        std::fputs("zermelo-navigator: the exports need a QApplication (see cli::modeFor)\n", err);
+        return ExitBadInput;
+    }
+
+    // The window's settings in a throw-away file: the user's session neither shows nor changes.
+    QTemporaryDir settingsDir;
+    ui::Settings::useStorageFile(settingsDir.isValid() ? settingsDir.filePath(QStringLiteral("settings.ini")) : QString());
+    int code = ExitOk;
+    {
+        ui::MainWindow window;
+        window.setRenderSize(size);
+        window.document()->loadState(state, QStringLiteral("Command line"));
+        if (!window.waitUntilIdle(kIdleTimeoutMs))
+            std::fprintf(err, "zermelo-navigator: the background computations did not finish within %d s; the "
+                              "drawing may lack some overlays\n",
+                         kIdleTimeoutMs / 1000);
+        for (const auto& image : images) {
+            if (!p.isSet(image.option))
+                continue;
+            const QString path = p.value(image.option);
+            QString error;
+            if (!window.exportView(path, size, &error)) {
+                std::fprintf(err, "zermelo-navigator: --%s: %s\n", image.option, qPrintable(error));
+                code = ExitBadInput;
+            } else {
+                std::fprintf(out, "Wrote %s (%d x %d)\n", qPrintable(QDir::toNativeSeparators(path)), size.width(),
+                             size.height());
+            }
+        }
+        if (p.isSet("export-csv")) {
+            const QString path = p.value("export-csv");
+            QString error;
+            if (!ui::writePathCsv(*window.document(), path, &error)) {
+                std::fprintf(err, "zermelo-navigator: --export-csv: %s\n", qPrintable(error));
+                if (code == ExitOk)
+                    code = window.document()->solution() ? ExitBadInput : ExitNoPath;
+            } else {
+                std::fprintf(out, "Wrote %s\n", qPrintable(QDir::toNativeSeparators(path)));
+            }
+        }
+    }
+    ui::Settings::useStorageFile(QString());
+    return code;
+}
+
 QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
 QByteArray solutionJson(const Solution& s)
@@ -235,7 +421,7 @@ std::string solutionText(const Scenario& sc, const Solution& s)
 
 int runSolve(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
 {
-    Problem pr = problemFromFlags(p, true);
+    Problem pr = problem(p, true);
     const Solution s = solve(pr.scenario, pr.options);
     if (s.status == SolveStatus::InvalidInput)
         std::fprintf(err, "zermelo-navigator: invalid input: %s\n", s.message.c_str());
@@ -261,7 +447,7 @@ void appendNumber(std::string& line, double v)
 
 int runBatch(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
 {
-    Problem pr = problemFromFlags(p, false);
+    Problem pr = problem(p, false);
     pr.options.pathSamples = 0; // tables need no paths
     QFile file(p.value("solve-batch"));
     if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
@@ -323,6 +509,14 @@ int runBatch(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
     return ExitOk;
 }
 
+QString libraryNames()
+{
+    QStringList names;
+    for (const ui::LibraryEntry& e : ui::libraryScenarios())
+        names << e.name;
+    return names.join(QStringLiteral(", "));
+}
+
 QString fieldHelp()
 {
     QString text = QStringLiteral("Wind fields (--field NAME, parameters with --param KEY=VALUE):\n");
@@ -347,7 +541,8 @@ QString fieldHelp()
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
 QStringList withExpressionOptions(const QStringList& arguments)
 {
-    static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v"};
+    static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
+                                       "export-png", "export-pdf", "export-svg", "export-csv", "size"};
     QStringList out;
     bool value = false, positional = false;
     for (qsizetype i = 0; i < arguments.size(); ++i) {
@@ -377,12 +572,20 @@ QStringList withExpressionOptions(const QStringList& arguments)
 
 } // namespace
 
-bool wantsCommandLine(int argc, char** argv)
+Mode modeFor(int argc, char** argv)
 {
-    for (int i = 1; i < argc; ++i)
-        if (isOneOf(argv[i], {"--solve", "--solve-batch", "--help", "-h", "--help-all", "--version", "-v"}))
-            return true;
-    return false;
+    Mode mode = Mode::Window;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--") == 0)
+            break;
+        if (isOneOf(argv[i], {"--help", "-h", "--help-all", "--version", "-v"}))
+            return Mode::Console;
+        if (isOneOf(argv[i], {"--export-png", "--export-pdf", "--export-svg", "--export-csv"}))
+            mode = Mode::Render;
+        else if (mode == Mode::Window && isOneOf(argv[i], {"--solve", "--solve-batch", "--scenario", "--size"}))
+            mode = Mode::Console;
+    }
+    return mode;
 }
 
 int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
@@ -391,7 +594,22 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
     p.setApplicationDescription(QStringLiteral(
         "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a stationary "
         "wind field. Without options it opens the window.\n\n")
-        + fieldHelp());
+        + fieldHelp()
+        + QStringLiteral(
+            "\nScenario files (--scenario FILE or NAME): the JSON the window saves, or a bundled scenario by\n"
+            "name (%1). The options given on top of it override its values.\n"
+            "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
+            "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
+            "the optimal path (t,x,y,beta,u,v,ground_speed,H). They can be combined, and wait up to %6 s\n"
+            "for the background computations.\n"
+            "\nExit codes: 0 success; 1 no path (--solve; --export-csv without an optimal path); 2 bad\n"
+            "arguments or input, the reason on standard error (for a scenario file: the file and the key).\n")
+              .arg(libraryNames())
+              .arg(kDefaultExportSize.width())
+              .arg(kDefaultExportSize.height())
+              .arg(kMinExportSide)
+              .arg(kMaxExportSide)
+              .arg(kIdleTimeoutMs / 1000));
     p.addOptions({
         {"solve", "Solve one start point (--from) and print the result."},
         {"solve-batch", "Solve every start point x,y of FILE.csv; writes CSV to standard output.", "FILE.csv"},
@@ -401,6 +619,13 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
         {"from", "Start point A in km.", "X,Y"},
         {"to", "Target point B in km (default 0,0).", "X,Y"},
         {"json", "With --solve: print the result as JSON."},
+        {"scenario", "A scenario file, or a bundled scenario by name, for --solve, --solve-batch and the exports.",
+         "FILE|NAME"},
+        {"export-png", "Render the plane view to a PNG image.", "FILE.png"},
+        {"export-pdf", "Render the plane view to a PDF document.", "FILE.pdf"},
+        {"export-svg", "Render the plane view to an SVG drawing.", "FILE.svg"},
+        {"export-csv", "Write the optimal path as CSV.", "FILE.csv"},
+        {"size", "Size of --export-png/-pdf/-svg in pixels (default 1280x800).", "WxH"},
     });
     // Documented in the description above as --u EXPR and --v EXPR.
     for (const char* name : {kUOption, kVOption}) {
@@ -431,16 +656,27 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
         std::fputs("zermelo-navigator: --solve and --solve-batch exclude each other\n", err);
         return ExitBadInput;
     }
+    const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv");
+    if (exports && (p.isSet("solve") || p.isSet("solve-batch"))) {
+        std::fputs("zermelo-navigator: the exports and --solve/--solve-batch exclude each other\n", err);
+        return ExitBadInput;
+    }
+    if (p.isSet("size") && !(p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg"))) {
+        std::fputs("zermelo-navigator: --size needs --export-png, --export-pdf or --export-svg\n", err);
+        return ExitBadInput;
+    }
     try {
         if (p.isSet("solve"))
             return runSolve(p, out, err);
         if (p.isSet("solve-batch"))
             return runBatch(p, out, err);
+        if (exports)
+            return runExports(p, out, err);
     } catch (const BadInput& e) {
         std::fprintf(err, "zermelo-navigator: %s\n", e.what());
         return ExitBadInput;
     }
-    std::fputs("zermelo-navigator: nothing to do (use --solve or --solve-batch; see --help)\n", err);
+    std::fputs("zermelo-navigator: nothing to do (use --solve, --solve-batch or an --export option; see --help)\n", err);
     return ExitBadInput;
 }
 

@@ -1,4 +1,4 @@
-// The command line of zermelo-navigator: --solve, --solve-batch, --help, --version.
+// The command line of zermelo-navigator: --solve, --solve-batch, --scenario, the exports, --help, --version.
 #pragma once
 
 #include <QStringList>
@@ -10,15 +10,22 @@ namespace zermelo::cli {
 /// Exit codes of the command line.
 enum ExitCode : int {
     ExitOk = 0,        ///< a path was found (--solve), every row processed (--solve-batch)
-    ExitNoPath = 1,    ///< --solve: no path exists or none was found
+    ExitNoPath = 1,    ///< --solve: no path exists or none was found; --export-csv: no optimal path to write
     ExitBadInput = 2   ///< bad arguments or input; the reason is on standard error
 };
 
-/// True when argv asks for the command line rather than the window (--solve, --solve-batch,
-/// --help, --version), so main() can start a QCoreApplication without a display.
-bool wantsCommandLine(int argc, char** argv);
+/// What main() has to construct for a command line.
+enum class Mode {
+    Window,  ///< no command-line action: the window
+    Console, ///< --solve, --solve-batch, --help, --version (and mistakes): a QCoreApplication, no display
+    Render   ///< --export-png/-pdf/-svg/-csv: a QApplication, on the offscreen platform unless one is chosen
+};
 
-/// Runs the command line on already-constructed Q(Core)Application arguments.
+/// The mode argv asks for; --help and --version win over everything else.
+Mode modeFor(int argc, char** argv);
+
+/// Runs the command line on already-constructed application arguments. The exports need a
+/// QApplication (Mode::Render); everything else runs under a QCoreApplication.
 int run(const QStringList& arguments, std::FILE* out, std::FILE* err);
 
 } // namespace zermelo::cli

@@ -1,4 +1,4 @@
-// zermelo-navigator: the command line when asked for it, the window otherwise. Wiring only.
+// zermelo-navigator: the command line or the headless exports when asked for them, the window otherwise. Wiring only.
 #include "cli.h"
 #include "language.h"
 #include "main_window.h"
@@ -35,10 +35,22 @@ void setIdentity()
 
 int main(int argc, char* argv[])
 {
-    if (zermelo::cli::wantsCommandLine(argc, argv)) {
+    switch (zermelo::cli::modeFor(argc, argv)) {
+    case zermelo::cli::Mode::Console: {
         QCoreApplication app(argc, argv);
         setIdentity();
         return zermelo::cli::run(QCoreApplication::arguments(), stdout, stderr);
+    }
+    case zermelo::cli::Mode::Render: {
+        // The exports draw with the window's code but never show it: no display is needed.
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        QApplication app(argc, argv);
+        setIdentity();
+        Q_INIT_RESOURCE(resources);
+        return zermelo::cli::run(QCoreApplication::arguments(), stdout, stderr);
+    }
+    case zermelo::cli::Mode::Window: break;
     }
 
     const bool headless = noDisplay();

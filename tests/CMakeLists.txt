@@ -24,7 +24,7 @@ if(ZERMELO_BUILD_UI)
   # The command line, run as a process.
   file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)
   add_executable(app_tests core_main.cpp ${ZERMELO_APP_TESTS})
-  target_link_libraries(app_tests PRIVATE zermelo::core Qt6::Core Catch2::Catch2 zermelo_warnings)
+  target_link_libraries(app_tests PRIVATE zermelo::core Qt6::Core Qt6::Gui Catch2::Catch2 zermelo_warnings)
   target_compile_definitions(app_tests PRIVATE
     ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ZERMELO_APP_PATH="$<TARGET_FILE:zermelo-navigator>")

@@ -39,24 +39,40 @@ std::vector<Experiment> build()
         const struct {
             const char* key;
             QString title;
+            QString description;
             const std::vector<Vec2>& starts;
-        } sets[] = {{"x-axis", ExperimentText::tr("Starts on the x axis"), xAxis},
-                    {"y-axis", ExperimentText::tr("Starts on the y axis"), yAxis},
-                    {"quadrants", ExperimentText::tr("Starts in the four quadrants"), quadrants}};
+        } sets[] = {{"x-axis", ExperimentText::tr("Starts on the x axis"),
+                     ExperimentText::tr("The seed's linear shear u = -(V/h)·y with h = %1 km: six starts on "
+                                        "the x axis, where the wind is calm").arg(hs),
+                     xAxis},
+                    {"y-axis", ExperimentText::tr("Starts on the y axis"),
+                     ExperimentText::tr("The seed's linear shear with h = %1 km: six starts on the y axis, "
+                                        "across the shear").arg(hs),
+                     yAxis},
+                    {"quadrants", ExperimentText::tr("Starts in the four quadrants"),
+                     ExperimentText::tr("The seed's linear shear with h = %1 km: eight starts in the four "
+                                        "quadrants").arg(hs),
+                     quadrants}};
         for (const auto& set : sets) {
             Experiment e;
             e.id = QStringLiteral("shear-h%1-%2").arg(hs, QString::fromLatin1(set.key));
+            e.name = QStringLiteral("seed-h%1-%2").arg(hs, QString::fromLatin1(set.key));
             e.title = set.title;
+            e.description = set.description;
             e.group = group;
             e.state = shear(h, set.starts);
             e.state.title = ExperimentText::tr("h = %1 km: %2").arg(hs, set.title.toLower());
+            e.state.description = e.description;
             out.push_back(e);
         }
     }
     {
         Experiment e;
         e.id = QStringLiteral("uniform-unreachable");
+        e.name = e.id;
         e.title = ExperimentText::tr("Uniform wind faster than the airship (unreachable cone)");
+        e.description = ExperimentText::tr("A uniform 15 km/h wind against V = 10 km/h: only starts inside the "
+                                           "upwind cone can reach B, as the time-to-go map shows");
         e.group = ExperimentText::tr("More");
         e.state.fieldName = "uniform";
         e.state.parameters = {{"u0", 15.0}, {"v0", 0.0}};
@@ -65,30 +81,38 @@ std::vector<Experiment> build()
         e.state.extraStarts = {{-1.5, -0.8}, {1.5, 1.0}, {1.5, -1.0}, {0.5, 2.0}, {0.5, -2.0}};
         e.state.overlays.timeToGo = true;
         e.state.title = e.title;
+        e.state.description = e.description;
         out.push_back(e);
     }
     {
         Experiment e;
         e.id = QStringLiteral("vortex");
+        e.name = e.id;
         e.title = ExperimentText::tr("Smooth vortex");
+        e.description = ExperimentText::tr("A smooth vortex beside B: the extremals into B curl around its core");
         e.group = ExperimentText::tr("More");
         e.state.fieldName = "vortex";
         e.state.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
         e.state.start = Vec2(1.8, 1.2);
         e.state.overlays.backwardFamily = true;
         e.state.title = e.title;
+        e.state.description = e.description;
         out.push_back(e);
     }
     {
         Experiment e;
         e.id = QStringLiteral("jet");
+        e.name = e.id;
         e.title = ExperimentText::tr("Sinusoidal jet");
+        e.description = ExperimentText::tr("A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along "
+                                           "the fast lanes");
         e.group = ExperimentText::tr("More");
         e.state.fieldName = "jet";
         e.state.parameters = {{"U", 8.0}, {"L", 1.0}};
         e.state.start = Vec2(-2.0, 1.2);
         e.state.overlays.wavefronts = true;
         e.state.title = e.title;
+        e.state.description = e.description;
         out.push_back(e);
     }
     return out;

@@ -11,10 +11,12 @@
 namespace zermelo::ui {
 
 struct Experiment {
-    QString id;     ///< stable, e.g. "shear-h1-x-axis"
-    QString title;  ///< menu text
-    QString group;  ///< submenu
-    ScenarioState state;
+    QString id;          ///< stable, e.g. "shear-h1-x-axis"
+    QString name;        ///< its file in the bundled library, e.g. "seed-h1-x-axis" (:/scenarios/NAME.json)
+    QString title;       ///< menu text
+    QString group;       ///< submenu
+    QString description; ///< one line, the menu's tooltip and the file's "description"
+    ScenarioState state; ///< state.description == description
 };
 
 /// In menu order, with the titles in the current language (built anew on each call, so that a

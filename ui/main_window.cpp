@@ -7,6 +7,7 @@
 #include "language.h"
 #include "plane_view.h"
 #include "results_panel.h"
+#include "scenario_file.h"
 #include "settings.h"
 #include "time_plot.h"
 
@@ -19,6 +20,8 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -26,12 +29,16 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QScrollArea>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
+#include <QUrl>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -48,8 +55,34 @@ MainWindow::MainWindow(QWidget* parent)
         m_doc->loadState(*last, tr("Restore session"));
     m_doc->undoStack()->clear();
 
-    m_plane = new PlaneView(m_doc, this);
-    setCentralWidget(m_plane);
+    // The plane view under a message bar that reports refused files in place (never a modal box).
+    auto* central = new QWidget(this);
+    auto* centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    m_messageBar = new QFrame(central);
+    m_messageBar->setObjectName(QStringLiteral("messageBar"));
+    m_messageBar->setStyleSheet(QStringLiteral("#messageBar { background: #fbe3e3; border-bottom: 1px solid #d9a0a0; }"));
+    auto* messageLayout = new QHBoxLayout(m_messageBar);
+    messageLayout->setContentsMargins(8, 4, 4, 4);
+    m_messageLabel = new QLabel(m_messageBar);
+    m_messageLabel->setObjectName(QStringLiteral("messageText"));
+    m_messageLabel->setWordWrap(true);
+    m_messageLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_messageLabel->setStyleSheet(QStringLiteral("color: #7a0000;"));
+    auto* dismiss = new QToolButton(m_messageBar);
+    dismiss->setAutoRaise(true);
+    dismiss->setText(QStringLiteral("✕"));
+    dismiss->setToolTip(tr("Dismiss the message"));
+    connect(dismiss, &QToolButton::clicked, m_messageBar, &QWidget::hide);
+    messageLayout->addWidget(m_messageLabel, 1);
+    messageLayout->addWidget(dismiss, 0, Qt::AlignTop);
+    m_messageBar->hide();
+    m_plane = new PlaneView(m_doc, central);
+    centralLayout->addWidget(m_messageBar);
+    centralLayout->addWidget(m_plane, 1);
+    setCentralWidget(central);
+    setAcceptDrops(true);
 
     m_controls = new ControlPanel(m_doc, this);
     m_controlsScroll = new QScrollArea(this);
@@ -91,6 +124,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildAnimationBar();
     buildMenus();
     connect(m_doc, &ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
+    connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &ScenarioDocument::solutionChanged, this, &MainWindow::onSolutionChanged);
     connect(&m_animTimer, &QTimer::timeout, this, &MainWindow::tick);
     m_animTimer.setInterval(30);
@@ -112,6 +146,40 @@ void MainWindow::buildMenus()
     QAction* defaults = file->addAction(tr("&Default scenario"), this, &MainWindow::resetToDefaultScenario);
     defaults->setShortcut(QKeySequence::New);
     defaults->setToolTip(tr("The linear shear of the paper with h = 1 km, V = 10 km/h"));
+    QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::openInteractive);
+    open->setShortcut(QKeySequence::Open);
+    open->setObjectName(QStringLiteral("fileOpen"));
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    m_recentMenu->setToolTipsVisible(true);
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
+    QMenu* library = file->addMenu(tr("Open &library"));
+    library->setObjectName(QStringLiteral("libraryMenu"));
+    library->setToolTipsVisible(true);
+    {
+        // The bundled files; the experiments' titles and descriptions in the current language.
+        const std::vector<Experiment> known = experiments();
+        for (const LibraryEntry& entry : libraryScenarios()) {
+            QString title = entry.title, description = entry.description;
+            for (const Experiment& e : known)
+                if (e.name == entry.name) {
+                    title = e.state.title;
+                    description = e.description;
+                }
+            QAction* a = library->addAction(title);
+            a->setObjectName(QStringLiteral("library_%1").arg(entry.name));
+            a->setToolTip(description);
+            a->setStatusTip(description);
+            connect(a, &QAction::triggered, this, [this, path = entry.path] { openScenarioFile(path); });
+        }
+    }
+    QAction* save = file->addAction(tr("&Save"), this, &MainWindow::saveInteractive);
+    save->setShortcut(QKeySequence::Save);
+    save->setObjectName(QStringLiteral("fileSave"));
+    QAction* saveAs = file->addAction(tr("Save &as…"), this, &MainWindow::saveAsInteractive);
+    saveAs->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+    saveAs->setObjectName(QStringLiteral("fileSaveAs"));
     file->addSeparator();
     QAction* exportView = file->addAction(tr("&Export view…"), this, &MainWindow::exportViewInteractive);
     exportView->setShortcut(QKeySequence(tr("Ctrl+E")));
@@ -160,8 +228,11 @@ void MainWindow::buildMenus()
         }
         QAction* a = group->addAction(e.title);
         a->setObjectName(QStringLiteral("experiment_%1").arg(e.id));
+        a->setToolTip(e.description);
+        a->setStatusTip(e.description);
         connect(a, &QAction::triggered, this, [this, state = e.state, title = e.title] {
             m_doc->loadState(state, tr("Experiment: %1").arg(title));
+            setCurrentFile(QString()); // Save asks where, rather than overwriting the open file
         });
     }
 
@@ -344,7 +415,10 @@ void MainWindow::updateTitle()
         : preset                             ? coreText(preset->title)
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
-    setWindowTitle(tr("%1 — Zermelo Navigator").arg(what));
+    // "[*]" is where Qt shows the modified marker.
+    const QString name = m_currentFile.isEmpty() ? what : tr("%1 (%2)").arg(QFileInfo(m_currentFile).fileName(), what);
+    setWindowTitle(tr("%1 — Zermelo Navigator").arg(name + QStringLiteral("[*]")));
+    setWindowModified(!m_doc->undoStack()->isClean());
 }
 
 void MainWindow::setPresentationMode(bool on)
@@ -374,6 +448,7 @@ QString MainWindow::solutionSummary() const { return resultSummary(*m_doc); }
 void MainWindow::resetToDefaultScenario()
 {
     m_doc->loadState(ScenarioState::defaults(), tr("Default scenario"));
+    setCurrentFile(QString());
 }
 
 void MainWindow::saveSession()
@@ -393,6 +468,186 @@ void MainWindow::closeEvent(QCloseEvent* event)
 {
     saveSession();
     QMainWindow::closeEvent(event);
+}
+
+bool MainWindow::openScenarioFile(const QString& path)
+{
+    const ScenarioFileResult r = readScenarioFile(path);
+    if (!r) {
+        showMessage(r.error);
+        return false;
+    }
+    m_messageBar->hide();
+    const bool bundled = path.startsWith(QLatin1String(":/"));
+    m_doc->loadState(*r.state, tr("Open %1").arg(QFileInfo(path).fileName()));
+    m_doc->undoStack()->setClean();
+    setCurrentFile(bundled ? QString() : path);
+    if (!bundled) {
+        Settings settings;
+        settings.addRecentFile(QFileInfo(path).absoluteFilePath());
+        settings.setScenarioDirectory(QFileInfo(path).absolutePath());
+        rebuildRecentMenu();
+    }
+    showStatus(r.state->description.isEmpty() ? tr("Opened %1").arg(displayName(path))
+                                              : tr("Opened %1: %2").arg(displayName(path), r.state->description),
+               false);
+    return true;
+}
+
+bool MainWindow::saveScenarioFile(const QString& path)
+{
+    ScenarioState st = m_doc->state();
+    st.view = m_plane->visibleBox();
+    QString error;
+    if (!writeScenarioFile(st, path, &error)) {
+        showMessage(error);
+        return false;
+    }
+    m_messageBar->hide();
+    m_doc->undoStack()->setClean();
+    setCurrentFile(path);
+    Settings settings;
+    settings.addRecentFile(QFileInfo(path).absoluteFilePath());
+    settings.setScenarioDirectory(QFileInfo(path).absolutePath());
+    rebuildRecentMenu();
+    showStatus(tr("Saved %1").arg(displayName(path)), false);
+    return true;
+}
+
+void MainWindow::setCurrentFile(const QString& path)
+{
+    m_currentFile = path;
+    updateTitle();
+}
+
+QStringList MainWindow::recentFiles()
+{
+    Settings settings;
+    const QStringList all = settings.recentFiles();
+    QStringList existing;
+    for (const QString& p : all)
+        if (QFileInfo(p).isFile())
+            existing << p;
+    if (existing != all)
+        settings.setRecentFiles(existing);
+    return existing;
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    // Not clear(): this may run inside one of these actions' triggered().
+    for (QAction* a : m_recentMenu->actions()) {
+        m_recentMenu->removeAction(a);
+        a->setObjectName(QString());
+        a->deleteLater();
+    }
+    const QStringList paths = recentFiles();
+    for (int i = 0; i < paths.size(); ++i) {
+        const QString label = tr("&%1 %2").arg(i + 1).arg(QFileInfo(paths[i]).fileName());
+        QAction* a = m_recentMenu->addAction(label, this, [this, path = paths[i]] { openScenarioFile(path); });
+        a->setObjectName(QStringLiteral("recentFile_%1").arg(i));
+        a->setToolTip(QDir::toNativeSeparators(paths[i]));
+        a->setStatusTip(QDir::toNativeSeparators(paths[i]));
+    }
+    if (paths.isEmpty())
+        m_recentMenu->addAction(tr("No recent files"))->setEnabled(false);
+    m_recentMenu->addSeparator();
+    QAction* clear = m_recentMenu->addAction(tr("&Clear the list"), this, [this] {
+        Settings().setRecentFiles({});
+        rebuildRecentMenu();
+    });
+    clear->setEnabled(!paths.isEmpty());
+}
+
+QString MainWindow::messageText() const { return m_messageBar->isHidden() ? QString() : m_messageLabel->text(); }
+
+void MainWindow::showMessage(const QString& text)
+{
+    m_messageLabel->setText(text);
+    m_messageBar->show();
+    showStatus(text, true);
+}
+
+bool MainWindow::waitUntilIdle(int timeoutMs)
+{
+    m_plane->replot();
+    m_doc->setView(m_plane->visibleBox());
+    return m_doc->waitForIdle(timeoutMs);
+}
+
+void MainWindow::setRenderSize(const QSize& size)
+{
+    m_plane->resize(size);
+    m_plane->setViewport(QRect(QPoint(0, 0), size));
+    m_plane->replot(); // the layout at the new size refits the requested box (PlaneView::enforceAspect)
+}
+
+void MainWindow::openInteractive()
+{
+    Settings settings;
+    QString dir = settings.scenarioDirectory();
+    if (dir.isEmpty() || !QDir(dir).exists())
+        dir = QDir::homePath();
+    const QString path
+        = QFileDialog::getOpenFileName(this, tr("Open scenario"), dir, tr("Zermelo scenario (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        openScenarioFile(path);
+}
+
+void MainWindow::saveInteractive()
+{
+    if (m_currentFile.isEmpty())
+        saveAsInteractive();
+    else
+        saveScenarioFile(m_currentFile);
+}
+
+void MainWindow::saveAsInteractive()
+{
+    Settings settings;
+    QString dir = settings.scenarioDirectory();
+    if (dir.isEmpty() || !QDir(dir).exists())
+        dir = QDir::homePath();
+    const QString suggested = m_currentFile.isEmpty() ? QStringLiteral("scenario.json") : QFileInfo(m_currentFile).fileName();
+    QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QDir(dir).filePath(suggested),
+                                                tr("Zermelo scenario (*.json)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".json");
+    saveScenarioFile(path);
+}
+
+namespace {
+
+/// The single local .json file of a drag, or an empty string.
+QString droppedScenario(const QMimeData* mime)
+{
+    if (!mime || !mime->hasUrls() || mime->urls().size() != 1)
+        return QString();
+    const QUrl url = mime->urls().front();
+    if (!url.isLocalFile() || QFileInfo(url.toLocalFile()).suffix().compare(QLatin1String("json"), Qt::CaseInsensitive) != 0)
+        return QString();
+    return url.toLocalFile();
+}
+
+} // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!droppedScenario(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = droppedScenario(event->mimeData());
+    if (path.isEmpty())
+        return;
+    event->acceptProposedAction();
+    openScenarioFile(path);
 }
 
 void MainWindow::showStatus(const QString& text, bool error)

@@ -8,11 +8,13 @@
 #include <QMainWindow>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
 #include <optional>
 
 class QAction;
+class QFrame;
 class QLabel;
 class QMenu;
 class QScrollArea;
@@ -44,6 +46,26 @@ public:
     /// The default scenario, ignoring anything restored from the settings.
     void resetToDefaultScenario();
 
+    /// Opens a scenario file (a path or ":/scenarios/NAME.json") as one undo step. A file that does
+    /// not validate leaves the open scenario exactly as it was and shows the message (file, key,
+    /// what is wrong) in the window's message bar; returns false then.
+    bool openScenarioFile(const QString& path);
+    /// Saves the scenario (with the visible view box) and makes it the current file.
+    bool saveScenarioFile(const QString& path);
+    /// The file the scenario was opened from or saved to; empty for a new or bundled scenario.
+    const QString& currentFile() const { return m_currentFile; }
+    /// The recent scenario files, most recent first, without the ones that no longer exist.
+    QStringList recentFiles();
+    /// The text of the message bar above the plane view, empty when it is hidden.
+    QString messageText() const;
+    /// Makes the view box the document's now (not after the debounce) and waits until no
+    /// background job is left, so a render shows everything; false on timeout.
+    bool waitUntilIdle(int timeoutMs);
+    /// For rendering without showing the window: lays the plane view out at `size` now (an unshown
+    /// widget would only do so when shown), so that the view box, and what the background jobs
+    /// compute for it, is the one an export at that size shows.
+    void setRenderSize(const QSize& size);
+
     PlaneView* planeView() const { return m_plane; }
     TimePlot* timePlot() const { return m_timePlot; }
     ControlPanel* controlPanel() const { return m_controls; }
@@ -56,6 +78,9 @@ protected:
     void closeEvent(QCloseEvent* event) override;
     /// QEvent::LanguageChange: menus and the controls are rebuilt, the other texts retranslated.
     void changeEvent(QEvent* event) override;
+    /// A .json file dropped onto the window is opened.
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void buildMenus();
@@ -75,6 +100,12 @@ private:
     void copyView();
     QString askSavePath(const QString& title, const QString& filter, const QString& suggested);
     void showStatus(const QString& text, bool error);
+    void showMessage(const QString& text);
+    void openInteractive();
+    void saveInteractive();
+    void saveAsInteractive();
+    void rebuildRecentMenu();
+    void setCurrentFile(const QString& path);
 
     ScenarioDocument* m_doc;
     PlaneView* m_plane;
@@ -84,6 +115,10 @@ private:
     ResultsPanel* m_results;
     QLabel* m_cursorLabel;
     QLabel* m_busyLabel;
+    QFrame* m_messageBar;
+    QLabel* m_messageLabel;
+    QMenu* m_recentMenu = nullptr;
+    QString m_currentFile;
 
     QAction* m_playAction = nullptr;
     QAction* m_stopAction = nullptr;

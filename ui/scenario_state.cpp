@@ -14,6 +14,8 @@ namespace zermelo::ui {
 namespace {
 
 constexpr int kVersion = 1;
+constexpr double kMaxCoordinate = 1e6; // km, as validateScenario
+constexpr double kMaxSpeed = 1e6;      // km/h, as validateScenario
 
 QJsonArray pointJson(const Vec2& p) { return QJsonArray{p.x(), p.y()}; }
 
@@ -23,10 +25,27 @@ bool readPoint(const QJsonValue& v, Vec2* out)
     if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
         return false;
     *out = Vec2(a[0].toDouble(), a[1].toDouble());
-    return isFinite(*out);
+    return isFinite(*out) && out->cwiseAbs().maxCoeff() <= kMaxCoordinate;
 }
 
 } // namespace
+
+QString describeJson(const QJsonValue& value)
+{
+    switch (value.type()) {
+    case QJsonValue::Undefined: return ScenarioState::tr("nothing (the key is missing)");
+    case QJsonValue::Null: return ScenarioState::tr("null");
+    case QJsonValue::Bool: return value.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QJsonValue::Double: return QString::number(value.toDouble(), 'g', 10);
+    case QJsonValue::String: {
+        const QString text = value.toString();
+        return ScenarioState::tr("the string \"%1\"").arg(text.size() > 40 ? text.left(37) + QStringLiteral("...") : text);
+    }
+    case QJsonValue::Array: return ScenarioState::tr("a list of %n value(s)", nullptr, static_cast<int>(value.toArray().size()));
+    case QJsonValue::Object: return ScenarioState::tr("an object");
+    }
+    return QString();
+}
 
 bool ScenarioState::operator==(const ScenarioState& o) const
 {
@@ -34,6 +53,7 @@ bool ScenarioState::operator==(const ScenarioState& o) const
         && target == o.target && extraStarts == o.extraStarts && overlays == o.overlays
         && wavefrontTimes == o.wavefrontTimes && view.xMin == o.view.xMin && view.xMax == o.view.xMax
         && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title
+        && description == o.description
         && (!isExpression() || (uExpression == o.uExpression && vExpression == o.vExpression));
 }
 
@@ -69,7 +89,8 @@ QJsonObject ScenarioState::toJson() const
                        {"overlays", ov},
                        {"wavefrontTimes", times},
                        {"view", QJsonArray{view.xMin, view.xMax, view.yMin, view.yMax}},
-                       {"title", title}};
+                       {"title", title},
+                       {"description", description}};
     if (isExpression())
         json.insert("expressions", QJsonObject{{"u", QString::fromStdString(uExpression)},
                                                {"v", QString::fromStdString(vExpression)}});
@@ -83,56 +104,113 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
             *error = message;
         return std::nullopt;
     };
-    if (json.value("version").toInt(-1) != kVersion)
-        return fail(tr("key \"version\": expected %1").arg(kVersion));
+    const auto expected = [](const char* key, const QString& what, const QJsonValue& got) {
+        return tr("key \"%1\": expected %2, got %3").arg(QLatin1String(key), what, describeJson(got));
+    };
+    const QJsonValue version = json.value("version");
+    if (!version.isDouble() || version.toDouble() != kVersion)
+        return fail(expected("version", QString::number(kVersion), version));
     ScenarioState s;
-    const QString field = json.value("field").toString();
-    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName))
-        return fail(tr("key \"field\": unknown field \"%1\"").arg(field));
+    const QJsonValue fieldValue = json.value("field");
+    if (!fieldValue.isString())
+        return fail(expected("field", tr("the name of a wind field"), fieldValue));
+    const QString field = fieldValue.toString();
+    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName)) {
+        QStringList known;
+        for (const FieldPreset& preset : fieldPresets())
+            known << QString::fromStdString(preset.name);
+        known << QLatin1String(kExpressionFieldName);
+        return fail(tr("key \"field\": unknown field \"%1\" (known: %2)").arg(field, known.join(QStringLiteral(", "))));
+    }
     s.fieldName = field.toStdString();
     s.parameters.clear();
-    const QJsonObject params = json.value("parameters").toObject();
+    const QJsonValue paramsValue = json.value("parameters");
+    if (!paramsValue.isUndefined() && !paramsValue.isObject())
+        return fail(expected("parameters", tr("an object of numbers"), paramsValue));
+    const QJsonObject params = paramsValue.toObject();
     for (auto it = params.begin(); it != params.end(); ++it) {
+        const QString key = QStringLiteral("parameters.%1").arg(it.key());
         if (!it.value().isDouble())
-            return fail(tr("key \"parameters.%1\": expected a number").arg(it.key()));
+            return fail(tr("key \"%1\": expected a number, got %2").arg(key, describeJson(it.value())));
         s.parameters[it.key().toStdString()] = it.value().toDouble();
+        if (!s.isExpression()) {
+            // The preset's own ranges (ParameterSpec), one key at a time so the message can name it.
+            try {
+                makeField(s.fieldName, {{it.key().toStdString(), it.value().toDouble()}}, 1.0);
+            } catch (const std::exception& e) {
+                return fail(tr("key \"%1\": %2").arg(key, QString::fromStdString(e.what())));
+            }
+        }
     }
-    if (!json.value("airspeed").isDouble())
-        return fail(tr("key \"airspeed\": expected a number"));
-    s.airspeed = json.value("airspeed").toDouble();
-    if (!readPoint(json.value("start"), &s.start))
-        return fail(tr("key \"start\": expected [x, y]"));
-    if (!readPoint(json.value("target"), &s.target))
-        return fail(tr("key \"target\": expected [x, y]"));
-    for (const QJsonValue& v : json.value("extraStarts").toArray()) {
+    const QJsonValue airspeed = json.value("airspeed");
+    if (!airspeed.isDouble())
+        return fail(expected("airspeed", tr("the airspeed V in km/h"), airspeed));
+    s.airspeed = airspeed.toDouble();
+    if (!(s.airspeed > 0.0) || s.airspeed > kMaxSpeed)
+        return fail(tr("key \"airspeed\": the airspeed V must be positive and at most %1 km/h, got %2")
+                        .arg(kMaxSpeed)
+                        .arg(s.airspeed));
+    for (const auto& [key, point] : {std::pair{"start", &s.start}, std::pair{"target", &s.target}}) {
+        if (!readPoint(json.value(QLatin1String(key)), point))
+            return fail(expected(key, tr("[x, y] in km with |x|, |y| ≤ %1").arg(kMaxCoordinate),
+                                 json.value(QLatin1String(key))));
+    }
+    const QJsonValue extras = json.value("extraStarts");
+    if (!extras.isUndefined() && !extras.isArray())
+        return fail(expected("extraStarts", tr("a list of [x, y]"), extras));
+    for (const QJsonValue& v : extras.toArray()) {
         Vec2 p;
         if (!readPoint(v, &p))
-            return fail(tr("key \"extraStarts\": expected a list of [x, y]"));
+            return fail(tr("key \"extraStarts[%1]\": expected [x, y] in km with |x|, |y| ≤ %2, got %3")
+                            .arg(s.extraStarts.size())
+                            .arg(kMaxCoordinate)
+                            .arg(describeJson(v)));
         s.extraStarts.push_back(p);
     }
-    const QJsonObject ov = json.value("overlays").toObject();
-    const auto flag = [&ov](const char* key, bool fallback) { return ov.value(key).toBool(fallback); };
-    s.overlays.quiver = flag("quiver", s.overlays.quiver);
-    s.overlays.windSpeed = flag("windSpeed", s.overlays.windSpeed);
-    s.overlays.fastRegion = flag("fastRegion", s.overlays.fastRegion);
-    s.overlays.otherExtremals = flag("otherExtremals", s.overlays.otherExtremals);
-    s.overlays.backwardFamily = flag("backwardFamily", s.overlays.backwardFamily);
-    s.overlays.forwardFan = flag("forwardFan", s.overlays.forwardFan);
-    s.overlays.wavefronts = flag("wavefronts", s.overlays.wavefronts);
-    s.overlays.timeToGo = flag("timeToGo", s.overlays.timeToGo);
-    s.overlays.baselines = flag("baselines", s.overlays.baselines);
-    for (const QJsonValue& v : json.value("wavefrontTimes").toArray()) {
+    const QJsonValue overlays = json.value("overlays");
+    if (!overlays.isUndefined() && !overlays.isObject())
+        return fail(expected("overlays", tr("an object of true/false switches"), overlays));
+    const QJsonObject ov = overlays.toObject();
+    bool* const switches[] = {&s.overlays.quiver, &s.overlays.windSpeed, &s.overlays.fastRegion,
+                              &s.overlays.otherExtremals, &s.overlays.backwardFamily, &s.overlays.forwardFan,
+                              &s.overlays.wavefronts, &s.overlays.timeToGo, &s.overlays.baselines};
+    const char* const switchNames[] = {"quiver", "windSpeed", "fastRegion", "otherExtremals", "backwardFamily",
+                                       "forwardFan", "wavefronts", "timeToGo", "baselines"};
+    for (auto it = ov.begin(); it != ov.end(); ++it) {
+        const auto name = std::find_if(std::begin(switchNames), std::end(switchNames),
+                                       [&](const char* n) { return it.key() == QLatin1String(n); });
+        if (name == std::end(switchNames))
+            return fail(tr("key \"overlays.%1\": unknown overlay").arg(it.key()));
+        if (!it.value().isBool())
+            return fail(tr("key \"overlays.%1\": expected true or false, got %2").arg(it.key(), describeJson(it.value())));
+        *switches[name - std::begin(switchNames)] = it.value().toBool();
+    }
+    const QJsonValue times = json.value("wavefrontTimes");
+    if (!times.isUndefined() && !times.isArray())
+        return fail(expected("wavefrontTimes", tr("a list of positive times in h"), times));
+    for (const QJsonValue& v : times.toArray()) {
         if (!v.isDouble() || !(v.toDouble() > 0.0))
-            return fail(tr("key \"wavefrontTimes\": expected positive numbers"));
+            return fail(tr("key \"wavefrontTimes[%1]\": expected a positive time in h, got %2")
+                            .arg(s.wavefrontTimes.size())
+                            .arg(describeJson(v)));
         s.wavefrontTimes.push_back(v.toDouble());
     }
-    const QJsonArray view = json.value("view").toArray();
-    if (view.size() == 4) {
-        s.view = Box{view[0].toDouble(), view[1].toDouble(), view[2].toDouble(), view[3].toDouble()};
-        if (!s.view.valid())
-            return fail(tr("key \"view\": expected [xMin, xMax, yMin, yMax] with min < max"));
+    const QJsonValue viewValue = json.value("view");
+    if (!viewValue.isUndefined()) {
+        const QJsonArray view = viewValue.toArray();
+        const bool numbers = viewValue.isArray() && view.size() == 4
+            && std::all_of(view.begin(), view.end(), [](const QJsonValue& v) { return v.isDouble(); });
+        if (numbers)
+            s.view = Box{view[0].toDouble(), view[1].toDouble(), view[2].toDouble(), view[3].toDouble()};
+        if (!numbers || !s.view.valid())
+            return fail(expected("view", tr("[xMin, xMax, yMin, yMax] in km with min < max"), viewValue));
     }
-    s.title = json.value("title").toString();
+    for (const auto& [key, text] : {std::pair{"title", &s.title}, std::pair{"description", &s.description}}) {
+        const QJsonValue v = json.value(QLatin1String(key));
+        if (!v.isUndefined() && !v.isString())
+            return fail(expected(key, tr("a string"), v));
+        *text = v.toString();
+    }
     if (s.isExpression()) {
         const QJsonValue expressions = json.value("expressions");
         if (!expressions.isObject())
@@ -155,11 +233,18 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
             return fail(tr("key \"%1\": position %2: %3").arg(key).arg(e.position).arg(message));
         }
     }
+    WindFieldPtr windField;
     try {
-        buildField(s);
+        windField = buildField(s);
     } catch (const std::exception& e) {
-        return fail(tr("field parameters: %1").arg(QString::fromStdString(e.what())));
+        return fail(tr("key \"parameters\": %1").arg(QString::fromStdString(e.what())));
     }
+    // What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.
+    if (const auto why = validateScenario(coreScenario(s, windField, s.start)))
+        return fail(tr("key \"start\": %1").arg(QString::fromStdString(*why)));
+    for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
+        if (const auto why = validateScenario(coreScenario(s, windField, s.extraStarts[i])))
+            return fail(tr("key \"extraStarts[%1]\": %2").arg(i).arg(QString::fromStdString(*why)));
     return s;
 }
 

@@ -59,6 +59,7 @@ public:
     std::vector<double> wavefrontTimes;  ///< h; empty → quarters of the optimal time
     Box view{-2.5, 2.5, -2.5, 2.5};      ///< km
     QString title;                       ///< shown in the window title, e.g. the experiment's name
+    QString description;                 ///< one line on what the scenario shows (library files, tooltips)
 
     /// Compares the expressions only when both states are "expr".
     bool operator==(const ScenarioState& other) const;
@@ -70,11 +71,17 @@ public:
     /// Versioned JSON ({"version": 1, ...}); a custom wind adds "expressions": {"u": …, "v": …}
     /// beside "parameters".
     QJsonObject toJson() const;
-    /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key) on any
-    /// malformed, missing or out-of-range value; a refused expression names "expressions.u" or
+    /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key and what is
+    /// wrong with it) on any malformed, missing or out-of-range value: "field", "airspeed", "start"
+    /// and "target" are required, the other keys default when absent; parameters are checked
+    /// against the preset's ParameterSpec ranges and the result against validateScenario (V > 0,
+    /// A ≠ B, finite wind at A and B); a refused expression names "expressions.u" or
     /// "expressions.v" and the position of the offending character.
     static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error);
 };
+
+/// A JSON value as an error message shows it: 2.5, true, null, the string "abc", a list of 3 value(s)…
+QString describeJson(const QJsonValue& value);
 
 /// Builds the field of a state (throws std::invalid_argument with the core's message). A custom
 /// wind gets the Jacobian step defaultJacobianStep(larger side of state.view).

@@ -16,6 +16,8 @@ constexpr auto exportDir = "export/directory";
 constexpr auto exportSize = "export/size";
 constexpr auto animationSeconds = "animation/seconds";
 constexpr auto language = "ui/language";
+constexpr auto recentFiles = "files/recent";
+constexpr auto scenarioDir = "files/directory";
 } // namespace Key
 
 QString& storageFile()
@@ -76,6 +78,25 @@ double Settings::animationSeconds() const
     return s >= 1.0 && s <= 120.0 ? s : 8.0;
 }
 void Settings::setAnimationSeconds(double seconds) { m_settings->setValue(Key::animationSeconds, seconds); }
+
+QStringList Settings::recentFiles() const
+{
+    QStringList paths = m_settings->value(Key::recentFiles).toStringList();
+    paths.removeAll(QString());
+    paths.removeDuplicates();
+    return paths.mid(0, kMaxRecentFiles);
+}
+void Settings::setRecentFiles(const QStringList& paths) { m_settings->setValue(Key::recentFiles, paths.mid(0, kMaxRecentFiles)); }
+void Settings::addRecentFile(const QString& path)
+{
+    QStringList paths = recentFiles();
+    paths.removeAll(path);
+    paths.prepend(path);
+    setRecentFiles(paths);
+}
+
+QString Settings::scenarioDirectory() const { return m_settings->value(Key::scenarioDir).toString(); }
+void Settings::setScenarioDirectory(const QString& dir) { m_settings->setValue(Key::scenarioDir, dir); }
 
 Language Settings::language() const
 {

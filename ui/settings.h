@@ -7,6 +7,7 @@
 #include <QByteArray>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -43,6 +44,16 @@ public:
     void setExportDirectory(const QString& dir);
     QSize exportSize() const;
     void setExportSize(const QSize& size);
+
+    /// Scenario files opened or saved, most recent first (at most kMaxRecentFiles).
+    QStringList recentFiles() const;
+    void setRecentFiles(const QStringList& paths);
+    /// Moves (or adds) path to the front of recentFiles(), dropping the oldest beyond the limit.
+    void addRecentFile(const QString& path);
+    static constexpr int kMaxRecentFiles = 8;
+    /// The folder of the last scenario file opened or saved.
+    QString scenarioDirectory() const;
+    void setScenarioDirectory(const QString& dir);
 
     /// Seconds of wall-clock time the animation takes to fly the whole optimal path.
     double animationSeconds() const;

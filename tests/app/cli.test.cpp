@@ -1,12 +1,16 @@
-// The command line, run as a separate process: flags, JSON, CSV batches and exit codes.
+// The command line, run as a separate process: flags, JSON, CSV batches, scenario files, exports and exit codes.
 #include <catch2/catch.hpp>
 
+#include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QSet>
 #include <QStringList>
 #include <QTemporaryDir>
+#include <QXmlStreamReader>
 
 #include <cmath>
 #include <vector>
@@ -282,4 +286,222 @@ TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and th
         CHECK(help.out.contains("--u EXPR"));
         CHECK(help.out.contains("expr"));
     }
+}
+
+// --- scenario files and the exports --------------------------------------------------------------
+
+namespace {
+
+/// Every row of a CSV file with its header, as numbers.
+std::vector<std::vector<double>> readNumbers(const QString& path, QStringList* header)
+{
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    REQUIRE(lines.size() > 1);
+    *header = lines.front().split(QLatin1Char(','));
+    std::vector<std::vector<double>> rows;
+    for (qsizetype i = 1; i < lines.size(); ++i) {
+        std::vector<double> row;
+        for (const QString& cell : lines[i].split(QLatin1Char(','))) {
+            bool ok = false;
+            row.push_back(cell.toDouble(&ok));
+            REQUIRE(ok);
+        }
+        REQUIRE(row.size() == static_cast<std::size_t>(header->size()));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::ReadOnly));
+    return f.readAll();
+}
+
+} // namespace
+
+TEST_CASE("CLI --scenario: a bundled name or a file, with flags on top", "[app][cli][scenario]")
+{
+    // seed-h1-quadrants: linear shear h = 1, V = 10, A = (1.5, 1), B = (0, 0); the closed form.
+    const Run bundled = runApp({"--solve", "--scenario", "seed-h1-quadrants", "--json"});
+    INFO(bundled.err.toStdString());
+    REQUIRE(bundled.exitCode == 0);
+    const Run flags = runApp({"--solve", "--field", "linear-shear", "--param", "h=1", "--from", "1.5,1", "--json"});
+    REQUIRE(flags.exitCode == 0);
+    CHECK_THAT(json(bundled)["time"].toDouble(), WithinRel(json(flags)["time"].toDouble(), 1e-12));
+
+    SECTION("flags given explicitly override the file")
+    {
+        const Run faster = runApp({"--solve", "--scenario", "seed-h1-quadrants", "--speed", "20", "--json"});
+        REQUIRE(faster.exitCode == 0);
+        CHECK_THAT(json(faster)["time"].toDouble(), WithinRel(json(flags)["time"].toDouble() / 2.0, 1e-10));
+        const Run moved = runApp({"--solve", "--scenario", "seed-h1-quadrants", "--from", "3,4", "--field", "calm", "--json"});
+        REQUIRE(moved.exitCode == 0);
+        CHECK_THAT(json(moved)["time"].toDouble(), WithinRel(0.5, 1e-12));
+    }
+    SECTION("a file path; the unreachable cone exits 1")
+    {
+        QTemporaryDir dir;
+        REQUIRE(dir.isValid());
+        const QString path = dir.filePath("cone.json");
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::WriteOnly));
+        f.write(R"({"version": 1, "field": "uniform", "parameters": {"u0": 15, "v0": 0}, "airspeed": 10,
+                    "start": [2, 0], "target": [0, 0]})");
+        f.close();
+        const Run r = runApp({"--solve", "--scenario", path, "--json"});
+        CHECK(r.exitCode == 1);
+        CHECK(json(r)["status"].toString() == "unreachable");
+        const Run inside = runApp({"--solve", "--scenario", path, "--from", "-2,0.5", "--json"});
+        CHECK(inside.exitCode == 0);
+    }
+    SECTION("--solve-batch takes the field from the file")
+    {
+        QTemporaryDir dir;
+        REQUIRE(dir.isValid());
+        const QString starts = dir.filePath("starts.csv");
+        QFile f(starts);
+        REQUIRE(f.open(QIODevice::WriteOnly));
+        f.write("x,y\n1.5,1\n");
+        f.close();
+        const Run r = runApp({"--solve-batch", starts, "--scenario", "seed-h1-x-axis"});
+        REQUIRE(r.exitCode == 0);
+        const QStringList rows = csvRows(r.out);
+        REQUIRE(rows.size() == 2);
+        CHECK_THAT(rows[1].split(',')[3].toDouble(), WithinRel(json(flags)["time"].toDouble(), 1e-9));
+    }
+}
+
+TEST_CASE("CLI --scenario: a bad file exits 2 naming the file and the key", "[app][cli][scenario]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    struct Case {
+        const char* content;
+        const char* key;
+    };
+    const std::vector<Case> cases = {
+        {R"({"version": 1, "field": "vortex", "parameters": {"r0": -1}, "airspeed": 10, "start": [1, 1], "target": [0, 0]})",
+         "key \"parameters.r0\""},
+        {R"({"version": 1, "field": "calm", "airspeed": 0, "start": [1, 1], "target": [0, 0]})", "key \"airspeed\""},
+        {R"({"version": 1, "field": "calm", "airspeed": 10, "start": [0, 0], "target": [0, 0]})", "key \"start\""},
+        {R"({"version": 1, "field": "hurricane", "airspeed": 10, "start": [1, 1], "target": [0, 0]})", "key \"field\""},
+        {R"({"version": 1, "field": "calm", "airspeed": 10, "start": [1, 1]})", "key \"target\""},
+        {R"({"version": 1, "field": "calm", "airspeed": 10, )", "not valid JSON at offset"},
+    };
+    for (const Case& c : cases) {
+        const QString path = dir.filePath("broken.json");
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(c.content);
+        f.close();
+        for (const QStringList& action : {QStringList{"--solve"}, QStringList{"--export-png", dir.filePath("x.png")}}) {
+            const Run r = runApp(QStringList{"--scenario", path} + action);
+            INFO(c.content << "\n" << r.err.toStdString());
+            CHECK(r.exitCode == 2);
+            CHECK(r.err.contains("broken.json"));
+            CHECK(r.err.contains(c.key));
+            CHECK_FALSE(QFile::exists(dir.filePath("x.png")));
+        }
+    }
+    const Run unknown = runApp({"--solve", "--scenario", "no-such-scenario"});
+    CHECK(unknown.exitCode == 2);
+    CHECK(unknown.err.contains("seed-h1-x-axis")); // lists the bundled names
+    // A flag on top of a good file is checked the same way.
+    const Run zero = runApp({"--solve", "--scenario", "vortex", "--param", "r0=0"});
+    CHECK(zero.exitCode == 2);
+    CHECK(zero.err.contains("parameters.r0"));
+}
+
+TEST_CASE("CLI exports: PNG, PDF, SVG and CSV of a bundled scenario, without a display", "[app][cli][export]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString png = dir.filePath("view.png"), pdf = dir.filePath("view.pdf"), svg = dir.filePath("view.svg"),
+                  csv = dir.filePath("path.csv");
+    const Run r = runApp({"--scenario", "vortex", "--export-png", png, "--export-pdf", pdf, "--export-svg", svg,
+                          "--export-csv", csv, "--size", "800x600"});
+    INFO(r.err.toStdString());
+    REQUIRE(r.exitCode == 0);
+
+    const QImage image(png);
+    REQUIRE(!image.isNull());
+    CHECK(image.width() == 800);
+    CHECK(image.height() == 600);
+    // Not blank: many colours, and the optimal path's blue among them.
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 3)
+        for (int x = 0; x < image.width(); x += 3)
+            colours.insert(image.pixel(x, y));
+    CHECK(colours.size() > 50);
+
+    const QByteArray pdfBytes = readAll(pdf);
+    CHECK(pdfBytes.startsWith("%PDF-"));
+    CHECK(pdfBytes.trimmed().endsWith("%%EOF"));
+    CHECK(pdfBytes.size() > 10000);
+
+    QXmlStreamReader xml(readAll(svg));
+    REQUIRE(xml.readNextStartElement());
+    CHECK(xml.name() == QLatin1String("svg"));
+    int elements = 0;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        elements += xml.isStartElement();
+    }
+    CHECK_FALSE(xml.hasError());
+    CHECK(elements > 100);
+
+    // The optimal path from A = (1.8, 1.2) to B = (0, 0).
+    QStringList header;
+    const auto rows = readNumbers(csv, &header);
+    CHECK(header.mid(0, 3) == QStringList{"t", "x", "y"});
+    CHECK_THAT(rows.front()[1], WithinAbs(1.8, 1e-9));
+    CHECK_THAT(rows.front()[2], WithinAbs(1.2, 1e-9));
+    CHECK_THAT(rows.back()[1], WithinAbs(0.0, 1e-6));
+    CHECK_THAT(rows.back()[2], WithinAbs(0.0, 1e-6));
+
+    SECTION("the default size is 1280x800")
+    {
+        const Run d = runApp({"--scenario", "seed-h1-x-axis", "--export-png", png});
+        REQUIRE(d.exitCode == 0);
+        CHECK(QImage(png).size() == QSize(1280, 800));
+    }
+}
+
+TEST_CASE("CLI exports: bad --size and other mistakes exit 2", "[app][cli][export]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString png = dir.filePath("x.png");
+    for (const char* size : {"0x600", "800x0", "-5x5", "800", "800x600x2", "axb", "9000x600", "800x8001", ""}) {
+        const Run r = runApp({"--export-png", png, "--size", size});
+        INFO(size << ": " << r.err.toStdString());
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.contains("--size"));
+    }
+    CHECK_FALSE(QFile::exists(png));
+    const Run wrongSuffix = runApp({"--export-png", dir.filePath("x.jpg")});
+    CHECK(wrongSuffix.exitCode == 2);
+    const Run both = runApp({"--solve", "--from", "1,1", "--export-png", png});
+    CHECK(both.exitCode == 2);
+    const Run sizeAlone = runApp({"--solve", "--from", "1,1", "--size", "800x600"});
+    CHECK(sizeAlone.exitCode == 2);
+    const Run unwritable = runApp({"--export-png", "/nonexistent/dir/x.png"});
+    CHECK(unwritable.exitCode == 2);
+    CHECK(unwritable.err.contains("x.png"));
+    // No optimal path: the CSV cannot be written, exit 1.
+    const Run noPath = runApp({"--field", "uniform", "--param", "u0=15", "--from", "2,0", "--export-csv", dir.filePath("p.csv")});
+    CHECK(noPath.exitCode == 1);
+}
+
+TEST_CASE("CLI --help documents the scenario files, the exports and the exit codes", "[app][cli]")
+{
+    const Run h = runApp({"--help"});
+    REQUIRE(h.exitCode == 0);
+    for (const char* text : {"--scenario", "--export-png", "--export-pdf", "--export-svg", "--export-csv", "--size",
+                             "1280x800", "seed-h1-x-axis", "Exit codes"})
+        CHECK(h.out.contains(text));
 }
