@@ -600,7 +600,8 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
             "name (%1). The options given on top of it override its values.\n"
             "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
             "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
-            "the optimal path (t,x,y,beta,u,v,ground_speed,H). They can be combined, and wait up to %6 s\n"
+            "the optimal path (t,x,y,beta,u,v,ground_speed,H: h, km, km, rad, km/h, km/h, km/h, 1). They can be\n"
+            "combined, and wait up to %6 s\n"
             "for the background computations.\n"
             "\nExit codes: 0 success; 1 no path (--solve; --export-csv without an optimal path); 2 bad\n"
             "arguments or input, the reason on standard error (for a scenario file: the file and the key).\n")

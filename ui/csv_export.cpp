@@ -17,7 +17,8 @@ struct CsvExport {
 };
 
 QString num(double v) { return std::isfinite(v) ? QString::number(v, 'g', 12) : QString(); }
-double deg(double rad) { return wrapAngleSigned(rad) * 180.0 / kPi; }
+/// Headings in the CSV files are radians in [0, 2π), as on the command line.
+double rad(double beta) { return wrapAngle(beta); }
 
 bool finish(QSaveFile& file, const QString& path, QString* error)
 {
@@ -59,7 +60,7 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
     for (const PathSample& p : s.best()->path) {
         const Vec2 w = field.velocity(p.position());
         const double g = groundVelocity(field, V, p.position(), p.beta).norm();
-        out << num(p.t) << ',' << num(p.x) << ',' << num(p.y) << ',' << num(deg(p.beta)) << ',' << num(w.x()) << ','
+        out << num(p.t) << ',' << num(p.x) << ',' << num(p.y) << ',' << num(rad(p.beta)) << ',' << num(w.x()) << ','
             << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta)) << '\n';
     }
     out.flush();
@@ -75,7 +76,7 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     out << "kind,member,heading,t,x,y\n";
     const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p) {
         for (const PathSample& s : p)
-            out << kind << ',' << member << ',' << (std::isfinite(heading) ? num(deg(heading)) : QString()) << ','
+            out << kind << ',' << member << ',' << (std::isfinite(heading) ? num(rad(heading)) : QString()) << ','
                 << num(s.t) << ',' << num(s.x) << ',' << num(s.y) << '\n';
     };
     const Overlays& ov = doc.state().overlays;

@@ -369,14 +369,14 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     if (!std::isfinite(tMax) || !(tMax > 0.0))
         return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be positive and finite");
 
-    // Forward from A always; backward from B too where the wind at A is at least V (there the
+    // Forward from A always; backward from B too where the wind at A is above 2V (there the
     // paths through B leave A within a sliver of headings) or when the forward search found none.
     Search forward = searchFrom(scenario, options, tMax, false);
     if (forward.cancelled)
         return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
     const double windA = scenario.field->velocity(scenario.start).norm();
     Search backward;
-    const bool tryBackward = forward.found.empty() || windA >= scenario.airspeed;
+    const bool tryBackward = forward.found.empty() || windA > 2.0 * scenario.airspeed;
     if (tryBackward) {
         backward = searchFrom(scenario, options, tMax, true);
         if (backward.cancelled)

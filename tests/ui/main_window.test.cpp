@@ -273,7 +273,12 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
         CHECK(rows.front()[2] == Approx(a.y()).margin(1e-9));
         CHECK(rows.back()[0] == Approx(w.doc().solution().travelTime).epsilon(1e-9));
         CHECK(std::hypot(rows.back()[1] - b.x(), rows.back()[2] - b.y()) < 1e-6);
+        // Headings in radians in [0, 2π), as the command line gives them.
+        CHECK(rows.front()[3] == Approx(w.doc().solution().headingAtStart).margin(1e-9));
+        CHECK(rows.back()[3] == Approx(w.doc().solution().headingAtTarget).margin(1e-9));
         for (const auto& r : rows) {
+            CHECK(r[3] >= 0.0);
+            CHECK(r[3] < 2.0 * M_PI);
             CHECK(std::abs(r[7]) < 1e-9);
             CHECK(r[4] == Approx(-10.0 * r[2]).margin(1e-9)); // u = −(V/h)·y
         }
