@@ -77,6 +77,14 @@ constexpr const char* kPatterns[] = {
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
                       "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be "
                       "unreachable from A%3"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
+                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from "
+                      "B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend "
+                      "too sensitively on the heading to resolve an extremal%4"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
+                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable "
+                      "(the straight ground track takes about %3 h), but the paths from A depend too sensitively on "
+                      "the heading to resolve an extremal%4"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", " (%1 path(s) through B violate the minimum principle)%2"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "; the integration failed for %1 headings"),
     // solver.cpp, closed_form.cpp

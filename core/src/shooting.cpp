@@ -395,7 +395,14 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     if (!sol) {
         std::ostringstream os;
         os << "no extremal from A reaches B within T_max = " << tMax << " h (" << forward.scanned
-           << " headings scanned from A" << (tryBackward ? " and as many from B" : "") << "); B may be unreachable from A";
+           << " headings scanned from A" << (tryBackward ? " and as many from B" : "") << ")";
+        // When flying the straight track works, B is reachable, and the search failed because the
+        // paths depend too sensitively on the heading (strong shear over a long flight).
+        if (const double track = straightTrackEstimate(scenario); std::isfinite(track))
+            os << "; B is reachable (the straight ground track takes about " << track
+               << " h), but the paths from A depend too sensitively on the heading to resolve an extremal";
+        else
+            os << "; B may be unreachable from A";
         const int rejected = forward.rejectedMargin + backward.rejectedMargin;
         if (rejected > 0)
             os << " (" << rejected << " path(s) through B violate the minimum principle)";

@@ -655,6 +655,14 @@
         <source>%1 must be a finite number</source>
         <translation>%1 musí být konečné číslo</translation>
     </message>
+    <message>
+        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+    </message>
+    <message>
+        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::CsvExport</name>
