@@ -75,6 +75,22 @@ struct BadInput : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// Adds every --param KEY=VALUE to `into` (later ones win); throws BadInput on a malformed one.
+void readParams(const QCommandLineParser& p, ParameterMap& into)
+{
+    for (const QString& kv : p.values("param")) {
+        const qsizetype eq = kv.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            throw BadInput("--param: expected KEY=VALUE, got '" + kv.toStdString() + "'");
+        const QString key = kv.left(eq).trimmed();
+        const auto value = parseNumber(kv.mid(eq + 1));
+        if (!value)
+            throw BadInput("--param " + key.toStdString() + ": '" + kv.mid(eq + 1).toStdString()
+                           + "' is not a finite number");
+        into[key.toStdString()] = *value;
+    }
+}
+
 /// The problem described by the flags, without the start point.
 struct Problem {
     Scenario scenario;
@@ -134,17 +150,7 @@ Problem problemFromFlags(const QCommandLineParser& p, bool needStart)
     if (!(speed > 0.0))
         throw BadInput("--speed: the airspeed V must be positive");
     ParameterMap params;
-    for (const QString& kv : p.values("param")) {
-        const qsizetype eq = kv.indexOf(QLatin1Char('='));
-        if (eq <= 0)
-            throw BadInput("--param: expected KEY=VALUE, got '" + kv.toStdString() + "'");
-        const QString key = kv.left(eq).trimmed();
-        const auto value = parseNumber(kv.mid(eq + 1));
-        if (!value)
-            throw BadInput("--param " + key.toStdString() + ": '" + kv.mid(eq + 1).toStdString()
-                           + "' is not a finite number");
-        params[key.toStdString()] = *value;
-    }
+    readParams(p, params);
     if (isExpression) {
         if (!p.isSet(kUOption) || !p.isSet(kVOption))
             throw BadInput("--field expr needs both --u EXPR and --v EXPR (the wind in km/h as functions of x, y in km)");
@@ -233,17 +239,7 @@ ui::ScenarioState stateFromScenario(const QCommandLineParser& p)
         if (p.isSet(kVOption))
             s.vExpression = p.value(kVOption).toStdString();
     }
-    for (const QString& kv : p.values("param")) {
-        const qsizetype eq = kv.indexOf(QLatin1Char('='));
-        if (eq <= 0)
-            throw BadInput("--param: expected KEY=VALUE, got '" + kv.toStdString() + "'");
-        const QString key = kv.left(eq).trimmed();
-        const auto value = parseNumber(kv.mid(eq + 1));
-        if (!value)
-            throw BadInput("--param " + key.toStdString() + ": '" + kv.mid(eq + 1).toStdString()
-                           + "' is not a finite number");
-        s.parameters[key.toStdString()] = *value;
-    }
+    readParams(p, s.parameters);
     if (p.isSet("speed")) {
         const auto v = parseNumber(p.value("speed"));
         if (!v)
