@@ -31,10 +31,12 @@ void ExtremalRhs::operator()(const ExtremalState& s, ExtremalState& ds, double) 
 {
     const Vec2 p(s[0], s[1]);
     const double beta = s[2];
-    const Vec2 w = field->velocity(p);
+    Vec2 w;
+    Mat2 j;
+    field->velocityAndJacobian(p, w, j);
     ds[0] = direction * (airspeed * std::cos(beta) + w.x());
     ds[1] = direction * (airspeed * std::sin(beta) + w.y());
-    ds[2] = direction * headingRate(field->jacobian(p), beta);
+    ds[2] = direction * headingRate(j, beta);
 }
 
 } // namespace zermelo

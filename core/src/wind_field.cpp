@@ -94,6 +94,17 @@ Mat2 VortexField::jacobian(const Vec2& p) const
     return j;
 }
 
+void VortexField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    const Vec2 r = p - m_c;
+    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
+    const double s = -2.0 * g / (m_r0 * m_r0);
+    const double gx = s * r.x(), gy = s * r.y();
+    w = Vec2(-g * r.y(), g * r.x());
+    j << -gx * r.y(), -gy * r.y() - g,
+         gx * r.x() + g, gy * r.x();
+}
+
 ParameterMap VortexField::parameters() const
 {
     return {{"k", m_k}, {"r0", m_r0}, {"cx", m_c.x()}, {"cy", m_c.y()}};
@@ -114,6 +125,14 @@ Mat2 JetField::jacobian(const Vec2& p) const
     Mat2 j;
     j << 0.0, m_U * kPi / m_L * std::cos(kPi * p.y() / m_L), 0.0, 0.0;
     return j;
+}
+
+void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    const double phase = kPi * p.y() / m_L;
+    const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
+    w = Vec2(m_U * sn, 0.0);
+    j << 0.0, m_U * kPi / m_L * cs, 0.0, 0.0;
 }
 
 const std::vector<FieldPreset>& fieldPresets()

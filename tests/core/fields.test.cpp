@@ -110,6 +110,13 @@ TEST_CASE("Fields: analytic Jacobians match central differences", "[core][fields
             }
         CHECK(std::isfinite(field->velocity(p).x()));
         CHECK(std::isfinite(field->velocity(p).y()));
+        // The combined evaluation of the hot loop gives exactly the separate ones.
+        Vec2 w;
+        Mat2 j;
+        field->velocityAndJacobian(p, w, j);
+        CHECK_THAT(w.x(), WithinAbs(field->velocity(p).x(), 1e-14 * (1.0 + w.norm())));
+        CHECK_THAT(w.y(), WithinAbs(field->velocity(p).y(), 1e-14 * (1.0 + w.norm())));
+        CHECK((j - analytic).cwiseAbs().maxCoeff() <= 1e-14 * scale);
     }
 }
 

@@ -26,6 +26,15 @@ public:
     /// Jacobian J = [[∂u/∂x, ∂u/∂y], [∂v/∂x, ∂v/∂y]] at p.
     virtual Mat2 jacobian(const Vec2& p) const = 0;
 
+    /// Both at once, for the extremal equations' hot loop; fields whose velocity and Jacobian
+    /// share work (a sine and its cosine, one exponential) override it. Same values as the two
+    /// calls above.
+    virtual void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+    {
+        w = velocity(p);
+        j = jacobian(p);
+    }
+
     /// Preset name as used by the factory and the command line ("linear-shear", …).
     virtual std::string name() const = 0;
 
@@ -98,6 +107,7 @@ public:
     VortexField(double k, double r0, double cx, double cy);
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
+    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     std::string name() const override { return "vortex"; }
     ParameterMap parameters() const override;
 
@@ -113,6 +123,7 @@ public:
     JetField(double U, double L);
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
+    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     std::string name() const override { return "jet"; }
     ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
 
