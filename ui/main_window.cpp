@@ -138,7 +138,14 @@ MainWindow::MainWindow(QWidget* parent)
     onSolutionChanged();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The document is a child QObject, destroyed only in ~QWidget, when this window is already
+    // half gone; its undo stack still signals then (cleanChanged on destruction), so no signal of
+    // the document may reach this window any more.
+    m_doc->undoStack()->disconnect(this);
+    m_doc->disconnect(this);
+}
 
 void MainWindow::buildMenus()
 {
