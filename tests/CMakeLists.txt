@@ -1,6 +1,10 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
+# Catch2's own std::regex use inlines into the main and trips a GCC 12 -Wmaybe-uninitialized
+# false positive in <functional>; nothing of ours is in that translation unit.
+set_source_files_properties(core_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
 # Core tests link only the core: no Qt.
 file(GLOB ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.test.cpp)
 add_executable(core_tests core_main.cpp ${ZERMELO_CORE_TESTS})
