@@ -266,8 +266,8 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
             brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
     }
 
-    const auto betaTol = boost::math::tools::eps_tolerance<double>(30);
-    const auto fullTol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 4);
+    auto betaTol = boost::math::tools::eps_tolerance<double>(30);
+    auto fullTol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 4);
     const double acceptMiss = 1e-7 * d0 + 1e-12;
     for (const auto& br : brackets) {
         if (cancelled(options)) {
@@ -275,9 +275,16 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
             return out;
         }
         // Stage 1: loose tolerance to ~1e-9 in β.
-        const auto mCoarse = [&](double b) { return coarse(b).signedMiss; };
+        // It may stop as soon as the miss is down at the loose integration's noise.
+        double coarseBest = std::min(std::abs(br.mLo), std::abs(br.mHi));
+        const auto mCoarse = [&](double b) {
+            const double m = coarse(b).signedMiss;
+            coarseBest = std::min(coarseBest, std::abs(m));
+            return m;
+        };
+        const auto coarseDone = [&](double x, double y) { return coarseBest < 1e-6 * d0 || betaTol(x, y); };
         std::uintmax_t iters = 60;
-        auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, betaTol, iters);
+        auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, coarseDone, iters);
         // Stage 2: fine tolerance inside a bracket around the coarse root, widened until it holds
         // a sign change (it does not when the coarse "root" was a jump). The path through the
         // goal meets it near the coarse closest-approach time, so the fine shots need not fly
@@ -310,7 +317,9 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
         // round-off); otherwise the coarse "root" was a jump of the closest approach.
         if (std::isfinite(a)) {
             iters = 40;
-            boost::math::tools::toms748_solve([&](double x) { return fineShot(x).signedMiss; }, a, b, fa, fb, fullTol, iters);
+            // Done once a fine shot passes B a thousand times closer than acceptance.
+            const auto fineDone = [&](double x, double y) { return hit.distance < 1e-3 * acceptMiss || fullTol(x, y); };
+            boost::math::tools::toms748_solve([&](double x) { return fineShot(x).signedMiss; }, a, b, fa, fb, fineDone, iters);
         }
         if (hit.failed || !(hit.distance <= acceptMiss) || !(hit.time > 0.0))
             continue;
