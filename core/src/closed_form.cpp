@@ -1,6 +1,7 @@
 // Closed-form solutions: the seed's linear shear (MATH.md, "The seed's case") and uniform wind.
 #include "zermelo/solver.hpp"
 
+#include "shear_extremal.hpp"
 #include "solver_detail.hpp"
 
 #include <boost/math/tools/roots.hpp>
@@ -44,17 +45,11 @@ ShearPair shearHeadings(double s, double eta)
     return {m - 0.5 * s, m + 0.5 * s};
 }
 
-/// x(β) − x(β_B) along an extremal of branch σ with tan β = p, tan β_B = q (B at the origin).
-double shearX(double p, double q, double sigma, double h)
+/// The extremal of branch σ that arrives at B (the origin) with tan β_B = q; its point where
+/// tan β = p is the start A of that flight (detail::ShearExtremal, shared with the families).
+detail::ShearExtremal arrivingAtB(double q, double sigma, double k, double V)
 {
-    const double a = std::sqrt(1.0 + p * p), b = std::sqrt(1.0 + q * q);
-    return sigma * 0.5 * h * (std::asinh(p) - std::asinh(q) - q * b + 2.0 * p * b - p * a);
-}
-
-/// y(β) − y(β_B).
-double shearY(double p, double q, double sigma, double h)
-{
-    return sigma * h * (std::sqrt(1.0 + p * p) - std::sqrt(1.0 + q * q));
+    return detail::ShearExtremal(Vec2::Zero(), q, sigma, k, V);
 }
 
 double branchHeading(double tanBeta, double sigma)
@@ -68,8 +63,9 @@ struct ShearRoot {
 };
 
 /// Every root of F on both branches, for h > 0, start (X, Y) relative to B.
-std::vector<ShearRoot> shearRoots(double X, double Y, double h, double sMax)
+std::vector<ShearRoot> shearRoots(double X, double Y, double h, double V, double sMax)
 {
+    const double k = V / h;
     std::vector<ShearRoot> roots;
     const auto tol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 1);
     for (const double sigma : {1.0, -1.0}) {
@@ -77,7 +73,7 @@ std::vector<ShearRoot> shearRoots(double X, double Y, double h, double sMax)
         const double s0 = std::abs(eta);
         const auto F = [&](double s) {
             const auto [p, q] = shearHeadings(s, eta);
-            return shearX(p, q, sigma, h) - X;
+            return arrivingAtB(q, sigma, k, V).at(p - q, 0.0).x - X;
         };
         // Far out x_A ~ −σ h s²/4, so F takes the sign −σ for large s; look for the first s
         // beyond which it surely keeps that sign, then scan geometrically in s − s0.
@@ -129,10 +125,13 @@ std::vector<PathSample> shearPath(const ShearRoot& r, double X, double Y, double
         return path;
     }
     const auto [p, q] = shearHeadings(r.s, r.sigma * Y / h);
+    const detail::ShearExtremal extremal = arrivingAtB(q, r.sigma, k, k * h);
     for (int i = 0; i < samples; ++i) {
         const double t = i == samples - 1 ? T : T * i / (samples - 1);
         const double tb = i == samples - 1 ? q : p + k * t; // tan β(t), eq. 4.6
-        path.push_back({t, shearX(tb, q, r.sigma, h), shearY(tb, q, r.sigma, h), branchHeading(tb, r.sigma)});
+        PathSample sample = extremal.at(tb - q, t);
+        sample.beta = branchHeading(tb, r.sigma);
+        path.push_back(sample);
     }
     // The closed form is exact at both ends; pin them to A and B against round-off.
     path.front().x = X;
@@ -169,7 +168,7 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
     const double X = scenario.start.x() - B.x(), Y = mirror * scenario.start.y();
     const double tMax = options.maxTime > 0.0 ? options.maxTime : std::numeric_limits<double>::infinity();
 
-    std::vector<ShearRoot> roots = shearRoots(X, Y, h, k * tMax);
+    std::vector<ShearRoot> roots = shearRoots(X, Y, h, V, k * tMax);
     // The singular extremal β ≡ ∓π/2 between the branches: straight vertical flight, which
     // reaches B exactly when X = sign(Y)·Y²/(2h).
     if (Y != 0.0 && std::abs(X - std::copysign(Y * Y / (2.0 * h), Y)) <= 1e-12 * (std::abs(X) + std::abs(Y) + h)
@@ -187,7 +186,7 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
             const auto [p, q] = shearHeadings(r.s, r.sigma * Y / h);
             e.headingStart = branchHeading(p, r.sigma);
             e.headingEnd = branchHeading(q, r.sigma);
-            const Vec2 a(shearX(p, q, r.sigma, h), shearY(p, q, r.sigma, h));
+            const Vec2 a = arrivingAtB(q, r.sigma, k, V).at(p - q, 0.0).position();
             e.miss = (a - Vec2(X, Y)).norm(); // the residual at A, carried to B by the flow
         }
         e.path = shearPath(r, X, Y, h, k, options.pathSamples);

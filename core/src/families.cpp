@@ -2,6 +2,8 @@
 
 #include "zermelo/integrate.hpp"
 
+#include "shear_extremal.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -29,55 +31,6 @@ void requireScenario(const Scenario& scenario)
     if (const auto problem = validateScenario(scenario))
         throw std::invalid_argument(*problem);
 }
-
-// Closed form of the extremals of the linear shear u = −r·y, v = 0 with r = V_field/h (MATH.md).
-// Zermelo's equation reduces to dβ/dt = r cos²β, so along an extremal tan β − tan β0 = r (t − t0) and
-// β stays on the branch of β0 (sec β keeps its sign σ). With h = V/r (V the scenario's airspeed):
-//   y − y0 = h (sec β − sec β0),
-//   x − x0 = (h/2)[artanh(sin β) − artanh(sin β0) − sec β0 tan β0 + 2 sec β0 tan β − sec β tan β]
-//            − y0 (tan β − tan β0),
-// the last term appearing when the reference point is off the zero-wind line. Near β0 = ±π/2 the
-// secants are huge and the printed form cancels catastrophically, so it is evaluated in the
-// algebraically equal form below, with a = tan β0, b = tan β, d = b − a, sa = sec β0, sb = sec β:
-//   sb − sa = d (a + b) / (sa + sb),
-//   −sa a + 2 sa b − sb b = d [1 − d (a + b) + P] / (sa + sb),   P = sa sb − a b = (1 + a² + b²)/(sa sb + a b),
-//   artanh(sin β) = σ asinh(tan β).
-// Every term is then a product or a sum of like-signed quantities.
-class ShearExtremal {
-public:
-    ShearExtremal(const Vec2& p0, double beta0, double rate, double airspeed)
-        : m_p0(p0), m_beta0(beta0), m_rate(rate), m_h(airspeed / rate)
-    {
-        double c = std::cos(beta0);
-        const double s = std::sin(beta0);
-        if (std::abs(c) < 1e-150) // never for a double angle, but keeps a, sa finite regardless
-            c = std::copysign(1e-150, c == 0.0 ? 1.0 : c);
-        m_sigma = c > 0.0 ? 1.0 : -1.0;
-        m_a = s / c;
-        m_sa = 1.0 / c;
-        m_asinhA = std::asinh(m_a);
-        m_atanA = std::atan(m_a);
-    }
-
-    /// The point where tan β has changed by d = r·(t − t0).
-    PathSample at(double d, double t) const
-    {
-        const double a = m_a, sa = m_sa, b = a + d;
-        const double sb = m_sigma * std::sqrt(1.0 + b * b);
-        const double ab = a * b;
-        const double p = ab >= 0.0 ? (1.0 + a * a + b * b) / (sa * sb + ab) : sa * sb - ab;
-        const double inv = 1.0 / (sa + sb);
-        const double dy = m_h * d * (a + b) * inv;
-        const double e = d * (1.0 - d * (a + b) + p) * inv;
-        const double dx = 0.5 * m_h * (m_sigma * (std::asinh(b) - m_asinhA) + e) - m_p0.y() * d;
-        return {t, m_p0.x() + dx, m_p0.y() + dy, m_beta0 + (std::atan(b) - m_atanA)};
-    }
-
-private:
-    Vec2 m_p0;
-    double m_beta0, m_rate, m_h;
-    double m_sigma = 1.0, m_a = 0.0, m_sa = 1.0, m_asinhA = 0.0, m_atanA = 0.0;
-};
 
 struct MemberRequest {
     int samples = 200;
@@ -128,7 +81,7 @@ void member(const Scenario& scenario, const Vec2& p0, double beta0, double direc
         return;
     }
     if (const auto* shear = dynamic_cast<const LinearShearField*>(&field)) {
-        const ShearExtremal extremal(p0, beta0, shear->rate(), v);
+        const detail::ShearExtremal extremal(p0, beta0, shear->rate(), v);
         path.reserve(static_cast<std::size_t>(req.samples));
         for (int k = 0; k < req.samples; ++k) {
             const double t = sampleTime(k, req);
