@@ -6,8 +6,7 @@ double headingRate(const Mat2& j, double beta)
 {
     // Zermelo's navigation equation (seed eq. 2.15, MATH.md):
     //   dβ/dt = v_x sin²β + (u_x − v_y) sin β cos β − u_y cos²β.
-    const double s = std::sin(beta), c = std::cos(beta);
-    return j(1, 0) * s * s + (j(0, 0) - j(1, 1)) * s * c - j(0, 1) * c * c;
+    return headingRate(j, std::cos(beta), std::sin(beta));
 }
 
 double headingSpeedMargin(const WindField& field, double airspeed, const Vec2& p, double beta)
@@ -36,7 +35,7 @@ void ExtremalRhs::operator()(const ExtremalState& s, ExtremalState& ds, double) 
     field->velocityAndJacobian(p, w, j);
     ds[0] = direction * (airspeed * std::cos(beta) + w.x());
     ds[1] = direction * (airspeed * std::sin(beta) + w.y());
-    ds[2] = direction * headingRate(j, beta);
+    ds[2] = direction * headingRate(j, std::cos(beta), std::sin(beta));
 }
 
 } // namespace zermelo

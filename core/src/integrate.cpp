@@ -19,25 +19,28 @@ IntegratedPath integrateExtremal(const WindField& field, double airspeed, const 
 
     IntegratedPath out;
     out.path.reserve(static_cast<std::size_t>(options.samples));
-    const ExtremalRhs rhs{&field, airspeed, direction};
+    const HeadingVectorRhs rhs{&field, airspeed, direction};
     auto stepper = odeint::make_dense_output(options.absTol, options.relTol,
-                                             odeint::runge_kutta_dopri5<ExtremalState>());
-    ExtremalState state{p0.x(), p0.y(), beta0};
+                                             odeint::runge_kutta_dopri5<HeadingVectorState>());
+    HeadingVectorState state{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
     const double scale = std::max(1.0, airspeed + field.velocity(p0).norm());
     stepper.initialize(state, 0.0, std::min(options.duration / options.samples, 0.01 / scale));
 
-    const auto emit = [&](double t, const ExtremalState& s) {
-        out.path.push_back({t, s[0], s[1], s[2]});
+    // β is reported continuous along the path from β0 itself: unwrapped against its value at the
+    // start of each step (a controlled step turns the heading by far less than π).
+    double betaStepStart = beta0;
+    const auto emit = [&](double t, const HeadingVectorState& s, double beta) {
+        out.path.push_back({t, s[0], s[1], beta});
         return options.bounds && !options.bounds->contains({s[0], s[1]});
     };
-    if (emit(0.0, state)) {
+    if (emit(0.0, state, beta0)) {
         out.leftBounds = true;
         return out;
     }
     const double dtSample = options.duration / (options.samples - 1);
     int next = 1;
     std::size_t steps = 0;
-    ExtremalState s{};
+    HeadingVectorState s{};
     while (next < options.samples) {
         if (++steps > options.maxSteps) {
             out.failed = true;
@@ -45,22 +48,24 @@ IntegratedPath integrateExtremal(const WindField& field, double airspeed, const 
         }
         const auto [t0, t1] = stepper.do_step(rhs);
         (void)t0;
-        const ExtremalState& cur = stepper.current_state();
-        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2])) {
+        const HeadingVectorState& cur = stepper.current_state();
+        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])) {
             out.failed = true;
             return out;
         }
+        const double betaStepEnd = unwrappedHeading(cur[2], cur[3], betaStepStart);
         while (next < options.samples) {
             const double tk = next == options.samples - 1 ? options.duration : next * dtSample;
             if (tk > t1)
                 break;
             stepper.calc_state(tk, s);
             ++next;
-            if (emit(tk, s)) {
+            if (emit(tk, s, unwrappedHeading(s[2], s[3], betaStepStart))) {
                 out.leftBounds = true;
                 return out;
             }
         }
+        betaStepStart = betaStepEnd;
     }
     out.completed = true;
     return out;

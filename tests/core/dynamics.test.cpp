@@ -239,6 +239,56 @@ TEST_CASE("Dynamics: the right-hand side and the costate helpers", "[core][dynam
         }
 }
 
+TEST_CASE("Dynamics: the heading-vector form of the right-hand side", "[core][dynamics][rhs]")
+{
+    // (x, y, c, s) with (c, s) ∝ e_β: the motion is the β form's, and (c, s) turns at dβ/dt without
+    // changing its length, whatever that length is.
+    const double V = 7.0;
+    for (const auto& preset : fieldPresets()) {
+        const auto field = makeField(preset.name, {}, V);
+        INFO(preset.name);
+        for (const double direction : {1.0, -1.0})
+            for (int i = 0; i < 16; ++i) {
+                const Vec2 p(0.37 * i - 2.1, 1.3 - 0.21 * i);
+                const double beta = 0.41 * i - 1.0;
+                const double length = 0.5 + 0.1 * i; // an unnormalised heading vector
+                ExtremalState ref{};
+                ExtremalRhs{field.get(), V, direction}({p.x(), p.y(), beta}, ref, 0.0);
+                HeadingVectorState ds{};
+                const double c = length * std::cos(beta), sn = length * std::sin(beta);
+                HeadingVectorRhs{field.get(), V, direction}({p.x(), p.y(), c, sn}, ds, 0.0);
+                const double scale = 1.0 + std::abs(ref[0]) + std::abs(ref[1]) + std::abs(ref[2]);
+                CHECK_THAT(ds[0], WithinAbs(ref[0], 1e-13 * scale));
+                CHECK_THAT(ds[1], WithinAbs(ref[1], 1e-13 * scale));
+                CHECK_THAT(ds[2], WithinAbs(-ref[2] * std::sin(beta), 1e-13 * scale));
+                CHECK_THAT(ds[3], WithinAbs(ref[2] * std::cos(beta), 1e-13 * scale));
+                CHECK_THAT(c * ds[2] + sn * ds[3], WithinAbs(0.0, 1e-13 * scale)); // |(c, s)| is conserved
+            }
+    }
+}
+
+TEST_CASE("Dynamics: the integrated heading is continuous over many turns", "[core][dynamics][integrate]")
+{
+    // In solid-body rotation w = ω (−y, x) the Jacobian is [[0, −ω], [ω, 0]], so dβ/dt = ω exactly:
+    // β(t) = β0 + ω t, unwrapped, through several full turns either way.
+    const double V = 10.0;
+    for (const double omega : {9.0, -7.5})
+        for (const double direction : {1.0, -1.0}) {
+            const auto field = makeField("rotation", {{"omega", omega}}, V);
+            IntegrationOptions io;
+            io.duration = 3.0; // |ω| t up to 27 rad: more than four turns
+            io.samples = 37;   // fewer samples than turns would need to unwrap sample by sample
+            const double beta0 = 5.0;
+            const auto ip = integrateExtremal(*field, V, {0.3, -0.2}, beta0, direction, io);
+            REQUIRE(ip.completed);
+            INFO("omega = " << omega << ", direction = " << direction);
+            for (const PathSample& s : ip.path)
+                CHECK_THAT(s.beta, WithinAbs(beta0 + direction * omega * s.t, 1e-7));
+        }
+    CHECK(unwrappedHeading(std::cos(0.1), std::sin(0.1), 4.0 * kPi) == Approx(4.0 * kPi + 0.1).margin(1e-14));
+    CHECK(unwrappedHeading(-1.0, -1e-9, kPi) == Approx(kPi + 1e-9).margin(1e-14));
+}
+
 TEST_CASE("Dynamics: integrated extremals", "[core][dynamics][integrate]")
 {
     SECTION("calm air gives straight lines at constant heading, forward and backward")

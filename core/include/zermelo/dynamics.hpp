@@ -5,6 +5,7 @@
 #include "zermelo/wind_field.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace zermelo {
 
@@ -14,8 +15,14 @@ inline Vec2 groundVelocity(const WindField& field, double airspeed, const Vec2& 
     return airspeed * headingVector(beta) + field.velocity(p);
 }
 
-/// Zermelo's navigation equation:
+/// Zermelo's navigation equation with the heading given by its cosine and sine:
 ///   dβ/dt = v_x sin²β + (u_x − v_y) sin β cos β − u_y cos²β.
+inline double headingRate(const Mat2& j, double cosBeta, double sinBeta)
+{
+    return j(1, 0) * sinBeta * sinBeta + (j(0, 0) - j(1, 1)) * sinBeta * cosBeta - j(0, 1) * cosBeta * cosBeta;
+}
+
+/// Zermelo's navigation equation, dβ/dt at heading β.
 double headingRate(const Mat2& jacobian, double beta);
 
 /// Costate λ = −e_β / (V + u cos β + v sin β) of a time-optimal extremal (the seed's eq. 2.14 has
@@ -41,5 +48,39 @@ struct ExtremalRhs {
     double direction = 1.0;
     void operator()(const ExtremalState& s, ExtremalState& ds, double /*t*/) const;
 };
+
+/// State (x, y, c, s) of the extremal ODE with the heading carried as the vector (c, s) ∝ e_β.
+/// The integrators use this form: it needs no trigonometry (e_β turns at the rate dβ/dt, so
+/// d(c, s)/dt = dβ/dt · (−s, c)) and its error control does not loosen as β winds up.
+using HeadingVectorState = std::array<double, 4>;
+
+/// Right-hand side of the extremal system in the (x, y, c, s) form; direction as in ExtremalRhs.
+/// The heading is normalised before use, so |(c, s)| drifting from 1 by round-off or truncation
+/// changes neither the motion nor the heading (the exact flow keeps |(c, s)| constant).
+struct HeadingVectorRhs {
+    const WindField* field;
+    double airspeed;
+    double direction = 1.0;
+    void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double /*t*/) const
+    {
+        const double inv = 1.0 / std::sqrt(s[2] * s[2] + s[3] * s[3]);
+        const double c = s[2] * inv, sn = s[3] * inv;
+        Vec2 w;
+        Mat2 j;
+        field->velocityAndJacobian(Vec2(s[0], s[1]), w, j);
+        const double rate = direction * headingRate(j, c, sn);
+        ds[0] = direction * (airspeed * c + w.x());
+        ds[1] = direction * (airspeed * sn + w.y());
+        ds[2] = -rate * sn;
+        ds[3] = rate * c;
+    }
+};
+
+/// The heading of (c, s) as the angle nearest to `previous`: continuous along an integrated path.
+inline double unwrappedHeading(double c, double s, double previous)
+{
+    const double a = std::atan2(s, c);
+    return a + kTwoPi * std::round((previous - a) / kTwoPi);
+}
 
 } // namespace zermelo
