@@ -10,6 +10,8 @@ file(GLOB ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/
 add_executable(core_tests core_main.cpp ${ZERMELO_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 zermelo_warnings)
 target_compile_definitions(core_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Tests of the core's internals (core/src/*.hpp, not installed) include them directly.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 catch_discover_tests(core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
 
 if(ZERMELO_BUILD_UI)

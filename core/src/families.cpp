@@ -3,6 +3,7 @@
 #include "zermelo/integrate.hpp"
 
 #include "shear_extremal.hpp"
+#include "task_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -11,7 +12,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace zermelo {
 
@@ -102,37 +102,6 @@ void member(const Scenario& scenario, const Vec2& p0, double beta0, double direc
     path.assign(integrated.path.begin(), integrated.path.end());
 }
 
-int workerCount(std::size_t jobs)
-{
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    return static_cast<int>(std::min<std::size_t>({2u, hw, std::max<std::size_t>(1, jobs / 32)}));
-}
-
-// Runs job(i) for i in [0, n) on up to two threads, each taking the next index; stops taking new
-// indices once cancel is set. Returns, for each index, whether it ran to the end.
-template <class Job>
-std::vector<char> runParallel(int n, const std::atomic<bool>* cancel, const Job& job)
-{
-    std::vector<char> done(static_cast<std::size_t>(n), 0);
-    std::atomic<int> next{0};
-    const auto work = [&] {
-        for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
-            if (cancelled(cancel))
-                return;
-            job(i);
-            done[static_cast<std::size_t>(i)] = 1;
-        }
-    };
-    const int workers = workerCount(static_cast<std::size_t>(n));
-    std::vector<std::thread> threads;
-    for (int w = 1; w < workers; ++w)
-        threads.emplace_back(work);
-    work();
-    for (auto& t : threads)
-        t.join();
-    return done;
-}
-
 Family family(const Scenario& scenario, const FamilyOptions& options, bool backward)
 {
     requireScenario(scenario);
@@ -159,11 +128,12 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
     std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
     for (auto& m : members)
         m.path.reserve(static_cast<std::size_t>(options.samples));
-    const auto done = runParallel(options.count, options.cancel, [&](int i) {
+    detail::TaskPool pool;
+    const auto done = pool.run(options.count, [&](int i) {
         auto& m = members[static_cast<std::size_t>(i)];
         m.heading = kTwoPi * i / options.count;
         member(scenario, origin, m.heading, direction, req, m.path);
-    });
+    }, options.cancel);
     // On cancellation keep the members finished in heading order, up to the first one missing, so
     // that neighbours in the result are neighbours in heading.
     const auto firstMissing = std::find(done.begin(), done.end(), 0) - done.begin();
@@ -392,9 +362,10 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     for (int i = 0; i < options.headings; ++i)
         headings[static_cast<std::size_t>(i)] = kTwoPi * i / options.headings;
     auto paths = storage(headings.size());
-    auto done = runParallel(options.headings, options.cancel, [&](int i) {
+    detail::TaskPool pool;
+    auto done = pool.run(options.headings, [&](int i) {
         ray(headings[static_cast<std::size_t>(i)], paths[static_cast<std::size_t>(i)]);
-    });
+    }, options.cancel);
     bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
 
     // Neighbours may diverge strongly (the extremals depend smoothly but steeply on β_B, e.g. where
@@ -430,9 +401,9 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
             const std::size_t i = split[m], j = (i + 1) % headings.size();
             added[m] = 0.5 * (headings[i] + (j == 0 ? headings[0] + kTwoPi : headings[j]));
         }
-        done = runParallel(static_cast<int>(split.size()), options.cancel, [&](int m) {
+        done = pool.run(static_cast<int>(split.size()), [&](int m) {
             ray(added[static_cast<std::size_t>(m)], addedPaths[static_cast<std::size_t>(m)]);
-        });
+        }, options.cancel);
         complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
         std::vector<double> mergedHeadings;
         std::vector<std::vector<PathSample>> mergedPaths;
@@ -451,7 +422,7 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         paths = std::move(mergedPaths);
     }
     const int n = static_cast<int>(headings.size());
-    const int workers = workerCount(static_cast<std::size_t>(n));
+    const int workers = pool.threads();
     std::vector<double> values(out.values.size(), std::numeric_limits<double>::infinity());
     std::atomic<bool> stopped{false};
     const auto rasterise = [&](int w) {
@@ -478,12 +449,7 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         }
     };
     if (complete) {
-        std::vector<std::thread> threads;
-        for (int w = 1; w < workers; ++w)
-            threads.emplace_back(rasterise, w);
-        rasterise(0);
-        for (auto& t : threads)
-            t.join();
+        pool.run(workers, rasterise); // one band of rows each
         complete = !stopped;
     }
 

@@ -1,0 +1,105 @@
+#include "task_pool.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace zermelo::detail {
+
+TaskPool::TaskPool(int threads)
+{
+    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int count = threads > 0 ? threads : std::min(2, hardware);
+    for (int i = 1; i < count; ++i)
+        m_helpers.emplace_back([this] { helperLoop(); });
+}
+
+TaskPool::~TaskPool()
+{
+    {
+        const std::lock_guard lock(m_mutex);
+        m_stop = true;
+    }
+    m_wake.notify_all();
+    for (auto& t : m_helpers)
+        t.join();
+}
+
+std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel)
+{
+    std::vector<char> done(static_cast<std::size_t>(std::max(n, 0)), 0);
+    const auto stopped = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
+    if (n <= 1 || m_helpers.empty()) {
+        for (int i = 0; i < n && !stopped(); ++i) {
+            job(i);
+            done[static_cast<std::size_t>(i)] = 1;
+        }
+        return done;
+    }
+    {
+        const std::lock_guard lock(m_mutex);
+        m_job = &job;
+        m_done = &done;
+        m_cancel = cancel;
+        m_n = n;
+        m_error = nullptr;
+        m_next.store(0);
+        ++m_generation;
+    }
+    m_wake.notify_all();
+    drain();
+    std::exception_ptr error;
+    {
+        // Helpers that have not woken yet find m_job cleared and skip this batch.
+        std::unique_lock lock(m_mutex);
+        m_idle.wait(lock, [this] { return m_active == 0; });
+        m_job = nullptr;
+        m_done = nullptr;
+        error = std::exchange(m_error, nullptr);
+    }
+    if (error)
+        std::rethrow_exception(error);
+    return done;
+}
+
+void TaskPool::drain()
+{
+    for (int i = m_next.fetch_add(1); i < m_n; i = m_next.fetch_add(1)) {
+        if (m_cancel && m_cancel->load(std::memory_order_relaxed))
+            return;
+        try {
+            (*m_job)(i);
+            (*m_done)[static_cast<std::size_t>(i)] = 1;
+        } catch (...) {
+            const std::lock_guard lock(m_mutex);
+            if (!m_error)
+                m_error = std::current_exception();
+            m_next.store(m_n); // no further index is started
+            return;
+        }
+    }
+}
+
+void TaskPool::helperLoop()
+{
+    std::uint64_t seen = 0;
+    for (;;) {
+        {
+            std::unique_lock lock(m_mutex);
+            m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });
+            if (m_stop)
+                return;
+            seen = m_generation;
+            if (!m_job)
+                continue; // woke after the batch had finished
+            ++m_active;
+        }
+        drain();
+        {
+            const std::lock_guard lock(m_mutex);
+            if (--m_active == 0)
+                m_idle.notify_one();
+        }
+    }
+}
+
+} // namespace zermelo::detail

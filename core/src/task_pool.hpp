@@ -1,0 +1,55 @@
+// A small pool of threads for the core's independent loops: headings of a scan, members of a family.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace zermelo::detail {
+
+/// Runs batches of independent jobs on the calling thread and on helper threads that live as long
+/// as the pool, so that many short batches (the rounds of a heading search) do not each pay for
+/// starting threads. One batch at a time, submitted from the thread that owns the pool.
+class TaskPool {
+public:
+    /// threads ≤ 0 picks min(2, hardware threads) (the machines we target have two cores);
+    /// 1 runs every job on the calling thread.
+    explicit TaskPool(int threads = 0);
+    ~TaskPool();
+    TaskPool(const TaskPool&) = delete;
+    TaskPool& operator=(const TaskPool&) = delete;
+
+    /// Threads that take part in a batch, the caller included.
+    int threads() const { return static_cast<int>(m_helpers.size()) + 1; }
+
+    /// Calls job(i) once for every i in [0, n), spread over the threads, and returns when all have
+    /// returned. Once *cancel is true no further index is started. Returns, per index, whether its
+    /// job ran to the end. The first exception a job throws stops the batch and is rethrown here.
+    std::vector<char> run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel = nullptr);
+
+private:
+    void drain();
+    void helperLoop();
+
+    std::vector<std::thread> m_helpers;
+    std::mutex m_mutex;
+    std::condition_variable m_wake; ///< a new batch or the end of the pool
+    std::condition_variable m_idle; ///< the last helper left the batch
+    // The batch, written under m_mutex before m_generation is raised.
+    const std::function<void(int)>* m_job = nullptr;
+    std::vector<char>* m_done = nullptr;
+    const std::atomic<bool>* m_cancel = nullptr;
+    int m_n = 0;
+    std::uint64_t m_generation = 0;
+    int m_active = 0; ///< helpers working on the batch
+    bool m_stop = false;
+    std::exception_ptr m_error;
+    std::atomic<int> m_next{0};
+};
+
+} // namespace zermelo::detail
