@@ -2,6 +2,7 @@
 #include "zermelo/solver.hpp"
 
 #include "solver_detail.hpp"
+#include "task_pool.hpp"
 #include "zermelo/integrate.hpp"
 
 #include <boost/math/tools/roots.hpp>
@@ -9,12 +10,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 
 namespace zermelo {
 
 namespace odeint = boost::numeric::odeint;
-using detail::cancelled;
 using detail::failure;
 
 namespace {
@@ -48,35 +49,52 @@ struct Shot {
 
     Approach shoot(double beta0, double relTol, double absTol, double tMax) const
     {
-        const ExtremalRhs rhs{&field, V, direction};
-        auto stepper = odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<ExtremalState>());
-        ExtremalState s{A.x(), A.y(), beta0};
+        return follow(odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<HeadingVectorState>()),
+                      beta0, tMax);
+    }
+
+    /// The same with Bulirsch–Stoer extrapolation, which needs far fewer evaluations of the wind
+    /// than Dormand–Prince at tight tolerances.
+    Approach shootFine(double beta0, double relTol, double absTol, double tMax) const
+    {
+        return follow(odeint::bulirsch_stoer_dense_out<HeadingVectorState>(absTol, relTol), beta0, tMax);
+    }
+
+    template <class Stepper>
+    Approach follow(Stepper stepper, double beta0, double tMax) const
+    {
+        const HeadingVectorRhs rhs{&field, V, direction};
+        HeadingVectorState s{A.x(), A.y(), std::cos(beta0), std::sin(beta0)};
         const double d0 = (A - B).norm();
         stepper.initialize(s, 0.0, std::min(tMax / 50.0, 0.05 * d0 / (V + field.velocity(A).norm())));
 
+        // Ground velocity along the direction of integration.
+        const auto velocity = [&](const Vec2& x, const HeadingVectorState& st) {
+            const Vec2 e = Vec2(st[2], st[3]).normalized();
+            return Vec2(direction * (V * e + field.velocity(x)));
+        };
         Approach best;
-        const auto consider = [&](double t, const ExtremalState& st) {
+        const auto consider = [&](double t, const HeadingVectorState& st) {
             const Vec2 x(st[0], st[1]);
             const double d = (x - B).norm();
             if (!(d < best.distance) && std::isfinite(best.distance))
                 return;
-            const Vec2 f = direction * groundVelocity(field, V, x, st[2]);
             best.distance = d;
-            best.signedMiss = std::copysign(d, cross(f, x - B));
+            best.signedMiss = std::copysign(d, cross(velocity(x, st), x - B));
             best.time = t;
-            best.betaEnd = st[2];
+            best.betaEnd = std::atan2(st[3], st[2]);
             best.point = x;
         };
-        const auto g = [&](const ExtremalState& st) {
+        const auto g = [&](const HeadingVectorState& st) {
             const Vec2 x(st[0], st[1]);
-            return (x - B).dot(direction * groundVelocity(field, V, x, st[2]));
+            return (x - B).dot(velocity(x, st));
         };
 
         double gPrev = g(s);
         if (gPrev >= 0.0)
             consider(0.0, s); // moving away from B at once: the start is the closest point so far
         std::size_t steps = 0;
-        ExtremalState tmp{};
+        HeadingVectorState tmp{};
         const auto tol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 3);
         while (stepper.current_time() < tMax) {
             if (++steps > maxSteps) {
@@ -84,8 +102,8 @@ struct Shot {
                 return best;
             }
             const auto [t0, t1] = stepper.do_step(rhs);
-            const ExtremalState& cur = stepper.current_state();
-            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2])) {
+            const HeadingVectorState& cur = stepper.current_state();
+            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])) {
                 best.failed = true;
                 return best;
             }
@@ -178,9 +196,23 @@ struct Search {
     bool cancelled = false;
 };
 
+/// A sign change of the signed miss between two headings.
+struct Bracket {
+    double lo, hi;
+    double mLo, mHi;
+};
+
+/// The outcome of refining one bracket.
+struct Refined {
+    std::optional<Extremal> extremal;
+    bool rejectedMargin = false;
+};
+
 /// The one-dimensional search over the heading at one end: forward from A over β_A, or backward
 /// from B over β_B (which is better conditioned where the wind at A is strong and at B weak).
-Search searchFrom(const Scenario& scenario, const SolverOptions& options, double tMax, bool backward)
+/// The shots of each stage are independent and run on the pool; the result does not depend on
+/// how many threads it has.
+Search searchFrom(const Scenario& scenario, const SolverOptions& options, double tMax, bool backward, detail::TaskPool& pool)
 {
     Search out;
     const Vec2 origin = backward ? scenario.target : scenario.start;
@@ -196,6 +228,9 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
     const double coarseRel = 1e-6, coarseAbs = 1e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
+    const auto allRan = [](const std::vector<char>& done) {
+        return std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+    };
 
     // Where the wind at the far end is much faster than V, the paths through the goal can start
     // in a sliver of headings far narrower than the scan step, and between two samples whose
@@ -205,17 +240,12 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
     const int n = std::min(100000, options.headingSamples * density);
     out.scanned = n;
     const double dBeta = kTwoPi / n;
-    std::vector<double> headings(n);
-    std::vector<Approach> scan(n);
-    for (int i = 0; i < n; ++i) {
-        if (cancelled(options)) {
-            out.cancelled = true;
-            return out;
-        }
-        headings[i] = i * dBeta;
-        scan[i] = coarse(headings[i]);
-        out.failed += scan[i].failed ? 1 : 0;
+    std::vector<Approach> scan(static_cast<std::size_t>(n));
+    if (!allRan(pool.run(n, [&](int i) { scan[static_cast<std::size_t>(i)] = coarse(i * dBeta); }, options.cancel))) {
+        out.cancelled = true;
+        return out;
     }
+    out.failed = static_cast<int>(std::count_if(scan.begin(), scan.end(), [](const Approach& a) { return a.failed; }));
     if (out.failed == n)
         return out;
 
@@ -223,57 +253,66 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
     // minima, and in strong winds every path through the goal may start inside a sliver of
     // headings far narrower than the scan step, so an interval is split until the fan of paths
     // is resolved near the goal: its two closest points must lie within a fraction of their
-    // distance from it.
-    struct Bracket {
-        double lo, hi;
-        double mLo, mHi;
-    };
-    std::vector<Bracket> brackets;
+    // distance from it. The splitting goes in rounds, every unresolved interval halved at once.
     struct Interval {
         double b0, b1;
         Approach a0, a1;
     };
-    std::vector<Interval> stack;
-    for (int i = n - 1; i >= 0; --i)
-        stack.push_back({headings[i], headings[i] + dBeta, scan[i], scan[(i + 1) % n]});
+    std::vector<Interval> open;
+    open.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+        open.push_back({i * dBeta, (i + 1) * dBeta, scan[static_cast<std::size_t>(i)], scan[static_cast<std::size_t>((i + 1) % n)]});
+    std::vector<Bracket> brackets;
     constexpr double kMinWidth = 1e-10; // rad
     constexpr int kSplitBudget = 4000;  // extra shots, bounding the work in pathological fields
     int budget = kSplitBudget;
-    while (!stack.empty()) {
-        if (cancelled(options)) {
+    while (!open.empty()) {
+        std::vector<Interval> split;
+        for (const Interval& iv : open) {
+            const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
+            const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
+            const double near = std::min(iv.a0.distance, iv.a1.distance);
+            // The closest distance D(β) is continuous even where its point jumps from one local
+            // minimum to another; equal distances across a narrow interval mark such a jump, which
+            // hides no root unless D dips in between, so it counts as resolved.
+            const bool tie = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near && iv.b1 - iv.b0 < dBeta / 64.0;
+            const bool unresolved = usable && !tie && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
+            if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
+                --budget;
+                split.push_back(iv);
+                continue;
+            }
+            // Where both closest points are the origin itself (the paths move away from the goal
+            // at once) the sign flips with the heading through the direction away from the goal;
+            // |miss| = d0 there: no root.
+            const bool atOrigin = usable && iv.a0.time == 0.0 && iv.a1.time == 0.0;
+            if (signChange && !atOrigin)
+                brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
+        }
+        std::vector<Approach> mid(split.size());
+        const auto ran = pool.run(static_cast<int>(split.size()), [&](int k) {
+            const Interval& iv = split[static_cast<std::size_t>(k)];
+            mid[static_cast<std::size_t>(k)] = coarse(0.5 * (iv.b0 + iv.b1));
+        }, options.cancel);
+        if (!allRan(ran)) {
             out.cancelled = true;
             return out;
         }
-        const Interval iv = stack.back();
-        stack.pop_back();
-        const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
-        const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
-        const double near = std::min(iv.a0.distance, iv.a1.distance);
-        // The closest distance D(β) is continuous even where its point jumps from one local
-        // minimum to another; equal distances across a narrow interval mark such a jump, which
-        // hides no root unless D dips in between, so it counts as resolved.
-        const bool tie = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near && iv.b1 - iv.b0 < dBeta / 64.0;
-        const bool unresolved = usable && !tie && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
-        if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
+        open.clear();
+        for (std::size_t k = 0; k < split.size(); ++k) {
+            const Interval& iv = split[k];
             const double bm = 0.5 * (iv.b0 + iv.b1);
-            const Approach am = coarse(bm);
-            --budget;
-            stack.push_back({bm, iv.b1, am, iv.a1});
-            stack.push_back({iv.b0, bm, iv.a0, am});
-            continue;
+            open.push_back({iv.b0, bm, iv.a0, mid[k]});
+            open.push_back({bm, iv.b1, mid[k], iv.a1});
         }
-        if (signChange)
-            brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
     }
+    std::sort(brackets.begin(), brackets.end(), [](const Bracket& a, const Bracket& b) { return a.lo < b.lo; });
 
-    auto betaTol = boost::math::tools::eps_tolerance<double>(30);
-    auto fullTol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 4);
     const double acceptMiss = 1e-7 * d0 + 1e-12;
-    for (const auto& br : brackets) {
-        if (cancelled(options)) {
-            out.cancelled = true;
-            return out;
-        }
+    const auto refine = [&](const Bracket& br) {
+        Refined result;
+        auto betaTol = boost::math::tools::eps_tolerance<double>(30);
+        auto fullTol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 4);
         // Stage 1: loose tolerance to ~1e-9 in β.
         // It may stop as soon as the miss is down at the loose integration's noise.
         double coarseBest = std::min(std::abs(br.mLo), std::abs(br.mHi));
@@ -294,7 +333,7 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
         Approach hit;
         double hitBeta = kNaN;
         const auto fineShot = [&](double b) {
-            const Approach a = shot.shoot(b, fineRel, fineAbs, fineHorizon);
+            const Approach a = shot.shootFine(b, fineRel, fineAbs, fineHorizon);
             if (!a.failed && (!std::isfinite(hit.distance) || a.distance < hit.distance)) {
                 hit = a;
                 hitBeta = b;
@@ -322,7 +361,7 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
             boost::math::tools::toms748_solve([&](double x) { return fineShot(x).signedMiss; }, a, b, fa, fb, fineDone, iters);
         }
         if (hit.failed || !(hit.distance <= acceptMiss) || !(hit.time > 0.0))
-            continue;
+            return result;
 
         Extremal e;
         e.time = hit.time;
@@ -338,7 +377,7 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
             io.samples = options.pathSamples;
             IntegratedPath ip = integrateExtremal(*scenario.field, scenario.airspeed, origin, hitBeta, direction, io);
             if (!ip.completed)
-                continue;
+                return result;
             if (backward) {
                 // Flown from B back to A: reverse it into a flight from A, with t from A.
                 std::reverse(ip.path.begin(), ip.path.end());
@@ -357,11 +396,25 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
                 return headingSpeedMargin(*scenario.field, scenario.airspeed, p.position(), p.beta) > 0.0;
             });
             if (!margin) {
-                ++out.rejectedMargin;
-                continue;
+                result.rejectedMargin = true;
+                return result;
             }
         }
-        out.found.push_back(std::move(e));
+        result.extremal = std::move(e);
+        return result;
+    };
+    std::vector<Refined> refined(brackets.size());
+    const auto ran = pool.run(static_cast<int>(brackets.size()), [&](int k) {
+        refined[static_cast<std::size_t>(k)] = refine(brackets[static_cast<std::size_t>(k)]);
+    }, options.cancel);
+    if (!allRan(ran)) {
+        out.cancelled = true;
+        return out;
+    }
+    for (auto& r : refined) {
+        out.rejectedMargin += r.rejectedMargin ? 1 : 0;
+        if (r.extremal)
+            out.found.push_back(std::move(*r.extremal));
     }
     return out;
 }
@@ -380,14 +433,15 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
 
     // Forward from A always; backward from B too where the wind at A is above 2V (there the
     // paths through B leave A within a sliver of headings) or when the forward search found none.
-    Search forward = searchFrom(scenario, options, tMax, false);
+    detail::TaskPool pool(options.threads);
+    Search forward = searchFrom(scenario, options, tMax, false, pool);
     if (forward.cancelled)
         return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
     const double windA = scenario.field->velocity(scenario.start).norm();
     Search backward;
     const bool tryBackward = forward.found.empty() || windA > 2.0 * scenario.airspeed;
     if (tryBackward) {
-        backward = searchFrom(scenario, options, tMax, true);
+        backward = searchFrom(scenario, options, tMax, true, pool);
         if (backward.cancelled)
             return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
     }

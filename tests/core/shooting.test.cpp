@@ -158,3 +158,39 @@ TEST_CASE("Shooting: general targets and fields", "[core][shooting][general]")
         CHECK(std::isnan(none.travelTime));
     }
 }
+
+TEST_CASE("Shooting: the result does not depend on the number of threads", "[core][shooting][threads]")
+{
+    // The scan, the splitting rounds and the refinements are spread over a pool; every shot is a
+    // pure function of its heading, so one thread and three must find bit-identical extremals.
+    const double V = 10.0;
+    struct Case {
+        const char* field;
+        Vec2 a, b;
+    };
+    for (const Case& k : {Case{"jet", {1.5, 1.0}, {0.0, 0.0}}, Case{"vortex", {1.0, 1.0}, {0.0, 0.0}},
+                          Case{"linear-shear", {-1.2, 0.9}, {0.3, 0.4}}}) {
+        Scenario s;
+        s.airspeed = V;
+        s.start = k.a;
+        s.target = k.b;
+        s.field = makeField(k.field, {}, V);
+        SolverOptions one;
+        one.threads = 1;
+        SolverOptions three = one;
+        three.threads = 3;
+        const Solution a = solveShooting(s, one), b = solveShooting(s, three);
+        INFO(k.field);
+        REQUIRE(a);
+        REQUIRE(a.candidates.size() == b.candidates.size());
+        for (std::size_t i = 0; i < a.candidates.size(); ++i) {
+            const Extremal &x = a.candidates[i], &y = b.candidates[i];
+            CHECK(x.time == y.time);
+            CHECK(x.headingStart == y.headingStart);
+            CHECK(x.headingEnd == y.headingEnd);
+            REQUIRE(x.path.size() == y.path.size());
+            CHECK(x.path.back().x == y.path.back().x);
+            CHECK(x.path.back().y == y.path.back().y);
+        }
+    }
+}
