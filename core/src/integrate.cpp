@@ -1,5 +1,7 @@
 #include "zermelo/integrate.hpp"
 
+#include "field_dispatch.hpp"
+
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
@@ -9,26 +11,29 @@ namespace zermelo {
 
 namespace odeint = boost::numeric::odeint;
 
-IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
-                                 double direction, const IntegrationOptions& options)
-{
-    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
-        throw std::invalid_argument("integration duration must be positive and finite");
-    if (options.samples < 2)
-        throw std::invalid_argument("an integrated path needs at least 2 samples");
+namespace {
 
+template <class Field>
+IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, double beta0, double direction,
+                         const IntegrationOptions& options)
+{
     IntegratedPath out;
     out.path.reserve(static_cast<std::size_t>(options.samples));
-    const HeadingVectorRhs rhs{&field, airspeed, direction};
+    const HeadingVectorRhs<Field> rhs{&field, airspeed, direction};
     auto stepper = odeint::make_dense_output(options.absTol, options.relTol,
                                              odeint::runge_kutta_dopri5<HeadingVectorState>());
     HeadingVectorState state{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
     const double scale = std::max(1.0, airspeed + field.velocity(p0).norm());
     stepper.initialize(state, 0.0, std::min(options.duration / options.samples, 0.01 / scale));
 
-    // β is reported continuous along the path from β0 itself: unwrapped against its value at the
-    // start of each step (a controlled step turns the heading by far less than π).
-    double betaStepStart = beta0;
+    // β is reported continuous along the path from β0 itself: atan2 of the heading vector plus
+    // 2π for every turn through atan2's branch cut, counted step by step (a step turns by < π).
+    const double offset = beta0 - std::atan2(state[3], state[2]); // 2πk, to round-off
+    int turns = 0;
+    double cStart = state[2], sStart = state[3]; // the heading vector at the start of the step
+    const auto heading = [&](const HeadingVectorState& s) {
+        return std::atan2(s[3], s[2]) + offset + kTwoPi * (turns + branchCrossings(cStart, sStart, s[2], s[3]));
+    };
     const auto emit = [&](double t, const HeadingVectorState& s, double beta) {
         out.path.push_back({t, s[0], s[1], beta});
         return options.bounds && !options.bounds->contains({s[0], s[1]});
@@ -53,22 +58,37 @@ IntegratedPath integrateExtremal(const WindField& field, double airspeed, const 
             out.failed = true;
             return out;
         }
-        const double betaStepEnd = unwrappedHeading(cur[2], cur[3], betaStepStart);
         while (next < options.samples) {
             const double tk = next == options.samples - 1 ? options.duration : next * dtSample;
             if (tk > t1)
                 break;
             stepper.calc_state(tk, s);
             ++next;
-            if (emit(tk, s, unwrappedHeading(s[2], s[3], betaStepStart))) {
+            if (emit(tk, s, heading(s))) {
                 out.leftBounds = true;
                 return out;
             }
         }
-        betaStepStart = betaStepEnd;
+        turns += branchCrossings(cStart, sStart, cur[2], cur[3]);
+        cStart = cur[2];
+        sStart = cur[3];
     }
     out.completed = true;
     return out;
+}
+
+} // namespace
+
+IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
+                                 double direction, const IntegrationOptions& options)
+{
+    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
+        throw std::invalid_argument("integration duration must be positive and finite");
+    if (options.samples < 2)
+        throw std::invalid_argument("an integrated path needs at least 2 samples");
+    return detail::withConcreteField(field, [&](const auto& f) {
+        return integrate(f, airspeed, p0, beta0, direction, options);
+    });
 }
 
 } // namespace zermelo

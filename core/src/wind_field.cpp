@@ -35,31 +35,11 @@ LinearShearField::LinearShearField(double airspeed, double h) : m_airspeed(airsp
     m_rate = airspeed / h;
 }
 
-Mat2 LinearShearField::jacobian(const Vec2&) const
-{
-    Mat2 j;
-    j << 0.0, -m_rate, 0.0, 0.0;
-    return j;
-}
-
 RotationField::RotationField(double omega, double cx, double cy) : m_omega(omega), m_c(cx, cy)
 {
     requireFinite(omega, "omega");
     requireFinite(cx, "cx");
     requireFinite(cy, "cy");
-}
-
-Vec2 RotationField::velocity(const Vec2& p) const
-{
-    const Vec2 r = p - m_c;
-    return {-m_omega * r.y(), m_omega * r.x()};
-}
-
-Mat2 RotationField::jacobian(const Vec2&) const
-{
-    Mat2 j;
-    j << 0.0, -m_omega, m_omega, 0.0;
-    return j;
 }
 
 ParameterMap RotationField::parameters() const { return {{"omega", m_omega}, {"cx", m_c.x()}, {"cy", m_c.y()}}; }
@@ -74,37 +54,6 @@ VortexField::VortexField(double k, double r0, double cx, double cy) : m_k(k), m_
         throw std::invalid_argument("r0 must be positive");
 }
 
-Vec2 VortexField::velocity(const Vec2& p) const
-{
-    const Vec2 r = p - m_c;
-    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
-    return {-g * r.y(), g * r.x()};
-}
-
-Mat2 VortexField::jacobian(const Vec2& p) const
-{
-    // w = g(r)·(−ry, rx) with g = k·exp(−|r|²/r0²), ∂g/∂r = −2g·r/r0².
-    const Vec2 r = p - m_c;
-    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
-    const double s = -2.0 * g / (m_r0 * m_r0);
-    const double gx = s * r.x(), gy = s * r.y();
-    Mat2 j;
-    j << -gx * r.y(), -gy * r.y() - g,
-         gx * r.x() + g, gy * r.x();
-    return j;
-}
-
-void VortexField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
-{
-    const Vec2 r = p - m_c;
-    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
-    const double s = -2.0 * g / (m_r0 * m_r0);
-    const double gx = s * r.x(), gy = s * r.y();
-    w = Vec2(-g * r.y(), g * r.x());
-    j << -gx * r.y(), -gy * r.y() - g,
-         gx * r.x() + g, gy * r.x();
-}
-
 ParameterMap VortexField::parameters() const
 {
     return {{"k", m_k}, {"r0", m_r0}, {"cx", m_c.x()}, {"cy", m_c.y()}};
@@ -116,23 +65,6 @@ JetField::JetField(double U, double L) : m_U(U), m_L(L)
     requireFinite(L, "L");
     if (L == 0.0)
         throw std::invalid_argument("L must not be zero");
-}
-
-Vec2 JetField::velocity(const Vec2& p) const { return {m_U * std::sin(kPi * p.y() / m_L), 0.0}; }
-
-Mat2 JetField::jacobian(const Vec2& p) const
-{
-    Mat2 j;
-    j << 0.0, m_U * kPi / m_L * std::cos(kPi * p.y() / m_L), 0.0, 0.0;
-    return j;
-}
-
-void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
-{
-    const double phase = kPi * p.y() / m_L;
-    const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
-    w = Vec2(m_U * sn, 0.0);
-    j << 0.0, m_U * kPi / m_L * cs, 0.0, 0.0;
 }
 
 const std::vector<FieldPreset>& fieldPresets()

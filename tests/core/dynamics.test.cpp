@@ -285,8 +285,25 @@ TEST_CASE("Dynamics: the integrated heading is continuous over many turns", "[co
             for (const PathSample& s : ip.path)
                 CHECK_THAT(s.beta, WithinAbs(beta0 + direction * omega * s.t, 1e-7));
         }
-    CHECK(unwrappedHeading(std::cos(0.1), std::sin(0.1), 4.0 * kPi) == Approx(4.0 * kPi + 0.1).margin(1e-14));
-    CHECK(unwrappedHeading(-1.0, -1e-9, kPi) == Approx(kPi + 1e-9).margin(1e-14));
+}
+
+TEST_CASE("Dynamics: turns of the heading vector through atan2's branch cut", "[core][dynamics][integrate]")
+{
+    // Every pair of headings less than π apart: the crossings of the −x axis counted from the
+    // angles themselves (how many odd multiples of π lie between them) against the function's.
+    for (int i = -40; i <= 40; ++i)
+        for (int j = -13; j <= 13; ++j) {
+            const double a = 0.157 * i, b = a + 0.23 * j; // |b − a| ≤ 2.99 < π
+            const auto oddPiBelow = [](double x) { return std::floor((x + kPi) / kTwoPi); }; // # of π(2m+1) ≤ x
+            const int expected = static_cast<int>(oddPiBelow(b) - oddPiBelow(a));
+            INFO("from " << a << " to " << b);
+            CHECK(branchCrossings(std::cos(a), std::sin(a), std::cos(b), std::sin(b)) == expected);
+        }
+    // Exactly on the cut: from s = +0 to s = −0 on the −x axis is a counter-clockwise crossing (π to
+    // −π in atan2's terms), on the +x axis none.
+    CHECK(branchCrossings(-1.0, 0.0, -1.0, -0.0) == 1);
+    CHECK(branchCrossings(-1.0, -0.0, -1.0, 0.0) == -1);
+    CHECK(branchCrossings(1.0, 0.0, 1.0, -0.0) == 0);
 }
 
 TEST_CASE("Dynamics: integrated extremals", "[core][dynamics][integrate]")

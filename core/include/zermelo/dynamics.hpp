@@ -57,8 +57,10 @@ using HeadingVectorState = std::array<double, 4>;
 /// Right-hand side of the extremal system in the (x, y, c, s) form; direction as in ExtremalRhs.
 /// The heading is normalised before use, so |(c, s)| drifting from 1 by round-off or truncation
 /// changes neither the motion nor the heading (the exact flow keeps |(c, s)| constant).
+/// Field is WindField or one of its final classes (whose evaluation then inlines).
+template <class Field = WindField>
 struct HeadingVectorRhs {
-    const WindField* field;
+    const Field* field;
     double airspeed;
     double direction = 1.0;
     void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double /*t*/) const
@@ -76,11 +78,22 @@ struct HeadingVectorRhs {
     }
 };
 
-/// The heading of (c, s) as the angle nearest to `previous`: continuous along an integrated path.
-inline double unwrappedHeading(double c, double s, double previous)
+/// Crossings of the short arc of heading vectors from (cP, sP) to (cQ, sQ) through the branch cut
+/// of atan2 (the −x axis): +1 counter-clockwise, −1 clockwise, 0 for none. Valid for turns of less
+/// than π, as within one integration step; atan2(s, c) plus 2π times the crossings summed along a
+/// path is then a continuous heading, with no trigonometry per step.
+inline int branchCrossings(double cP, double sP, double cQ, double sQ)
 {
-    const double a = std::atan2(s, c);
-    return a + kTwoPi * std::round((previous - a) / kTwoPi);
+    // atan2 puts s = −0 on the lower side (−π), so the halves are told apart by the sign bit.
+    const bool upperP = !std::signbit(sP), upperQ = !std::signbit(sQ);
+    if (upperP == upperQ)
+        return 0;
+    const double cross = cP * sQ - sP * cQ;
+    if (cross == 0.0) // no turn at all, from s = +0 to s = −0 (or back)
+        return cP + cQ < 0.0 ? (upperP ? 1 : -1) : 0;
+    if (cross > 0.0)
+        return upperP ? 1 : 0; // counter-clockwise: upper → lower through −x, lower → upper through +x
+    return upperP ? 0 : -1;    // clockwise: upper → lower through +x, lower → upper through −x
 }
 
 } // namespace zermelo

@@ -3,6 +3,7 @@
 
 #include "zermelo/types.hpp"
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -75,6 +76,7 @@ public:
     LinearShearField(double airspeed, double h);
     Vec2 velocity(const Vec2& p) const override { return {-m_rate * p.y(), 0.0}; }
     Mat2 jacobian(const Vec2&) const override;
+    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     std::string name() const override { return "linear-shear"; }
     ParameterMap parameters() const override { return {{"h", m_h}}; }
     double airspeed() const { return m_airspeed; }
@@ -92,6 +94,7 @@ public:
     RotationField(double omega, double cx, double cy);
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
+    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     std::string name() const override { return "rotation"; }
     ParameterMap parameters() const override;
 
@@ -163,5 +166,84 @@ WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double
 /// Central-difference Jacobian of field.velocity at p with step `step` (km); for checks and for
 /// fields without an analytic Jacobian.
 Mat2 numericJacobian(const WindField& field, const Vec2& p, double step);
+
+// The presets' evaluations are defined here, inline: the integrators call them through the final
+// classes (see core/src/field_dispatch.hpp), so they inline into the extremal equations' hot loop.
+
+inline Mat2 LinearShearField::jacobian(const Vec2&) const
+{
+    Mat2 j;
+    j << 0.0, -m_rate, 0.0, 0.0;
+    return j;
+}
+
+inline void LinearShearField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    w = velocity(p);
+    j = jacobian(p);
+}
+
+inline Vec2 RotationField::velocity(const Vec2& p) const
+{
+    const Vec2 r = p - m_c;
+    return {-m_omega * r.y(), m_omega * r.x()};
+}
+
+inline Mat2 RotationField::jacobian(const Vec2&) const
+{
+    Mat2 j;
+    j << 0.0, -m_omega, m_omega, 0.0;
+    return j;
+}
+
+inline void RotationField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    w = velocity(p);
+    j = jacobian(p);
+}
+
+inline Vec2 VortexField::velocity(const Vec2& p) const
+{
+    const Vec2 r = p - m_c;
+    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
+    return {-g * r.y(), g * r.x()};
+}
+
+inline void VortexField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    // w = g(r)·(−ry, rx) with g = k·exp(−|r|²/r0²), ∂g/∂r = −2g·r/r0².
+    const Vec2 r = p - m_c;
+    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
+    const double s = -2.0 * g / (m_r0 * m_r0);
+    const double gx = s * r.x(), gy = s * r.y();
+    w = Vec2(-g * r.y(), g * r.x());
+    j << -gx * r.y(), -gy * r.y() - g,
+         gx * r.x() + g, gy * r.x();
+}
+
+inline Mat2 VortexField::jacobian(const Vec2& p) const
+{
+    Vec2 w;
+    Mat2 j;
+    velocityAndJacobian(p, w, j);
+    return j;
+}
+
+inline Vec2 JetField::velocity(const Vec2& p) const { return {m_U * std::sin(kPi * p.y() / m_L), 0.0}; }
+
+inline void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+{
+    const double phase = kPi * p.y() / m_L;
+    const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
+    w = Vec2(m_U * sn, 0.0);
+    j << 0.0, m_U * kPi / m_L * cs, 0.0, 0.0;
+}
+
+inline Mat2 JetField::jacobian(const Vec2& p) const
+{
+    Mat2 j;
+    j << 0.0, m_U * kPi / m_L * std::cos(kPi * p.y() / m_L), 0.0, 0.0;
+    return j;
+}
 
 } // namespace zermelo
