@@ -2,6 +2,7 @@
 #include "zermelo/solver.hpp"
 
 #include "solver_detail.hpp"
+#include "field_dispatch.hpp"
 #include "task_pool.hpp"
 #include "zermelo/integrate.hpp"
 
@@ -34,8 +35,9 @@ struct Approach {
 
 /// Extremals from `A` (forward in time, direction +1) or from the target backward in time
 /// (direction −1, with `A` then the target and `B` the start), and their closest approach to `B`.
+template <class Field>
 struct Shot {
-    const WindField& field;
+    const Field& field;
     double V;
     double direction;
     Vec2 A, B;
@@ -63,7 +65,7 @@ struct Shot {
     template <class Stepper>
     Approach follow(Stepper stepper, double beta0, double tMax) const
     {
-        const HeadingVectorRhs rhs{&field, V, direction};
+        const HeadingVectorRhs<Field> rhs{&field, V, direction};
         HeadingVectorState s{A.x(), A.y(), std::cos(beta0), std::sin(beta0)};
         const double d0 = (A - B).norm();
         stepper.initialize(s, 0.0, std::min(tMax / 50.0, 0.05 * d0 / (V + field.velocity(A).norm())));
@@ -212,7 +214,9 @@ struct Refined {
 /// from B over β_B (which is better conditioned where the wind at A is strong and at B weak).
 /// The shots of each stage are independent and run on the pool; the result does not depend on
 /// how many threads it has.
-Search searchFrom(const Scenario& scenario, const SolverOptions& options, double tMax, bool backward, detail::TaskPool& pool)
+template <class Field>
+Search searchFrom(const Field& field, const Scenario& scenario, const SolverOptions& options, double tMax, bool backward,
+                  detail::TaskPool& pool)
 {
     Search out;
     const Vec2 origin = backward ? scenario.target : scenario.start;
@@ -223,7 +227,7 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
     // (strong winds force long detours, e.g. the linear shear far from y = 0).
     const double windAB = std::max(scenario.field->velocity(origin).norm(), scenario.field->velocity(goal).norm());
     const double escape = d0 * (3.0 + 2.0 * windAB / scenario.airspeed);
-    const Shot shot{*scenario.field, scenario.airspeed, direction, origin, goal, tMax, escape, options.maxSteps};
+    const Shot<Field> shot{field, scenario.airspeed, direction, origin, goal, tMax, escape, options.maxSteps};
     // The scan and the first refinement use loose tolerances, the last refinement the fine ones.
     const double coarseRel = 1e-6, coarseAbs = 1e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
@@ -257,6 +261,7 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
     struct Interval {
         double b0, b1;
         Approach a0, a1;
+        double parentSpread = std::numeric_limits<double>::infinity(); ///< |Δ closest point| of the interval halved
     };
     std::vector<Interval> open;
     open.reserve(static_cast<std::size_t>(n));
@@ -275,8 +280,13 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
             // The closest distance D(β) is continuous even where its point jumps from one local
             // minimum to another; equal distances across a narrow interval mark such a jump, which
             // hides no root unless D dips in between, so it counts as resolved.
-            const bool tie = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near && iv.b1 - iv.b0 < dBeta / 64.0;
-            const bool unresolved = usable && !tie && (iv.a0.point - iv.a1.point).norm() > 0.25 * near + 0.02 * d0;
+            // A jump shows itself sooner when halving leaves the closest points as far apart as before
+            // while their times differ: the half without the jump was resolved at once.
+            const double spread = (iv.a0.point - iv.a1.point).norm();
+            const bool tied = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near;
+            const bool jumpInTime = std::abs(iv.a0.time - iv.a1.time) > 0.1 * std::max(iv.a0.time, iv.a1.time);
+            const bool tie = tied && (iv.b1 - iv.b0 < dBeta / 64.0 || (jumpInTime && spread > 0.9 * iv.parentSpread));
+            const bool unresolved = usable && !tie && spread > 0.25 * near + 0.02 * d0;
             if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
                 --budget;
                 split.push_back(iv);
@@ -302,8 +312,9 @@ Search searchFrom(const Scenario& scenario, const SolverOptions& options, double
         for (std::size_t k = 0; k < split.size(); ++k) {
             const Interval& iv = split[k];
             const double bm = 0.5 * (iv.b0 + iv.b1);
-            open.push_back({iv.b0, bm, iv.a0, mid[k]});
-            open.push_back({bm, iv.b1, mid[k], iv.a1});
+            const double spread = (iv.a0.point - iv.a1.point).norm();
+            open.push_back({iv.b0, bm, iv.a0, mid[k], spread});
+            open.push_back({bm, iv.b1, mid[k], iv.a1, spread});
         }
     }
     std::sort(brackets.begin(), brackets.end(), [](const Bracket& a, const Bracket& b) { return a.lo < b.lo; });
@@ -434,14 +445,19 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     // Forward from A always; backward from B too where the wind at A is above 2V (there the
     // paths through B leave A within a sliver of headings) or when the forward search found none.
     detail::TaskPool pool(options.threads);
-    Search forward = searchFrom(scenario, options, tMax, false, pool);
+    const auto search = [&](bool backward) {
+        return detail::withConcreteField(*scenario.field, [&](const auto& field) {
+            return searchFrom(field, scenario, options, tMax, backward, pool);
+        });
+    };
+    Search forward = search(false);
     if (forward.cancelled)
         return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
     const double windA = scenario.field->velocity(scenario.start).norm();
     Search backward;
     const bool tryBackward = forward.found.empty() || windA > 2.0 * scenario.airspeed;
     if (tryBackward) {
-        backward = searchFrom(scenario, options, tMax, true, pool);
+        backward = search(true);
         if (backward.cancelled)
             return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
     }
