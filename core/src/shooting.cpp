@@ -229,7 +229,9 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
     const double escape = d0 * (3.0 + 2.0 * windAB / scenario.airspeed);
     const Shot<Field> shot{field, scenario.airspeed, direction, origin, goal, tMax, escape, options.maxSteps};
     // The scan and the first refinement use loose tolerances, the last refinement the fine ones.
-    const double coarseRel = 1e-6, coarseAbs = 1e-9 * std::max(d0, 1e-3);
+    // At 2e-6 the scan keeps every extremal of the test suite and of 125 random scenarios; at 3e-6
+    // it loses slow ones in the jet and the vortex, whose paths depend steeply on the heading.
+    const double coarseRel = 2e-6, coarseAbs = 2e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
     const auto allRan = [](const std::vector<char>& done) {
