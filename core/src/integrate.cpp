@@ -5,6 +5,8 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
+#include <exception>
+#include <utility>
 #include <stdexcept>
 
 namespace zermelo {
@@ -51,10 +53,17 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
             out.failed = true;
             return out;
         }
-        const auto [t0, t1] = stepper.do_step(rhs);
-        (void)t0;
+        std::pair<double, double> step;
+        try {
+            step = stepper.do_step(rhs);
+        } catch (const std::exception&) { // odeint gave up adjusting the step size
+            out.failed = true;
+            return out;
+        }
+        const auto [t0, t1] = step;
         const HeadingVectorState& cur = stepper.current_state();
-        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])) {
+        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])
+            || !(t1 > t0)) { // diverged, or the step size fell below the resolution of t
             out.failed = true;
             return out;
         }

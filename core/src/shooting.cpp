@@ -10,6 +10,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <cstdint>
 #include <optional>
 #include <sstream>
@@ -62,8 +63,22 @@ struct Shot {
         return follow(odeint::bulirsch_stoer_dense_out<HeadingVectorState>(absTol, relTol), beta0, tMax);
     }
 
+    /// A shot that cannot be integrated (a singular or absurd wind: the step size collapses, or
+    /// odeint gives up adjusting it and throws) is a failed shot, not an error of the whole search.
     template <class Stepper>
     Approach follow(Stepper stepper, double beta0, double tMax) const
+    {
+        try {
+            return trace(stepper, beta0, tMax);
+        } catch (const std::exception&) {
+            Approach failed;
+            failed.failed = true;
+            return failed;
+        }
+    }
+
+    template <class Stepper>
+    Approach trace(Stepper& stepper, double beta0, double tMax) const
     {
         const HeadingVectorRhs<Field> rhs{&field, V, direction};
         HeadingVectorState s{A.x(), A.y(), std::cos(beta0), std::sin(beta0)};
@@ -105,8 +120,9 @@ struct Shot {
             }
             const auto [t0, t1] = stepper.do_step(rhs);
             const HeadingVectorState& cur = stepper.current_state();
-            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])) {
-                best.failed = true;
+            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])
+                || !(t1 > t0)) {
+                best.failed = true; // diverged, or the step size fell below the resolution of t
                 return best;
             }
             const double tEnd = std::min(t1, tMax);

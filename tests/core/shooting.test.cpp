@@ -1,5 +1,7 @@
 // Shooting against the closed form on the seed's experiments (V = 10, h ∈ {0.1, 1, 10}, starts on
 // both axes and in all four quadrants), with the returned paths checked as extremals on their own.
+#include "zermelo/expression_field.hpp"
+#include "zermelo/families.hpp"
 #include "zermelo/solver.hpp"
 #include "zermelo/wind_field.hpp"
 
@@ -192,5 +194,38 @@ TEST_CASE("Shooting: the result does not depend on the number of threads", "[cor
             CHECK(x.path.back().x == y.path.back().x);
             CHECK(x.path.back().y == y.path.back().y);
         }
+    }
+}
+
+TEST_CASE("Shooting: a singular wind ends in a status, never an exception", "[core][shooting][invalid]")
+{
+    // 1/x blows up on the line x = 0 between A and B: integrations there collapse their step size
+    // (before this was handled, TOMS 748 was handed an empty interval and threw from a worker).
+    // A wind of 1e30 km/h makes every step fail. Families and the map fly the same fields.
+    for (const auto* u : {"1/x", "x > 0 ? 1e30 : 0"}) {
+        Scenario s;
+        s.airspeed = 10.0;
+        s.start = {1.0, 1.0};
+        s.target = {-1.0, 0.0};
+        s.field = makeExpressionField(u, "0");
+        INFO("u = " << u);
+        Solution sol;
+        REQUIRE_NOTHROW(sol = solveShooting(s));
+        CHECK(sol.status != SolveStatus::InvalidInput);
+        CHECK((sol || !sol.message.empty())); // a failure says why
+        for (const Extremal& e : sol.candidates)
+            CHECK(std::isfinite(e.time));
+        FamilyOptions fo;
+        fo.count = 72;
+        fo.samples = 50;
+        fo.duration = 0.5;
+        CHECK_NOTHROW(backwardFamily(s, fo));
+        GridSpec grid;
+        grid.box = Box{-2.0, 2.0, -2.0, 2.0};
+        grid.nx = grid.ny = 16;
+        MapOptions mo;
+        mo.headings = 72;
+        mo.samples = 50;
+        CHECK_NOTHROW(timeToGoMap(s, grid, mo));
     }
 }

@@ -17,8 +17,10 @@ struct SolverOptions {
     MethodChoice method = MethodChoice::Automatic;
     /// Longest flight considered (h). 0 picks one automatically from |B − A|, V and the wind.
     double maxTime = 0.0;
-    /// Step limit of each single integration.
-    std::size_t maxSteps = 200000;
+    /// Step limit of each single integration. Extremals of the presets take at most a few hundred
+    /// steps; a path that needs more is caught near a singularity of the wind (e.g. u = 1/x) and
+    /// counts as failed, which bounds the whole search at a few seconds in such a wind.
+    std::size_t maxSteps = 20000;
     /// Initial headings scanned by the shooting solver over [0, 2π) before refining.
     int headingSamples = 120;
     /// Integration tolerances of the refining stage (the scan uses looser ones).
