@@ -345,20 +345,26 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
         // Stage 1: loose tolerance to ~1e-9 in β.
         // It may stop as soon as the miss is down at the loose integration's noise.
         double coarseBest = std::min(std::abs(br.mLo), std::abs(br.mHi));
+        double tNear = kNaN; // closest-approach time of the best coarse shot
+        // The last two evaluations (at first the bracket's ends) give the slope of the miss.
+        double bOld = br.lo, mOld = br.mLo, bNew = br.hi, mNew = br.mHi;
         const auto mCoarse = [&](double b) {
-            const double m = coarse(b).signedMiss;
-            coarseBest = std::min(coarseBest, std::abs(m));
-            return m;
+            const Approach a = coarse(b);
+            if (std::abs(a.signedMiss) < coarseBest || !std::isfinite(tNear))
+                tNear = a.time;
+            coarseBest = std::min(coarseBest, std::abs(a.signedMiss));
+            bOld = bNew;
+            mOld = mNew;
+            bNew = b;
+            mNew = a.signedMiss;
+            return a.signedMiss;
         };
         const auto coarseDone = [&](double x, double y) { return coarseBest < 1e-6 * d0 || betaTol(x, y); };
         std::uintmax_t iters = 60;
         auto [lo, hi] = boost::math::tools::toms748_solve(mCoarse, br.lo, br.hi, br.mLo, br.mHi, coarseDone, iters);
-        // Stage 2: fine tolerance inside a bracket around the coarse root, widened until it holds
-        // a sign change (it does not when the coarse "root" was a jump). The path through the
-        // goal meets it near the coarse closest-approach time, so the fine shots need not fly
-        // much longer than that.
-        const Approach coarseHit = coarse(0.5 * (lo + hi));
-        const double fineHorizon = std::isfinite(coarseHit.time) ? std::min(tMax, 1.25 * coarseHit.time + 1e-3 * tMax) : tMax;
+        // Stage 2: fine tolerance. The path through the goal meets it near the coarse
+        // closest-approach time, so the fine shots need not fly much longer than that.
+        const double fineHorizon = std::isfinite(tNear) && tNear > 0.0 ? std::min(tMax, 1.25 * tNear + 1e-3 * tMax) : tMax;
         Approach hit;
         double hitBeta = kNaN;
         const auto fineShot = [&](double b) {
@@ -369,10 +375,31 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
             }
             return a;
         };
+        // Done once a fine shot passes B a thousand times closer than acceptance.
+        const auto hitGoal = [&] { return hit.distance < 1e-3 * acceptMiss; };
+        // Secant steps from the coarse root with stage 1's slope: the coarse root is off by the
+        // coarse integration's error only, so two or three fine shots usually suffice.
         const double mid = 0.5 * (lo + hi);
+        {
+            double x = mid, f = fineShot(mid).signedMiss;
+            double slope = (mNew - mOld) / (bNew - bOld);
+            for (int k = 0; k < 4 && !hitGoal() && std::isfinite(f) && std::isfinite(slope) && slope != 0.0; ++k) {
+                const double next = x - f / slope;
+                if (!(next > br.lo && next < br.hi))
+                    break;
+                const double fNext = fineShot(next).signedMiss;
+                if (!std::isfinite(fNext) || next == x)
+                    break;
+                slope = (fNext - f) / (next - x);
+                x = next;
+                f = fNext;
+            }
+        }
+        // Otherwise: a bracket around the coarse root, widened until it holds a sign change (it
+        // does not when the coarse "root" was a jump), refined by TOMS 748.
         double width = std::max(1e-8, hi - lo);
         double a = kNaN, b = kNaN, fa = kNaN, fb = kNaN;
-        for (int attempt = 0; attempt < 4 && !std::isfinite(a); ++attempt, width *= 30.0) {
+        for (int attempt = 0; attempt < 4 && !hitGoal() && !std::isfinite(a); ++attempt, width *= 30.0) {
             a = std::max(br.lo, mid - width);
             b = std::min(br.hi, mid + width);
             fa = fineShot(a).signedMiss;
@@ -383,10 +410,9 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
         // When no sign change turns up but a fine shot already hit the goal, the bracket ends on
         // the root itself (a scan heading straight through it, whose miss has the sign of
         // round-off); otherwise the coarse "root" was a jump of the closest approach.
-        if (std::isfinite(a)) {
+        if (std::isfinite(a) && !hitGoal()) {
             iters = 40;
-            // Done once a fine shot passes B a thousand times closer than acceptance.
-            const auto fineDone = [&](double x, double y) { return hit.distance < 1e-3 * acceptMiss || fullTol(x, y); };
+            const auto fineDone = [&](double x, double y) { return hitGoal() || fullTol(x, y); };
             boost::math::tools::toms748_solve([&](double x) { return fineShot(x).signedMiss; }, a, b, fa, fb, fineDone, iters);
         }
         if (hit.failed || !(hit.distance <= acceptMiss) || !(hit.time > 0.0))
