@@ -3,6 +3,7 @@
 #include "language.h"
 #include "main_window.h"
 #include "settings.h"
+#include "zermelo/allocator.hpp"
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -35,6 +36,7 @@ void setIdentity()
 
 int main(int argc, char* argv[])
 {
+    zermelo::retainFreedMemory(); // the views rebuild megabytes of extremals on every drag
     switch (zermelo::cli::modeFor(argc, argv)) {
     case zermelo::cli::Mode::Console: {
         QCoreApplication app(argc, argv);

@@ -2,6 +2,7 @@
 // platform with every overlay but the time-to-go map on, and prints the per-event time (the
 // synchronous solve, the widget updates and the redraw). Background jobs (fan, wavefronts,
 // baselines) keep running meanwhile, as they would for a user.
+#include "zermelo/allocator.hpp"
 #include "main_window.h"
 #include "plane_view.h"
 #include "settings.h"
@@ -35,6 +36,7 @@ Stats stats(std::vector<double> v)
 
 int main(int argc, char* argv[])
 {
+    zermelo::retainFreedMemory(); // as the app does
     if (!std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
     QApplication app(argc, argv);
