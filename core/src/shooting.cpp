@@ -13,6 +13,8 @@
 #include <exception>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <utility>
 #include <sstream>
 
 namespace zermelo {
@@ -32,6 +34,55 @@ struct Approach {
     double time = kNaN;
     double betaEnd = kNaN;
     Vec2 point{kNaN, kNaN}; ///< the closest point
+};
+
+/// Steps of Runge–Kutta–Fehlberg 7(8) with the interface of a dense-output stepper, as trace()
+/// uses it. A state inside the last step is not interpolated but computed by one 7(8) step from
+/// the step's start, which is at least as accurate as the step itself.
+template <class Rhs>
+class Fehlberg78Steps {
+public:
+// odeint's controller copies a fresh 7(8) stepper whose scratch state is not yet written; GCC 12
+// warns about copying those indeterminate doubles, which are overwritten before any use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+    Fehlberg78Steps(double absTol, double relTol)
+        : m_stepper(odeint::make_controlled(absTol, relTol, odeint::runge_kutta_fehlberg78<HeadingVectorState>()))
+    {
+    }
+#pragma GCC diagnostic pop
+    void initialize(const HeadingVectorState& x, double t, double dt)
+    {
+        m_x = m_x0 = x;
+        m_t = m_t0 = t;
+        m_dt = dt;
+    }
+    std::pair<double, double> do_step(const Rhs& rhs)
+    {
+        m_rhs = rhs;
+        m_x0 = m_x;
+        m_t0 = m_t;
+        for (int rejected = 0; m_stepper.try_step(rhs, m_x, m_t, m_dt) == odeint::fail; ++rejected)
+            if (rejected > 500 || !(m_dt > 0.0))
+                throw std::runtime_error("the step size cannot be adjusted"); // a failed shot
+        return {m_t0, m_t};
+    }
+    void calc_state(double t, HeadingVectorState& out)
+    {
+        out = m_x0;
+        if (t != m_t0)
+            m_stepper.stepper().do_step(*m_rhs, out, m_t0, t - m_t0);
+    }
+    const HeadingVectorState& current_state() const { return m_x; }
+    double current_time() const { return m_t; }
+
+private:
+    using Controlled = decltype(odeint::make_controlled(1.0, 1.0, odeint::runge_kutta_fehlberg78<HeadingVectorState>()));
+    Controlled m_stepper;
+    std::optional<Rhs> m_rhs;
+    HeadingVectorState m_x{}, m_x0{};
+    double m_t = 0.0, m_t0 = 0.0, m_dt = 0.0;
 };
 
 /// Extremals from `A` (forward in time, direction +1) or from the target backward in time
@@ -56,11 +107,11 @@ struct Shot {
                       beta0, tMax);
     }
 
-    /// The same with Bulirsch–Stoer extrapolation, which needs far fewer evaluations of the wind
-    /// than Dormand–Prince at tight tolerances.
+    /// The same with Runge–Kutta–Fehlberg 7(8), which at tight tolerances needs a fraction of the
+    /// work of Dormand–Prince (and of Bulirsch–Stoer with dense output).
     Approach shootFine(double beta0, double relTol, double absTol, double tMax) const
     {
-        return follow(odeint::bulirsch_stoer_dense_out<HeadingVectorState>(absTol, relTol), beta0, tMax);
+        return follow(Fehlberg78Steps<HeadingVectorRhs<Field>>(absTol, relTol), beta0, tMax);
     }
 
     /// A shot that cannot be integrated (a singular or absurd wind: the step size collapses, or
