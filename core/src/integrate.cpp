@@ -1,6 +1,7 @@
 #include "zermelo/integrate.hpp"
 
 #include "field_dispatch.hpp"
+#include "steppers.hpp"
 
 #include <boost/numeric/odeint.hpp>
 
@@ -22,8 +23,7 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
     IntegratedPath out;
     out.path.reserve(static_cast<std::size_t>(options.samples));
     const HeadingVectorRhs<Field> rhs{&field, airspeed, direction};
-    auto stepper = odeint::make_dense_output(options.absTol, options.relTol,
-                                             odeint::runge_kutta_dopri5<HeadingVectorState>());
+    auto stepper = detail::denseDopri5(options.absTol, options.relTol);
     HeadingVectorState state{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
     const double scale = std::max(1.0, airspeed + field.velocity(p0).norm());
     stepper.initialize(state, 0.0, std::min(options.duration / options.samples, 0.01 / scale));

@@ -3,6 +3,7 @@
 
 #include "solver_detail.hpp"
 #include "field_dispatch.hpp"
+#include "steppers.hpp"
 #include "task_pool.hpp"
 #include "zermelo/integrate.hpp"
 
@@ -103,8 +104,7 @@ struct Shot {
 
     Approach shoot(double beta0, double relTol, double absTol, double tMax) const
     {
-        return follow(odeint::make_dense_output(absTol, relTol, odeint::runge_kutta_dopri5<HeadingVectorState>()),
-                      beta0, tMax);
+        return follow(detail::denseDopri5(absTol, relTol), beta0, tMax);
     }
 
     /// The same with Runge–Kutta–Fehlberg 7(8), which at tight tolerances needs a fraction of the
