@@ -579,9 +579,25 @@ void MainWindow::showMessage(const QString& text)
 
 bool MainWindow::waitUntilIdle(int timeoutMs)
 {
-    m_plane->replot();
-    m_doc->setView(m_plane->visibleBox());
-    return m_doc->waitForIdle(timeoutMs);
+    // What arrives can change the layout (the time-to-go map's colour scale takes the width its
+    // tick labels need), and with it the visible box the overlays must be computed for: again,
+    // until the box stays.
+    QElapsedTimer clock;
+    clock.start();
+    for (int round = 0; round < 4; ++round) {
+        m_plane->replot();
+        const Box asked = m_plane->visibleBox();
+        m_doc->setView(asked);
+        if (!m_doc->waitForIdle(std::max(0, timeoutMs - static_cast<int>(clock.elapsed()))))
+            return false;
+        m_plane->replot();
+        const Box shown = m_plane->visibleBox();
+        const double tol = 1e-9 * std::max(asked.width(), asked.height());
+        if (std::abs(shown.xMin - asked.xMin) <= tol && std::abs(shown.xMax - asked.xMax) <= tol
+            && std::abs(shown.yMin - asked.yMin) <= tol && std::abs(shown.yMax - asked.yMax) <= tol)
+            return true;
+    }
+    return true;
 }
 
 void MainWindow::setRenderSize(const QSize& size)

@@ -59,7 +59,9 @@ public:
     /// The text of the message bar above the plane view, empty when it is hidden.
     QString messageText() const;
     /// Makes the view box the document's now (not after the debounce) and waits until no
-    /// background job is left, so a render shows everything; false on timeout.
+    /// background job is left, so a render shows everything; again while what arrives changes the
+    /// plane's layout (a colour scale joining it), so the overlays are computed for the box shown.
+    /// False on timeout.
     bool waitUntilIdle(int timeoutMs);
     /// For rendering without showing the window: lays the plane view out at `size` now (an unshown
     /// widget would only do so when shown), so that the view box, and what the background jobs

@@ -84,7 +84,17 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     timeGradient.setColorStopAt(0.5, QColor(200, 230, 200));
     timeGradient.setColorStopAt(1.0, QColor(175, 195, 235));
     timeGradient.setNanHandling(QCPColorGradient::nhTransparent);
-    m_timeMap->setGradient(timeGradient);
+    m_timeScale = new QCPColorScale(this);
+    m_timeScale->setType(QCPAxis::atRight);
+    m_timeScale->setGradient(timeGradient);
+    // Its range is the map's, not the user's: no dragging or wheel on it.
+    m_timeScale->setRangeDrag(false);
+    m_timeScale->setRangeZoom(false);
+    m_timeMap->setColorScale(m_timeScale); // takes the scale's gradient; the scale joins the layout while the map is shown
+    m_timeScale->setVisible(false);
+    // The scales span exactly the height of the plane.
+    m_scaleMargins = new QCPMarginGroup(this);
+    axisRect()->setMarginGroup(QCP::msTop | QCP::msBottom, m_scaleMargins);
 
     m_region = new FastRegion(xAxis, yAxis);
     m_quiver = new QuiverPlot(xAxis, yAxis);
@@ -174,6 +184,7 @@ void PlaneView::retranslateUi()
     yAxis->setLabel(tr("y (km)"));
     m_speedMap->setName(tr("Wind speed |w| (km/h)"));
     m_speedScale->axis()->setLabel(tr("|w| (km/h)"));
+    m_timeScale->axis()->setLabel(tr("Time to go (h)"));
     m_timeMap->setName(tr("Time-to-go map"));
     m_region->setName(tr("|w| > V: the wind is faster than the airship"));
     m_quiver->setName(tr("Wind w"));
@@ -251,8 +262,14 @@ void PlaneView::applyStyle()
         a->grid()->setPen(QPen(QColor(0, 0, 0, 30), 1, Qt::SolidLine));
         a->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 80), 1));
     }
-    m_speedScale->axis()->setTickLabelFont(tickFont);
-    m_speedScale->axis()->setLabelFont(labelFont);
+    for (QCPColorScale* scale : {m_speedScale, m_timeScale}) {
+        scale->axis()->setTickLabelFont(tickFont);
+        scale->axis()->setLabelFont(labelFont);
+        scale->axis()->setBasePen(QPen(Qt::black, s));
+        scale->axis()->setTickPen(QPen(Qt::black, s));
+        scale->axis()->setSubTickPen(QPen(Qt::black, 0.7 * s));
+        scale->setBarWidth(static_cast<int>(std::lround(20 * s))); // QCP's 20 px, doubled on a projector
+    }
     legend->setFont(smallFont);
     legend->setIconSize(QSize(static_cast<int>(26 * s), static_cast<int>(12 * s)));
 
@@ -319,19 +336,10 @@ void PlaneView::onScenarioChanged()
     m_quiver->setVisible(ov.quiver && m_doc->field());
     m_region->setField(m_doc->field(), st.airspeed);
     m_region->setVisible(ov.fastRegion && m_doc->field());
-    const bool speedShown = ov.windSpeed && m_doc->field();
-    m_speedMap->setVisible(speedShown);
-    const bool scaleInLayout = plotLayout()->hasElement(0, 1);
-    if (speedShown && !scaleInLayout) {
-        plotLayout()->addElement(0, 1, m_speedScale);
-        m_speedScale->setVisible(true);
-    } else if (!speedShown && scaleInLayout) {
-        plotLayout()->take(m_speedScale);
-        plotLayout()->simplify();
-        m_speedScale->setVisible(false);
-    }
+    m_speedMap->setVisible(ov.windSpeed && m_doc->field());
     m_speedDirty = true;
-    m_timeMap->setVisible(ov.timeToGo);
+    m_timeMap->setVisible(ov.timeToGo && m_doc->mapResults().map);
+    updateColorScales();
     m_isochrones->setVisible(ov.timeToGo);
     m_backward->setVisible(ov.backwardFamily);
     m_fan->setVisible(ov.forwardFan);
@@ -445,15 +453,25 @@ void PlaneView::onOverlaysChanged()
         const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
         m_timeMap->data()->setRange(QCPRange(g.box.xMin + 0.5 * dx, g.box.xMax - 0.5 * dx),
                                     QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
-        double maxValue = 0.0;
+        // The colours (and the scale) span the finite times; NaN cells (no extremal) stay transparent.
+        double lo = INFINITY, hi = -INFINITY;
         for (int j = 0; j < g.ny; ++j)
             for (int i = 0; i < g.nx; ++i) {
                 const double v = map.at(i, j);
                 m_timeMap->data()->setCell(i, j, v);
-                if (std::isfinite(v))
-                    maxValue = std::max(maxValue, v);
+                if (std::isfinite(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
             }
-        m_timeMap->setDataRange(QCPRange(0.0, maxValue > 0 ? maxValue : 1.0));
+        m_timeMapFinite = lo <= hi;
+        if (!m_timeMapFinite) { // all transparent, and no scale
+            lo = 0.0;
+            hi = 1.0;
+        } else if (!(hi > lo)) {
+            hi = lo + 1e-3 * std::max(1.0, std::abs(lo));
+        }
+        m_timeMap->setDataRange(QCPRange(lo, hi));
         for (const Isoline& l : mr.isochrones) {
             // One label per level, on the segment nearest the view's centre-right.
             std::size_t labelAt = l.segments.size();
@@ -475,10 +493,9 @@ void PlaneView::onOverlaysChanged()
                 iso.push_back(line);
             }
         }
-        m_timeMap->setVisible(m_doc->state().overlays.timeToGo);
-    } else {
-        m_timeMap->setVisible(false);
     }
+    m_timeMap->setVisible(mr.map && m_doc->state().overlays.timeToGo);
+    updateColorScales();
     m_isochrones->setLines(iso);
     updateLegend();
     const void* backwardData = bm.empty() ? nullptr : bm.data();
@@ -546,6 +563,42 @@ void PlaneView::updateLegend()
             if (wanted)
                 p->addToLegend();
     legend->setVisible(m_legendShown && legend->itemCount() > 0);
+}
+
+void PlaneView::updateColorScales()
+{
+    // Right of the plane, the wind speed's first: the scale of each map that is switched on. The
+    // time scale keeps its place while its map is being computed (it is drawn once the map is),
+    // so that the plane, and the box the map is computed for, do not change when the map arrives.
+    const Overlays& ov = m_doc->state().overlays;
+    const bool timeWanted = ov.timeToGo && m_doc->field();
+    const bool timeShown = timeWanted && m_timeMap->visible() && m_timeMapFinite;
+    QList<QCPColorScale*> wanted;
+    if (m_speedMap->visible())
+        wanted << m_speedScale;
+    if (timeWanted)
+        wanted << m_timeScale;
+    QList<QCPColorScale*> present;
+    for (int col = 1; col < plotLayout()->columnCount(); ++col)
+        if (auto* scale = plotLayout()->hasElement(0, col) ? qobject_cast<QCPColorScale*>(plotLayout()->element(0, col)) : nullptr)
+            present << scale;
+    if (m_timeScale->visible() != timeShown) {
+        m_timeScale->setVisible(timeShown);
+        m_fullRefresh = true;
+    }
+    if (present == wanted)
+        return;
+    for (QCPColorScale* scale : present) {
+        plotLayout()->take(scale);
+        scale->setMarginGroup(QCP::msTop | QCP::msBottom, nullptr);
+    }
+    plotLayout()->simplify();
+    for (int k = 0; k < wanted.size(); ++k) {
+        plotLayout()->addElement(0, k + 1, wanted[k]);
+        wanted[k]->setMarginGroup(QCP::msTop | QCP::msBottom, m_scaleMargins);
+    }
+    m_speedScale->setVisible(m_speedMap->visible());
+    m_fullRefresh = true;
 }
 
 void PlaneView::updateSpeedMap()

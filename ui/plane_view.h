@@ -45,6 +45,10 @@ public:
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;
     Box visibleBox() const;
+    /// The colour scales of the wind-speed and the time-to-go maps (visible while their map is;
+    /// the time scale keeps its place beside the plane while its map is computed).
+    const QCPColorScale* speedScale() const { return m_speedScale; }
+    const QCPColorScale* timeScale() const { return m_timeScale; }
     /// Redraws so far: of everything, and of the dynamic layer alone.
     int fullRedraws() const { return m_fullCount; }
     int layerRedraws() const { return m_layerCount; }
@@ -76,6 +80,9 @@ private:
     void updateMessage();
     void updateLegend();
     void updateSpeedMap();
+    /// The colour scales of the maps switched on join the layout (wind speed, then time to go);
+    /// the others leave it. The time scale is drawn once its map is there.
+    void updateColorScales();
     void fitBox(const Box& box);
     /// Restores 1 km = 1 km on both axes; true when it had to change the ranges.
     bool enforceAspect();
@@ -93,6 +100,8 @@ private:
     QCPColorMap* m_speedMap = nullptr;
     QCPColorScale* m_speedScale = nullptr;
     QCPColorMap* m_timeMap = nullptr;
+    QCPColorScale* m_timeScale = nullptr;
+    QCPMarginGroup* m_scaleMargins = nullptr;
     FastRegion* m_region = nullptr;
     QuiverPlot* m_quiver = nullptr;
     PolylineSet* m_backward = nullptr;
@@ -113,6 +122,7 @@ private:
     Box m_box;               ///< the requested box; the visible one contains it with equal scales
     bool m_fitting = false;
     bool m_speedDirty = true;
+    bool m_timeMapFinite = false; ///< the time-to-go map has a finite cell (else it has no scale)
     Drag m_drag = Drag::None;
     std::optional<double> m_animationTime;
     QTimer m_viewTimer;

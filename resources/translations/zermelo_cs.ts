@@ -1245,6 +1245,10 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>Could not write %1.</source>
         <translation>Nelze zapsat %1.</translation>
     </message>
+    <message>
+        <source>Time to go (h)</source>
+        <translation>Zbývající čas (h)</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::ResultsPanel</name>

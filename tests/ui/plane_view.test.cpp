@@ -1,0 +1,184 @@
+// The plane view's own layout: the colour scales of the maps, the labels of the paths, and where
+// the failure message goes.
+#include "plane_view.h"
+
+#include "main_window.h"
+#include "test_support.h"
+
+#include <QFile>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace zermelo;
+using namespace zermelo::ui;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+struct Window {
+    test::IsolatedSettings settings;
+    MainWindow window;
+    explicit Window(const QSize& size = QSize(1280, 800))
+    {
+        window.resize(size);
+        window.show();
+        window.resetToDefaultScenario();
+        window.planeView()->replot();
+    }
+    ScenarioDocument& doc() { return *window.document(); }
+    PlaneView& view() { return *window.planeView(); }
+    /// Loads the state, waits for every background job and lays the view out.
+    void load(const ScenarioState& state)
+    {
+        doc().loadState(state, QStringLiteral("test"));
+        REQUIRE(doc().waitForIdle(120000));
+        view().replot();
+    }
+    void setOverlays(const Overlays& o)
+    {
+        doc().setOverlays(o);
+        REQUIRE(doc().waitForIdle(120000));
+        view().replot();
+    }
+};
+
+bool inLayout(QCustomPlot& plot, const QCPLayoutElement* element)
+{
+    for (int k = 0; k < plot.plotLayout()->elementCount(); ++k)
+        if (plot.plotLayout()->elementAt(k) == element)
+            return true;
+    return false;
+}
+
+/// A uniform 15 km/h wind against V = 10 km/h: B is reachable only from the upwind cone, so the
+/// time-to-go map has NaN cells (no extremal) beside finite ones.
+ScenarioState uniformCone()
+{
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "uniform";
+    st.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+    st.start = Vec2(-1.5, 0.8);
+    st.overlays.timeToGo = true;
+    return st;
+}
+
+QString readAll(const QString& path)
+{
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::ReadOnly));
+    return QString::fromUtf8(f.readAll());
+}
+
+} // namespace
+
+TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times", "[ui][plane][map]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    const QCPColorScale* time = view.timeScale();
+    const QCPColorScale* speed = view.speedScale();
+    REQUIRE(time);
+    REQUIRE(speed);
+    CHECK_FALSE(time->visible());
+    CHECK_FALSE(inLayout(view, time));
+
+    // Switched on, the scale takes its place at once and is drawn when the map arrives; waiting
+    // for the window to settle leaves the map computed for exactly the box shown beside its scale
+    // (what an export at any size waits for).
+    Overlays on = w.doc().state().overlays;
+    on.timeToGo = true;
+    w.doc().setOverlays(on);
+    view.replot();
+    REQUIRE_FALSE(w.doc().mapResults().map); // still computing
+    CHECK(inLayout(view, time));
+    CHECK_FALSE(time->visible());
+    REQUIRE(w.window.waitUntilIdle(120000));
+    REQUIRE(w.doc().mapResults().map);
+    CHECK(time->visible());
+    const Box shown = view.visibleBox(), mapped = w.doc().mapResults().map->grid.box;
+    for (const auto& [a, b] : {std::pair{shown.xMin, mapped.xMin}, std::pair{shown.xMax, mapped.xMax},
+                               std::pair{shown.yMin, mapped.yMin}, std::pair{shown.yMax, mapped.yMax}})
+        CHECK(a == Approx(b).margin(1e-9));
+
+    w.load(uniformCone());
+    REQUIRE(w.doc().mapResults().map);
+    const TimeToGoMap& map = *w.doc().mapResults().map;
+    double lo = INFINITY, hi = -INFINITY;
+    int nan = 0;
+    for (double v : map.values) {
+        if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        } else {
+            ++nan;
+        }
+    }
+    REQUIRE(nan > 100);   // the cone leaves cells without an extremal
+    REQUIRE(hi > lo);
+
+    CHECK(time->visible());
+    CHECK(inLayout(view, time));
+    CHECK(time->axis()->label() == QStringLiteral("Time to go (h)"));
+    CHECK_THAT(time->dataRange().lower, WithinRel(lo, 1e-12));
+    CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
+    // The map it belongs to keeps the NaN cells transparent and shares the range.
+    const QCPColorMap* timeMap = nullptr;
+    for (int k = 0; k < view.plottableCount(); ++k)
+        if (auto* m = qobject_cast<QCPColorMap*>(view.plottable(k)); m && m->colorScale() == time)
+            timeMap = m;
+    REQUIRE(timeMap);
+    CHECK(timeMap->visible());
+    CHECK(timeMap->gradient().nanHandling() == QCPColorGradient::nhTransparent);
+    CHECK(timeMap->dataRange() == time->dataRange());
+    // Beside the plane, as tall as it.
+    const QRect plane = view.axisRect()->rect();
+    CHECK(time->outerRect().left() >= view.axisRect()->outerRect().right());
+    CHECK(std::abs(time->rect().top() - plane.top()) <= 1);
+    CHECK(std::abs(time->rect().bottom() - plane.bottom()) <= 1);
+    CHECK_FALSE(speed->visible());
+
+    SECTION("beside the wind-speed scale, never over it, also in presentation mode")
+    {
+        for (bool presentation : {false, true}) {
+            w.window.setPresentationMode(presentation);
+            Overlays o = w.doc().state().overlays;
+            o.windSpeed = true;
+            w.setOverlays(o);
+            INFO("presentation " << presentation);
+            REQUIRE(speed->visible());
+            REQUIRE(time->visible());
+            CHECK(inLayout(view, speed));
+            CHECK(inLayout(view, time));
+            CHECK_FALSE(speed->outerRect().intersects(time->outerRect()));
+            CHECK_FALSE(speed->outerRect().intersects(view.axisRect()->outerRect()));
+            CHECK_FALSE(time->outerRect().intersects(view.axisRect()->outerRect()));
+            CHECK(time->outerRect().right() <= view.viewport().right() + 1);
+            CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
+        }
+        // Presentation mode: the scale's texts grow with the plane's.
+        CHECK(time->axis()->tickLabelFont().pointSizeF() >= view.xAxis->tickLabelFont().pointSizeF());
+        CHECK(time->axis()->labelFont().pointSizeF() == view.xAxis->labelFont().pointSizeF());
+        const double presentationTick = time->axis()->tickLabelFont().pointSizeF();
+        w.window.setPresentationMode(false);
+        CHECK(time->axis()->tickLabelFont().pointSizeF() * 1.5 <= presentationTick);
+    }
+    SECTION("gone with the map, and with it from the exports")
+    {
+        const QString on = w.settings.path("on.svg"), off = w.settings.path("off.svg");
+        QString error;
+        REQUIRE(w.window.exportView(on, QSize(1000, 700), &error));
+        CHECK(readAll(on).contains(QStringLiteral("Time to go (h)")));
+
+        Overlays o = w.doc().state().overlays;
+        o.timeToGo = false;
+        w.setOverlays(o);
+        CHECK_FALSE(timeMap->visible());
+        CHECK_FALSE(time->visible());
+        CHECK_FALSE(inLayout(view, time));
+        CHECK(view.plotLayout()->columnCount() == 1);
+        REQUIRE(w.window.exportView(off, QSize(1000, 700), &error));
+        CHECK_FALSE(readAll(off).contains(QStringLiteral("Time to go (h)")));
+    }
+}
