@@ -108,6 +108,9 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_extras = new PolylineSet(xAxis, yAxis);
     m_ghost = new PolylineSet(xAxis, yAxis);
     m_optimal = new PolylineSet(xAxis, yAxis);
+    m_labels = new PathLabels(xAxis, yAxis);
+    // The optimal path's time first, then the baselines': they get the best places.
+    m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_fronts});
     m_markers = new MarkerSet(xAxis, yAxis);
     m_airship = new AirshipItem(xAxis, yAxis);
     m_airship->setVisible(false);
@@ -118,7 +121,7 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_dynamicLayer = layer(QStringLiteral("dynamic"));
     m_dynamicLayer->setMode(QCPLayer::lmBuffered);
     for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras,
-                                                               m_ghost, m_optimal, m_markers, m_airship})
+                                                               m_ghost, m_optimal, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
 
     m_message = new QCPItemText(this);
@@ -142,6 +145,21 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_busy->setBrush(QColor(255, 255, 255, 200));
     m_busy->setColor(QColor(90, 90, 90));
     m_busy->setVisible(false);
+
+    // The labels of the paths keep clear of the markers, the legend, the wind key, the isochrones'
+    // labels and the message.
+    m_labels->setObstacles([this] {
+        QVector<QRectF> out = m_markers->occupied();
+        if (legend->visible())
+            out.push_back(legend->outerRect());
+        if (m_quiver->visible())
+            out.push_back(m_quiver->keyRect());
+        if (m_isochrones->visible())
+            out += m_isochrones->drawnLabels();
+        if (m_message->visible())
+            out.push_back(messageRect());
+        return out;
+    });
 
     legend->setVisible(true);
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
@@ -843,6 +861,11 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
 
 QString PlaneView::messageText() const { return m_message->visible() ? m_message->text() : QString(); }
 bool PlaneView::messageShown() const { return m_message->visible(); }
+QRectF PlaneView::messageRect() const
+{
+    return m_message->visible() ? QRectF(m_message->topLeft->pixelPosition(), m_message->bottomRight->pixelPosition()) : QRectF();
+}
+QVector<PlacedLabel> PlaneView::pathLabels() const { return m_labels->placed(); }
 
 int PlaneView::optimalPathPoints() const
 {

@@ -41,6 +41,11 @@ public:
     // For tests and the status bar.
     QString messageText() const;
     bool messageShown() const;
+    /// The message's box in pixels (empty when hidden).
+    QRectF messageRect() const;
+    /// The labels of the optimal path, the baselines, the other extremals and paths and the
+    /// wavefronts as last drawn (pixels); no two overlap.
+    QVector<PlacedLabel> pathLabels() const;
     int optimalPathPoints() const;
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;
@@ -114,6 +119,7 @@ private:
     PolylineSet* m_extras = nullptr;
     PolylineSet* m_ghost = nullptr;
     PolylineSet* m_optimal = nullptr;
+    PathLabels* m_labels = nullptr;
     MarkerSet* m_markers = nullptr;
     AirshipItem* m_airship = nullptr;
     QCPItemText* m_message = nullptr;

@@ -3,7 +3,9 @@
 #include <QPainterPath>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 namespace zermelo::ui {
 
@@ -20,14 +22,38 @@ double niceStep(double raw)
     return 10.0 * mag;
 }
 
+/// The box drawLabel paints for a label whose text goes in `rect`.
+QRectF labelBox(const QRectF& rect) { return rect.adjusted(-2, -1, 2, 1); }
+
 /// Text with a translucent white box behind it, so it stays readable over lines and colour.
 void drawLabel(QCPPainter* painter, const QRectF& rect, const QString& text, const QColor& color)
 {
     painter->setPen(Qt::NoPen);
     painter->setBrush(QColor(255, 255, 255, 210));
-    painter->drawRoundedRect(rect.adjusted(-2, -1, 2, 1), 3, 3);
+    painter->drawRoundedRect(labelBox(rect), 3, 3);
     painter->setPen(color);
     painter->drawText(rect, Qt::AlignCenter, text);
+}
+
+QSizeF labelSize(const QFontMetricsF& fm, const QString& text) { return fm.size(Qt::TextSingleLine, text) + QSizeF(6, 2); }
+
+/// Where a label of `size` may go beside the point p of its curve: above right (the usual place),
+/// below right, above left, below left.
+std::array<QRectF, 4> besideSlots(const QPointF& p, const QSizeF& size)
+{
+    const double w = size.width(), h = size.height();
+    return {QRectF(p + QPointF(6, -h - 4), size), QRectF(p + QPointF(6, 4), size), QRectF(p + QPointF(-w - 6, -h - 4), size),
+            QRectF(p + QPointF(-w - 6, 4), size)};
+}
+
+/// Indices of the points tried for a line's label, the preferred fraction of the points first.
+std::array<qsizetype, 8> labelPoints(double preferred, qsizetype n)
+{
+    std::array<qsizetype, 8> out{};
+    const double tries[] = {preferred, 0.35, 0.65, 0.2, 0.8, 0.5, 0.1, 0.9};
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = std::clamp<qsizetype>(static_cast<qsizetype>(tries[i] * (n - 1)), 0, n - 1);
+    return out;
 }
 
 } // namespace
@@ -98,7 +124,7 @@ void PolylineSet::draw(QCPPainter* painter)
     const QCPAxis* x = keyAxis();
     const QCPAxis* y = valueAxis();
     const QRectF clip = clipRect();
-    QVector<QRectF> placed;
+    m_drawnLabels.clear();
     painter->setFont(m_labelFont);
     const QFontMetricsF fm(m_labelFont);
     QVector<QPointF> px;
@@ -137,26 +163,29 @@ void PolylineSet::draw(QCPPainter* painter)
             }
         }
 
-        if (!line.label.isEmpty()) {
-            const QSizeF size = fm.size(Qt::TextSingleLine, line.label) + QSizeF(6, 2);
-            const double tries[] = {m_labelFraction, 0.35, 0.65, 0.2, 0.8, 0.5, 0.1, 0.9};
-            for (double f : tries) {
-                const auto k = std::clamp<qsizetype>(static_cast<qsizetype>(f * (px.size() - 1)), 0, px.size() - 1);
+        if (m_labelsDrawn && !line.label.isEmpty()) {
+            const QSizeF size = labelSize(fm, line.label);
+            for (qsizetype k : labelPoints(m_labelFraction, px.size())) {
                 const QRectF r(px[k] + QPointF(6, -size.height() - 4), size);
                 if (!clip.contains(r))
                     continue;
-                const bool overlaps = std::any_of(placed.begin(), placed.end(),
-                                                  [&r](const QRectF& o) { return o.intersects(r); });
+                const bool overlaps = std::any_of(m_drawnLabels.begin(), m_drawnLabels.end(),
+                                                  [&r](const QRectF& o) { return o.intersects(labelBox(r)); });
                 if (overlaps)
                     continue;
-                placed.push_back(r);
-                QColor c = pen.color();
-                c.setAlpha(255);
-                drawLabel(painter, r, line.label, c.darker(130));
+                m_drawnLabels.push_back(labelBox(r));
+                drawLabel(painter, r, line.label, labelColor(line));
                 break;
             }
         }
     }
+}
+
+QColor PolylineSet::labelColor(const Polyline& line) const
+{
+    QColor c = line.color.isValid() ? line.color : mPen.color();
+    c.setAlpha(255);
+    return c.darker(130);
 }
 
 void PolylineSet::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
@@ -168,6 +197,124 @@ void PolylineSet::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
         p.setWidthF(1.5);
         painter->setPen(p);
         drawArrow(painter, rect.center(), rect.center() + QPointF(0, -rect.height() * 0.5), 5);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+PathLabels::PathLabels(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void PathLabels::setSources(const QVector<PolylineSet*>& sources)
+{
+    for (PolylineSet* s : m_sources)
+        s->setLabelsDrawn(true);
+    m_sources = sources;
+    for (PolylineSet* s : m_sources)
+        s->setLabelsDrawn(false);
+}
+
+void PathLabels::draw(QCPPainter* painter)
+{
+    m_placed.clear();
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const QRectF clip = clipRect();
+    QVector<QRectF> taken = m_obstacles ? m_obstacles() : QVector<QRectF>();
+    // A free slot: inside the view, at least a pixel clear of every label and obstacle so far.
+    const auto fits = [&clip, &taken](const QRectF& text) {
+        const QRectF box = labelBox(text);
+        if (!clip.contains(box))
+            return false;
+        const QRectF clear = box.adjusted(-1, -1, 1, 1);
+        return std::none_of(taken.begin(), taken.end(), [&clear](const QRectF& o) { return o.intersects(clear); });
+    };
+    struct Pending {
+        QRectF rect; ///< of the text
+        QColor color;
+        QFont font;
+        double leaderWidth;
+    };
+    QVector<Pending> pending;
+    for (const PolylineSet* set : m_sources) {
+        if (!set->visible())
+            continue;
+        const QFontMetricsF fm(set->labelFont());
+        for (const Polyline& line : set->lines()) {
+            if (line.label.isEmpty() || line.points.size() < 2)
+                continue;
+            const auto pixel = [&](qsizetype k) {
+                return QPointF(x->coordToPixel(line.points[k].x()), y->coordToPixel(line.points[k].y()));
+            };
+            // The points tried, inside the view; failing those, the middle of the visible part.
+            QVector<QPointF> anchors;
+            for (qsizetype k : labelPoints(set->labelPosition(), line.points.size()))
+                if (const QPointF p = pixel(k); clip.contains(p))
+                    anchors.push_back(p);
+            if (anchors.isEmpty()) {
+                QVector<QPointF> inside;
+                for (qsizetype k = 0; k < line.points.size(); ++k)
+                    if (const QPointF p = pixel(k); clip.contains(p))
+                        inside.push_back(p);
+                if (inside.isEmpty())
+                    continue;
+                anchors.push_back(inside[inside.size() / 2]);
+            }
+            const QSizeF size = labelSize(fm, line.label);
+            std::optional<QRectF> slot;
+            bool leader = false;
+            QPointF anchor = anchors.front();
+            // Beside the curve where there is room ...
+            for (const QPointF& a : anchors) {
+                for (const QRectF& r : besideSlots(a, size))
+                    if (fits(r)) {
+                        slot = r;
+                        anchor = a;
+                        break;
+                    }
+                if (slot)
+                    break;
+            }
+            // ... else in a column above or below its first point, nearest first.
+            const double step = size.height() + 4;
+            for (int k = 1; !slot && k <= 40; ++k)
+                for (double dy : {-k * step, k * step}) {
+                    for (const QRectF& r : {besideSlots(anchor, size)[0].translated(0, dy), besideSlots(anchor, size)[2].translated(0, dy)})
+                        if (fits(r)) {
+                            slot = r;
+                            leader = true;
+                            break;
+                        }
+                    if (slot)
+                        break;
+                }
+            if (!slot)
+                continue; // no room anywhere: left out rather than drawn over another
+            taken.push_back(labelBox(*slot));
+            m_placed.push_back({line.label, labelBox(*slot), anchor, leader, set});
+            pending.push_back({*slot, set->labelColor(line), set->labelFont(), std::max(1.0, 0.5 * set->pen().widthF())});
+        }
+    }
+    // Leaders first, so that they pass under the labels.
+    for (qsizetype i = 0; i < m_placed.size(); ++i) {
+        if (!m_placed[i].leader)
+            continue;
+        const QRectF& b = m_placed[i].rect;
+        const QPointF a = m_placed[i].anchor;
+        const QPointF end(std::clamp(a.x(), b.left(), b.right()), std::clamp(a.y(), b.top(), b.bottom()));
+        QColor c = pending[i].color;
+        c.setAlpha(200);
+        const double w = pending[i].leaderWidth;
+        painter->setPen(QPen(c, w, Qt::SolidLine, Qt::RoundCap));
+        painter->drawLine(a, end);
+        painter->setBrush(c);
+        painter->drawEllipse(a, 1.5 * w, 1.5 * w);
+    }
+    for (qsizetype i = 0; i < m_placed.size(); ++i) {
+        painter->setFont(pending[i].font);
+        drawLabel(painter, pending[i].rect, m_placed[i].text, pending[i].color);
     }
 }
 
@@ -187,6 +334,7 @@ void QuiverPlot::setField(WindFieldPtr field, double airspeed)
 void QuiverPlot::draw(QCPPainter* painter)
 {
     m_scale = 0.0;
+    m_keyRect = QRectF();
     if (!m_field)
         return;
     const QCPAxis* x = keyAxis();
@@ -253,6 +401,7 @@ void QuiverPlot::draw(QCPPainter* painter)
         const double len = keySpeed * m_scale;
         const double w = len + fm.horizontalAdvance(text) + 28, h = fm.height() + 12;
         const QRectF box(rect.right() - w - 10, rect.bottom() - h - 10, w, h);
+        m_keyRect = box;
         painter->setPen(QPen(QColor(150, 150, 150), 1));
         painter->setBrush(QColor(255, 255, 255, 225));
         painter->drawRoundedRect(box, 4, 4);
@@ -354,15 +503,41 @@ MarkerSet::MarkerSet(QCPAxis* keyAxis, QCPAxis* valueAxis)
 {
 }
 
+MarkerSet::Geometry MarkerSet::geometry(const Marker& m) const
+{
+    const QPointF p(keyAxis()->coordToPixel(m.position.x()), valueAxis()->coordToPixel(m.position.y()));
+    const double r = 7.0 * m_sizeScale;
+    QRectF label;
+    if (!m.label.isEmpty()) {
+        const QSizeF size = labelSize(QFontMetricsF(m_font), m.label);
+        label = QRectF(p + QPointF(r + 3, -r - size.height()), size);
+    }
+    return {p, r, label};
+}
+
+QVector<QRectF> MarkerSet::occupied() const
+{
+    QVector<QRectF> out;
+    for (const Marker& m : m_markers) {
+        const Geometry g = geometry(m);
+        // The outer edge of what draw() paints, pen included.
+        const double extent = m.style == Style::Target ? g.radius * 1.15 + 1.25 * m_sizeScale
+            : m.style == Style::Start                  ? g.radius + m_sizeScale
+                                                       : g.radius * 0.7 + m_sizeScale;
+        out.push_back(QRectF(g.centre - QPointF(extent, extent), QSizeF(2 * extent, 2 * extent)));
+        if (!g.label.isNull())
+            out.push_back(labelBox(g.label));
+    }
+    return out;
+}
+
 void MarkerSet::draw(QCPPainter* painter)
 {
-    const QCPAxis* x = keyAxis();
-    const QCPAxis* y = valueAxis();
     painter->setFont(m_font);
-    const QFontMetricsF fm(m_font);
     for (const Marker& m : m_markers) {
-        const QPointF p(x->coordToPixel(m.position.x()), y->coordToPixel(m.position.y()));
-        const double r = 7.0 * m_sizeScale;
+        const Geometry g = geometry(m);
+        const QPointF p = g.centre;
+        const double r = g.radius;
         switch (m.style) {
         case Style::Start:
             painter->setPen(QPen(Qt::white, 2.0 * m_sizeScale));
@@ -390,11 +565,8 @@ void MarkerSet::draw(QCPPainter* painter)
             break;
         }
         }
-        if (!m.label.isEmpty()) {
-            const QSizeF size = fm.size(Qt::TextSingleLine, m.label) + QSizeF(6, 2);
-            const QRectF box(p + QPointF(r + 3, -r - size.height()), size);
-            drawLabel(painter, box, m.label, m.style == Style::Target ? Palette::target : QColor(20, 90, 40));
-        }
+        if (!g.label.isNull())
+            drawLabel(painter, g.label, m.label, m.style == Style::Target ? Palette::target : QColor(20, 90, 40));
     }
 }
 

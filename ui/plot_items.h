@@ -13,6 +13,8 @@
 #include <QString>
 #include <QVector>
 
+#include <functional>
+
 namespace zermelo::ui {
 
 /// A polyline in plot coordinates (km), optionally with a heading (rad) per point and a label.
@@ -36,7 +38,8 @@ public:
     static void drawArrow(QCPPainter* painter, const QPointF& from, const QPointF& to, double head);
 };
 
-/// Many polylines with one pen; heading arrows along them (optional) and non-overlapping labels.
+/// Many polylines with one pen; heading arrows along them (optional) and labels that do not
+/// overlap one another (or, handed to a PathLabels, none of its other sets' labels either).
 class PolylineSet : public PlainPlottable {
 public:
     PolylineSet(QCPAxis* keyAxis, QCPAxis* valueAxis);
@@ -46,8 +49,16 @@ public:
     /// Heading arrows every `spacing` pixels of path length, `length` pixels long.
     void setHeadingArrows(bool on, double spacing = 70.0, double length = 22.0);
     void setLabelFont(const QFont& font) { m_labelFont = font; }
+    const QFont& labelFont() const { return m_labelFont; }
     /// Where along each line its label goes first (fraction of the points).
     void setLabelPosition(double fraction) { m_labelFraction = fraction; }
+    double labelPosition() const { return m_labelFraction; }
+    /// false: draw() leaves the labels to a PathLabels.
+    void setLabelsDrawn(bool on) { m_labelsDrawn = on; }
+    /// The boxes (pixels) of the labels this set drew itself in its last drawing.
+    const QVector<QRectF>& drawnLabels() const { return m_drawnLabels; }
+    /// The colour of a line's label: its pen's, opaque and darker.
+    QColor labelColor(const Polyline& line) const;
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -59,6 +70,44 @@ private:
     double m_arrowSpacing = 70.0, m_arrowLength = 22.0;
     double m_labelFraction = 0.5;
     QFont m_labelFont;
+    bool m_labelsDrawn = true;
+    QVector<QRectF> m_drawnLabels;
+};
+
+/// A label as PathLabels drew it: its box (pixels), the point of its curve it names, and whether
+/// a leader line joins the two because the label had to move off the curve to find room.
+struct PlacedLabel {
+    QString text;
+    QRectF rect;
+    QPointF anchor;
+    bool leader = false;
+    const PolylineSet* source = nullptr;
+};
+
+/// The labels of several PolylineSets laid out together, so that no two overlap and none covers
+/// an obstacle (markers, legend, keys, messages): each goes beside a point of its own curve where
+/// there is room, else into the nearest free slot of a column above or below that point, joined to
+/// it by a leader line in the curve's colour; a label with no room at all is left out rather than
+/// drawn over another. The sets are served in the order given, so the first gets the best places.
+/// Drawn above the sets (its own plottable on the same layer).
+class PathLabels : public PlainPlottable {
+public:
+    PathLabels(QCPAxis* keyAxis, QCPAxis* valueAxis);
+    /// The sets whose labels this lays out; they stop drawing their labels themselves.
+    void setSources(const QVector<PolylineSet*>& sources);
+    /// Boxes (pixels) the labels must keep clear of, asked for at every drawing.
+    void setObstacles(std::function<QVector<QRectF>()> obstacles) { m_obstacles = std::move(obstacles); }
+    /// The labels of the last drawing.
+    const QVector<PlacedLabel>& placed() const { return m_placed; }
+
+protected:
+    void draw(QCPPainter* painter) override;
+    void drawLegendIcon(QCPPainter*, const QRectF&) const override {}
+
+private:
+    QVector<PolylineSet*> m_sources;
+    std::function<QVector<QRectF>()> m_obstacles;
+    QVector<PlacedLabel> m_placed;
 };
 
 /// The wind as arrows on a grid aligned to round coordinates, about `spacing` pixels apart; all
@@ -72,6 +121,8 @@ public:
     void setKeyFont(const QFont& font) { m_keyFont = font; }
     /// Pixels per km/h used in the last drawing (0 before the first).
     double scale() const { return m_scale; }
+    /// The box of the scale key in the last drawing (empty when there was none).
+    QRectF keyRect() const { return m_keyRect; }
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -82,6 +133,7 @@ private:
     double m_airspeed = 1.0;
     double m_spacing = 46.0;
     double m_scale = 0.0;
+    QRectF m_keyRect;
     QFont m_keyFont;
 };
 
@@ -115,12 +167,21 @@ public:
     void setMarkers(QVector<Marker> markers) { m_markers = std::move(markers); }
     void setSizeScale(double s) { m_sizeScale = s; }
     void setLabelFont(const QFont& font) { m_font = font; }
+    /// The boxes (pixels) the markers and their labels cover under the current axes.
+    QVector<QRectF> occupied() const;
 
 protected:
     void draw(QCPPainter* painter) override;
     void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
 
 private:
+    /// Centre, radius and label box of a marker in pixels.
+    struct Geometry {
+        QPointF centre;
+        double radius;
+        QRectF label;
+    };
+    Geometry geometry(const Marker& m) const;
     QVector<Marker> m_markers;
     double m_sizeScale = 1.0;
     QFont m_font;

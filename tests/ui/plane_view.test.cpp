@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace zermelo;
@@ -62,6 +63,67 @@ ScenarioState uniformCone()
     st.start = Vec2(-1.5, 0.8);
     st.overlays.timeToGo = true;
     return st;
+}
+
+/// The pixels of a path under the view's current axes.
+QVector<QPointF> pixels(const PlaneView& view, const std::vector<PathSample>& path)
+{
+    QVector<QPointF> out;
+    for (const PathSample& s : path)
+        out.push_back(QPointF(view.xAxis->coordToPixel(s.x), view.yAxis->coordToPixel(s.y)));
+    return out;
+}
+
+double distance(const QPointF& p, const QPointF& a, const QPointF& b)
+{
+    const QPointF d = b - a;
+    const double len2 = QPointF::dotProduct(d, d);
+    const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(p - a, d) / len2, 0.0, 1.0) : 0.0;
+    const QPointF q = a + t * d - p;
+    return std::hypot(q.x(), q.y());
+}
+
+double distance(const QPointF& p, const QVector<QPointF>& line)
+{
+    double best = INFINITY;
+    for (qsizetype k = 1; k < line.size(); ++k)
+        best = std::min(best, distance(p, line[k - 1], line[k]));
+    return best;
+}
+
+double distance(const QPointF& p, const QRectF& r)
+{
+    const double dx = std::max({r.left() - p.x(), 0.0, p.x() - r.right()});
+    const double dy = std::max({r.top() - p.y(), 0.0, p.y() - r.bottom()});
+    return std::hypot(dx, dy);
+}
+
+/// The labels of the optimal path and of the two baselines, each checked to name a point of its
+/// own curve and to sit beside that point or be joined to it by a leader.
+std::vector<PlacedLabel> flightLabels(Window& w)
+{
+    const PlaneView& view = w.view();
+    const FlightResults& fl = w.doc().flights();
+    REQUIRE(w.doc().solution());
+    REQUIRE(fl.pursuit);
+    REQUIRE(fl.straightTrack);
+    REQUIRE(fl.pursuit->arrived);
+    REQUIRE(fl.straightTrack->arrived);
+    const std::pair<QString, QVector<QPointF>> curves[] = {
+        {QStringLiteral("T = "), pixels(view, w.doc().solution().best()->path)},
+        {QStringLiteral("pursuit: "), pixels(view, fl.pursuit->path)},
+        {QStringLiteral("straight track: "), pixels(view, fl.straightTrack->path)}};
+    std::vector<PlacedLabel> out;
+    const QVector<PlacedLabel> all = view.pathLabels();
+    for (const auto& [prefix, curve] : curves) {
+        INFO(prefix.toStdString());
+        const auto it = std::find_if(all.begin(), all.end(), [&](const PlacedLabel& l) { return l.text.startsWith(prefix); });
+        REQUIRE(it != all.end());
+        CHECK(distance(it->anchor, curve) < 1.5);
+        CHECK(distance(it->anchor, it->rect) <= (it->leader ? 200.0 : 10.0));
+        out.push_back(*it);
+    }
+    return out;
 }
 
 QString readAll(const QString& path)
@@ -180,5 +242,52 @@ TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times"
         CHECK(view.plotLayout()->columnCount() == 1);
         REQUIRE(w.window.exportView(off, QSize(1000, 700), &error));
         CHECK_FALSE(readAll(off).contains(QStringLiteral("Time to go (h)")));
+    }
+}
+
+TEST_CASE("PlaneView: the time labels of a short flight and of its baselines do not overlap", "[ui][plane][labels]")
+{
+    const bool presentation = GENERATE(false, true);
+    const Vec2 start = GENERATE(Vec2(-0.35, 0.12), Vec2(-0.15, 0.05), Vec2(0.2, -0.25));
+    INFO("presentation " << presentation << ", A = (" << start.x() << ", " << start.y() << ")");
+    Window w;
+    w.window.setPresentationMode(presentation);
+    ScenarioState st = ScenarioState::defaults();
+    st.start = start;
+    REQUIRE(st.overlays.baselines);
+    w.load(st);
+    PlaneView& view = w.view();
+    // Short: the three curves run within a few dozen pixels of one another.
+    const QPoint a = view.pixelOf(st.start), b = view.pixelOf(st.target);
+    REQUIRE((a - b).manhattanLength() < 120);
+
+    const std::vector<PlacedLabel> mine = flightLabels(w);
+    const QVector<PlacedLabel> all = view.pathLabels();
+    const QRectF plane = view.axisRect()->rect();
+    const QRectF legend = view.legend->visible() ? QRectF(view.legend->outerRect()) : QRectF();
+    const double r = presentation ? 14.0 : 7.0; // the markers' radius
+    for (const PlacedLabel& l : all) {
+        INFO(l.text.toStdString());
+        CHECK(plane.contains(l.rect));
+        CHECK_FALSE(l.rect.intersects(legend));
+        for (const QPoint& p : {a, b})
+            CHECK_FALSE(l.rect.intersects(QRectF(p - QPointF(r, r), QSizeF(2 * r, 2 * r))));
+        for (const PlacedLabel& other : all)
+            if (&other != &l) {
+                INFO("and " << other.text.toStdString());
+                CHECK_FALSE(l.rect.intersects(other.rect));
+            }
+    }
+    CHECK(mine.size() == 3);
+}
+
+TEST_CASE("PlaneView: the labels of a long flight sit on their curves", "[ui][plane][labels]")
+{
+    // Room enough beside each curve: no label is moved off it.
+    Window w;
+    w.load(ScenarioState::defaults());
+    for (const PlacedLabel& l : flightLabels(w)) {
+        INFO(l.text.toStdString());
+        CHECK_FALSE(l.leader);
     }
 }
