@@ -44,6 +44,28 @@ QColor withAlpha(QColor c, int alpha)
     return c;
 }
 
+/// `text` broken at spaces into lines no wider than `width` pixels in `font` (a longer word keeps
+/// a line of its own); its own line breaks stay.
+QString wrapped(const QString& text, const QFont& font, double width)
+{
+    const QFontMetricsF fm(font);
+    QStringList lines;
+    for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
+        QString line;
+        for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+            if (!line.isEmpty() && fm.horizontalAdvance(longer) > width) {
+                lines << line;
+                line = word;
+            } else {
+                line = longer;
+            }
+        }
+        lines << line;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 } // namespace
 
 PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
@@ -127,10 +149,9 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_message = new QCPItemText(this);
     m_message->setLayer(m_dynamicLayer);
     m_message->setClipToAxisRect(true);
-    m_message->position->setType(QCPItemPosition::ptAxisRectRatio);
-    m_message->position->setCoords(0.5, 0.03);
+    m_message->position->setType(QCPItemPosition::ptAbsolute); // placed by layoutMessage
     m_message->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
-    m_message->setTextAlignment(Qt::AlignCenter);
+    m_message->setTextAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_message->setBrush(QColor(255, 240, 235, 235));
     m_message->setPen(QPen(Palette::target, 1.5));
     m_message->setColor(QColor(140, 0, 0));
@@ -551,8 +572,73 @@ void PlaneView::updateMessage()
             break;
         }
     }
-    m_message->setText(text.trimmed());
-    m_message->setVisible(!text.isEmpty());
+    m_messageText = text.trimmed();
+    m_message->setText(m_messageText); // wrapped by layoutMessage
+    m_message->setVisible(!m_messageText.isEmpty());
+    layoutMessage();
+}
+
+void PlaneView::layoutMessage()
+{
+    if (!m_message->visible())
+        return;
+    // Bands of the plane the message may take, best first: the top right of the legend (if that
+    // leaves room for lines of some 30 characters), the top below the legend, the bottom left of
+    // the wind key. It is wrapped to the band's width and centred in it, and goes into the first
+    // band where it covers neither the legend nor a marker (A, B, the extra starts, their labels)
+    // nor much of the plane; where no band has room, only its first line is shown (the results
+    // panel has the rest), and failing that too, it goes where it covers the least.
+    const QRectF plane = axisRect()->rect();
+    const double gap = 8.0;
+    const QRectF legendBox = legend->visible() ? QRectF(legend->outerRect()) : QRectF();
+    const double charWidth = QFontMetricsF(m_message->font()).averageCharWidth();
+    struct Band {
+        double left, right, y;
+        bool top;
+    };
+    QVector<Band> bands;
+    const double below = legendBox.isNull() ? plane.top() + gap : legendBox.bottom() + gap;
+    if (!legendBox.isNull() && plane.right() - legendBox.right() - 2 * gap >= 30 * charWidth)
+        bands.push_back({legendBox.right() + gap, plane.right() - gap, plane.top() + gap, true});
+    bands.push_back({plane.left() + gap, plane.right() - gap, below, true});
+    const QRectF key = m_quiver->visible() ? m_quiver->keyRect() : QRectF();
+    bands.push_back({plane.left() + gap, plane.right() - gap - (key.isNull() ? 0.0 : key.width() + 10.0), plane.bottom() - gap, false});
+    QStringList texts{m_messageText};
+    if (const QString headline = m_messageText.section(QLatin1Char('\n'), 0, 0); headline != m_messageText)
+        texts << headline;
+
+    const QVector<QRectF> markers = m_markers->occupied();
+    const QMargins pad = m_message->padding();
+    const auto place = [&](const Band& b, const QString& text) {
+        const double width = std::max(b.right - b.left, 1.0);
+        const double textWidth = width - pad.left() - pad.right() - 2 * m_message->pen().widthF();
+        m_message->setText(wrapped(text, m_message->font(), std::max(textWidth, 1.0)));
+        m_message->setPositionAlignment((b.top ? Qt::AlignTop : Qt::AlignBottom) | Qt::AlignHCenter);
+        m_message->position->setCoords(0.5 * (b.left + b.right), b.y);
+        const QRectF r = messageRect();
+        double cost = r.intersects(legendBox) ? 1e12 : 0.0;
+        if (r.top() < plane.top() || r.bottom() > plane.bottom())
+            cost += 1e6; // cut off
+        if (r.height() > 0.45 * plane.height())
+            cost += 1e4; // hides the plot
+        for (const QRectF& m : markers)
+            if (const QRectF i = r.intersected(m); !i.isEmpty())
+                cost += i.width() * i.height();
+        return cost;
+    };
+    std::pair<qsizetype, qsizetype> best{0, 0};
+    double least = INFINITY;
+    for (qsizetype t = 0; t < texts.size(); ++t)
+        for (qsizetype k = 0; k < bands.size(); ++k) {
+            const double cost = place(bands[k], texts[t]);
+            if (cost <= 0.0)
+                return;
+            if (cost < least) {
+                least = cost;
+                best = {t, k};
+            }
+        }
+    place(bands[best.second], texts[best.first]);
 }
 
 void PlaneView::updateLegend()
@@ -708,6 +794,7 @@ void PlaneView::updateLayout()
     // or the ticks (and their labels) would cover only the part of the axes seen before.
     if (enforceAspect())
         QCustomPlot::updateLayout();
+    layoutMessage(); // for this size and legend (an export's too)
 }
 
 void PlaneView::onRangeChanged()
@@ -859,7 +946,7 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
 
 // --- queries and export ---------------------------------------------------------------------
 
-QString PlaneView::messageText() const { return m_message->visible() ? m_message->text() : QString(); }
+QString PlaneView::messageText() const { return m_message->visible() ? m_messageText : QString(); }
 bool PlaneView::messageShown() const { return m_message->visible(); }
 QRectF PlaneView::messageRect() const
 {

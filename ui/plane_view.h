@@ -39,6 +39,7 @@ public:
     bool exportTo(const QString& path, const QSize& size, QString* error);
 
     // For tests and the status bar.
+    /// The message of a failed solve as written, before it is wrapped to the view.
     QString messageText() const;
     bool messageShown() const;
     /// The message's box in pixels (empty when hidden).
@@ -83,6 +84,8 @@ private:
     void retranslateUi();
     void updateMarkers();
     void updateMessage();
+    /// Places the message clear of the legend and wraps it to the room there.
+    void layoutMessage();
     void updateLegend();
     void updateSpeedMap();
     /// The colour scales of the maps switched on join the layout (wind speed, then time to go);
@@ -123,6 +126,7 @@ private:
     MarkerSet* m_markers = nullptr;
     AirshipItem* m_airship = nullptr;
     QCPItemText* m_message = nullptr;
+    QString m_messageText; ///< unwrapped
     QCPItemText* m_busy = nullptr;
 
     Box m_box;               ///< the requested box; the visible one contains it with equal scales

@@ -291,3 +291,70 @@ TEST_CASE("PlaneView: the labels of a long flight sit on their curves", "[ui][pl
         CHECK_FALSE(l.leader);
     }
 }
+
+TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend and the markers", "[ui][plane][message]")
+{
+    ScenarioState st = ScenarioState::defaults();
+    QString phrase;
+    if (GENERATE(false, true)) { // an unreachable start
+        st.fieldName = "uniform";
+        st.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+        st.start = Vec2(2.0, 0.5);
+        phrase = QStringLiteral("cannot reach");
+    } else { // B reachable, but the paths from A too sensitive to resolve an extremal
+        st.fieldName = "jet";
+        st.parameters = {{"U", 8.0}, {"L", 1.0}};
+        st.start = Vec2(10.0, 3.0);
+        st.view = Box{-1.0, 11.0, -2.0, 5.0};
+        phrase = QStringLiteral("too sensitively");
+    }
+    const QSize size = GENERATE(QSize(700, 500), QSize(1280, 800), QSize(1920, 1080));
+    const bool presentation = GENERATE(false, true);
+    INFO(phrase.toStdString() << ", " << size.width() << " x " << size.height() << ", presentation " << presentation);
+
+    ScenarioDocument doc;
+    PlaneView view(&doc);
+    view.resize(size);
+    view.show();
+    view.setPresentationMode(presentation);
+    doc.loadState(st, QStringLiteral("test"));
+    REQUIRE(doc.waitForIdle(120000));
+    view.replot();
+
+    REQUIRE(view.messageShown());
+    CHECK(view.messageText().contains(phrase));
+    QCPItemText* message = nullptr;
+    for (int k = 0; k < view.itemCount(); ++k)
+        if (auto* t = qobject_cast<QCPItemText*>(view.item(k)); t && t->visible() && t->text().startsWith(view.messageText().left(10)))
+            message = t;
+    REQUIRE(message);
+    const QRectF plane = view.axisRect()->rect();
+    const QRectF rect = view.messageRect();
+    // Unwrapped, its longest line would not fit across the plane (but for the widest view);
+    // wrapped, the whole box fits in it. In the smallest view in presentation mode only the first
+    // line has room.
+    const QFontMetricsF fm(message->font());
+    double longest = 0.0;
+    for (const QString& line : view.messageText().split(QLatin1Char('\n')))
+        longest = std::max(longest, fm.horizontalAdvance(line));
+    if (size.width() < 1920)
+        REQUIRE(longest > plane.width());
+    const auto words = [](QString t) { return t.replace(QLatin1Char('\n'), QLatin1Char(' ')).simplified(); };
+    const bool whole = words(message->text()) == words(view.messageText());
+    CHECK((whole || (size.width() == 700 && presentation)));
+    if (whole && longest > plane.width())
+        CHECK(message->text().count(QLatin1Char('\n')) > view.messageText().count(QLatin1Char('\n')));
+    if (!whole) // the first line
+        CHECK(words(message->text()) == words(view.messageText().section(QLatin1Char('\n'), 0, 0)));
+    CHECK(plane.contains(rect));
+    CHECK(rect.height() <= 0.45 * plane.height());
+    // Clear of the legend, of A and B, and of the labels of the baselines.
+    REQUIRE(view.legend->visible());
+    CHECK_FALSE(rect.intersects(view.legend->outerRect()));
+    for (const Vec2& p : {st.start, st.target})
+        CHECK_FALSE(rect.contains(QPointF(view.pixelOf(p))));
+    for (const PlacedLabel& l : view.pathLabels()) {
+        INFO(l.text.toStdString());
+        CHECK_FALSE(l.rect.intersects(rect));
+    }
+}
