@@ -182,6 +182,17 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
         return out;
     });
 
+    // The isochrones' labels (drawn with the map, below the paths) keep clear of the legend and
+    // the wind key.
+    m_isochrones->setLabelObstacles([this] {
+        QVector<QRectF> out;
+        if (legend->visible())
+            out.push_back(legend->outerRect());
+        if (m_quiver->visible())
+            out.push_back(m_quiver->keyRect());
+        return out;
+    });
+
     legend->setVisible(true);
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     legend->setBrush(QColor(255, 255, 255, 215));
@@ -953,6 +964,8 @@ QRectF PlaneView::messageRect() const
     return m_message->visible() ? QRectF(m_message->topLeft->pixelPosition(), m_message->bottomRight->pixelPosition()) : QRectF();
 }
 QVector<PlacedLabel> PlaneView::pathLabels() const { return m_labels->placed(); }
+QVector<QRectF> PlaneView::isochroneLabels() const { return m_isochrones->visible() ? m_isochrones->drawnLabels() : QVector<QRectF>(); }
+QRectF PlaneView::windKeyRect() const { return m_quiver->visible() ? m_quiver->keyRect() : QRectF(); }
 
 int PlaneView::optimalPathPoints() const
 {

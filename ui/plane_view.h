@@ -47,6 +47,9 @@ public:
     /// The labels of the optimal path, the baselines, the other extremals and paths and the
     /// wavefronts as last drawn (pixels); no two overlap.
     QVector<PlacedLabel> pathLabels() const;
+    /// The boxes of the isochrones' labels and of the wind key as last drawn (pixels).
+    QVector<QRectF> isochroneLabels() const;
+    QRectF windKeyRect() const;
     int optimalPathPoints() const;
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;

@@ -125,6 +125,7 @@ void PolylineSet::draw(QCPPainter* painter)
     const QCPAxis* y = valueAxis();
     const QRectF clip = clipRect();
     m_drawnLabels.clear();
+    const QVector<QRectF> obstacles = m_labelsDrawn && m_labelObstacles ? m_labelObstacles() : QVector<QRectF>();
     painter->setFont(m_labelFont);
     const QFontMetricsF fm(m_labelFont);
     QVector<QPointF> px;
@@ -164,18 +165,25 @@ void PolylineSet::draw(QCPPainter* painter)
         }
 
         if (m_labelsDrawn && !line.label.isEmpty()) {
+            // Above right of one of the tried points; where none is free, another corner of one.
             const QSizeF size = labelSize(fm, line.label);
-            for (qsizetype k : labelPoints(m_labelFraction, px.size())) {
-                const QRectF r(px[k] + QPointF(6, -size.height() - 4), size);
-                if (!clip.contains(r))
-                    continue;
-                const bool overlaps = std::any_of(m_drawnLabels.begin(), m_drawnLabels.end(),
-                                                  [&r](const QRectF& o) { return o.intersects(labelBox(r)); });
-                if (overlaps)
-                    continue;
-                m_drawnLabels.push_back(labelBox(r));
-                drawLabel(painter, r, line.label, labelColor(line));
-                break;
+            const auto points = labelPoints(m_labelFraction, px.size());
+            const auto free = [&](const QRectF& r) {
+                const QRectF box = labelBox(r);
+                return clip.contains(r)
+                    && std::none_of(m_drawnLabels.begin(), m_drawnLabels.end(), [&box](const QRectF& o) { return o.intersects(box); })
+                    && std::none_of(obstacles.begin(), obstacles.end(), [&box](const QRectF& o) { return o.intersects(box); });
+            };
+            std::optional<QRectF> slot;
+            for (std::size_t corner = 0; corner < 4 && !slot; ++corner)
+                for (qsizetype k : points)
+                    if (const QRectF r = besideSlots(px[k], size)[corner]; free(r)) {
+                        slot = r;
+                        break;
+                    }
+            if (slot) {
+                m_drawnLabels.push_back(labelBox(*slot));
+                drawLabel(painter, *slot, line.label, labelColor(line));
             }
         }
     }

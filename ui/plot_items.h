@@ -55,6 +55,8 @@ public:
     double labelPosition() const { return m_labelFraction; }
     /// false: draw() leaves the labels to a PathLabels.
     void setLabelsDrawn(bool on) { m_labelsDrawn = on; }
+    /// Boxes (pixels) the labels this set draws itself must keep clear of, asked for at every drawing.
+    void setLabelObstacles(std::function<QVector<QRectF>()> obstacles) { m_labelObstacles = std::move(obstacles); }
     /// The boxes (pixels) of the labels this set drew itself in its last drawing.
     const QVector<QRectF>& drawnLabels() const { return m_drawnLabels; }
     /// The colour of a line's label: its pen's, opaque and darker.
@@ -71,6 +73,7 @@ private:
     double m_labelFraction = 0.5;
     QFont m_labelFont;
     bool m_labelsDrawn = true;
+    std::function<QVector<QRectF>()> m_labelObstacles;
     QVector<QRectF> m_drawnLabels;
 };
 

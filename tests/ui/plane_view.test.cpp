@@ -292,6 +292,33 @@ TEST_CASE("PlaneView: the labels of a long flight sit on their curves", "[ui][pl
     }
 }
 
+TEST_CASE("PlaneView: the isochrones' labels keep clear of the legend and the wind key", "[ui][plane][labels][map]")
+{
+    const bool presentation = GENERATE(false, true);
+    ScenarioDocument doc;
+    PlaneView view(&doc);
+    view.resize(1280, 800);
+    view.show();
+    view.setPresentationMode(presentation);
+    ScenarioState st = ScenarioState::defaults();
+    st.overlays.timeToGo = true;
+    st.overlays.windSpeed = true; // two colour scales: the lowest isochrone's label comes near the key
+    doc.loadState(st, QStringLiteral("test"));
+    REQUIRE(doc.waitForIdle(120000));
+    view.replot();
+    const QVector<QRectF> labels = view.isochroneLabels();
+    CHECK(labels.size() >= 4);
+    const QRectF key = view.windKeyRect();
+    REQUIRE_FALSE(key.isEmpty());
+    REQUIRE(view.legend->visible());
+    for (const QRectF& r : labels) {
+        CHECK_FALSE(r.intersects(key));
+        CHECK_FALSE(r.intersects(view.legend->outerRect()));
+        for (const PlacedLabel& l : view.pathLabels())
+            CHECK_FALSE(r.intersects(l.rect));
+    }
+}
+
 TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend and the markers", "[ui][plane][message]")
 {
     ScenarioState st = ScenarioState::defaults();
