@@ -44,6 +44,28 @@ QColor withAlpha(QColor c, int alpha)
     return c;
 }
 
+/// `text` broken at spaces into lines no wider than `width` pixels in `font` (a longer word keeps
+/// a line of its own); its own line breaks stay.
+QString wrapped(const QString& text, const QFont& font, double width)
+{
+    const QFontMetricsF fm(font);
+    QStringList lines;
+    for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
+        QString line;
+        for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+            if (!line.isEmpty() && fm.horizontalAdvance(longer) > width) {
+                lines << line;
+                line = word;
+            } else {
+                line = longer;
+            }
+        }
+        lines << line;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 } // namespace
 
 PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
@@ -84,7 +106,17 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     timeGradient.setColorStopAt(0.5, QColor(200, 230, 200));
     timeGradient.setColorStopAt(1.0, QColor(175, 195, 235));
     timeGradient.setNanHandling(QCPColorGradient::nhTransparent);
-    m_timeMap->setGradient(timeGradient);
+    m_timeScale = new QCPColorScale(this);
+    m_timeScale->setType(QCPAxis::atRight);
+    m_timeScale->setGradient(timeGradient);
+    // Its range is the map's, not the user's: no dragging or wheel on it.
+    m_timeScale->setRangeDrag(false);
+    m_timeScale->setRangeZoom(false);
+    m_timeMap->setColorScale(m_timeScale); // takes the scale's gradient; the scale joins the layout while the map is shown
+    m_timeScale->setVisible(false);
+    // The scales span exactly the height of the plane.
+    m_scaleMargins = new QCPMarginGroup(this);
+    axisRect()->setMarginGroup(QCP::msTop | QCP::msBottom, m_scaleMargins);
 
     m_region = new FastRegion(xAxis, yAxis);
     m_quiver = new QuiverPlot(xAxis, yAxis);
@@ -98,6 +130,9 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_extras = new PolylineSet(xAxis, yAxis);
     m_ghost = new PolylineSet(xAxis, yAxis);
     m_optimal = new PolylineSet(xAxis, yAxis);
+    m_labels = new PathLabels(xAxis, yAxis);
+    // The optimal path's time first, then the baselines': they get the best places.
+    m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_fronts});
     m_markers = new MarkerSet(xAxis, yAxis);
     m_airship = new AirshipItem(xAxis, yAxis);
     m_airship->setVisible(false);
@@ -108,16 +143,15 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_dynamicLayer = layer(QStringLiteral("dynamic"));
     m_dynamicLayer->setMode(QCPLayer::lmBuffered);
     for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras,
-                                                               m_ghost, m_optimal, m_markers, m_airship})
+                                                               m_ghost, m_optimal, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
 
     m_message = new QCPItemText(this);
     m_message->setLayer(m_dynamicLayer);
     m_message->setClipToAxisRect(true);
-    m_message->position->setType(QCPItemPosition::ptAxisRectRatio);
-    m_message->position->setCoords(0.5, 0.03);
+    m_message->position->setType(QCPItemPosition::ptAbsolute); // placed by layoutMessage
     m_message->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
-    m_message->setTextAlignment(Qt::AlignCenter);
+    m_message->setTextAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_message->setBrush(QColor(255, 240, 235, 235));
     m_message->setPen(QPen(Palette::target, 1.5));
     m_message->setColor(QColor(140, 0, 0));
@@ -132,6 +166,32 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     m_busy->setBrush(QColor(255, 255, 255, 200));
     m_busy->setColor(QColor(90, 90, 90));
     m_busy->setVisible(false);
+
+    // The labels of the paths keep clear of the markers, the legend, the wind key, the isochrones'
+    // labels and the message.
+    m_labels->setObstacles([this] {
+        QVector<QRectF> out = m_markers->occupied();
+        if (legend->visible())
+            out.push_back(legend->outerRect());
+        if (m_quiver->visible())
+            out.push_back(m_quiver->keyRect());
+        if (m_isochrones->visible())
+            out += m_isochrones->drawnLabels();
+        if (m_message->visible())
+            out.push_back(messageRect());
+        return out;
+    });
+
+    // The isochrones' labels (drawn with the map, below the paths) keep clear of the legend and
+    // the wind key.
+    m_isochrones->setLabelObstacles([this] {
+        QVector<QRectF> out;
+        if (legend->visible())
+            out.push_back(legend->outerRect());
+        if (m_quiver->visible())
+            out.push_back(m_quiver->keyRect());
+        return out;
+    });
 
     legend->setVisible(true);
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
@@ -174,6 +234,7 @@ void PlaneView::retranslateUi()
     yAxis->setLabel(tr("y (km)"));
     m_speedMap->setName(tr("Wind speed |w| (km/h)"));
     m_speedScale->axis()->setLabel(tr("|w| (km/h)"));
+    m_timeScale->axis()->setLabel(tr("Time to go (h)"));
     m_timeMap->setName(tr("Time-to-go map"));
     m_region->setName(tr("|w| > V: the wind is faster than the airship"));
     m_quiver->setName(tr("Wind w"));
@@ -251,8 +312,14 @@ void PlaneView::applyStyle()
         a->grid()->setPen(QPen(QColor(0, 0, 0, 30), 1, Qt::SolidLine));
         a->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 80), 1));
     }
-    m_speedScale->axis()->setTickLabelFont(tickFont);
-    m_speedScale->axis()->setLabelFont(labelFont);
+    for (QCPColorScale* scale : {m_speedScale, m_timeScale}) {
+        scale->axis()->setTickLabelFont(tickFont);
+        scale->axis()->setLabelFont(labelFont);
+        scale->axis()->setBasePen(QPen(Qt::black, s));
+        scale->axis()->setTickPen(QPen(Qt::black, s));
+        scale->axis()->setSubTickPen(QPen(Qt::black, 0.7 * s));
+        scale->setBarWidth(static_cast<int>(std::lround(20 * s))); // QCP's 20 px, doubled on a projector
+    }
     legend->setFont(smallFont);
     legend->setIconSize(QSize(static_cast<int>(26 * s), static_cast<int>(12 * s)));
 
@@ -319,19 +386,10 @@ void PlaneView::onScenarioChanged()
     m_quiver->setVisible(ov.quiver && m_doc->field());
     m_region->setField(m_doc->field(), st.airspeed);
     m_region->setVisible(ov.fastRegion && m_doc->field());
-    const bool speedShown = ov.windSpeed && m_doc->field();
-    m_speedMap->setVisible(speedShown);
-    const bool scaleInLayout = plotLayout()->hasElement(0, 1);
-    if (speedShown && !scaleInLayout) {
-        plotLayout()->addElement(0, 1, m_speedScale);
-        m_speedScale->setVisible(true);
-    } else if (!speedShown && scaleInLayout) {
-        plotLayout()->take(m_speedScale);
-        plotLayout()->simplify();
-        m_speedScale->setVisible(false);
-    }
+    m_speedMap->setVisible(ov.windSpeed && m_doc->field());
     m_speedDirty = true;
-    m_timeMap->setVisible(ov.timeToGo);
+    m_timeMap->setVisible(ov.timeToGo && m_doc->mapResults().map);
+    updateColorScales();
     m_isochrones->setVisible(ov.timeToGo);
     m_backward->setVisible(ov.backwardFamily);
     m_fan->setVisible(ov.forwardFan);
@@ -445,15 +503,25 @@ void PlaneView::onOverlaysChanged()
         const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
         m_timeMap->data()->setRange(QCPRange(g.box.xMin + 0.5 * dx, g.box.xMax - 0.5 * dx),
                                     QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
-        double maxValue = 0.0;
+        // The colours (and the scale) span the finite times; NaN cells (no extremal) stay transparent.
+        double lo = INFINITY, hi = -INFINITY;
         for (int j = 0; j < g.ny; ++j)
             for (int i = 0; i < g.nx; ++i) {
                 const double v = map.at(i, j);
                 m_timeMap->data()->setCell(i, j, v);
-                if (std::isfinite(v))
-                    maxValue = std::max(maxValue, v);
+                if (std::isfinite(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
             }
-        m_timeMap->setDataRange(QCPRange(0.0, maxValue > 0 ? maxValue : 1.0));
+        m_timeMapFinite = lo <= hi;
+        if (!m_timeMapFinite) { // all transparent, and no scale
+            lo = 0.0;
+            hi = 1.0;
+        } else if (!(hi > lo)) {
+            hi = lo + 1e-3 * std::max(1.0, std::abs(lo));
+        }
+        m_timeMap->setDataRange(QCPRange(lo, hi));
         for (const Isoline& l : mr.isochrones) {
             // One label per level, on the segment nearest the view's centre-right.
             std::size_t labelAt = l.segments.size();
@@ -475,10 +543,9 @@ void PlaneView::onOverlaysChanged()
                 iso.push_back(line);
             }
         }
-        m_timeMap->setVisible(m_doc->state().overlays.timeToGo);
-    } else {
-        m_timeMap->setVisible(false);
     }
+    m_timeMap->setVisible(mr.map && m_doc->state().overlays.timeToGo);
+    updateColorScales();
     m_isochrones->setLines(iso);
     updateLegend();
     const void* backwardData = bm.empty() ? nullptr : bm.data();
@@ -516,8 +583,73 @@ void PlaneView::updateMessage()
             break;
         }
     }
-    m_message->setText(text.trimmed());
-    m_message->setVisible(!text.isEmpty());
+    m_messageText = text.trimmed();
+    m_message->setText(m_messageText); // wrapped by layoutMessage
+    m_message->setVisible(!m_messageText.isEmpty());
+    layoutMessage();
+}
+
+void PlaneView::layoutMessage()
+{
+    if (!m_message->visible())
+        return;
+    // Bands of the plane the message may take, best first: the top right of the legend (if that
+    // leaves room for lines of some 30 characters), the top below the legend, the bottom left of
+    // the wind key. It is wrapped to the band's width and centred in it, and goes into the first
+    // band where it covers neither the legend nor a marker (A, B, the extra starts, their labels)
+    // nor much of the plane; where no band has room, only its first line is shown (the results
+    // panel has the rest), and failing that too, it goes where it covers the least.
+    const QRectF plane = axisRect()->rect();
+    const double gap = 8.0;
+    const QRectF legendBox = legend->visible() ? QRectF(legend->outerRect()) : QRectF();
+    const double charWidth = QFontMetricsF(m_message->font()).averageCharWidth();
+    struct Band {
+        double left, right, y;
+        bool top;
+    };
+    QVector<Band> bands;
+    const double below = legendBox.isNull() ? plane.top() + gap : legendBox.bottom() + gap;
+    if (!legendBox.isNull() && plane.right() - legendBox.right() - 2 * gap >= 30 * charWidth)
+        bands.push_back({legendBox.right() + gap, plane.right() - gap, plane.top() + gap, true});
+    bands.push_back({plane.left() + gap, plane.right() - gap, below, true});
+    const QRectF key = m_quiver->visible() ? m_quiver->keyRect() : QRectF();
+    bands.push_back({plane.left() + gap, plane.right() - gap - (key.isNull() ? 0.0 : key.width() + 10.0), plane.bottom() - gap, false});
+    QStringList texts{m_messageText};
+    if (const QString headline = m_messageText.section(QLatin1Char('\n'), 0, 0); headline != m_messageText)
+        texts << headline;
+
+    const QVector<QRectF> markers = m_markers->occupied();
+    const QMargins pad = m_message->padding();
+    const auto place = [&](const Band& b, const QString& text) {
+        const double width = std::max(b.right - b.left, 1.0);
+        const double textWidth = width - pad.left() - pad.right() - 2 * m_message->pen().widthF();
+        m_message->setText(wrapped(text, m_message->font(), std::max(textWidth, 1.0)));
+        m_message->setPositionAlignment((b.top ? Qt::AlignTop : Qt::AlignBottom) | Qt::AlignHCenter);
+        m_message->position->setCoords(0.5 * (b.left + b.right), b.y);
+        const QRectF r = messageRect();
+        double cost = r.intersects(legendBox) ? 1e12 : 0.0;
+        if (r.top() < plane.top() || r.bottom() > plane.bottom())
+            cost += 1e6; // cut off
+        if (r.height() > 0.45 * plane.height())
+            cost += 1e4; // hides the plot
+        for (const QRectF& m : markers)
+            if (const QRectF i = r.intersected(m); !i.isEmpty())
+                cost += i.width() * i.height();
+        return cost;
+    };
+    std::pair<qsizetype, qsizetype> best{0, 0};
+    double least = INFINITY;
+    for (qsizetype t = 0; t < texts.size(); ++t)
+        for (qsizetype k = 0; k < bands.size(); ++k) {
+            const double cost = place(bands[k], texts[t]);
+            if (cost <= 0.0)
+                return;
+            if (cost < least) {
+                least = cost;
+                best = {t, k};
+            }
+        }
+    place(bands[best.second], texts[best.first]);
 }
 
 void PlaneView::updateLegend()
@@ -546,6 +678,42 @@ void PlaneView::updateLegend()
             if (wanted)
                 p->addToLegend();
     legend->setVisible(m_legendShown && legend->itemCount() > 0);
+}
+
+void PlaneView::updateColorScales()
+{
+    // Right of the plane, the wind speed's first: the scale of each map that is switched on. The
+    // time scale keeps its place while its map is being computed (it is drawn once the map is),
+    // so that the plane, and the box the map is computed for, do not change when the map arrives.
+    const Overlays& ov = m_doc->state().overlays;
+    const bool timeWanted = ov.timeToGo && m_doc->field();
+    const bool timeShown = timeWanted && m_timeMap->visible() && m_timeMapFinite;
+    QList<QCPColorScale*> wanted;
+    if (m_speedMap->visible())
+        wanted << m_speedScale;
+    if (timeWanted)
+        wanted << m_timeScale;
+    QList<QCPColorScale*> present;
+    for (int col = 1; col < plotLayout()->columnCount(); ++col)
+        if (auto* scale = plotLayout()->hasElement(0, col) ? qobject_cast<QCPColorScale*>(plotLayout()->element(0, col)) : nullptr)
+            present << scale;
+    if (m_timeScale->visible() != timeShown) {
+        m_timeScale->setVisible(timeShown);
+        m_fullRefresh = true;
+    }
+    if (present == wanted)
+        return;
+    for (QCPColorScale* scale : present) {
+        plotLayout()->take(scale);
+        scale->setMarginGroup(QCP::msTop | QCP::msBottom, nullptr);
+    }
+    plotLayout()->simplify();
+    for (int k = 0; k < wanted.size(); ++k) {
+        plotLayout()->addElement(0, k + 1, wanted[k]);
+        wanted[k]->setMarginGroup(QCP::msTop | QCP::msBottom, m_scaleMargins);
+    }
+    m_speedScale->setVisible(m_speedMap->visible());
+    m_fullRefresh = true;
 }
 
 void PlaneView::updateSpeedMap()
@@ -637,6 +805,7 @@ void PlaneView::updateLayout()
     // or the ticks (and their labels) would cover only the part of the axes seen before.
     if (enforceAspect())
         QCustomPlot::updateLayout();
+    layoutMessage(); // for this size and legend (an export's too)
 }
 
 void PlaneView::onRangeChanged()
@@ -788,8 +957,15 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
 
 // --- queries and export ---------------------------------------------------------------------
 
-QString PlaneView::messageText() const { return m_message->visible() ? m_message->text() : QString(); }
+QString PlaneView::messageText() const { return m_message->visible() ? m_messageText : QString(); }
 bool PlaneView::messageShown() const { return m_message->visible(); }
+QRectF PlaneView::messageRect() const
+{
+    return m_message->visible() ? QRectF(m_message->topLeft->pixelPosition(), m_message->bottomRight->pixelPosition()) : QRectF();
+}
+QVector<PlacedLabel> PlaneView::pathLabels() const { return m_labels->placed(); }
+QVector<QRectF> PlaneView::isochroneLabels() const { return m_isochrones->visible() ? m_isochrones->drawnLabels() : QVector<QRectF>(); }
+QRectF PlaneView::windKeyRect() const { return m_quiver->visible() ? m_quiver->keyRect() : QRectF(); }
 
 int PlaneView::optimalPathPoints() const
 {

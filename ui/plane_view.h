@@ -39,12 +39,25 @@ public:
     bool exportTo(const QString& path, const QSize& size, QString* error);
 
     // For tests and the status bar.
+    /// The message of a failed solve as written, before it is wrapped to the view.
     QString messageText() const;
     bool messageShown() const;
+    /// The message's box in pixels (empty when hidden).
+    QRectF messageRect() const;
+    /// The labels of the optimal path, the baselines, the other extremals and paths and the
+    /// wavefronts as last drawn (pixels); no two overlap.
+    QVector<PlacedLabel> pathLabels() const;
+    /// The boxes of the isochrones' labels and of the wind key as last drawn (pixels).
+    QVector<QRectF> isochroneLabels() const;
+    QRectF windKeyRect() const;
     int optimalPathPoints() const;
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;
     Box visibleBox() const;
+    /// The colour scales of the wind-speed and the time-to-go maps (visible while their map is;
+    /// the time scale keeps its place beside the plane while its map is computed).
+    const QCPColorScale* speedScale() const { return m_speedScale; }
+    const QCPColorScale* timeScale() const { return m_timeScale; }
     /// Redraws so far: of everything, and of the dynamic layer alone.
     int fullRedraws() const { return m_fullCount; }
     int layerRedraws() const { return m_layerCount; }
@@ -74,8 +87,13 @@ private:
     void retranslateUi();
     void updateMarkers();
     void updateMessage();
+    /// Places the message clear of the legend and wraps it to the room there.
+    void layoutMessage();
     void updateLegend();
     void updateSpeedMap();
+    /// The colour scales of the maps switched on join the layout (wind speed, then time to go);
+    /// the others leave it. The time scale is drawn once its map is there.
+    void updateColorScales();
     void fitBox(const Box& box);
     /// Restores 1 km = 1 km on both axes; true when it had to change the ranges.
     bool enforceAspect();
@@ -93,6 +111,8 @@ private:
     QCPColorMap* m_speedMap = nullptr;
     QCPColorScale* m_speedScale = nullptr;
     QCPColorMap* m_timeMap = nullptr;
+    QCPColorScale* m_timeScale = nullptr;
+    QCPMarginGroup* m_scaleMargins = nullptr;
     FastRegion* m_region = nullptr;
     QuiverPlot* m_quiver = nullptr;
     PolylineSet* m_backward = nullptr;
@@ -105,14 +125,17 @@ private:
     PolylineSet* m_extras = nullptr;
     PolylineSet* m_ghost = nullptr;
     PolylineSet* m_optimal = nullptr;
+    PathLabels* m_labels = nullptr;
     MarkerSet* m_markers = nullptr;
     AirshipItem* m_airship = nullptr;
     QCPItemText* m_message = nullptr;
+    QString m_messageText; ///< unwrapped
     QCPItemText* m_busy = nullptr;
 
     Box m_box;               ///< the requested box; the visible one contains it with equal scales
     bool m_fitting = false;
     bool m_speedDirty = true;
+    bool m_timeMapFinite = false; ///< the time-to-go map has a finite cell (else it has no scale)
     Drag m_drag = Drag::None;
     std::optional<double> m_animationTime;
     QTimer m_viewTimer;

@@ -1,0 +1,387 @@
+// The plane view's own layout: the colour scales of the maps, the labels of the paths, and where
+// the failure message goes.
+#include "plane_view.h"
+
+#include "main_window.h"
+#include "test_support.h"
+
+#include <QFile>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace zermelo;
+using namespace zermelo::ui;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+struct Window {
+    test::IsolatedSettings settings;
+    MainWindow window;
+    explicit Window(const QSize& size = QSize(1280, 800))
+    {
+        window.resize(size);
+        window.show();
+        window.resetToDefaultScenario();
+        window.planeView()->replot();
+    }
+    ScenarioDocument& doc() { return *window.document(); }
+    PlaneView& view() { return *window.planeView(); }
+    /// Loads the state, waits for every background job and lays the view out.
+    void load(const ScenarioState& state)
+    {
+        doc().loadState(state, QStringLiteral("test"));
+        REQUIRE(doc().waitForIdle(120000));
+        view().replot();
+    }
+    void setOverlays(const Overlays& o)
+    {
+        doc().setOverlays(o);
+        REQUIRE(doc().waitForIdle(120000));
+        view().replot();
+    }
+};
+
+bool inLayout(QCustomPlot& plot, const QCPLayoutElement* element)
+{
+    for (int k = 0; k < plot.plotLayout()->elementCount(); ++k)
+        if (plot.plotLayout()->elementAt(k) == element)
+            return true;
+    return false;
+}
+
+/// A uniform 15 km/h wind against V = 10 km/h: B is reachable only from the upwind cone, so the
+/// time-to-go map has NaN cells (no extremal) beside finite ones.
+ScenarioState uniformCone()
+{
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "uniform";
+    st.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+    st.start = Vec2(-1.5, 0.8);
+    st.overlays.timeToGo = true;
+    return st;
+}
+
+/// The pixels of a path under the view's current axes.
+QVector<QPointF> pixels(const PlaneView& view, const std::vector<PathSample>& path)
+{
+    QVector<QPointF> out;
+    for (const PathSample& s : path)
+        out.push_back(QPointF(view.xAxis->coordToPixel(s.x), view.yAxis->coordToPixel(s.y)));
+    return out;
+}
+
+double distance(const QPointF& p, const QPointF& a, const QPointF& b)
+{
+    const QPointF d = b - a;
+    const double len2 = QPointF::dotProduct(d, d);
+    const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(p - a, d) / len2, 0.0, 1.0) : 0.0;
+    const QPointF q = a + t * d - p;
+    return std::hypot(q.x(), q.y());
+}
+
+double distance(const QPointF& p, const QVector<QPointF>& line)
+{
+    double best = INFINITY;
+    for (qsizetype k = 1; k < line.size(); ++k)
+        best = std::min(best, distance(p, line[k - 1], line[k]));
+    return best;
+}
+
+double distance(const QPointF& p, const QRectF& r)
+{
+    const double dx = std::max({r.left() - p.x(), 0.0, p.x() - r.right()});
+    const double dy = std::max({r.top() - p.y(), 0.0, p.y() - r.bottom()});
+    return std::hypot(dx, dy);
+}
+
+/// The labels of the optimal path and of the two baselines, each checked to name a point of its
+/// own curve and to sit beside that point or be joined to it by a leader.
+std::vector<PlacedLabel> flightLabels(Window& w)
+{
+    const PlaneView& view = w.view();
+    const FlightResults& fl = w.doc().flights();
+    REQUIRE(w.doc().solution());
+    REQUIRE(fl.pursuit);
+    REQUIRE(fl.straightTrack);
+    REQUIRE(fl.pursuit->arrived);
+    REQUIRE(fl.straightTrack->arrived);
+    const std::pair<QString, QVector<QPointF>> curves[] = {
+        {QStringLiteral("T = "), pixels(view, w.doc().solution().best()->path)},
+        {QStringLiteral("pursuit: "), pixels(view, fl.pursuit->path)},
+        {QStringLiteral("straight track: "), pixels(view, fl.straightTrack->path)}};
+    std::vector<PlacedLabel> out;
+    const QVector<PlacedLabel> all = view.pathLabels();
+    for (const auto& [prefix, curve] : curves) {
+        INFO(prefix.toStdString());
+        const auto it = std::find_if(all.begin(), all.end(), [&](const PlacedLabel& l) { return l.text.startsWith(prefix); });
+        REQUIRE(it != all.end());
+        CHECK(distance(it->anchor, curve) < 1.5);
+        CHECK(distance(it->anchor, it->rect) <= (it->leader ? 200.0 : 10.0));
+        out.push_back(*it);
+    }
+    return out;
+}
+
+QString readAll(const QString& path)
+{
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::ReadOnly));
+    return QString::fromUtf8(f.readAll());
+}
+
+} // namespace
+
+TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times", "[ui][plane][map]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    const QCPColorScale* time = view.timeScale();
+    const QCPColorScale* speed = view.speedScale();
+    REQUIRE(time);
+    REQUIRE(speed);
+    CHECK_FALSE(time->visible());
+    CHECK_FALSE(inLayout(view, time));
+
+    // Switched on, the scale takes its place at once and is drawn when the map arrives; waiting
+    // for the window to settle leaves the map computed for exactly the box shown beside its scale
+    // (what an export at any size waits for).
+    Overlays on = w.doc().state().overlays;
+    on.timeToGo = true;
+    w.doc().setOverlays(on);
+    view.replot();
+    REQUIRE_FALSE(w.doc().mapResults().map); // still computing
+    CHECK(inLayout(view, time));
+    CHECK_FALSE(time->visible());
+    REQUIRE(w.window.waitUntilIdle(120000));
+    REQUIRE(w.doc().mapResults().map);
+    CHECK(time->visible());
+    const Box shown = view.visibleBox(), mapped = w.doc().mapResults().map->grid.box;
+    for (const auto& [a, b] : {std::pair{shown.xMin, mapped.xMin}, std::pair{shown.xMax, mapped.xMax},
+                               std::pair{shown.yMin, mapped.yMin}, std::pair{shown.yMax, mapped.yMax}})
+        CHECK(a == Approx(b).margin(1e-9));
+
+    w.load(uniformCone());
+    REQUIRE(w.doc().mapResults().map);
+    const TimeToGoMap& map = *w.doc().mapResults().map;
+    double lo = INFINITY, hi = -INFINITY;
+    int nan = 0;
+    for (double v : map.values) {
+        if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        } else {
+            ++nan;
+        }
+    }
+    REQUIRE(nan > 100);   // the cone leaves cells without an extremal
+    REQUIRE(hi > lo);
+
+    CHECK(time->visible());
+    CHECK(inLayout(view, time));
+    CHECK(time->axis()->label() == QStringLiteral("Time to go (h)"));
+    CHECK_THAT(time->dataRange().lower, WithinRel(lo, 1e-12));
+    CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
+    // The map it belongs to keeps the NaN cells transparent and shares the range.
+    const QCPColorMap* timeMap = nullptr;
+    for (int k = 0; k < view.plottableCount(); ++k)
+        if (auto* m = qobject_cast<QCPColorMap*>(view.plottable(k)); m && m->colorScale() == time)
+            timeMap = m;
+    REQUIRE(timeMap);
+    CHECK(timeMap->visible());
+    CHECK(timeMap->gradient().nanHandling() == QCPColorGradient::nhTransparent);
+    CHECK(timeMap->dataRange() == time->dataRange());
+    // Beside the plane, as tall as it.
+    const QRect plane = view.axisRect()->rect();
+    CHECK(time->outerRect().left() >= view.axisRect()->outerRect().right());
+    CHECK(std::abs(time->rect().top() - plane.top()) <= 1);
+    CHECK(std::abs(time->rect().bottom() - plane.bottom()) <= 1);
+    CHECK_FALSE(speed->visible());
+
+    SECTION("beside the wind-speed scale, never over it, also in presentation mode")
+    {
+        for (bool presentation : {false, true}) {
+            w.window.setPresentationMode(presentation);
+            Overlays o = w.doc().state().overlays;
+            o.windSpeed = true;
+            w.setOverlays(o);
+            INFO("presentation " << presentation);
+            REQUIRE(speed->visible());
+            REQUIRE(time->visible());
+            CHECK(inLayout(view, speed));
+            CHECK(inLayout(view, time));
+            CHECK_FALSE(speed->outerRect().intersects(time->outerRect()));
+            CHECK_FALSE(speed->outerRect().intersects(view.axisRect()->outerRect()));
+            CHECK_FALSE(time->outerRect().intersects(view.axisRect()->outerRect()));
+            CHECK(time->outerRect().right() <= view.viewport().right() + 1);
+            CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
+        }
+        // Presentation mode: the scale's texts grow with the plane's.
+        CHECK(time->axis()->tickLabelFont().pointSizeF() >= view.xAxis->tickLabelFont().pointSizeF());
+        CHECK(time->axis()->labelFont().pointSizeF() == view.xAxis->labelFont().pointSizeF());
+        const double presentationTick = time->axis()->tickLabelFont().pointSizeF();
+        w.window.setPresentationMode(false);
+        CHECK(time->axis()->tickLabelFont().pointSizeF() * 1.5 <= presentationTick);
+    }
+    SECTION("gone with the map, and with it from the exports")
+    {
+        const QString on = w.settings.path("on.svg"), off = w.settings.path("off.svg");
+        QString error;
+        REQUIRE(w.window.exportView(on, QSize(1000, 700), &error));
+        CHECK(readAll(on).contains(QStringLiteral("Time to go (h)")));
+
+        Overlays o = w.doc().state().overlays;
+        o.timeToGo = false;
+        w.setOverlays(o);
+        CHECK_FALSE(timeMap->visible());
+        CHECK_FALSE(time->visible());
+        CHECK_FALSE(inLayout(view, time));
+        CHECK(view.plotLayout()->columnCount() == 1);
+        REQUIRE(w.window.exportView(off, QSize(1000, 700), &error));
+        CHECK_FALSE(readAll(off).contains(QStringLiteral("Time to go (h)")));
+    }
+}
+
+TEST_CASE("PlaneView: the time labels of a short flight and of its baselines do not overlap", "[ui][plane][labels]")
+{
+    const bool presentation = GENERATE(false, true);
+    const Vec2 start = GENERATE(Vec2(-0.35, 0.12), Vec2(-0.15, 0.05), Vec2(0.2, -0.25));
+    INFO("presentation " << presentation << ", A = (" << start.x() << ", " << start.y() << ")");
+    Window w;
+    w.window.setPresentationMode(presentation);
+    ScenarioState st = ScenarioState::defaults();
+    st.start = start;
+    REQUIRE(st.overlays.baselines);
+    w.load(st);
+    PlaneView& view = w.view();
+    // Short: the three curves run within a few dozen pixels of one another.
+    const QPoint a = view.pixelOf(st.start), b = view.pixelOf(st.target);
+    REQUIRE((a - b).manhattanLength() < 120);
+
+    const std::vector<PlacedLabel> mine = flightLabels(w);
+    const QVector<PlacedLabel> all = view.pathLabels();
+    const QRectF plane = view.axisRect()->rect();
+    const QRectF legend = view.legend->visible() ? QRectF(view.legend->outerRect()) : QRectF();
+    const double r = presentation ? 14.0 : 7.0; // the markers' radius
+    for (const PlacedLabel& l : all) {
+        INFO(l.text.toStdString());
+        CHECK(plane.contains(l.rect));
+        CHECK_FALSE(l.rect.intersects(legend));
+        for (const QPoint& p : {a, b})
+            CHECK_FALSE(l.rect.intersects(QRectF(p - QPointF(r, r), QSizeF(2 * r, 2 * r))));
+        for (const PlacedLabel& other : all)
+            if (&other != &l) {
+                INFO("and " << other.text.toStdString());
+                CHECK_FALSE(l.rect.intersects(other.rect));
+            }
+    }
+    CHECK(mine.size() == 3);
+}
+
+TEST_CASE("PlaneView: the labels of a long flight sit on their curves", "[ui][plane][labels]")
+{
+    // Room enough beside each curve: no label is moved off it.
+    Window w;
+    w.load(ScenarioState::defaults());
+    for (const PlacedLabel& l : flightLabels(w)) {
+        INFO(l.text.toStdString());
+        CHECK_FALSE(l.leader);
+    }
+}
+
+TEST_CASE("PlaneView: the isochrones' labels keep clear of the legend and the wind key", "[ui][plane][labels][map]")
+{
+    const bool presentation = GENERATE(false, true);
+    ScenarioDocument doc;
+    PlaneView view(&doc);
+    view.resize(1280, 800);
+    view.show();
+    view.setPresentationMode(presentation);
+    ScenarioState st = ScenarioState::defaults();
+    st.overlays.timeToGo = true;
+    st.overlays.windSpeed = true; // two colour scales: the lowest isochrone's label comes near the key
+    doc.loadState(st, QStringLiteral("test"));
+    REQUIRE(doc.waitForIdle(120000));
+    view.replot();
+    const QVector<QRectF> labels = view.isochroneLabels();
+    CHECK(labels.size() >= 4);
+    const QRectF key = view.windKeyRect();
+    REQUIRE_FALSE(key.isEmpty());
+    REQUIRE(view.legend->visible());
+    for (const QRectF& r : labels) {
+        CHECK_FALSE(r.intersects(key));
+        CHECK_FALSE(r.intersects(view.legend->outerRect()));
+        for (const PlacedLabel& l : view.pathLabels())
+            CHECK_FALSE(r.intersects(l.rect));
+    }
+}
+
+TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend and the markers", "[ui][plane][message]")
+{
+    ScenarioState st = ScenarioState::defaults();
+    QString phrase;
+    if (GENERATE(false, true)) { // an unreachable start
+        st.fieldName = "uniform";
+        st.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+        st.start = Vec2(2.0, 0.5);
+        phrase = QStringLiteral("cannot reach");
+    } else { // B reachable, but the paths from A too sensitive to resolve an extremal
+        st.fieldName = "jet";
+        st.parameters = {{"U", 8.0}, {"L", 1.0}};
+        st.start = Vec2(10.0, 3.0);
+        st.view = Box{-1.0, 11.0, -2.0, 5.0};
+        phrase = QStringLiteral("too sensitively");
+    }
+    const QSize size = GENERATE(QSize(700, 500), QSize(1280, 800), QSize(1920, 1080));
+    const bool presentation = GENERATE(false, true);
+    INFO(phrase.toStdString() << ", " << size.width() << " x " << size.height() << ", presentation " << presentation);
+
+    ScenarioDocument doc;
+    PlaneView view(&doc);
+    view.resize(size);
+    view.show();
+    view.setPresentationMode(presentation);
+    doc.loadState(st, QStringLiteral("test"));
+    REQUIRE(doc.waitForIdle(120000));
+    view.replot();
+
+    REQUIRE(view.messageShown());
+    CHECK(view.messageText().contains(phrase));
+    QCPItemText* message = nullptr;
+    for (int k = 0; k < view.itemCount(); ++k)
+        if (auto* t = qobject_cast<QCPItemText*>(view.item(k)); t && t->visible() && t->text().startsWith(view.messageText().left(10)))
+            message = t;
+    REQUIRE(message);
+    const QRectF plane = view.axisRect()->rect();
+    const QRectF rect = view.messageRect();
+    // Unwrapped, its longest line would not fit across the plane (but for the widest view);
+    // wrapped, the whole box fits in it. In the smallest view in presentation mode only the first
+    // line has room.
+    const QFontMetricsF fm(message->font());
+    double longest = 0.0;
+    for (const QString& line : view.messageText().split(QLatin1Char('\n')))
+        longest = std::max(longest, fm.horizontalAdvance(line));
+    if (size.width() < 1920)
+        REQUIRE(longest > plane.width());
+    const auto words = [](QString t) { return t.replace(QLatin1Char('\n'), QLatin1Char(' ')).simplified(); };
+    const bool whole = words(message->text()) == words(view.messageText());
+    CHECK((whole || (size.width() == 700 && presentation)));
+    if (whole && longest > plane.width())
+        CHECK(message->text().count(QLatin1Char('\n')) > view.messageText().count(QLatin1Char('\n')));
+    if (!whole) // the first line
+        CHECK(words(message->text()) == words(view.messageText().section(QLatin1Char('\n'), 0, 0)));
+    CHECK(plane.contains(rect));
+    CHECK(rect.height() <= 0.45 * plane.height());
+    // Clear of the legend, of A and B, and of the labels of the baselines.
+    REQUIRE(view.legend->visible());
+    CHECK_FALSE(rect.intersects(view.legend->outerRect()));
+    for (const Vec2& p : {st.start, st.target})
+        CHECK_FALSE(rect.contains(QPointF(view.pixelOf(p))));
+    for (const PlacedLabel& l : view.pathLabels()) {
+        INFO(l.text.toStdString());
+        CHECK_FALSE(l.rect.intersects(rect));
+    }
+}
