@@ -46,15 +46,18 @@ void BM_ShootingShear(benchmark::State& state)
 }
 BENCHMARK(BM_ShootingShear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// The argument is SolverOptions::threads: 0 the default (two on a two-core machine), 1 one thread.
 void BM_ShootingJet(benchmark::State& state)
 {
     zermelo::Scenario s;
     s.start = {1.5, 1.0};
     s.airspeed = 10.0;
     s.field = zermelo::makeField("jet", {}, s.airspeed);
+    zermelo::SolverOptions o;
+    o.threads = static_cast<int>(state.range(0));
     for (auto _ : state)
-        benchmark::DoNotOptimize(zermelo::solveShooting(s));
+        benchmark::DoNotOptimize(zermelo::solveShooting(s, o));
 }
-BENCHMARK(BM_ShootingJet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ShootingJet)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 } // namespace
