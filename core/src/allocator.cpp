@@ -2,7 +2,7 @@
 
 #include <cstdlib> // defines __GLIBC__ on glibc
 
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) // AddressSanitizer brings its own allocator
 #include <malloc.h>
 #endif
 
@@ -10,7 +10,7 @@ namespace zermelo {
 
 bool retainFreedMemory()
 {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
     // Fixed thresholds also switch off glibc's dynamic adjustment of both.
     constexpr int kTrim = 256 << 20; // free memory kept at the top of the heap
     constexpr int kMmap = 32 << 20;  // blocks below this come from the heap (32 MB: glibc's maximum)

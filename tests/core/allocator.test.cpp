@@ -6,7 +6,12 @@
 #include <cstdlib>
 #include <cstring>
 
-#if defined(__GLIBC__) // (defined by <cstdlib> there)
+#if defined(__SANITIZE_ADDRESS__)
+TEST_CASE("Allocator: nothing to tune under AddressSanitizer", "[core][allocator]")
+{
+    CHECK_FALSE(zermelo::retainFreedMemory()); // its allocator is not glibc's
+}
+#elif defined(__GLIBC__) // (defined by <cstdlib> there)
 #include <sys/resource.h>
 
 namespace {

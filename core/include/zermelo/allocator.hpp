@@ -9,7 +9,8 @@ namespace zermelo {
 /// blocks over 128 KB afresh, so every rebuild page-faults its memory in again (537 faults, about
 /// 4 ms, on every other 360-member family). With this, up to 256 MB stay with the process and blocks up to 32 MB come from the heap.
 /// Call once at start-up, before other threads exist (the app and the benchmarks do). Returns
-/// false, changing nothing, where the C library offers no such setting (not glibc).
+/// false, changing nothing, where the allocator offers no such setting (not glibc's, e.g. under
+/// AddressSanitizer).
 bool retainFreedMemory();
 
 } // namespace zermelo
