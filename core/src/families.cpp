@@ -98,8 +98,9 @@ void member(const Scenario& scenario, const Vec2& p0, double beta0, double direc
     io.relTol = req.relTol;
     io.absTol = req.absTol;
     io.maxSteps = req.maxSteps;
-    const auto integrated = integrateExtremal(field, v, p0, beta0, direction, io);
-    path.assign(integrated.path.begin(), integrated.path.end());
+    IntegratedPath integrated{std::move(path)}; // its storage is reused
+    integrateExtremal(field, v, p0, beta0, direction, io, integrated);
+    path = std::move(integrated.path);
 }
 
 Family family(const Scenario& scenario, const FamilyOptions& options, bool backward)

@@ -17,10 +17,11 @@ namespace odeint = boost::numeric::odeint;
 namespace {
 
 template <class Field>
-IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, double beta0, double direction,
-                         const IntegrationOptions& options)
+void integrate(const Field& field, double airspeed, const Vec2& p0, double beta0, double direction,
+               const IntegrationOptions& options, IntegratedPath& out)
 {
-    IntegratedPath out;
+    out = IntegratedPath{std::move(out.path)};
+    out.path.clear();
     out.path.reserve(static_cast<std::size_t>(options.samples));
     const HeadingVectorRhs<Field> rhs{&field, airspeed, direction};
     auto stepper = detail::denseDopri5(options.absTol, options.relTol);
@@ -42,7 +43,7 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
     };
     if (emit(0.0, state, beta0)) {
         out.leftBounds = true;
-        return out;
+        return;
     }
     const double dtSample = options.duration / (options.samples - 1);
     int next = 1;
@@ -51,21 +52,21 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
     while (next < options.samples) {
         if (++steps > options.maxSteps) {
             out.failed = true;
-            return out;
+            return;
         }
         std::pair<double, double> step;
         try {
             step = stepper.do_step(rhs);
         } catch (const std::exception&) { // odeint gave up adjusting the step size
             out.failed = true;
-            return out;
+            return;
         }
         const auto [t0, t1] = step;
         const HeadingVectorState& cur = stepper.current_state();
         if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])
             || !(t1 > t0)) { // diverged, or the step size fell below the resolution of t
             out.failed = true;
-            return out;
+            return;
         }
         while (next < options.samples) {
             const double tk = next == options.samples - 1 ? options.duration : next * dtSample;
@@ -75,7 +76,7 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
             ++next;
             if (emit(tk, s, heading(s))) {
                 out.leftBounds = true;
-                return out;
+                return;
             }
         }
         turns += branchCrossings(cStart, sStart, cur[2], cur[3]);
@@ -83,21 +84,26 @@ IntegratedPath integrate(const Field& field, double airspeed, const Vec2& p0, do
         sStart = cur[3];
     }
     out.completed = true;
-    return out;
 }
 
 } // namespace
 
-IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
-                                 double direction, const IntegrationOptions& options)
+void integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0, double direction,
+                       const IntegrationOptions& options, IntegratedPath& out)
 {
     if (!(options.duration > 0.0) || !std::isfinite(options.duration))
         throw std::invalid_argument("integration duration must be positive and finite");
     if (options.samples < 2)
         throw std::invalid_argument("an integrated path needs at least 2 samples");
-    return detail::withConcreteField(field, [&](const auto& f) {
-        return integrate(f, airspeed, p0, beta0, direction, options);
-    });
+    detail::withConcreteField(field, [&](const auto& f) { integrate(f, airspeed, p0, beta0, direction, options, out); });
+}
+
+IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
+                                 double direction, const IntegrationOptions& options)
+{
+    IntegratedPath out;
+    integrateExtremal(field, airspeed, p0, beta0, direction, options, out);
+    return out;
 }
 
 } // namespace zermelo

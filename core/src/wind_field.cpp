@@ -59,12 +59,14 @@ ParameterMap VortexField::parameters() const
     return {{"k", m_k}, {"r0", m_r0}, {"cx", m_c.x()}, {"cy", m_c.y()}};
 }
 
-JetField::JetField(double U, double L) : m_U(U), m_L(L)
+JetField::JetField(double U, double L) : m_U(U), m_L(L), m_k(0.0), m_shear(0.0)
 {
     requireFinite(U, "U");
     requireFinite(L, "L");
     if (L == 0.0)
         throw std::invalid_argument("L must not be zero");
+    m_k = kPi / L;
+    m_shear = U * m_k;
 }
 
 const std::vector<FieldPreset>& fieldPresets()

@@ -55,8 +55,9 @@ struct ExtremalRhs {
 using HeadingVectorState = std::array<double, 4>;
 
 /// Right-hand side of the extremal system in the (x, y, c, s) form; direction as in ExtremalRhs.
-/// The heading is normalised before use, so |(c, s)| drifting from 1 by round-off or truncation
-/// changes neither the motion nor the heading (the exact flow keeps |(c, s)| constant).
+/// The exact flow keeps |(c, s)| = 1; the heading is normalised before use to second order in the
+/// integration's drift from there (one Newton step for 1/|(c, s)| from 1, no square root or
+/// division), so that drift, of the order of the tolerance, changes neither motion nor heading.
 /// Field is WindField or one of its final classes (whose evaluation then inlines).
 template <class Field = WindField>
 struct HeadingVectorRhs {
@@ -65,7 +66,7 @@ struct HeadingVectorRhs {
     double direction = 1.0;
     void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double /*t*/) const
     {
-        const double inv = 1.0 / std::sqrt(s[2] * s[2] + s[3] * s[3]);
+        const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // 1/r + O((r − 1)²)
         const double c = s[2] * inv, sn = s[3] * inv;
         Vec2 w;
         Mat2 j;

@@ -34,4 +34,8 @@ struct IntegratedPath {
 IntegratedPath integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0,
                                  double direction, const IntegrationOptions& options);
 
+/// The same into `out` (overwritten), reusing the storage out.path already has.
+void integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, double beta0, double direction,
+                       const IntegrationOptions& options, IntegratedPath& out);
+
 } // namespace zermelo

@@ -132,6 +132,7 @@ public:
 
 private:
     double m_U, m_L;
+    double m_k, m_shear; ///< π/L (1/km) and U·π/L (1/h), so that the hot loop does not divide
 };
 
 /// One parameter of a preset: its key, meaning, default and allowed range [minValue, maxValue].
@@ -229,20 +230,20 @@ inline Mat2 VortexField::jacobian(const Vec2& p) const
     return j;
 }
 
-inline Vec2 JetField::velocity(const Vec2& p) const { return {m_U * std::sin(kPi * p.y() / m_L), 0.0}; }
+inline Vec2 JetField::velocity(const Vec2& p) const { return {m_U * std::sin(m_k * p.y()), 0.0}; }
 
 inline void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
 {
-    const double phase = kPi * p.y() / m_L;
+    const double phase = m_k * p.y();
     const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
     w = Vec2(m_U * sn, 0.0);
-    j << 0.0, m_U * kPi / m_L * cs, 0.0, 0.0;
+    j << 0.0, m_shear * cs, 0.0, 0.0;
 }
 
 inline Mat2 JetField::jacobian(const Vec2& p) const
 {
     Mat2 j;
-    j << 0.0, m_U * kPi / m_L * std::cos(kPi * p.y() / m_L), 0.0, 0.0;
+    j << 0.0, m_shear * std::cos(m_k * p.y()), 0.0, 0.0;
     return j;
 }
 
