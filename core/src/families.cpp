@@ -129,7 +129,7 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
     std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
     for (auto& m : members)
         m.path.reserve(static_cast<std::size_t>(options.samples));
-    detail::TaskPool pool;
+    detail::TaskPool& pool = detail::TaskPool::ofThisThread();
     const auto done = pool.run(options.count, [&](int i) {
         auto& m = members[static_cast<std::size_t>(i)];
         m.heading = kTwoPi * i / options.count;
@@ -363,7 +363,7 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     for (int i = 0; i < options.headings; ++i)
         headings[static_cast<std::size_t>(i)] = kTwoPi * i / options.headings;
     auto paths = storage(headings.size());
-    detail::TaskPool pool;
+    detail::TaskPool& pool = detail::TaskPool::ofThisThread();
     auto done = pool.run(options.headings, [&](int i) {
         ray(headings[static_cast<std::size_t>(i)], paths[static_cast<std::size_t>(i)]);
     }, options.cancel);

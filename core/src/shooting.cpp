@@ -136,9 +136,10 @@ struct Shot {
         const double d0 = (A - B).norm();
         stepper.initialize(s, 0.0, std::min(tMax / 50.0, 0.05 * d0 / (V + field.velocity(A).norm())));
 
-        // Ground velocity along the direction of integration.
+        // Ground velocity along the direction of integration, the heading normalised as in the
+        // right-hand side.
         const auto velocity = [&](const Vec2& x, const HeadingVectorState& st) {
-            const Vec2 e = Vec2(st[2], st[3]).normalized();
+            const Vec2 e = (1.5 - 0.5 * (st[2] * st[2] + st[3] * st[3])) * Vec2(st[2], st[3]);
             return Vec2(direction * (V * e + field.velocity(x)));
         };
         Approach best;
@@ -539,7 +540,7 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
 
     // Forward from A always; backward from B too where the wind at A is above 2V (there the
     // paths through B leave A within a sliver of headings) or when the forward search found none.
-    detail::TaskPool pool(options.threads);
+    detail::TaskPool& pool = detail::TaskPool::ofThisThread(options.threads);
     const auto search = [&](bool backward) {
         return detail::withConcreteField(*scenario.field, [&](const auto& field) {
             return searchFrom(field, scenario, options, tMax, backward, pool);

@@ -1,6 +1,7 @@
 #include "task_pool.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 namespace zermelo::detail {
@@ -11,6 +12,16 @@ TaskPool::TaskPool(int threads)
     const int count = threads > 0 ? threads : std::min(2, hardware);
     for (int i = 1; i < count; ++i)
         m_helpers.emplace_back([this] { helperLoop(); });
+}
+
+TaskPool& TaskPool::ofThisThread(int threads)
+{
+    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int count = threads > 0 ? threads : std::min(2, hardware);
+    thread_local std::unique_ptr<TaskPool> pool;
+    if (!pool || pool->threads() != count)
+        pool = std::make_unique<TaskPool>(count);
+    return *pool;
 }
 
 TaskPool::~TaskPool()

@@ -24,6 +24,11 @@ public:
     TaskPool(const TaskPool&) = delete;
     TaskPool& operator=(const TaskPool&) = delete;
 
+    /// The calling thread's own pool of `threads` (as for the constructor), kept for the thread's
+    /// lifetime, so that repeated solves do not start and join helpers each time. Replaced when a
+    /// different count is asked for.
+    static TaskPool& ofThisThread(int threads = 0);
+
     /// Threads that take part in a batch, the caller included.
     int threads() const { return static_cast<int>(m_helpers.size()) + 1; }
 

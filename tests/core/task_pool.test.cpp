@@ -8,6 +8,7 @@
 #include <atomic>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 using zermelo::detail::TaskPool;
@@ -69,4 +70,30 @@ TEST_CASE("TaskPool: cancellation stops handing out indices", "[core][task-pool]
     }, &cancel);
     for (int i = 0; i < 10; ++i)
         CHECK(done[static_cast<std::size_t>(i)] == (i <= 3 ? 1 : 0));
+}
+
+TEST_CASE("TaskPool: each thread keeps its own pool", "[core][task-pool]")
+{
+    TaskPool& a = TaskPool::ofThisThread(2);
+    CHECK(&TaskPool::ofThisThread(2) == &a); // kept, not made anew
+    CHECK(a.threads() == 2);
+    CHECK(TaskPool::ofThisThread(3).threads() == 3); // another count replaces it
+    CHECK(TaskPool::ofThisThread(1).threads() == 1);
+    // Another thread's pool is its own, so two threads may run batches at once.
+    const TaskPool* mine = &TaskPool::ofThisThread(2);
+    const TaskPool* theirs = nullptr;
+    long long sum = 0;
+    std::thread other([&] {
+        TaskPool& p = TaskPool::ofThisThread(2);
+        theirs = &p;
+        std::vector<int> v(100, 0);
+        p.run(100, [&](int i) { v[static_cast<std::size_t>(i)] = i; });
+        sum = std::accumulate(v.begin(), v.end(), 0LL);
+    });
+    std::vector<int> w(100, 0);
+    TaskPool::ofThisThread(2).run(100, [&](int i) { w[static_cast<std::size_t>(i)] = 2 * i; });
+    other.join();
+    CHECK(theirs != mine);
+    CHECK(sum == 4950);
+    CHECK(std::accumulate(w.begin(), w.end(), 0LL) == 9900);
 }

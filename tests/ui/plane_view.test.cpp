@@ -331,8 +331,8 @@ TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend
     } else { // B reachable, but the paths from A too sensitive to resolve an extremal
         st.fieldName = "jet";
         st.parameters = {{"U", 8.0}, {"L", 1.0}};
-        st.start = Vec2(10.0, 3.0);
-        st.view = Box{-1.0, 11.0, -2.0, 5.0};
+        st.start = Vec2(15.0, 3.0);
+        st.view = Box{-1.0, 16.0, -3.0, 6.0};
         phrase = QStringLiteral("too sensitively");
     }
     const QSize size = GENERATE(QSize(700, 500), QSize(1280, 800), QSize(1920, 1080));
