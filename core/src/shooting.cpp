@@ -337,57 +337,6 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
     open.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
         open.push_back({i * dBeta, (i + 1) * dBeta, scan[static_cast<std::size_t>(i)], scan[static_cast<std::size_t>((i + 1) % n)]});
-    std::vector<Bracket> brackets;
-    constexpr double kMinWidth = 1e-10; // rad
-    constexpr int kSplitBudget = 4000;  // extra shots, bounding the work in pathological fields
-    int budget = kSplitBudget;
-    while (!open.empty()) {
-        std::vector<Interval> split;
-        for (const Interval& iv : open) {
-            const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
-            const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
-            const double near = std::min(iv.a0.distance, iv.a1.distance);
-            // The closest distance D(β) is continuous even where its point jumps from one local
-            // minimum to another; equal distances across a narrow interval mark such a jump, which
-            // hides no root unless D dips in between, so it counts as resolved.
-            // A jump shows itself sooner when halving leaves the closest points as far apart as before
-            // while their times differ: the half without the jump was resolved at once.
-            const double spread = (iv.a0.point - iv.a1.point).norm();
-            const bool tied = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near;
-            const bool jumpInTime = std::abs(iv.a0.time - iv.a1.time) > 0.1 * std::max(iv.a0.time, iv.a1.time);
-            const bool tie = tied && (iv.b1 - iv.b0 < dBeta / 64.0 || (jumpInTime && spread > 0.9 * iv.parentSpread));
-            const bool unresolved = usable && !tie && spread > 0.25 * near + 0.02 * d0;
-            if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
-                --budget;
-                split.push_back(iv);
-                continue;
-            }
-            // Where both closest points are the origin itself (the paths move away from the goal
-            // at once) the sign flips with the heading through the direction away from the goal;
-            // |miss| = d0 there: no root.
-            const bool atOrigin = usable && iv.a0.time == 0.0 && iv.a1.time == 0.0;
-            if (signChange && !atOrigin)
-                brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
-        }
-        std::vector<Approach> mid(split.size());
-        const auto ran = pool.run(static_cast<int>(split.size()), [&](int k) {
-            const Interval& iv = split[static_cast<std::size_t>(k)];
-            mid[static_cast<std::size_t>(k)] = coarse(0.5 * (iv.b0 + iv.b1));
-        }, options.cancel);
-        if (!allRan(ran)) {
-            out.cancelled = true;
-            return out;
-        }
-        open.clear();
-        for (std::size_t k = 0; k < split.size(); ++k) {
-            const Interval& iv = split[k];
-            const double bm = 0.5 * (iv.b0 + iv.b1);
-            const double spread = (iv.a0.point - iv.a1.point).norm();
-            open.push_back({iv.b0, bm, iv.a0, mid[k], spread});
-            open.push_back({bm, iv.b1, mid[k], iv.a1, spread});
-        }
-    }
-    std::sort(brackets.begin(), brackets.end(), [](const Bracket& a, const Bracket& b) { return a.lo < b.lo; });
 
     const double acceptMiss = 1e-7 * d0 + 1e-12;
     const auto refine = [&](const Bracket& br) {
@@ -510,15 +459,76 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
         result.extremal = std::move(e);
         return result;
     };
-    std::vector<Refined> refined(brackets.size());
-    const auto ran = pool.run(static_cast<int>(brackets.size()), [&](int k) {
-        refined[static_cast<std::size_t>(k)] = refine(brackets[static_cast<std::size_t>(k)]);
-    }, options.cancel);
-    if (!allRan(ran)) {
-        out.cancelled = true;
-        return out;
+    // Brackets are refined as they turn up, in the same batch as the next round of halving, so that
+    // both threads stay busy while the last rounds have few intervals to halve; the longer
+    // refinements go first. The order of the results does not depend on that.
+    std::vector<Bracket> brackets;
+    std::vector<Refined> refined;
+    std::size_t handedOut = 0; // brackets[0, handedOut) are refined or being refined
+    constexpr double kMinWidth = 1e-10; // rad
+    constexpr int kSplitBudget = 4000;  // extra shots, bounding the work in pathological fields
+    int budget = kSplitBudget;
+    while (!open.empty() || handedOut < brackets.size()) {
+        std::vector<Interval> split;
+        for (const Interval& iv : open) {
+            const bool usable = !iv.a0.failed && !iv.a1.failed && std::isfinite(iv.a0.signedMiss) && std::isfinite(iv.a1.signedMiss);
+            const bool signChange = usable && (iv.a0.signedMiss > 0.0) != (iv.a1.signedMiss > 0.0);
+            const double near = std::min(iv.a0.distance, iv.a1.distance);
+            // The closest distance D(β) is continuous even where its point jumps from one local
+            // minimum to another; equal distances across a narrow interval mark such a jump, which
+            // hides no root unless D dips in between, so it counts as resolved.
+            // A jump shows itself sooner when halving leaves the closest points as far apart as before
+            // while their times differ: the half without the jump was resolved at once.
+            const double spread = (iv.a0.point - iv.a1.point).norm();
+            const bool tied = std::abs(iv.a0.distance - iv.a1.distance) < 0.02 * near;
+            const bool jumpInTime = std::abs(iv.a0.time - iv.a1.time) > 0.1 * std::max(iv.a0.time, iv.a1.time);
+            const bool tie = tied && (iv.b1 - iv.b0 < dBeta / 64.0 || (jumpInTime && spread > 0.9 * iv.parentSpread));
+            const bool unresolved = usable && !tie && spread > 0.25 * near + 0.02 * d0;
+            if (unresolved && iv.b1 - iv.b0 > kMinWidth && budget > 0) {
+                --budget;
+                split.push_back(iv);
+                continue;
+            }
+            // Where both closest points are the origin itself (the paths move away from the goal
+            // at once) the sign flips with the heading through the direction away from the goal;
+            // |miss| = d0 there: no root.
+            const bool atOrigin = usable && iv.a0.time == 0.0 && iv.a1.time == 0.0;
+            if (signChange && !atOrigin)
+                brackets.push_back({iv.b0, iv.b1, iv.a0.signedMiss, iv.a1.signedMiss});
+        }
+        std::vector<Approach> mid(split.size());
+        const std::size_t first = handedOut, fresh = brackets.size() - handedOut;
+        refined.resize(brackets.size());
+        handedOut = brackets.size();
+        const auto ran = pool.run(static_cast<int>(fresh + split.size()), [&](int job) {
+            const auto k = static_cast<std::size_t>(job);
+            if (k < fresh) {
+                refined[first + k] = refine(brackets[first + k]);
+                return;
+            }
+            const Interval& iv = split[k - fresh];
+            mid[k - fresh] = coarse(0.5 * (iv.b0 + iv.b1));
+        }, options.cancel);
+        if (!allRan(ran)) {
+            out.cancelled = true;
+            return out;
+        }
+        open.clear();
+        for (std::size_t k = 0; k < split.size(); ++k) {
+            const Interval& iv = split[k];
+            const double bm = 0.5 * (iv.b0 + iv.b1);
+            const double spread = (iv.a0.point - iv.a1.point).norm();
+            open.push_back({iv.b0, bm, iv.a0, mid[k], spread});
+            open.push_back({bm, iv.b1, mid[k], iv.a1, spread});
+        }
     }
-    for (auto& r : refined) {
+    // In heading order, as the brackets lie.
+    std::vector<std::size_t> order(brackets.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return brackets[x].lo < brackets[y].lo; });
+    for (const std::size_t k : order) {
+        Refined& r = refined[k];
         out.rejectedMargin += r.rejectedMargin ? 1 : 0;
         if (r.extremal)
             out.found.push_back(std::move(*r.extremal));
