@@ -37,6 +37,24 @@ struct Approach {
     Vec2 point{kNaN, kNaN}; ///< the closest point
 };
 
+/// A state and its derivative, as the right-hand side last saw them.
+struct Evaluation {
+    HeadingVectorState x{}, dx{};
+};
+
+/// The extremal equations, keeping their last evaluation in *last.
+template <class Field>
+struct RecordingRhs {
+    HeadingVectorRhs<Field> rhs;
+    Evaluation* last;
+    void operator()(const HeadingVectorState& x, HeadingVectorState& dx, double t) const
+    {
+        rhs(x, dx, t);
+        last->x = x;
+        last->dx = dx;
+    }
+};
+
 /// Steps of Runge–Kutta–Fehlberg 7(8) with the interface of a dense-output stepper, as trace()
 /// uses it. A state inside the last step is not interpolated but computed by one 7(8) step from
 /// the step's start, which is at least as accurate as the step itself.
@@ -111,7 +129,7 @@ struct Shot {
     /// work of Dormand–Prince (and of Bulirsch–Stoer with dense output).
     Approach shootFine(double beta0, double relTol, double absTol, double tMax) const
     {
-        return follow(Fehlberg78Steps<HeadingVectorRhs<Field>>(absTol, relTol), beta0, tMax);
+        return follow(Fehlberg78Steps<RecordingRhs<Field>>(absTol, relTol), beta0, tMax);
     }
 
     /// A shot that cannot be integrated (a singular or absurd wind: the step size collapses, or
@@ -131,7 +149,10 @@ struct Shot {
     template <class Stepper>
     Approach trace(Stepper& stepper, double beta0, double tMax) const
     {
-        const HeadingVectorRhs<Field> rhs{&field, V, direction};
+        // The right-hand side's last evaluation is kept: Dormand–Prince evaluates it last at the
+        // new state, so g there costs no evaluation of the wind.
+        Evaluation last;
+        const RecordingRhs<Field> rhs{{&field, V, direction}, &last};
         HeadingVectorState s{A.x(), A.y(), std::cos(beta0), std::sin(beta0)};
         const double d0 = (A - B).norm();
         stepper.initialize(s, 0.0, std::min(tMax / 50.0, 0.05 * d0 / (V + field.velocity(A).norm())));
@@ -182,6 +203,8 @@ struct Shot {
             if (t1 > tMax) {
                 stepper.calc_state(tMax, tmp);
                 gCur = g(tmp);
+            } else if (last.x == cur) {
+                gCur = (Vec2(cur[0], cur[1]) - B).dot(Vec2(last.dx[0], last.dx[1]));
             } else {
                 gCur = g(cur);
             }
