@@ -753,7 +753,7 @@ void PlaneView::setAnimationTime(std::optional<double> t)
             const double f = (tt - a.t) / std::max(it->t - a.t, 1e-300);
             s.x = a.x + f * (it->x - a.x);
             s.y = a.y + f * (it->y - a.y);
-            s.beta = a.beta + f * (it->beta - a.beta);
+            s.beta = a.beta + f * wrapAngleSigned(it->beta - a.beta); // the samples' β lie in [0, 2π)
         }
         const Vec2 w = m_doc->field()->velocity(s.position());
         m_airship->setState(QPointF(s.x, s.y), s.beta, QPointF(w.x(), w.y()), m_doc->state().airspeed);
@@ -959,6 +959,10 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
 
 QString PlaneView::messageText() const { return m_message->visible() ? m_messageText : QString(); }
 bool PlaneView::messageShown() const { return m_message->visible(); }
+std::optional<double> PlaneView::airshipHeading() const
+{
+    return m_airship->visible() ? std::optional<double>(m_airship->heading()) : std::nullopt;
+}
 QRectF PlaneView::messageRect() const
 {
     return m_message->visible() ? QRectF(m_message->topLeft->pixelPosition(), m_message->bottomRight->pixelPosition()) : QRectF();

@@ -42,6 +42,8 @@ public:
     /// The message of a failed solve as written, before it is wrapped to the view.
     QString messageText() const;
     bool messageShown() const;
+    /// The animated airship's heading β (rad) as drawn, when it is shown.
+    std::optional<double> airshipHeading() const;
     /// The message's box in pixels (empty when hidden).
     QRectF messageRect() const;
     /// The labels of the optimal path, the baselines, the other extremals and paths and the

@@ -196,6 +196,7 @@ class AirshipItem : public PlainPlottable {
 public:
     AirshipItem(QCPAxis* keyAxis, QCPAxis* valueAxis);
     void setState(const QPointF& position, double beta, const QPointF& wind, double airspeed);
+    double heading() const { return m_beta; }
     void setSizeScale(double s) { m_sizeScale = s; }
     void setLabelFont(const QFont& font) { m_font = font; }
 

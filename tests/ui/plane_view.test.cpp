@@ -385,3 +385,41 @@ TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend
         CHECK_FALSE(l.rect.intersects(rect));
     }
 }
+
+TEST_CASE("PlaneView: the animated airship turns smoothly through heading 0", "[ui][plane][animation]")
+{
+    // The paths' headings are stored in [0, 2π): where the heading crosses east, consecutive
+    // samples jump by almost 2π, and interpolating them naively points the airship west for a
+    // frame. Find an optimal jet path that crosses east, then scrub through it finely.
+    Window w;
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "jet";
+    st.parameters = {{"U", 8.0}, {"L", 1.0}};
+    bool crosses = false;
+    for (const Vec2& a : {Vec2(-1.5, -0.3), Vec2(-1.5, 0.3), Vec2(-2.0, -0.8), Vec2(-1.0, 0.9), Vec2(-2.0, 0.5)}) {
+        st.start = a;
+        w.load(st);
+        const Solution& sol = w.doc().solution();
+        if (!sol || sol.best()->path.size() < 2)
+            continue;
+        const auto& path = sol.best()->path;
+        for (std::size_t k = 1; k < path.size() && !crosses; ++k)
+            crosses = std::abs(path[k].beta - path[k - 1].beta) > kPi;
+        if (crosses)
+            break;
+    }
+    REQUIRE(crosses);
+    const double T = w.doc().solution().travelTime;
+    double previous = kNaN;
+    double largestTurn = 0.0;
+    for (int i = 0; i <= 4000; ++i) {
+        w.view().setAnimationTime(T * i / 4000.0);
+        const auto beta = w.view().airshipHeading();
+        REQUIRE(beta);
+        if (std::isfinite(previous))
+            largestTurn = std::max(largestTurn, std::abs(wrapAngleSigned(*beta - previous)));
+        previous = *beta;
+    }
+    INFO("A = (" << st.start.x() << ", " << st.start.y() << ")");
+    CHECK(largestTurn < 0.05); // rad per 1/4000 of the flight
+}
