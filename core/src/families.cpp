@@ -367,7 +367,7 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     auto done = pool.run(options.headings, [&](int i) {
         ray(headings[static_cast<std::size_t>(i)], paths[static_cast<std::size_t>(i)]);
     }, options.cancel);
-    bool complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+    bool complete = detail::TaskPool::allRan(done);
 
     // Neighbours may diverge strongly (the extremals depend smoothly but steeply on β_B, e.g. where
     // the linear shear outruns the airship), leaving holes between them. Wherever two neighbours
@@ -405,7 +405,7 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         done = pool.run(static_cast<int>(split.size()), [&](int m) {
             ray(added[static_cast<std::size_t>(m)], addedPaths[static_cast<std::size_t>(m)]);
         }, options.cancel);
-        complete = std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+        complete = detail::TaskPool::allRan(done);
         std::vector<double> mergedHeadings;
         std::vector<std::vector<PathSample>> mergedPaths;
         mergedHeadings.reserve(headings.size() + split.size());

@@ -325,9 +325,6 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
     const double coarseRel = 2e-6, coarseAbs = 2e-9 * std::max(d0, 1e-3);
     const double fineRel = options.relTol, fineAbs = options.absTol * std::max(d0, 1e-3);
     const auto coarse = [&](double b) { return shot(b, coarseRel, coarseAbs); };
-    const auto allRan = [](const std::vector<char>& done) {
-        return std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
-    };
 
     // Where the wind at the far end is much faster than V, the paths through the goal can start
     // in a sliver of headings far narrower than the scan step, and between two samples whose
@@ -338,7 +335,7 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
     out.scanned = n;
     const double dBeta = kTwoPi / n;
     std::vector<Approach> scan(static_cast<std::size_t>(n));
-    if (!allRan(pool.run(n, [&](int i) { scan[static_cast<std::size_t>(i)] = coarse(i * dBeta); }, options.cancel))) {
+    if (!detail::TaskPool::allRan(pool.run(n, [&](int i) { scan[static_cast<std::size_t>(i)] = coarse(i * dBeta); }, options.cancel))) {
         out.cancelled = true;
         return out;
     }
@@ -532,7 +529,7 @@ Search searchFrom(const Field& field, const Scenario& scenario, const SolverOpti
             const Interval& iv = split[k - fresh];
             mid[k - fresh] = coarse(0.5 * (iv.b0 + iv.b1));
         }, options.cancel);
-        if (!allRan(ran)) {
+        if (!detail::TaskPool::allRan(ran)) {
             out.cancelled = true;
             return out;
         }

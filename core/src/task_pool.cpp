@@ -6,18 +6,22 @@
 
 namespace zermelo::detail {
 
-TaskPool::TaskPool(int threads)
+int TaskPool::threadCount(int threads)
 {
     const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int count = threads > 0 ? threads : std::min(2, hardware);
+    return threads > 0 ? threads : std::min(2, hardware);
+}
+
+TaskPool::TaskPool(int threads)
+{
+    const int count = threadCount(threads);
     for (int i = 1; i < count; ++i)
         m_helpers.emplace_back([this] { helperLoop(); });
 }
 
 TaskPool& TaskPool::ofThisThread(int threads)
 {
-    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int count = threads > 0 ? threads : std::min(2, hardware);
+    const int count = threadCount(threads);
     thread_local std::unique_ptr<TaskPool> pool;
     if (!pool || pool->threads() != count)
         pool = std::make_unique<TaskPool>(count);

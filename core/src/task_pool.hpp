@@ -1,6 +1,7 @@
 // A small pool of threads for the core's independent loops: headings of a scan, members of a family.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -37,7 +38,15 @@ public:
     /// job ran to the end. The first exception a job throws stops the batch and is rethrown here.
     std::vector<char> run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel = nullptr);
 
+    /// Whether every job of a batch ran to the end, from what run() returned.
+    static bool allRan(const std::vector<char>& done)
+    {
+        return std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+    }
+
 private:
+    /// The threads a pool of `threads` (as for the constructor) has.
+    static int threadCount(int threads);
     void drain();
     void helperLoop();
 
