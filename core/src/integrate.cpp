@@ -3,12 +3,16 @@
 #include "field_dispatch.hpp"
 #include "steppers.hpp"
 
+#include <boost/numeric/odeint.hpp>
+
 #include <algorithm>
 #include <exception>
 #include <utility>
 #include <stdexcept>
 
 namespace zermelo {
+
+namespace odeint = boost::numeric::odeint;
 
 namespace {
 
@@ -59,7 +63,8 @@ void integrate(const Field& field, double airspeed, const Vec2& p0, double beta0
         }
         const auto [t0, t1] = step;
         const HeadingVectorState& cur = stepper.current_state();
-        if (detail::stepFailed(cur, t0, t1)) {
+        if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])
+            || !(t1 > t0)) { // diverged, or the step size fell below the resolution of t
             out.failed = true;
             return;
         }

@@ -160,7 +160,7 @@ struct Shot {
         // Ground velocity along the direction of integration, the heading normalised as in the
         // right-hand side.
         const auto velocity = [&](const Vec2& x, const HeadingVectorState& st) {
-            const Vec2 e = inverseHeadingLength(st) * Vec2(st[2], st[3]);
+            const Vec2 e = (1.5 - 0.5 * (st[2] * st[2] + st[3] * st[3])) * Vec2(st[2], st[3]);
             return Vec2(direction * (V * e + field.velocity(x)));
         };
         Approach best;
@@ -193,8 +193,9 @@ struct Shot {
             }
             const auto [t0, t1] = stepper.do_step(rhs);
             const HeadingVectorState& cur = stepper.current_state();
-            if (detail::stepFailed(cur, t0, t1)) {
-                best.failed = true;
+            if (!std::isfinite(cur[0]) || !std::isfinite(cur[1]) || !std::isfinite(cur[2]) || !std::isfinite(cur[3])
+                || !(t1 > t0)) {
+                best.failed = true; // diverged, or the step size fell below the resolution of t
                 return best;
             }
             const double tEnd = std::min(t1, tMax);

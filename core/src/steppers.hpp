@@ -50,11 +50,4 @@ inline DenseDopri5 denseDopri5(double absTol, double relTol)
     return DenseDopri5(Controlled(Controlled::error_checker_type(absTol, relTol)));
 }
 
-/// A step that left a non-finite state (the path diverged) or did not advance t (its size fell
-/// below the resolution of t, as near a singularity of the wind): the integration has failed.
-inline bool stepFailed(const HeadingVectorState& x, double t0, double t1)
-{
-    return !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]) || !std::isfinite(x[3]) || !(t1 > t0);
-}
-
 } // namespace zermelo::detail

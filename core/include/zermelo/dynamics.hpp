@@ -54,10 +54,6 @@ struct ExtremalRhs {
 /// d(c, s)/dt = dβ/dt · (−s, c)) and its error control does not loosen as β winds up.
 using HeadingVectorState = std::array<double, 4>;
 
-/// 1/|(c, s)| for a heading vector near unit length, to second order in its drift from 1 (one
-/// Newton step for the inverse square root from 1: no square root or division).
-inline double inverseHeadingLength(const HeadingVectorState& s) { return 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); }
-
 /// Right-hand side of the extremal system in the (x, y, c, s) form; direction as in ExtremalRhs.
 /// The exact flow keeps |(c, s)| = 1; the heading is normalised before use to second order in the
 /// integration's drift from there (one Newton step for 1/|(c, s)| from 1, no square root or
@@ -70,7 +66,7 @@ struct HeadingVectorRhs {
     double direction = 1.0;
     void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double /*t*/) const
     {
-        const double inv = inverseHeadingLength(s);
+        const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // 1/r + O((r − 1)²)
         const double c = s[2] * inv, sn = s[3] * inv;
         Vec2 w;
         Mat2 j;
