@@ -24,19 +24,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Window {
-    test::IsolatedSettings settings;
-    MainWindow window;
-    Window()
-    {
-        window.resize(1280, 800);
-        window.show();
-        window.resetToDefaultScenario();
-        window.planeView()->replot();
-    }
-    ScenarioDocument& doc() { return *window.document(); }
-    ControlPanel& panel() { return *window.controlPanel(); }
-
+struct Window : test::WindowFixture {
     void chooseCustom()
     {
         QComboBox* combo = panel().fieldCombo();

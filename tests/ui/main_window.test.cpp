@@ -24,19 +24,7 @@ using namespace zermelo::ui;
 
 namespace {
 
-struct Window {
-    test::IsolatedSettings settings;
-    MainWindow window;
-    Window()
-    {
-        window.resize(1280, 800);
-        window.show();
-        window.resetToDefaultScenario();
-        window.planeView()->replot(); // lay out now, so pixel positions are current
-    }
-    ScenarioDocument& doc() { return *window.document(); }
-    PlaneView& view() { return *window.planeView(); }
-};
+using Window = test::WindowFixture;
 
 std::vector<std::vector<double>> readCsv(const QString& path, QStringList* header)
 {

@@ -18,18 +18,8 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-struct Window {
-    test::IsolatedSettings settings;
-    MainWindow window;
-    explicit Window(const QSize& size = QSize(1280, 800))
-    {
-        window.resize(size);
-        window.show();
-        window.resetToDefaultScenario();
-        window.planeView()->replot();
-    }
-    ScenarioDocument& doc() { return *window.document(); }
-    PlaneView& view() { return *window.planeView(); }
+struct Window : test::WindowFixture {
+    using WindowFixture::WindowFixture;
     /// Loads the state, waits for every background job and lays the view out.
     void load(const ScenarioState& state)
     {

@@ -73,17 +73,8 @@ QJsonObject physics(const ScenarioState& s)
     return j;
 }
 
-struct Window {
-    test::IsolatedSettings settings;
-    MainWindow window;
-    Window()
-    {
-        window.resize(1100, 700);
-        window.show();
-        window.resetToDefaultScenario();
-        window.document()->undoStack()->clear();
-    }
-    ScenarioDocument& doc() { return *window.document(); }
+struct Window : test::WindowFixture {
+    Window() : WindowFixture(QSize(1100, 700)) { window.document()->undoStack()->clear(); }
 };
 
 } // namespace

@@ -1,7 +1,13 @@
-// Shared set-up of the GUI tests: settings in a throw-away INI file, never the user's.
+// Shared set-up of the GUI tests: settings in a throw-away INI file, never the user's, and a
+// main window on the default scenario.
 #pragma once
 
+#include "control_panel.h"
+#include "main_window.h"
+#include "plane_view.h"
 #include "settings.h"
+
+#include <QSize>
 
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -24,6 +30,23 @@ public:
 
 private:
     QTemporaryDir m_dir;
+};
+
+/// The main window, shown at `size` with settings of its own on the default scenario and laid
+/// out, so that pixel positions are current.
+struct WindowFixture {
+    IsolatedSettings settings;
+    MainWindow window;
+    explicit WindowFixture(const QSize& size = QSize(1280, 800))
+    {
+        window.resize(size);
+        window.show();
+        window.resetToDefaultScenario();
+        window.planeView()->replot();
+    }
+    ScenarioDocument& doc() { return *window.document(); }
+    PlaneView& view() { return *window.planeView(); }
+    ControlPanel& panel() { return *window.controlPanel(); }
 };
 
 } // namespace zermelo::ui::test
