@@ -53,6 +53,7 @@ constexpr auto kContext = "zermelo::ui::CoreText";
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "cancelled"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "headingSamples must lie in [8, 100000]"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the time bound must be positive and finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the time limit must be positive and finite"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the integration failed for every heading (step limit or non-finite wind)"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the closed form applies only to the linear shear field"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the closed form needs the target B on the zero-wind line y = 0"),
@@ -72,21 +73,18 @@ constexpr auto kContext = "zermelo::ui::CoreText";
 constexpr const char* kPatterns[] = {
     // shooting.cpp
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from "
-                      "B); B may be unreachable from A%3"),
+                      "no extremal from A reaches B within T_max = %1 h, and a grid solution around A and B finds no "
+                      "way to B either: B appears unreachable from A%2"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be "
-                      "unreachable from A%3"),
+                      "no extremal from A reaches B within the time bound T_max = %1 h; a grid solution reaches B in "
+                      "about %2 h%3"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from "
-                      "B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend "
-                      "too sensitively on the heading to resolve an extremal%4"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable "
-                      "(the straight ground track takes about %3 h), but the paths from A depend too sensitively on "
-                      "the heading to resolve an extremal%4"),
+                      "a grid solution reaches B in about %1 h, but no exact extremal through A and B could be refined "
+                      "from it (the paths from A depend too sensitively on the heading)%2"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "no extremal from A reaches B within T_max = %1 h%2"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", " (the search was cut short by its time limit of %1 s)%2"),
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText", " (%1 path(s) through B violate the minimum principle)%2"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "; the integration failed for %1 headings"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "; the integration failed for %1 of %2 headings"),
     // solver.cpp, closed_form.cpp
     QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
                       "there is no closed form for the field '%1' with this target (only calm, uniform, and linear "

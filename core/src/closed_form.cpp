@@ -203,6 +203,8 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
         sol.candidates.push_back(std::move(e));
     }
     finishSolution(sol);
+    sol.check.method = CheckMethod::ClosedForm;
+    sol.check.certified = static_cast<bool>(sol);
     if (!sol) {
         // Every start is reachable in the linear shear (one can always fly towards y = 0, where the
         // wind vanishes), so only the time bound can leave us without an extremal.
@@ -281,6 +283,8 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
         sol.candidates.push_back(std::move(e));
     }
     finishSolution(sol);
+    sol.check.method = CheckMethod::ClosedForm;
+    sol.check.certified = static_cast<bool>(sol);
     if (!sol) {
         std::ostringstream os;
         if (w.norm() >= V) {

@@ -20,4 +20,15 @@ const char* methodName(SolveMethod method)
     return method == SolveMethod::ClosedForm ? "closed-form" : "shooting";
 }
 
+const char* checkMethodName(CheckMethod method)
+{
+    switch (method) {
+    case CheckMethod::None: return "none";
+    case CheckMethod::ClosedForm: return "closed-form";
+    case CheckMethod::Front: return "front";
+    case CheckMethod::Grid: return "grid";
+    }
+    return "none";
+}
+
 } // namespace zermelo

@@ -38,16 +38,64 @@ private:
     double m_smallest = 0.0;
 };
 
-using DenseDopri5 = odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<
-    odeint::runge_kutta_dopri5<HeadingVectorState>,
-    odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>, StepAdjuster,
-    odeint::initially_resizer, odeint::explicit_error_stepper_fsal_tag>>;
+/// odeint's error measure, max_i |err_i| / (absTol + relTol·(|x_i| + dt·|dx_i/dt|)), over the first
+/// four components of a JacobiState (the extremal: position and heading vector) as given, and
+/// `looseness` times looser over the rest (its Jacobi field). The Jacobi field serves the cell
+/// bounds and Newton's steps, which need a few digits, not the extremal's: held to the same
+/// tolerance, the finite-difference curvature of a typed wind (noise ~1e-5) forced steps a tenth
+/// the size.
+class JacobiErrorChecker {
+public:
+    using value_type = double;
+    using algebra_type = odeint::array_algebra;
+    using operations_type = odeint::default_operations;
+    static constexpr double kLooseness = 1e3;
+
+    JacobiErrorChecker(double absTol, double relTol) : m_abs(absTol), m_rel(relTol) {}
+
+    template <class State, class Deriv, class Err, class Time>
+    double error(const State& x, const Deriv& dxdt, Err& err, Time dt) const
+    {
+        double worst = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const double scale = i < 4 ? 1.0 : kLooseness;
+            const double bound = scale * (m_abs + m_rel * (std::abs(x[i]) + std::abs(dt) * std::abs(dxdt[i])));
+            worst = std::max(worst, std::abs(err[i]) / bound);
+        }
+        return worst;
+    }
+    template <class State, class Deriv, class Err, class Time>
+    double error(algebra_type&, const State& x, const Deriv& dxdt, Err& err, Time dt) const
+    {
+        return error(x, dxdt, err, dt);
+    }
+
+private:
+    double m_abs, m_rel;
+};
+
+/// Dormand–Prince 5(4) with error control (odeint's by default) and dense output, on a state of
+/// type State.
+template <class State, class Checker = odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>>
+using DenseDopri5Of = odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<
+    odeint::runge_kutta_dopri5<State>, Checker, StepAdjuster, odeint::initially_resizer,
+    odeint::explicit_error_stepper_fsal_tag>>;
+
+/// Dormand–Prince 5(4) with the Jacobi field's looser error control, for single shots. (Not
+/// Fehlberg 7(8): its error estimate, (41/840)(k1 + k11 − k12 − k13)·h, vanishes where the right-hand
+/// side depends on t alone, as along a heading at rest in a wind u(y) (the jet flown due south):
+/// it took five steps through a whole period of the jet and missed B by 2e-4 km at 1e-12.)
+using JacobiDopri5 = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<JacobiState>, JacobiErrorChecker,
+                                                    StepAdjuster, odeint::initially_resizer, odeint::explicit_error_stepper_fsal_tag>;
+
+using DenseDopri5 = DenseDopri5Of<HeadingVectorState>;
 
 /// Dormand–Prince 5(4) with step control to absTol + relTol·(|x| + dt·|dx/dt|) and dense output.
-inline DenseDopri5 denseDopri5(double absTol, double relTol)
+template <class State = HeadingVectorState, class Checker = odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>>
+inline DenseDopri5Of<State, Checker> denseDopri5(double absTol, double relTol)
 {
-    using Controlled = DenseDopri5::controlled_stepper_type;
-    return DenseDopri5(Controlled(Controlled::error_checker_type(absTol, relTol)));
+    using Controlled = typename DenseDopri5Of<State, Checker>::controlled_stepper_type;
+    return DenseDopri5Of<State, Checker>(Controlled(Checker(absTol, relTol)));
 }
 
 } // namespace zermelo::detail

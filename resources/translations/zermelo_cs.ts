@@ -560,20 +560,8 @@
         <translation>L nesmí být nula</translation>
     </message>
     <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B may be unreachable from A%3</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B možná z A nelze dosáhnout%3</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be unreachable from A%3</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B možná z A nelze dosáhnout%3</translation>
-    </message>
-    <message>
         <source> (%1 path(s) through B violate the minimum principle)%2</source>
         <translation> (trasy přes B porušující princip minima: %1)%2</translation>
-    </message>
-    <message>
-        <source>; the integration failed for %1 headings</source>
-        <translation>; integrace selhala pro %1 směrů letu</translation>
     </message>
     <message>
         <source>there is no closed form for the field &apos;%1&apos; with this target (only calm, uniform, and linear shear with B on y = 0)</source>
@@ -656,12 +644,32 @@
         <translation>%1 musí být konečné číslo</translation>
     </message>
     <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+        <source>no extremal from A reaches B within T_max = %1 h, and a grid solution around A and B finds no way to B either: B appears unreachable from A%2</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h a ani řešení na mřížce kolem A a B cestu do B nenachází: B se z A zdá nedosažitelné%2</translation>
     </message>
     <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+        <source>no extremal from A reaches B within the time bound T_max = %1 h; a grid solution reaches B in about %2 h%3</source>
+        <translation>žádná extremála z A nedosáhne B do časové meze T_max = %1 h; řešení na mřížce dosáhne B asi za %2 h%3</translation>
+    </message>
+    <message>
+        <source>a grid solution reaches B in about %1 h, but no exact extremal through A and B could be refined from it (the paths from A depend too sensitively on the heading)%2</source>
+        <translation>řešení na mřížce dosáhne B asi za %1 h, ale přesnou extremálu přes A a B z něj upřesnit nešlo (dráhy z A závisí na směru letu příliš citlivě)%2</translation>
+    </message>
+    <message>
+        <source>no extremal from A reaches B within T_max = %1 h%2</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h%2</translation>
+    </message>
+    <message>
+        <source> (the search was cut short by its time limit of %1 s)%2</source>
+        <translation> (hledání ukončil časový limit %1 s)%2</translation>
+    </message>
+    <message>
+        <source>; the integration failed for %1 of %2 headings</source>
+        <translation>; integrace selhala pro %1 z %2 směrů letu</translation>
+    </message>
+    <message>
+        <source>the time limit must be positive and finite</source>
+        <translation>časový limit musí být kladný a konečný</translation>
     </message>
 </context>
 <context>

@@ -120,6 +120,45 @@ TEST_CASE("Fields: analytic Jacobians match central differences", "[core][fields
     }
 }
 
+TEST_CASE("Fields: second derivatives match central differences of the Jacobian", "[core][fields][curvature]")
+{
+    // The Jacobi fields of the front search need ∂²w; the presets give them by formula (the
+    // vortex's derived in wind_field.hpp), the base class and the typed field by differences.
+    const auto cases = fieldCases();
+    const auto& c = cases[static_cast<std::size_t>(GENERATE(range(0, 14)))];
+    INFO("field " << c.name << " with " << c.params.size() << " explicit parameters");
+    const WindFieldPtr field = makeField(c.name, c.params, c.airspeed);
+    const double step = 1e-4 * c.length;
+    for (const Vec2& p : samplePoints(c.length)) {
+        INFO("at (" << p.x() << ", " << p.y() << ")");
+        Vec2 w;
+        Mat2 j;
+        WindCurvature k;
+        field->velocityJacobianCurvature(p, w, j, k);
+        // Differences of the velocity's own central differences, written out here.
+        const Mat2 jx = (centralDifference(*field, p + Vec2(step, 0.0), step) - centralDifference(*field, p - Vec2(step, 0.0), step)) / (2.0 * step);
+        const Mat2 jy = (centralDifference(*field, p + Vec2(0.0, step), step) - centralDifference(*field, p - Vec2(0.0, step), step)) / (2.0 * step);
+        const double scale = 1.0 + jx.cwiseAbs().maxCoeff() + jy.cwiseAbs().maxCoeff();
+        CHECK_THAT(k.uxx, WithinAbs(jx(0, 0), 1e-4 * scale));
+        CHECK_THAT(k.uxy, WithinAbs(jy(0, 0), 1e-4 * scale));
+        CHECK_THAT(k.uxy, WithinAbs(jx(0, 1), 1e-4 * scale));
+        CHECK_THAT(k.uyy, WithinAbs(jy(0, 1), 1e-4 * scale));
+        CHECK_THAT(k.vxx, WithinAbs(jx(1, 0), 1e-4 * scale));
+        CHECK_THAT(k.vxy, WithinAbs(jy(1, 0), 1e-4 * scale));
+        CHECK_THAT(k.vyy, WithinAbs(jy(1, 1), 1e-4 * scale));
+        CHECK((w - field->velocity(p)).norm() <= 1e-14 * (1.0 + w.norm()));
+        CHECK((j - field->jacobian(p)).cwiseAbs().maxCoeff() <= 1e-14 * scale);
+        // The base class's differences agree with the formulas.
+        Vec2 wb;
+        Mat2 jb;
+        WindCurvature kb;
+        field->WindField::velocityJacobianCurvature(p, wb, jb, kb);
+        CHECK_THAT(kb.uyy, WithinAbs(k.uyy, 1e-5 * scale));
+        CHECK_THAT(kb.vxx, WithinAbs(k.vxx, 1e-5 * scale));
+        CHECK_THAT(kb.uxy, WithinAbs(k.uxy, 1e-5 * scale));
+    }
+}
+
 TEST_CASE("Fields: documented formulas and conventions", "[core][fields][conventions]")
 {
     SECTION("calm is zero everywhere")

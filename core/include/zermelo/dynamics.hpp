@@ -79,6 +79,51 @@ struct HeadingVectorRhs {
     }
 };
 
+/// State (x, y, c, s, δx, δy, δβ) of an extremal with its Jacobi field: (x, y, c, s) as in
+/// HeadingVectorState, and (δx, δy, δβ) = ∂(x, y, β)/∂β0, the derivative with respect to the
+/// heading the extremal starts with (δx = δy = 0, δβ = 1 at the start).
+using JacobiState = std::array<double, 7>;
+
+/// Right-hand side of the extremal system with its variational equations (direction as in
+/// ExtremalRhs). Writing r(x, β) = v_x sin²β + (u_x − v_y) sin β cos β − u_y cos²β for Zermelo's
+/// equation, the variations obey
+///   d(δx)/dt = −V sin β δβ + u_x δx + u_y δy,    d(δy)/dt = V cos β δβ + v_x δx + v_y δy,
+///   d(δβ)/dt = r_β δβ + r_x δx + r_y δy,
+///   r_β = 2 sin β cos β (v_x + u_y) + (u_x − v_y)(cos²β − sin²β),
+///   r_x = v_xx sin²β + (u_xx − v_xy) sin β cos β − u_xy cos²β,
+///   r_y = v_xy sin²β + (u_xy − v_yy) sin β cos β − u_yy cos²β,
+/// all multiplied by the direction. The fan of extremals from the start focuses where
+/// (δx, δy) × dx/dt changes sign: a conjugate point (MATH.md).
+template <class Field = WindField>
+struct JacobiRhs {
+    const Field* field;
+    double airspeed;
+    double direction = 1.0;
+    void operator()(const JacobiState& s, JacobiState& ds, double /*t*/) const
+    {
+        const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // as in HeadingVectorRhs
+        const double c = s[2] * inv, sn = s[3] * inv;
+        Vec2 w;
+        Mat2 j;
+        WindCurvature k;
+        field->velocityJacobianCurvature(Vec2(s[0], s[1]), w, j, k);
+        const double ux = j(0, 0), uy = j(0, 1), vx = j(1, 0), vy = j(1, 1);
+        const double ss = sn * sn, sc = sn * c, cc = c * c;
+        const double rate = direction * (vx * ss + (ux - vy) * sc - uy * cc);
+        const double rBeta = 2.0 * sc * (vx + uy) + (ux - vy) * (cc - ss);
+        const double rX = k.vxx * ss + (k.uxx - k.vxy) * sc - k.uxy * cc;
+        const double rY = k.vxy * ss + (k.uxy - k.vyy) * sc - k.uyy * cc;
+        const double dx = s[4], dy = s[5], db = s[6];
+        ds[0] = direction * (airspeed * c + w.x());
+        ds[1] = direction * (airspeed * sn + w.y());
+        ds[2] = -rate * sn;
+        ds[3] = rate * c;
+        ds[4] = direction * (-airspeed * sn * db + ux * dx + uy * dy);
+        ds[5] = direction * (airspeed * c * db + vx * dx + vy * dy);
+        ds[6] = direction * (rBeta * db + rX * dx + rY * dy);
+    }
+};
+
 /// Crossings of the short arc of heading vectors from (cP, sP) to (cQ, sQ) through the branch cut
 /// of atan2 (the −x axis): +1 counter-clockwise, −1 clockwise, 0 for none. Valid for turns of less
 /// than π, as within one integration step; atan2(s, c) plus 2π times the crossings summed along a

@@ -85,6 +85,9 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     /// Central differences with jacobianStep() (see the class comment).
     Mat2 jacobian(const Vec2& p) const override;
+    /// The velocity, jacobian() and second differences from one nine-point stencil of step
+    /// jacobianStep() (see core/src/wind_curvature.cpp).
+    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override { return "expr"; }
     ParameterMap parameters() const override { return m_params; }
 

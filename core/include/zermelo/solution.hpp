@@ -34,6 +34,38 @@ const char* statusName(SolveStatus status);
 /// "closed-form" or "shooting".
 const char* methodName(SolveMethod method);
 
+/// How the fastest extremal was shown to be the global optimum.
+enum class CheckMethod {
+    None,       ///< no check (invalid input, cancelled)
+    ClosedForm, ///< every extremal is known in closed form (calm, uniform wind, the linear shear with B on y = 0)
+    Front,      ///< the front of extremals from A (or into B) was resolved up to the optimum's time
+    Grid        ///< compared with the grid solution of the value function (gridTimeToGo)
+};
+
+/// The "front", "grid", "closed-form" of the command line's JSON ("none" for None).
+const char* checkMethodName(CheckMethod method);
+
+/// What the solver knows about the global optimality of its answer. The certificate of the front
+/// search: every cell of the fan x(β, t) with t below certifiedUpTo was either shown to keep a
+/// distance from B larger than its interpolation error or holds one of the extremals found (see
+/// core/src/front_search.hpp), so no extremal arrives earlier than travelTime when certifiedUpTo ≥
+/// travelTime. The grid check: gridTime is the time of a path made of short straight segments, an
+/// upper bound of the optimum to within the quadrature's accuracy, and within gridResolution of it.
+struct GlobalCheck {
+    CheckMethod method = CheckMethod::None;
+    bool certified = false;          ///< the returned optimum is the global one, by `method`
+    double certifiedUpTo = kNaN;     ///< front: no arrival before this time was missed (h)
+    double frontResolution = kNaN;   ///< front: its largest interpolation-error bound near B (km)
+    int rays = 0;                    ///< front: extremals traced from the start (or the target)
+    double gridTime = kNaN;          ///< grid: its time A → B (h); NaN when it did not run or found no way
+    double gridResolution = kNaN;    ///< grid: its stated accuracy (h), gridTime − T* ≤ gridResolution
+    bool gridRan = false;            ///< the grid solver ran (gridTime NaN then means: no way found)
+    bool searchCut = false;          ///< a bound (time, budget) ended the search before it was complete
+    /// (travelTime − gridTime) / gridTime: at most 0 (to quadrature accuracy) since the grid path is
+    /// an upper bound, and above −gridResolution / gridTime; NaN without both times.
+    double gridGap = kNaN;
+};
+
 /// The answer of a solver. On success travelTime, headingAtStart and headingAtTarget are those of
 /// candidates.front(), the fastest extremal; otherwise they are NaN and message says why.
 struct Solution {
@@ -42,6 +74,7 @@ struct Solution {
     std::string message; ///< empty on success
     double travelTime = kNaN, headingAtStart = kNaN, headingAtTarget = kNaN;
     std::vector<Extremal> candidates; ///< every extremal through A and B found, fastest first
+    GlobalCheck check;                ///< how the fastest is known to be the global optimum
     explicit operator bool() const { return status == SolveStatus::Converged; }
     const Extremal* best() const { return candidates.empty() ? nullptr : &candidates.front(); }
 };

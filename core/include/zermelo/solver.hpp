@@ -21,8 +21,9 @@ struct SolverOptions {
     /// steps; a path that needs more is caught near a singularity of the wind (e.g. u = 1/x) and
     /// counts as failed, which bounds the whole search at a few seconds in such a wind.
     std::size_t maxSteps = 20000;
-    /// Initial headings scanned by the shooting solver over [0, 2π) before refining.
-    int headingSamples = 120;
+    /// Initial headings of the shooting solver's front over [0, 2π) (more are inserted where the
+    /// front bends); in [8, 100000].
+    int headingSamples = 64;
     /// Integration tolerances of the refining stage (the scan uses looser ones).
     double relTol = 1e-12;
     double absTol = 1e-13;
@@ -31,6 +32,10 @@ struct SolverOptions {
     /// Threads the shooting search runs on, the caller's included; 0 picks min(2, hardware
     /// threads). The result is the same for every count.
     int threads = 0;
+    /// Wall-clock bound of one shooting solve (s): the front searches and the grid check share it,
+    /// and where it cuts them short the solution says so (GlobalCheck::searchCut) and returns the
+    /// best extremals found by then.
+    double timeLimit = 1.8;
     /// When set and true, the solver gives up and returns SolveStatus::Cancelled.
     const std::atomic<bool>* cancel = nullptr;
 };
@@ -44,9 +49,13 @@ double automaticMaxTime(const Scenario& scenario);
 /// Returns InvalidInput when the field is not a LinearShearField or B is off the line y = 0.
 Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options = {});
 
-/// Shooting for any field: scans the initial heading over the whole circle, measures a signed
-/// miss of B at closest approach, brackets every sign change and refines it. Every extremal
-/// found is returned, fastest first. Bounded by options.maxTime and options.maxSteps.
+/// Shooting for any field: the front of the fan of extremals from A is traced with its Jacobi
+/// fields, its cells are refined until every arrival at B within the horizon is either excluded or
+/// found by Newton's method in (β_A, T) (core/src/front_search.hpp); the fan into B is searched too
+/// where the wind at A exceeds 2V or the first search could not certify itself, and the grid
+/// value function (gridRoute) is the check when neither could. Every extremal found is returned,
+/// fastest first, with the certificate in Solution::check. Bounded by options.maxTime,
+/// options.maxSteps and options.timeLimit.
 Solution solveShooting(const Scenario& scenario, const SolverOptions& options = {});
 
 /// Closed form for calm and uniform wind: constant heading, straight ground track, both roots of

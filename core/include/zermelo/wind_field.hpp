@@ -12,6 +12,12 @@
 
 namespace zermelo {
 
+/// Second derivatives of the wind w = (u, v) at a point, in 1/(km·h).
+struct WindCurvature {
+    double uxx = 0.0, uxy = 0.0, uyy = 0.0;
+    double vxx = 0.0, vxy = 0.0, vyy = 0.0;
+};
+
 /// Named numeric parameters of a field, e.g. {"h": 1.0}.
 using ParameterMap = std::map<std::string, double, std::less<>>;
 
@@ -36,6 +42,11 @@ public:
         j = jacobian(p);
     }
 
+    /// The velocity, the Jacobian and the second derivatives at once, for the variational
+    /// equations of the extremals (Jacobi fields). The default differentiates jacobian() by central
+    /// differences with a step of curvatureStep(p); the presets override it with exact formulas.
+    virtual void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const;
+
     /// Preset name as used by the factory and the command line ("linear-shear", …).
     virtual std::string name() const = 0;
 
@@ -50,6 +61,12 @@ class CalmField final : public WindField {
 public:
     Vec2 velocity(const Vec2&) const override { return Vec2::Zero(); }
     Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
+    void velocityJacobianCurvature(const Vec2&, Vec2& w, Mat2& j, WindCurvature& c) const override
+    {
+        w.setZero();
+        j.setZero();
+        c = {};
+    }
     std::string name() const override { return "calm"; }
     ParameterMap parameters() const override { return {}; }
 };
@@ -60,6 +77,12 @@ public:
     UniformField(double u0, double v0);
     Vec2 velocity(const Vec2&) const override { return m_w; }
     Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
+    void velocityJacobianCurvature(const Vec2&, Vec2& w, Mat2& j, WindCurvature& c) const override
+    {
+        w = m_w;
+        j.setZero();
+        c = {};
+    }
     std::string name() const override { return "uniform"; }
     ParameterMap parameters() const override;
     const Vec2& wind() const { return m_w; }
@@ -77,6 +100,7 @@ public:
     Vec2 velocity(const Vec2& p) const override { return {-m_rate * p.y(), 0.0}; }
     Mat2 jacobian(const Vec2&) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override { return "linear-shear"; }
     ParameterMap parameters() const override { return {{"h", m_h}}; }
     double airspeed() const { return m_airspeed; }
@@ -95,6 +119,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override { return "rotation"; }
     ParameterMap parameters() const override;
 
@@ -111,6 +136,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override { return "vortex"; }
     ParameterMap parameters() const override;
 
@@ -127,6 +153,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override { return "jet"; }
     ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
 
@@ -238,6 +265,46 @@ inline void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
     const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
     w = Vec2(m_U * sn, 0.0);
     j << 0.0, m_shear * cs, 0.0, 0.0;
+}
+
+inline void LinearShearField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+{
+    velocityAndJacobian(p, w, j);
+    c = {}; // linear in y
+}
+
+inline void RotationField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+{
+    velocityAndJacobian(p, w, j);
+    c = {}; // linear
+}
+
+inline void VortexField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+{
+    // With a = −2/r0², g = k·exp(−|r|²/r0²), ∂g/∂x = a g rx, ∂g/∂y = a g ry, u = −g ry, v = g rx:
+    //   u_xx = −a g ry (a rx² + 1),  u_xy = −a g rx (a ry² + 1),  u_yy = −a g ry (a ry² + 3),
+    //   v_xx =  a g rx (a rx² + 3),  v_xy =  a g ry (a rx² + 1),  v_yy =  a g rx (a ry² + 1).
+    velocityAndJacobian(p, w, j);
+    const Vec2 r = p - m_c;
+    const double a = -2.0 / (m_r0 * m_r0);
+    const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
+    const double ag = a * g, ax2 = a * r.x() * r.x(), ay2 = a * r.y() * r.y();
+    c.uxx = -ag * r.y() * (ax2 + 1.0);
+    c.uxy = -ag * r.x() * (ay2 + 1.0);
+    c.uyy = -ag * r.y() * (ay2 + 3.0);
+    c.vxx = ag * r.x() * (ax2 + 3.0);
+    c.vxy = ag * r.y() * (ax2 + 1.0);
+    c.vyy = ag * r.x() * (ay2 + 1.0);
+}
+
+inline void JetField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+{
+    const double phase = m_k * p.y();
+    const double sn = std::sin(phase), cs = std::cos(phase);
+    w = Vec2(m_U * sn, 0.0);
+    j << 0.0, m_shear * cs, 0.0, 0.0;
+    c = {};
+    c.uyy = -m_shear * m_k * sn; // u = U sin(k y): u_yy = −U k² sin(k y)
 }
 
 inline Mat2 JetField::jacobian(const Vec2& p) const
