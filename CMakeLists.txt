@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The program on the desktop and in its package: resources/CMakeLists.txt installs it under these
+# names, and the window reports the id as its desktop file name. The homepage is the project's
+# would-be address (the metainfo's screenshot URL points into it).
+set(ZERMELO_APP_ID "io.github.zermelonavigator.ZermeloNavigator")
+set(ZERMELO_SCENARIO_MIME_TYPE "application/x-zermelo-scenario") # *.zermelo.json
+set(ZERMELO_HOMEPAGE "https://github.com/zermelonavigator/zermelo-navigator")
+set(ZERMELO_MAINTAINER "Zermelo Navigator maintainers <maintainers@users.noreply.zermelonavigator.example>")
+
 option(ZERMELO_BUILD_UI "Build the Qt user interface and the application" ON)
 option(ZERMELO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark executables" ON)

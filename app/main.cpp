@@ -1,5 +1,6 @@
 // zermelo-navigator: the command line or the headless exports when asked for them, the window otherwise. Wiring only.
 #include "cli.h"
+#include "desktop_integration.h"
 #include "language.h"
 #include "main_window.h"
 #include "settings.h"
@@ -61,6 +62,7 @@ int main(int argc, char* argv[])
     QApplication app(argc, argv);
     setIdentity();
     Q_INIT_RESOURCE(resources);
+    zermelo::ui::applyDesktopIdentity(); // the window icon; the .desktop entry the desktop matches windows to
     zermelo::ui::applyLanguage(zermelo::ui::Settings().language()); // the window only: the command line stays English
 
     zermelo::ui::MainWindow window;

@@ -12,6 +12,7 @@ target_include_directories(zermelo_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(zermelo_ui
   PUBLIC zermelo::core Qt6::Widgets Qt6::PrintSupport Qt6::Concurrent Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
   PRIVATE zermelo_warnings)
+target_compile_definitions(zermelo_ui PRIVATE ZERMELO_APP_ID="${ZERMELO_APP_ID}") # desktop_integration.cpp
 
 # The Czech interface: lrelease turns resources/translations/*.ts into .qm files at build time and
 # embeds them under :/i18n (an object library linked into every user of zermelo_ui, so no

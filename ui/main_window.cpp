@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "about_dialog.h"
 #include "control_panel.h"
 #include "core_text.h"
 #include "csv_export.h"
@@ -244,12 +245,7 @@ void MainWindow::buildMenus()
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Zermelo Navigator"), this, [this] {
-        QMessageBox::about(this, tr("About Zermelo Navigator"),
-                           tr("<h3>Zermelo Navigator</h3><p>Time-optimal navigation of an airship in a stationary "
-                              "wind field (Zermelo's problem).</p><p>Drag A and B, change the wind and the airspeed, "
-                              "and compare the optimal path with the naive strategies.</p>"));
-    });
+    help->addAction(tr("&About Zermelo Navigator"), this, [this] { showAboutBox(this); });
 }
 
 void MainWindow::buildLanguageMenu(QMenu* view)

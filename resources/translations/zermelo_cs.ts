@@ -167,6 +167,37 @@
     </message>
 </context>
 <context>
+    <name>zermelo::ui::AboutDialog</name>
+    <message>
+        <source>Version %1</source>
+        <translation>Verze %1</translation>
+    </message>
+    <message>
+        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
+        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
+    </message>
+    <message>
+        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
+        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
+    </message>
+    <message>
+        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
+        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
+    </message>
+    <message>
+        <source>Built with:</source>
+        <translation>Využívá knihovny:</translation>
+    </message>
+    <message>
+        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
+        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
+    </message>
+    <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::ui::ControlPanel</name>
     <message>
         <source>Wind field</source>
@@ -899,14 +930,6 @@
     <message>
         <source>&amp;About Zermelo Navigator</source>
         <translation>&amp;O programu Zermelo Navigator</translation>
-    </message>
-    <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&amp;Language</source>
