@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+include(GNUInstallDirs)
 
 # The program on the desktop and in its package: resources/CMakeLists.txt installs it under these
 # names, and the window reports the id as its desktop file name. The homepage is the project's
@@ -35,6 +36,7 @@ add_subdirectory(core)
 if(ZERMELO_BUILD_UI)
   add_subdirectory(ui)
   add_subdirectory(app)
+  add_subdirectory(resources) # installation and the .deb
 endif()
 if(ZERMELO_BUILD_BENCHMARKS)
   add_subdirectory(bench)

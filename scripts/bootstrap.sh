@@ -9,18 +9,10 @@ packages=(
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n libgl-dev
   libqcustomplot-dev libeigen3-dev libboost-dev libmuparser-dev catch2 libbenchmark-dev
   fonts-dejavu-core xvfb xauth
+  # the build makes the icon's PNGs and the man page; the install test validates the installed files
+  librsvg2-bin help2man desktop-file-utils appstream shared-mime-info man-db
 )
-
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "bootstrap: installing ${missing[*]}"
-  if [[ $(id -u) -eq 0 ]]; then as_root=(); else as_root=(sudo); fi
-  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+./scripts/install-packages.sh "${packages[@]}"
 
 preset=${1:-release}
 cmake --preset "$preset" >/dev/null

@@ -37,3 +37,13 @@ if(ZERMELO_BUILD_UI)
   add_dependencies(app_tests zermelo-navigator)
   catch_discover_tests(app_tests TEST_PREFIX "app: " PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+
+# The installed files: cmake --install into a temporary DESTDIR, checked where the desktop and
+# man look for them, with the validators when they are installed (exit 77: skipped).
+if(ZERMELO_BUILD_UI)
+  add_test(NAME "install: files in their FHS places, validated"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${ZERMELO_APP_ID} ${ZERMELO_SCENARIO_MIME_TYPE} ${PROJECT_VERSION})
+  set_tests_properties("install: files in their FHS places, validated" PROPERTIES
+    LABELS install SKIP_RETURN_CODE 77 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

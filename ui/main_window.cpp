@@ -629,13 +629,13 @@ void MainWindow::saveAsInteractive()
     QString dir = settings.scenarioDirectory();
     if (dir.isEmpty() || !QDir(dir).exists())
         dir = QDir::homePath();
-    const QString suggested = m_currentFile.isEmpty() ? QStringLiteral("scenario.json") : QFileInfo(m_currentFile).fileName();
+    const QString suggested = m_currentFile.isEmpty() ? QStringLiteral("scenario.zermelo.json") : QFileInfo(m_currentFile).fileName();
     QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QDir(dir).filePath(suggested),
                                                 tr("Zermelo scenario (*.json)"));
     if (path.isEmpty())
         return;
     if (QFileInfo(path).suffix().isEmpty())
-        path += QStringLiteral(".json");
+        path += QStringLiteral(".zermelo.json"); // the desktop knows the type by this suffix
     saveScenarioFile(path);
 }
 
