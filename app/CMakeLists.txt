@@ -6,4 +6,5 @@ target_link_libraries(zermelo_cli PUBLIC zermelo::core zermelo::ui Qt6::Core PRI
 add_executable(zermelo-navigator main.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 set_target_properties(zermelo-navigator PROPERTIES AUTORCC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(zermelo-navigator PRIVATE zermelo_cli zermelo::ui zermelo_warnings)
+target_link_options(zermelo-navigator PRIVATE LINKER:-z,now) # with the default relro: a read-only GOT
 install(TARGETS zermelo-navigator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}) # the rest: resources/CMakeLists.txt

@@ -1,4 +1,4 @@
-# Installation in the FHS places under the prefix. The executable's own
+# Installation in the FHS places under the prefix, and the .deb (CPack). The executable's own
 # install rule is in app/CMakeLists.txt. The Czech catalogue is not installed as a file: it is
 # compiled into the executable (ui/CMakeLists.txt, :/i18n), the only place the program loads it
 # from; Qt's own Czech texts come from Debian's qt6-translations-l10n.
@@ -84,3 +84,36 @@ add_custom_command(OUTPUT ${generated}/changelog.gz
 install(FILES ${generated}/copyright ${generated}/changelog.gz DESTINATION ${ZERMELO_DOC_DIR})
 
 add_custom_target(zermelo_install_data ALL DEPENDS ${icon_pngs} ${man}.gz ${generated}/changelog.gz)
+
+# The .deb: ./scripts/package.sh writes build/release/zermelo-navigator_<version>_<arch>.deb.
+# dpkg-shlibdeps finds the runtime packages of the libraries the executable links (Qt 6,
+# QCustomPlot, muParser).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME zermelo-navigator)
+set(CPACK_PACKAGE_VENDOR "The Zermelo Navigator authors")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "${ZERMELO_MAINTAINER}")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "time-optimal navigation of an airship in a wind field")
+set(CPACK_PACKAGE_DESCRIPTION "Zermelo Navigator solves Zermelo's navigation problem: an airship flies at
+constant airspeed through a stationary wind and must get from A to B in the
+least time, choosing only its heading. It finds every extremal through A and
+B, picks the fastest, and shows why: the wind, the optimal path with its
+headings, the other extremals, the families into B and from A, wavefronts,
+the time-to-go map and the cost of naive strategies.
+
+Made for students and teachers (with a presentation mode for projectors and
+a Czech interface), it exports views as PNG, PDF or SVG and paths as CSV, and
+solves from the command line as well.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_PRE_BUILD_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/debian/strip_sections.cmake)
+set(CPACK_DEBIAN_PACKAGE_NAME zermelo-navigator)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT) # zermelo-navigator_<version>_<arch>.deb
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${ZERMELO_HOMEPAGE}")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Qt's own dialogs in Czech; a native Wayland window (without it Qt runs through XWayland).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, qt6-wayland")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+include(CPack)
