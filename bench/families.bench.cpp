@@ -1,5 +1,6 @@
 #include "zermelo/baselines.hpp"
 #include "zermelo/families.hpp"
+#include "zermelo/grid_solver.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -54,6 +55,23 @@ static void BM_TimeToGoMapLinearShear(benchmark::State& state)
     }
 }
 BENCHMARK(BM_TimeToGoMapLinearShear)->Unit(benchmark::kMillisecond);
+
+// The same map from the grid value function (goal ≤ 150 ms), for the shear and the jet.
+void gridMap(benchmark::State& state, const zermelo::Scenario& s)
+{
+    zermelo::GridSpec grid;
+    grid.box = zermelo::Box{-2.0, 2.0, -2.0, 2.0};
+    grid.nx = grid.ny = 256;
+    zermelo::TimeToGoMap previous;
+    for (auto _ : state) {
+        previous = zermelo::gridTimeToGoMap(s, grid);
+        benchmark::DoNotOptimize(previous);
+    }
+}
+static void BM_GridMapLinearShear(benchmark::State& state) { gridMap(state, scenario("linear-shear")); }
+BENCHMARK(BM_GridMapLinearShear)->Unit(benchmark::kMillisecond);
+static void BM_GridMapJet(benchmark::State& state) { gridMap(state, scenario("jet")); }
+BENCHMARK(BM_GridMapJet)->Unit(benchmark::kMillisecond);
 
 // The baselines on the default scenario: linear shear h = 1, V = 10, A = (1, 1), B = (0, 0).
 static void BM_Pursuit(benchmark::State& state)

@@ -1,4 +1,5 @@
 // Solver timings: the closed form for one start point and shooting on the shear and on the jet.
+#include "zermelo/grid_solver.hpp"
 #include "zermelo/solver.hpp"
 
 #include <benchmark/benchmark.h>
@@ -55,9 +56,28 @@ void BM_ShootingJet(benchmark::State& state)
     s.field = zermelo::makeField("jet", {}, s.airspeed);
     zermelo::SolverOptions o;
     o.threads = static_cast<int>(state.range(0));
-    for (auto _ : state)
-        benchmark::DoNotOptimize(zermelo::solveShooting(s, o));
+    zermelo::Solution sol;
+    for (auto _ : state) {
+        sol = zermelo::solveShooting(s, o);
+        benchmark::DoNotOptimize(sol);
+    }
+    // The goal (≤ 2 ms) holds when the search certifies itself: say whether it did, and how.
+    state.counters["certified"] = sol.check.certified ? 1.0 : 0.0;
+    state.counters["by_front"] = sol.check.method == zermelo::CheckMethod::Front ? 1.0 : 0.0;
+    state.counters["rays"] = sol.check.rays;
 }
 BENCHMARK(BM_ShootingJet)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// The grid's check of the jet case: its route A → B on 200 cells and the coarse one for its resolution.
+void BM_GridRouteJet(benchmark::State& state)
+{
+    zermelo::Scenario s;
+    s.start = {1.5, 1.0};
+    s.airspeed = 10.0;
+    s.field = zermelo::makeField("jet", {}, s.airspeed);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::gridRoute(s));
+}
+BENCHMARK(BM_GridRouteJet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 } // namespace

@@ -90,6 +90,10 @@ inline double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b)
 inline double hullDistance(const Vec2& p, const std::array<Vec2, 4>& q)
 {
     const auto inTriangle = [&](const Vec2& a, const Vec2& b, const Vec2& c) {
+        // A triangle without area holds nothing its edges do not: those the segments measure.
+        const double area = cross(b - a, c - a);
+        if (!(std::abs(area) > 1e-14 * ((b - a).squaredNorm() + (c - a).squaredNorm())))
+            return false;
         const double d1 = cross(b - a, p - a), d2 = cross(c - b, p - b), d3 = cross(a - c, p - c);
         const bool neg = d1 < 0.0 || d2 < 0.0 || d3 < 0.0, pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
         return !(neg && pos);

@@ -114,7 +114,7 @@ struct Report {
     std::vector<int> extend;  ///< rays to trace on past the pruning radius
     double unresolvedFrom = kInf; ///< the earliest time of a cell that cannot be resolved further
     double firstOpen = kInf;      ///< the earliest time of a cell not yet excluded or explained
-    double resolution = 0.0;      ///< the largest error bound of a non-excluded cell
+    double resolution = 0.0;      ///< the largest error bound of a cell explained by a root
 };
 
 template <class Field>
@@ -561,7 +561,6 @@ private:
                 continue;
             }
             iv.open.push_back(k);
-            rep.resolution = std::max(rep.resolution, bound.error);
             if (verdict == CellVerdict::Bent) {
                 closeRun();
                 rep.firstOpen = std::min(rep.firstOpen, tk);
@@ -573,6 +572,7 @@ private:
             }
             const bool fold = folds(a, b, k);
             if ((explained(iv, k) && (!fold || !canSplit)) || (!fold && explainedNearby(iv, k))) {
+                rep.resolution = std::max(rep.resolution, bound.error); // the front's accuracy where it meets B
                 closeRun();
                 continue;
             }

@@ -46,7 +46,7 @@ struct FrontResult {
     int failedRays = 0;           ///< rays whose integration failed
     int newtonSolves = 0;
     double certifiedUpTo = 0.0;   ///< h (see above); the horizon when nothing was left unresolved
-    double resolution = 0.0;      ///< the largest error bound of a cell near the target below the certified time (km)
+    double resolution = 0.0;      ///< the largest error bound of a cell holding a root: how well the front is known where it meets the target (km)
     bool cut = false;             ///< the budget or the deadline ended the search with work left
     bool cancelled = false;
 };

@@ -59,18 +59,21 @@ public:
     {
     }
 
-    /// The front from A; then from B where A's fan is ill-conditioned (the wind at A above 2V) or
-    /// the first did not certify; then the grid, when neither did.
+    /// The front from A, and from B too where A's fan is ill-conditioned (the wind at A above
+    /// 2V); where they do not certify the optimum, the grid (quick, and searching again around its
+    /// heading where it beats every extremal), and then the front from B if it has not run yet.
     Solution run()
     {
-        const double windA = m_sc.field->velocity(m_sc.start).norm();
-        if (!front(false, m_horizon, partOf(Clock::now(), m_deadline, 0.5)))
+        const bool strongAtA = m_sc.field->velocity(m_sc.start).norm() > 2.0 * m_sc.airspeed;
+        if (!front(false, m_horizon, partOf(Clock::now(), m_deadline, strongAtA ? 0.4 : 0.5)))
             return cancelledSolution();
-        if (!certified() || windA > 2.0 * m_sc.airspeed)
-            if (!front(true, m_horizon, partOf(Clock::now(), m_deadline, 0.5)))
-                return cancelledSolution();
-        if (!certified())
-            gridCheck();
+        if (strongAtA && !front(true, m_horizon, partOf(Clock::now(), m_deadline, 0.5)))
+            return cancelledSolution();
+        if (certified())
+            return solution();
+        gridCheck();
+        if (!certified() && !gridConfirms() && !strongAtA && !front(true, m_horizon, partOf(Clock::now(), m_deadline, 0.9)))
+            return cancelledSolution();
         return solution();
     }
 
@@ -172,6 +175,15 @@ private:
             front(false, horizon, partOf(Clock::now(), m_deadline, 0.9));
     }
 
+    /// The grid ran to its end and its route is no faster than the best extremal, and within its
+    /// resolution of it: then no path beats the extremal by more than that resolution.
+    bool gridConfirms() const
+    {
+        const double best = bestTime();
+        return m_gridRan && !m_gridCut && std::isfinite(best) && std::isfinite(m_gridTime)
+            && best <= m_gridTime * (1.0 + 1e-9) && m_gridTime - best <= m_gridResolution;
+    }
+
     const Extremal* bestExtremal() const
     {
         const Extremal* best = nullptr;
@@ -185,6 +197,7 @@ private:
 
     Solution solution()
     {
+        const bool confirmed = gridConfirms();
         Solution sol;
         sol.method = SolveMethod::Shooting;
         sol.candidates = std::move(m_found);
@@ -204,10 +217,7 @@ private:
             c.certified = true;
         } else if (m_gridRan) {
             c.method = CheckMethod::Grid;
-            // The extremal is no slower than a path the grid can fly, and the grid is within its
-            // resolution of the optimum: then no path beats the extremal by more than that.
-            c.certified = sol && std::isfinite(m_gridTime) && sol.travelTime <= m_gridTime * (1.0 + 1e-9)
-                       && m_gridTime - sol.travelTime <= m_gridResolution && !m_gridCut;
+            c.certified = confirmed;
         }
         if (!sol)
             describeFailure(sol);

@@ -55,7 +55,7 @@ struct GlobalCheck {
     CheckMethod method = CheckMethod::None;
     bool certified = false;          ///< the returned optimum is the global one, by `method`
     double certifiedUpTo = kNaN;     ///< front: no arrival before this time was missed (h)
-    double frontResolution = kNaN;   ///< front: its largest interpolation-error bound near B (km)
+    double frontResolution = kNaN;   ///< front: its largest interpolation-error bound in the cells where it meets B (km)
     int rays = 0;                    ///< front: extremals traced from the start (or the target)
     double gridTime = kNaN;          ///< grid: its time A → B (h); NaN when it did not run or found no way
     double gridResolution = kNaN;    ///< grid: its stated accuracy (h), gridTime − T* ≤ gridResolution

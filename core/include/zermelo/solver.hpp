@@ -35,7 +35,7 @@ struct SolverOptions {
     /// Wall-clock bound of one shooting solve (s): the front searches and the grid check share it,
     /// and where it cuts them short the solution says so (GlobalCheck::searchCut) and returns the
     /// best extremals found by then.
-    double timeLimit = 1.8;
+    double timeLimit = 1.5;
     /// When set and true, the solver gives up and returns SolveStatus::Cancelled.
     const std::atomic<bool>* cancel = nullptr;
 };
