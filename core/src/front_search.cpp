@@ -80,7 +80,6 @@ struct Ray {
     End end = End::Failed;
     std::unique_ptr<RayStepper> stepper; ///< to go on from where the ray stopped (a small Ray to move)
     std::size_t steps = 0;
-    bool extending = false;
 };
 
 /// A root of x(β, t) = goal.
@@ -265,10 +264,8 @@ private:
         m_H = m_kH == m_steps ? m_req.horizon : m_kH * m_dt;
         const auto done = m_pool.run(static_cast<int>(m_rays.size()), [&](int i) {
             Ray& r = m_rays[static_cast<std::size_t>(i)];
-            if (r.end != Ray::End::Failed && r.stepper) {
-                r.extending = false;
+            if (r.end != Ray::End::Failed && r.stepper)
                 trace(r, true);
-            }
         }, m_req.cancel);
         if (!TaskPool::allRan(done)) {
             m_cancelled = cancelled();
@@ -630,7 +627,7 @@ private:
             return;
         rep.firstOpen = std::min(rep.firstOpen, tk);
         for (const auto& [ray, shortSide, id] : {std::tuple{&a, aShort, iv.a}, std::tuple{&b, bShort, iv.b}})
-            if (shortSide && ray->end == Ray::End::Far && !ray->extending)
+            if (shortSide && ray->end == Ray::End::Far)
                 rep.extend.push_back(id);
     }
 
@@ -725,11 +722,17 @@ private:
     std::vector<Interval> round(std::vector<Interval>& pending)
     {
         std::vector<Interval> next;
-        std::vector<std::pair<Interval, double>> splits; // interval, mid heading
+        std::vector<Interval> splits; // to halve
         std::vector<NewtonStart> solves;
         std::vector<int> extend;
-        for (Interval& iv : pending) {
-            Report rep = evaluate(iv);
+        // The intervals are judged on the pool (each touches only itself), then acted on in order.
+        std::vector<Report> reports(pending.size());
+        m_pool.run(static_cast<int>(pending.size()), [&](int i) {
+            reports[static_cast<std::size_t>(i)] = evaluate(pending[static_cast<std::size_t>(i)]);
+        });
+        for (std::size_t p = 0; p < pending.size(); ++p) {
+            Interval& iv = pending[p];
+            Report& rep = reports[p];
             m_resolution = std::max(m_resolution, rep.resolution);
             m_unresolvedFrom = std::min(m_unresolvedFrom, rep.unresolvedFrom);
             switch (rep.kind) {
@@ -738,8 +741,7 @@ private:
                 break;
             case Report::Kind::Split:
                 if (static_cast<int>(m_rays.size() + splits.size()) < m_tune.maxRays) {
-                    const double mid = wrapAngle(m_rays[static_cast<std::size_t>(iv.a)].beta + 0.5 * dBeta(iv));
-                    splits.push_back({iv, mid});
+                    splits.push_back(iv);
                 } else {
                     m_cut = true;
                     m_unresolvedFrom = std::min(m_unresolvedFrom, rep.firstOpen);
@@ -755,10 +757,8 @@ private:
                     }
                 }
                 for (const int r : rep.extend)
-                    if (std::find(extend.begin(), extend.end(), r) == extend.end()) {
+                    if (std::find(extend.begin(), extend.end(), r) == extend.end())
                         extend.push_back(r);
-                        m_rays[static_cast<std::size_t>(r)].extending = true;
-                    }
                 next.push_back(iv);
                 break;
             }
@@ -766,7 +766,7 @@ private:
         // The new rays, the solves and the extensions are independent: one batch on the pool.
         std::vector<Ray> fresh(splits.size());
         for (std::size_t i = 0; i < splits.size(); ++i)
-            fresh[i].beta = splits[i].second;
+            fresh[i].beta = m_rays[static_cast<std::size_t>(splits[i].a)].beta + 0.5 * dBeta(splits[i]);
         std::vector<std::optional<Root>> roots(solves.size());
         const std::size_t nf = fresh.size(), ns = solves.size();
         const auto done = m_pool.run(static_cast<int>(nf + ns + extend.size()), [&](int job) {
@@ -786,11 +786,12 @@ private:
         for (const auto& r : roots)
             if (r)
                 addRoot(*r);
+        m_rays.reserve(m_rays.size() + fresh.size());
         for (std::size_t i = 0; i < splits.size(); ++i) {
             const int id = static_cast<int>(m_rays.size());
             m_rays.push_back(std::move(fresh[i]));
-            next.push_back({splits[i].first.a, id});
-            next.push_back({id, splits[i].first.b});
+            next.push_back({splits[i].a, id});
+            next.push_back({id, splits[i].b});
         }
         return next;
     }

@@ -1,6 +1,7 @@
 #include "task_pool.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <utility>
 
@@ -59,6 +60,7 @@ std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, cons
         m_error = nullptr;
         m_next.store(0);
         ++m_generation;
+        m_published.store(m_generation, std::memory_order_release);
     }
     m_wake.notify_all();
     drain();
@@ -98,6 +100,13 @@ void TaskPool::helperLoop()
 {
     std::uint64_t seen = 0;
     for (;;) {
+        // Searches hand out batches tens of microseconds apart: a helper that went to sleep at
+        // once would be woken late for every one of them (two cores ran a search slower than one).
+        // So it watches for the next batch for 100 µs before it sleeps.
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(100);
+        for (int spin = 1; m_published.load(std::memory_order_acquire) == seen; ++spin)
+            if (spin % 64 == 0 && std::chrono::steady_clock::now() > until)
+                break;
         {
             std::unique_lock lock(m_mutex);
             m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });

@@ -60,6 +60,7 @@ private:
     const std::atomic<bool>* m_cancel = nullptr;
     int m_n = 0;
     std::uint64_t m_generation = 0;
+    std::atomic<std::uint64_t> m_published{0}; ///< m_generation, for the helpers' spin before they sleep
     int m_active = 0; ///< helpers working on the batch
     bool m_stop = false;
     std::exception_ptr m_error;
