@@ -494,7 +494,64 @@ private:
         return s;
     }
 
-    /// The cells of one interval, judged.
+    /// What becomes of one cell (see judge).
+    enum class Fate {
+        Cleared,    ///< no arrival in it: excluded by its bound, or no heading of it can be back in time
+        Explained,  ///< it holds a root found, and no other
+        Halve,      ///< its interval must be halved (it bends, folds near a root, or Newton failed from it)
+        Unresolved, ///< as Halve, but the interval is as narrow as it may get
+        Newton      ///< a candidate to start a Newton solve from
+    };
+
+    /// The fate of cell k of an interval from its bound. Also keeps the interval's clearUntil: every
+    /// heading of the interval is at least L = distance − error from the goal at t_k and comes no
+    /// nearer than that minus (V + W)(t − t_k) later, so no arrival before t_k + L/(V + W); the
+    /// latest such time over the cells so far clears the later cells that end before it, however
+    /// bent (the pruning radius, cell by cell).
+    Fate judge(Interval& iv, std::size_t k, const CellBound& bound, bool canSplit) const
+    {
+        const Ray& a = m_rays[static_cast<std::size_t>(iv.a)];
+        const Ray& b = m_rays[static_cast<std::size_t>(iv.b)];
+        const double tk = static_cast<double>(k) * m_dt;
+        const double clear = tk + std::max(0.0, bound.distance - bound.error) / (m_V + m_windBound);
+        iv.clearUntil[k] = std::max(clear, k > 0 ? iv.clearUntil[k - 1] : 0.0);
+        if (tk + m_dt < iv.clearUntil[k])
+            return Fate::Cleared;
+        // Below the rays' own integration error a bend cannot be resolved by halving.
+        const double floor = std::max(0.1 * m_acceptMiss, 4.0 * cellNoise(a, b, k, dBeta(iv)));
+        const CellVerdict verdict = judgeCell(bound, m_tune, floor);
+        if (verdict == CellVerdict::Excluded)
+            return Fate::Cleared;
+        const Fate halve = canSplit ? Fate::Halve : Fate::Unresolved;
+        if (verdict == CellVerdict::Bent)
+            return halve;
+        const bool fold = folds(a, b, k);
+        if ((explained(iv, k) && (!fold || !canSplit)) || (!fold && explainedNearby(iv, k)))
+            return Fate::Explained;
+        const bool tried = std::find(iv.tried.begin(), iv.tried.end(), static_cast<int>(k)) != iv.tried.end();
+        if (tried || (fold && explained(iv, k)))
+            return halve;
+        return Fate::Newton;
+    }
+
+    /// The cells to judge: those judged before and not cleared then (the last one again: its time
+    /// curvature changes when a ray goes on), then the new ones; the rays' samples never change.
+    std::vector<std::size_t> cellsToJudge(Interval& iv, std::size_t n) const
+    {
+        std::vector<std::size_t> cells = std::move(iv.open);
+        iv.open.clear();
+        if (iv.checked > 0 && (cells.empty() || cells.back() + 1 != iv.checked))
+            cells.push_back(iv.checked - 1);
+        for (std::size_t k = iv.checked; k + 1 < n; ++k)
+            cells.push_back(k);
+        iv.checked = std::max(iv.checked, n > 0 ? n - 1 : 0);
+        iv.clearUntil.resize(iv.checked, 0.0);
+        iv.open.reserve(cells.size());
+        return cells;
+    }
+
+    /// The cells of one interval, judged, and what the interval asks for: to be halved, Newton
+    /// solves from runs of neighbouring candidates, rays to go on, or nothing more.
     Report evaluate(Interval& iv) const
     {
         Report rep;
@@ -522,70 +579,31 @@ private:
             rep.newton.push_back(startFrom(iv, bestK));
             run.clear();
         };
-        // The cells judged before and not excluded then (the last one again: its time curvature
-        // changes when a ray goes on), then the new ones; the rays' samples never change.
-        std::vector<std::size_t> cells = std::move(iv.open);
-        iv.open.clear();
-        if (iv.checked > 0 && (cells.empty() || cells.back() + 1 != iv.checked))
-            cells.push_back(iv.checked - 1);
-        for (std::size_t k = iv.checked; k + 1 < n; ++k)
-            cells.push_back(k);
-        iv.checked = std::max(iv.checked, n > 0 ? n - 1 : 0);
-        iv.clearUntil.resize(iv.checked, 0.0);
-        iv.open.reserve(cells.size());
         std::size_t previousK = std::numeric_limits<std::size_t>::max();
         double mBetaNext = 0.0; // the Hermite estimate at t_{k+1} of the previous cell, reused at t_k
-        for (const std::size_t k : cells) {
+        for (const std::size_t k : cellsToJudge(iv, n)) {
             const double mBeta0 = k == previousK + 1 ? mBetaNext : edgeCurvature(a.samples[k], b.samples[k], db);
             mBetaNext = edgeCurvature(a.samples[k + 1], b.samples[k + 1], db);
             previousK = k;
             const CellBound bound = boundCell(corners(a, b, k, db), mBeta0, mBetaNext, m_goal, m_tune);
-            // Every heading of the interval is at least L = distance − error from the goal at t_k,
-            // and comes no nearer than that minus (V + W)(t − t_k) later: no arrival before
-            // t_k + L/(V + W). The latest such time over the cells so far clears the later cells
-            // that end before it, however bent (this is the pruning radius, cell by cell).
+            const Fate fate = judge(iv, k, bound, canSplit);
             const double tk = static_cast<double>(k) * m_dt;
-            const double clear = tk + std::max(0.0, bound.distance - bound.error) / (m_V + m_windBound);
-            iv.clearUntil[k] = std::max(clear, k > 0 ? iv.clearUntil[k - 1] : 0.0);
-            if (tk + m_dt < iv.clearUntil[k]) {
+            if (fate != Fate::Newton || (!run.empty() && run.back() + 1 != k))
                 closeRun();
+            if (fate == Fate::Cleared)
                 continue;
-            }
-            // Below the rays' own integration error a bend cannot be resolved by halving.
-            const CellVerdict verdict = judgeCell(bound, m_tune, std::max(0.1 * m_acceptMiss, 4.0 * cellNoise(a, b, k, db)));
-            if (verdict == CellVerdict::Excluded) {
-                closeRun();
-                continue;
-            }
             iv.open.push_back(k);
-            if (verdict == CellVerdict::Bent) {
-                closeRun();
-                rep.firstOpen = std::min(rep.firstOpen, tk);
-                if (canSplit)
-                    split = true;
-                else
-                    rep.unresolvedFrom = std::min(rep.unresolvedFrom, tk);
-                continue;
-            }
-            const bool fold = folds(a, b, k);
-            if ((explained(iv, k) && (!fold || !canSplit)) || (!fold && explainedNearby(iv, k))) {
+            if (fate == Fate::Explained) {
                 rep.resolution = std::max(rep.resolution, bound.error); // the front's accuracy where it meets B
-                closeRun();
                 continue;
             }
             rep.firstOpen = std::min(rep.firstOpen, tk);
-            const bool tried = std::find(iv.tried.begin(), iv.tried.end(), static_cast<int>(k)) != iv.tried.end();
-            if (tried || (fold && explained(iv, k))) {
-                closeRun();
-                if (canSplit)
-                    split = true;
-                else
-                    rep.unresolvedFrom = std::min(rep.unresolvedFrom, tk);
-                continue;
-            }
-            if (!run.empty() && run.back() + 1 != k)
-                closeRun();
-            run.push_back(k);
+            if (fate == Fate::Halve)
+                split = true;
+            else if (fate == Fate::Unresolved)
+                rep.unresolvedFrom = std::min(rep.unresolvedFrom, tk);
+            else
+                run.push_back(k);
         }
         closeRun();
         judgeTail(a, b, iv, n, db, canSplit, split, rep);
