@@ -38,7 +38,7 @@ QDoubleSpinBox* coordinateBox(QWidget* parent, const QString& tip)
 }
 
 /// The slider's sweep for a parameter: a window around the default within the allowed range.
-SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
+SliderSpin* parameterWidget(const FieldPreset& preset, const ParameterSpec& spec, QWidget* parent)
 {
     const double d = spec.defaultValue;
     const double span = 4.0 * std::max(1.0, std::abs(d));
@@ -52,7 +52,7 @@ SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
     if (!(hi > lo))
         hi = lo + 1.0;
     auto* w = new SliderSpin(lo, hi, log, spec.minValue, spec.maxValue, 3, QString(), parent);
-    w->setToolTip(coreText(spec.description));
+    w->setToolTip(parameterDescription(preset, spec));
     return w;
 }
 
@@ -71,7 +71,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
     for (const FieldPreset& p : fieldPresets())
-        m_fieldCombo->addItem(coreText(p.title), QString::fromStdString(p.name));
+        m_fieldCombo->addItem(presetTitle(p), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
     m_formula->setWordWrap(true);
@@ -255,18 +255,18 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
-    m_formula->setText(preset ? coreText(preset->description) : QString());
+    m_formula->setText(preset ? presetFormula(*preset) : QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
-        SliderSpin* w = parameterWidget(spec, this);
+        SliderSpin* w = parameterWidget(*preset, spec, this);
         w->setObjectName(QStringLiteral("param_%1").arg(QString::fromStdString(spec.key)));
         const std::string key = spec.key;
         connect(w, &SliderSpin::valueEdited, this, [this, key](double v) { m_doc->setParameter(key, v); });
         connect(w, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
         connect(w, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
         auto* label = new QLabel(QString::fromStdString(spec.key), this);
-        label->setToolTip(coreText(spec.description));
+        label->setToolTip(parameterDescription(*preset, spec));
         m_paramLayout->addRow(label, w);
         m_params[key] = w;
     }
@@ -376,7 +376,7 @@ void ControlPanel::validateCustom()
     const ExpressionFieldResult r = ExpressionField::create(u.toStdString(), v.toStdString(), params.parameters);
     if (!r) {
         const ExpressionError& e = *r.error;
-        const QString message = QString::fromStdString(e.message);
+        const QString message = diagnosticText(e.diagnostic);
         const QString which = QString::fromStdString(e.which);
         if (e.which == "u" || e.which == "v") {
             const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.position).arg(message)
@@ -402,7 +402,7 @@ void ControlPanel::validateCustom()
 
 void ControlPanel::updateExpressionWarning()
 {
-    const QString& w = m_doc->fieldWarning();
+    const QString w = diagnosticText(m_doc->fieldWarning());
     const bool show = m_doc->state().isExpression() && !w.isEmpty();
     m_exprWarning->setText(show ? tr("In the current view %1; paths through there cannot be flown.").arg(w) : QString());
     m_exprWarning->setVisible(show);

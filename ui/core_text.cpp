@@ -1,9 +1,8 @@
 #include "core_text.h"
 
 #include <QCoreApplication>
-#include <QRegularExpression>
 
-#include <vector>
+#include <string>
 
 namespace zermelo::ui {
 
@@ -11,159 +10,155 @@ namespace {
 
 constexpr auto kContext = "zermelo::ui::CoreText";
 
-// Texts the core returns verbatim: preset titles, formulas and parameter descriptions
-// (core/src/wind_field.cpp), scenario checks (scenario.cpp), solver and baseline messages.
-[[maybe_unused]] constexpr const char* kExact[] = {
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Calm"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Uniform wind"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Linear shear (the paper)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Solid-body rotation"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Smooth vortex"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "Sinusoidal jet"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "w = 0"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "u = u0, v = v0"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "u = -(V/h)·y, v = 0"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "w = ω·(-(y - cy), x - cx)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "w = k·(-(y - cy), x - cx)·exp(-r²/r0²)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "u = U·sin(π·y/L), v = 0"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "wind towards +x (km/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "wind towards +y (km/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "shear length: |u| = V at |y| = h (km)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "angular velocity, counter-clockwise > 0 (1/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "centre x (km)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "centre y (km)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "strength (1/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "core radius (km)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "peak wind speed (km/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "half wavelength (km)"),
-    // solution.cpp: methodName()
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "shooting"),
-    // scenario.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "no wind field is set"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the airspeed V must be a finite number"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the airspeed V must be positive"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the airspeed V is absurdly large (more than 1e6 km/h)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the start A must have finite coordinates"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the target B must have finite coordinates"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "coordinates beyond ±1e6 km are not supported"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the start A is at the target B: there is nothing to fly"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the wind is not finite at the start or at the target"),
-    // shooting.cpp, closed_form.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "cancelled"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "headingSamples must lie in [8, 100000]"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the time bound must be positive and finite"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the integration failed for every heading (step limit or non-finite wind)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the closed form applies only to the linear shear field"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the closed form needs the target B on the zero-wind line y = 0"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the linear shear was built for a different airspeed than the scenario's"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the straight-line closed form applies only to calm and uniform wind"),
-    // baselines.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the maximum flight time must be finite and non-negative (0 picks it automatically)"),
-    // wind_field.cpp: the argument of "%1 must be a finite number"
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the airspeed V"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "h must not be zero (the shear u = -(V/h)·y would be infinite)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "r0 must be positive"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "L must not be zero"),
+// The keys of the catalogue (lupdate reads them here). The core's diagnostic ids
+// (core/src/diagnostic.cpp, diagnosticId) ...
+constexpr const char* kDiagnosticKeys[] = {
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.no-field"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.airspeed-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.airspeed-not-positive"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.airspeed-too-large"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.start-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.target-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.coordinates-too-large"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.start-at-target"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "scenario.wind-not-finite-at-ends"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "wind.not-finite-at"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "box.invalid"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.unknown"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.unknown-parameter-none"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.unknown-parameter"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.parameter-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.parameter-out-of-range"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.parameter-zero"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.argument-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.shear-length-zero"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.vortex-radius-not-positive"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "field.jet-length-zero"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.jacobian-step"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.too-long"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.empty"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unexpected-character"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.control-character"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.invalid-utf8"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.non-ascii"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unmatched-close"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.top-level-comma"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.assignment"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unclosed"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unknown-name"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unknown-function"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.unknown-names"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.known-names"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.known-names-one-parameter"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.known-names-parameters"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.needs-parentheses"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.syntax"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.cannot-parse"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.one-value"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.out-of-memory"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-too-long"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-not-name"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-variable"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-constant"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-function"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "expression.parameter-not-finite"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.cancelled"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.heading-samples"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.time-bound"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.integration-failed-everywhere"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.no-extremal-from-a"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.no-extremal-from-a-and-b"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.reachable-but-too-sensitive"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.maybe-unreachable"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.minimum-principle-rejected"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "solver.integration-failed-for"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.shear-only"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.target-off-axis"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.airspeed-mismatch"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.straight-only"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.none"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.shear-time-bound"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.uniform-unreachable"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "closed-form.uniform-time-bound"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.samples"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.max-time"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.pursuit-blown-away"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.pursuit-stalls"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.pursuit-timeout"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.pursuit-step-limit"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.pursuit-integration-failed"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.cross-wind"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "baseline.head-wind"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "family.members"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "family.samples"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "family.too-large"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "family.duration"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "family.bounds"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.grid-size"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.grid-box"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.headings"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.samples"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.too-large"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "map.horizon"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "integration.duration"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "integration.samples"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "unexpected"),
 };
 
-// Messages with numbers and names in them; %n stands for what the core inserts. The first
-// pattern that matches the whole message wins, so a longer pattern comes before its prefix.
-constexpr const char* kPatterns[] = {
-    // shooting.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from "
-                      "B); B may be unreachable from A%3"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be "
-                      "unreachable from A%3"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from "
-                      "B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend "
-                      "too sensitively on the heading to resolve an extremal%4"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable "
-                      "(the straight ground track takes about %3 h), but the paths from A depend too sensitively on "
-                      "the heading to resolve an extremal%4"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", " (%1 path(s) through B violate the minimum principle)%2"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "; the integration failed for %1 headings"),
-    // solver.cpp, closed_form.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "there is no closed form for the field '%1' with this target (only calm, uniform, and linear "
-                      "shear with B on y = 0)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "no extremal of the linear shear reaches B within the time bound T_max = %1 h"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText",
-                      "unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps "
-                      "every path from A away from B (A is outside the cone of starts that reach B)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the straight flight takes longer than the time bound T_max = %1 h"),
-    // baselines.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "a baseline path needs between 2 and %1 samples"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "pursuit integration stopped after %1 steps at %2"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "pursuit integration failed at %1"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the wind is not finite at %1"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the cross wind exceeds the airspeed at %1"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "the head wind leaves no ground speed towards B at %1"),
-    // wind_field.cpp
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "unknown wind field '%1' (known: %2)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "unknown parameter '%1' for field '%2' (it takes none)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "unknown parameter '%1' for field '%2' (known: %3)"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "parameter '%1' of field '%2' must be a finite number"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "parameter '%1' of field '%2' must lie in [%3, %4], got %5"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "parameter '%1' of field '%2' must not be zero"),
-    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "%1 must be a finite number"),
+// ... the presets' titles, formulas and parameters (core/src/wind_field.cpp, fieldPresets) ...
+constexpr const char* kPresetKeys[] = {
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.calm.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.calm.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.uniform.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.uniform.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.uniform.u0"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.uniform.v0"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.linear-shear.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.linear-shear.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.linear-shear.h"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.rotation.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.rotation.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.rotation.omega"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.rotation.cx"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.rotation.cy"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.k"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.r0"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.cx"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.vortex.cy"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.jet.title"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.jet.formula"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.jet.U"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "preset.jet.L"),
 };
 
-struct Pattern {
-    QString source;
-    QRegularExpression regex;
-    std::vector<int> argOrder; ///< the placeholder number of each capture group, left to right
+// ... and the solver methods (methodName).
+constexpr const char* kMethodKeys[] = {
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "method.closed-form"),
+    QT_TRANSLATE_NOOP("zermelo::ui::CoreText", "method.shooting"),
 };
 
-/// "%1 h (%2 …" → ^(.*?) h \((.*?) …$
-Pattern compile(const char* source)
+/// The catalogue's text for key, or `english` when the current language has none (English).
+QString lookUp(const QString& key, const std::string& english)
 {
-    Pattern p{QString::fromUtf8(source), {}, {}};
-    static const QRegularExpression placeholder(QStringLiteral("%([1-9])"));
-    QString rx = QStringLiteral("^");
-    qsizetype last = 0;
-    for (auto it = placeholder.globalMatch(p.source); it.hasNext();) {
-        const QRegularExpressionMatch m = it.next();
-        rx += QRegularExpression::escape(p.source.mid(last, m.capturedStart() - last));
-        rx += QStringLiteral("(.*?)");
-        p.argOrder.push_back(m.captured(1).toInt());
-        last = m.capturedEnd();
-    }
-    rx += QRegularExpression::escape(p.source.mid(last)) + QStringLiteral("$");
-    p.regex = QRegularExpression(rx, QRegularExpression::DotMatchesEverythingOption);
-    return p;
+    const QByteArray k = key.toUtf8();
+    const QString text = QCoreApplication::translate(kContext, k.constData());
+    return text == key ? QString::fromStdString(english) : text;
 }
 
-const std::vector<Pattern>& patterns()
-{
-    static const std::vector<Pattern> all = [] {
-        std::vector<Pattern> out;
-        for (const char* s : kPatterns)
-            out.push_back(compile(s));
-        return out;
-    }();
-    return all;
-}
-
-/// %1…%9 of `form` replaced by args in one pass (an argument may itself contain "%1").
-QString substitute(const QString& form, const std::vector<QString>& args)
+/// %1…%9 of `form` replaced by the formatted arguments in one pass (an argument may contain "%1").
+QString substitute(const QString& form, const std::vector<DiagnosticArg>& args)
 {
     QString out;
-    out.reserve(form.size() + 64);
+    out.reserve(form.size() + 32);
     for (qsizetype i = 0; i < form.size(); ++i) {
         const QChar c = form.at(i);
         if (c == QLatin1Char('%') && i + 1 < form.size() && form.at(i + 1) >= QLatin1Char('1')
             && form.at(i + 1) <= QLatin1Char('9')) {
             const auto n = static_cast<std::size_t>(form.at(i + 1).unicode() - '1');
             if (n < args.size()) {
-                out += args[n];
+                out += QString::fromStdString(formatArgument(args[n]));
                 ++i;
                 continue;
             }
@@ -173,38 +168,47 @@ QString substitute(const QString& form, const std::vector<QString>& args)
     return out;
 }
 
-QString map(const QString& english, int depth)
-{
-    if (english.isEmpty() || depth > 4)
-        return english;
-    const QByteArray utf8 = english.toUtf8();
-    const QString exact = QCoreApplication::translate(kContext, utf8.constData());
-    if (exact != english)
-        return exact;
-    for (const Pattern& p : patterns()) {
-        const QRegularExpressionMatch m = p.regex.match(english);
-        if (!m.hasMatch())
-            continue;
-        std::vector<QString> args(9);
-        for (std::size_t k = 0; k < p.argOrder.size(); ++k)
-            args[static_cast<std::size_t>(p.argOrder[k] - 1)] = map(m.captured(static_cast<int>(k + 1)), depth + 1);
-        const QByteArray source = p.source.toUtf8();
-        return substitute(QCoreApplication::translate(kContext, source.constData()), args);
-    }
-    return english;
-}
-
 } // namespace
 
-QString coreText(const QString& english) { return map(english, 0); }
+QString diagnosticKey(DiagnosticCode code) { return QString::fromLatin1(diagnosticId(code)); }
 
-QString coreText(const std::string& english) { return map(QString::fromStdString(english), 0); }
+QString presetKey(const FieldPreset& preset, const char* what)
+{
+    return QStringLiteral("preset.%1.%2").arg(QString::fromStdString(preset.name), QString::fromLatin1(what));
+}
 
-QStringList coreTextPatterns()
+QString methodKey(SolveMethod method) { return QStringLiteral("method.%1").arg(QString::fromLatin1(methodName(method))); }
+
+QString diagnosticText(const Diagnostic& d)
+{
+    if (!d)
+        return QString();
+    QString text = substitute(lookUp(diagnosticKey(d.code), englishFormat(d.code)), d.args);
+    for (const Diagnostic& note : d.notes)
+        text += diagnosticText(note);
+    return text;
+}
+
+QString presetTitle(const FieldPreset& preset) { return lookUp(presetKey(preset, "title"), preset.title); }
+
+QString presetFormula(const FieldPreset& preset) { return lookUp(presetKey(preset, "formula"), preset.description); }
+
+QString parameterDescription(const FieldPreset& preset, const ParameterSpec& spec)
+{
+    return lookUp(presetKey(preset, spec.key.c_str()), spec.description);
+}
+
+QString methodText(SolveMethod method) { return lookUp(methodKey(method), methodName(method)); }
+
+QStringList coreTextKeys()
 {
     QStringList out;
-    for (const Pattern& p : patterns())
-        out << p.source;
+    for (const char* k : kDiagnosticKeys)
+        out << QString::fromLatin1(k);
+    for (const char* k : kPresetKeys)
+        out << QString::fromLatin1(k);
+    for (const char* k : kMethodKeys)
+        out << QString::fromLatin1(k);
     return out;
 }
 

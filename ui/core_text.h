@@ -1,22 +1,38 @@
-/// The texts of the Qt-free core (preset titles and formulas, parameter descriptions, solver,
-/// baseline and field-construction messages) in the language of the interface.
+/// The core's words in the language of the interface: its diagnostics, the presets' titles,
+/// formulas and parameter descriptions, the solver methods. Everything is looked up by code or
+/// name, never by the English sentence: the English comes from the core (describe, FieldPreset),
+/// the Czech from the catalogue under the same key, so a reworded core sentence cannot turn the
+/// Czech interface English.
 #pragma once
+
+#include <zermelo/diagnostic.hpp>
+#include <zermelo/solution.hpp>
+#include <zermelo/wind_field.hpp>
 
 #include <QString>
 #include <QStringList>
 
-#include <string>
-
 namespace zermelo::ui {
 
-/// The English core text in the current language (QCoreApplication::translate, context
-/// "zermelo::ui::CoreText"). A text that is not in the table is matched against the message
-/// patterns, whose numbers and names are carried over (each itself mapped, so a pattern's tail
-/// can be another pattern); an unknown text comes back unchanged.
-QString coreText(const QString& english);
-QString coreText(const std::string& english);
+/// The diagnostic with its notes in the current language (English: describe()).
+QString diagnosticText(const Diagnostic& diagnostic);
 
-/// The English message patterns, with %1… where the core puts numbers and names (tests).
-QStringList coreTextPatterns();
+/// The preset's title, formula and a parameter's description in the current language.
+QString presetTitle(const FieldPreset& preset);
+QString presetFormula(const FieldPreset& preset);
+QString parameterDescription(const FieldPreset& preset, const ParameterSpec& spec);
+
+/// "closed-form" / "shooting" in the current language.
+QString methodText(SolveMethod method);
+
+/// The catalogue key of a diagnostic code ("scenario.start-at-target", as diagnosticId), of a
+/// preset's title ("preset.jet.title"), formula ("preset.jet.formula") and parameter
+/// ("preset.jet.L"), and of a method ("method.shooting").
+QString diagnosticKey(DiagnosticCode code);
+QString presetKey(const FieldPreset& preset, const char* what);
+QString methodKey(SolveMethod method);
+
+/// Every key this file lists for translation (tests: each core code and preset has one).
+QStringList coreTextKeys();
 
 } // namespace zermelo::ui

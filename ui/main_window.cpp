@@ -419,7 +419,7 @@ void MainWindow::updateTitle()
     const ScenarioState& st = m_doc->state();
     const FieldPreset* preset = findPreset(st.fieldName);
     const QString what = !st.title.isEmpty() ? st.title
-        : preset                             ? coreText(preset->title)
+        : preset                             ? presetTitle(*preset)
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
     // "[*]" is where Qt shows the modified marker.

@@ -561,9 +561,9 @@ void PlaneView::updateMessage()
     const Solution& sol = m_doc->solution();
     QString text;
     if (!m_doc->field()) {
-        text = tr("Invalid wind field: %1").arg(coreText(m_doc->fieldError()));
+        text = tr("Invalid wind field: %1").arg(diagnosticText(m_doc->fieldError()));
     } else if (!sol && !m_doc->solving()) {
-        const QString why = coreText(sol.message);
+        const QString why = diagnosticText(sol.diagnostic);
         switch (sol.status) {
         case SolveStatus::Unreachable:
             text = tr("A cannot reach B: the wind is too strong.\n%1").arg(why);

@@ -24,7 +24,7 @@ QString fieldText(const ScenarioState& st)
     QStringList params;
     for (const auto& [key, value] : st.parameters)
         params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), QString::number(value, 'g', 6));
-    QString text = preset ? coreText(preset->title)
+    QString text = preset ? presetTitle(*preset)
         : st.isExpression() ? ResultsPanel::tr("Custom wind")
                             : QString::fromStdString(st.fieldName);
     if (!params.isEmpty())
@@ -38,7 +38,7 @@ QString statusText(const ScenarioDocument& doc)
         return ResultsPanel::tr("solving…");
     const Solution& s = doc.solution();
     switch (s.status) {
-    case SolveStatus::Converged: return ResultsPanel::tr("optimal path found (%1)").arg(coreText(std::string(methodName(s.method))));
+    case SolveStatus::Converged: return ResultsPanel::tr("optimal path found (%1)").arg(methodText(s.method));
     case SolveStatus::Unreachable: return ResultsPanel::tr("unreachable");
     case SolveStatus::NotFound: return ResultsPanel::tr("no extremal found");
     case SolveStatus::IntegrationFailed: return ResultsPanel::tr("integration failed");
@@ -55,7 +55,7 @@ QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineRe
     if (!r)
         return ResultsPanel::tr("not flown");
     if (!r->arrived)
-        return ResultsPanel::tr("never arrives: %1").arg(coreText(r->message));
+        return ResultsPanel::tr("never arrives: %1").arg(diagnosticText(r->diagnostic));
     QString text = duration(r->time);
     const Solution& s = doc.solution();
     if (s && r->time > 0.0) {
@@ -84,7 +84,7 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
         rows.emplace_back(ResultsPanel::tr("β_A"), degrees(s.headingAtStart));
         rows.emplace_back(ResultsPanel::tr("β_B"), degrees(s.headingAtTarget));
     } else if (!doc.solving()) {
-        rows.emplace_back(ResultsPanel::tr("Why"), coreText(s.message));
+        rows.emplace_back(ResultsPanel::tr("Why"), diagnosticText(s.diagnostic));
     }
     rows.emplace_back(ResultsPanel::tr("Extremals"), doc.solving() ? ResultsPanel::tr("…") : QString::number(s.candidates.size()));
     rows.emplace_back(ResultsPanel::tr("Pursuit"), baselineText(doc, doc.flights().pursuit));

@@ -1,5 +1,6 @@
 #include "scenario_document.h"
 
+#include <zermelo/closed_form.hpp>
 #include <zermelo/expression_field.hpp>
 #include <zermelo/solver.hpp>
 
@@ -60,12 +61,21 @@ bool sameBox(const Box& a, const Box& b)
 
 double diagonal(const Box& b) { return std::hypot(b.width(), b.height()); }
 
-Solution failure(SolveStatus status, const std::string& message)
+Solution failure(SolveStatus status, Diagnostic why)
 {
     Solution s;
     s.status = status;
-    s.message = message;
+    s.message = describe(why);
+    s.diagnostic = std::move(why);
     return s;
+}
+
+/// The diagnostic of an exception from the core: its own, or Unexpected with its what().
+Diagnostic diagnosticOf(const std::exception& e)
+{
+    if (const auto* d = dynamic_cast<const DiagnosticError*>(&e))
+        return d->diagnostic();
+    return Diagnostic(DiagnosticCode::Unexpected, {std::string(e.what())});
 }
 
 } // namespace
@@ -77,14 +87,8 @@ Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel)
         options.cancel = cancel;
         return solve(scenario, options);
     } catch (const std::exception& e) {
-        return failure(SolveStatus::InvalidInput, e.what());
+        return failure(SolveStatus::InvalidInput, diagnosticOf(e));
     }
-}
-
-bool hasClosedForm(const ScenarioState& state)
-{
-    return state.fieldName == "calm" || state.fieldName == "uniform"
-        || (state.fieldName == "linear-shear" && state.target.y() == 0.0);
 }
 
 ScenarioDocument::ScenarioDocument(QObject* parent)
@@ -267,10 +271,10 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     if (fieldChanged) {
         try {
             m_field = buildField(s);
-            m_fieldError.clear();
+            m_fieldError = {};
         } catch (const std::exception& e) {
             m_field.reset();
-            m_fieldError = QString::fromStdString(e.what());
+            m_fieldError = diagnosticOf(e);
         }
     }
     const bool viewMoved = first || !sameBox(old.view, s.view);
@@ -298,10 +302,10 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
 
 void ScenarioDocument::scanField()
 {
-    QString warning;
+    Diagnostic warning;
     if (m_field && m_state.isExpression() && m_state.view.valid()) {
-        if (const auto where = scanForNonFinite(*m_field, m_state.view, 49))
-            warning = QString::fromStdString(*where);
+        if (auto where = scanForNonFinite(*m_field, m_state.view, 49))
+            warning = std::move(*where);
     }
     if (warning != m_fieldWarning) {
         m_fieldWarning = warning;
@@ -313,10 +317,10 @@ void ScenarioDocument::resolve()
 {
     if (!m_field) {
         m_solveJob.cancel();
-        acceptSolutions(failure(SolveStatus::InvalidInput, m_fieldError.toStdString()), {});
+        acceptSolutions(failure(SolveStatus::InvalidInput, m_fieldError), {});
         return;
     }
-    if (hasClosedForm(m_state)) {
+    if (closedFormFor(*m_field, m_state.target) != ClosedForm::None) {
         m_solveJob.cancel();
         Solution main = solveSafely(coreScenario(m_state, m_field, m_state.start), nullptr);
         std::vector<StartSolution> extras;
@@ -327,7 +331,7 @@ void ScenarioDocument::resolve()
     }
     if (m_solution && m_solution.best())
         m_stalePath = m_solution.best()->path;
-    m_solution = failure(SolveStatus::NotFound, tr("Solving…").toStdString());
+    m_solution = failure(SolveStatus::NotFound, {}); // solving(): the views say so
     m_extraSolutions.clear();
     m_solving = true;
     m_flightsCurrent = false;

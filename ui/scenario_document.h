@@ -60,10 +60,11 @@ public:
 
     /// The wind field, or null when the parameters are invalid (see fieldError()).
     const WindFieldPtr& field() const { return m_field; }
-    const QString& fieldError() const { return m_fieldError; }
-    /// For a custom wind, "the wind is not finite at (x, y)" for a sample of the view where it is
-    /// NaN or infinite (a 49 × 49 scan, redone when the field or the view changes); else empty.
-    const QString& fieldWarning() const { return m_fieldWarning; }
+    const Diagnostic& fieldError() const { return m_fieldError; }
+    /// For a custom wind, WindNotFiniteAt ("the wind is not finite at (x, y)") for a sample of the
+    /// view where it is NaN or infinite (a 49 × 49 scan, redone when the field or the view
+    /// changes); else None.
+    const Diagnostic& fieldWarning() const { return m_fieldWarning; }
 
     /// The solution for A. While a background solve runs, status is Cancelled-free NotFound with
     /// solving() true and the path of the previous solution in stalePath() (drawn as a ghost).
@@ -133,8 +134,8 @@ private:
     quint64 m_tokenCounter = 0;
 
     WindFieldPtr m_field;
-    QString m_fieldError;
-    QString m_fieldWarning;
+    Diagnostic m_fieldError;
+    Diagnostic m_fieldWarning;
 
     Solution m_solution;
     bool m_solving = false;
@@ -160,7 +161,5 @@ private:
 
 /// Solves one start without throwing (exceptions become InvalidInput).
 Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel);
-/// True where the core answers in closed form (linear shear with B on y = 0, calm, uniform).
-bool hasClosedForm(const ScenarioState& state);
 
 } // namespace zermelo::ui

@@ -1,5 +1,7 @@
 #include "scenario_state.h"
 
+#include "core_text.h"
+
 #include <zermelo/expression_field.hpp>
 
 #include <QJsonArray>
@@ -14,8 +16,6 @@ namespace zermelo::ui {
 namespace {
 
 constexpr int kVersion = 1;
-constexpr double kMaxCoordinate = 1e6; // km, as validateScenario
-constexpr double kMaxSpeed = 1e6;      // km/h, as validateScenario
 
 QJsonArray pointJson(const Vec2& p) { return QJsonArray{p.x(), p.y()}; }
 
@@ -135,20 +135,17 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         s.parameters[it.key().toStdString()] = it.value().toDouble();
         if (!s.isExpression()) {
             // The preset's own ranges (ParameterSpec), one key at a time so the message can name it.
-            try {
-                makeField(s.fieldName, {{it.key().toStdString(), it.value().toDouble()}}, 1.0);
-            } catch (const std::exception& e) {
-                return fail(tr("key \"%1\": %2").arg(key, QString::fromStdString(e.what())));
-            }
+            if (const auto refused = checkParameter(s.fieldName, it.key().toStdString(), it.value().toDouble()))
+                return fail(tr("key \"%1\": %2").arg(key, diagnosticText(*refused)));
         }
     }
     const QJsonValue airspeed = json.value("airspeed");
     if (!airspeed.isDouble())
         return fail(expected("airspeed", tr("the airspeed V in km/h"), airspeed));
     s.airspeed = airspeed.toDouble();
-    if (!(s.airspeed > 0.0) || s.airspeed > kMaxSpeed)
+    if (!(s.airspeed > 0.0) || s.airspeed > kMaxAirspeed)
         return fail(tr("key \"airspeed\": the airspeed V must be positive and at most %1 km/h, got %2")
-                        .arg(kMaxSpeed)
+                        .arg(kMaxAirspeed)
                         .arg(s.airspeed));
     for (const auto& [key, point] : {std::pair{"start", &s.start}, std::pair{"target", &s.target}}) {
         if (!readPoint(json.value(QLatin1String(key)), point))
@@ -224,7 +221,7 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         const ExpressionFieldResult r = ExpressionField::create(s.uExpression, s.vExpression, s.parameters);
         if (!r) {
             const ExpressionError& e = *r.error;
-            const QString message = QString::fromStdString(e.message);
+            const QString message = diagnosticText(e.diagnostic);
             if (e.which != "u" && e.which != "v")
                 return fail(tr("key \"parameters\": %1").arg(message));
             const QString key = QStringLiteral("expressions.%1").arg(QString::fromStdString(e.which));
@@ -236,15 +233,15 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
     WindFieldPtr windField;
     try {
         windField = buildField(s);
-    } catch (const std::exception& e) {
-        return fail(tr("key \"parameters\": %1").arg(QString::fromStdString(e.what())));
+    } catch (const DiagnosticError& e) {
+        return fail(tr("key \"parameters\": %1").arg(diagnosticText(e.diagnostic())));
     }
     // What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.
     if (const auto why = validateScenario(coreScenario(s, windField, s.start)))
-        return fail(tr("key \"start\": %1").arg(QString::fromStdString(*why)));
+        return fail(tr("key \"start\": %1").arg(diagnosticText(*why)));
     for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
         if (const auto why = validateScenario(coreScenario(s, windField, s.extraStarts[i])))
-            return fail(tr("key \"extraStarts[%1]\": %2").arg(i).arg(QString::fromStdString(*why)));
+            return fail(tr("key \"extraStarts[%1]\": %2").arg(i).arg(diagnosticText(*why)));
     return s;
 }
 

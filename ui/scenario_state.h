@@ -2,6 +2,7 @@
 /// target, extra start points, overlays and view. A plain value with a versioned JSON form.
 #pragma once
 
+#include <zermelo/expression_field.hpp>
 #include <zermelo/scenario.hpp>
 #include <zermelo/wind_field.hpp>
 
@@ -28,9 +29,6 @@ struct Overlays {
     bool baselines = true;       ///< pursuit and straight-track flights
     bool operator==(const Overlays&) const = default;
 };
-
-/// The field name of a wind given by expressions (not a preset).
-inline constexpr const char* kExpressionFieldName = "expr";
 
 /// The custom wind offered first: a gentle vortex, k·(−y, x)·exp(−r²/r0²), written out.
 struct DefaultExpressions {

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 
 namespace zermelo {
 
@@ -19,32 +18,25 @@ namespace odeint = boost::numeric::odeint;
 constexpr int kMaxBaselineSamples = 1000000;
 constexpr std::size_t kMaxPursuitSteps = 1000000;
 
-std::string at(const Vec2& p)
-{
-    std::ostringstream s;
-    s.precision(6);
-    s << "(" << p.x() << ", " << p.y() << ")";
-    return s.str();
-}
+using C = DiagnosticCode;
 
-std::string hours(double t)
+// Common checks; None when the scenario and options can be flown.
+Diagnostic problem(const Scenario& scenario, const BaselineOptions& options)
 {
-    std::ostringstream s;
-    s.precision(6);
-    s << t << " h";
-    return s.str();
-}
-
-// Common checks; an empty string when the scenario and options can be flown.
-std::string problem(const Scenario& scenario, const BaselineOptions& options)
-{
-    if (const auto message = validateScenario(scenario))
-        return *message;
+    if (auto refused = validateScenario(scenario))
+        return std::move(*refused);
     if (options.samples < 2 || options.samples > kMaxBaselineSamples)
-        return "a baseline path needs between 2 and " + std::to_string(kMaxBaselineSamples) + " samples";
+        return Diagnostic(C::BaselineSamples, {std::int64_t{kMaxBaselineSamples}});
     if (!(options.maxTime >= 0.0) || !std::isfinite(options.maxTime))
-        return "the maximum flight time must be finite and non-negative (0 picks it automatically)";
+        return Diagnostic(C::BaselineMaxTime);
     return {};
+}
+
+/// Why the flight does not arrive, with its English message.
+void fail(BaselineResult& out, Diagnostic why)
+{
+    out.message = describe(why);
+    out.diagnostic = std::move(why);
 }
 
 // A node of a flown path with the ground velocity there, for cubic Hermite resampling.
@@ -97,8 +89,8 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
 {
     BaselineResult out;
     out.kind = BaselineKind::Pursuit;
-    if (auto message = problem(scenario, options); !message.empty()) {
-        out.message = std::move(message);
+    if (Diagnostic refused = problem(scenario, options)) {
+        fail(out, std::move(refused));
         return out;
     }
     const WindField& field = *scenario.field;
@@ -149,24 +141,20 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
             break;
         }
         if (r > farAway) {
-            out.message = "blown away: pursuit drifted more than 100·|AB| from B by t = " + hours(t) + ", at " + at(p);
+            fail(out, Diagnostic(C::PursuitBlownAway, {t, p}));
             break;
         }
         if (t >= maxTime && velocity(p).norm() <= 1e-6 * v) {
             // an equilibrium of the pursuit: the wind there is exactly opposite to the heading at B
-            out.message = "pursuit stalls at " + at(p) + ", where the wind cancels the airspeed, and never reaches B";
+            fail(out, Diagnostic(C::PursuitStalls, {p}));
             break;
         }
         if (t >= maxTime) {
-            std::ostringstream d;
-            d.precision(6);
-            d << r;
-            out.message = "pursuit did not reach B within T_max = " + hours(maxTime) + " (at " + at(p) + " then, "
-                + d.str() + " km from B)";
+            fail(out, Diagnostic(C::PursuitTimeout, {maxTime, p, r}));
             break;
         }
         if (++steps > kMaxPursuitSteps) {
-            out.message = "pursuit integration stopped after " + std::to_string(kMaxPursuitSteps) + " steps at " + at(p);
+            fail(out, Diagnostic(C::PursuitStepLimit, {static_cast<std::int64_t>(kMaxPursuitSteps), p}));
             break;
         }
         // No step may carry the airship farther than half the remaining distance: it cannot then
@@ -182,7 +170,7 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
         }
         if (rejected > 500 || !std::isfinite(s[0]) || !std::isfinite(s[1]) || !(t > tBefore)) {
             s = before;
-            out.message = "pursuit integration failed at " + at({before[0], before[1]});
+            fail(out, Diagnostic(C::PursuitIntegrationFailed, {Vec2(before[0], before[1])}));
             break;
         }
         const Vec2 q(s[0], s[1]);
@@ -208,8 +196,8 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
 {
     BaselineResult out;
     out.kind = BaselineKind::StraightTrack;
-    if (auto message = problem(scenario, options); !message.empty()) {
-        out.message = std::move(message);
+    if (Diagnostic refused = problem(scenario, options)) {
+        fail(out, std::move(refused));
         return out;
     }
     const WindField& field = *scenario.field;
@@ -222,22 +210,22 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
     // At a point of the segment decompose w = w∥ e + w⊥ n. The heading that keeps the ground velocity
     // on the track has V e_β = √(V² − w⊥²) e − w⊥ n, which needs |w⊥| ≤ V; the ground speed is then
     // s = w∥ + √(V² − w⊥²), which must stay positive. The flight time is T = ∫₀ᴸ dℓ / s(ℓ).
-    std::string failure;
+    Diagnostic failure;
     const auto groundSpeed = [&](double ell) {
         const Vec2 p = a + ell * e;
         const Vec2 w = field.velocity(p);
         const double along = w.dot(e), across = w.dot(n);
         if (!std::isfinite(along) || !std::isfinite(across)) {
-            failure = "the wind is not finite at " + at(p);
+            failure = Diagnostic(C::WindNotFiniteAt, {p});
             return kNaN;
         }
         if (std::abs(across) > v) {
-            failure = "the cross wind exceeds the airspeed at " + at(p);
+            failure = Diagnostic(C::CrossWindTooStrong, {p});
             return kNaN;
         }
         const double s = along + std::sqrt(v * v - across * across);
         if (!(s > 1e-9 * v)) {
-            failure = "the head wind leaves no ground speed towards B at " + at(p);
+            failure = Diagnostic(C::HeadWindTooStrong, {p});
             return kNaN;
         }
         return s;
@@ -251,7 +239,7 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
     ell.reserve(static_cast<std::size_t>(pieces) + 1);
     time.reserve(static_cast<std::size_t>(pieces) + 1);
     groundSpeed(0.0);
-    for (int k = 0; k < pieces && failure.empty(); ++k) {
+    for (int k = 0; k < pieces && !failure; ++k) {
         const double l0 = k * dl, l1 = k + 1 == pieces ? length : (k + 1) * dl;
         bool bad = false;
         const double piece = boost::math::quadrature::gauss<double, 10>::integrate(
@@ -270,11 +258,11 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
         time.push_back(time.back() + piece);
     }
 
-    if (failure.empty()) {
+    if (!failure) {
         out.arrived = true;
         out.time = time.back();
     } else {
-        out.message = failure;
+        fail(out, std::move(failure));
     }
 
     // Samples uniform in time: ℓ(t) by linear interpolation of the cumulative table.

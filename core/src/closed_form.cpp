@@ -1,4 +1,5 @@
 // Closed-form solutions: the seed's linear shear (MATH.md, "The seed's case") and uniform wind.
+#include "zermelo/closed_form.hpp"
 #include "zermelo/solver.hpp"
 
 #include "shear_extremal.hpp"
@@ -8,7 +9,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <sstream>
 
 namespace zermelo {
 
@@ -143,6 +143,17 @@ std::vector<PathSample> shearPath(const ShearRoot& r, double X, double Y, double
 
 } // namespace
 
+bool onShearAxis(const Vec2& target) { return std::abs(target.y()) <= 1e-12 * (1.0 + target.norm()); }
+
+ClosedForm closedFormFor(const WindField& field, const Vec2& target)
+{
+    if (dynamic_cast<const CalmField*>(&field) || dynamic_cast<const UniformField*>(&field))
+        return ClosedForm::StraightLine;
+    if (dynamic_cast<const LinearShearField*>(&field) && onShearAxis(target))
+        return ClosedForm::LinearShear;
+    return ClosedForm::None;
+}
+
 Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options)
 {
     if (auto err = validateScenario(scenario))
@@ -150,16 +161,16 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
     const auto* shear = dynamic_cast<const LinearShearField*>(scenario.field.get());
     if (!shear)
         return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
-                       "the closed form applies only to the linear shear field");
+                       Diagnostic(DiagnosticCode::ClosedFormShearOnly));
     const Vec2& B = scenario.target;
-    if (std::abs(B.y()) > 1e-12 * (1.0 + B.norm()))
+    if (!onShearAxis(B))
         return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
-                       "the closed form needs the target B on the zero-wind line y = 0");
+                       Diagnostic(DiagnosticCode::ClosedFormTargetOffAxis));
     if (std::abs(shear->airspeed() - scenario.airspeed) > 1e-12 * scenario.airspeed)
         return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
-                       "the linear shear was built for a different airspeed than the scenario's");
+                       Diagnostic(DiagnosticCode::ClosedFormAirspeedMismatch));
     if (cancelled(options))
-        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, "cancelled");
+        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, Diagnostic(DiagnosticCode::Cancelled));
 
     // h < 0 is the mirror image y → −y, β → −β of the case |h|.
     const double mirror = shear->h() < 0.0 ? -1.0 : 1.0;
@@ -206,10 +217,8 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
     if (!sol) {
         // Every start is reachable in the linear shear (one can always fly towards y = 0, where the
         // wind vanishes), so only the time bound can leave us without an extremal.
-        std::ostringstream os;
-        os << "no extremal of the linear shear reaches B within the time bound T_max = " << tMax << " h";
         sol.status = SolveStatus::NotFound;
-        sol.message = os.str();
+        detail::setDiagnostic(sol, Diagnostic(DiagnosticCode::ShearTimeBound, {tMax}));
     }
     return sol;
 }
@@ -258,9 +267,9 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
         w = uniform->wind();
     else if (!dynamic_cast<const CalmField*>(scenario.field.get()))
         return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
-                       "the straight-line closed form applies only to calm and uniform wind");
+                       Diagnostic(DiagnosticCode::ClosedFormStraightOnly));
     if (cancelled(options))
-        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, "cancelled");
+        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, Diagnostic(DiagnosticCode::Cancelled));
     Solution sol;
     sol.method = SolveMethod::ClosedForm;
     const double V = scenario.airspeed;
@@ -282,16 +291,13 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
     }
     finishSolution(sol);
     if (!sol) {
-        std::ostringstream os;
         if (w.norm() >= V) {
             sol.status = SolveStatus::Unreachable;
-            os << "unreachable: the wind (" << w.norm() << " km/h) is at least as fast as the airspeed V = " << V
-               << " km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)";
+            detail::setDiagnostic(sol, Diagnostic(DiagnosticCode::UniformUnreachable, {w.norm(), V}));
         } else {
             sol.status = SolveStatus::NotFound;
-            os << "the straight flight takes longer than the time bound T_max = " << tMax << " h";
+            detail::setDiagnostic(sol, Diagnostic(DiagnosticCode::UniformTimeBound, {tMax}));
         }
-        sol.message = os.str();
     }
     return sol;
 }

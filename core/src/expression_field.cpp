@@ -132,20 +132,22 @@ std::string quoted(std::string_view name)
     return s;
 }
 
-/// The known names, for hints: "x, y, pi, e and the parameters k, r0".
-std::string knownNames(const ParameterMap& params)
+using C = DiagnosticCode;
+
+/// The note on the known names, for hints: "x, y, pi, e and the parameters k, r0".
+Diagnostic knownNames(const ParameterMap& params)
 {
-    std::string s = "the variables are x and y, the constants pi and e";
-    if (!params.empty()) {
-        s += params.size() == 1 ? ", the parameter " : ", the parameters ";
-        bool first = true;
-        for (const auto& kv : params) {
-            s += first ? "" : ", ";
-            s += kv.first;
-            first = false;
-        }
+    if (params.empty())
+        return Diagnostic(C::KnownNames);
+    if (params.size() == 1)
+        return Diagnostic(C::KnownNamesOneParameter, {params.begin()->first});
+    std::string list;
+    for (const auto& kv : params) {
+        if (!list.empty())
+            list += ", ";
+        list += kv.first;
     }
-    return s;
+    return Diagnostic(C::KnownNamesParameters, {list});
 }
 
 /// Length in bytes of the UTF-8 sequence starting with lead byte c, 0 when c cannot start one.
@@ -168,12 +170,10 @@ std::optional<ExpressionError> checkCharacters(const std::string& which, std::st
         const auto c = static_cast<unsigned char>(text[i]);
         if (c < 0x80) {
             if (!std::isalnum(c) && kPunctuation.find(static_cast<char>(c)) == std::string_view::npos) {
-                std::string what;
                 if (std::isprint(c))
-                    what = "unexpected character '" + std::string(1, static_cast<char>(c)) + "'";
-                else
-                    what = "unexpected control character (code " + std::to_string(c) + ")";
-                return ExpressionError{which, codePoint, what};
+                    return ExpressionError{which, codePoint,
+                                           Diagnostic(C::ExpressionUnexpectedCharacter, {std::string(1, static_cast<char>(c))})};
+                return ExpressionError{which, codePoint, Diagnostic(C::ExpressionControlCharacter, {std::int64_t{c}})};
             }
             ++i;
             continue;
@@ -183,10 +183,9 @@ std::optional<ExpressionError> checkCharacters(const std::string& which, std::st
         for (int k = 1; valid && k < len; ++k)
             valid = (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) == 0x80;
         if (!valid)
-            return ExpressionError{which, codePoint, "the text is not valid UTF-8"};
+            return ExpressionError{which, codePoint, Diagnostic(C::ExpressionInvalidUtf8)};
         return ExpressionError{which, codePoint,
-                               "unexpected character '" + std::string(text.substr(i, static_cast<std::size_t>(len)))
-                                   + "' (only ASCII is understood: write * for ·, - for −, x^2 for x²)"};
+                               Diagnostic(C::ExpressionNonAscii, {std::string(text.substr(i, static_cast<std::size_t>(len)))})};
     }
     return std::nullopt;
 }
@@ -202,19 +201,19 @@ std::optional<ExpressionError> checkStructure(const std::string& which, std::str
             open.push_back(pos);
         } else if (c == ')') {
             if (open.empty())
-                return ExpressionError{which, pos, "')' without a matching '('"};
+                return ExpressionError{which, pos, Diagnostic(C::ExpressionUnmatchedClose)};
             open.pop_back();
         } else if (c == ',' && open.empty()) {
-            return ExpressionError{which, pos, "',' outside the arguments of a function (one value is expected)"};
+            return ExpressionError{which, pos, Diagnostic(C::ExpressionTopLevelComma)};
         } else if (c == '=') {
             const char prev = i > 0 ? text[i - 1] : '\0';
             const char next = i + 1 < text.size() ? text[i + 1] : '\0';
             if (next != '=' && prev != '=' && prev != '<' && prev != '>' && prev != '!')
-                return ExpressionError{which, pos, "'=' assigns, which is not allowed (compare with ==)"};
+                return ExpressionError{which, pos, Diagnostic(C::ExpressionAssignment)};
         }
     }
     if (!open.empty())
-        return ExpressionError{which, open.back(), "'(' is never closed"};
+        return ExpressionError{which, open.back(), Diagnostic(C::ExpressionUnclosed)};
     return std::nullopt;
 }
 
@@ -250,21 +249,23 @@ std::optional<ExpressionError> checkNames(const std::string& which, std::string_
     }
     if (unknown.empty())
         return std::nullopt;
-    std::string message;
+    Diagnostic d;
     if (unknown.size() == 1) {
-        message = (firstIsCall ? "unknown function " : "unknown name ") + quoted(unknown.front());
+        d = Diagnostic(firstIsCall ? C::ExpressionUnknownFunction : C::ExpressionUnknownName, {unknown.front()});
     } else {
-        message = "unknown names ";
+        std::string names;
         for (std::size_t k = 0; k < unknown.size() && k < 10; ++k)
-            message += (k ? ", " : "") + quoted(unknown[k]);
+            names += (k ? ", " : "") + quoted(unknown[k]);
         if (unknown.size() > 10)
-            message += ", …";
+            names += ", …";
+        d = Diagnostic(C::ExpressionUnknownNames, {names});
     }
-    return ExpressionError{which, firstPos, message + " (" + knownNames(params) + ")"};
+    d.note(knownNames(params));
+    return ExpressionError{which, firstPos, std::move(d)};
 }
 
 /// muParser's message without its "at position N" suffix, starting in lower case.
-std::string cleanMessage(const mu::Parser::exception_type& e)
+Diagnostic cleanMessage(const mu::Parser::exception_type& e)
 {
     std::string m = e.GetMsg();
     for (const char* suffix : {" found at position ", " at expression position ", " at position "}) {
@@ -286,18 +287,18 @@ std::string cleanMessage(const mu::Parser::exception_type& e)
         m.front() = static_cast<char>(std::tolower(static_cast<unsigned char>(m.front())));
     const std::string& token = e.GetToken();
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && functionNames().contains(token))
-        m = "the function " + quoted(token) + " needs its arguments in parentheses";
-    return m.empty() ? "cannot be parsed" : m;
+        return Diagnostic(C::ExpressionNeedsParentheses, {token});
+    return m.empty() ? Diagnostic(C::ExpressionCannotParse) : Diagnostic(C::ExpressionSyntax, {m});
 }
 
 std::optional<ExpressionError> checkExpression(const std::string& which, std::string_view text, const ParameterMap& params)
 {
     if (text.size() > ExpressionField::kMaxExpressionLength)
         return ExpressionError{which, static_cast<int>(ExpressionField::kMaxExpressionLength),
-                               "the expression is longer than "
-                                   + std::to_string(ExpressionField::kMaxExpressionLength) + " characters"};
+                               Diagnostic(C::ExpressionTooLong,
+                                          {static_cast<std::int64_t>(ExpressionField::kMaxExpressionLength)})};
     if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
-        return ExpressionError{which, -1, "the expression is empty"};
+        return ExpressionError{which, -1, Diagnostic(C::ExpressionEmpty)};
     if (auto e = checkCharacters(which, text))
         return e;
     if (auto e = checkStructure(which, text))
@@ -308,26 +309,32 @@ std::optional<ExpressionError> checkExpression(const std::string& which, std::st
 std::optional<ExpressionError> checkParameters(const ParameterMap& params)
 {
     for (const auto& [key, value] : params) {
-        std::string why;
+        Diagnostic why;
         if (key.size() > ExpressionField::kMaxNameLength)
-            why = "is longer than " + std::to_string(ExpressionField::kMaxNameLength) + " characters";
+            why = Diagnostic(C::ExpressionParameterTooLong,
+                             {key, static_cast<std::int64_t>(ExpressionField::kMaxNameLength)});
         else if (!isIdentifier(key))
-            why = "is not a name (a letter or _ followed by letters, digits or _)";
+            why = Diagnostic(C::ExpressionParameterNotName, {key});
         else if (key == "x" || key == "y")
-            why = "is a variable of the field";
+            why = Diagnostic(C::ExpressionParameterVariable, {key});
         else if (key == "pi" || key == "e")
-            why = "is a built-in constant";
+            why = Diagnostic(C::ExpressionParameterConstant, {key});
         else if (functionNames().contains(key))
-            why = "is the name of a function";
+            why = Diagnostic(C::ExpressionParameterFunction, {key});
         else if (!std::isfinite(value))
-            why = "must be a finite number";
-        if (!why.empty())
-            return ExpressionError{"parameter", -1, "parameter " + quoted(key) + " " + why};
+            why = Diagnostic(C::ExpressionParameterNotFinite, {key});
+        if (why)
+            return ExpressionError{"parameter", -1, std::move(why)};
     }
     return std::nullopt;
 }
 
 } // namespace
+
+ExpressionError::ExpressionError(std::string w, int p, Diagnostic d)
+    : which(std::move(w)), position(p), diagnostic(std::move(d)), message(zermelo::describe(diagnostic))
+{
+}
 
 std::string ExpressionError::describe() const
 {
@@ -356,7 +363,7 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
                                               double jacobianStep)
 {
     if (!std::isfinite(jacobianStep) || jacobianStep <= 0.0)
-        throw std::invalid_argument("the Jacobian step must be a finite positive number of km");
+        throw DiagnosticError(Diagnostic(C::JacobianStepInvalid));
     ExpressionFieldResult result;
     try {
         if ((result.error = checkParameters(params)))
@@ -374,7 +381,7 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
                 parser->SetExpr(*text);
                 parser->Eval(); // muParser builds the bytecode lazily, on the first Eval()
                 if (parser->GetNumResults() != 1) {
-                    result.error = ExpressionError{which, -1, "one value is expected"};
+                    result.error = ExpressionError{which, -1, Diagnostic(C::ExpressionOneValue)};
                     return result;
                 }
             } catch (const mu::Parser::exception_type& e) {
@@ -393,7 +400,7 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
     } catch (const mu::Parser::exception_type& e) {
         result.error = ExpressionError{"u", -1, cleanMessage(e)};
     } catch (const std::bad_alloc&) {
-        result.error = ExpressionError{"u", -1, "out of memory"};
+        result.error = ExpressionError{"u", -1, Diagnostic(C::ExpressionOutOfMemory)};
     }
     return result;
 }
@@ -418,7 +425,7 @@ Vec2 ExpressionField::velocity(const Vec2& p) const
 Mat2 ExpressionField::jacobian(const Vec2& p) const { return numericJacobian(*this, p, m_step); }
 
 ExpressionFieldError::ExpressionFieldError(ExpressionError error)
-    : std::invalid_argument(error.describe()), m_error(std::move(error))
+    : DiagnosticError(error.diagnostic, error.describe()), m_error(std::move(error))
 {
 }
 
@@ -430,20 +437,17 @@ WindFieldPtr makeExpressionField(std::string_view u, std::string_view v, const P
     return r.field;
 }
 
-std::optional<std::string> scanForNonFinite(const WindField& field, const Box& box, int n)
+std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n)
 {
     if (!box.valid())
-        throw std::invalid_argument("scanForNonFinite: the box is not valid");
+        throw DiagnosticError(Diagnostic(C::BoxInvalid));
     n = std::clamp(n, 2, 2048);
     for (int j = 0; j < n; ++j) {
         const double y = j + 1 == n ? box.yMax : box.yMin + box.height() * j / (n - 1);
         for (int i = 0; i < n; ++i) {
             const double x = i + 1 == n ? box.xMax : box.xMin + box.width() * i / (n - 1);
-            if (!isFinite(field.velocity({x, y}))) {
-                char buf[96];
-                std::snprintf(buf, sizeof buf, "the wind is not finite at (%.6g, %.6g)", x, y);
-                return std::string(buf);
-            }
+            if (!isFinite(field.velocity({x, y})))
+                return Diagnostic(C::WindNotFiniteAt, {Vec2(x, y)});
         }
     }
     return std::nullopt;

@@ -26,11 +26,16 @@ bool cancelled(const std::atomic<bool>* cancel)
     return cancel && cancel->load(std::memory_order_relaxed);
 }
 
+using C = DiagnosticCode;
+
 void requireScenario(const Scenario& scenario)
 {
-    if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+    if (auto problem = validateScenario(scenario))
+        throw DiagnosticError(std::move(*problem));
 }
+
+[[noreturn]] void refuse(C code) { throw DiagnosticError(Diagnostic(code)); }
+[[noreturn]] void refuse(C code, int limit) { throw DiagnosticError(Diagnostic(code, {std::int64_t{limit}})); }
 
 struct MemberRequest {
     int samples = 200;
@@ -107,15 +112,15 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
 {
     requireScenario(scenario);
     if (options.count < 1 || options.count > kMaxMembers)
-        throw std::invalid_argument("a family needs between 1 and " + std::to_string(kMaxMembers) + " members");
+        refuse(C::FamilyMembers, kMaxMembers);
     if (options.samples < 2 || options.samples > kMaxSamples)
-        throw std::invalid_argument("a family member needs between 2 and " + std::to_string(kMaxSamples) + " samples");
+        refuse(C::FamilySamples, kMaxSamples);
     if (static_cast<double>(options.count) * options.samples > kMaxFamilyPoints)
-        throw std::invalid_argument("a family of that many members × samples is absurdly large");
+        refuse(C::FamilyTooLarge);
     if (!(options.duration > 0.0) || !std::isfinite(options.duration))
-        throw std::invalid_argument("the duration of a family must be positive and finite");
+        refuse(C::FamilyDuration);
     if (options.bounds && !options.bounds->valid())
-        throw std::invalid_argument("the bounds of a family must be a valid box");
+        refuse(C::FamilyBounds);
 
     MemberRequest req{options.samples, options.duration, options.bounds,
                       options.relTol, options.absTol, options.maxSteps};
@@ -298,18 +303,18 @@ private:
 TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options)
 {
     if (grid.nx < 1 || grid.nx > 4096 || grid.ny < 1 || grid.ny > 4096)
-        throw std::invalid_argument("a time-to-go grid needs between 1 and 4096 cells a side");
+        refuse(C::MapGridSize);
     if (!grid.box.valid())
-        throw std::invalid_argument("the box of a time-to-go grid must be finite with xMin < xMax and yMin < yMax");
+        refuse(C::MapGridBox);
     requireScenario(scenario);
     if (options.headings < 3 || options.headings > kMaxMembers)
-        throw std::invalid_argument("a time-to-go map needs between 3 and " + std::to_string(kMaxMembers) + " headings");
+        refuse(C::MapHeadings, kMaxMembers);
     if (options.samples < 2 || options.samples > kMaxSamples)
-        throw std::invalid_argument("a time-to-go map needs between 2 and " + std::to_string(kMaxSamples) + " samples per extremal");
+        refuse(C::MapSamples, kMaxSamples);
     if (static_cast<double>(options.headings) * options.samples > kMaxFamilyPoints)
-        throw std::invalid_argument("a time-to-go map of that many headings × samples is absurdly large");
+        refuse(C::MapTooLarge);
     if (!(options.horizon >= 0.0) || !std::isfinite(options.horizon))
-        throw std::invalid_argument("the horizon of a time-to-go map must be finite and non-negative");
+        refuse(C::MapHorizon);
 
     const Box& box = grid.box;
     const double diagonal = std::hypot(box.width(), box.height());

@@ -92,9 +92,9 @@ void integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, 
                        const IntegrationOptions& options, IntegratedPath& out)
 {
     if (!(options.duration > 0.0) || !std::isfinite(options.duration))
-        throw std::invalid_argument("integration duration must be positive and finite");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::IntegrationDuration));
     if (options.samples < 2)
-        throw std::invalid_argument("an integrated path needs at least 2 samples");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::IntegrationSamples));
     detail::withConcreteField(field, [&](const auto& f) { integrate(f, airspeed, p0, beta0, direction, options, out); });
 }
 

@@ -1,34 +1,30 @@
 #include "zermelo/scenario.hpp"
 
-#include <sstream>
-
 namespace zermelo {
 
-namespace {
-constexpr double kMaxCoordinate = 1e6; // km
-}
-
-std::optional<std::string> validateScenario(const Scenario& s)
+std::optional<Diagnostic> validateScenario(const Scenario& s)
 {
+    using C = DiagnosticCode;
+    const auto fail = [](C code) { return std::optional<Diagnostic>(Diagnostic(code)); };
     if (!s.field)
-        return "no wind field is set";
+        return fail(C::NoField);
     if (!std::isfinite(s.airspeed))
-        return "the airspeed V must be a finite number";
+        return fail(C::AirspeedNotFinite);
     if (s.airspeed <= 0.0)
-        return "the airspeed V must be positive";
-    if (s.airspeed > 1e6)
-        return "the airspeed V is absurdly large (more than 1e6 km/h)";
+        return fail(C::AirspeedNotPositive);
+    if (s.airspeed > kMaxAirspeed)
+        return fail(C::AirspeedTooLarge);
     if (!isFinite(s.start))
-        return "the start A must have finite coordinates";
+        return fail(C::StartNotFinite);
     if (!isFinite(s.target))
-        return "the target B must have finite coordinates";
+        return fail(C::TargetNotFinite);
     if (s.start.cwiseAbs().maxCoeff() > kMaxCoordinate || s.target.cwiseAbs().maxCoeff() > kMaxCoordinate)
-        return "coordinates beyond ±1e6 km are not supported";
+        return fail(C::CoordinatesTooLarge);
     if ((s.start - s.target).norm() <= 1e-12 * (1.0 + s.target.norm()))
-        return "the start A is at the target B: there is nothing to fly";
+        return fail(C::StartAtTarget);
     const Vec2 wA = s.field->velocity(s.start), wB = s.field->velocity(s.target);
     if (!isFinite(wA) || !isFinite(wB))
-        return "the wind is not finite at the start or at the target";
+        return fail(C::WindNotFiniteAtEnds);
     return std::nullopt;
 }
 

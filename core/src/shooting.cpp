@@ -563,10 +563,10 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     if (auto err = validateScenario(scenario))
         return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
     if (options.headingSamples < 8 || options.headingSamples > 100000)
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "headingSamples must lie in [8, 100000]");
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, Diagnostic(DiagnosticCode::HeadingSamplesOutOfRange));
     const double tMax = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
     if (!std::isfinite(tMax) || !(tMax > 0.0))
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be positive and finite");
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, Diagnostic(DiagnosticCode::TimeBoundInvalid));
 
     // Forward from A always; backward from B too where the wind at A is above 2V (there the
     // paths through B leave A within a sliver of headings) or when the forward search found none.
@@ -578,18 +578,18 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     };
     Search forward = search(false);
     if (forward.cancelled)
-        return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+        return failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
     const double windA = scenario.field->velocity(scenario.start).norm();
     Search backward;
     const bool tryBackward = forward.found.empty() || windA > 2.0 * scenario.airspeed;
     if (tryBackward) {
         backward = search(true);
         if (backward.cancelled)
-            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled");
+            return failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
     }
     if (forward.failed == forward.scanned && (!tryBackward || backward.failed == backward.scanned))
         return failure(SolveStatus::IntegrationFailed, SolveMethod::Shooting,
-                       "the integration failed for every heading (step limit or non-finite wind)");
+                       Diagnostic(DiagnosticCode::IntegrationFailedEverywhere));
 
     Solution sol;
     sol.method = SolveMethod::Shooting;
@@ -598,24 +598,23 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
         sol.candidates.push_back(std::move(e));
     detail::finishSolution(sol);
     if (!sol) {
-        std::ostringstream os;
-        os << "no extremal from A reaches B within T_max = " << tMax << " h (" << forward.scanned
-           << " headings scanned from A" << (tryBackward ? " and as many from B" : "") << ")";
+        using C = DiagnosticCode;
+        Diagnostic why(tryBackward ? C::NoExtremalFromAAndB : C::NoExtremalFromA,
+                       {tMax, static_cast<std::int64_t>(forward.scanned)});
         // When flying the straight track works, B is reachable, and the search failed because the
         // paths depend too sensitively on the heading (strong shear over a long flight).
         if (const double track = straightTrackEstimate(scenario); std::isfinite(track))
-            os << "; B is reachable (the straight ground track takes about " << track
-               << " h), but the paths from A depend too sensitively on the heading to resolve an extremal";
+            why.note(Diagnostic(C::ReachableButTooSensitive, {track}));
         else
-            os << "; B may be unreachable from A";
+            why.note(Diagnostic(C::MaybeUnreachable));
         const int rejected = forward.rejectedMargin + backward.rejectedMargin;
         if (rejected > 0)
-            os << " (" << rejected << " path(s) through B violate the minimum principle)";
+            why.note(Diagnostic(C::MinimumPrincipleRejected, {std::int64_t{rejected}}));
         const int failed = forward.failed + backward.failed;
         if (failed > 0)
-            os << "; the integration failed for " << failed << " headings";
+            why.note(Diagnostic(C::IntegrationFailedFor, {std::int64_t{failed}}));
         sol.status = SolveStatus::NotFound;
-        sol.message = os.str();
+        detail::setDiagnostic(sol, std::move(why));
     }
     return sol;
 }

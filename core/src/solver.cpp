@@ -1,6 +1,8 @@
 // The dispatcher and the helpers shared by the solvers.
 #include "zermelo/solver.hpp"
 
+#include "zermelo/closed_form.hpp"
+
 #include "solver_detail.hpp"
 
 #include <algorithm>
@@ -26,6 +28,7 @@ void detail::finishSolution(Solution& sol)
     if (sol.candidates.empty())
         return;
     sol.status = SolveStatus::Converged;
+    sol.diagnostic = {};
     sol.message.clear();
     sol.travelTime = sol.candidates.front().time;
     sol.headingAtStart = sol.candidates.front().headingStart;
@@ -38,27 +41,21 @@ Solution solve(const Scenario& scenario, const SolverOptions& options)
         return detail::failure(SolveStatus::InvalidInput,
                                options.method == MethodChoice::Shooting ? SolveMethod::Shooting : SolveMethod::ClosedForm,
                                *err);
-    const WindField* field = scenario.field.get();
-    const bool straight = dynamic_cast<const CalmField*>(field) || dynamic_cast<const UniformField*>(field);
-    const bool shear = dynamic_cast<const LinearShearField*>(field)
-        && std::abs(scenario.target.y()) <= 1e-12 * (1.0 + scenario.target.norm());
+    const ClosedForm closed = closedFormFor(*scenario.field, scenario.target);
     switch (options.method) {
     case MethodChoice::Shooting:
         return solveShooting(scenario, options);
     case MethodChoice::ClosedForm:
-        if (straight)
-            return solveUniformWind(scenario, options);
-        if (shear)
-            return solveLinearShear(scenario, options);
-        return detail::failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
-                               "there is no closed form for the field '" + field->name()
-                                   + "' with this target (only calm, uniform, and linear shear with B on y = 0)");
+        if (closed == ClosedForm::None)
+            return detail::failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                                   Diagnostic(DiagnosticCode::NoClosedForm, {scenario.field->name()}));
+        break;
     case MethodChoice::Automatic:
         break;
     }
-    if (straight)
+    if (closed == ClosedForm::StraightLine)
         return solveUniformWind(scenario, options);
-    if (shear)
+    if (closed == ClosedForm::LinearShear)
         return solveLinearShear(scenario, options);
     return solveShooting(scenario, options);
 }

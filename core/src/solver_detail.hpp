@@ -3,18 +3,24 @@
 
 #include "zermelo/solver.hpp"
 
-#include <string>
 
 namespace zermelo::detail {
 
 inline bool cancelled(const SolverOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
 
-inline Solution failure(SolveStatus status, SolveMethod method, std::string message)
+/// Sets the solution's diagnostic and its English message together.
+inline void setDiagnostic(Solution& s, Diagnostic d)
+{
+    s.message = describe(d);
+    s.diagnostic = std::move(d);
+}
+
+inline Solution failure(SolveStatus status, SolveMethod method, Diagnostic why)
 {
     Solution s;
     s.status = status;
     s.method = method;
-    s.message = std::move(message);
+    setDiagnostic(s, std::move(why));
     return s;
 }
 

@@ -376,292 +376,468 @@
 <context>
     <name>zermelo::ui::CoreText</name>
     <message>
-        <source>Calm</source>
-        <translation>Bezvětří</translation>
-    </message>
-    <message>
-        <source>Uniform wind</source>
-        <translation>Stálý vítr</translation>
-    </message>
-    <message>
-        <source>Linear shear (the paper)</source>
-        <translation>Lineární střih větru (článek)</translation>
-    </message>
-    <message>
-        <source>Solid-body rotation</source>
-        <translation>Rotace jako tuhé těleso</translation>
-    </message>
-    <message>
-        <source>Smooth vortex</source>
-        <translation>Hladký vír</translation>
-    </message>
-    <message>
-        <source>Sinusoidal jet</source>
-        <translation>Sinusové proudění</translation>
-    </message>
-    <message>
-        <source>w = 0</source>
-        <translation>w = 0 (všude bezvětří)</translation>
-    </message>
-    <message>
-        <source>u = u0, v = v0</source>
-        <translation>u = u0, v = v0 (všude stejný vítr)</translation>
-    </message>
-    <message>
-        <source>u = -(V/h)·y, v = 0</source>
-        <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
-    </message>
-    <message>
-        <source>w = ω·(-(y - cy), x - cx)</source>
-        <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
-    </message>
-    <message>
-        <source>w = k·(-(y - cy), x - cx)·exp(-r²/r0²)</source>
-        <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
-    </message>
-    <message>
-        <source>u = U·sin(π·y/L), v = 0</source>
-        <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
-    </message>
-    <message>
-        <source>wind towards +x (km/h)</source>
-        <translation>vítr ve směru +x (km/h)</translation>
-    </message>
-    <message>
-        <source>wind towards +y (km/h)</source>
-        <translation>vítr ve směru +y (km/h)</translation>
-    </message>
-    <message>
-        <source>shear length: |u| = V at |y| = h (km)</source>
-        <translation>délka střihu: |u| = V při |y| = h (km)</translation>
-    </message>
-    <message>
-        <source>angular velocity, counter-clockwise &gt; 0 (1/h)</source>
-        <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
-    </message>
-    <message>
-        <source>centre x (km)</source>
-        <translation>střed x (km)</translation>
-    </message>
-    <message>
-        <source>centre y (km)</source>
-        <translation>střed y (km)</translation>
-    </message>
-    <message>
-        <source>strength (1/h)</source>
-        <translation>síla víru (1/h)</translation>
-    </message>
-    <message>
-        <source>core radius (km)</source>
-        <translation>poloměr jádra (km)</translation>
-    </message>
-    <message>
-        <source>peak wind speed (km/h)</source>
-        <translation>největší rychlost větru (km/h)</translation>
-    </message>
-    <message>
-        <source>half wavelength (km)</source>
-        <translation>poloviční vlnová délka (km)</translation>
-    </message>
-    <message>
-        <source>closed-form</source>
-        <translation>analytické řešení</translation>
-    </message>
-    <message>
-        <source>shooting</source>
-        <translation>metoda střelby</translation>
-    </message>
-    <message>
-        <source>no wind field is set</source>
+        <source>scenario.no-field</source>
         <translation>není zadáno žádné větrné pole</translation>
     </message>
     <message>
-        <source>the airspeed V must be a finite number</source>
+        <source>scenario.airspeed-not-finite</source>
         <translation>vlastní rychlost V musí být konečné číslo</translation>
     </message>
     <message>
-        <source>the airspeed V must be positive</source>
+        <source>scenario.airspeed-not-positive</source>
         <translation>vlastní rychlost V musí být kladná</translation>
     </message>
     <message>
-        <source>the airspeed V is absurdly large (more than 1e6 km/h)</source>
+        <source>scenario.airspeed-too-large</source>
         <translation>vlastní rychlost V je nesmyslně velká (přes 1e6 km/h)</translation>
     </message>
     <message>
-        <source>the start A must have finite coordinates</source>
+        <source>scenario.start-not-finite</source>
         <translation>start A musí mít konečné souřadnice</translation>
     </message>
     <message>
-        <source>the target B must have finite coordinates</source>
+        <source>scenario.target-not-finite</source>
         <translation>cíl B musí mít konečné souřadnice</translation>
     </message>
     <message>
-        <source>coordinates beyond ±1e6 km are not supported</source>
+        <source>scenario.coordinates-too-large</source>
         <translation>souřadnice za ±1e6 km nejsou podporovány</translation>
     </message>
     <message>
-        <source>the start A is at the target B: there is nothing to fly</source>
+        <source>scenario.start-at-target</source>
         <translation>start A leží v cíli B: není kam letět</translation>
     </message>
     <message>
-        <source>the wind is not finite at the start or at the target</source>
+        <source>scenario.wind-not-finite-at-ends</source>
         <translation>vítr ve startu nebo v cíli není konečný</translation>
     </message>
     <message>
-        <source>cancelled</source>
-        <translation>zrušeno</translation>
-    </message>
-    <message>
-        <source>headingSamples must lie in [8, 100000]</source>
-        <translation>headingSamples musí ležet v [8, 100000]</translation>
-    </message>
-    <message>
-        <source>the time bound must be positive and finite</source>
-        <translation>časová mez musí být kladná a konečná</translation>
-    </message>
-    <message>
-        <source>the integration failed for every heading (step limit or non-finite wind)</source>
-        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
-    </message>
-    <message>
-        <source>the closed form applies only to the linear shear field</source>
-        <translation>analytické řešení platí jen pro lineární střih větru</translation>
-    </message>
-    <message>
-        <source>the closed form needs the target B on the zero-wind line y = 0</source>
-        <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
-    </message>
-    <message>
-        <source>the linear shear was built for a different airspeed than the scenario&apos;s</source>
-        <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
-    </message>
-    <message>
-        <source>the straight-line closed form applies only to calm and uniform wind</source>
-        <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
-    </message>
-    <message>
-        <source>the maximum flight time must be finite and non-negative (0 picks it automatically)</source>
-        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
-    </message>
-    <message>
-        <source>the airspeed V</source>
-        <translation>vlastní rychlost V</translation>
-    </message>
-    <message>
-        <source>h must not be zero (the shear u = -(V/h)·y would be infinite)</source>
-        <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
-    </message>
-    <message>
-        <source>r0 must be positive</source>
-        <translation>r0 musí být kladné</translation>
-    </message>
-    <message>
-        <source>L must not be zero</source>
-        <translation>L nesmí být nula</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B may be unreachable from A%3</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B možná z A nelze dosáhnout%3</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B may be unreachable from A%3</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B možná z A nelze dosáhnout%3</translation>
-    </message>
-    <message>
-        <source> (%1 path(s) through B violate the minimum principle)%2</source>
-        <translation> (trasy přes B porušující princip minima: %1)%2</translation>
-    </message>
-    <message>
-        <source>; the integration failed for %1 headings</source>
-        <translation>; integrace selhala pro %1 směrů letu</translation>
-    </message>
-    <message>
-        <source>there is no closed form for the field &apos;%1&apos; with this target (only calm, uniform, and linear shear with B on y = 0)</source>
-        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
-    </message>
-    <message>
-        <source>no extremal of the linear shear reaches B within the time bound T_max = %1 h</source>
-        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
-    </message>
-    <message>
-        <source>unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)</source>
-        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
-    </message>
-    <message>
-        <source>the straight flight takes longer than the time bound T_max = %1 h</source>
-        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
-    </message>
-    <message>
-        <source>a baseline path needs between 2 and %1 samples</source>
-        <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
-    </message>
-    <message>
-        <source>blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2</source>
-        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
-    </message>
-    <message>
-        <source>pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B</source>
-        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
-    </message>
-    <message>
-        <source>pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)</source>
-        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
-    </message>
-    <message>
-        <source>pursuit integration stopped after %1 steps at %2</source>
-        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
-    </message>
-    <message>
-        <source>pursuit integration failed at %1</source>
-        <translation>integrace stíhací křivky selhala v %1</translation>
-    </message>
-    <message>
-        <source>the wind is not finite at %1</source>
+        <source>wind.not-finite-at</source>
         <translation>vítr v %1 není konečný</translation>
     </message>
     <message>
-        <source>the cross wind exceeds the airspeed at %1</source>
-        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
+        <source>box.invalid</source>
+        <translation>oblast není platná (musí být konečná a mít min &lt; max)</translation>
     </message>
     <message>
-        <source>the head wind leaves no ground speed towards B at %1</source>
-        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
-    </message>
-    <message>
-        <source>unknown wind field &apos;%1&apos; (known: %2)</source>
+        <source>field.unknown</source>
         <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
     </message>
     <message>
-        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (it takes none)</source>
+        <source>field.unknown-parameter-none</source>
         <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
     </message>
     <message>
-        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (known: %3)</source>
+        <source>field.unknown-parameter</source>
         <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
     </message>
     <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must be a finite number</source>
+        <source>field.parameter-not-finite</source>
         <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
     </message>
     <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must lie in [%3, %4], got %5</source>
+        <source>field.parameter-out-of-range</source>
         <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
     </message>
     <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must not be zero</source>
+        <source>field.parameter-zero</source>
         <translation>parametr „%1“ pole „%2“ nesmí být nula</translation>
     </message>
     <message>
-        <source>%1 must be a finite number</source>
+        <source>field.argument-not-finite</source>
         <translation>%1 musí být konečné číslo</translation>
     </message>
     <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A and as many from B); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+        <source>field.shear-length-zero</source>
+        <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
     </message>
     <message>
-        <source>no extremal from A reaches B within T_max = %1 h (%2 headings scanned from A); B is reachable (the straight ground track takes about %3 h), but the paths from A depend too sensitively on the heading to resolve an extremal%4</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A); B dosáhnout lze (let po přímé trati trvá asi %3 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít%4</translation>
+        <source>field.vortex-radius-not-positive</source>
+        <translation>r0 musí být kladné</translation>
+    </message>
+    <message>
+        <source>field.jet-length-zero</source>
+        <translation>L nesmí být nula</translation>
+    </message>
+    <message>
+        <source>expression.jacobian-step</source>
+        <translation>krok Jacobiho matice musí být konečné kladné číslo v km</translation>
+    </message>
+    <message>
+        <source>expression.too-long</source>
+        <translation>výraz je delší než %1 znaků</translation>
+    </message>
+    <message>
+        <source>expression.empty</source>
+        <translation>výraz je prázdný</translation>
+    </message>
+    <message>
+        <source>expression.unexpected-character</source>
+        <translation>nečekaný znak „%1“</translation>
+    </message>
+    <message>
+        <source>expression.control-character</source>
+        <translation>nečekaný řídicí znak (kód %1)</translation>
+    </message>
+    <message>
+        <source>expression.invalid-utf8</source>
+        <translation>text není platné UTF-8</translation>
+    </message>
+    <message>
+        <source>expression.non-ascii</source>
+        <translation>nečekaný znak „%1“ (rozumí se jen ASCII: pište * místo ·, - místo −, x^2 místo x²)</translation>
+    </message>
+    <message>
+        <source>expression.unmatched-close</source>
+        <translation>„)“ bez odpovídající „(“</translation>
+    </message>
+    <message>
+        <source>expression.top-level-comma</source>
+        <translation>„,“ mimo argumenty funkce (očekává se jedna hodnota)</translation>
+    </message>
+    <message>
+        <source>expression.assignment</source>
+        <translation>„=“ přiřazuje, což není dovoleno (porovnání se píše ==)</translation>
+    </message>
+    <message>
+        <source>expression.unclosed</source>
+        <translation>„(“ není nikdy uzavřena</translation>
+    </message>
+    <message>
+        <source>expression.unknown-name</source>
+        <translation>neznámé jméno „%1“</translation>
+    </message>
+    <message>
+        <source>expression.unknown-function</source>
+        <translation>neznámá funkce „%1“</translation>
+    </message>
+    <message>
+        <source>expression.unknown-names</source>
+        <translation>neznámá jména %1</translation>
+    </message>
+    <message>
+        <source>expression.known-names</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e)</translation>
+    </message>
+    <message>
+        <source>expression.known-names-one-parameter</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e, parametr %1)</translation>
+    </message>
+    <message>
+        <source>expression.known-names-parameters</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e, parametry %1)</translation>
+    </message>
+    <message>
+        <source>expression.needs-parentheses</source>
+        <translation>funkce „%1“ potřebuje argumenty v závorkách</translation>
+    </message>
+    <message>
+        <source>expression.syntax</source>
+        <translation>chyba zápisu: %1</translation>
+    </message>
+    <message>
+        <source>expression.cannot-parse</source>
+        <translation>výraz nelze přečíst</translation>
+    </message>
+    <message>
+        <source>expression.one-value</source>
+        <translation>očekává se jedna hodnota</translation>
+    </message>
+    <message>
+        <source>expression.out-of-memory</source>
+        <translation>nedostatek paměti</translation>
+    </message>
+    <message>
+        <source>expression.parameter-too-long</source>
+        <translation>parametr „%1“ je delší než %2 znaků</translation>
+    </message>
+    <message>
+        <source>expression.parameter-not-name</source>
+        <translation>parametr „%1“ není jméno (písmeno nebo _ a za ním písmena, číslice nebo _)</translation>
+    </message>
+    <message>
+        <source>expression.parameter-variable</source>
+        <translation>parametr „%1“ je proměnná pole</translation>
+    </message>
+    <message>
+        <source>expression.parameter-constant</source>
+        <translation>parametr „%1“ je vestavěná konstanta</translation>
+    </message>
+    <message>
+        <source>expression.parameter-function</source>
+        <translation>parametr „%1“ je jméno funkce</translation>
+    </message>
+    <message>
+        <source>expression.parameter-not-finite</source>
+        <translation>parametr „%1“ musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>solver.cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>solver.heading-samples</source>
+        <translation>headingSamples musí ležet v [8, 100000]</translation>
+    </message>
+    <message>
+        <source>solver.time-bound</source>
+        <translation>časová mez musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>solver.integration-failed-everywhere</source>
+        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
+    </message>
+    <message>
+        <source>solver.no-extremal-from-a</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A)</translation>
+    </message>
+    <message>
+        <source>solver.no-extremal-from-a-and-b</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h (prohledáno %2 směrů letu z A a stejně tolik z B)</translation>
+    </message>
+    <message>
+        <source>solver.reachable-but-too-sensitive</source>
+        <translation>; B dosáhnout lze (let po přímé trati trvá asi %1 h), ale dráhy z A závisí na směru letu příliš citlivě, než aby šlo extremálu najít</translation>
+    </message>
+    <message>
+        <source>solver.maybe-unreachable</source>
+        <translation>; B možná z A nelze dosáhnout</translation>
+    </message>
+    <message>
+        <source>solver.minimum-principle-rejected</source>
+        <translation> (trasy přes B porušující princip minima: %1)</translation>
+    </message>
+    <message>
+        <source>solver.integration-failed-for</source>
+        <translation>; integrace selhala pro %1 směrů letu</translation>
+    </message>
+    <message>
+        <source>closed-form.shear-only</source>
+        <translation>analytické řešení platí jen pro lineární střih větru</translation>
+    </message>
+    <message>
+        <source>closed-form.target-off-axis</source>
+        <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
+    </message>
+    <message>
+        <source>closed-form.airspeed-mismatch</source>
+        <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
+    </message>
+    <message>
+        <source>closed-form.straight-only</source>
+        <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
+    </message>
+    <message>
+        <source>closed-form.none</source>
+        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
+    </message>
+    <message>
+        <source>closed-form.shear-time-bound</source>
+        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>closed-form.uniform-unreachable</source>
+        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
+    </message>
+    <message>
+        <source>closed-form.uniform-time-bound</source>
+        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>baseline.samples</source>
+        <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
+    </message>
+    <message>
+        <source>baseline.max-time</source>
+        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-blown-away</source>
+        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-stalls</source>
+        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-timeout</source>
+        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-step-limit</source>
+        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-integration-failed</source>
+        <translation>integrace stíhací křivky selhala v %1</translation>
+    </message>
+    <message>
+        <source>baseline.cross-wind</source>
+        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>baseline.head-wind</source>
+        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
+    </message>
+    <message>
+        <source>family.members</source>
+        <translation>rodina extremál potřebuje 1 až %1 členů</translation>
+    </message>
+    <message>
+        <source>family.samples</source>
+        <translation>člen rodiny potřebuje 2 až %1 vzorků</translation>
+    </message>
+    <message>
+        <source>family.too-large</source>
+        <translation>rodina s tolika členy × vzorky je nesmyslně velká</translation>
+    </message>
+    <message>
+        <source>family.duration</source>
+        <translation>doba trvání rodiny musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>family.bounds</source>
+        <translation>hranice rodiny musí být platná oblast</translation>
+    </message>
+    <message>
+        <source>map.grid-size</source>
+        <translation>mřížka mapy času do cíle potřebuje 1 až 4096 buněk na stranu</translation>
+    </message>
+    <message>
+        <source>map.grid-box</source>
+        <translation>oblast mřížky mapy času do cíle musí být konečná s xMin &lt; xMax a yMin &lt; yMax</translation>
+    </message>
+    <message>
+        <source>map.headings</source>
+        <translation>mapa času do cíle potřebuje 3 až %1 směrů letu</translation>
+    </message>
+    <message>
+        <source>map.samples</source>
+        <translation>mapa času do cíle potřebuje 2 až %1 vzorků na extremálu</translation>
+    </message>
+    <message>
+        <source>map.too-large</source>
+        <translation>mapa času do cíle s tolika směry × vzorky je nesmyslně velká</translation>
+    </message>
+    <message>
+        <source>map.horizon</source>
+        <translation>horizont mapy času do cíle musí být konečný a nezáporný</translation>
+    </message>
+    <message>
+        <source>integration.duration</source>
+        <translation>doba integrace musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>integration.samples</source>
+        <translation>integrovaná trasa potřebuje nejméně 2 vzorky</translation>
+    </message>
+    <message>
+        <source>unexpected</source>
+        <translation>neočekávaná chyba: %1</translation>
+    </message>
+    <message>
+        <source>preset.calm.title</source>
+        <translation>Bezvětří</translation>
+    </message>
+    <message>
+        <source>preset.calm.formula</source>
+        <translation>w = 0 (všude bezvětří)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.title</source>
+        <translation>Stálý vítr</translation>
+    </message>
+    <message>
+        <source>preset.uniform.formula</source>
+        <translation>u = u0, v = v0 (všude stejný vítr)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.u0</source>
+        <translation>vítr ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.v0</source>
+        <translation>vítr ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.title</source>
+        <translation>Lineární střih větru (článek)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.formula</source>
+        <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.h</source>
+        <translation>délka střihu: |u| = V při |y| = h (km)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.title</source>
+        <translation>Rotace jako tuhé těleso</translation>
+    </message>
+    <message>
+        <source>preset.rotation.formula</source>
+        <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.omega</source>
+        <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.cx</source>
+        <translation>střed x (km)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.cy</source>
+        <translation>střed y (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.title</source>
+        <translation>Hladký vír</translation>
+    </message>
+    <message>
+        <source>preset.vortex.formula</source>
+        <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.k</source>
+        <translation>síla víru (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.r0</source>
+        <translation>poloměr jádra (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.cx</source>
+        <translation>střed x (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.cy</source>
+        <translation>střed y (km)</translation>
+    </message>
+    <message>
+        <source>preset.jet.title</source>
+        <translation>Sinusové proudění</translation>
+    </message>
+    <message>
+        <source>preset.jet.formula</source>
+        <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
+    </message>
+    <message>
+        <source>preset.jet.U</source>
+        <translation>největší rychlost větru (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.jet.L</source>
+        <translation>poloviční vlnová délka (km)</translation>
+    </message>
+    <message>
+        <source>method.closed-form</source>
+        <translation>analytické řešení</translation>
+    </message>
+    <message>
+        <source>method.shooting</source>
+        <translation>metoda střelby</translation>
     </message>
 </context>
 <context>
@@ -1414,10 +1590,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Change wavefront times</source>
         <translation>Změnit časy vlnoploch</translation>
-    </message>
-    <message>
-        <source>Solving…</source>
-        <translation>Řeší se…</translation>
     </message>
 </context>
 <context>

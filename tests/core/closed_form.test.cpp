@@ -1,5 +1,6 @@
 // The closed form for the seed's linear shear (solveLinearShear), checked against direct ODE
 // integration of the extremal system, symmetries of the problem and the vertical-flight case.
+#include "zermelo/closed_form.hpp"
 #include "zermelo/integrate.hpp"
 #include "zermelo/solver.hpp"
 #include "zermelo/wind_field.hpp"
@@ -315,4 +316,26 @@ TEST_CASE("Closed form: invalid input", "[core][closed-form][invalid]")
         CHECK_FALSE(sol.message.empty());
         CHECK(std::isnan(sol.travelTime));
     }
+}
+
+TEST_CASE("Closed form: one rule says when it applies", "[core][closed-form][dispatch]")
+{
+    const auto calm = makeField("calm", {}, 10.0), uniform = makeField("uniform", {}, 10.0);
+    const auto shear = makeField("linear-shear", {{"h", 1.0}}, 10.0), jet = makeField("jet", {}, 10.0);
+    CHECK(closedFormFor(*calm, Vec2(3.0, 4.0)) == ClosedForm::StraightLine);
+    CHECK(closedFormFor(*uniform, Vec2(3.0, 4.0)) == ClosedForm::StraightLine);
+    CHECK(closedFormFor(*shear, Vec2(3.0, 0.0)) == ClosedForm::LinearShear);
+    CHECK(closedFormFor(*shear, Vec2(3.0, 1e-13)) == ClosedForm::LinearShear); // within 1e-12·(1 + |B|)
+    CHECK(closedFormFor(*shear, Vec2(3.0, 1e-9)) == ClosedForm::None);
+    CHECK(closedFormFor(*jet, Vec2(0.0, 0.0)) == ClosedForm::None);
+    CHECK(onShearAxis(Vec2(1e6, 1e-7)));
+    CHECK_FALSE(onShearAxis(Vec2(0.0, 1e-11)));
+    // The dispatcher follows it.
+    Scenario s;
+    s.field = shear;
+    s.start = Vec2(1.5, 1.0);
+    s.target = Vec2(0.0, 1e-13);
+    CHECK(solve(s).method == SolveMethod::ClosedForm);
+    s.target = Vec2(0.0, 1e-9);
+    CHECK(solve(s).method == SolveMethod::Shooting);
 }

@@ -318,14 +318,16 @@ TEST_CASE("ExpressionField: non-finite wind is found", "[core][expr]")
         CHECK(std::isinf(field->velocity({0.0, 0.3}).x()));
         const auto found = scanForNonFinite(*field, view, 21);
         REQUIRE(found);
-        CHECK(*found == "the wind is not finite at (0, -1)");
+        CHECK(found->code == DiagnosticCode::WindNotFiniteAt);
+        CHECK(describe(*found) == "the wind is not finite at (0, -1)");
         CHECK_FALSE(scanForNonFinite(*field, Box{0.5, 1.0, -1.0, 1.0}, 21));
     }
     SECTION("sqrt(-1) everywhere, log(y) below the x axis")
     {
         const auto nan = build("0", "sqrt(-1)");
         CHECK(std::isnan(nan->velocity({0.2, 0.2}).y()));
-        CHECK(scanForNonFinite(*nan, view, 2) == std::optional<std::string>("the wind is not finite at (-1, -1)"));
+        CHECK(scanForNonFinite(*nan, view, 2) == std::optional<Diagnostic>(Diagnostic(DiagnosticCode::WindNotFiniteAt, {Vec2(-1.0, -1.0)})));
+        CHECK(describe(*scanForNonFinite(*nan, view, 2)) == "the wind is not finite at (-1, -1)");
         const auto logy = build("log(y)", "0");
         CHECK(std::isfinite(logy->velocity({0.0, 0.5}).x()));
         CHECK(scanForNonFinite(*logy, view, 10));

@@ -346,3 +346,33 @@ TEST_CASE("Fields: makeField refuses bad input with a message naming the key", "
             }
     }
 }
+
+TEST_CASE("Fields: checkParameter is the check makeField makes, one preset registry", "[core][fields][validation]")
+{
+    CHECK(checkParameter("tornado", "x", 1.0)->code == DiagnosticCode::UnknownField);
+    CHECK(checkParameter("calm", "u0", 1.0)->code == DiagnosticCode::UnknownParameterNone);
+    CHECK(checkParameter("jet", "u", 1.0)->code == DiagnosticCode::UnknownParameter);
+    CHECK(checkParameter("jet", "L", 0.0)->code == DiagnosticCode::ParameterZero);
+    CHECK(checkParameter("jet", "U", kInf)->code == DiagnosticCode::ParameterNotFinite);
+    CHECK(checkParameters("vortex", {{"k", 1.0}, {"r0", -1.0}})->code == DiagnosticCode::ParameterOutOfRange);
+    CHECK_FALSE(checkParameters("vortex", {{"k", 1.0}, {"r0", 2.0}}));
+    CHECK(checkParameters("nowhere", {})->code == DiagnosticCode::UnknownField);
+    for (const auto& preset : fieldPresets()) {
+        INFO(preset.name);
+        // Every preset builds a field that answers to its name.
+        CHECK(makeField(preset.name, {}, 10.0)->name() == preset.name);
+        for (const auto& spec : preset.parameters) {
+            CHECK_FALSE(checkParameter(preset.name, spec.key, spec.defaultValue));
+            const double above = std::nextafter(spec.maxValue, kInf);
+            const auto refused = checkParameter(preset.name, spec.key, above);
+            REQUIRE(refused);
+            CHECK(refused->code == DiagnosticCode::ParameterOutOfRange);
+            try {
+                makeField(preset.name, {{spec.key, above}}, 10.0);
+                FAIL("no exception");
+            } catch (const DiagnosticError& e) {
+                CHECK(e.diagnostic() == *refused);
+            }
+        }
+    }
+}

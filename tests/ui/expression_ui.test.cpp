@@ -204,7 +204,7 @@ TEST_CASE("Expression UI: a wind that is not finite in view is flagged", "[ui][e
     CHECK(w.panel().uErrorText().isEmpty());
     CHECK(w.doc().state().uExpression == "sqrt(x)");
     CHECK_THAT(w.panel().expressionWarningText().toStdString(), Contains("not finite at ("));
-    CHECK_FALSE(w.doc().fieldWarning().isEmpty());
+    CHECK_FALSE(describe(w.doc().fieldWarning()).empty());
     // The solver copes (whatever it reports) in bounded time.
     REQUIRE(w.solveAndWait());
 

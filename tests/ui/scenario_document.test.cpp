@@ -105,7 +105,7 @@ TEST_CASE("ScenarioDocument: invalid parameters and unreachable starts leave no 
     {
         doc.setParameter("h", 0.0);
         CHECK_FALSE(doc.field());
-        CHECK_FALSE(doc.fieldError().isEmpty());
+        CHECK_FALSE(describe(doc.fieldError()).empty());
         CHECK(doc.solution().status == SolveStatus::InvalidInput);
         CHECK(doc.solution().candidates.empty());
         doc.undoStack()->undo();

@@ -19,7 +19,8 @@ struct BaselineResult {
     BaselineKind kind = BaselineKind::Pursuit;
     bool arrived = false;
     double time = kNaN;            ///< flight time when arrived (h)
-    std::string message;           ///< why it never arrives, when it does not
+    Diagnostic diagnostic;         ///< why it never arrives, when it does not (None when it does)
+    std::string message;           ///< describe(diagnostic), empty when it arrives
     std::vector<PathSample> path;  ///< the flown path (up to the failure, when it fails)
 };
 

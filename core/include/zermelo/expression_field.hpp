@@ -1,6 +1,7 @@
 /// A user-defined wind field w = (u(x, y), v(x, y)) given by two expressions, parsed with muParser.
 #pragma once
 
+#include "zermelo/diagnostic.hpp"
 #include "zermelo/types.hpp"
 #include "zermelo/wind_field.hpp"
 
@@ -13,6 +14,10 @@
 
 namespace zermelo {
 
+/// The name of a wind given by expressions (not a preset): ExpressionField::name(), the scenario
+/// files' "field" and the command line's --field.
+inline constexpr const char* kExpressionFieldName = "expr";
+
 /// Why an expression (or a parameter) was refused.
 struct ExpressionError {
     /// "u" or "v" for an error in that expression; "parameter" for a bad parameter name or value.
@@ -20,8 +25,13 @@ struct ExpressionError {
     /// 0-based index of the offending character in the expression, counted in Unicode code points
     /// (equal to the byte index for ASCII text); −1 when no single character is at fault.
     int position = -1;
-    /// Human-readable reason without the position, e.g. "unknown name 'foo'".
+    /// The reason without the position, as data.
+    Diagnostic diagnostic;
+    /// describe(diagnostic), e.g. "unknown name 'foo' (the variables are x and y, …)".
     std::string message;
+
+    ExpressionError() = default;
+    ExpressionError(std::string which, int position, Diagnostic diagnostic);
 
     /// "u, position 2: unknown name 'foo'" (or "u: …" when position is −1).
     std::string describe() const;
@@ -85,7 +95,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     /// Central differences with jacobianStep() (see the class comment).
     Mat2 jacobian(const Vec2& p) const override;
-    std::string name() const override { return "expr"; }
+    std::string name() const override { return kExpressionFieldName; }
     ParameterMap parameters() const override { return m_params; }
 
     const std::string& uExpression() const { return m_u; }
@@ -102,8 +112,8 @@ private:
     std::uint64_t m_id; ///< process-unique, never reused: the key of the thread-local cache
 };
 
-/// Thrown by makeExpressionField; carries the structured error.
-class ExpressionFieldError : public std::invalid_argument {
+/// Thrown by makeExpressionField; carries the structured error (its diagnostic() is error().diagnostic).
+class ExpressionFieldError : public DiagnosticError {
 public:
     explicit ExpressionFieldError(ExpressionError error);
     const ExpressionError& error() const { return m_error; }
@@ -119,10 +129,10 @@ WindFieldPtr makeExpressionField(std::string_view u, std::string_view v, const P
                                  double jacobianStep = defaultJacobianStep());
 
 /// Samples field.velocity on an n × n grid over box (corners included; n is clamped to [2, 2048])
-/// in row order from (xMin, yMin) and returns "the wind is not finite at (x, y)" for the first
-/// sample with a NaN or infinite component, or std::nullopt when all are finite. For live
-/// validation: it does not prove the field finite between the samples. Throws
-/// std::invalid_argument when the box is not valid().
-std::optional<std::string> scanForNonFinite(const WindField& field, const Box& box, int n);
+/// in row order from (xMin, yMin) and returns WindNotFiniteAt (x, y) ("the wind is not finite at
+/// (x, y)") for the first sample with a NaN or infinite component, or std::nullopt when all are
+/// finite. For live validation: it does not prove the field finite between the samples. Throws
+/// DiagnosticError (BoxInvalid) when the box is not valid().
+std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n);
 
 } // namespace zermelo

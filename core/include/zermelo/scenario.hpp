@@ -1,11 +1,11 @@
 /// A navigation problem: field, airspeed, start and target. A cheap-to-copy value.
 #pragma once
 
+#include "zermelo/diagnostic.hpp"
 #include "zermelo/types.hpp"
 #include "zermelo/wind_field.hpp"
 
 #include <optional>
-#include <string>
 
 namespace zermelo {
 
@@ -18,8 +18,14 @@ struct Scenario {
     WindFieldPtr field;
 };
 
-/// Why the scenario cannot be solved (non-finite or absurd coordinates, V ≤ 0, no field, A = B),
-/// or std::nullopt when it is well formed. Coordinates beyond ±1e6 km count as absurd.
-std::optional<std::string> validateScenario(const Scenario& scenario);
+/// The largest coordinate of A and B, in km, that a scenario may have (beyond it: absurd).
+inline constexpr double kMaxCoordinate = 1e6;
+/// The largest airspeed V, in km/h, that a scenario may have.
+inline constexpr double kMaxAirspeed = 1e6;
+
+/// Why the scenario cannot be solved (non-finite or absurd coordinates, V ≤ 0 or above
+/// kMaxAirspeed, no field, A = B, no finite wind at A or B), or std::nullopt when it is well
+/// formed. Coordinates beyond ±kMaxCoordinate count as absurd.
+std::optional<Diagnostic> validateScenario(const Scenario& scenario);
 
 } // namespace zermelo

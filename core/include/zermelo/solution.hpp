@@ -1,6 +1,7 @@
 /// Result types of the solvers: sampled paths, extremals and the solution with its status.
 #pragma once
 
+#include "zermelo/diagnostic.hpp"
 #include "zermelo/types.hpp"
 
 #include <string>
@@ -35,11 +36,12 @@ const char* statusName(SolveStatus status);
 const char* methodName(SolveMethod method);
 
 /// The answer of a solver. On success travelTime, headingAtStart and headingAtTarget are those of
-/// candidates.front(), the fastest extremal; otherwise they are NaN and message says why.
+/// candidates.front(), the fastest extremal; otherwise they are NaN and diagnostic says why.
 struct Solution {
     SolveStatus status = SolveStatus::NotFound;
     SolveMethod method = SolveMethod::Shooting;
-    std::string message; ///< empty on success
+    Diagnostic diagnostic; ///< why there is no path, as data (None on success)
+    std::string message;   ///< describe(diagnostic), for the command line and JSON; empty on success
     double travelTime = kNaN, headingAtStart = kNaN, headingAtTarget = kNaN;
     std::vector<Extremal> candidates; ///< every extremal through A and B found, fastest first
     explicit operator bool() const { return status == SolveStatus::Converged; }

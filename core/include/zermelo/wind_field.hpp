@@ -1,11 +1,13 @@
 /// Stationary 2-D wind fields w(x, y) = (u, v): the interface, the presets and a factory by name.
 #pragma once
 
+#include "zermelo/diagnostic.hpp"
 #include "zermelo/types.hpp"
 
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,7 +52,7 @@ class CalmField final : public WindField {
 public:
     Vec2 velocity(const Vec2&) const override { return Vec2::Zero(); }
     Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
-    std::string name() const override { return "calm"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {}; }
 };
 
@@ -60,7 +62,7 @@ public:
     UniformField(double u0, double v0);
     Vec2 velocity(const Vec2&) const override { return m_w; }
     Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
-    std::string name() const override { return "uniform"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
     const Vec2& wind() const { return m_w; }
 
@@ -77,7 +79,7 @@ public:
     Vec2 velocity(const Vec2& p) const override { return {-m_rate * p.y(), 0.0}; }
     Mat2 jacobian(const Vec2&) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    std::string name() const override { return "linear-shear"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"h", m_h}}; }
     double airspeed() const { return m_airspeed; }
     double h() const { return m_h; }
@@ -95,7 +97,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    std::string name() const override { return "rotation"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
 private:
@@ -111,7 +113,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    std::string name() const override { return "vortex"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
 private:
@@ -127,7 +129,7 @@ public:
     Vec2 velocity(const Vec2& p) const override;
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    std::string name() const override { return "jet"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
 
 private:
@@ -159,9 +161,17 @@ const std::vector<FieldPreset>& fieldPresets();
 /// The preset of that name, or nullptr.
 const FieldPreset* findPreset(std::string_view name);
 
+/// Why `value` cannot be the parameter `key` of the preset `field` (unknown field or key, not
+/// finite, out of its ParameterSpec range, zero where that is refused), or std::nullopt.
+std::optional<Diagnostic> checkParameter(std::string_view field, std::string_view key, double value);
+
+/// checkParameter for every entry of params, in key order; the first refusal.
+std::optional<Diagnostic> checkParameters(std::string_view field, const ParameterMap& params);
+
 /// Builds a preset. Missing parameters take their defaults; unknown keys, values out of range,
-/// non-finite values and an unknown name throw std::invalid_argument with a message naming the
-/// offending key. The airspeed is used only by "linear-shear" and must then be finite and > 0.
+/// non-finite values and an unknown name throw DiagnosticError (an std::invalid_argument) with a
+/// message naming the offending key (checkParameters). The airspeed is used only by
+/// "linear-shear" and must then be finite and > 0.
 WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double airspeed);
 
 /// Central-difference Jacobian of field.velocity at p with step `step` (km); for checks and for
