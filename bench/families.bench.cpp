@@ -1,5 +1,6 @@
 #include "zermelo/baselines.hpp"
 #include "zermelo/families.hpp"
+#include "zermelo/time_to_go_map.hpp"
 
 #include <benchmark/benchmark.h>
 

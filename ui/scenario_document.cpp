@@ -497,17 +497,7 @@ void ScenarioDocument::startMap()
             MapOptions o;
             o.cancel = &cancel;
             TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
-            double maxValue = 0.0;
-            for (double v : map.values)
-                if (std::isfinite(v))
-                    maxValue = std::max(maxValue, v);
-            const double dx = grid.box.width() / grid.nx, dy = grid.box.height() / grid.ny;
-            for (double level : niceLevels(maxValue, 8)) {
-                if (cancel.load())
-                    break;
-                r.isochrones.push_back(isoline(map.values, grid.nx, grid.ny, grid.box.xMin + 0.5 * dx,
-                                               grid.box.yMin + 0.5 * dy, dx, dy, level));
-            }
+            r.isochrones = isochrones(map, 8, &cancel);
             r.map = std::move(map);
         } catch (const std::exception&) {
         }

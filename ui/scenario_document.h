@@ -3,11 +3,12 @@
 #pragma once
 
 #include "async_job.h"
-#include "contour.h"
 #include "scenario_state.h"
 
 #include <zermelo/baselines.hpp>
 #include <zermelo/families.hpp>
+#include <zermelo/time_to_go_map.hpp>
+#include <zermelo/wavefronts.hpp>
 #include <zermelo/solution.hpp>
 
 #include <QObject>

@@ -5,18 +5,19 @@
 #include "zermelo/solver.hpp"
 #include "zermelo/wind_field.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
 using namespace zermelo;
+using namespace zermelo::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-
-double angleDiff(double a, double b) { return std::atan2(std::sin(a - b), std::cos(a - b)); }
 
 Scenario shearScenario(double V, double h, const Vec2& a, const Vec2& b = {0.0, 0.0})
 {

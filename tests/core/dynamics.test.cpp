@@ -4,6 +4,8 @@
 #include "zermelo/integrate.hpp"
 #include "zermelo/wind_field.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -13,13 +15,11 @@
 #include <vector>
 
 using namespace zermelo;
+using namespace zermelo::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-
-/// Difference of two angles reduced to (−π, π], computed without the library's helpers.
-double angleDiff(double a, double b) { return std::atan2(std::sin(a - b), std::cos(a - b)); }
 
 /// Classical fixed-step RK4 for y' = f(y), written here so the reference owes nothing to odeint.
 template <std::size_t N, class F>

@@ -5,6 +5,8 @@
 #include "zermelo/solver.hpp"
 #include "zermelo/wind_field.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <vector>
 
 using namespace zermelo;
+using namespace zermelo::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -26,8 +29,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kQNaN = std::numeric_limits<double>::quiet_NaN();
-
-double angleDiff(double a, double b) { return std::atan2(std::sin(a - b), std::cos(a - b)); }
 
 Scenario scenario(WindFieldPtr field, const Vec2& a, const Vec2& b, double V = 10.0)
 {
@@ -80,41 +81,6 @@ std::vector<double> uniformTimesByBracketing(const Vec2& D, const Vec2& w, doubl
     while (g(hi) < 0.0)
         hi *= 2.0;
     return {bisect(g, 0.0, tMin), bisect(g, tMin, hi)};
-}
-
-/// The returned path starts at A, ends at B, satisfies the ODE to finite-difference accuracy, and
-/// has V + w·e_β > 0 (so H = 1 + λ·f = 0 with the finite costate λ = −e_β/(V + w·e_β)).
-void checkExtremalPath(const WindField& field, double V, const Extremal& e, const Vec2& A, const Vec2& B)
-{
-    const auto& path = e.path;
-    REQUIRE(path.size() >= 3);
-    const double d0 = (B - A).norm();
-    CHECK_THAT((path.front().position() - A).norm(), WithinAbs(0.0, 1e-12 * (1.0 + A.norm())));
-    CHECK_THAT((path.back().position() - B).norm(), WithinAbs(0.0, 1e-6 * d0));
-    CHECK_THAT(path.back().t, WithinRel(e.time, 1e-12));
-    for (std::size_t k = 0; k < path.size(); ++k) {
-        const PathSample& s = path[k];
-        const Vec2 eb(std::cos(s.beta), std::sin(s.beta));
-        const Vec2 w = field.velocity(s.position());
-        const double denom = V + w.dot(eb);
-        REQUIRE(denom > 0.0);
-        const Vec2 f = V * eb + w;
-        CHECK_THAT(1.0 - eb.dot(f) / denom, WithinAbs(0.0, 1e-12));
-        if (k > 0 && k + 1 < path.size()) {
-            const PathSample& a = path[k - 1];
-            const PathSample& b = path[k + 1];
-            const double dt = b.t - a.t;
-            const Mat2 J = field.jacobian(s.position());
-            const double sn = eb.y(), cs = eb.x();
-            const double rate = J(1, 0) * sn * sn + (J(0, 0) - J(1, 1)) * sn * cs - J(0, 1) * cs * cs;
-            // Central differences over ±δ, δ = dt/2: error δ²/6 · (third derivative).
-            const double d2 = 0.25 * dt * dt, j1 = 1.0 + J.norm();
-            const double tol = 1e-3 * (V + w.norm()) + d2 * (V + w.norm()) * j1 * j1;
-            CHECK_THAT((b.x - a.x) / dt, WithinAbs(f.x(), tol));
-            CHECK_THAT((b.y - a.y) / dt, WithinAbs(f.y(), tol));
-            CHECK_THAT(angleDiff(b.beta, a.beta) / dt, WithinAbs(rate, 1e-3 * j1 + d2 * j1 * j1 * j1));
-        }
-    }
 }
 
 // --- An independent reference integrator: fixed-step RK4 of (x, y, β) --------------------------

@@ -1,8 +1,8 @@
-#include "contour.h"
+#include "zermelo/contour.hpp"
 
 #include <cmath>
 
-namespace zermelo::ui {
+namespace zermelo {
 
 Isoline isoline(const std::vector<double>& values, int nx, int ny, double x0, double y0, double dx, double dy,
                 double level)
@@ -72,4 +72,4 @@ std::vector<double> niceLevels(double maxValue, int count)
     return out;
 }
 
-} // namespace zermelo::ui
+} // namespace zermelo

@@ -1,12 +1,12 @@
 /// Isolines of a gridded scalar field by marching squares, and "nice" contour levels.
 #pragma once
 
-#include <zermelo/types.hpp>
+#include "zermelo/types.hpp"
 
 #include <array>
 #include <vector>
 
-namespace zermelo::ui {
+namespace zermelo {
 
 /// The pieces of one isoline: straight segments between points on cell edges (km).
 struct Isoline {
@@ -22,4 +22,4 @@ Isoline isoline(const std::vector<double>& values, int nx, int ny, double x0, do
 /// About `count` round levels (1, 2, 2.5, 5 × 10^k steps) in (0, maxValue).
 std::vector<double> niceLevels(double maxValue, int count);
 
-} // namespace zermelo::ui
+} // namespace zermelo

@@ -1,13 +1,12 @@
-#include "contour.h"
+#include "zermelo/contour.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 using namespace zermelo;
-using namespace zermelo::ui;
 
-TEST_CASE("Contour: isolines of a cone are circles", "[ui][contour]")
+TEST_CASE("Contour: isolines of a cone are circles", "[core][contour]")
 {
     const int n = 81;
     const double x0 = -2.0, dx = 4.0 / (n - 1);
@@ -27,7 +26,7 @@ TEST_CASE("Contour: isolines of a cone are circles", "[ui][contour]")
     CHECK(length == Approx(2.0 * kPi * level).epsilon(0.01));
 }
 
-TEST_CASE("Contour: NaN cells are skipped, nice levels are round", "[ui][contour]")
+TEST_CASE("Contour: NaN cells are skipped, nice levels are round", "[core][contour]")
 {
     std::vector<double> values{0.0, 1.0, std::nan(""), 0.0, 1.0, 2.0, 0.0, 1.0, 2.0};
     const Isoline line = isoline(values, 3, 3, 0.0, 0.0, 1.0, 1.0, 0.5);
