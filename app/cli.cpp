@@ -198,25 +198,25 @@ const QSize kDefaultExportSize(1280, 800);
 
 /// The scenario of --scenario FILE|NAME (or the default one) with the flags given on top of it:
 /// --field, --param, --u, --v, --speed, --from and --to override the file's values.
-ui::ScenarioState stateFromScenario(const QCommandLineParser& p)
+model::ScenarioState stateFromScenario(const QCommandLineParser& p)
 {
-    ui::ScenarioState s = ui::ScenarioState::defaults();
+    model::ScenarioState s = model::ScenarioState::defaults();
     QString source;
     if (p.isSet("scenario")) {
         const QString arg = p.value("scenario");
-        const std::optional<QString> path = ui::resolveScenario(arg);
+        const std::optional<QString> path = model::resolveScenario(arg);
         if (!path) {
             QStringList names;
-            for (const ui::LibraryEntry& e : ui::libraryScenarios())
+            for (const model::LibraryEntry& e : model::libraryScenarios())
                 names << e.name;
             throw BadInput("--scenario: '" + arg.toStdString() + "' is neither a readable file nor a bundled scenario ("
                            + names.join(QStringLiteral(", ")).toStdString() + ")");
         }
-        const ui::ScenarioFileResult r = ui::readScenarioFile(*path);
+        const model::ScenarioFileResult r = model::readScenarioFile(*path);
         if (!r)
             throw BadInput(r.error.toStdString());
         s = *r.state;
-        source = ui::displayName(*path);
+        source = model::displayName(*path);
     }
     const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
     if (p.isSet("field") || hasExpressions) {
@@ -259,7 +259,7 @@ ui::ScenarioState stateFromScenario(const QCommandLineParser& p)
     }
     // The whole state once more, as a file would be checked, so every combination is refused alike.
     QString error;
-    if (!ui::ScenarioState::fromJson(s.toJson(), &error)) {
+    if (!model::ScenarioState::fromJson(s.toJson(), &error)) {
         const QString what = source.isEmpty() ? QStringLiteral("the scenario given by the options")
                                               : QStringLiteral("%1 with the options given").arg(source);
         throw BadInput((what + QStringLiteral(": ") + error).toStdString());
@@ -272,10 +272,10 @@ Problem problem(const QCommandLineParser& p, bool needStart)
 {
     if (!p.isSet("scenario"))
         return problemFromFlags(p, needStart);
-    const ui::ScenarioState s = stateFromScenario(p);
+    const model::ScenarioState s = stateFromScenario(p);
     Problem pr;
     try {
-        pr.scenario = ui::coreScenario(s, ui::buildField(s), s.start);
+        pr.scenario = model::coreScenario(s, model::buildField(s), s.start);
     } catch (const std::invalid_argument& e) {
         throw BadInput(e.what());
     }
@@ -308,7 +308,7 @@ int runExports(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
             throw BadInput(std::string("--") + image.option + ": the file name must end in ." + image.suffix + ", got '"
                            + p.value(image.option).toStdString() + "'");
     const QSize size = exportSize(p);
-    const ui::ScenarioState state = stateFromScenario(p);
+    const model::ScenarioState state = stateFromScenario(p);
     if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
         std::fputs("zermelo-navigator: the exports need a QApplication (see cli::modeFor)\n", err);
         return ExitBadInput;
@@ -316,7 +316,7 @@ int runExports(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
 
     // The window's settings in a throw-away file: the user's session neither shows nor changes.
     QTemporaryDir settingsDir;
-    ui::Settings::useStorageFile(settingsDir.isValid() ? settingsDir.filePath(QStringLiteral("settings.ini")) : QString());
+    model::Settings::useStorageFile(settingsDir.isValid() ? settingsDir.filePath(QStringLiteral("settings.ini")) : QString());
     int code = ExitOk;
     {
         ui::MainWindow window;
@@ -342,7 +342,7 @@ int runExports(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
         if (p.isSet("export-csv")) {
             const QString path = p.value("export-csv");
             QString error;
-            if (!ui::writePathCsv(*window.document(), path, &error)) {
+            if (!model::writePathCsv(*window.document(), path, &error)) {
                 std::fprintf(err, "zermelo-navigator: --export-csv: %s\n", qPrintable(error));
                 if (code == ExitOk)
                     code = window.document()->solution() ? ExitBadInput : ExitNoPath;
@@ -351,7 +351,7 @@ int runExports(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
             }
         }
     }
-    ui::Settings::useStorageFile(QString());
+    model::Settings::useStorageFile(QString());
     return code;
 }
 
@@ -508,7 +508,7 @@ int runBatch(const QCommandLineParser& p, std::FILE* out, std::FILE* err)
 QString libraryNames()
 {
     QStringList names;
-    for (const ui::LibraryEntry& e : ui::libraryScenarios())
+    for (const model::LibraryEntry& e : model::libraryScenarios())
         names << e.name;
     return names.join(QStringLiteral(", "));
 }

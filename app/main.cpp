@@ -49,7 +49,6 @@ int main(int argc, char* argv[])
             qputenv("QT_QPA_PLATFORM", "offscreen");
         QApplication app(argc, argv);
         setIdentity();
-        Q_INIT_RESOURCE(resources);
         return zermelo::cli::run(QCoreApplication::arguments(), stdout, stderr);
     }
     case zermelo::cli::Mode::Window: break;
@@ -60,8 +59,7 @@ int main(int argc, char* argv[])
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     setIdentity();
-    Q_INIT_RESOURCE(resources);
-    zermelo::ui::applyLanguage(zermelo::ui::Settings().language()); // the window only: the command line stays English
+    zermelo::model::applyLanguage(zermelo::model::Settings().language()); // the window only: the command line stays English
 
     zermelo::ui::MainWindow window;
     if (headless) {

@@ -3,7 +3,7 @@ include(Catch)
 
 # Catch2's own std::regex use inlines into the main and trips a GCC 12 -Wmaybe-uninitialized
 # false positive in <functional>; nothing of ours is in that translation unit.
-set_source_files_properties(core_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(core_main.cpp model_main.cpp ui_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # Core tests link only the core: no Qt.
 file(GLOB ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.test.cpp)
@@ -15,17 +15,23 @@ target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 catch_discover_tests(core_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
 
 if(ZERMELO_BUILD_UI)
+  # Model tests link the model alone (no Widgets) and run under a QCoreApplication.
+  file(GLOB ZERMELO_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.test.cpp)
+  add_executable(model_tests model_main.cpp ${ZERMELO_MODEL_TESTS})
+  target_link_libraries(model_tests PRIVATE zermelo::model Catch2::Catch2 zermelo_warnings)
+  target_compile_definitions(model_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(model_tests TEST_PREFIX "model: " PROPERTIES LABELS model)
+
   file(GLOB ZERMELO_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.test.cpp)
-  add_executable(ui_tests ui_main.cpp ${ZERMELO_UI_TESTS} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
-  set_target_properties(ui_tests PROPERTIES AUTORCC ON)
+  add_executable(ui_tests ui_main.cpp ${ZERMELO_UI_TESTS})
   find_package(Qt6 REQUIRED COMPONENTS Test)
-  target_link_libraries(ui_tests PRIVATE zermelo::ui Qt6::Test Catch2::Catch2 zermelo_warnings)
+  target_link_libraries(ui_tests PRIVATE zermelo::widgets Qt6::Test Catch2::Catch2 zermelo_warnings)
   target_compile_definitions(ui_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(ui_tests TEST_PREFIX "ui: " PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
   # Responsiveness of dragging A (prints median and p95 per mouse move); not a ctest test.
   add_executable(ui_drag_bench ui/drag_benchmark.cpp)
-  target_link_libraries(ui_drag_bench PRIVATE zermelo::ui Qt6::Test zermelo_warnings)
+  target_link_libraries(ui_drag_bench PRIVATE zermelo::widgets Qt6::Test zermelo_warnings)
 
   # The command line, run as a process.
   file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)

@@ -52,13 +52,13 @@ SliderSpin* parameterWidget(const FieldPreset& preset, const ParameterSpec& spec
     if (!(hi > lo))
         hi = lo + 1.0;
     auto* w = new SliderSpin(lo, hi, log, spec.minValue, spec.maxValue, 3, QString(), parent);
-    w->setToolTip(parameterDescription(preset, spec));
+    w->setToolTip(model::parameterDescription(preset, spec));
     return w;
 }
 
 } // namespace
 
-ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
+ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     : QWidget(parent)
     , m_doc(document)
 {
@@ -71,7 +71,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
     for (const FieldPreset& p : fieldPresets())
-        m_fieldCombo->addItem(presetTitle(p), QString::fromStdString(p.name));
+        m_fieldCombo->addItem(model::presetTitle(p), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
     m_formula->setWordWrap(true);
@@ -132,8 +132,8 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     custom->addWidget(hint, 7, 0, 1, 2);
     custom->setColumnStretch(1, 1);
     fieldLayout->addWidget(m_custom);
-    m_synced = CustomWind{QString::fromLatin1(DefaultExpressions::u), QString::fromLatin1(DefaultExpressions::v),
-                          DefaultExpressions::parameters()};
+    m_synced = CustomWind{QString::fromLatin1(model::DefaultExpressions::u), QString::fromLatin1(model::DefaultExpressions::v),
+                          model::DefaultExpressions::parameters()};
     m_uEdit->setTextSilently(m_synced.u);
     m_vEdit->setTextSilently(m_synced.v);
     m_paramsEdit->setText(formatParameterText(m_synced.parameters));
@@ -144,7 +144,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     connect(m_uEdit, &QPlainTextEdit::textChanged, this, edited);
     connect(m_vEdit, &QPlainTextEdit::textChanged, this, edited);
     connect(m_paramsEdit, &QLineEdit::textEdited, this, edited);
-    connect(m_doc, &ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
+    connect(m_doc, &model::ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
     layout->addWidget(fieldGroup);
 
     auto* shipGroup = new QGroupBox(tr("Airship and points"), this);
@@ -217,15 +217,15 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
         if (m_validateTimer.isActive() || m_uEdit->text() != m_synced.u || m_vEdit->text() != m_synced.v)
             validateCustom();
     });
-    connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &ScenarioDocument::setAirspeed);
-    connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
-    connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+    connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &model::ScenarioDocument::setAirspeed);
+    connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &model::ScenarioDocument::beginInteraction);
+    connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &model::ScenarioDocument::endInteraction);
     connect(m_ax, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(v, m_doc->state().start.y())); });
     connect(m_ay, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(m_doc->state().start.x(), v)); });
     connect(m_bx, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(v, m_doc->state().target.y())); });
     connect(m_by, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(m_doc->state().target.x(), v)); });
     connect(m_times, &QLineEdit::editingFinished, this, [this] {
-        const auto times = parseTimes(m_times->text());
+        const auto times = model::parseTimes(m_times->text());
         m_timesError->setVisible(!times);
         if (!times) {
             m_timesError->setText(tr("Enter positive times in hours, e.g. 0.05, 0.1, 0.2"));
@@ -233,7 +233,7 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
         }
         m_doc->setWavefrontTimes(*times);
     });
-    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
     syncFromDocument();
 }
 
@@ -247,7 +247,7 @@ QCheckBox* ControlPanel::overlayBox(const QString& objectName) const { return fi
 
 void ControlPanel::rebuildParameters()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     if (m_paramsFor == st.fieldName)
         return;
     m_paramsFor = st.fieldName;
@@ -255,7 +255,7 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
-    m_formula->setText(preset ? presetFormula(*preset) : QString());
+    m_formula->setText(preset ? model::presetFormula(*preset) : QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
@@ -263,10 +263,10 @@ void ControlPanel::rebuildParameters()
         w->setObjectName(QStringLiteral("param_%1").arg(QString::fromStdString(spec.key)));
         const std::string key = spec.key;
         connect(w, &SliderSpin::valueEdited, this, [this, key](double v) { m_doc->setParameter(key, v); });
-        connect(w, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
-        connect(w, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+        connect(w, &SliderSpin::interactionStarted, m_doc, &model::ScenarioDocument::beginInteraction);
+        connect(w, &SliderSpin::interactionFinished, m_doc, &model::ScenarioDocument::endInteraction);
         auto* label = new QLabel(QString::fromStdString(spec.key), this);
-        label->setToolTip(parameterDescription(*preset, spec));
+        label->setToolTip(model::parameterDescription(*preset, spec));
         m_paramLayout->addRow(label, w);
         m_params[key] = w;
     }
@@ -274,7 +274,7 @@ void ControlPanel::rebuildParameters()
 
 void ControlPanel::syncFromDocument()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     {
         const QSignalBlocker block(m_fieldCombo);
         m_fieldCombo->setCurrentIndex(m_fieldCombo->findData(QString::fromStdString(st.fieldName)));
@@ -306,7 +306,7 @@ void ControlPanel::syncFromDocument()
     setBox(m_ay, st.start.y());
     setBox(m_bx, st.target.x());
     setBox(m_by, st.target.y());
-    const Overlays& o = st.overlays;
+    const model::Overlays& o = st.overlays;
     const std::pair<QCheckBox*, bool> flags[] = {{m_quiver, o.quiver},         {m_speed, o.windSpeed},
                                                  {m_fast, o.fastRegion},       {m_others, o.otherExtremals},
                                                  {m_backward, o.backwardFamily}, {m_fan, o.forwardFan},
@@ -317,7 +317,7 @@ void ControlPanel::syncFromDocument()
         box->setChecked(on);
     }
     if (!m_times->hasFocus())
-        m_times->setText(formatTimes(st.wavefrontTimes));
+        m_times->setText(model::formatTimes(st.wavefrontTimes));
 }
 
 QString ControlPanel::uErrorText() const { return m_uError->text(); }
@@ -327,7 +327,7 @@ QString ControlPanel::expressionWarningText() const { return m_exprWarning->text
 
 void ControlPanel::syncCustom()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     m_custom->setVisible(st.isExpression());
     updateExpressionWarning();
     if (!st.isExpression())
@@ -376,7 +376,7 @@ void ControlPanel::validateCustom()
     const ExpressionFieldResult r = ExpressionField::create(u.toStdString(), v.toStdString(), params.parameters);
     if (!r) {
         const ExpressionError& e = *r.error;
-        const QString message = diagnosticText(e.diagnostic);
+        const QString message = model::diagnosticText(e.diagnostic);
         const QString which = QString::fromStdString(e.which);
         if (e.which == "u" || e.which == "v") {
             const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.position).arg(message)
@@ -402,7 +402,7 @@ void ControlPanel::validateCustom()
 
 void ControlPanel::updateExpressionWarning()
 {
-    const QString w = diagnosticText(m_doc->fieldWarning());
+    const QString w = model::diagnosticText(m_doc->fieldWarning());
     const bool show = m_doc->state().isExpression() && !w.isEmpty();
     m_exprWarning->setText(show ? tr("In the current view %1; paths through there cannot be flown.").arg(w) : QString());
     m_exprWarning->setVisible(show);
@@ -410,7 +410,7 @@ void ControlPanel::updateExpressionWarning()
 
 void ControlPanel::pushOverlays()
 {
-    Overlays o;
+    model::Overlays o;
     o.quiver = m_quiver->isChecked();
     o.windSpeed = m_speed->isChecked();
     o.fastRegion = m_fast->isChecked();

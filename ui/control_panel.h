@@ -25,7 +25,7 @@ class ControlPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit ControlPanel(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit ControlPanel(model::ScenarioDocument* document, QWidget* parent = nullptr);
 
     // For tests and shortcuts.
     QComboBox* fieldCombo() const { return m_fieldCombo; }
@@ -70,7 +70,7 @@ private:
     void rebuildParameters();
     void pushOverlays();
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     QComboBox* m_fieldCombo;
     QLabel* m_formula;
     QFormLayout* m_paramLayout;

@@ -6,6 +6,7 @@
 #include "experiments.h"
 #include "language.h"
 #include "plane_view.h"
+#include "result_text.h"
 #include "results_panel.h"
 #include "scenario_file.h"
 #include "settings.h"
@@ -47,10 +48,10 @@ namespace zermelo::ui {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
-    , m_doc(new ScenarioDocument(this))
+    , m_doc(new model::ScenarioDocument(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
-    Settings settings;
+    model::Settings settings;
     if (const auto last = settings.lastScenario())
         m_doc->loadState(*last, tr("Restore session"));
     m_doc->undoStack()->clear();
@@ -118,14 +119,14 @@ MainWindow::MainWindow(QWidget* parent)
         m_cursorLabel->setText(std::isfinite(p.x()) ? tr("x = %1 km, y = %2 km").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3)
                                                     : QString());
     });
-    connect(m_doc, &ScenarioDocument::busyChanged, this,
+    connect(m_doc, &model::ScenarioDocument::busyChanged, this,
             [this](bool busy) { m_busyLabel->setText(busy ? tr("computing in the background…") : QString()); });
 
     buildAnimationBar();
     buildMenus();
-    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
     connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
-    connect(m_doc, &ScenarioDocument::solutionChanged, this, &MainWindow::onSolutionChanged);
+    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &MainWindow::onSolutionChanged);
     connect(&m_animTimer, &QTimer::timeout, this, &MainWindow::tick);
     m_animTimer.setInterval(30);
 
@@ -166,10 +167,10 @@ void MainWindow::buildMenus()
     library->setToolTipsVisible(true);
     {
         // The bundled files; the experiments' titles and descriptions in the current language.
-        const std::vector<Experiment> known = experiments();
-        for (const LibraryEntry& entry : libraryScenarios()) {
+        const std::vector<model::Experiment> known = model::experiments();
+        for (const model::LibraryEntry& entry : model::libraryScenarios()) {
             QString title = entry.title, description = entry.description;
-            for (const Experiment& e : known)
+            for (const model::Experiment& e : known)
                 if (e.name == entry.name) {
                     title = e.state.title;
                     description = e.description;
@@ -228,7 +229,7 @@ void MainWindow::buildMenus()
     QMenu* exp = menuBar()->addMenu(tr("E&xperiments"));
     QMenu* group = nullptr;
     QString groupName;
-    for (const Experiment& e : experiments()) {
+    for (const model::Experiment& e : model::experiments()) {
         if (e.group != groupName) {
             groupName = e.group;
             group = exp->addMenu(groupName);
@@ -257,20 +258,20 @@ void MainWindow::buildLanguageMenu(QMenu* view)
     QMenu* menu = view->addMenu(tr("&Language"));
     menu->setObjectName(QStringLiteral("languageMenu"));
     auto* group = new QActionGroup(menu);
-    const Language chosen = Settings().language();
+    const model::Language chosen = model::Settings().language();
     // The languages by their own names, so that one can find one's way back from either.
-    const std::pair<Language, QString> entries[] = {{Language::System, tr("&System default")},
-                                                    {Language::English, QStringLiteral("&English")},
-                                                    {Language::Czech, QStringLiteral("Če&ština")}};
+    const std::pair<model::Language, QString> entries[] = {{model::Language::System, tr("&System default")},
+                                                    {model::Language::English, QStringLiteral("&English")},
+                                                    {model::Language::Czech, QStringLiteral("Če&ština")}};
     for (const auto& [language, text] : entries) {
         QAction* a = menu->addAction(text);
-        a->setObjectName(QStringLiteral("language_%1").arg(languageCode(language)));
+        a->setObjectName(QStringLiteral("language_%1").arg(model::languageCode(language)));
         a->setCheckable(true);
         a->setChecked(language == chosen);
         group->addAction(a);
         connect(a, &QAction::triggered, this, [language] {
-            Settings().setLanguage(language);
-            applyLanguage(language); // QEvent::LanguageChange follows through the event loop
+            model::Settings().setLanguage(language);
+            model::applyLanguage(language); // QEvent::LanguageChange follows through the event loop
         });
     }
     menu->actions().constFirst()->setToolTip(tr("Czech for a Czech or Slovak system locale, English otherwise"));
@@ -416,10 +417,10 @@ void MainWindow::onSolutionChanged()
 
 void MainWindow::updateTitle()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     const FieldPreset* preset = findPreset(st.fieldName);
     const QString what = !st.title.isEmpty() ? st.title
-        : preset                             ? presetTitle(*preset)
+        : preset                             ? model::presetTitle(*preset)
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
     // "[*]" is where Qt shows the modified marker.
@@ -450,18 +451,18 @@ bool MainWindow::exportView(const QString& path, const QSize& size, QString* err
     return m_plane->exportTo(path, size, error);
 }
 
-QString MainWindow::solutionSummary() const { return resultSummary(*m_doc); }
+QString MainWindow::solutionSummary() const { return model::resultSummary(*m_doc); }
 
 void MainWindow::resetToDefaultScenario()
 {
-    m_doc->loadState(ScenarioState::defaults(), tr("Default scenario"));
+    m_doc->loadState(model::ScenarioState::defaults(), tr("Default scenario"));
     setCurrentFile(QString());
 }
 
 void MainWindow::saveSession()
 {
-    Settings settings;
-    ScenarioState st = m_doc->state();
+    model::Settings settings;
+    model::ScenarioState st = m_doc->state();
     st.view = m_plane->visibleBox();
     settings.setLastScenario(st);
     settings.setWindowGeometry(saveGeometry());
@@ -479,7 +480,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
 
 bool MainWindow::openScenarioFile(const QString& path)
 {
-    const ScenarioFileResult r = readScenarioFile(path);
+    const model::ScenarioFileResult r = model::readScenarioFile(path);
     if (!r) {
         showMessage(r.error);
         return false;
@@ -490,34 +491,34 @@ bool MainWindow::openScenarioFile(const QString& path)
     m_doc->undoStack()->setClean();
     setCurrentFile(bundled ? QString() : path);
     if (!bundled) {
-        Settings settings;
+        model::Settings settings;
         settings.addRecentFile(QFileInfo(path).absoluteFilePath());
         settings.setScenarioDirectory(QFileInfo(path).absolutePath());
         rebuildRecentMenu();
     }
-    showStatus(r.state->description.isEmpty() ? tr("Opened %1").arg(displayName(path))
-                                              : tr("Opened %1: %2").arg(displayName(path), r.state->description),
+    showStatus(r.state->description.isEmpty() ? tr("Opened %1").arg(model::displayName(path))
+                                              : tr("Opened %1: %2").arg(model::displayName(path), r.state->description),
                false);
     return true;
 }
 
 bool MainWindow::saveScenarioFile(const QString& path)
 {
-    ScenarioState st = m_doc->state();
+    model::ScenarioState st = m_doc->state();
     st.view = m_plane->visibleBox();
     QString error;
-    if (!writeScenarioFile(st, path, &error)) {
+    if (!model::writeScenarioFile(st, path, &error)) {
         showMessage(error);
         return false;
     }
     m_messageBar->hide();
     m_doc->undoStack()->setClean();
     setCurrentFile(path);
-    Settings settings;
+    model::Settings settings;
     settings.addRecentFile(QFileInfo(path).absoluteFilePath());
     settings.setScenarioDirectory(QFileInfo(path).absolutePath());
     rebuildRecentMenu();
-    showStatus(tr("Saved %1").arg(displayName(path)), false);
+    showStatus(tr("Saved %1").arg(model::displayName(path)), false);
     return true;
 }
 
@@ -529,7 +530,7 @@ void MainWindow::setCurrentFile(const QString& path)
 
 QStringList MainWindow::recentFiles()
 {
-    Settings settings;
+    model::Settings settings;
     const QStringList all = settings.recentFiles();
     QStringList existing;
     for (const QString& p : all)
@@ -562,7 +563,7 @@ void MainWindow::rebuildRecentMenu()
         m_recentMenu->addAction(tr("No recent files"))->setEnabled(false);
     m_recentMenu->addSeparator();
     QAction* clear = m_recentMenu->addAction(tr("&Clear the list"), this, [this] {
-        Settings().setRecentFiles({});
+        model::Settings().setRecentFiles({});
         rebuildRecentMenu();
     });
     clear->setEnabled(!paths.isEmpty());
@@ -609,7 +610,7 @@ void MainWindow::setRenderSize(const QSize& size)
 
 void MainWindow::openInteractive()
 {
-    Settings settings;
+    model::Settings settings;
     QString dir = settings.scenarioDirectory();
     if (dir.isEmpty() || !QDir(dir).exists())
         dir = QDir::homePath();
@@ -629,7 +630,7 @@ void MainWindow::saveInteractive()
 
 void MainWindow::saveAsInteractive()
 {
-    Settings settings;
+    model::Settings settings;
     QString dir = settings.scenarioDirectory();
     if (dir.isEmpty() || !QDir(dir).exists())
         dir = QDir::homePath();
@@ -681,7 +682,7 @@ void MainWindow::showStatus(const QString& text, bool error)
 
 QString MainWindow::askSavePath(const QString& title, const QString& filter, const QString& suggested)
 {
-    Settings settings;
+    model::Settings settings;
     QString dir = settings.exportDirectory();
     if (dir.isEmpty() || !QDir(dir).exists())
         dir = QDir::homePath();
@@ -699,7 +700,7 @@ void MainWindow::exportViewInteractive()
         return;
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".png");
-    Settings settings;
+    model::Settings settings;
     QDialog dialog(this);
     dialog.setWindowTitle(tr("Export size"));
     auto* form = new QFormLayout(&dialog);
@@ -734,7 +735,7 @@ void MainWindow::exportPathCsvInteractive()
     if (path.isEmpty())
         return;
     QString error;
-    if (writePathCsv(*m_doc, path, &error))
+    if (model::writePathCsv(*m_doc, path, &error))
         showStatus(tr("Exported %1").arg(QDir::toNativeSeparators(path)), false);
     else
         showStatus(error, true);
@@ -747,7 +748,7 @@ void MainWindow::exportFamiliesCsvInteractive()
         return;
     m_doc->waitForIdle(60000);
     QString error;
-    if (writeFamiliesCsv(*m_doc, path, &error))
+    if (model::writeFamiliesCsv(*m_doc, path, &error))
         showStatus(tr("Exported %1").arg(QDir::toNativeSeparators(path)), false);
     else
         showStatus(error, true);

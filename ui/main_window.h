@@ -36,7 +36,7 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    ScenarioDocument* document() const { return m_doc; }
+    model::ScenarioDocument* document() const { return m_doc; }
     /// The plane view as shown, rendered at that size (the window's drawing code).
     QImage renderView(const QSize& size);
     /// .png, .pdf or .svg by the extension; false with a message in *error.
@@ -109,7 +109,7 @@ private:
     void rebuildRecentMenu();
     void setCurrentFile(const QString& path);
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     PlaneView* m_plane;
     TimePlot* m_timePlot;
     ControlPanel* m_controls;

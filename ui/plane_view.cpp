@@ -68,7 +68,7 @@ QString wrapped(const QString& text, const QFont& font, double width)
 
 } // namespace
 
-PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
+PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
     : QCustomPlot(parent)
     , m_doc(document)
 {
@@ -208,11 +208,11 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, &PlaneView::onRangeChanged);
     connect(this, &QCustomPlot::beforeReplot, this, &PlaneView::updateSpeedMap);
 
-    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &PlaneView::onScenarioChanged);
-    connect(m_doc, &ScenarioDocument::solutionChanged, this, &PlaneView::onSolutionChanged);
-    connect(m_doc, &ScenarioDocument::overlaysChanged, this, &PlaneView::onOverlaysChanged);
-    connect(m_doc, &ScenarioDocument::viewChanged, this, &PlaneView::onDocumentViewChanged);
-    connect(m_doc, &ScenarioDocument::busyChanged, this, [this](bool busy) {
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &PlaneView::onScenarioChanged);
+    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &PlaneView::onSolutionChanged);
+    connect(m_doc, &model::ScenarioDocument::overlaysChanged, this, &PlaneView::onOverlaysChanged);
+    connect(m_doc, &model::ScenarioDocument::viewChanged, this, &PlaneView::onDocumentViewChanged);
+    connect(m_doc, &model::ScenarioDocument::busyChanged, this, [this](bool busy) {
         m_busy->setVisible(busy);
         refresh(false);
     });
@@ -380,8 +380,8 @@ void PlaneView::setLegendShown(bool on)
 
 void PlaneView::onScenarioChanged()
 {
-    const ScenarioState& st = m_doc->state();
-    const Overlays& ov = st.overlays;
+    const model::ScenarioState& st = m_doc->state();
+    const model::Overlays& ov = st.overlays;
     m_quiver->setField(m_doc->field(), st.airspeed);
     m_quiver->setVisible(ov.quiver && m_doc->field());
     m_region->setField(m_doc->field(), st.airspeed);
@@ -409,7 +409,7 @@ void PlaneView::onScenarioChanged()
 
 void PlaneView::updateMarkers()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     QVector<MarkerSet::Marker> markers;
     const auto& extras = m_doc->extraSolutions();
     for (std::size_t k = 0; k < st.extraStarts.size(); ++k) {
@@ -434,7 +434,7 @@ void PlaneView::onSolutionChanged()
     if (m_doc->solving() && !m_doc->stalePath().empty())
         ghost.push_back(pathLine(m_doc->stalePath(), QString(), false));
     const bool severalStarts = m_doc->extraSolutions().size() > 0;
-    for (const StartSolution& e : m_doc->extraSolutions())
+    for (const model::StartSolution& e : m_doc->extraSolutions())
         if (e.solution && e.solution.best())
             extras.push_back(pathLine(e.solution.best()->path, severalStarts ? hours(e.solution.travelTime) : QString(), false));
     m_optimal->setLines(optimal);
@@ -451,7 +451,7 @@ void PlaneView::onSolutionChanged()
 
 void PlaneView::onOverlaysChanged()
 {
-    const FlightResults& fl = m_doc->flights();
+    const model::FlightResults& fl = m_doc->flights();
     const auto baseline = [](const std::optional<BaselineResult>& r, const QString& name) {
         QVector<Polyline> lines;
         if (r && r->path.size() >= 2) {
@@ -494,7 +494,7 @@ void PlaneView::onOverlaysChanged()
         backward.push_back(pathLine(bm[k].path, QString(), false));
     m_backward->setLines(backward);
 
-    const MapResults& mr = m_doc->mapResults();
+    const model::MapResults& mr = m_doc->mapResults();
     QVector<Polyline> iso;
     if (mr.map) {
         const TimeToGoMap& map = *mr.map;
@@ -561,9 +561,9 @@ void PlaneView::updateMessage()
     const Solution& sol = m_doc->solution();
     QString text;
     if (!m_doc->field()) {
-        text = tr("Invalid wind field: %1").arg(diagnosticText(m_doc->fieldError()));
+        text = tr("Invalid wind field: %1").arg(model::diagnosticText(m_doc->fieldError()));
     } else if (!sol && !m_doc->solving()) {
-        const QString why = diagnosticText(sol.diagnostic);
+        const QString why = model::diagnosticText(sol.diagnostic);
         switch (sol.status) {
         case SolveStatus::Unreachable:
             text = tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
@@ -685,7 +685,7 @@ void PlaneView::updateColorScales()
     // Right of the plane, the wind speed's first: the scale of each map that is switched on. The
     // time scale keeps its place while its map is being computed (it is drawn once the map is),
     // so that the plane, and the box the map is computed for, do not change when the map arrives.
-    const Overlays& ov = m_doc->state().overlays;
+    const model::Overlays& ov = m_doc->state().overlays;
     const bool timeWanted = ov.timeToGo && m_doc->field();
     const bool timeShown = timeWanted && m_timeMap->visible() && m_timeMapFinite;
     QList<QCPColorScale*> wanted;
@@ -826,8 +826,8 @@ void PlaneView::onDocumentViewChanged()
 
 void PlaneView::resetView()
 {
-    m_box = ScenarioState::defaults().view;
-    const ScenarioState& st = m_doc->state();
+    m_box = model::ScenarioState::defaults().view;
+    const model::ScenarioState& st = m_doc->state();
     if (!st.extraStarts.empty() || !st.title.isEmpty())
         m_box = st.view;
     // Make sure A and B are inside.

@@ -18,7 +18,7 @@ class PlaneView : public QCustomPlot {
     Q_OBJECT
 
 public:
-    explicit PlaneView(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit PlaneView(model::ScenarioDocument* document, QWidget* parent = nullptr);
 
     /// Large fonts, thick lines, big markers (classroom projector).
     void setPresentationMode(bool on);
@@ -105,7 +105,7 @@ private:
     void refresh(bool full = true);
     void doRefresh();
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     bool m_presentation = false;
     bool m_legendShown = true;
     double m_s = 1.0; ///< style scale
@@ -148,7 +148,7 @@ private:
     // What the static layer was drawn from.
     const WindField* m_drawnField = nullptr;
     double m_drawnAirspeed = 0.0;
-    Overlays m_drawnOverlays;
+    model::Overlays m_drawnOverlays;
     QStringList m_drawnLegend;
     const void* m_drawnBackward = nullptr;
     std::size_t m_drawnBackwardSize = 0;

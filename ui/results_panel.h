@@ -14,17 +14,11 @@ class QLabel;
 
 namespace zermelo::ui {
 
-/// The rows of the results, (name, value), plain text; shared by the panel and solutionSummary().
-std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc);
-
-/// resultRows() as "name: value" lines.
-QString resultSummary(const ScenarioDocument& doc);
-
 class ResultsPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit ResultsPanel(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit ResultsPanel(model::ScenarioDocument* document, QWidget* parent = nullptr);
     void setPresentationMode(bool on);
     QString text() const;
     /// Applies pending updates now (tests).
@@ -36,7 +30,7 @@ protected:
 private:
     void rebuild();
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     QLabel* m_label;
     QTimer m_pending;
     bool m_presentation = false;

@@ -6,7 +6,7 @@
 
 namespace zermelo::ui {
 
-TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
+TimePlot::TimePlot(model::ScenarioDocument* document, QWidget* parent)
     : QCustomPlot(parent)
     , m_doc(document)
 {
@@ -27,7 +27,7 @@ TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     retranslateUi();
     setPresentationMode(false);
-    connect(m_doc, &ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
     rebuild();
 }
 

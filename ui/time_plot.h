@@ -13,7 +13,7 @@ class TimePlot : public QCustomPlot {
     Q_OBJECT
 
 public:
-    explicit TimePlot(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit TimePlot(model::ScenarioDocument* document, QWidget* parent = nullptr);
     void setPresentationMode(bool on);
     /// The animation's current time (h), drawn as a vertical cursor, or none.
     void setCursorTime(std::optional<double> t);
@@ -27,7 +27,7 @@ private:
     /// Axis labels, legend names and the tool tip in the current language.
     void retranslateUi();
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     QCPGraph* m_heading = nullptr;
     QCPGraph* m_speed = nullptr;
     QCPItemStraightLine* m_cursor = nullptr;

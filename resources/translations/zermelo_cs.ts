@@ -44,337 +44,7 @@
     </message>
 </context>
 <context>
-    <name>ScenarioState</name>
-    <message>
-        <source>nothing (the key is missing)</source>
-        <translation>nic (klíč chybí)</translation>
-    </message>
-    <message>
-        <source>null</source>
-        <translation>null</translation>
-    </message>
-    <message>
-        <source>the string &quot;%1&quot;</source>
-        <translation>řetězec „%1“</translation>
-    </message>
-    <message numerus="yes">
-        <source>a list of %n value(s)</source>
-        <translation>
-            <numerusform>seznam s %n hodnotou</numerusform>
-            <numerusform>seznam s %n hodnotami</numerusform>
-            <numerusform>seznam s %n hodnotami</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>an object</source>
-        <translation>objekt</translation>
-    </message>
-    <message>
-        <source>key &quot;%1&quot;: expected %2, got %3</source>
-        <translation>klíč „%1“: očekává se %2, zadáno %3</translation>
-    </message>
-    <message>
-        <source>the name of a wind field</source>
-        <translation>název větrného pole</translation>
-    </message>
-    <message>
-        <source>key &quot;field&quot;: unknown field &quot;%1&quot; (known: %2)</source>
-        <translation>klíč „field“: neznámé pole „%1“ (známá: %2)</translation>
-    </message>
-    <message>
-        <source>an object of numbers</source>
-        <translation>objekt s čísly</translation>
-    </message>
-    <message>
-        <source>key &quot;%1&quot;: expected a number, got %2</source>
-        <translation>klíč „%1“: očekává se číslo, zadáno %2</translation>
-    </message>
-    <message>
-        <source>key &quot;%1&quot;: %2</source>
-        <translation>klíč „%1“: %2</translation>
-    </message>
-    <message>
-        <source>the airspeed V in km/h</source>
-        <translation>vlastní rychlost V v km/h</translation>
-    </message>
-    <message>
-        <source>key &quot;airspeed&quot;: the airspeed V must be positive and at most %1 km/h, got %2</source>
-        <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
-    </message>
-    <message>
-        <source>[x, y] in km with |x|, |y| ≤ %1</source>
-        <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
-    </message>
-    <message>
-        <source>a list of [x, y]</source>
-        <translation>seznam [x, y]</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
-        <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
-    </message>
-    <message>
-        <source>an object of true/false switches</source>
-        <translation>objekt s přepínači true/false</translation>
-    </message>
-    <message>
-        <source>key &quot;overlays.%1&quot;: unknown overlay</source>
-        <translation>klíč „overlays.%1“: neznámá vrstva</translation>
-    </message>
-    <message>
-        <source>key &quot;overlays.%1&quot;: expected true or false, got %2</source>
-        <translation>klíč „overlays.%1“: očekává se true nebo false, zadáno %2</translation>
-    </message>
-    <message>
-        <source>a list of positive times in h</source>
-        <translation>seznam kladných časů v h</translation>
-    </message>
-    <message>
-        <source>key &quot;wavefrontTimes[%1]&quot;: expected a positive time in h, got %2</source>
-        <translation>klíč „wavefrontTimes[%1]“: očekává se kladný čas v h, zadáno %2</translation>
-    </message>
-    <message>
-        <source>[xMin, xMax, yMin, yMax] in km with min &lt; max</source>
-        <translation>[xMin, xMax, yMin, yMax] v km, kde min &lt; max</translation>
-    </message>
-    <message>
-        <source>a string</source>
-        <translation>řetězec</translation>
-    </message>
-    <message>
-        <source>key &quot;expressions&quot;: expected {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;} for the field &quot;expr&quot;</source>
-        <translation>klíč „expressions“: pro pole „expr“ se očekává {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;}</translation>
-    </message>
-    <message>
-        <source>key &quot;expressions.%1&quot;: expected a string</source>
-        <translation>klíč „expressions.%1“: očekává se řetězec</translation>
-    </message>
-    <message>
-        <source>key &quot;parameters&quot;: %1</source>
-        <translation>klíč „parameters“: %1</translation>
-    </message>
-    <message>
-        <source>key &quot;%1&quot;: position %2: %3</source>
-        <translation>klíč „%1“: pozice %2: %3</translation>
-    </message>
-    <message>
-        <source>key &quot;start&quot;: %1</source>
-        <translation>klíč „start“: %1</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: %2</source>
-        <translation>klíč „extraStarts[%1]“: %2</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::ControlPanel</name>
-    <message>
-        <source>Wind field</source>
-        <translation>Větrné pole</translation>
-    </message>
-    <message>
-        <source>The stationary wind w(x, y) = (u, v)</source>
-        <translation>Stacionární vítr w(x, y) = (u, v)</translation>
-    </message>
-    <message>
-        <source>Custom: u(x, y), v(x, y)</source>
-        <translation>Vlastní: u(x, y), v(x, y)</translation>
-    </message>
-    <message>
-        <source>The eastward wind u(x, y) in km/h, with x and y in km</source>
-        <translation>Složka větru u(x, y) k východu v km/h, x a y v km</translation>
-    </message>
-    <message>
-        <source>The northward wind v(x, y) in km/h, with x and y in km</source>
-        <translation>Složka větru v(x, y) k severu v km/h, x a y v km</translation>
-    </message>
-    <message>
-        <source>e.g. k = 8, r0 = 1</source>
-        <translation>např. k = 8, r0 = 1</translation>
-    </message>
-    <message>
-        <source>Named constants for the expressions: name = value, separated by commas</source>
-        <translation>Pojmenované konstanty pro výrazy: název = hodnota, oddělené čárkami</translation>
-    </message>
-    <message>
-        <source>x, y in km, wind in km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</source>
-        <translation>x, y v km, vítr v km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</translation>
-    </message>
-    <message>
-        <source>u =</source>
-        <translation>u =</translation>
-    </message>
-    <message>
-        <source>v =</source>
-        <translation>v =</translation>
-    </message>
-    <message>
-        <source>with</source>
-        <translation>kde</translation>
-    </message>
-    <message>
-        <source>Airship and points</source>
-        <translation>Vzducholoď a body</translation>
-    </message>
-    <message>
-        <source> km/h</source>
-        <translation> km/h</translation>
-    </message>
-    <message>
-        <source>Airspeed V: the airship&apos;s speed relative to the air (km/h)</source>
-        <translation>Vlastní rychlost V: rychlost vzducholodi vůči vzduchu (km/h)</translation>
-    </message>
-    <message>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <source>Start A, x (km)</source>
-        <translation>Start A, souřadnice x (km)</translation>
-    </message>
-    <message>
-        <source>Start A, y (km)</source>
-        <translation>Start A, souřadnice y (km)</translation>
-    </message>
-    <message>
-        <source>Target B, x (km)</source>
-        <translation>Cíl B, souřadnice x (km)</translation>
-    </message>
-    <message>
-        <source>Target B, y (km)</source>
-        <translation>Cíl B, souřadnice y (km)</translation>
-    </message>
-    <message>
-        <source>A</source>
-        <translation>A</translation>
-    </message>
-    <message>
-        <source>B</source>
-        <translation>B</translation>
-    </message>
-    <message>
-        <source>Show</source>
-        <translation>Zobrazit</translation>
-    </message>
-    <message>
-        <source>Wind arrows</source>
-        <translation>Šipky větru</translation>
-    </message>
-    <message>
-        <source>The wind as a quiver of arrows</source>
-        <translation>Vítr jako pole šipek</translation>
-    </message>
-    <message>
-        <source>Wind speed map</source>
-        <translation>Mapa rychlosti větru</translation>
-    </message>
-    <message>
-        <source>Colour map of the wind speed |w|</source>
-        <translation>Barevná mapa rychlosti větru |w|</translation>
-    </message>
-    <message>
-        <source>|w| &gt; V region</source>
-        <translation>Oblast |w| &gt; V</translation>
-    </message>
-    <message>
-        <source>Hatch the region where the wind is faster than the airship</source>
-        <translation>Vyšrafovat oblast, kde je vítr rychlejší než vzducholoď</translation>
-    </message>
-    <message>
-        <source>Other extremals</source>
-        <translation>Další extremály</translation>
-    </message>
-    <message>
-        <source>Extremals through A and B that are not the fastest</source>
-        <translation>Extremály procházející A a B, které nejsou nejrychlejší</translation>
-    </message>
-    <message>
-        <source>Extremals into B</source>
-        <translation>Extremály do B</translation>
-    </message>
-    <message>
-        <source>The backward family of extremals ending at B</source>
-        <translation>Zpětná rodina extremál končících v B</translation>
-    </message>
-    <message>
-        <source>Extremals from A</source>
-        <translation>Extremály z A</translation>
-    </message>
-    <message>
-        <source>The forward fan of extremals starting at A</source>
-        <translation>Vějíř extremál vycházejících z A</translation>
-    </message>
-    <message>
-        <source>Wavefronts</source>
-        <translation>Vlnoplochy</translation>
-    </message>
-    <message>
-        <source>Points reachable from A at the chosen times (fronts of the forward fan)</source>
-        <translation>Body dosažitelné z A ve zvolených časech (čela vějíře extremál)</translation>
-    </message>
-    <message>
-        <source>Time-to-go map</source>
-        <translation>Mapa zbývajícího času</translation>
-    </message>
-    <message>
-        <source>The least time to B from every point, with isochrones (computed in the background)</source>
-        <translation>Nejkratší čas letu do B z každého bodu, s izochronami (počítá se na pozadí)</translation>
-    </message>
-    <message>
-        <source>Baselines</source>
-        <translation>Srovnávací strategie</translation>
-    </message>
-    <message>
-        <source>Pursuit (always point at B) and straight ground track</source>
-        <translation>Stíhací křivka (míří stále na B) a přímá trať</translation>
-    </message>
-    <message>
-        <source>Wavefront times</source>
-        <translation>Časy vlnoploch</translation>
-    </message>
-    <message>
-        <source>auto: T/4, T/2, 3T/4, T</source>
-        <translation>automaticky: T/4, T/2, 3T/4, T</translation>
-    </message>
-    <message>
-        <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>
-        <translation>Časy v hodinách oddělené čárkami; prázdné pole znamená čtvrtiny optimálního času</translation>
-    </message>
-    <message>
-        <source>h</source>
-        <translation>h</translation>
-    </message>
-    <message>
-        <source>Enter positive times in hours, e.g. 0.05, 0.1, 0.2</source>
-        <translation>Zadejte kladné časy v hodinách, např. 0.05, 0.1, 0.2</translation>
-    </message>
-    <message>
-        <source>The last valid wind stays in effect.</source>
-        <translation>Platí dál poslední správně zadaný vítr.</translation>
-    </message>
-    <message>
-        <source>parameters, position %1: %2</source>
-        <translation>parametry, pozice %1: %2</translation>
-    </message>
-    <message>
-        <source>%1, position %2: %3</source>
-        <translation>%1, pozice %2: %3</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>parameters: %1</source>
-        <translation>parametry: %1</translation>
-    </message>
-    <message>
-        <source>In the current view %1; paths through there cannot be flown.</source>
-        <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::CoreText</name>
+    <name>zermelo::model::CoreText</name>
     <message>
         <source>scenario.no-field</source>
         <translation>není zadáno žádné větrné pole</translation>
@@ -841,7 +511,7 @@
     </message>
 </context>
 <context>
-    <name>zermelo::ui::CsvExport</name>
+    <name>zermelo::model::CsvExport</name>
     <message>
         <source>Could not write %1: %2</source>
         <translation>Nelze zapsat %1: %2</translation>
@@ -856,7 +526,7 @@
     </message>
 </context>
 <context>
-    <name>zermelo::ui::Experiments</name>
+    <name>zermelo::model::Experiments</name>
     <message>
         <source>Linear shear, V = 10 km/h, h = %1 km</source>
         <translation>Lineární střih větru, V = 10 km/h, h = %1 km</translation>
@@ -916,6 +586,537 @@
     <message>
         <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
         <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ResultText</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>(%1, %2) km</source>
+        <translation>(%1, %2) km</translation>
+    </message>
+    <message>
+        <source>%1 h = %2 min</source>
+        <translation>%1 h = %2 min</translation>
+    </message>
+    <message>
+        <source>solving…</source>
+        <translation>řeší se…</translation>
+    </message>
+    <message>
+        <source>optimal path found (%1)</source>
+        <translation>optimální trasa nalezena (%1)</translation>
+    </message>
+    <message>
+        <source>unreachable</source>
+        <translation>nedosažitelné</translation>
+    </message>
+    <message>
+        <source>no extremal found</source>
+        <translation>extremála nenalezena</translation>
+    </message>
+    <message>
+        <source>integration failed</source>
+        <translation>integrace selhala</translation>
+    </message>
+    <message>
+        <source>invalid input</source>
+        <translation>neplatný vstup</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>počítá se…</translation>
+    </message>
+    <message>
+        <source>not flown</source>
+        <translation>nepočítáno</translation>
+    </message>
+    <message>
+        <source>never arrives: %1</source>
+        <translation>nedoletí: %1</translation>
+    </message>
+    <message>
+        <source>; the optimum saves %1 %</source>
+        <translation>; optimum ušetří %1 %</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Pole</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 km/h</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stav</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>β_A</source>
+        <translation>β_A</translation>
+    </message>
+    <message>
+        <source>β_B</source>
+        <translation>β_B</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Proč</translation>
+    </message>
+    <message>
+        <source>Extremals</source>
+        <translation>Extremály</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Pursuit</source>
+        <translation>Stíhací křivka</translation>
+    </message>
+    <message>
+        <source>Straight track</source>
+        <translation>Přímá trať</translation>
+    </message>
+    <message>
+        <source>Other starts</source>
+        <translation>Další starty</translation>
+    </message>
+    <message>
+        <source>%1 of %2 solved</source>
+        <translation>vyřešeno %1 z %2</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioDocument</name>
+    <message>
+        <source>Move A</source>
+        <translation>Posunout A</translation>
+    </message>
+    <message>
+        <source>Move B</source>
+        <translation>Posunout B</translation>
+    </message>
+    <message>
+        <source>Change airspeed</source>
+        <translation>Změnit vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>Change wind field</source>
+        <translation>Změnit větrné pole</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Změnit %1</translation>
+    </message>
+    <message>
+        <source>Edit custom wind</source>
+        <translation>Upravit vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Change overlays</source>
+        <translation>Změnit zobrazení</translation>
+    </message>
+    <message>
+        <source>Change wavefront times</source>
+        <translation>Změnit časy vlnoploch</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioFile</name>
+    <message>
+        <source>%1: cannot read the file: %2</source>
+        <translation>%1: soubor nelze přečíst: %2</translation>
+    </message>
+    <message>
+        <source>%1: the file is too large to be a scenario (%2 bytes)</source>
+        <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
+        <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
+    </message>
+    <message>
+        <source>%1: expected a JSON object {&quot;version&quot;: 1, &quot;field&quot;: …}, got %2</source>
+        <translation>%1: očekává se objekt JSON {&quot;version&quot;: 1, &quot;field&quot;: …}, zadáno %2</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>seznam</translation>
+    </message>
+    <message>
+        <source>a single value</source>
+        <translation>jediná hodnota</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the file: %2</source>
+        <translation>%1: soubor nelze zapsat: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioState</name>
+    <message>
+        <source>nothing (the key is missing)</source>
+        <translation>nic (klíč chybí)</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>the string &quot;%1&quot;</source>
+        <translation>řetězec „%1“</translation>
+    </message>
+    <message numerus="yes">
+        <source>a list of %n value(s)</source>
+        <translation>
+            <numerusform>seznam s %n hodnotou</numerusform>
+            <numerusform>seznam s %n hodnotami</numerusform>
+            <numerusform>seznam s %n hodnotami</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>objekt</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: expected %2, got %3</source>
+        <translation>klíč „%1“: očekává se %2, zadáno %3</translation>
+    </message>
+    <message>
+        <source>the name of a wind field</source>
+        <translation>název větrného pole</translation>
+    </message>
+    <message>
+        <source>key &quot;field&quot;: unknown field &quot;%1&quot; (known: %2)</source>
+        <translation>klíč „field“: neznámé pole „%1“ (známá: %2)</translation>
+    </message>
+    <message>
+        <source>an object of numbers</source>
+        <translation>objekt s čísly</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: expected a number, got %2</source>
+        <translation>klíč „%1“: očekává se číslo, zadáno %2</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: %2</source>
+        <translation>klíč „%1“: %2</translation>
+    </message>
+    <message>
+        <source>the airspeed V in km/h</source>
+        <translation>vlastní rychlost V v km/h</translation>
+    </message>
+    <message>
+        <source>key &quot;airspeed&quot;: the airspeed V must be positive and at most %1 km/h, got %2</source>
+        <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
+    </message>
+    <message>
+        <source>[x, y] in km with |x|, |y| ≤ %1</source>
+        <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
+    </message>
+    <message>
+        <source>a list of [x, y]</source>
+        <translation>seznam [x, y]</translation>
+    </message>
+    <message>
+        <source>key &quot;extraStarts[%1]&quot;: expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
+        <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
+    </message>
+    <message>
+        <source>an object of true/false switches</source>
+        <translation>objekt s přepínači true/false</translation>
+    </message>
+    <message>
+        <source>key &quot;overlays.%1&quot;: unknown overlay</source>
+        <translation>klíč „overlays.%1“: neznámá vrstva</translation>
+    </message>
+    <message>
+        <source>key &quot;overlays.%1&quot;: expected true or false, got %2</source>
+        <translation>klíč „overlays.%1“: očekává se true nebo false, zadáno %2</translation>
+    </message>
+    <message>
+        <source>a list of positive times in h</source>
+        <translation>seznam kladných časů v h</translation>
+    </message>
+    <message>
+        <source>key &quot;wavefrontTimes[%1]&quot;: expected a positive time in h, got %2</source>
+        <translation>klíč „wavefrontTimes[%1]“: očekává se kladný čas v h, zadáno %2</translation>
+    </message>
+    <message>
+        <source>[xMin, xMax, yMin, yMax] in km with min &lt; max</source>
+        <translation>[xMin, xMax, yMin, yMax] v km, kde min &lt; max</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>řetězec</translation>
+    </message>
+    <message>
+        <source>key &quot;expressions&quot;: expected {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;} for the field &quot;expr&quot;</source>
+        <translation>klíč „expressions“: pro pole „expr“ se očekává {&quot;u&quot;: &quot;…&quot;, &quot;v&quot;: &quot;…&quot;}</translation>
+    </message>
+    <message>
+        <source>key &quot;expressions.%1&quot;: expected a string</source>
+        <translation>klíč „expressions.%1“: očekává se řetězec</translation>
+    </message>
+    <message>
+        <source>key &quot;parameters&quot;: %1</source>
+        <translation>klíč „parameters“: %1</translation>
+    </message>
+    <message>
+        <source>key &quot;%1&quot;: position %2: %3</source>
+        <translation>klíč „%1“: pozice %2: %3</translation>
+    </message>
+    <message>
+        <source>key &quot;start&quot;: %1</source>
+        <translation>klíč „start“: %1</translation>
+    </message>
+    <message>
+        <source>key &quot;extraStarts[%1]&quot;: %2</source>
+        <translation>klíč „extraStarts[%1]“: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ControlPanel</name>
+    <message>
+        <source>Wind field</source>
+        <translation>Větrné pole</translation>
+    </message>
+    <message>
+        <source>The stationary wind w(x, y) = (u, v)</source>
+        <translation>Stacionární vítr w(x, y) = (u, v)</translation>
+    </message>
+    <message>
+        <source>Custom: u(x, y), v(x, y)</source>
+        <translation>Vlastní: u(x, y), v(x, y)</translation>
+    </message>
+    <message>
+        <source>The eastward wind u(x, y) in km/h, with x and y in km</source>
+        <translation>Složka větru u(x, y) k východu v km/h, x a y v km</translation>
+    </message>
+    <message>
+        <source>The northward wind v(x, y) in km/h, with x and y in km</source>
+        <translation>Složka větru v(x, y) k severu v km/h, x a y v km</translation>
+    </message>
+    <message>
+        <source>e.g. k = 8, r0 = 1</source>
+        <translation>např. k = 8, r0 = 1</translation>
+    </message>
+    <message>
+        <source>Named constants for the expressions: name = value, separated by commas</source>
+        <translation>Pojmenované konstanty pro výrazy: název = hodnota, oddělené čárkami</translation>
+    </message>
+    <message>
+        <source>x, y in km, wind in km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</source>
+        <translation>x, y v km, vítr v km/h; pi, e, + − * / ^, sin, cos, exp, log, sqrt, abs, atan2(y, x), hypot(a, b), min, max, c ? a : b</translation>
+    </message>
+    <message>
+        <source>u =</source>
+        <translation>u =</translation>
+    </message>
+    <message>
+        <source>v =</source>
+        <translation>v =</translation>
+    </message>
+    <message>
+        <source>with</source>
+        <translation>kde</translation>
+    </message>
+    <message>
+        <source>Airship and points</source>
+        <translation>Vzducholoď a body</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source>Airspeed V: the airship&apos;s speed relative to the air (km/h)</source>
+        <translation>Vlastní rychlost V: rychlost vzducholodi vůči vzduchu (km/h)</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>Start A, x (km)</source>
+        <translation>Start A, souřadnice x (km)</translation>
+    </message>
+    <message>
+        <source>Start A, y (km)</source>
+        <translation>Start A, souřadnice y (km)</translation>
+    </message>
+    <message>
+        <source>Target B, x (km)</source>
+        <translation>Cíl B, souřadnice x (km)</translation>
+    </message>
+    <message>
+        <source>Target B, y (km)</source>
+        <translation>Cíl B, souřadnice y (km)</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Zobrazit</translation>
+    </message>
+    <message>
+        <source>Wind arrows</source>
+        <translation>Šipky větru</translation>
+    </message>
+    <message>
+        <source>The wind as a quiver of arrows</source>
+        <translation>Vítr jako pole šipek</translation>
+    </message>
+    <message>
+        <source>Wind speed map</source>
+        <translation>Mapa rychlosti větru</translation>
+    </message>
+    <message>
+        <source>Colour map of the wind speed |w|</source>
+        <translation>Barevná mapa rychlosti větru |w|</translation>
+    </message>
+    <message>
+        <source>|w| &gt; V region</source>
+        <translation>Oblast |w| &gt; V</translation>
+    </message>
+    <message>
+        <source>Hatch the region where the wind is faster than the airship</source>
+        <translation>Vyšrafovat oblast, kde je vítr rychlejší než vzducholoď</translation>
+    </message>
+    <message>
+        <source>Other extremals</source>
+        <translation>Další extremály</translation>
+    </message>
+    <message>
+        <source>Extremals through A and B that are not the fastest</source>
+        <translation>Extremály procházející A a B, které nejsou nejrychlejší</translation>
+    </message>
+    <message>
+        <source>Extremals into B</source>
+        <translation>Extremály do B</translation>
+    </message>
+    <message>
+        <source>The backward family of extremals ending at B</source>
+        <translation>Zpětná rodina extremál končících v B</translation>
+    </message>
+    <message>
+        <source>Extremals from A</source>
+        <translation>Extremály z A</translation>
+    </message>
+    <message>
+        <source>The forward fan of extremals starting at A</source>
+        <translation>Vějíř extremál vycházejících z A</translation>
+    </message>
+    <message>
+        <source>Wavefronts</source>
+        <translation>Vlnoplochy</translation>
+    </message>
+    <message>
+        <source>Points reachable from A at the chosen times (fronts of the forward fan)</source>
+        <translation>Body dosažitelné z A ve zvolených časech (čela vějíře extremál)</translation>
+    </message>
+    <message>
+        <source>Time-to-go map</source>
+        <translation>Mapa zbývajícího času</translation>
+    </message>
+    <message>
+        <source>The least time to B from every point, with isochrones (computed in the background)</source>
+        <translation>Nejkratší čas letu do B z každého bodu, s izochronami (počítá se na pozadí)</translation>
+    </message>
+    <message>
+        <source>Baselines</source>
+        <translation>Srovnávací strategie</translation>
+    </message>
+    <message>
+        <source>Pursuit (always point at B) and straight ground track</source>
+        <translation>Stíhací křivka (míří stále na B) a přímá trať</translation>
+    </message>
+    <message>
+        <source>Wavefront times</source>
+        <translation>Časy vlnoploch</translation>
+    </message>
+    <message>
+        <source>auto: T/4, T/2, 3T/4, T</source>
+        <translation>automaticky: T/4, T/2, 3T/4, T</translation>
+    </message>
+    <message>
+        <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>
+        <translation>Časy v hodinách oddělené čárkami; prázdné pole znamená čtvrtiny optimálního času</translation>
+    </message>
+    <message>
+        <source>h</source>
+        <translation>h</translation>
+    </message>
+    <message>
+        <source>Enter positive times in hours, e.g. 0.05, 0.1, 0.2</source>
+        <translation>Zadejte kladné časy v hodinách, např. 0.05, 0.1, 0.2</translation>
+    </message>
+    <message>
+        <source>The last valid wind stays in effect.</source>
+        <translation>Platí dál poslední správně zadaný vítr.</translation>
+    </message>
+    <message>
+        <source>parameters, position %1: %2</source>
+        <translation>parametry, pozice %1: %2</translation>
+    </message>
+    <message>
+        <source>%1, position %2: %3</source>
+        <translation>%1, pozice %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>parameters: %1</source>
+        <translation>parametry: %1</translation>
+    </message>
+    <message>
+        <source>In the current view %1; paths through there cannot be flown.</source>
+        <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
     </message>
 </context>
 <context>
@@ -1424,207 +1625,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Time to go (h)</source>
         <translation>Zbývající čas (h)</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::ResultsPanel</name>
-    <message>
-        <source>%1°</source>
-        <translation>%1°</translation>
-    </message>
-    <message>
-        <source>(%1, %2) km</source>
-        <translation>(%1, %2) km</translation>
-    </message>
-    <message>
-        <source>%1 h = %2 min</source>
-        <translation>%1 h = %2 min</translation>
-    </message>
-    <message>
-        <source>solving…</source>
-        <translation>řeší se…</translation>
-    </message>
-    <message>
-        <source>optimal path found (%1)</source>
-        <translation>optimální trasa nalezena (%1)</translation>
-    </message>
-    <message>
-        <source>unreachable</source>
-        <translation>nedosažitelné</translation>
-    </message>
-    <message>
-        <source>no extremal found</source>
-        <translation>extremála nenalezena</translation>
-    </message>
-    <message>
-        <source>integration failed</source>
-        <translation>integrace selhala</translation>
-    </message>
-    <message>
-        <source>invalid input</source>
-        <translation>neplatný vstup</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>zrušeno</translation>
-    </message>
-    <message>
-        <source>computing…</source>
-        <translation>počítá se…</translation>
-    </message>
-    <message>
-        <source>not flown</source>
-        <translation>nepočítáno</translation>
-    </message>
-    <message>
-        <source>never arrives: %1</source>
-        <translation>nedoletí: %1</translation>
-    </message>
-    <message>
-        <source>; the optimum saves %1 %</source>
-        <translation>; optimum ušetří %1 %</translation>
-    </message>
-    <message>
-        <source>Field</source>
-        <translation>Pole</translation>
-    </message>
-    <message>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <source>%1 km/h</source>
-        <translation>%1 km/h</translation>
-    </message>
-    <message>
-        <source>A</source>
-        <translation>A</translation>
-    </message>
-    <message>
-        <source>B</source>
-        <translation>B</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Stav</translation>
-    </message>
-    <message>
-        <source>T</source>
-        <translation>T</translation>
-    </message>
-    <message>
-        <source>β_A</source>
-        <translation>β_A</translation>
-    </message>
-    <message>
-        <source>β_B</source>
-        <translation>β_B</translation>
-    </message>
-    <message>
-        <source>Why</source>
-        <translation>Proč</translation>
-    </message>
-    <message>
-        <source>Extremals</source>
-        <translation>Extremály</translation>
-    </message>
-    <message>
-        <source>…</source>
-        <translation>…</translation>
-    </message>
-    <message>
-        <source>Pursuit</source>
-        <translation>Stíhací křivka</translation>
-    </message>
-    <message>
-        <source>Straight track</source>
-        <translation>Přímá trať</translation>
-    </message>
-    <message>
-        <source>Other starts</source>
-        <translation>Další starty</translation>
-    </message>
-    <message>
-        <source>%1 of %2 solved</source>
-        <translation>vyřešeno %1 z %2</translation>
-    </message>
-    <message>
-        <source>Custom wind</source>
-        <translation>Vlastní vítr</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::ScenarioDocument</name>
-    <message>
-        <source>Move A</source>
-        <translation>Posunout A</translation>
-    </message>
-    <message>
-        <source>Move B</source>
-        <translation>Posunout B</translation>
-    </message>
-    <message>
-        <source>Change airspeed</source>
-        <translation>Změnit vlastní rychlost</translation>
-    </message>
-    <message>
-        <source>Change wind field</source>
-        <translation>Změnit větrné pole</translation>
-    </message>
-    <message>
-        <source>Change %1</source>
-        <translation>Změnit %1</translation>
-    </message>
-    <message>
-        <source>Edit custom wind</source>
-        <translation>Upravit vlastní vítr</translation>
-    </message>
-    <message>
-        <source>Custom wind</source>
-        <translation>Vlastní vítr</translation>
-    </message>
-    <message>
-        <source>Change overlays</source>
-        <translation>Změnit zobrazení</translation>
-    </message>
-    <message>
-        <source>Change wavefront times</source>
-        <translation>Změnit časy vlnoploch</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::ScenarioFile</name>
-    <message>
-        <source>%1: cannot read the file: %2</source>
-        <translation>%1: soubor nelze přečíst: %2</translation>
-    </message>
-    <message>
-        <source>%1: the file is too large to be a scenario (%2 bytes)</source>
-        <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
-    </message>
-    <message>
-        <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
-        <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
-    </message>
-    <message>
-        <source>%1: expected a JSON object {&quot;version&quot;: 1, &quot;field&quot;: …}, got %2</source>
-        <translation>%1: očekává se objekt JSON {&quot;version&quot;: 1, &quot;field&quot;: …}, zadáno %2</translation>
-    </message>
-    <message>
-        <source>a list</source>
-        <translation>seznam</translation>
-    </message>
-    <message>
-        <source>a single value</source>
-        <translation>jediná hodnota</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot write the file: %2</source>
-        <translation>%1: soubor nelze zapsat: %2</translation>
     </message>
 </context>
 <context>

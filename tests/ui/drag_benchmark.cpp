@@ -42,9 +42,10 @@ int main(int argc, char* argv[])
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("ZermeloNavigatorBench"));
     QTemporaryDir dir;
-    zermelo::ui::Settings::useStorageFile(dir.filePath(QStringLiteral("settings.ini")));
+    zermelo::model::Settings::useStorageFile(dir.filePath(QStringLiteral("settings.ini")));
 
     using namespace zermelo;
+    using namespace zermelo::model;
     using namespace zermelo::ui;
     MainWindow w;
     w.resize(1280, 800);

@@ -19,12 +19,13 @@
 #include <random>
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 using Catch::Matchers::Contains;
 
 namespace {
 
-struct Window : test::WindowFixture {
+struct Window : ui::test::WindowFixture {
     void chooseCustom()
     {
         QComboBox* combo = panel().fieldCombo();

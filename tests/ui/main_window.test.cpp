@@ -20,11 +20,12 @@
 #include <catch2/catch.hpp>
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 
 namespace {
 
-using Window = test::WindowFixture;
+using Window = ui::test::WindowFixture;
 
 std::vector<std::vector<double>> readCsv(const QString& path, QStringList* header)
 {
@@ -301,7 +302,7 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
 
 TEST_CASE("MainWindow: summary, experiments and the restored session", "[ui][window]")
 {
-    test::IsolatedSettings settings;
+    ui::test::IsolatedSettings settings;
     QString summary;
     {
         MainWindow w;

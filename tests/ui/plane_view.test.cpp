@@ -13,12 +13,13 @@
 #include <cmath>
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 using Catch::Matchers::WithinRel;
 
 namespace {
 
-struct Window : test::WindowFixture {
+struct Window : ui::test::WindowFixture {
     using WindowFixture::WindowFixture;
     /// Loads the state, waits for every background job and lays the view out.
     void load(const ScenarioState& state)
@@ -198,7 +199,14 @@ TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times"
             Overlays o = w.doc().state().overlays;
             o.windSpeed = true;
             w.setOverlays(o);
+            // The speed scale narrows the plane, and the map follows the box shown (after the
+            // view's debounce, which a loaded machine may or may not reach here): settle it.
+            REQUIRE(w.window.waitUntilIdle(120000));
             INFO("presentation " << presentation);
+            double mapHi = -INFINITY;
+            for (double v : w.doc().mapResults().map->values)
+                if (std::isfinite(v))
+                    mapHi = std::max(mapHi, v);
             REQUIRE(speed->visible());
             REQUIRE(time->visible());
             CHECK(inLayout(view, speed));
@@ -207,7 +215,7 @@ TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times"
             CHECK_FALSE(speed->outerRect().intersects(view.axisRect()->outerRect()));
             CHECK_FALSE(time->outerRect().intersects(view.axisRect()->outerRect()));
             CHECK(time->outerRect().right() <= view.viewport().right() + 1);
-            CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
+            CHECK_THAT(time->dataRange().upper, WithinRel(mapHi, 1e-12));
         }
         // Presentation mode: the scale's texts grow with the plane's.
         CHECK(time->axis()->tickLabelFont().pointSizeF() >= view.xAxis->tickLabelFont().pointSizeF());

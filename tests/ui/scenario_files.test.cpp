@@ -26,6 +26,7 @@ struct StringMaker<QString> {
 } // namespace Catch
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 
 namespace {
@@ -73,7 +74,7 @@ QJsonObject physics(const ScenarioState& s)
     return j;
 }
 
-struct Window : test::WindowFixture {
+struct Window : ui::test::WindowFixture {
     Window() : WindowFixture(QSize(1100, 700)) { window.document()->undoStack()->clear(); }
 };
 

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 
 namespace {
@@ -34,7 +35,7 @@ void save(MainWindow& w, const QString& name)
 
 TEST_CASE("Screenshots of the window", "[.screenshot]")
 {
-    test::IsolatedSettings settings;
+    ui::test::IsolatedSettings settings;
     MainWindow w;
     w.resize(1600, 1000);
     w.show();

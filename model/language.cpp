@@ -6,7 +6,7 @@
 
 #include <memory>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
@@ -85,4 +85,4 @@ bool applyLanguage(Language choice)
 
 Language currentLanguage() { return installed().language; }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

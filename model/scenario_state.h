@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// Which layers of the plane view are drawn.
 struct Overlays {
@@ -39,7 +39,7 @@ struct DefaultExpressions {
 
 /// Everything the user edits. Invariant: none (validation happens when the core Scenario is built).
 struct ScenarioState {
-    Q_DECLARE_TR_FUNCTIONS(ScenarioState)
+    Q_DECLARE_TR_FUNCTIONS(zermelo::model::ScenarioState)
 
 public:
     std::string fieldName = "linear-shear"; ///< a preset's name, or kExpressionFieldName
@@ -93,4 +93,4 @@ std::optional<std::vector<double>> parseTimes(const QString& text);
 /// The inverse of parseTimes.
 QString formatTimes(const std::vector<double>& times);
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -5,7 +5,7 @@
 
 #include <QString>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// The optimal path: t,x,y,beta,u,v,ground_speed,H with t in h, x and y in km, beta in degrees
 /// (the heading, counter-clockwise from +x, in (−180, 180]), u and v the wind (km/h), the ground
@@ -18,4 +18,4 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
 /// front's time), x and y in km.
 bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

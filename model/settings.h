@@ -14,7 +14,7 @@
 
 class QSettings;
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 class Settings {
 public:
@@ -70,4 +70,4 @@ private:
     std::unique_ptr<QSettings> m_settings;
 };
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

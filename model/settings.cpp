@@ -3,7 +3,7 @@
 #include <QJsonDocument>
 #include <QSettings>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
@@ -107,4 +107,4 @@ void Settings::setLanguage(Language language) { m_settings->setValue(Key::langua
 void Settings::clear() { m_settings->clear(); }
 void Settings::sync() { m_settings->sync(); }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

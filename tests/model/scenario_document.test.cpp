@@ -7,9 +7,9 @@
 #include <catch2/catch.hpp>
 
 using namespace zermelo;
-using namespace zermelo::ui;
+using namespace zermelo::model;
 
-TEST_CASE("ScenarioDocument: the default scenario has a curved optimal path", "[ui][document]")
+TEST_CASE("ScenarioDocument: the default scenario has a curved optimal path", "[model][document]")
 {
     ScenarioDocument doc;
     REQUIRE(doc.solution());
@@ -23,7 +23,7 @@ TEST_CASE("ScenarioDocument: the default scenario has a curved optimal path", "[
     CHECK(std::abs(doc.solution().travelTime - doc.state().start.norm() / 10.0) > 1e-3);
 }
 
-TEST_CASE("ScenarioDocument: edits in one interaction merge into one undo step", "[ui][document][undo]")
+TEST_CASE("ScenarioDocument: edits in one interaction merge into one undo step", "[model][document][undo]")
 {
     ScenarioDocument doc;
     const Vec2 a0 = doc.state().start;
@@ -63,7 +63,7 @@ TEST_CASE("ScenarioDocument: edits in one interaction merge into one undo step",
     CHECK(doc.undoStack()->index() == before + 3);
 }
 
-TEST_CASE("ScenarioDocument: T scales as 1/V in the linear shear at fixed h", "[ui][document]")
+TEST_CASE("ScenarioDocument: T scales as 1/V in the linear shear at fixed h", "[model][document]")
 {
     ScenarioDocument doc;
     const double t10 = doc.solution().travelTime;
@@ -73,7 +73,7 @@ TEST_CASE("ScenarioDocument: T scales as 1/V in the linear shear at fixed h", "[
     CHECK(doc.solution().travelTime == Approx(t10 * 10.0 / v).epsilon(1e-7));
 }
 
-TEST_CASE("ScenarioDocument: background solves deliver only the latest request", "[ui][document][async]")
+TEST_CASE("ScenarioDocument: background solves deliver only the latest request", "[model][document][async]")
 {
     ScenarioDocument doc;
     ScenarioState s = doc.state();
@@ -98,7 +98,7 @@ TEST_CASE("ScenarioDocument: background solves deliver only the latest request",
     CHECK(doc.stalePath().empty());
 }
 
-TEST_CASE("ScenarioDocument: invalid parameters and unreachable starts leave no path", "[ui][document]")
+TEST_CASE("ScenarioDocument: invalid parameters and unreachable starts leave no path", "[model][document]")
 {
     ScenarioDocument doc;
     SECTION("h = 0 is refused by the field")
@@ -125,7 +125,7 @@ TEST_CASE("ScenarioDocument: invalid parameters and unreachable starts leave no 
     }
 }
 
-TEST_CASE("ScenarioDocument: overlays are computed in the background", "[ui][document][async]")
+TEST_CASE("ScenarioDocument: overlays are computed in the background", "[model][document][async]")
 {
     ScenarioDocument doc;
     Overlays o = doc.state().overlays;

@@ -14,7 +14,7 @@
 #include <optional>
 #include <utility>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 template <class Result>
 class AsyncJob {
@@ -99,4 +99,4 @@ private:
     bool m_running = false;
 };
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// A start point's answer: the extra start points of the experiments each get one.
 struct StartSolution {
@@ -163,4 +163,4 @@ private:
 /// Solves one start without throwing (exceptions become InvalidInput).
 Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel);
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

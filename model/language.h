@@ -5,7 +5,7 @@
 #include <QLocale>
 #include <QString>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// What the user chose; System follows QLocale::system().
 enum class Language { System, English, Czech };
@@ -28,4 +28,4 @@ bool applyLanguage(Language choice);
 /// The language applied last (English before any applyLanguage()).
 Language currentLanguage();
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// The outcome of reading a scenario file: the state, or a message naming the file, the key and
 /// what is wrong ("vortex.json: key \"parameters.r0\": … must lie in [0.01, 1e+06], got -1").
@@ -45,4 +45,4 @@ std::optional<QString> resolveScenario(const QString& pathOrName);
 /// The file name a message shows: "seed-h1-x-axis.json" for a bundled file, the native path otherwise.
 QString displayName(const QString& path);
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 
 using namespace zermelo;
-using namespace zermelo::ui;
+using namespace zermelo::model;
 
-TEST_CASE("ScenarioState: JSON round trip and refusals", "[ui][state]")
+TEST_CASE("ScenarioState: JSON round trip and refusals", "[model][state]")
 {
     ScenarioState s = ScenarioState::defaults();
     s.fieldName = "vortex";
@@ -61,7 +61,7 @@ TEST_CASE("ScenarioState: JSON round trip and refusals", "[ui][state]")
     }
 }
 
-TEST_CASE("ScenarioState: wavefront times parse", "[ui][state]")
+TEST_CASE("ScenarioState: wavefront times parse", "[model][state]")
 {
     const auto t = parseTimes(QStringLiteral(" 0.1, 0.25;0.5 1"));
     REQUIRE(t);

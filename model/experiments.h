@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 struct Experiment {
     QString id;          ///< stable, e.g. "shear-h1-x-axis"
@@ -23,4 +23,4 @@ struct Experiment {
 /// change of language shows).
 std::vector<Experiment> experiments();
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -2,13 +2,13 @@
 
 #include <QCoreApplication>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
 /// The translation context of the experiment names.
 struct ExperimentText {
-    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::Experiments)
+    Q_DECLARE_TR_FUNCTIONS(zermelo::model::Experiments)
 };
 
 ScenarioState shear(double h, std::vector<Vec2> starts)
@@ -122,4 +122,4 @@ std::vector<Experiment> build()
 
 std::vector<Experiment> experiments() { return build(); }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -7,13 +7,13 @@
 #include <QSaveFile>
 #include <QTextStream>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
 /// The translation context of the CSV export messages.
 struct CsvExport {
-    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::CsvExport)
+    Q_DECLARE_TR_FUNCTIONS(zermelo::model::CsvExport)
 };
 
 QString num(double v) { return std::isfinite(v) ? QString::number(v, 'g', 12) : QString(); }
@@ -110,4 +110,4 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     return finish(file, path, error);
 }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

@@ -12,7 +12,7 @@
 #include <QString>
 #include <QStringList>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 /// The diagnostic with its notes in the current language (English: describe()).
 QString diagnosticText(const Diagnostic& diagnostic);
@@ -35,4 +35,4 @@ QString methodKey(SolveMethod method);
 /// Every key this file lists for translation (tests: each core code and preset has one).
 QStringList coreTextKeys();
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

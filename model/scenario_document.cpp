@@ -13,7 +13,7 @@
 #include <cmath>
 #include <exception>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
@@ -506,4 +506,4 @@ void ScenarioDocument::startMap()
     updateBusy();
 }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

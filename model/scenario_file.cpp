@@ -12,13 +12,13 @@
 
 #include <algorithm>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
 /// The translation context of the file messages.
 struct ScenarioFileText {
-    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::ScenarioFile)
+    Q_DECLARE_TR_FUNCTIONS(zermelo::model::ScenarioFile)
 };
 
 const QString kLibraryPrefix = QStringLiteral(":/scenarios/");
@@ -145,4 +145,4 @@ std::optional<QString> resolveScenario(const QString& pathOrName)
     return std::nullopt;
 }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

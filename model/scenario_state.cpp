@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace zermelo::ui {
+namespace zermelo::model {
 
 namespace {
 
@@ -286,4 +286,4 @@ QString formatTimes(const std::vector<double>& times)
     return parts.join(QStringLiteral(", "));
 }
 
-} // namespace zermelo::ui
+} // namespace zermelo::model

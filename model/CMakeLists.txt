@@ -1,0 +1,44 @@
+# zermelo_model: what the window shows, without widgets: the editable scenario, its files and the
+# bundled library, the experiments, the undoable document with its background computations, the
+# settings, the language and the core's words in it, the CSV exports and the results as text.
+# Qt Core and Concurrent, and Qt Gui for QUndoStack alone (it moved there from Widgets in Qt 6):
+# it needs no display and no QGuiApplication; --solve, --solve-batch and the model tests link
+# nothing more.
+# GLOBAL: ui/, app/ and tests/ link these imported targets too.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Concurrent LinguistTools GLOBAL)
+
+file(GLOB ZERMELO_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+add_library(zermelo_model STATIC ${ZERMELO_MODEL_SOURCES})
+add_library(zermelo::model ALIAS zermelo_model)
+set_target_properties(zermelo_model PROPERTIES AUTOMOC ON)
+target_include_directories(zermelo_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(zermelo_model
+  PUBLIC zermelo::core Qt6::Core Qt6::Gui Qt6::Concurrent
+  PRIVATE zermelo_warnings)
+
+# The bundled scenarios, compiled in under :/scenarios. Attached to this library as an object
+# library that every user links, so they are there whichever executable uses the model (no .qrc
+# per executable, no Q_INIT_RESOURCE).
+file(GLOB ZERMELO_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenarios/*.json)
+qt_add_resources(zermelo_model zermelo_scenarios
+  PREFIX /
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${ZERMELO_SCENARIO_FILES})
+
+# The Czech interface: lrelease turns resources/translations/*.ts into .qm files at build time and
+# embeds them under :/i18n, attached here like the scenarios (language.cpp loads them). One
+# catalogue covers the model and the widgets: lupdate reads both folders' sources. The ts files
+# are refreshed from the sources only on request: build `lupdate`.
+file(GLOB ZERMELO_TRANSLATED_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h)
+qt_add_translations(zermelo_model
+  TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/zermelo_cs.ts
+  SOURCES ${ZERMELO_TRANSLATED_SOURCES}
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core/include
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -locations none -no-obsolete -no-ui-lines
+  LRELEASE_OPTIONS -silent)
+add_custom_target(lupdate)
+add_dependencies(lupdate zermelo_model_lupdate)

@@ -1,0 +1,113 @@
+#include "result_text.h"
+
+#include "core_text.h"
+
+#include <QStringList>
+
+#include <cmath>
+
+namespace zermelo::model {
+
+namespace {
+
+/// The translation context of the results.
+struct ResultText {
+    Q_DECLARE_TR_FUNCTIONS(zermelo::model::ResultText)
+};
+
+QString number(double v, int decimals = 3) { return QString::number(v, 'f', decimals); }
+QString degrees(double rad) { return ResultText::tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, 2)); }
+QString point(const Vec2& p) { return ResultText::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
+QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(number(h, 4), number(h * 60.0, 2)); }
+
+QString fieldText(const ScenarioState& st)
+{
+    const FieldPreset* preset = findPreset(st.fieldName);
+    QStringList params;
+    for (const auto& [key, value] : st.parameters)
+        params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), QString::number(value, 'g', 6));
+    QString text = preset ? presetTitle(*preset)
+        : st.isExpression() ? ResultText::tr("Custom wind")
+                            : QString::fromStdString(st.fieldName);
+    if (!params.isEmpty())
+        text += QStringLiteral(" (%1)").arg(params.join(QStringLiteral(", ")));
+    return text;
+}
+
+QString statusText(const ScenarioDocument& doc)
+{
+    if (doc.solving())
+        return ResultText::tr("solving…");
+    const Solution& s = doc.solution();
+    switch (s.status) {
+    case SolveStatus::Converged: return ResultText::tr("optimal path found (%1)").arg(methodText(s.method));
+    case SolveStatus::Unreachable: return ResultText::tr("unreachable");
+    case SolveStatus::NotFound: return ResultText::tr("no extremal found");
+    case SolveStatus::IntegrationFailed: return ResultText::tr("integration failed");
+    case SolveStatus::InvalidInput: return ResultText::tr("invalid input");
+    case SolveStatus::Cancelled: return ResultText::tr("cancelled");
+    }
+    return {};
+}
+
+QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineResult>& r)
+{
+    if (!doc.flightsCurrent() && !r)
+        return ResultText::tr("computing…");
+    if (!r)
+        return ResultText::tr("not flown");
+    if (!r->arrived)
+        return ResultText::tr("never arrives: %1").arg(diagnosticText(r->diagnostic));
+    QString text = duration(r->time);
+    const Solution& s = doc.solution();
+    if (s && r->time > 0.0) {
+        double saving = 100.0 * (r->time - s.travelTime) / r->time;
+        if (std::abs(saving) < 0.05)
+            saving = 0.0; // no "-0.0 %" where the baseline is itself optimal
+        text += ResultText::tr("; the optimum saves %1 %").arg(number(saving, 1));
+    }
+    return text;
+}
+
+} // namespace
+
+std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
+{
+    const ScenarioState& st = doc.state();
+    const Solution& s = doc.solution();
+    std::vector<std::pair<QString, QString>> rows;
+    rows.emplace_back(ResultText::tr("Field"), fieldText(st));
+    rows.emplace_back(ResultText::tr("V"), ResultText::tr("%1 km/h").arg(number(st.airspeed, 3)));
+    rows.emplace_back(ResultText::tr("A"), point(st.start));
+    rows.emplace_back(ResultText::tr("B"), point(st.target));
+    rows.emplace_back(ResultText::tr("Status"), statusText(doc));
+    if (s) {
+        rows.emplace_back(ResultText::tr("T"), duration(s.travelTime));
+        rows.emplace_back(ResultText::tr("β_A"), degrees(s.headingAtStart));
+        rows.emplace_back(ResultText::tr("β_B"), degrees(s.headingAtTarget));
+    } else if (!doc.solving()) {
+        rows.emplace_back(ResultText::tr("Why"), diagnosticText(s.diagnostic));
+    }
+    rows.emplace_back(ResultText::tr("Extremals"), doc.solving() ? ResultText::tr("…") : QString::number(s.candidates.size()));
+    rows.emplace_back(ResultText::tr("Pursuit"), baselineText(doc, doc.flights().pursuit));
+    rows.emplace_back(ResultText::tr("Straight track"), baselineText(doc, doc.flights().straightTrack));
+    if (!doc.extraSolutions().empty()) {
+        int solved = 0;
+        for (const StartSolution& e : doc.extraSolutions())
+            solved += e.solution ? 1 : 0;
+        rows.emplace_back(ResultText::tr("Other starts"), ResultText::tr("%1 of %2 solved").arg(solved).arg(doc.extraSolutions().size()));
+    }
+    return rows;
+}
+
+bool isKeyRow(const QString& name) { return name == ResultText::tr("T") || name == ResultText::tr("Status"); }
+
+QString resultSummary(const ScenarioDocument& doc)
+{
+    QStringList lines;
+    for (const auto& [name, value] : resultRows(doc))
+        lines << QStringLiteral("%1: %2").arg(name, value);
+    return lines.join(QLatin1Char('\n'));
+}
+
+} // namespace zermelo::model
