@@ -98,17 +98,20 @@ ScenarioDocument::ScenarioDocument(QObject* parent)
                   [this](FlightResults&& r) {
                       m_flights = std::move(r);
                       m_flightsCurrent = true;
+                      ++m_revisions.flights;
                       emit overlaysChanged();
                       updateBusy();
                   })
     , m_backwardJob(this,
-                    [this](Family&& f) {
-                        m_backward = std::move(f);
+                    [this](BackwardResults&& b) {
+                        m_backward = std::move(b);
+                        ++m_revisions.backward;
                         emit overlaysChanged();
                         updateBusy();
                     })
     , m_mapJob(this, [this](MapResults&& m) {
         m_map = std::move(m);
+        ++m_revisions.map;
         emit overlaysChanged();
         updateBusy();
     })
@@ -268,7 +271,9 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     const bool fieldChanged = first || old.fieldName != s.fieldName || old.parameters != s.parameters
         || old.airspeed != s.airspeed
         || (s.isExpression() && (old.uExpression != s.uExpression || old.vExpression != s.vExpression));
+    ++m_revisions.state;
     if (fieldChanged) {
+        ++m_revisions.field;
         try {
             m_field = buildField(s);
             m_fieldError = {};
@@ -335,6 +340,7 @@ void ScenarioDocument::resolve()
     m_extraSolutions.clear();
     m_solving = true;
     m_flightsCurrent = false;
+    ++m_revisions.solution;
     emit solutionChanged();
     const ScenarioState state = m_state;
     const WindFieldPtr field = m_field;
@@ -357,6 +363,7 @@ void ScenarioDocument::acceptSolutions(Solution main, std::vector<StartSolution>
     m_extraSolutions = std::move(extras);
     m_solving = false;
     m_stalePath.clear();
+    ++m_revisions.solution;
     emit solutionChanged();
     startFlights();
     updateBusy();
@@ -367,6 +374,19 @@ Box ScenarioDocument::overlayBounds() const
     const Box& v = m_state.view;
     const double mx = 0.25 * v.width(), my = 0.25 * v.height();
     return Box{v.xMin - mx, v.xMax + mx, v.yMin - my, v.yMax + my};
+}
+
+const Diagnostic& ScenarioDocument::overlayError() const
+{
+    static const Diagnostic none;
+    const Overlays& o = m_state.overlays;
+    if (o.timeToGo && m_map.error)
+        return m_map.error;
+    if (o.backwardFamily && m_backward.error)
+        return m_backward.error;
+    if ((o.forwardFan || o.wavefronts) && m_flights.error)
+        return m_flights.error;
+    return none;
 }
 
 std::vector<double> ScenarioDocument::wavefrontTimesInUse() const
@@ -388,6 +408,7 @@ void ScenarioDocument::startFlights()
         if (!m_field) {
             m_flights = {};
             m_flightsCurrent = true;
+            ++m_revisions.flights;
             emit overlaysChanged();
         }
         updateBusy();
@@ -436,8 +457,9 @@ void ScenarioDocument::startFlights()
                     r.fan.members.clear();
                 }
             }
-        } catch (const std::exception&) {
-            // An expected numerical failure of an overlay leaves it empty; the solution reports errors.
+        } catch (const std::exception& e) {
+            // An overlay that cannot be computed is left empty and says why.
+            r.error = diagnosticOf(e);
         }
         return r;
     });
@@ -448,8 +470,9 @@ void ScenarioDocument::startBackward()
 {
     if (!m_state.overlays.backwardFamily || !m_field) {
         m_backwardJob.cancel();
-        if (!m_backward.members.empty()) {
+        if (!m_backward.family.members.empty() || m_backward.error) {
             m_backward = {};
+            ++m_revisions.backward;
             emit overlaysChanged();
         }
         updateBusy();
@@ -465,11 +488,13 @@ void ScenarioDocument::startBackward()
         o.duration = duration;
         o.bounds = bounds;
         o.cancel = &cancel;
+        BackwardResults r;
         try {
-            return zermelo::backwardFamily(scenario, o);
-        } catch (const std::exception&) {
-            return Family{};
+            r.family = zermelo::backwardFamily(scenario, o);
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e);
         }
+        return r;
     });
     updateBusy();
 }
@@ -478,8 +503,9 @@ void ScenarioDocument::startMap()
 {
     if (!m_state.overlays.timeToGo || !m_field) {
         m_mapJob.cancel();
-        if (m_map.map) {
+        if (m_map.map || m_map.error) {
             m_map = {};
+            ++m_revisions.map;
             emit overlaysChanged();
         }
         updateBusy();
@@ -499,7 +525,8 @@ void ScenarioDocument::startMap()
             TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
             r.isochrones = isochrones(map, 8, &cancel);
             r.map = std::move(map);
-        } catch (const std::exception&) {
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e); // shown by the view
         }
         return r;
     });

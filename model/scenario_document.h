@@ -33,12 +33,31 @@ struct FlightResults {
     std::optional<BaselineResult> straightTrack;
     Family fan;
     std::vector<Wavefront> fronts;
+    Diagnostic error; ///< why the fan or the fronts could not be computed (None when they were)
+};
+
+/// The backward family into B.
+struct BackwardResults {
+    Family family;
+    Diagnostic error; ///< why it could not be computed (None when it was)
 };
 
 /// The time-to-go map and its isochrones.
 struct MapResults {
     std::optional<TimeToGoMap> map;
     std::vector<Isoline> isochrones;
+    Diagnostic error; ///< why the map could not be computed (None when it was, or was not asked for)
+};
+
+/// Revision numbers of what the document holds: each grows whenever its part changes, so a view
+/// rebuilds only the parts that did (never equal for two different contents of a part).
+struct Revisions {
+    quint64 state = 0;    ///< state(): any edit, undo, load
+    quint64 field = 0;    ///< field(), fieldError(): the wind (its preset, parameters, expressions, V)
+    quint64 solution = 0; ///< solution(), extraSolutions(), stalePath(), solving()
+    quint64 flights = 0;  ///< flights()
+    quint64 backward = 0; ///< backwardFamily()
+    quint64 map = 0;      ///< mapResults()
 };
 
 /// Owns the ScenarioState and the QUndoStack. Every edit is a command; edits of the same kind
@@ -76,8 +95,12 @@ public:
 
     const FlightResults& flights() const { return m_flights; }
     bool flightsCurrent() const { return m_flightsCurrent; }
-    const Family& backwardFamily() const { return m_backward; }
+    const Family& backwardFamily() const { return m_backward.family; }
+    const Diagnostic& backwardError() const { return m_backward.error; }
     const MapResults& mapResults() const { return m_map; }
+    /// The first reason an overlay that is switched on could not be computed (None when all were).
+    const Diagnostic& overlayError() const;
+    const Revisions& revisions() const { return m_revisions; }
     /// The wavefront times in use: the chosen ones, or quarters of the optimal time.
     std::vector<double> wavefrontTimesInUse() const;
 
@@ -146,8 +169,9 @@ private:
     FlightResults m_flights;
     bool m_flightsCurrent = false;
     bool m_flightsCoarse = false;
-    Family m_backward;
+    BackwardResults m_backward;
     MapResults m_map;
+    Revisions m_revisions;
     bool m_lastBusy = false;
 
     struct SolveResults {
@@ -156,7 +180,7 @@ private:
     };
     AsyncJob<SolveResults> m_solveJob;
     AsyncJob<FlightResults> m_flightJob;
-    AsyncJob<Family> m_backwardJob;
+    AsyncJob<BackwardResults> m_backwardJob;
     AsyncJob<MapResults> m_mapJob;
 };
 

@@ -5,6 +5,7 @@
 #include "csv_export.h"
 #include "experiments.h"
 #include "language.h"
+#include "plane_export.h"
 #include "plane_view.h"
 #include "result_text.h"
 #include "results_panel.h"
@@ -444,11 +445,11 @@ void MainWindow::setPresentationMode(bool on)
     m_controls->setFont(f);
 }
 
-QImage MainWindow::renderView(const QSize& size) { return m_plane->render(size); }
+QImage MainWindow::renderView(const QSize& size) { return renderPlane(*m_plane, size); }
 
 bool MainWindow::exportView(const QString& path, const QSize& size, QString* error)
 {
-    return m_plane->exportTo(path, size, error);
+    return exportPlane(*m_plane, path, size, error);
 }
 
 QString MainWindow::solutionSummary() const { return model::resultSummary(*m_doc); }

@@ -1,13 +1,11 @@
 #include "plane_view.h"
 
-#include "core_text.h"
+#include "label_layout.h"
+#include "plane_geometry.h"
+#include "plane_style.h"
 
-#include <zermelo/dynamics.hpp>
-
-#include <QFileInfo>
 #include <QKeyEvent>
 #include <QMouseEvent>
-#include <QSvgGenerator>
 
 #include <algorithm>
 #include <cmath>
@@ -15,34 +13,6 @@
 namespace zermelo::ui {
 
 namespace {
-
-QVector<QPointF> toPoints(const std::vector<PathSample>& path)
-{
-    QVector<QPointF> out;
-    out.reserve(static_cast<qsizetype>(path.size()));
-    for (const PathSample& s : path)
-        out.push_back(QPointF(s.x, s.y));
-    return out;
-}
-
-Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings)
-{
-    Polyline line;
-    line.points = toPoints(path);
-    if (headings)
-        for (const PathSample& s : path)
-            line.headings.push_back(s.beta);
-    line.label = label;
-    return line;
-}
-
-QString hours(double t) { return PlaneView::tr("%1 h").arg(QString::number(t, 'f', t < 0.1 ? 4 : 3)); }
-
-QColor withAlpha(QColor c, int alpha)
-{
-    c.setAlpha(alpha);
-    return c;
-}
 
 /// `text` broken at spaces into lines no wider than `width` pixels in `font` (a longer word keeps
 /// a line of its own); its own line breaks stay.
@@ -66,6 +36,28 @@ QString wrapped(const QString& text, const QFont& font, double width)
     return lines.join(QLatin1Char('\n'));
 }
 
+/// Adds the nanoseconds elapsed in its scope to a counter.
+class StageTimer {
+public:
+    explicit StageTimer(qint64& total) : m_total(total) { m_clock.start(); }
+    ~StageTimer() { m_total += m_clock.nsecsElapsed(); }
+    StageTimer(const StageTimer&) = delete;
+    StageTimer& operator=(const StageTimer&) = delete;
+
+private:
+    qint64& m_total;
+    QElapsedTimer m_clock;
+};
+
+QCPColorGradient gradient(const QColor& low, const QColor& mid, const QColor& high)
+{
+    QCPColorGradient g;
+    g.setColorStopAt(0.0, low);
+    g.setColorStopAt(0.5, mid);
+    g.setColorStopAt(1.0, high);
+    return g;
+}
+
 } // namespace
 
 PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
@@ -84,14 +76,30 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
     yAxis2->setTickLabels(false);
     connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), xAxis2, qOverload<const QCPRange&>(&QCPAxis::setRange));
     connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), yAxis2, qOverload<const QCPRange&>(&QCPAxis::setRange));
+    createColorMaps();
+    createCurves();
+    createItems();
+    legend->setVisible(true);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    legend->setBrush(QColor(255, 255, 255, 215));
+    legend->setBorderPen(QPen(QColor(170, 170, 170)));
+    connectDocument();
 
-    // Bottom to top.
+    retranslateUi();
+    applyStyle();
+    m_box = m_doc->state().view;
+    fitBox(m_box);
+    onScenarioChanged();
+    onSolutionChanged();
+    onOverlaysChanged();
+}
+
+void PlaneView::createColorMaps()
+{
+    // Bottom to top: the maps first.
     m_speedMap = new QCPColorMap(xAxis, yAxis);
     m_speedMap->setInterpolate(true);
-    QCPColorGradient speedGradient;
-    speedGradient.setColorStopAt(0.0, QColor(250, 250, 255));
-    speedGradient.setColorStopAt(0.5, QColor(190, 215, 240));
-    speedGradient.setColorStopAt(1.0, QColor(245, 205, 160));
+    const QCPColorGradient speedGradient = gradient(QColor(250, 250, 255), QColor(190, 215, 240), QColor(245, 205, 160));
     m_speedMap->setGradient(speedGradient);
     m_speedScale = new QCPColorScale(this);
     m_speedScale->setType(QCPAxis::atRight);
@@ -101,10 +109,7 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
 
     m_timeMap = new QCPColorMap(xAxis, yAxis);
     m_timeMap->setInterpolate(true);
-    QCPColorGradient timeGradient;
-    timeGradient.setColorStopAt(0.0, QColor(255, 250, 215));
-    timeGradient.setColorStopAt(0.5, QColor(200, 230, 200));
-    timeGradient.setColorStopAt(1.0, QColor(175, 195, 235));
+    QCPColorGradient timeGradient = gradient(QColor(255, 250, 215), QColor(200, 230, 200), QColor(175, 195, 235));
     timeGradient.setNanHandling(QCPColorGradient::nhTransparent);
     m_timeScale = new QCPColorScale(this);
     m_timeScale->setType(QCPAxis::atRight);
@@ -117,7 +122,10 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
     // The scales span exactly the height of the plane.
     m_scaleMargins = new QCPMarginGroup(this);
     axisRect()->setMarginGroup(QCP::msTop | QCP::msBottom, m_scaleMargins);
+}
 
+void PlaneView::createCurves()
+{
     m_region = new FastRegion(xAxis, yAxis);
     m_quiver = new QuiverPlot(xAxis, yAxis);
     m_isochrones = new PolylineSet(xAxis, yAxis);
@@ -145,7 +153,10 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
     for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras,
                                                                m_ghost, m_optimal, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
+}
 
+void PlaneView::createItems()
+{
     m_message = new QCPItemText(this);
     m_message->setLayer(m_dynamicLayer);
     m_message->setClipToAxisRect(true);
@@ -181,7 +192,6 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
             out.push_back(messageRect());
         return out;
     });
-
     // The isochrones' labels (drawn with the map, below the paths) keep clear of the legend and
     // the wind key.
     m_isochrones->setLabelObstacles([this] {
@@ -192,12 +202,10 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
             out.push_back(m_quiver->keyRect());
         return out;
     });
+}
 
-    legend->setVisible(true);
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
-    legend->setBrush(QColor(255, 255, 255, 215));
-    legend->setBorderPen(QPen(QColor(170, 170, 170)));
-
+void PlaneView::connectDocument()
+{
     m_refreshTimer.setSingleShot(true);
     m_refreshTimer.setInterval(0);
     connect(&m_refreshTimer, &QTimer::timeout, this, &PlaneView::doRefresh);
@@ -216,14 +224,6 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
         m_busy->setVisible(busy);
         refresh(false);
     });
-
-    retranslateUi();
-    applyStyle();
-    m_box = m_doc->state().view;
-    fitBox(m_box);
-    onScenarioChanged();
-    onSolutionChanged();
-    onOverlaysChanged();
 }
 
 void PlaneView::retranslateUi()
@@ -259,6 +259,7 @@ void PlaneView::changeEvent(QEvent* event)
     if (event->type() != QEvent::LanguageChange)
         return;
     retranslateUi();
+    m_drawn = {}; // the curves' labels are words too: rebuild them all
     onScenarioChanged();
     onSolutionChanged();
     onOverlaysChanged();
@@ -273,12 +274,16 @@ void PlaneView::refresh(bool full)
 
 void PlaneView::doRefresh()
 {
+    StageTimer timer(m_stages.redraw);
+    const qint64 labelsBefore = m_labels->layoutNanoseconds();
     if (m_fullRefresh) {
         m_fullRefresh = false;
         ++m_fullCount;
+        ++m_stages.fullRedraws;
         replot(QCustomPlot::rpRefreshHint);
     } else {
         ++m_layerCount;
+        ++m_stages.layerRedraws;
         // While A or B is dragged the faint families are drawn without antialiasing (the costliest
         // part of a frame); the frame after the release is drawn in full quality again.
         const bool smooth = !m_doc->interacting();
@@ -286,80 +291,56 @@ void PlaneView::doRefresh()
             p->setAntialiased(smooth);
         m_dynamicLayer->replot();
     }
+    m_stages.labels += m_labels->layoutNanoseconds() - labelsBefore;
 }
 
 void PlaneView::applyStyle()
 {
-    m_s = m_presentation ? 2.0 : 1.0;
-    const double s = m_s;
-    QFont base = font();
-    const auto sized = [&base](double pt, bool bold = false) {
-        QFont f = base;
-        f.setPointSizeF(pt);
-        f.setBold(bold);
-        return f;
-    };
-    const QFont tickFont = sized(m_presentation ? 17 : 9.5);
-    const QFont labelFont = sized(m_presentation ? 20 : 11);
-    const QFont smallFont = sized(m_presentation ? 15 : 8.5);
-    const QFont markerFont = sized(m_presentation ? 19 : 10, true);
+    const PlaneStyle st = planeStyle(m_presentation, font());
+    m_s = st.scale;
     for (QCPAxis* a : {xAxis, yAxis, xAxis2, yAxis2}) {
-        a->setTickLabelFont(tickFont);
-        a->setLabelFont(labelFont);
-        a->setBasePen(QPen(Qt::black, s));
-        a->setTickPen(QPen(Qt::black, s));
-        a->setSubTickPen(QPen(Qt::black, 0.7 * s));
-        a->grid()->setPen(QPen(QColor(0, 0, 0, 30), 1, Qt::SolidLine));
-        a->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 80), 1));
+        a->setTickLabelFont(st.tickFont);
+        a->setLabelFont(st.axisLabelFont);
+        a->setBasePen(st.axisPen);
+        a->setTickPen(st.tickPen);
+        a->setSubTickPen(st.subTickPen);
+        a->grid()->setPen(st.gridPen);
+        a->grid()->setZeroLinePen(st.zeroLinePen);
     }
     for (QCPColorScale* scale : {m_speedScale, m_timeScale}) {
-        scale->axis()->setTickLabelFont(tickFont);
-        scale->axis()->setLabelFont(labelFont);
-        scale->axis()->setBasePen(QPen(Qt::black, s));
-        scale->axis()->setTickPen(QPen(Qt::black, s));
-        scale->axis()->setSubTickPen(QPen(Qt::black, 0.7 * s));
-        scale->setBarWidth(static_cast<int>(std::lround(20 * s))); // QCP's 20 px, doubled on a projector
+        scale->axis()->setTickLabelFont(st.tickFont);
+        scale->axis()->setLabelFont(st.axisLabelFont);
+        scale->axis()->setBasePen(st.axisPen);
+        scale->axis()->setTickPen(st.tickPen);
+        scale->axis()->setSubTickPen(st.subTickPen);
+        scale->setBarWidth(st.colorBarWidth);
     }
-    legend->setFont(smallFont);
-    legend->setIconSize(QSize(static_cast<int>(26 * s), static_cast<int>(12 * s)));
-
-    m_quiver->setPen(QPen(QColor(70, 70, 85, 200), 1.1 * s));
-    m_quiver->setSpacing(m_presentation ? 70 : 46);
-    m_quiver->setKeyFont(smallFont);
+    legend->setFont(st.smallFont);
+    legend->setIconSize(st.legendIconSize);
+    m_quiver->setPen(st.quiverPen);
+    m_quiver->setSpacing(st.quiverSpacing);
+    m_quiver->setKeyFont(st.smallFont);
     m_region->setBrush(Palette::fast);
-    m_isochrones->setPen(QPen(withAlpha(Palette::isochrone, 200), 1.0 * s));
-    m_isochrones->setLabelFont(smallFont);
-    m_backward->setPen(QPen(withAlpha(Palette::backward, 120), 0.9 * s));
-    m_fan->setPen(QPen(withAlpha(Palette::fan, 120), 0.9 * s));
-    m_fronts->setPen(QPen(withAlpha(Palette::front, 230), 1.8 * s, Qt::DashLine));
-    m_fronts->setLabelFont(smallFont);
-    m_fronts->setLabelPosition(0.5);
-    m_pursuit->setPen(QPen(withAlpha(Palette::pursuit, 230), 2.0 * s, Qt::DashLine));
-    m_pursuit->setLabelFont(smallFont);
-    m_pursuit->setLabelPosition(0.6);
-    m_straight->setPen(QPen(withAlpha(Palette::straight, 230), 2.0 * s, Qt::DashDotLine));
-    m_straight->setLabelFont(smallFont);
-    m_straight->setLabelPosition(0.4);
-    m_others->setPen(QPen(withAlpha(Palette::other, 170), 1.6 * s, Qt::DashLine));
-    m_others->setLabelFont(smallFont);
-    m_others->setLabelPosition(0.55);
-    m_extras->setPen(QPen(withAlpha(Palette::optimal, 210), 2.0 * s));
-    m_extras->setLabelFont(smallFont);
-    m_extras->setLabelPosition(0.15);
-    m_extras->setHeadingArrows(false);
-    m_ghost->setPen(QPen(QColor(120, 120, 120, 130), 2.0 * s, Qt::DotLine));
-    m_optimal->setPen(QPen(Palette::optimal, 3.0 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    m_optimal->setHeadingArrows(true, 75 * s, 20 * s);
-    m_optimal->setLabelFont(sized(m_presentation ? 17 : 10, true));
-    m_optimal->setLabelPosition(0.45);
-    m_markers->setSizeScale(s);
-    m_markers->setLabelFont(markerFont);
-    m_airship->setSizeScale(m_presentation ? 1.6 : 1.0);
-    m_airship->setLabelFont(smallFont);
-    m_message->setFont(sized(m_presentation ? 20 : 11, true));
-    m_message->setPadding(QMargins(10, 6, 10, 6));
-    m_busy->setFont(smallFont);
-    m_busy->setPadding(QMargins(6, 3, 6, 3));
+    m_isochrones->setPen(st.isochrones);
+    m_isochrones->setLabelFont(st.smallFont);
+    const std::pair<PolylineSet*, const CurveStyle*> curves[] = {
+        {m_backward, &st.backward}, {m_fan, &st.fan},       {m_fronts, &st.fronts}, {m_pursuit, &st.pursuit},
+        {m_straight, &st.straight}, {m_others, &st.others}, {m_extras, &st.extras}, {m_ghost, &st.ghost},
+        {m_optimal, &st.optimal}};
+    for (const auto& [set, style] : curves) {
+        set->setPen(style->pen);
+        set->setLabelFont(style->labelFont);
+        set->setLabelPosition(style->labelPosition);
+    }
+    m_optimal->setHeadingArrows(true, st.headingArrowSpacing, st.headingArrowLength);
+    m_markers->setSizeScale(st.scale);
+    m_markers->setLabelFont(st.markerFont);
+    m_airship->setSizeScale(st.airshipScale);
+    m_airship->setLabelFont(st.smallFont);
+    m_message->setFont(st.messageFont);
+    m_message->setPadding(st.messagePadding);
+    m_busy->setFont(st.smallFont);
+    m_busy->setPadding(st.busyPadding);
 }
 
 void PlaneView::setPresentationMode(bool on)
@@ -382,12 +363,15 @@ void PlaneView::onScenarioChanged()
 {
     const model::ScenarioState& st = m_doc->state();
     const model::Overlays& ov = st.overlays;
-    m_quiver->setField(m_doc->field(), st.airspeed);
+    const bool fieldChanged = m_doc->revisions().field != m_drawn.field;
+    if (fieldChanged) {
+        m_quiver->setField(m_doc->field(), st.airspeed);
+        m_region->setField(m_doc->field(), st.airspeed);
+        m_speedDirty = true;
+    }
     m_quiver->setVisible(ov.quiver && m_doc->field());
-    m_region->setField(m_doc->field(), st.airspeed);
     m_region->setVisible(ov.fastRegion && m_doc->field());
     m_speedMap->setVisible(ov.windSpeed && m_doc->field());
-    m_speedDirty = true;
     m_timeMap->setVisible(ov.timeToGo && m_doc->mapResults().map);
     updateColorScales();
     m_isochrones->setVisible(ov.timeToGo);
@@ -400,48 +384,26 @@ void PlaneView::onScenarioChanged()
     updateMarkers();
     updateMessage();
     updateLegend();
-    const bool staticChanged = m_doc->field().get() != m_drawnField || st.airspeed != m_drawnAirspeed || !(ov == m_drawnOverlays);
-    m_drawnField = m_doc->field().get();
-    m_drawnAirspeed = st.airspeed;
+    const bool staticChanged = fieldChanged || !(ov == m_drawnOverlays);
+    m_drawn.field = m_doc->revisions().field;
     m_drawnOverlays = ov;
     refresh(staticChanged);
 }
 
-void PlaneView::updateMarkers()
-{
-    const model::ScenarioState& st = m_doc->state();
-    QVector<MarkerSet::Marker> markers;
-    const auto& extras = m_doc->extraSolutions();
-    for (std::size_t k = 0; k < st.extraStarts.size(); ++k) {
-        const bool failed = k < extras.size() && !extras[k].solution;
-        markers.push_back({QPointF(st.extraStarts[k].x(), st.extraStarts[k].y()), QString(),
-                           failed ? MarkerSet::Style::Failed : MarkerSet::Style::Extra});
-    }
-    markers.push_back({QPointF(st.target.x(), st.target.y()), tr("B"), MarkerSet::Style::Target});
-    markers.push_back({QPointF(st.start.x(), st.start.y()), tr("A"), MarkerSet::Style::Start});
-    m_markers->setMarkers(markers);
-}
+void PlaneView::updateMarkers() { m_markers->setMarkers(markers(*m_doc)); }
 
 void PlaneView::onSolutionChanged()
 {
-    const Solution& sol = m_doc->solution();
-    QVector<Polyline> optimal, others, extras, ghost;
-    if (sol && sol.best()) {
-        optimal.push_back(pathLine(sol.best()->path, tr("T = %1").arg(hours(sol.travelTime)), true));
-        for (std::size_t k = 1; k < sol.candidates.size(); ++k)
-            others.push_back(pathLine(sol.candidates[k].path, hours(sol.candidates[k].time), false));
+    if (m_doc->revisions().solution != m_drawn.solution) {
+        StageTimer timer(m_stages.geometry);
+        SolutionLines lines = solutionLines(*m_doc);
+        m_optimal->setLines(std::move(lines.optimal));
+        m_others->setLines(std::move(lines.others));
+        m_extras->setLines(std::move(lines.extras));
+        m_ghost->setLines(std::move(lines.ghost));
+        m_drawn.solution = m_doc->revisions().solution;
     }
-    if (m_doc->solving() && !m_doc->stalePath().empty())
-        ghost.push_back(pathLine(m_doc->stalePath(), QString(), false));
-    const bool severalStarts = m_doc->extraSolutions().size() > 0;
-    for (const model::StartSolution& e : m_doc->extraSolutions())
-        if (e.solution && e.solution.best())
-            extras.push_back(pathLine(e.solution.best()->path, severalStarts ? hours(e.solution.travelTime) : QString(), false));
-    m_optimal->setLines(optimal);
-    m_others->setLines(others);
-    m_extras->setLines(extras);
-    m_ghost->setLines(ghost);
-    if (!sol)
+    if (!m_doc->solution())
         m_airship->setVisible(false);
     updateMarkers();
     updateMessage();
@@ -451,139 +413,62 @@ void PlaneView::onSolutionChanged()
 
 void PlaneView::onOverlaysChanged()
 {
-    const model::FlightResults& fl = m_doc->flights();
-    const auto baseline = [](const std::optional<BaselineResult>& r, const QString& name) {
-        QVector<Polyline> lines;
-        if (r && r->path.size() >= 2) {
-            const QString label = r->arrived ? tr("%1: %2").arg(name, hours(r->time)) : tr("%1: never arrives").arg(name);
-            lines.push_back(pathLine(r->path, label, false));
-        }
-        return lines;
-    };
-    m_pursuit->setLines(baseline(fl.pursuit, tr("pursuit")));
-    m_straight->setLines(baseline(fl.straightTrack, tr("straight track")));
-
-    QVector<Polyline> fan;
-    const auto& members = fl.fan.members;
-    const std::size_t fanStep = std::max<std::size_t>(1, members.size() / 72);
-    for (std::size_t k = 0; k < members.size(); k += fanStep)
-        fan.push_back(pathLine(members[k].path, QString(), false));
-    m_fan->setLines(fan);
-
-    QVector<Polyline> fronts;
-    for (const Wavefront& w : fl.fronts) {
-        std::size_t longest = 0;
-        for (std::size_t k = 0; k < w.segments.size(); ++k)
-            if (w.segments[k].size() > w.segments[longest].size())
-                longest = k;
-        for (std::size_t k = 0; k < w.segments.size(); ++k) {
-            Polyline line;
-            for (const Vec2& p : w.segments[k])
-                line.points.push_back(QPointF(p.x(), p.y()));
-            if (k == longest)
-                line.label = tr("t = %1").arg(hours(w.time));
-            fronts.push_back(line);
-        }
+    const model::Revisions& now = m_doc->revisions();
+    const bool backwardChanged = now.backward != m_drawn.backward, mapChanged = now.map != m_drawn.map;
+    {
+        StageTimer timer(m_stages.geometry);
+        if (now.flights != m_drawn.flights)
+            updateFlightCurves();
+        if (backwardChanged)
+            updateBackwardCurves();
+        if (mapChanged)
+            updateTimeMap();
     }
-    m_fronts->setLines(fronts);
-
-    QVector<Polyline> backward;
-    const auto& bm = m_doc->backwardFamily().members;
-    const std::size_t backStep = std::max<std::size_t>(1, bm.size() / 72);
-    for (std::size_t k = 0; k < bm.size(); k += backStep)
-        backward.push_back(pathLine(bm[k].path, QString(), false));
-    m_backward->setLines(backward);
-
-    const model::MapResults& mr = m_doc->mapResults();
-    QVector<Polyline> iso;
-    if (mr.map) {
-        const TimeToGoMap& map = *mr.map;
-        const GridSpec& g = map.grid;
-        m_timeMap->data()->setSize(g.nx, g.ny);
-        const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
-        m_timeMap->data()->setRange(QCPRange(g.box.xMin + 0.5 * dx, g.box.xMax - 0.5 * dx),
-                                    QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
-        // The colours (and the scale) span the finite times; NaN cells (no extremal) stay transparent.
-        double lo = INFINITY, hi = -INFINITY;
-        for (int j = 0; j < g.ny; ++j)
-            for (int i = 0; i < g.nx; ++i) {
-                const double v = map.at(i, j);
-                m_timeMap->data()->setCell(i, j, v);
-                if (std::isfinite(v)) {
-                    lo = std::min(lo, v);
-                    hi = std::max(hi, v);
-                }
-            }
-        m_timeMapFinite = lo <= hi;
-        if (!m_timeMapFinite) { // all transparent, and no scale
-            lo = 0.0;
-            hi = 1.0;
-        } else if (!(hi > lo)) {
-            hi = lo + 1e-3 * std::max(1.0, std::abs(lo));
-        }
-        m_timeMap->setDataRange(QCPRange(lo, hi));
-        for (const Isoline& l : mr.isochrones) {
-            // One label per level, on the segment nearest the view's centre-right.
-            std::size_t labelAt = l.segments.size();
-            double best = 1e300;
-            for (std::size_t k = 0; k < l.segments.size(); ++k) {
-                const Vec2 m = 0.5 * (l.segments[k][0] + l.segments[k][1]);
-                const double d = std::abs(m.y() - g.box.yMin - 0.5 * g.box.height()) + std::abs(m.x() - g.box.xMax + 0.3 * g.box.width());
-                if (d < best) {
-                    best = d;
-                    labelAt = k;
-                }
-            }
-            for (std::size_t k = 0; k < l.segments.size(); ++k) {
-                Polyline line;
-                line.points = {QPointF(l.segments[k][0].x(), l.segments[k][0].y()),
-                               QPointF(l.segments[k][1].x(), l.segments[k][1].y())};
-                if (k == labelAt)
-                    line.label = hours(l.level);
-                iso.push_back(line);
-            }
-        }
-    }
-    m_timeMap->setVisible(mr.map && m_doc->state().overlays.timeToGo);
+    m_drawn.flights = now.flights;
+    m_drawn.backward = now.backward;
+    m_drawn.map = now.map;
+    m_timeMap->setVisible(m_doc->mapResults().map && m_doc->state().overlays.timeToGo);
     updateColorScales();
-    m_isochrones->setLines(iso);
+    updateMessage();
     updateLegend();
-    const void* backwardData = bm.empty() ? nullptr : bm.data();
-    const bool staticChanged = backwardData != m_drawnBackward || bm.size() != m_drawnBackwardSize || mr.map.has_value() || m_drawnMap;
-    m_drawnBackward = backwardData;
-    m_drawnBackwardSize = bm.size();
-    m_drawnMap = mr.map.has_value();
-    refresh(staticChanged);
+    refresh(backwardChanged || mapChanged);
+}
+
+void PlaneView::updateFlightCurves()
+{
+    const model::FlightResults& fl = m_doc->flights();
+    m_pursuit->setLines(baselineLines(fl.pursuit, tr("pursuit")));
+    m_straight->setLines(baselineLines(fl.straightTrack, tr("straight track")));
+    m_fan->setLines(familyLines(fl.fan));
+    m_fronts->setLines(wavefrontLines(fl.fronts));
+}
+
+void PlaneView::updateBackwardCurves() { m_backward->setLines(familyLines(m_doc->backwardFamily())); }
+
+void PlaneView::updateTimeMap()
+{
+    const model::MapResults& mr = m_doc->mapResults();
+    m_isochrones->setLines(isochroneLines(mr));
+    if (!mr.map)
+        return;
+    const TimeToGoMap& map = *mr.map;
+    const GridSpec& g = map.grid;
+    m_timeMap->data()->setSize(g.nx, g.ny);
+    const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
+    m_timeMap->data()->setRange(QCPRange(g.box.xMin + 0.5 * dx, g.box.xMax - 0.5 * dx),
+                                QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
+    // The colours (and the scale) span the finite times; NaN cells (no extremal) stay transparent.
+    for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+            m_timeMap->data()->setCell(i, j, map.at(i, j));
+    const TimeRange range = timeRange(map);
+    m_timeMapFinite = range.finite;
+    m_timeMap->setDataRange(QCPRange(range.lo, range.hi));
 }
 
 void PlaneView::updateMessage()
 {
-    const Solution& sol = m_doc->solution();
-    QString text;
-    if (!m_doc->field()) {
-        text = tr("Invalid wind field: %1").arg(model::diagnosticText(m_doc->fieldError()));
-    } else if (!sol && !m_doc->solving()) {
-        const QString why = model::diagnosticText(sol.diagnostic);
-        switch (sol.status) {
-        case SolveStatus::Unreachable:
-            text = tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
-            break;
-        case SolveStatus::NotFound:
-            text = tr("No extremal from A reaches B.\n%1").arg(why);
-            break;
-        case SolveStatus::InvalidInput:
-            text = tr("Invalid scenario: %1").arg(why);
-            break;
-        case SolveStatus::IntegrationFailed:
-            text = tr("The integration failed: %1").arg(why);
-            break;
-        case SolveStatus::Cancelled:
-        case SolveStatus::Converged:
-            text = why;
-            break;
-        }
-    }
-    m_messageText = text.trimmed();
+    m_messageText = failureMessage(*m_doc);
     m_message->setText(m_messageText); // wrapped by layoutMessage
     m_message->setVisible(!m_messageText.isEmpty());
     layoutMessage();
@@ -593,63 +478,32 @@ void PlaneView::layoutMessage()
 {
     if (!m_message->visible())
         return;
-    // Bands of the plane the message may take, best first: the top right of the legend (if that
-    // leaves room for lines of some 30 characters), the top below the legend, the bottom left of
-    // the wind key. It is wrapped to the band's width and centred in it, and goes into the first
-    // band where it covers neither the legend nor a marker (A, B, the extra starts, their labels)
-    // nor much of the plane; where no band has room, only its first line is shown (the results
-    // panel has the rest), and failing that too, it goes where it covers the least.
+    // The message is wrapped to a band's width and centred in it, and goes into the first band
+    // where it covers neither the legend nor a marker (A, B, the extra starts, their labels) nor
+    // much of the plane; where no band has room, only its first line is shown (the results panel
+    // has the rest), and failing that too, it goes where it covers the least (label_layout).
     const QRectF plane = axisRect()->rect();
-    const double gap = 8.0;
     const QRectF legendBox = legend->visible() ? QRectF(legend->outerRect()) : QRectF();
-    const double charWidth = QFontMetricsF(m_message->font()).averageCharWidth();
-    struct Band {
-        double left, right, y;
-        bool top;
-    };
-    QVector<Band> bands;
-    const double below = legendBox.isNull() ? plane.top() + gap : legendBox.bottom() + gap;
-    if (!legendBox.isNull() && plane.right() - legendBox.right() - 2 * gap >= 30 * charWidth)
-        bands.push_back({legendBox.right() + gap, plane.right() - gap, plane.top() + gap, true});
-    bands.push_back({plane.left() + gap, plane.right() - gap, below, true});
-    const QRectF key = m_quiver->visible() ? m_quiver->keyRect() : QRectF();
-    bands.push_back({plane.left() + gap, plane.right() - gap - (key.isNull() ? 0.0 : key.width() + 10.0), plane.bottom() - gap, false});
+    const QVector<MessageBand> bands =
+        messageBands(plane, legendBox, m_quiver->visible() ? m_quiver->keyRect() : QRectF(),
+                     QFontMetricsF(m_message->font()).averageCharWidth());
     QStringList texts{m_messageText};
     if (const QString headline = m_messageText.section(QLatin1Char('\n'), 0, 0); headline != m_messageText)
         texts << headline;
-
-    const QVector<QRectF> markers = m_markers->occupied();
+    const QVector<QRectF> markerBoxes = m_markers->occupied();
     const QMargins pad = m_message->padding();
-    const auto place = [&](const Band& b, const QString& text) {
+    // Places the message in a band and measures where QCustomPlot puts it.
+    const auto place = [&](std::size_t candidate) {
+        const MessageBand& b = bands[static_cast<qsizetype>(candidate % static_cast<std::size_t>(bands.size()))];
+        const QString& text = texts[static_cast<qsizetype>(candidate / static_cast<std::size_t>(bands.size()))];
         const double width = std::max(b.right - b.left, 1.0);
         const double textWidth = width - pad.left() - pad.right() - 2 * m_message->pen().widthF();
         m_message->setText(wrapped(text, m_message->font(), std::max(textWidth, 1.0)));
         m_message->setPositionAlignment((b.top ? Qt::AlignTop : Qt::AlignBottom) | Qt::AlignHCenter);
         m_message->position->setCoords(0.5 * (b.left + b.right), b.y);
-        const QRectF r = messageRect();
-        double cost = r.intersects(legendBox) ? 1e12 : 0.0;
-        if (r.top() < plane.top() || r.bottom() > plane.bottom())
-            cost += 1e6; // cut off
-        if (r.height() > 0.45 * plane.height())
-            cost += 1e4; // hides the plot
-        for (const QRectF& m : markers)
-            if (const QRectF i = r.intersected(m); !i.isEmpty())
-                cost += i.width() * i.height();
-        return cost;
+        return messageCost(messageRect(), plane, legendBox, markerBoxes);
     };
-    std::pair<qsizetype, qsizetype> best{0, 0};
-    double least = INFINITY;
-    for (qsizetype t = 0; t < texts.size(); ++t)
-        for (qsizetype k = 0; k < bands.size(); ++k) {
-            const double cost = place(bands[k], texts[t]);
-            if (cost <= 0.0)
-                return;
-            if (cost < least) {
-                least = cost;
-                best = {t, k};
-            }
-        }
-    place(bands[best.second], texts[best.first]);
+    place(cheapest(static_cast<std::size_t>(texts.size() * bands.size()), place));
 }
 
 void PlaneView::updateLegend()
@@ -741,25 +595,13 @@ void PlaneView::updateSpeedMap()
 void PlaneView::setAnimationTime(std::optional<double> t)
 {
     m_animationTime = t;
-    const Solution& sol = m_doc->solution();
-    const bool show = t && sol && sol.best() && m_doc->field();
-    if (show) {
-        const auto& path = sol.best()->path;
-        const double tt = std::clamp(*t, 0.0, path.back().t);
-        auto it = std::lower_bound(path.begin(), path.end(), tt, [](const PathSample& s, double v) { return s.t < v; });
-        PathSample s = it == path.end() ? path.back() : *it;
-        if (it != path.begin() && it != path.end()) {
-            const PathSample& a = *(it - 1);
-            const double f = (tt - a.t) / std::max(it->t - a.t, 1e-300);
-            s.x = a.x + f * (it->x - a.x);
-            s.y = a.y + f * (it->y - a.y);
-            s.beta = a.beta + f * wrapAngleSigned(it->beta - a.beta); // the samples' β lie in [0, 2π)
-        }
-        const Vec2 w = m_doc->field()->velocity(s.position());
-        m_airship->setState(QPointF(s.x, s.y), s.beta, QPointF(w.x(), w.y()), m_doc->state().airspeed);
+    const std::optional<AirshipPose> pose = t ? airshipAt(*m_doc, *t) : std::nullopt;
+    if (pose) {
+        const PathSample& s = pose->sample;
+        m_airship->setState(QPointF(s.x, s.y), s.beta, QPointF(pose->wind.x(), pose->wind.y()), m_doc->state().airspeed);
     }
-    if (show != m_airship->visible()) {
-        m_airship->setVisible(show);
+    if (pose.has_value() != m_airship->visible()) {
+        m_airship->setVisible(pose.has_value());
         updateLegend();
     }
     refresh(false);
@@ -955,7 +797,7 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
     event->accept();
 }
 
-// --- queries and export ---------------------------------------------------------------------
+// --- queries -------------------------------------------------------------------------------
 
 QString PlaneView::messageText() const { return m_message->visible() ? m_messageText : QString(); }
 bool PlaneView::messageShown() const { return m_message->visible(); }
@@ -979,66 +821,19 @@ int PlaneView::optimalPathPoints() const
     return n;
 }
 
-QImage PlaneView::render(const QSize& size)
+PlaneView::ExportScope::ExportScope(PlaneView& view)
+    : m_view(view), m_keep(view.m_box), m_wasFitting(view.m_fitting)
 {
-    const QSize s = size.isValid() ? size : this->size();
-    const Box keep = m_box;
-    const bool wasFitting = m_fitting;
-    m_fitting = true; // the export's ranges must not become the requested box
-    m_box = visibleBox();
-    QImage image = toPixmap(s.width(), s.height()).toImage();
-    m_box = keep;
-    m_fitting = wasFitting;
-    fitBox(m_box);
-    replot(QCustomPlot::rpQueuedReplot);
-    return image.convertToFormat(QImage::Format_RGB32);
+    m_view.m_fitting = true; // the export's ranges must not become the requested box
+    m_view.m_box = m_view.visibleBox();
 }
 
-bool PlaneView::exportTo(const QString& path, const QSize& size, QString* error)
+PlaneView::ExportScope::~ExportScope()
 {
-    const auto fail = [error](const QString& m) {
-        if (error)
-            *error = m;
-        return false;
-    };
-    if (size.width() < 16 || size.height() < 16 || size.width() > 20000 || size.height() > 20000)
-        return fail(tr("The size %1 × %2 is out of range (16 to 20000 pixels).").arg(size.width()).arg(size.height()));
-    const QString ext = QFileInfo(path).suffix().toLower();
-    const Box keep = m_box;
-    m_box = visibleBox();
-    bool ok = false;
-    if (ext == QLatin1String("png")) {
-        ok = render(size).save(path, "PNG");
-    } else if (ext == QLatin1String("pdf")) {
-        m_fitting = true;
-        ok = savePdf(path, size.width(), size.height(), QCP::epNoCosmetic, tr("Zermelo Navigator"),
-                     tr("Zermelo navigation: plane view"));
-        m_fitting = false;
-    } else if (ext == QLatin1String("svg")) {
-        QSvgGenerator gen;
-        gen.setFileName(path);
-        gen.setSize(size);
-        gen.setViewBox(QRect(QPoint(0, 0), size));
-        gen.setTitle(tr("Zermelo navigation: plane view"));
-        gen.setDescription(tr("Exported by Zermelo Navigator"));
-        QCPPainter painter;
-        if (painter.begin(&gen)) {
-            m_fitting = true;
-            toPainter(&painter, size.width(), size.height());
-            m_fitting = false;
-            painter.end();
-            ok = QFileInfo(path).size() > 0;
-        }
-    } else {
-        m_box = keep;
-        return fail(tr("Unknown export format \"%1\": use .png, .pdf or .svg.").arg(ext));
-    }
-    m_box = keep;
-    fitBox(m_box);
-    replot(QCustomPlot::rpQueuedReplot);
-    if (!ok)
-        return fail(tr("Could not write %1.").arg(QDir::toNativeSeparators(path)));
-    return true;
+    m_view.m_box = m_keep;
+    m_view.m_fitting = m_wasFitting;
+    m_view.fitBox(m_view.m_box);
+    m_view.replot(QCustomPlot::rpQueuedReplot);
 }
 
 } // namespace zermelo::ui

@@ -1,5 +1,7 @@
 /// The plane view: wind, A and B, the optimal path and every overlay, with mouse dragging of A
-/// and B, pan and zoom, and exports of exactly what is shown.
+/// and B, pan and zoom. It draws what plane_geometry computes from the document (rebuilding only
+/// the parts whose revision changed), styled by plane_style, its labels laid out by label_layout;
+/// plane_export renders and exports it.
 #pragma once
 
 #include "plot_items.h"
@@ -7,7 +9,7 @@
 
 #include <qcustomplot.h>
 
-#include <QImage>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <optional>
@@ -33,10 +35,30 @@ public:
     void zoomBy(double factor);     ///< < 1 zooms in, about the centre
     void panBy(double fx, double fy); ///< by fractions of the visible width and height
 
-    /// The view as shown, rendered at `size` (the drawing code of the window, equal aspect kept).
-    QImage render(const QSize& size);
-    /// PNG, PDF or SVG by the extension of `path`.
-    bool exportTo(const QString& path, const QSize& size, QString* error);
+    /// While alive, the view's ranges may change (an export at another size) without becoming the
+    /// box it was asked to show; afterwards that box is fitted again.
+    class ExportScope {
+    public:
+        explicit ExportScope(PlaneView& view);
+        ~ExportScope();
+        ExportScope(const ExportScope&) = delete;
+        ExportScope& operator=(const ExportScope&) = delete;
+
+    private:
+        PlaneView& m_view;
+        Box m_keep;
+        bool m_wasFitting;
+    };
+
+    /// Time spent by stage (nanoseconds) since resetStages(): building the curves from the
+    /// document's results, laying out the path labels, and the redraws (labels included); the
+    /// number of redraws of each kind.
+    struct Stages {
+        qint64 geometry = 0, labels = 0, redraw = 0;
+        int fullRedraws = 0, layerRedraws = 0;
+    };
+    const Stages& stages() const { return m_stages; }
+    void resetStages() { m_stages = {}; }
 
     // For tests and the status bar.
     /// The message of a failed solve as written, before it is wrapped to the view.
@@ -79,9 +101,18 @@ protected:
 private:
     enum class Drag { None, Start, Target };
 
+    // Building the plot (the constructor's parts).
+    void createColorMaps();
+    void createCurves();
+    void createItems();
+    void connectDocument();
+
     void onScenarioChanged();
     void onSolutionChanged();
     void onOverlaysChanged();
+    void updateFlightCurves();
+    void updateBackwardCurves();
+    void updateTimeMap();
     void onDocumentViewChanged();
     void onRangeChanged();
     void applyStyle();
@@ -133,6 +164,7 @@ private:
     QCPItemText* m_message = nullptr;
     QString m_messageText; ///< unwrapped
     QCPItemText* m_busy = nullptr;
+    QCPLayer* m_dynamicLayer = nullptr;
 
     Box m_box;               ///< the requested box; the visible one contains it with equal scales
     bool m_fitting = false;
@@ -144,15 +176,11 @@ private:
     QTimer m_refreshTimer;
     bool m_fullRefresh = true;
     int m_fullCount = 0, m_layerCount = 0;
-    QCPLayer* m_dynamicLayer = nullptr;
-    // What the static layer was drawn from.
-    const WindField* m_drawnField = nullptr;
-    double m_drawnAirspeed = 0.0;
+    Stages m_stages;
+    // What is drawn was built from these revisions of the document (and these overlays).
+    model::Revisions m_drawn;
     model::Overlays m_drawnOverlays;
     QStringList m_drawnLegend;
-    const void* m_drawnBackward = nullptr;
-    std::size_t m_drawnBackwardSize = 0;
-    bool m_drawnMap = false;
 };
 
 } // namespace zermelo::ui

@@ -1,5 +1,8 @@
 #include "plot_items.h"
 
+#include "label_layout.h"
+
+#include <QElapsedTimer>
 #include <QPainterPath>
 
 #include <algorithm>
@@ -22,9 +25,6 @@ double niceStep(double raw)
     return 10.0 * mag;
 }
 
-/// The box drawLabel paints for a label whose text goes in `rect`.
-QRectF labelBox(const QRectF& rect) { return rect.adjusted(-2, -1, 2, 1); }
-
 /// Text with a translucent white box behind it, so it stays readable over lines and colour.
 void drawLabel(QCPPainter* painter, const QRectF& rect, const QString& text, const QColor& color)
 {
@@ -35,25 +35,24 @@ void drawLabel(QCPPainter* painter, const QRectF& rect, const QString& text, con
     painter->drawText(rect, Qt::AlignCenter, text);
 }
 
-QSizeF labelSize(const QFontMetricsF& fm, const QString& text) { return fm.size(Qt::TextSingleLine, text) + QSizeF(6, 2); }
-
-/// Where a label of `size` may go beside the point p of its curve: above right (the usual place),
-/// below right, above left, below left.
-std::array<QRectF, 4> besideSlots(const QPointF& p, const QSizeF& size)
+/// The points of a line tried for its label, those inside the view; failing those, the middle of
+/// its visible part (none when it is not in view).
+QVector<QPointF> labelAnchors(const Polyline& line, double preferred, const QRectF& clip,
+                              const std::function<QPointF(qsizetype)>& pixel)
 {
-    const double w = size.width(), h = size.height();
-    return {QRectF(p + QPointF(6, -h - 4), size), QRectF(p + QPointF(6, 4), size), QRectF(p + QPointF(-w - 6, -h - 4), size),
-            QRectF(p + QPointF(-w - 6, 4), size)};
-}
-
-/// Indices of the points tried for a line's label, the preferred fraction of the points first.
-std::array<qsizetype, 8> labelPoints(double preferred, qsizetype n)
-{
-    std::array<qsizetype, 8> out{};
-    const double tries[] = {preferred, 0.35, 0.65, 0.2, 0.8, 0.5, 0.1, 0.9};
-    for (std::size_t i = 0; i < out.size(); ++i)
-        out[i] = std::clamp<qsizetype>(static_cast<qsizetype>(tries[i] * (n - 1)), 0, n - 1);
-    return out;
+    QVector<QPointF> anchors;
+    for (qsizetype k : labelPoints(preferred, line.points.size()))
+        if (const QPointF p = pixel(k); clip.contains(p))
+            anchors.push_back(p);
+    if (!anchors.isEmpty())
+        return anchors;
+    QVector<QPointF> inside;
+    for (qsizetype k = 0; k < line.points.size(); ++k)
+        if (const QPointF p = pixel(k); clip.contains(p))
+            inside.push_back(p);
+    if (!inside.isEmpty())
+        anchors.push_back(inside[inside.size() / 2]);
+    return anchors;
 }
 
 } // namespace
@@ -125,7 +124,7 @@ void PolylineSet::draw(QCPPainter* painter)
     const QCPAxis* y = valueAxis();
     const QRectF clip = clipRect();
     m_drawnLabels.clear();
-    const QVector<QRectF> obstacles = m_labelsDrawn && m_labelObstacles ? m_labelObstacles() : QVector<QRectF>();
+    LabelLayout layout(clip, m_labelsDrawn && m_labelObstacles ? m_labelObstacles() : QVector<QRectF>(), 0.0, false);
     painter->setFont(m_labelFont);
     const QFontMetricsF fm(m_labelFont);
     QVector<QPointF> px;
@@ -166,24 +165,13 @@ void PolylineSet::draw(QCPPainter* painter)
 
         if (m_labelsDrawn && !line.label.isEmpty()) {
             // Above right of one of the tried points; where none is free, another corner of one.
-            const QSizeF size = labelSize(fm, line.label);
-            const auto points = labelPoints(m_labelFraction, px.size());
-            const auto free = [&](const QRectF& r) {
-                const QRectF box = labelBox(r);
-                return clip.contains(r)
-                    && std::none_of(m_drawnLabels.begin(), m_drawnLabels.end(), [&box](const QRectF& o) { return o.intersects(box); })
-                    && std::none_of(obstacles.begin(), obstacles.end(), [&box](const QRectF& o) { return o.intersects(box); });
-            };
-            std::optional<QRectF> slot;
-            for (std::size_t corner = 0; corner < 4 && !slot; ++corner)
-                for (qsizetype k : points)
-                    if (const QRectF r = besideSlots(px[k], size)[corner]; free(r)) {
-                        slot = r;
-                        break;
-                    }
-            if (slot) {
-                m_drawnLabels.push_back(labelBox(*slot));
-                drawLabel(painter, *slot, line.label, labelColor(line));
+            QVector<QPointF> points;
+            for (qsizetype k : labelPoints(m_labelFraction, px.size()))
+                points.push_back(px[k]);
+            if (const auto slot = layout.beside(points, labelSize(fm, line.label), LabelLayout::Order::SlotFirst)) {
+                layout.take(slot->text);
+                m_drawnLabels.push_back(labelBox(slot->text));
+                drawLabel(painter, slot->text, line.label, labelColor(line));
             }
         }
     }
@@ -226,19 +214,13 @@ void PathLabels::setSources(const QVector<PolylineSet*>& sources)
 
 void PathLabels::draw(QCPPainter* painter)
 {
+    QElapsedTimer clock;
+    clock.start();
     m_placed.clear();
     const QCPAxis* x = keyAxis();
     const QCPAxis* y = valueAxis();
-    const QRectF clip = clipRect();
-    QVector<QRectF> taken = m_obstacles ? m_obstacles() : QVector<QRectF>();
     // A free slot: inside the view, at least a pixel clear of every label and obstacle so far.
-    const auto fits = [&clip, &taken](const QRectF& text) {
-        const QRectF box = labelBox(text);
-        if (!clip.contains(box))
-            return false;
-        const QRectF clear = box.adjusted(-1, -1, 1, 1);
-        return std::none_of(taken.begin(), taken.end(), [&clear](const QRectF& o) { return o.intersects(clear); });
-    };
+    LabelLayout layout(clipRect(), m_obstacles ? m_obstacles() : QVector<QRectF>(), 1.0, true);
     struct Pending {
         QRectF rect; ///< of the text
         QColor color;
@@ -256,55 +238,14 @@ void PathLabels::draw(QCPPainter* painter)
             const auto pixel = [&](qsizetype k) {
                 return QPointF(x->coordToPixel(line.points[k].x()), y->coordToPixel(line.points[k].y()));
             };
-            // The points tried, inside the view; failing those, the middle of the visible part.
-            QVector<QPointF> anchors;
-            for (qsizetype k : labelPoints(set->labelPosition(), line.points.size()))
-                if (const QPointF p = pixel(k); clip.contains(p))
-                    anchors.push_back(p);
-            if (anchors.isEmpty()) {
-                QVector<QPointF> inside;
-                for (qsizetype k = 0; k < line.points.size(); ++k)
-                    if (const QPointF p = pixel(k); clip.contains(p))
-                        inside.push_back(p);
-                if (inside.isEmpty())
-                    continue;
-                anchors.push_back(inside[inside.size() / 2]);
-            }
-            const QSizeF size = labelSize(fm, line.label);
-            std::optional<QRectF> slot;
-            bool leader = false;
-            QPointF anchor = anchors.front();
-            // Beside the curve where there is room ...
-            for (const QPointF& a : anchors) {
-                for (const QRectF& r : besideSlots(a, size))
-                    if (fits(r)) {
-                        slot = r;
-                        anchor = a;
-                        break;
-                    }
-                if (slot)
-                    break;
-            }
-            // ... else in a column above or below its first point, nearest first.
-            const double step = size.height() + 4;
-            for (int k = 1; !slot && k <= 40; ++k)
-                for (double dy : {-k * step, k * step}) {
-                    for (const QRectF& r : {besideSlots(anchor, size)[0].translated(0, dy), besideSlots(anchor, size)[2].translated(0, dy)})
-                        if (fits(r)) {
-                            slot = r;
-                            leader = true;
-                            break;
-                        }
-                    if (slot)
-                        break;
-                }
+            const auto slot = layout.place(labelAnchors(line, set->labelPosition(), layout.clip(), pixel), labelSize(fm, line.label));
             if (!slot)
                 continue; // no room anywhere: left out rather than drawn over another
-            taken.push_back(labelBox(*slot));
-            m_placed.push_back({line.label, labelBox(*slot), anchor, leader, set});
-            pending.push_back({*slot, set->labelColor(line), set->labelFont(), std::max(1.0, 0.5 * set->pen().widthF())});
+            m_placed.push_back({line.label, labelBox(slot->text), slot->anchor, slot->leader, set});
+            pending.push_back({slot->text, set->labelColor(line), set->labelFont(), std::max(1.0, 0.5 * set->pen().widthF())});
         }
     }
+    m_layoutNs += clock.nsecsElapsed();
     // Leaders first, so that they pass under the labels.
     for (qsizetype i = 0; i < m_placed.size(); ++i) {
         if (!m_placed[i].leader)

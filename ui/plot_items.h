@@ -102,6 +102,8 @@ public:
     void setObstacles(std::function<QVector<QRectF>()> obstacles) { m_obstacles = std::move(obstacles); }
     /// The labels of the last drawing.
     const QVector<PlacedLabel>& placed() const { return m_placed; }
+    /// Nanoseconds spent laying labels out, over all drawings so far (the drawing itself excluded).
+    qint64 layoutNanoseconds() const { return m_layoutNs; }
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -111,6 +113,7 @@ private:
     QVector<PolylineSet*> m_sources;
     std::function<QVector<QRectF>()> m_obstacles;
     QVector<PlacedLabel> m_placed;
+    qint64 m_layoutNs = 0;
 };
 
 /// The wind as arrows on a grid aligned to round coordinates, about `spacing` pixels apart; all

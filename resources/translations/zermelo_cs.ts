@@ -1626,6 +1626,10 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>Time to go (h)</source>
         <translation>Zbývající čas (h)</translation>
     </message>
+    <message>
+        <source>An overlay could not be computed: %1</source>
+        <translation>Vrstvu nelze spočítat: %1</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::TimePlot</name>

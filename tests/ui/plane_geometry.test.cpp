@@ -1,0 +1,156 @@
+// What the plane view draws, computed without a widget: curves, labels, markers, the map's colour
+// range, the airship's pose and the failure message, straight from a document.
+#include "plane_geometry.h"
+
+#include "../model/test_support.h"
+
+#include <zermelo/scenario.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace zermelo;
+using namespace zermelo::model;
+using namespace zermelo::ui;
+
+TEST_CASE("Plane geometry: the solution's curves and their labels", "[ui][plane][geometry]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    REQUIRE(doc.solution());
+    const SolutionLines lines = solutionLines(doc);
+    REQUIRE(lines.optimal.size() == 1);
+    const auto& path = doc.solution().best()->path;
+    CHECK(lines.optimal[0].points.size() == static_cast<qsizetype>(path.size()));
+    CHECK(lines.optimal[0].headings.size() == lines.optimal[0].points.size());
+    CHECK(lines.optimal[0].label == QStringLiteral("T = %1").arg(hoursText(doc.solution().travelTime)));
+    CHECK(lines.optimal[0].points.front() == QPointF(path.front().x, path.front().y));
+    CHECK(lines.others.size() == static_cast<qsizetype>(doc.solution().candidates.size()) - 1);
+    for (const Polyline& o : lines.others) {
+        CHECK(o.headings.isEmpty());
+        CHECK(o.label.endsWith(QStringLiteral(" h")));
+    }
+    CHECK(lines.ghost.isEmpty());
+    CHECK(lines.extras.isEmpty());
+    CHECK(hoursText(0.05) == QStringLiteral("0.0500 h"));
+    CHECK(hoursText(0.171234) == QStringLiteral("0.171 h"));
+
+    SECTION("the previous path is a ghost while a field without closed form is solved")
+    {
+        const std::size_t before = path.size();
+        doc.setFieldName("jet");
+        REQUIRE(doc.solving());
+        const SolutionLines solving = solutionLines(doc);
+        REQUIRE(solving.ghost.size() == 1);
+        CHECK(solving.ghost[0].points.size() == static_cast<qsizetype>(before));
+        CHECK(solving.ghost[0].label.isEmpty());
+        CHECK(solving.optimal.isEmpty());
+        REQUIRE(doc.waitForIdle(60000));
+        CHECK(solutionLines(doc).ghost.isEmpty());
+    }
+}
+
+TEST_CASE("Plane geometry: families, fronts and isochrones", "[ui][plane][geometry]")
+{
+    Family family;
+    family.members.resize(200);
+    for (std::size_t k = 0; k < family.members.size(); ++k)
+        family.members[k].path = {{0.0, 0.0, 0.0, 0.0}, {1.0, static_cast<double>(k), 1.0, 0.0}};
+    const QVector<Polyline> some = familyLines(family);
+    CHECK(some.size() == 100); // every second of 200 for at most about 72
+    CHECK(some[1].points[1].x() == 2.0);
+    family.members.resize(50);
+    CHECK(familyLines(family).size() == 50);
+
+    Wavefront front;
+    front.time = 0.25;
+    front.segments = {{Vec2(0, 0), Vec2(1, 0)}, {Vec2(0, 1), Vec2(1, 1), Vec2(2, 1)}, {Vec2(5, 5)}};
+    const QVector<Polyline> fronts = wavefrontLines({front});
+    REQUIRE(fronts.size() == 3);
+    CHECK(fronts[0].label.isEmpty());
+    CHECK(fronts[1].label == QStringLiteral("t = %1").arg(hoursText(0.25)));
+    CHECK(fronts[2].label.isEmpty());
+
+    MapResults mr;
+    mr.map = TimeToGoMap{};
+    mr.map->grid.box = Box{0.0, 2.0, 0.0, 2.0};
+    Isoline a, b;
+    a.level = 0.1;
+    a.segments = {{Vec2(0.1, 1.0), Vec2(0.2, 1.0)}, {Vec2(1.5, 1.0), Vec2(1.6, 1.0)}};
+    b.level = 0.2;
+    b.segments = {{Vec2(0.5, 0.2), Vec2(0.5, 0.3)}};
+    mr.isochrones = {a, b};
+    const QVector<Polyline> iso = isochroneLines(mr);
+    REQUIRE(iso.size() == 3);
+    CHECK(iso[0].label.isEmpty());
+    CHECK(iso[1].label == hoursText(0.1)); // the segment nearest the centre right (1.4, 1)
+    CHECK(iso[2].label == hoursText(0.2));
+    CHECK(isochroneLines(MapResults{}).isEmpty());
+}
+
+TEST_CASE("Plane geometry: the map's colour range", "[ui][plane][geometry][map]")
+{
+    TimeToGoMap map;
+    map.values = {kNaN, 0.5, 2.0, kNaN};
+    TimeRange r = timeRange(map);
+    CHECK(r.finite);
+    CHECK(r.lo == 0.5);
+    CHECK(r.hi == 2.0);
+    map.values = {kNaN, kNaN};
+    r = timeRange(map);
+    CHECK_FALSE(r.finite);
+    CHECK(r.lo == 0.0);
+    CHECK(r.hi == 1.0);
+    map.values = {3.0, 3.0};
+    r = timeRange(map);
+    CHECK(r.finite);
+    CHECK(r.hi == Approx(3.003)); // a flat map still spans a range
+}
+
+TEST_CASE("Plane geometry: markers, the airship and the failure message", "[ui][plane][geometry]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    ScenarioState s = ScenarioState::defaults();
+    s.fieldName = "uniform";
+    s.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+    s.start = Vec2(-1.5, 0.8);
+    s.extraStarts = {{-1.5, -0.8}, {1.5, 1.0}};
+    doc.loadState(s, QStringLiteral("test"));
+    REQUIRE(doc.waitForIdle(60000));
+    const QVector<MarkerSet::Marker> m = markers(doc);
+    REQUIRE(m.size() == 4);
+    CHECK(m[0].style == MarkerSet::Style::Extra);  // upwind: reachable
+    CHECK(m[1].style == MarkerSet::Style::Failed); // downwind of B: not
+    CHECK(m[2].style == MarkerSet::Style::Target);
+    CHECK(m[3].style == MarkerSet::Style::Start);
+    CHECK(m[3].position == QPointF(-1.5, 0.8));
+    CHECK(failureMessage(doc).isEmpty());
+
+    const std::optional<AirshipPose> start = airshipAt(doc, 0.0);
+    REQUIRE(start);
+    CHECK(start->sample.position().isApprox(Vec2(-1.5, 0.8)));
+    CHECK(start->wind.isApprox(Vec2(15.0, 0.0)));
+    const auto end = airshipAt(doc, 1e9); // clamped to the arrival
+    REQUIRE(end);
+    CHECK((end->sample.position() - s.target).norm() < 1e-9);
+
+    SECTION("no path: the reason; an overlay that failed: its reason too")
+    {
+        doc.setStart(Vec2(1.5, 0.8)); // downwind of B
+        CHECK(failureMessage(doc).contains(QStringLiteral("A cannot reach B")));
+        CHECK_FALSE(airshipAt(doc, 0.0));
+        doc.setStart(s.target);
+        model::Overlays o = doc.state().overlays;
+        o.timeToGo = true;
+        doc.setOverlays(o);
+        REQUIRE(doc.waitForIdle(60000));
+        // The map of a scenario with A at B is refused by the core; the view says so.
+        CHECK(doc.mapResults().error.code == DiagnosticCode::StartAtTarget);
+        CHECK(doc.overlayError() == doc.mapResults().error);
+        const QString message = failureMessage(doc);
+        CHECK(message.startsWith(QStringLiteral("Invalid scenario")));
+        CHECK(message.contains(QStringLiteral("An overlay could not be computed: the start A is at the target B")));
+    }
+}

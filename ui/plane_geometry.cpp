@@ -1,0 +1,211 @@
+#include "plane_geometry.h"
+
+#include "core_text.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+
+namespace zermelo::ui {
+
+namespace {
+
+/// The plane view's translation context.
+struct PlaneText {
+    Q_DECLARE_TR_FUNCTIONS(zermelo::ui::PlaneView)
+};
+
+QVector<QPointF> toPoints(const std::vector<PathSample>& path)
+{
+    QVector<QPointF> out;
+    out.reserve(static_cast<qsizetype>(path.size()));
+    for (const PathSample& s : path)
+        out.push_back(QPointF(s.x, s.y));
+    return out;
+}
+
+QString solveFailure(const Solution& sol)
+{
+    const QString why = model::diagnosticText(sol.diagnostic);
+    switch (sol.status) {
+    case SolveStatus::Unreachable: return PlaneText::tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
+    case SolveStatus::NotFound: return PlaneText::tr("No extremal from A reaches B.\n%1").arg(why);
+    case SolveStatus::InvalidInput: return PlaneText::tr("Invalid scenario: %1").arg(why);
+    case SolveStatus::IntegrationFailed: return PlaneText::tr("The integration failed: %1").arg(why);
+    case SolveStatus::Cancelled:
+    case SolveStatus::Converged: break;
+    }
+    return why;
+}
+
+} // namespace
+
+QString hoursText(double t) { return PlaneText::tr("%1 h").arg(QString::number(t, 'f', t < 0.1 ? 4 : 3)); }
+
+Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings)
+{
+    Polyline line;
+    line.points = toPoints(path);
+    if (headings)
+        for (const PathSample& s : path)
+            line.headings.push_back(s.beta);
+    line.label = label;
+    return line;
+}
+
+SolutionLines solutionLines(const model::ScenarioDocument& doc)
+{
+    SolutionLines out;
+    const Solution& sol = doc.solution();
+    if (sol && sol.best()) {
+        out.optimal.push_back(pathLine(sol.best()->path, PlaneText::tr("T = %1").arg(hoursText(sol.travelTime)), true));
+        for (std::size_t k = 1; k < sol.candidates.size(); ++k)
+            out.others.push_back(pathLine(sol.candidates[k].path, hoursText(sol.candidates[k].time), false));
+    }
+    if (doc.solving() && !doc.stalePath().empty())
+        out.ghost.push_back(pathLine(doc.stalePath(), QString(), false));
+    const bool severalStarts = !doc.extraSolutions().empty();
+    for (const model::StartSolution& e : doc.extraSolutions())
+        if (e.solution && e.solution.best())
+            out.extras.push_back(
+                pathLine(e.solution.best()->path, severalStarts ? hoursText(e.solution.travelTime) : QString(), false));
+    return out;
+}
+
+QVector<Polyline> baselineLines(const std::optional<BaselineResult>& r, const QString& name)
+{
+    QVector<Polyline> lines;
+    if (r && r->path.size() >= 2) {
+        const QString label = r->arrived ? PlaneText::tr("%1: %2").arg(name, hoursText(r->time))
+                                         : PlaneText::tr("%1: never arrives").arg(name);
+        lines.push_back(pathLine(r->path, label, false));
+    }
+    return lines;
+}
+
+QVector<Polyline> familyLines(const Family& family, std::size_t most)
+{
+    QVector<Polyline> lines;
+    const auto& members = family.members;
+    const std::size_t step = std::max<std::size_t>(1, members.size() / most);
+    for (std::size_t k = 0; k < members.size(); k += step)
+        lines.push_back(pathLine(members[k].path, QString(), false));
+    return lines;
+}
+
+QVector<Polyline> wavefrontLines(const std::vector<Wavefront>& fronts)
+{
+    QVector<Polyline> lines;
+    for (const Wavefront& w : fronts) {
+        std::size_t longest = 0;
+        for (std::size_t k = 0; k < w.segments.size(); ++k)
+            if (w.segments[k].size() > w.segments[longest].size())
+                longest = k;
+        for (std::size_t k = 0; k < w.segments.size(); ++k) {
+            Polyline line;
+            for (const Vec2& p : w.segments[k])
+                line.points.push_back(QPointF(p.x(), p.y()));
+            if (k == longest)
+                line.label = PlaneText::tr("t = %1").arg(hoursText(w.time));
+            lines.push_back(line);
+        }
+    }
+    return lines;
+}
+
+QVector<Polyline> isochroneLines(const model::MapResults& mr)
+{
+    QVector<Polyline> lines;
+    if (!mr.map)
+        return lines;
+    const Box& box = mr.map->grid.box;
+    for (const Isoline& l : mr.isochrones) {
+        std::size_t labelAt = l.segments.size();
+        double best = 1e300;
+        for (std::size_t k = 0; k < l.segments.size(); ++k) {
+            const Vec2 m = 0.5 * (l.segments[k][0] + l.segments[k][1]);
+            const double d = std::abs(m.y() - box.yMin - 0.5 * box.height()) + std::abs(m.x() - box.xMax + 0.3 * box.width());
+            if (d < best) {
+                best = d;
+                labelAt = k;
+            }
+        }
+        for (std::size_t k = 0; k < l.segments.size(); ++k) {
+            Polyline line;
+            line.points = {QPointF(l.segments[k][0].x(), l.segments[k][0].y()),
+                           QPointF(l.segments[k][1].x(), l.segments[k][1].y())};
+            if (k == labelAt)
+                line.label = hoursText(l.level);
+            lines.push_back(line);
+        }
+    }
+    return lines;
+}
+
+TimeRange timeRange(const TimeToGoMap& map)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (double v : map.values)
+        if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    TimeRange r;
+    r.finite = lo <= hi;
+    if (!r.finite)
+        return r;
+    r.lo = lo;
+    r.hi = hi > lo ? hi : lo + 1e-3 * std::max(1.0, std::abs(lo));
+    return r;
+}
+
+QVector<MarkerSet::Marker> markers(const model::ScenarioDocument& doc)
+{
+    const model::ScenarioState& st = doc.state();
+    QVector<MarkerSet::Marker> out;
+    const auto& extras = doc.extraSolutions();
+    for (std::size_t k = 0; k < st.extraStarts.size(); ++k) {
+        const bool failed = k < extras.size() && !extras[k].solution;
+        out.push_back({QPointF(st.extraStarts[k].x(), st.extraStarts[k].y()), QString(),
+                       failed ? MarkerSet::Style::Failed : MarkerSet::Style::Extra});
+    }
+    out.push_back({QPointF(st.target.x(), st.target.y()), PlaneText::tr("B"), MarkerSet::Style::Target});
+    out.push_back({QPointF(st.start.x(), st.start.y()), PlaneText::tr("A"), MarkerSet::Style::Start});
+    return out;
+}
+
+std::optional<AirshipPose> airshipAt(const model::ScenarioDocument& doc, double t)
+{
+    const Solution& sol = doc.solution();
+    if (!sol || !sol.best() || !doc.field())
+        return std::nullopt;
+    const auto& path = sol.best()->path;
+    const double tt = std::clamp(t, 0.0, path.back().t);
+    auto it = std::lower_bound(path.begin(), path.end(), tt, [](const PathSample& s, double v) { return s.t < v; });
+    PathSample s = it == path.end() ? path.back() : *it;
+    if (it != path.begin() && it != path.end()) {
+        const PathSample& a = *(it - 1);
+        const double f = (tt - a.t) / std::max(it->t - a.t, 1e-300);
+        s.x = a.x + f * (it->x - a.x);
+        s.y = a.y + f * (it->y - a.y);
+        s.beta = a.beta + f * wrapAngleSigned(it->beta - a.beta); // the samples' β lie in [0, 2π)
+    }
+    return AirshipPose{s, doc.field()->velocity(s.position())};
+}
+
+QString failureMessage(const model::ScenarioDocument& doc)
+{
+    QString text;
+    if (!doc.field())
+        text = PlaneText::tr("Invalid wind field: %1").arg(model::diagnosticText(doc.fieldError()));
+    else if (!doc.solution() && !doc.solving())
+        text = solveFailure(doc.solution());
+    if (const Diagnostic& overlay = doc.overlayError()) {
+        const QString line = PlaneText::tr("An overlay could not be computed: %1").arg(model::diagnosticText(overlay));
+        text = text.isEmpty() ? line : text.trimmed() + QLatin1Char('\n') + line;
+    }
+    return text.trimmed();
+}
+
+} // namespace zermelo::ui
