@@ -19,13 +19,29 @@ constexpr int kVersion = 1;
 
 QJsonArray pointJson(const Vec2& p) { return QJsonArray{p.x(), p.y()}; }
 
-bool readPoint(const QJsonValue& v, Vec2* out)
+/// The overlays' switches and their keys in the files, in one table.
+struct OverlayKey {
+    const char* key;
+    bool Overlays::*on;
+};
+constexpr OverlayKey kOverlayKeys[] = {
+    {"quiver", &Overlays::quiver},
+    {"windSpeed", &Overlays::windSpeed},
+    {"fastRegion", &Overlays::fastRegion},
+    {"otherExtremals", &Overlays::otherExtremals},
+    {"backwardFamily", &Overlays::backwardFamily},
+    {"forwardFan", &Overlays::forwardFan},
+    {"wavefronts", &Overlays::wavefronts},
+    {"timeToGo", &Overlays::timeToGo},
+    {"baselines", &Overlays::baselines},
+};
+
+bool* overlaySwitch(Overlays& o, const QString& key)
 {
-    const QJsonArray a = v.toArray();
-    if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
-        return false;
-    *out = Vec2(a[0].toDouble(), a[1].toDouble());
-    return isFinite(*out) && out->cwiseAbs().maxCoeff() <= kMaxCoordinate;
+    for (const OverlayKey& k : kOverlayKeys)
+        if (key == QLatin1String(k.key))
+            return &(o.*k.on);
+    return nullptr;
 }
 
 } // namespace
@@ -70,15 +86,9 @@ QJsonObject ScenarioState::toJson() const
     QJsonArray times;
     for (double t : wavefrontTimes)
         times.append(t);
-    const QJsonObject ov{{"quiver", overlays.quiver},
-                         {"windSpeed", overlays.windSpeed},
-                         {"fastRegion", overlays.fastRegion},
-                         {"otherExtremals", overlays.otherExtremals},
-                         {"backwardFamily", overlays.backwardFamily},
-                         {"forwardFan", overlays.forwardFan},
-                         {"wavefronts", overlays.wavefronts},
-                         {"timeToGo", overlays.timeToGo},
-                         {"baselines", overlays.baselines}};
+    QJsonObject ov;
+    for (const OverlayKey& k : kOverlayKeys)
+        ov.insert(QLatin1String(k.key), overlays.*k.on);
     QJsonObject json{{"version", kVersion},
                        {"field", QString::fromStdString(fieldName)},
                        {"parameters", params},
@@ -97,6 +107,256 @@ QJsonObject ScenarioState::toJson() const
     return json;
 }
 
+namespace {
+
+/// A structural fault of a scenario's JSON, as a message naming the key; none when it reads.
+using Fault = std::optional<QString>;
+
+QString expected(const QString& key, const QString& what, const QJsonValue& got)
+{
+    return ScenarioState::tr("key \"%1\": expected %2, got %3").arg(key, what, describeJson(got));
+}
+
+Fault readVersion(const QJsonObject& json, ScenarioState&)
+{
+    const QJsonValue version = json.value("version");
+    if (!version.isDouble() || version.toDouble() != kVersion)
+        return expected(QStringLiteral("version"), QString::number(kVersion), version);
+    return std::nullopt;
+}
+
+Fault readField(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue value = json.value("field");
+    if (!value.isString())
+        return expected(QStringLiteral("field"), ScenarioState::tr("the name of a wind field"), value);
+    const QString field = value.toString();
+    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName)) {
+        QStringList known;
+        for (const FieldPreset& preset : fieldPresets())
+            known << QString::fromStdString(preset.name);
+        known << QLatin1String(kExpressionFieldName);
+        return ScenarioState::tr("key \"field\": unknown field \"%1\" (known: %2)").arg(field, known.join(QStringLiteral(", ")));
+    }
+    s.fieldName = field.toStdString();
+    return std::nullopt;
+}
+
+Fault readParameters(const QJsonObject& json, ScenarioState& s)
+{
+    s.parameters.clear();
+    const QJsonValue value = json.value("parameters");
+    if (!value.isUndefined() && !value.isObject())
+        return expected(QStringLiteral("parameters"), ScenarioState::tr("an object of numbers"), value);
+    const QJsonObject params = value.toObject();
+    for (auto it = params.begin(); it != params.end(); ++it) {
+        if (!it.value().isDouble())
+            return ScenarioState::tr("key \"%1\": expected a number, got %2")
+                .arg(QStringLiteral("parameters.%1").arg(it.key()), describeJson(it.value()));
+        s.parameters[it.key().toStdString()] = it.value().toDouble();
+    }
+    return std::nullopt;
+}
+
+Fault readAirspeed(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue value = json.value("airspeed");
+    if (!value.isDouble())
+        return expected(QStringLiteral("airspeed"), ScenarioState::tr("the airspeed V in km/h"), value);
+    s.airspeed = value.toDouble();
+    return std::nullopt;
+}
+
+bool readPoint(const QJsonValue& v, Vec2* out)
+{
+    const QJsonArray a = v.toArray();
+    if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+        return false;
+    *out = Vec2(a[0].toDouble(), a[1].toDouble());
+    return true;
+}
+
+QString pointWanted() { return ScenarioState::tr("[x, y] in km with |x|, |y| ≤ %1").arg(kMaxCoordinate); }
+
+Fault readEnds(const QJsonObject& json, ScenarioState& s)
+{
+    for (const auto& [key, point] : {std::pair{"start", &s.start}, std::pair{"target", &s.target}})
+        if (!readPoint(json.value(QLatin1String(key)), point))
+            return expected(QLatin1String(key), pointWanted(), json.value(QLatin1String(key)));
+    return std::nullopt;
+}
+
+Fault readExtraStarts(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue extras = json.value("extraStarts");
+    if (!extras.isUndefined() && !extras.isArray())
+        return expected(QStringLiteral("extraStarts"), ScenarioState::tr("a list of [x, y]"), extras);
+    for (const QJsonValue& v : extras.toArray()) {
+        Vec2 p;
+        if (!readPoint(v, &p))
+            return expected(QStringLiteral("extraStarts[%1]").arg(s.extraStarts.size()), pointWanted(), v);
+        s.extraStarts.push_back(p);
+    }
+    return std::nullopt;
+}
+
+Fault readOverlays(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue overlays = json.value("overlays");
+    if (!overlays.isUndefined() && !overlays.isObject())
+        return expected(QStringLiteral("overlays"), ScenarioState::tr("an object of true/false switches"), overlays);
+    const QJsonObject ov = overlays.toObject();
+    for (auto it = ov.begin(); it != ov.end(); ++it) {
+        bool* const on = overlaySwitch(s.overlays, it.key());
+        if (!on)
+            return ScenarioState::tr("key \"overlays.%1\": unknown overlay").arg(it.key());
+        if (!it.value().isBool())
+            return ScenarioState::tr("key \"overlays.%1\": expected true or false, got %2").arg(it.key(), describeJson(it.value()));
+        *on = it.value().toBool();
+    }
+    return std::nullopt;
+}
+
+Fault readWavefrontTimes(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue times = json.value("wavefrontTimes");
+    if (!times.isUndefined() && !times.isArray())
+        return expected(QStringLiteral("wavefrontTimes"), ScenarioState::tr("a list of positive times in h"), times);
+    for (const QJsonValue& v : times.toArray()) {
+        if (!v.isDouble() || !(v.toDouble() > 0.0))
+            return ScenarioState::tr("key \"wavefrontTimes[%1]\": expected a positive time in h, got %2")
+                .arg(s.wavefrontTimes.size())
+                .arg(describeJson(v));
+        s.wavefrontTimes.push_back(v.toDouble());
+    }
+    return std::nullopt;
+}
+
+Fault readView(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue value = json.value("view");
+    if (value.isUndefined())
+        return std::nullopt;
+    const QJsonArray view = value.toArray();
+    const bool numbers = value.isArray() && view.size() == 4
+        && std::all_of(view.begin(), view.end(), [](const QJsonValue& v) { return v.isDouble(); });
+    if (numbers)
+        s.view = Box{view[0].toDouble(), view[1].toDouble(), view[2].toDouble(), view[3].toDouble()};
+    if (!numbers || !s.view.valid())
+        return expected(QStringLiteral("view"), ScenarioState::tr("[xMin, xMax, yMin, yMax] in km with min < max"), value);
+    return std::nullopt;
+}
+
+Fault readTexts(const QJsonObject& json, ScenarioState& s)
+{
+    for (const auto& [key, text] : {std::pair{"title", &s.title}, std::pair{"description", &s.description}}) {
+        const QJsonValue v = json.value(QLatin1String(key));
+        if (!v.isUndefined() && !v.isString())
+            return expected(QLatin1String(key), ScenarioState::tr("a string"), v);
+        *text = v.toString();
+    }
+    return std::nullopt;
+}
+
+Fault readExpressions(const QJsonObject& json, ScenarioState& s)
+{
+    if (!s.isExpression())
+        return std::nullopt;
+    const QJsonValue expressions = json.value("expressions");
+    if (!expressions.isObject())
+        return ScenarioState::tr("key \"expressions\": expected {\"u\": \"…\", \"v\": \"…\"} for the field \"expr\"");
+    for (const char* which : {"u", "v"}) {
+        const QJsonValue text = expressions.toObject().value(QLatin1String(which));
+        if (!text.isString())
+            return ScenarioState::tr("key \"expressions.%1\": expected a string").arg(QLatin1String(which));
+        (which[0] == 'u' ? s.uExpression : s.vExpression) = text.toString().toStdString();
+    }
+    return std::nullopt;
+}
+
+std::optional<StateProblem> problem(const QString& key, const QString& reason)
+{
+    return StateProblem{key, reason, std::nullopt};
+}
+
+/// The preset's own ranges (ParameterSpec), one key at a time so the message can name it.
+std::optional<StateProblem> checkPresetParameters(const ScenarioState& s)
+{
+    if (s.isExpression())
+        return std::nullopt;
+    for (const auto& [key, value] : s.parameters)
+        if (const auto refused = checkParameter(s.fieldName, key, value))
+            return problem(QStringLiteral("parameters.%1").arg(QString::fromStdString(key)), diagnosticText(*refused));
+    return std::nullopt;
+}
+
+std::optional<StateProblem> checkAirspeedAndPoints(const ScenarioState& s)
+{
+    if (!(s.airspeed > 0.0) || s.airspeed > kMaxAirspeed)
+        return problem(QStringLiteral("airspeed"),
+                       ScenarioState::tr("the airspeed V must be positive and at most %1 km/h, got %2").arg(kMaxAirspeed).arg(s.airspeed));
+    const auto bad = [](const Vec2& p) { return !isFinite(p) || p.cwiseAbs().maxCoeff() > kMaxCoordinate; };
+    const auto wanted = [](const Vec2& p) {
+        return ScenarioState::tr("expected %1, got %2").arg(pointWanted(), describeJson(QJsonArray{p.x(), p.y()}));
+    };
+    if (bad(s.start))
+        return problem(QStringLiteral("start"), wanted(s.start));
+    if (bad(s.target))
+        return problem(QStringLiteral("target"), wanted(s.target));
+    for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
+        if (bad(s.extraStarts[i]))
+            return problem(QStringLiteral("extraStarts[%1]").arg(i), wanted(s.extraStarts[i]));
+    return std::nullopt;
+}
+
+/// A refused expression names "expressions.u" or "expressions.v" and the position of the
+/// offending character; a refused parameter of it, "parameters".
+std::optional<StateProblem> checkExpressions(const ScenarioState& s)
+{
+    if (!s.isExpression())
+        return std::nullopt;
+    const ExpressionFieldResult r = ExpressionField::create(s.uExpression, s.vExpression, s.parameters);
+    if (r)
+        return std::nullopt;
+    const ExpressionError& e = *r.error;
+    const QString message = diagnosticText(e.diagnostic);
+    if (e.which != "u" && e.which != "v")
+        return StateProblem{QStringLiteral("parameters"), message, e};
+    const QString key = QStringLiteral("expressions.%1").arg(QString::fromStdString(e.which));
+    return StateProblem{key, e.position < 0 ? message : ScenarioState::tr("position %1: %2").arg(e.position).arg(message), e};
+}
+
+/// What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.
+std::optional<StateProblem> checkSolvable(const ScenarioState& s, bool checkStarts)
+{
+    WindFieldPtr field;
+    try {
+        field = buildField(s);
+    } catch (const DiagnosticError& e) {
+        return problem(QStringLiteral("parameters"), diagnosticText(e.diagnostic()));
+    }
+    if (!checkStarts)
+        return std::nullopt;
+    if (const auto why = validateScenario(coreScenario(s, field, s.start)))
+        return problem(QStringLiteral("start"), diagnosticText(*why));
+    for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
+        if (const auto why = validateScenario(coreScenario(s, field, s.extraStarts[i])))
+            return problem(QStringLiteral("extraStarts[%1]").arg(i), diagnosticText(*why));
+    return std::nullopt;
+}
+
+} // namespace
+
+QString StateProblem::text() const { return ScenarioState::tr("key \"%1\": %2").arg(key, reason); }
+
+std::optional<StateProblem> validateState(const ScenarioState& s, bool checkStarts)
+{
+    for (const auto check : {checkPresetParameters, checkAirspeedAndPoints, checkExpressions})
+        if (auto p = check(s))
+            return p;
+    return checkSolvable(s, checkStarts);
+}
+
 std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QString* error)
 {
     const auto fail = [error](const QString& message) -> std::optional<ScenarioState> {
@@ -104,144 +364,13 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
             *error = message;
         return std::nullopt;
     };
-    const auto expected = [](const char* key, const QString& what, const QJsonValue& got) {
-        return tr("key \"%1\": expected %2, got %3").arg(QLatin1String(key), what, describeJson(got));
-    };
-    const QJsonValue version = json.value("version");
-    if (!version.isDouble() || version.toDouble() != kVersion)
-        return fail(expected("version", QString::number(kVersion), version));
     ScenarioState s;
-    const QJsonValue fieldValue = json.value("field");
-    if (!fieldValue.isString())
-        return fail(expected("field", tr("the name of a wind field"), fieldValue));
-    const QString field = fieldValue.toString();
-    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName)) {
-        QStringList known;
-        for (const FieldPreset& preset : fieldPresets())
-            known << QString::fromStdString(preset.name);
-        known << QLatin1String(kExpressionFieldName);
-        return fail(tr("key \"field\": unknown field \"%1\" (known: %2)").arg(field, known.join(QStringLiteral(", "))));
-    }
-    s.fieldName = field.toStdString();
-    s.parameters.clear();
-    const QJsonValue paramsValue = json.value("parameters");
-    if (!paramsValue.isUndefined() && !paramsValue.isObject())
-        return fail(expected("parameters", tr("an object of numbers"), paramsValue));
-    const QJsonObject params = paramsValue.toObject();
-    for (auto it = params.begin(); it != params.end(); ++it) {
-        const QString key = QStringLiteral("parameters.%1").arg(it.key());
-        if (!it.value().isDouble())
-            return fail(tr("key \"%1\": expected a number, got %2").arg(key, describeJson(it.value())));
-        s.parameters[it.key().toStdString()] = it.value().toDouble();
-        if (!s.isExpression()) {
-            // The preset's own ranges (ParameterSpec), one key at a time so the message can name it.
-            if (const auto refused = checkParameter(s.fieldName, it.key().toStdString(), it.value().toDouble()))
-                return fail(tr("key \"%1\": %2").arg(key, diagnosticText(*refused)));
-        }
-    }
-    const QJsonValue airspeed = json.value("airspeed");
-    if (!airspeed.isDouble())
-        return fail(expected("airspeed", tr("the airspeed V in km/h"), airspeed));
-    s.airspeed = airspeed.toDouble();
-    if (!(s.airspeed > 0.0) || s.airspeed > kMaxAirspeed)
-        return fail(tr("key \"airspeed\": the airspeed V must be positive and at most %1 km/h, got %2")
-                        .arg(kMaxAirspeed)
-                        .arg(s.airspeed));
-    for (const auto& [key, point] : {std::pair{"start", &s.start}, std::pair{"target", &s.target}}) {
-        if (!readPoint(json.value(QLatin1String(key)), point))
-            return fail(expected(key, tr("[x, y] in km with |x|, |y| ≤ %1").arg(kMaxCoordinate),
-                                 json.value(QLatin1String(key))));
-    }
-    const QJsonValue extras = json.value("extraStarts");
-    if (!extras.isUndefined() && !extras.isArray())
-        return fail(expected("extraStarts", tr("a list of [x, y]"), extras));
-    for (const QJsonValue& v : extras.toArray()) {
-        Vec2 p;
-        if (!readPoint(v, &p))
-            return fail(tr("key \"extraStarts[%1]\": expected [x, y] in km with |x|, |y| ≤ %2, got %3")
-                            .arg(s.extraStarts.size())
-                            .arg(kMaxCoordinate)
-                            .arg(describeJson(v)));
-        s.extraStarts.push_back(p);
-    }
-    const QJsonValue overlays = json.value("overlays");
-    if (!overlays.isUndefined() && !overlays.isObject())
-        return fail(expected("overlays", tr("an object of true/false switches"), overlays));
-    const QJsonObject ov = overlays.toObject();
-    bool* const switches[] = {&s.overlays.quiver, &s.overlays.windSpeed, &s.overlays.fastRegion,
-                              &s.overlays.otherExtremals, &s.overlays.backwardFamily, &s.overlays.forwardFan,
-                              &s.overlays.wavefronts, &s.overlays.timeToGo, &s.overlays.baselines};
-    const char* const switchNames[] = {"quiver", "windSpeed", "fastRegion", "otherExtremals", "backwardFamily",
-                                       "forwardFan", "wavefronts", "timeToGo", "baselines"};
-    for (auto it = ov.begin(); it != ov.end(); ++it) {
-        const auto name = std::find_if(std::begin(switchNames), std::end(switchNames),
-                                       [&](const char* n) { return it.key() == QLatin1String(n); });
-        if (name == std::end(switchNames))
-            return fail(tr("key \"overlays.%1\": unknown overlay").arg(it.key()));
-        if (!it.value().isBool())
-            return fail(tr("key \"overlays.%1\": expected true or false, got %2").arg(it.key(), describeJson(it.value())));
-        *switches[name - std::begin(switchNames)] = it.value().toBool();
-    }
-    const QJsonValue times = json.value("wavefrontTimes");
-    if (!times.isUndefined() && !times.isArray())
-        return fail(expected("wavefrontTimes", tr("a list of positive times in h"), times));
-    for (const QJsonValue& v : times.toArray()) {
-        if (!v.isDouble() || !(v.toDouble() > 0.0))
-            return fail(tr("key \"wavefrontTimes[%1]\": expected a positive time in h, got %2")
-                            .arg(s.wavefrontTimes.size())
-                            .arg(describeJson(v)));
-        s.wavefrontTimes.push_back(v.toDouble());
-    }
-    const QJsonValue viewValue = json.value("view");
-    if (!viewValue.isUndefined()) {
-        const QJsonArray view = viewValue.toArray();
-        const bool numbers = viewValue.isArray() && view.size() == 4
-            && std::all_of(view.begin(), view.end(), [](const QJsonValue& v) { return v.isDouble(); });
-        if (numbers)
-            s.view = Box{view[0].toDouble(), view[1].toDouble(), view[2].toDouble(), view[3].toDouble()};
-        if (!numbers || !s.view.valid())
-            return fail(expected("view", tr("[xMin, xMax, yMin, yMax] in km with min < max"), viewValue));
-    }
-    for (const auto& [key, text] : {std::pair{"title", &s.title}, std::pair{"description", &s.description}}) {
-        const QJsonValue v = json.value(QLatin1String(key));
-        if (!v.isUndefined() && !v.isString())
-            return fail(expected(key, tr("a string"), v));
-        *text = v.toString();
-    }
-    if (s.isExpression()) {
-        const QJsonValue expressions = json.value("expressions");
-        if (!expressions.isObject())
-            return fail(tr("key \"expressions\": expected {\"u\": \"…\", \"v\": \"…\"} for the field \"expr\""));
-        for (const char* which : {"u", "v"}) {
-            const QJsonValue text = expressions.toObject().value(QLatin1String(which));
-            if (!text.isString())
-                return fail(tr("key \"expressions.%1\": expected a string").arg(QLatin1String(which)));
-            (which[0] == 'u' ? s.uExpression : s.vExpression) = text.toString().toStdString();
-        }
-        const ExpressionFieldResult r = ExpressionField::create(s.uExpression, s.vExpression, s.parameters);
-        if (!r) {
-            const ExpressionError& e = *r.error;
-            const QString message = diagnosticText(e.diagnostic);
-            if (e.which != "u" && e.which != "v")
-                return fail(tr("key \"parameters\": %1").arg(message));
-            const QString key = QStringLiteral("expressions.%1").arg(QString::fromStdString(e.which));
-            if (e.position < 0)
-                return fail(tr("key \"%1\": %2").arg(key, message));
-            return fail(tr("key \"%1\": position %2: %3").arg(key).arg(e.position).arg(message));
-        }
-    }
-    WindFieldPtr windField;
-    try {
-        windField = buildField(s);
-    } catch (const DiagnosticError& e) {
-        return fail(tr("key \"parameters\": %1").arg(diagnosticText(e.diagnostic())));
-    }
-    // What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.
-    if (const auto why = validateScenario(coreScenario(s, windField, s.start)))
-        return fail(tr("key \"start\": %1").arg(diagnosticText(*why)));
-    for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
-        if (const auto why = validateScenario(coreScenario(s, windField, s.extraStarts[i])))
-            return fail(tr("key \"extraStarts[%1]\": %2").arg(i).arg(diagnosticText(*why)));
+    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readEnds, readExtraStarts, readOverlays,
+                            readWavefrontTimes, readView, readTexts, readExpressions})
+        if (const Fault fault = read(json, s))
+            return fail(*fault);
+    if (const auto p = validateState(s))
+        return fail(p->text());
     return s;
 }
 

@@ -71,12 +71,26 @@ public:
     QJsonObject toJson() const;
     /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key and what is
     /// wrong with it) on any malformed, missing or out-of-range value: "field", "airspeed", "start"
-    /// and "target" are required, the other keys default when absent; parameters are checked
-    /// against the preset's ParameterSpec ranges and the result against validateScenario (V > 0,
-    /// A ≠ B, finite wind at A and B); a refused expression names "expressions.u" or
-    /// "expressions.v" and the position of the offending character.
+    /// and "target" are required, the other keys default when absent. Each key is read by a
+    /// reader of its own (the structure and the types), then the whole by validateState.
     static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error);
 };
+
+/// What is wrong with a state: the key of its file that holds the fault, and why.
+struct StateProblem {
+    QString key;    ///< "airspeed", "parameters.h", "parameters", "expressions.u", "start", "extraStarts[2]", …
+    QString reason; ///< what is wrong with it, in the current language
+    std::optional<ExpressionError> expression; ///< the core's error, when an expression or its parameters were refused
+    QString text() const; ///< key "…": reason
+};
+
+/// The one check of a state, for files and the command line alike: the preset's parameters
+/// against their ParameterSpec ranges, the airspeed (0 < V ≤ kMaxAirspeed) and the coordinates
+/// (|x|, |y| ≤ kMaxCoordinate), the expressions, and the scenario as the core would refuse it
+/// (validateScenario: A ≠ B, finite wind at A and B) for the start and, with checkStarts, each
+/// extra start; the first fault found, or std::nullopt. With checkStarts false the starts are not
+/// checked against the field (a batch brings its own).
+std::optional<StateProblem> validateState(const ScenarioState& state, bool checkStarts = true);
 
 /// A JSON value as an error message shows it: 2.5, true, null, the string "abc", a list of 3 value(s)…
 QString describeJson(const QJsonValue& value);

@@ -844,20 +844,12 @@
         <translation>vlastní rychlost V v km/h</translation>
     </message>
     <message>
-        <source>key &quot;airspeed&quot;: the airspeed V must be positive and at most %1 km/h, got %2</source>
-        <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
-    </message>
-    <message>
         <source>[x, y] in km with |x|, |y| ≤ %1</source>
         <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
     </message>
     <message>
         <source>a list of [x, y]</source>
         <translation>seznam [x, y]</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
-        <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
     </message>
     <message>
         <source>an object of true/false switches</source>
@@ -896,20 +888,16 @@
         <translation>klíč „expressions.%1“: očekává se řetězec</translation>
     </message>
     <message>
-        <source>key &quot;parameters&quot;: %1</source>
-        <translation>klíč „parameters“: %1</translation>
+        <source>the airspeed V must be positive and at most %1 km/h, got %2</source>
+        <translation>vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
     </message>
     <message>
-        <source>key &quot;%1&quot;: position %2: %3</source>
-        <translation>klíč „%1“: pozice %2: %3</translation>
+        <source>expected %1, got %2</source>
+        <translation>očekává se %1, zadáno %2</translation>
     </message>
     <message>
-        <source>key &quot;start&quot;: %1</source>
-        <translation>klíč „start“: %1</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: %2</source>
-        <translation>klíč „extraStarts[%1]“: %2</translation>
+        <source>position %1: %2</source>
+        <translation>pozice %1: %2</translation>
     </message>
 </context>
 <context>

@@ -72,3 +72,52 @@ TEST_CASE("ScenarioState: wavefront times parse", "[model][state]")
     CHECK_FALSE(parseTimes(QStringLiteral("abc")));
     CHECK(*parseTimes(formatTimes(*t)) == *t);
 }
+
+TEST_CASE("ScenarioState: one validation for files and the command line", "[model][state]")
+{
+    ScenarioState s = ScenarioState::defaults();
+    CHECK_FALSE(validateState(s));
+
+    const auto keyOf = [](const ScenarioState& state, bool checkStarts = true) {
+        const auto p = validateState(state, checkStarts);
+        return p ? p->key : QString();
+    };
+    ScenarioState bad = s;
+    bad.fieldName = "vortex";
+    bad.parameters = {{"r0", -1.0}};
+    CHECK(keyOf(bad) == QStringLiteral("parameters.r0"));
+    CHECK(validateState(bad)->text().startsWith(QStringLiteral("key \"parameters.r0\": parameter 'r0' of field 'vortex'")));
+    bad = s;
+    bad.airspeed = 0.0;
+    CHECK(keyOf(bad) == QStringLiteral("airspeed"));
+    bad.airspeed = 2e6;
+    CHECK(keyOf(bad) == QStringLiteral("airspeed"));
+    bad = s;
+    bad.extraStarts = {{0.5, 0.5}, {2e6, 0.0}};
+    CHECK(keyOf(bad) == QStringLiteral("extraStarts[1]"));
+    bad = s;
+    bad.start = bad.target;
+    CHECK(keyOf(bad) == QStringLiteral("start"));
+    CHECK(validateState(bad)->reason.contains(QStringLiteral("the start A is at the target B")));
+    CHECK(keyOf(bad, false).isEmpty()); // a batch brings its own starts
+    bad = s;
+    bad.fieldName = kExpressionFieldName;
+    bad.uExpression = "1+foo";
+    bad.vExpression = std::string("0");
+    bad.parameters = {};
+    const auto expr = validateState(bad);
+    REQUIRE(expr);
+    CHECK(expr->key == QStringLiteral("expressions.u"));
+    REQUIRE(expr->expression);
+    CHECK(expr->expression->diagnostic.code == DiagnosticCode::ExpressionUnknownName);
+    CHECK(expr->reason.startsWith(QStringLiteral("position 2: unknown name 'foo'")));
+    bad.uExpression = std::string("x");
+    bad.parameters = {{"sin", 2.0}};
+    CHECK(keyOf(bad) == QStringLiteral("parameters"));
+    // fromJson reports the same problem with the same words.
+    bad = s;
+    bad.start = bad.target;
+    QString error;
+    CHECK_FALSE(ScenarioState::fromJson(bad.toJson(), &error));
+    CHECK(error == validateState(bad)->text());
+}
