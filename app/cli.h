@@ -1,18 +1,13 @@
 // The command line of zermelo-navigator: --solve, --solve-batch, --scenario, the exports, --help, --version.
 #pragma once
 
+#include "cli_options.h"
+
 #include <QStringList>
 
 #include <cstdio>
 
 namespace zermelo::cli {
-
-/// Exit codes of the command line.
-enum ExitCode : int {
-    ExitOk = 0,        ///< a path was found (--solve), every row processed (--solve-batch)
-    ExitNoPath = 1,    ///< --solve: no path exists or none was found; --export-csv: no optimal path to write
-    ExitBadInput = 2   ///< bad arguments or input; the reason is on standard error
-};
 
 /// What main() has to construct for a command line.
 enum class Mode {
@@ -27,5 +22,11 @@ Mode modeFor(int argc, char** argv);
 /// Runs the command line on already-constructed application arguments. The exports need a
 /// QApplication (Mode::Render); everything else runs under a QCoreApplication.
 int run(const QStringList& arguments, std::FILE* out, std::FILE* err);
+
+/// The start without a display: the default view rendered to default-view.png beside the
+/// executable with the window's own drawing code (a headless plane view, every background job
+/// waited for), its path and the solution printed. Needs a QApplication; 0, or 1 when the file
+/// cannot be written.
+int renderDefaultView(std::FILE* out, std::FILE* err);
 
 } // namespace zermelo::cli

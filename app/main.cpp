@@ -61,29 +61,9 @@ int main(int argc, char* argv[])
     setIdentity();
     zermelo::model::applyLanguage(zermelo::model::Settings().language()); // the window only: the command line stays English
 
+    if (headless)
+        return zermelo::cli::renderDefaultView(stdout, stderr);
     zermelo::ui::MainWindow window;
-    if (headless) {
-        // Render the default view with the window's own drawing code and say where it went.
-        const QSize size(1600, 1000);
-        window.setRenderSize(size);
-        window.resetToDefaultScenario();
-        if (!window.waitUntilIdle(60000))
-            std::fputs("zermelo-navigator: the background computations did not finish within 60 s; the view may "
-                       "lack some overlays\n",
-                       stderr);
-        const QString path = QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("default-view.png"));
-        std::fputs("zermelo-navigator: no display found (DISPLAY and WAYLAND_DISPLAY are unset), so the window "
-                   "cannot open; rendering the default view to a PNG instead.\n",
-                   stdout);
-        QString error;
-        if (!window.exportView(path, size, &error)) {
-            std::fprintf(stderr, "zermelo-navigator: could not write %s: %s\n", qPrintable(path), qPrintable(error));
-            return 1;
-        }
-        std::fprintf(stdout, "View written to %s\n\n%s\n", qPrintable(QDir::toNativeSeparators(path)),
-                     qPrintable(window.solutionSummary()));
-        return 0;
-    }
     window.show();
     return app.exec();
 }

@@ -376,10 +376,13 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
 
 WindFieldPtr buildField(const ScenarioState& state)
 {
-    if (state.isExpression()) {
-        const double scale = state.view.valid() ? std::max(state.view.width(), state.view.height()) : 1.0;
-        return makeExpressionField(state.uExpression, state.vExpression, state.parameters, defaultJacobianStep(scale));
-    }
+    return buildField(state, state.view.valid() ? std::max(state.view.width(), state.view.height()) : 1.0);
+}
+
+WindFieldPtr buildField(const ScenarioState& state, double jacobianScale)
+{
+    if (state.isExpression())
+        return makeExpressionField(state.uExpression, state.vExpression, state.parameters, defaultJacobianStep(jacobianScale));
     return makeField(state.fieldName, state.parameters, state.airspeed);
 }
 

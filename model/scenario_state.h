@@ -95,9 +95,12 @@ std::optional<StateProblem> validateState(const ScenarioState& state, bool check
 /// A JSON value as an error message shows it: 2.5, true, null, the string "abc", a list of 3 value(s)…
 QString describeJson(const QJsonValue& value);
 
-/// Builds the field of a state (throws std::invalid_argument with the core's message). A custom
-/// wind gets the Jacobian step defaultJacobianStep(larger side of state.view).
+/// Builds the field of a state (throws DiagnosticError, an std::invalid_argument, with the
+/// core's diagnostic). A custom wind gets the Jacobian step defaultJacobianStep(larger side of
+/// state.view).
 WindFieldPtr buildField(const ScenarioState& state);
+/// The same with the Jacobian step defaultJacobianStep(jacobianScale) for a custom wind.
+WindFieldPtr buildField(const ScenarioState& state, double jacobianScale);
 
 /// The core scenario for start point `start` (throws like buildField).
 Scenario coreScenario(const ScenarioState& state, const WindFieldPtr& field, const Vec2& start);

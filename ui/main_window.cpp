@@ -5,6 +5,7 @@
 #include "csv_export.h"
 #include "experiments.h"
 #include "language.h"
+#include "headless_renderer.h"
 #include "plane_export.h"
 #include "plane_view.h"
 #include "result_text.h"
@@ -579,35 +580,9 @@ void MainWindow::showMessage(const QString& text)
     showStatus(text, true);
 }
 
-bool MainWindow::waitUntilIdle(int timeoutMs)
-{
-    // What arrives can change the layout (the time-to-go map's colour scale takes the width its
-    // tick labels need), and with it the visible box the overlays must be computed for: again,
-    // until the box stays.
-    QElapsedTimer clock;
-    clock.start();
-    for (int round = 0; round < 4; ++round) {
-        m_plane->replot();
-        const Box asked = m_plane->visibleBox();
-        m_doc->setView(asked);
-        if (!m_doc->waitForIdle(std::max(0, timeoutMs - static_cast<int>(clock.elapsed()))))
-            return false;
-        m_plane->replot();
-        const Box shown = m_plane->visibleBox();
-        const double tol = 1e-9 * std::max(asked.width(), asked.height());
-        if (std::abs(shown.xMin - asked.xMin) <= tol && std::abs(shown.xMax - asked.xMax) <= tol
-            && std::abs(shown.yMin - asked.yMin) <= tol && std::abs(shown.yMax - asked.yMax) <= tol)
-            return true;
-    }
-    return true;
-}
+bool MainWindow::waitUntilIdle(int timeoutMs) { return settle(*m_plane, *m_doc, timeoutMs); }
 
-void MainWindow::setRenderSize(const QSize& size)
-{
-    m_plane->resize(size);
-    m_plane->setViewport(QRect(QPoint(0, 0), size));
-    m_plane->replot(); // the layout at the new size refits the requested box (PlaneView::enforceAspect)
-}
+void MainWindow::setRenderSize(const QSize& size) { layOutAt(*m_plane, size); }
 
 void MainWindow::openInteractive()
 {

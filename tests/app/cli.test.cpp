@@ -505,3 +505,31 @@ TEST_CASE("CLI --help documents the scenario files, the exports and the exit cod
                              "1280x800", "seed-h1-x-axis", "Exit codes"})
         CHECK(h.out.contains(text));
 }
+
+TEST_CASE("CLI: the flags alone and on top of a scenario file are checked by the same rules", "[app][cli][scenario]")
+{
+    struct Case {
+        QStringList flags;
+        const char* flagSays; ///< without a file: the flag
+        const char* fileSays; ///< on top of a file: the key
+    };
+    const std::vector<Case> cases = {
+        {{"--speed", "0"}, "--speed: the airspeed V must be positive", "key \"airspeed\": the airspeed V must be positive"},
+        {{"--param", "h=0"}, "--param h: parameter 'h' of field 'linear-shear' must not be zero",
+         "key \"parameters.h\": parameter 'h' of field 'linear-shear' must not be zero"},
+        {{"--from", "0,0"}, "--from: the start A is at the target B", "key \"start\": the start A is at the target B"},
+        {{"--field", "hurricane"}, "--field: unknown wind field 'hurricane'", "--field: unknown wind field 'hurricane'"},
+    };
+    for (const Case& c : cases) {
+        const Run alone = runApp(QStringList{"--solve", "--from", "1,1"} + c.flags);
+        INFO(c.flags.join(' ').toStdString() << "\n" << alone.err.toStdString());
+        CHECK(alone.exitCode == 2);
+        CHECK(alone.err.contains(c.flagSays));
+        CHECK(alone.out.isEmpty()); // refused before anything is solved
+        const Run onFile = runApp(QStringList{"--solve", "--scenario", "seed-h1-x-axis"} + c.flags);
+        INFO(onFile.err.toStdString());
+        CHECK(onFile.exitCode == 2);
+        CHECK(onFile.err.contains(c.fileSays));
+        CHECK(onFile.out.isEmpty());
+    }
+}

@@ -1,0 +1,315 @@
+#include "cli_options.h"
+
+#include "cli_output.h"
+
+#include "scenario_file.h"
+
+#include <zermelo/expression_field.hpp>
+
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <cmath>
+#include <string>
+
+namespace zermelo::cli {
+
+namespace {
+
+// The names the parser knows --u and --v by: "v" is taken by -v, --version.
+constexpr const char* kUOption = "u-expression";
+constexpr const char* kVOption = "v-expression";
+
+std::string str(const QString& s) { return s.toStdString(); }
+
+std::optional<Vec2> parsePoint(const QString& text)
+{
+    const QStringList parts = text.split(QLatin1Char(','));
+    if (parts.size() != 2)
+        return std::nullopt;
+    const auto x = parseNumber(parts[0]), y = parseNumber(parts[1]);
+    if (!x || !y)
+        return std::nullopt;
+    return Vec2(*x, *y);
+}
+
+/// --u and --v under the parser's names for them (QCommandLineParser reserves "v" for -v,
+/// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
+QStringList withExpressionOptions(const QStringList& arguments)
+{
+    static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
+                                       "export-png", "export-pdf", "export-svg", "export-csv", "size"};
+    QStringList out;
+    bool value = false, positional = false;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        QString a = arguments[i];
+        if (i == 0 || value || positional) {
+            value = false;
+            out << a;
+            continue;
+        }
+        if (a == QLatin1String("--")) {
+            positional = true;
+            out << a;
+            continue;
+        }
+        if (a.startsWith(QLatin1String("--"))) {
+            const QString name = a.mid(2).section(QLatin1Char('='), 0, 0);
+            const bool inlineValue = a.contains(QLatin1Char('='));
+            if (name == QLatin1String("u") || name == QLatin1String("v"))
+                a = QStringLiteral("--%1%2").arg(QLatin1String(name == QLatin1String("u") ? kUOption : kVOption),
+                                                 inlineValue ? a.mid(a.indexOf(QLatin1Char('='))) : QString());
+            value = !inlineValue && valued.contains(name);
+        }
+        out << a;
+    }
+    return out;
+}
+
+void addOptions(QCommandLineParser& p)
+{
+    p.setApplicationDescription(helpDescription());
+    p.addOptions({
+        {"solve", "Solve one start point (--from) and print the result."},
+        {"solve-batch", "Solve every start point x,y of FILE.csv; writes CSV to standard output.", "FILE.csv"},
+        {"field", "Wind field preset (default linear-shear).", "NAME"},
+        {"param", "Field parameter, repeatable (e.g. h=1).", "KEY=VALUE"},
+        {"speed", "Airspeed V in km/h (default 10).", "V"},
+        {"from", "Start point A in km.", "X,Y"},
+        {"to", "Target point B in km (default 0,0).", "X,Y"},
+        {"json", "With --solve: print the result as JSON."},
+        {"scenario", "A scenario file, or a bundled scenario by name, for --solve, --solve-batch and the exports.",
+         "FILE|NAME"},
+        {"export-png", "Render the plane view to a PNG image.", "FILE.png"},
+        {"export-pdf", "Render the plane view to a PDF document.", "FILE.pdf"},
+        {"export-svg", "Render the plane view to an SVG drawing.", "FILE.svg"},
+        {"export-csv", "Write the optimal path as CSV.", "FILE.csv"},
+        {"size", "Size of --export-png/-pdf/-svg in pixels (default 1280x800).", "WxH"},
+    });
+    // Documented in the description as --u EXPR and --v EXPR.
+    for (const char* name : {kUOption, kVOption}) {
+        QCommandLineOption o(QString::fromLatin1(name), QStringLiteral("With --field expr: u(x, y) or v(x, y)."),
+                             QStringLiteral("EXPR"));
+        o.setFlags(QCommandLineOption::HiddenFromHelp);
+        p.addOption(o);
+    }
+}
+
+/// The action the flags ask for; the combinations that exclude each other are refused.
+Action actionOf(const QCommandLineParser& p)
+{
+    if (!p.positionalArguments().isEmpty())
+        throw BadInput("unexpected argument '" + str(p.positionalArguments().front()) + "'");
+    const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv");
+    if (p.isSet("solve") && p.isSet("solve-batch"))
+        throw BadInput("--solve and --solve-batch exclude each other");
+    if (exports && (p.isSet("solve") || p.isSet("solve-batch")))
+        throw BadInput("the exports and --solve/--solve-batch exclude each other");
+    if (p.isSet("size") && !(p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg")))
+        throw BadInput("--size needs --export-png, --export-pdf or --export-svg");
+    if (p.isSet("solve"))
+        return Action::Solve;
+    if (p.isSet("solve-batch"))
+        return Action::Batch;
+    if (exports)
+        return Action::Export;
+    throw BadInput("nothing to do (use --solve, --solve-batch or an --export option; see --help)");
+}
+
+QSize exportSize(const QCommandLineParser& p)
+{
+    if (!p.isSet("size"))
+        return kDefaultExportSize;
+    static const QRegularExpression pattern(QStringLiteral("^\\s*(\\d{1,9})\\s*[xX×]\\s*(\\d{1,9})\\s*$"));
+    const QRegularExpressionMatch m = pattern.match(p.value("size"));
+    const int w = m.hasMatch() ? m.captured(1).toInt() : 0, h = m.hasMatch() ? m.captured(2).toInt() : 0;
+    if (w < kMinExportSide || h < kMinExportSide || w > kMaxExportSide || h > kMaxExportSide)
+        throw BadInput("--size: expected WxH in pixels with each side from " + std::to_string(kMinExportSide) + " to "
+                       + std::to_string(kMaxExportSide) + ", got '" + str(p.value("size")) + "'");
+    return QSize(w, h);
+}
+
+Exports exportsOf(const QCommandLineParser& p)
+{
+    Exports e;
+    const struct {
+        const char* option;
+        const char* suffix;
+        QString* path;
+    } images[] = {{"export-png", "png", &e.png}, {"export-pdf", "pdf", &e.pdf}, {"export-svg", "svg", &e.svg}};
+    for (const auto& image : images) {
+        if (!p.isSet(image.option))
+            continue;
+        *image.path = p.value(image.option);
+        if (QFileInfo(*image.path).suffix().toLower() != QLatin1String(image.suffix))
+            throw BadInput(std::string("--") + image.option + ": the file name must end in ." + image.suffix + ", got '"
+                           + str(*image.path) + "'");
+    }
+    e.csv = p.value("export-csv");
+    e.size = exportSize(p);
+    return e;
+}
+
+/// The state of --scenario FILE|NAME, or the defaults without it; the file's name in *source.
+model::ScenarioState baseState(const QCommandLineParser& p, QString* source)
+{
+    if (!p.isSet("scenario"))
+        return model::ScenarioState::defaults();
+    const QString arg = p.value("scenario");
+    const std::optional<QString> path = model::resolveScenario(arg);
+    if (!path)
+        throw BadInput("--scenario: '" + str(arg) + "' is neither a readable file nor a bundled scenario ("
+                       + str(libraryNames()) + ")");
+    const model::ScenarioFileResult r = model::readScenarioFile(*path);
+    if (!r)
+        throw BadInput(str(r.error));
+    *source = model::displayName(*path);
+    return *r.state;
+}
+
+/// --field, --u and --v on top of the state: another field starts from its preset's defaults.
+void applyField(const QCommandLineParser& p, model::ScenarioState& s)
+{
+    const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
+    if (!p.isSet("field") && !hasExpressions)
+        return;
+    const std::string field = p.isSet("field") ? str(p.value("field")) : kExpressionFieldName;
+    const bool expression = field == kExpressionFieldName;
+    if (!expression && hasExpressions)
+        throw BadInput("--u and --v give the wind of --field expr, not of --field " + field);
+    if (!expression && !findPreset(field))
+        throw BadInput("--field: " + describe(*checkParameters(field, {})));
+    if (field != s.fieldName) {
+        if (expression && (!p.isSet(kUOption) || !p.isSet(kVOption)))
+            throw BadInput("--field expr needs both --u EXPR and --v EXPR (the wind in km/h as functions of x, y in km)");
+        s.parameters.clear();
+        if (const FieldPreset* preset = findPreset(field))
+            for (const ParameterSpec& ps : preset->parameters)
+                s.parameters[ps.key] = ps.defaultValue;
+        s.fieldName = field;
+    }
+    if (p.isSet(kUOption))
+        s.uExpression = str(p.value(kUOption));
+    if (p.isSet(kVOption))
+        s.vExpression = str(p.value(kVOption));
+}
+
+/// --param, --speed, --from and --to on top of the state, each parsed (not yet validated).
+void applyValues(const QCommandLineParser& p, model::ScenarioState& s)
+{
+    for (const QString& kv : p.values("param")) {
+        const qsizetype eq = kv.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            throw BadInput("--param: expected KEY=VALUE, got '" + str(kv) + "'");
+        const QString key = kv.left(eq).trimmed();
+        const auto value = parseNumber(kv.mid(eq + 1));
+        if (!value)
+            throw BadInput("--param " + str(key) + ": '" + str(kv.mid(eq + 1)) + "' is not a finite number");
+        s.parameters[str(key)] = *value;
+    }
+    if (p.isSet("speed")) {
+        const auto v = parseNumber(p.value("speed"));
+        if (!v)
+            throw BadInput("--speed: '" + str(p.value("speed")) + "' is not a finite number");
+        s.airspeed = *v;
+    }
+    for (const auto& [flag, point] : {std::pair{"from", &s.start}, std::pair{"to", &s.target}}) {
+        if (!p.isSet(flag))
+            continue;
+        const auto v = parsePoint(p.value(flag));
+        if (!v)
+            throw BadInput(std::string("--") + flag + ": expected X,Y with finite numbers, got '" + str(p.value(flag)) + "'");
+        *point = *v;
+    }
+}
+
+/// The flag that set a state's key, for the messages of a command line without a scenario file.
+QString flagOf(const QString& key)
+{
+    if (key == QLatin1String("airspeed"))
+        return QStringLiteral("--speed");
+    if (key == QLatin1String("start"))
+        return QStringLiteral("--from");
+    if (key == QLatin1String("target"))
+        return QStringLiteral("--to");
+    if (key.startsWith(QLatin1String("parameters.")))
+        return QStringLiteral("--param ") + key.mid(11);
+    if (key == QLatin1String("parameters"))
+        return QStringLiteral("--param");
+    return QString();
+}
+
+/// The one validation; its refusal names the file and the key, or without a file the flag.
+void validate(const Request& r, bool checkStarts)
+{
+    const auto problem = model::validateState(r.state, checkStarts);
+    if (!problem)
+        return;
+    if (!r.source.isEmpty())
+        throw BadInput(str(QStringLiteral("%1 with the options given: %2").arg(r.source, problem->text())));
+    if (problem->expression)
+        throw BadInput(expressionMessage(*problem->expression, r.state.uExpression, r.state.vExpression));
+    const QString flag = flagOf(problem->key);
+    throw BadInput(str(flag.isEmpty() ? problem->text() : flag + QStringLiteral(": ") + problem->reason));
+}
+
+} // namespace
+
+std::optional<double> parseNumber(const QString& text)
+{
+    bool ok = false;
+    const double v = text.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        return std::nullopt;
+    return v;
+}
+
+Request parseRequest(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    addOptions(p);
+    const QCommandLineOption help = p.addHelpOption();
+    const QCommandLineOption version = p.addVersionOption();
+    if (!p.parse(withExpressionOptions(arguments)))
+        throw BadInput(str(p.errorText()));
+    Request r;
+    if (p.isSet(help)) {
+        r.helpText = p.helpText();
+        return r;
+    }
+    if (p.isSet(version)) {
+        r.action = Action::Version;
+        return r;
+    }
+    r.action = actionOf(p);
+    if (r.action == Action::Export)
+        r.exports = exportsOf(p);
+    r.json = p.isSet("json");
+    r.batchFile = p.value("solve-batch");
+    r.state = baseState(p, &r.source);
+    applyField(p, r.state);
+    applyValues(p, r.state);
+    const bool fromFile = !r.source.isEmpty();
+    if (r.action == Action::Solve && !fromFile && !p.isSet("from"))
+        throw BadInput("--solve needs the start point: --from X,Y (km)");
+    if (!fromFile && r.action != Action::Export) {
+        // The Jacobian's finite-difference step follows the size of the problem.
+        const Vec2& b = r.state.target;
+        r.jacobianScale = b.norm() + (r.action == Action::Solve ? (r.state.start - b).norm() : 0.0);
+    }
+    // A batch without a file brings its own starts; everything else is checked with its start.
+    validate(r, fromFile || r.action != Action::Batch);
+    return r;
+}
+
+WindFieldPtr buildField(const Request& r)
+{
+    try {
+        return r.jacobianScale ? model::buildField(r.state, *r.jacobianScale) : model::buildField(r.state);
+    } catch (const std::invalid_argument& e) {
+        throw BadInput(e.what());
+    }
+}
+
+} // namespace zermelo::cli

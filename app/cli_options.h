@@ -1,0 +1,68 @@
+// The command line parsed into one request: the scenario (a file or the defaults, the flags on
+// top), what to do with it and where to write, validated once.
+#pragma once
+
+#include "scenario_state.h"
+
+#include <zermelo/scenario.hpp>
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <stdexcept>
+
+namespace zermelo::cli {
+
+/// Exit codes of the command line.
+enum ExitCode : int {
+    ExitOk = 0,        ///< a path was found (--solve), every row processed (--solve-batch)
+    ExitNoPath = 1,    ///< --solve: no path exists or none was found; --export-csv: no optimal path to write
+    ExitBadInput = 2   ///< bad arguments or input; the reason is on standard error
+};
+
+/// A mistake on the command line; what() is the reason for standard error (exit code 2).
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kIdleTimeoutMs = 60000; ///< background jobs before an export is rendered
+inline constexpr int kMinExportSide = 16;    ///< pixels, as the window's export
+inline constexpr int kMaxExportSide = 8000;  ///< pixels
+inline const QSize kDefaultExportSize(1280, 800);
+
+enum class Action { Help, Version, Solve, Batch, Export };
+
+/// The files the exports write (empty: not asked for) and the size of the images.
+struct Exports {
+    QString png, pdf, svg, csv;
+    QSize size = kDefaultExportSize;
+    bool images() const { return !png.isEmpty() || !pdf.isEmpty() || !svg.isEmpty(); }
+};
+
+struct Request {
+    Action action = Action::Help;
+    QString helpText;           ///< for Help
+    model::ScenarioState state; ///< a scenario file or the defaults, with the flags on top
+    QString source;             ///< the scenario file's name as messages show it; empty without --scenario
+    /// A custom wind's finite-difference scale (km): without a scenario file, the size of the
+    /// problem given by the flags; with one (and for the exports), the view's larger side.
+    std::optional<double> jacobianScale;
+    bool json = false;          ///< --solve --json
+    QString batchFile;          ///< --solve-batch FILE
+    Exports exports;
+};
+
+/// Parses the arguments (as QCoreApplication::arguments() gives them) and validates the scenario
+/// once (model::validateState); throws BadInput with the reason, naming the flag or, with a
+/// scenario file, the file and the key.
+Request parseRequest(const QStringList& arguments);
+
+/// A strictly parsed finite double ("1e3", "-0.5"; not "", "abc", "nan", "1,5").
+std::optional<double> parseNumber(const QString& text);
+
+/// The wind of the request's state (with its Jacobian scale); throws BadInput.
+WindFieldPtr buildField(const Request& request);
+
+} // namespace zermelo::cli

@@ -1,0 +1,207 @@
+#include "cli_output.h"
+
+#include "cli_options.h"
+
+#include "scenario_file.h"
+
+#include <zermelo/wind_field.hpp>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace zermelo::cli {
+
+namespace {
+
+/// The index of the code point `position` in UTF-8 text, as a byte offset (clamped to the end).
+std::size_t byteOffset(const std::string& text, int position)
+{
+    std::size_t i = 0;
+    for (int cp = 0; cp < position && i < text.size(); ++cp) {
+        ++i;
+        while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80)
+            ++i;
+    }
+    return i;
+}
+
+double degrees(double rad) { return rad * 180.0 / kPi; }
+
+void appendNumber(std::string& line, double v)
+{
+    if (std::isfinite(v)) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.15g", v);
+        line += buf;
+    }
+}
+
+QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+} // namespace
+
+QByteArray solutionJson(const Solution& s)
+{
+    QJsonObject o;
+    o["status"] = QString::fromLatin1(statusName(s.status));
+    o["message"] = QString::fromStdString(s.message);
+    o["time"] = jsonNumber(s.travelTime);
+    o["heading_start"] = jsonNumber(s.headingAtStart);
+    o["heading_end"] = jsonNumber(s.headingAtTarget);
+    o["method"] = QString::fromLatin1(methodName(s.method));
+    QJsonArray list;
+    for (const auto& e : s.candidates)
+        list.append(QJsonObject{{"time", jsonNumber(e.time)},
+                                {"heading_start", jsonNumber(e.headingStart)},
+                                {"heading_end", jsonNumber(e.headingEnd)}});
+    o["extremals"] = list;
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+std::string solutionText(const Scenario& sc, const Solution& s)
+{
+    char buf[512];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "Field %s, V = %g km/h, A = (%g, %g) km, B = (%g, %g) km\n",
+                  sc.field ? sc.field->name().c_str() : "?", sc.airspeed, sc.start.x(), sc.start.y(),
+                  sc.target.x(), sc.target.y());
+    out += buf;
+    if (const auto* expr = dynamic_cast<const ExpressionField*>(sc.field.get())) {
+        out += "Wind: u = " + expr->uExpression() + ", v = " + expr->vExpression();
+        for (const auto& [key, value] : expr->parameters()) {
+            std::snprintf(buf, sizeof buf, ", %s = %.15g", key.c_str(), value);
+            out += buf;
+        }
+        out += '\n';
+    }
+    if (!s) {
+        std::snprintf(buf, sizeof buf, "No path (%s, %s): %s\n", statusName(s.status), methodName(s.method),
+                      s.message.c_str());
+        return out + buf;
+    }
+    std::snprintf(buf, sizeof buf, "Minimum time: %.10g h (%.4f min), by the %s method\n", s.travelTime,
+                  60.0 * s.travelTime, methodName(s.method));
+    out += buf;
+    std::snprintf(buf, sizeof buf, "Heading at A: %.6f° (%.10g rad); on arrival at B: %.6f° (%.10g rad)\n",
+                  degrees(s.headingAtStart), s.headingAtStart, degrees(s.headingAtTarget), s.headingAtTarget);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "Extremals through A and B: %zu\n", s.candidates.size());
+    out += buf;
+    for (std::size_t i = 0; i < s.candidates.size(); ++i) {
+        const auto& e = s.candidates[i];
+        std::snprintf(buf, sizeof buf, "  %zu. T = %.10g h, heading at A %.4f°, at B %.4f°%s\n", i + 1, e.time,
+                      degrees(e.headingStart), degrees(e.headingEnd), i == 0 ? "  (fastest)" : "");
+        out += buf;
+    }
+    return out;
+}
+
+std::string batchHeader() { return "x,y,status,time,heading_start,heading_end,n_extremals\n"; }
+
+std::string batchRow(double x, double y, const Solution& s)
+{
+    std::string line;
+    appendNumber(line, x);
+    line += ',';
+    appendNumber(line, y);
+    line += ',';
+    line += statusName(s.status);
+    line += ',';
+    appendNumber(line, s.travelTime);
+    line += ',';
+    appendNumber(line, s.headingAtStart);
+    line += ',';
+    appendNumber(line, s.headingAtTarget);
+    line += ',';
+    line += std::to_string(s.candidates.size());
+    line += '\n';
+    return line;
+}
+
+std::string invalidBatchRow(const QString& raw)
+{
+    QString cell = raw;
+    cell.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+    return '"' + cell.toStdString() + "\",,invalid-input,,,,0\n";
+}
+
+std::string expressionMessage(const ExpressionError& e, const std::string& u, const std::string& v)
+{
+    if (e.which != "u" && e.which != "v")
+        return "--param: " + e.message;
+    const std::string& text = e.which == "u" ? u : v;
+    std::string out = "--" + e.which + " \"" + (text.size() > 60 ? text.substr(0, byteOffset(text, 57)) + "..." : text)
+                    + "\": " + e.message;
+    if (e.position < 0)
+        return out;
+    out += " at position " + std::to_string(e.position);
+    // The window of at most 70 code points around the position, on one line (tabs and newlines
+    // become spaces so that the caret lines up).
+    const int from = std::max(0, e.position - 35);
+    const std::size_t b0 = byteOffset(text, from), b1 = byteOffset(text, from + 70);
+    std::string window = text.substr(b0, b1 - b0);
+    std::replace_if(window.begin(), window.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
+    out += "\n    " + std::string(from > 0 ? "..." : "") + window + (b1 < text.size() ? "..." : "");
+    out += "\n    " + std::string(static_cast<std::size_t>(e.position - from + (from > 0 ? 3 : 0)), ' ') + "^";
+    return out;
+}
+
+
+QString libraryNames()
+{
+    QStringList names;
+    for (const model::LibraryEntry& e : model::libraryScenarios())
+        names << e.name;
+    return names.join(QStringLiteral(", "));
+}
+
+QString fieldHelp()
+{
+    QString text = QStringLiteral("Wind fields (--field NAME, parameters with --param KEY=VALUE):\n");
+    for (const auto& preset : fieldPresets()) {
+        text += QStringLiteral("  %1: %2\n").arg(QString::fromStdString(preset.name), QString::fromStdString(preset.description));
+        for (const auto& ps : preset.parameters)
+            text += QStringLiteral("      %1 = %2 (default): %3\n")
+                        .arg(QString::fromStdString(ps.key))
+                        .arg(ps.defaultValue)
+                        .arg(QString::fromStdString(ps.description));
+    }
+    text += QStringLiteral(
+        "  expr: your own wind, u = --u EXPR, v = --v EXPR (km/h), in x and y (km), the constants pi and e\n"
+        "      and the --param KEY=VALUE names, e.g. --field expr --u \"-k*y\" --v \"0\" --param k=10;\n"
+        "      + - * / ^, comparisons, && ||, c ? a : b and the functions sin cos tan asin acos atan atan2\n"
+        "      sinh cosh tanh asinh acosh atanh exp log (= ln) log10 log2 sqrt abs sign rint floor ceil\n"
+        "      hypot pow min max sum avg\n");
+    return text;
+}
+
+QString helpDescription()
+{
+    return QStringLiteral(
+        "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a stationary "
+        "wind field. Without options it opens the window.\n\n")
+        + fieldHelp()
+        + QStringLiteral(
+            "\nScenario files (--scenario FILE or NAME): the JSON the window saves, or a bundled scenario by\n"
+            "name (%1). The options given on top of it override its values.\n"
+            "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
+            "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
+            "the optimal path (t,x,y,beta,u,v,ground_speed,H: h, km, km, rad, km/h, km/h, km/h, 1). They can be\n"
+            "combined, and wait up to %6 s\n"
+            "for the background computations.\n"
+            "\nExit codes: 0 success; 1 no path (--solve; --export-csv without an optimal path); 2 bad\n"
+            "arguments or input, the reason on standard error (for a scenario file: the file and the key).\n")
+              .arg(libraryNames())
+              .arg(kDefaultExportSize.width())
+              .arg(kDefaultExportSize.height())
+              .arg(kMinExportSide)
+              .arg(kMaxExportSide)
+              .arg(kIdleTimeoutMs / 1000);
+}
+
+} // namespace zermelo::cli

@@ -1,0 +1,41 @@
+// The command line's output: the solution as text and as JSON, the batch table's rows, the
+// messages with a caret under a refused expression, and the help's words.
+#pragma once
+
+#include <zermelo/expression_field.hpp>
+#include <zermelo/scenario.hpp>
+#include <zermelo/solution.hpp>
+
+#include <QByteArray>
+#include <QString>
+
+#include <string>
+
+namespace zermelo::cli {
+
+/// {"status", "message", "time", "heading_start", "heading_end", "method", "extremals": [...]},
+/// angles in radians, null figures when there is no path.
+QByteArray solutionJson(const Solution& solution);
+
+/// The solution in words: the scenario, the time, the headings in degrees and radians, every extremal.
+std::string solutionText(const Scenario& scenario, const Solution& solution);
+
+/// The header of --solve-batch's table.
+std::string batchHeader();
+/// A row of --solve-batch's table for start (x, y).
+std::string batchRow(double x, double y, const Solution& solution);
+/// The row of an input line that is not x,y: kept, quoted, so the output still lines up.
+std::string invalidBatchRow(const QString& raw);
+
+/// "--u "1+foo": unknown name 'foo' (…) at position 2", then the text (a window of it when long)
+/// with a caret under the offending character; a refused parameter: "--param: …".
+std::string expressionMessage(const ExpressionError& e, const std::string& u, const std::string& v);
+
+/// The bundled scenarios' names, "seed-h1-x-axis, …".
+QString libraryNames();
+/// The presets with their parameters and the custom wind's language, for --help.
+QString fieldHelp();
+/// The whole description of --help.
+QString helpDescription();
+
+} // namespace zermelo::cli

@@ -1,0 +1,76 @@
+#include "cli_render.h"
+
+#include "cli.h"
+
+#include "csv_export.h"
+#include "headless_renderer.h"
+#include "result_text.h"
+
+#include <QApplication>
+#include <QDir>
+
+namespace zermelo::cli {
+
+int runExports(const Request& r, std::FILE* out, std::FILE* err)
+{
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+        std::fputs("zermelo-navigator: the exports need a QApplication (see cli::modeFor)\n", err);
+        return ExitBadInput;
+    }
+    ui::HeadlessRenderer renderer(r.exports.size);
+    renderer.load(r.state);
+    if (!renderer.waitUntilIdle(kIdleTimeoutMs))
+        std::fprintf(err, "zermelo-navigator: the background computations did not finish within %d s; the drawing may "
+                          "lack some overlays\n",
+                     kIdleTimeoutMs / 1000);
+    int code = ExitOk;
+    const std::pair<const char*, const QString*> images[] = {
+        {"export-png", &r.exports.png}, {"export-pdf", &r.exports.pdf}, {"export-svg", &r.exports.svg}};
+    for (const auto& [option, path] : images) {
+        if (path->isEmpty())
+            continue;
+        QString error;
+        if (!renderer.exportTo(*path, &error)) {
+            std::fprintf(err, "zermelo-navigator: --%s: %s\n", option, qPrintable(error));
+            code = ExitBadInput;
+        } else {
+            std::fprintf(out, "Wrote %s (%d x %d)\n", qPrintable(QDir::toNativeSeparators(*path)), r.exports.size.width(),
+                         r.exports.size.height());
+        }
+    }
+    if (!r.exports.csv.isEmpty()) {
+        QString error;
+        if (!model::writePathCsv(renderer.document(), r.exports.csv, &error)) {
+            std::fprintf(err, "zermelo-navigator: --export-csv: %s\n", qPrintable(error));
+            if (code == ExitOk)
+                code = renderer.document().solution() ? ExitBadInput : ExitNoPath;
+        } else {
+            std::fprintf(out, "Wrote %s\n", qPrintable(QDir::toNativeSeparators(r.exports.csv)));
+        }
+    }
+    return code;
+}
+
+int renderDefaultView(std::FILE* out, std::FILE* err)
+{
+    const QSize size(1600, 1000);
+    ui::HeadlessRenderer renderer(size);
+    if (!renderer.waitUntilIdle(60000))
+        std::fputs("zermelo-navigator: the background computations did not finish within 60 s; the view may "
+                   "lack some overlays\n",
+                   err);
+    const QString path = QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("default-view.png"));
+    std::fputs("zermelo-navigator: no display found (DISPLAY and WAYLAND_DISPLAY are unset), so the window "
+               "cannot open; rendering the default view to a PNG instead.\n",
+               out);
+    QString error;
+    if (!renderer.exportTo(path, &error)) {
+        std::fprintf(err, "zermelo-navigator: could not write %s: %s\n", qPrintable(path), qPrintable(error));
+        return 1;
+    }
+    std::fprintf(out, "View written to %s\n\n%s\n", qPrintable(QDir::toNativeSeparators(path)),
+                 qPrintable(model::resultSummary(renderer.document())));
+    return 0;
+}
+
+} // namespace zermelo::cli

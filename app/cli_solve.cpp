@@ -1,0 +1,82 @@
+// --solve and --solve-batch: the request's scenario solved, written by cli_output. Model only.
+#include "cli_solve.h"
+
+#include "cli_output.h"
+
+#include <zermelo/solver.hpp>
+
+#include <QFile>
+
+#include <cmath>
+#include <optional>
+
+namespace zermelo::cli {
+
+namespace {
+
+Scenario scenarioOf(const Request& r, const Vec2& start)
+{
+    return model::coreScenario(r.state, buildField(r), start);
+}
+
+} // namespace
+
+int runSolve(const Request& r, std::FILE* out, std::FILE* err)
+{
+    const Scenario scenario = scenarioOf(r, r.state.start);
+    const Solution s = solve(scenario);
+    if (s.status == SolveStatus::InvalidInput)
+        std::fprintf(err, "zermelo-navigator: invalid input: %s\n", s.message.c_str());
+    if (r.json) {
+        const QByteArray json = solutionJson(s);
+        std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), out);
+    } else {
+        std::fputs(solutionText(scenario, s).c_str(), out);
+    }
+    if (s.status == SolveStatus::InvalidInput)
+        return ExitBadInput;
+    return s ? ExitOk : ExitNoPath;
+}
+
+int runBatch(const Request& r, std::FILE* out, std::FILE* err)
+{
+    Scenario scenario = scenarioOf(r, r.state.start);
+    SolverOptions options;
+    options.pathSamples = 0; // tables need no paths
+    QFile file(r.batchFile);
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        std::fprintf(err, "zermelo-navigator: --solve-batch: cannot read '%s': %s\n", qPrintable(file.fileName()),
+                     qPrintable(file.errorString()));
+        return ExitBadInput;
+    }
+    std::string buffer = batchHeader();
+    for (int lineNo = 1; !file.atEnd(); ++lineNo) {
+        const QString raw = QString::fromUtf8(file.readLine()).trimmed();
+        if (raw.isEmpty())
+            continue;
+        const QStringList cells = raw.split(QLatin1Char(','));
+        std::optional<double> x, y;
+        if (cells.size() == 2) {
+            x = parseNumber(cells[0]);
+            y = parseNumber(cells[1]);
+        }
+        if (lineNo == 1 && (!x || !y) && cells.size() == 2 && !cells[0].isEmpty() && cells[0][0].isLetter())
+            continue; // a header line
+        if (!x || !y) {
+            buffer += invalidBatchRow(raw);
+            std::fprintf(err, "zermelo-navigator: %s line %d: expected x,y with finite numbers\n", qPrintable(file.fileName()),
+                         lineNo);
+            continue;
+        }
+        scenario.start = Vec2(*x, *y);
+        buffer += batchRow(*x, *y, solve(scenario, options));
+        if (buffer.size() > (1u << 16)) {
+            std::fwrite(buffer.data(), 1, buffer.size(), out);
+            buffer.clear();
+        }
+    }
+    std::fwrite(buffer.data(), 1, buffer.size(), out);
+    return ExitOk;
+}
+
+} // namespace zermelo::cli

@@ -1,0 +1,18 @@
+// --solve and --solve-batch on a parsed request.
+#pragma once
+
+#include "cli_options.h"
+
+#include <cstdio>
+
+namespace zermelo::cli {
+
+/// Solves the request's start; prints the solution as text or JSON. ExitOk, ExitNoPath, or
+/// ExitBadInput when the core refuses the scenario.
+int runSolve(const Request& request, std::FILE* out, std::FILE* err);
+
+/// Solves every x,y row of the request's batch file and prints the table; ExitOk once the file is
+/// read, whatever each row's status; ExitBadInput when it cannot be read.
+int runBatch(const Request& request, std::FILE* out, std::FILE* err);
+
+} // namespace zermelo::cli
