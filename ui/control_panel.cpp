@@ -64,7 +64,18 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
 {
     setObjectName(QStringLiteral("controlPanel"));
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(buildFieldGroup());
+    layout->addWidget(buildShipGroup());
+    layout->addWidget(buildOverlayGroup());
+    layout->addStretch(1);
+    connectCustomWind();
+    connectControls();
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
+    syncFromDocument();
+}
 
+QWidget* ControlPanel::buildFieldGroup()
+{
     auto* fieldGroup = new QGroupBox(tr("Wind field"), this);
     auto* fieldLayout = new QVBoxLayout(fieldGroup);
     m_fieldCombo = new QComboBox(fieldGroup);
@@ -81,7 +92,13 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     fieldLayout->addWidget(m_formula);
     fieldLayout->addLayout(m_paramLayout);
 
-    m_custom = new QWidget(fieldGroup);
+    fieldLayout->addWidget(buildCustomWind(fieldGroup));
+    return fieldGroup;
+}
+
+QWidget* ControlPanel::buildCustomWind(QWidget* parentGroup)
+{
+    m_custom = new QWidget(parentGroup);
     m_custom->setObjectName(QStringLiteral("customWind"));
     auto* custom = new QGridLayout(m_custom);
     custom->setContentsMargins(0, 0, 0, 0);
@@ -131,7 +148,11 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     custom->addWidget(m_exprWarning, 6, 0, 1, 2);
     custom->addWidget(hint, 7, 0, 1, 2);
     custom->setColumnStretch(1, 1);
-    fieldLayout->addWidget(m_custom);
+    return m_custom;
+}
+
+void ControlPanel::connectCustomWind()
+{
     m_synced = CustomWind{QString::fromLatin1(model::DefaultExpressions::u), QString::fromLatin1(model::DefaultExpressions::v),
                           model::DefaultExpressions::parameters()};
     m_uEdit->setTextSilently(m_synced.u);
@@ -145,8 +166,10 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     connect(m_vEdit, &QPlainTextEdit::textChanged, this, edited);
     connect(m_paramsEdit, &QLineEdit::textEdited, this, edited);
     connect(m_doc, &model::ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
-    layout->addWidget(fieldGroup);
+}
 
+QWidget* ControlPanel::buildShipGroup()
+{
     auto* shipGroup = new QGroupBox(tr("Airship and points"), this);
     auto* grid = new QGridLayout(shipGroup);
     m_airspeed = new SliderSpin(1.0, 50.0, false, 0.01, 10000.0, 2, tr(" km/h"), shipGroup);
@@ -168,8 +191,11 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     grid->addWidget(new QLabel(tr("B"), shipGroup), 2, 0);
     grid->addWidget(m_bx, 2, 1);
     grid->addWidget(m_by, 2, 2);
-    layout->addWidget(shipGroup);
+    return shipGroup;
+}
 
+QWidget* ControlPanel::buildOverlayGroup()
+{
     auto* overlayGroup = new QGroupBox(tr("Show"), this);
     auto* ov = new QGridLayout(overlayGroup);
     const auto check = [&](const char* name, const QString& text, const QString& tip, int row, int col) {
@@ -202,9 +228,11 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
     m_timesError->setVisible(false);
     ov->addWidget(m_timesError, 6, 0, 1, 2);
-    layout->addWidget(overlayGroup);
-    layout->addStretch(1);
+    return overlayGroup;
+}
 
+void ControlPanel::connectControls()
+{
     connect(m_fieldCombo, &QComboBox::currentIndexChanged, this, [this](int index) {
         const std::string name = m_fieldCombo->itemData(index).toString().toStdString();
         if (name != kExpressionFieldName) {
@@ -233,8 +261,6 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
         }
         m_doc->setWavefrontTimes(*times);
     });
-    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
-    syncFromDocument();
 }
 
 SliderSpin* ControlPanel::parameterControl(const std::string& key) const

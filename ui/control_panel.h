@@ -66,6 +66,14 @@ private:
     void updateExpressionWarning();
     void showCustomErrors(int uPos, const QString& uText, int vPos, const QString& vText, int pPos, const QString& pText);
 
+    // The constructor's parts.
+    QWidget* buildFieldGroup();
+    QWidget* buildCustomWind(QWidget* parentGroup);
+    QWidget* buildShipGroup();
+    QWidget* buildOverlayGroup();
+    void connectCustomWind();
+    void connectControls();
+
     void syncFromDocument();
     void rebuildParameters();
     void pushOverlays();

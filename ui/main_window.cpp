@@ -1,16 +1,18 @@
 #include "main_window.h"
 
+#include "animation_controller.h"
 #include "control_panel.h"
 #include "core_text.h"
 #include "csv_export.h"
 #include "experiments.h"
-#include "language.h"
 #include "headless_renderer.h"
+#include "language.h"
 #include "plane_export.h"
 #include "plane_view.h"
 #include "result_text.h"
 #include "results_panel.h"
 #include "scenario_file.h"
+#include "scenario_file_controller.h"
 #include "settings.h"
 #include "time_plot.h"
 
@@ -32,32 +34,88 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QMimeData>
 #include <QScrollArea>
-#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
-#include <QUrl>
 #include <QVBoxLayout>
 
-#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace zermelo::ui {
+
+namespace {
+
+/// The size of an exported view, asked in a dialog starting from `initial`; none when cancelled.
+std::optional<QSize> askExportSize(QWidget* parent, const QSize& initial)
+{
+    QDialog dialog(parent);
+    dialog.setWindowTitle(MainWindow::tr("Export size"));
+    auto* form = new QFormLayout(&dialog);
+    auto* width = new QSpinBox(&dialog);
+    auto* height = new QSpinBox(&dialog);
+    for (QSpinBox* box : {width, height}) {
+        box->setRange(16, 20000);
+        box->setSuffix(MainWindow::tr(" px"));
+    }
+    width->setValue(initial.width());
+    height->setValue(initial.height());
+    form->addRow(MainWindow::tr("Width"), width);
+    form->addRow(MainWindow::tr("Height"), height);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted)
+        return std::nullopt;
+    return QSize(width->value(), height->value());
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
     , m_doc(new model::ScenarioDocument(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
-    model::Settings settings;
-    if (const auto last = settings.lastScenario())
+    if (const auto last = model::Settings().lastScenario())
         m_doc->loadState(*last, tr("Restore session"));
     m_doc->undoStack()->clear();
+    buildCentral();
+    buildDocks();
+    buildStatusBar();
+    m_animation = new AnimationController(m_doc, m_plane, m_timePlot, this);
+    addToolBar(Qt::BottomToolBarArea, m_animation->toolBar());
+    connect(m_animation, &AnimationController::status, this, &MainWindow::showStatus);
+    m_files = new ScenarioFileController(m_doc, [this] { return m_plane->visibleBox(); }, this);
+    connect(m_files, &ScenarioFileController::refused, this, &MainWindow::showMessage);
+    connect(m_files, &ScenarioFileController::succeeded, this, [this](const QString& status) {
+        m_messageBar->hide();
+        showStatus(status, false);
+    });
+    connect(m_files, &ScenarioFileController::currentFileChanged, this, &MainWindow::updateTitle);
+    buildMenus();
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
+    connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    restoreSession();
+    retranslateUi();
+}
 
+MainWindow::~MainWindow()
+{
+    // The document is a child QObject, destroyed only in ~QWidget, when this window is already
+    // half gone; its undo stack still signals then (cleanChanged on destruction), so no signal of
+    // the document may reach this window (or its controllers) any more.
+    m_doc->undoStack()->disconnect(this);
+    m_doc->disconnect(this);
+    m_doc->disconnect(m_animation);
+}
+
+void MainWindow::buildCentral()
+{
     // The plane view under a message bar that reports refused files in place (never a modal box).
     auto* central = new QWidget(this);
     auto* centralLayout = new QVBoxLayout(central);
@@ -86,33 +144,34 @@ MainWindow::MainWindow(QWidget* parent)
     centralLayout->addWidget(m_plane, 1);
     setCentralWidget(central);
     setAcceptDrops(true);
+}
 
+void MainWindow::buildDocks()
+{
+    const auto dock = [this](const char* name, QWidget* content, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(this);
+        d->setObjectName(QLatin1String(name));
+        d->setWidget(content);
+        addDockWidget(area, d);
+        return d;
+    };
     m_controls = new ControlPanel(m_doc, this);
     m_controlsScroll = new QScrollArea(this);
-    auto* scroll = m_controlsScroll;
-    scroll->setWidget(m_controls);
-    scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    scroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
-    auto* controlsDock = new QDockWidget(this);
-    controlsDock->setObjectName(QStringLiteral("scenarioDock"));
-    controlsDock->setWidget(scroll);
-    addDockWidget(Qt::LeftDockWidgetArea, controlsDock);
-
+    m_controlsScroll->setWidget(m_controls);
+    m_controlsScroll->setWidgetResizable(true);
+    m_controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    m_controlsScroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
+    dock("scenarioDock", m_controlsScroll, Qt::LeftDockWidgetArea);
     m_results = new ResultsPanel(m_doc, this);
-    auto* resultsDock = new QDockWidget(this);
-    resultsDock->setObjectName(QStringLiteral("resultsDock"));
-    resultsDock->setWidget(m_results);
-    addDockWidget(Qt::RightDockWidgetArea, resultsDock);
-
+    QDockWidget* resultsDock = dock("resultsDock", m_results, Qt::RightDockWidgetArea);
     m_timePlot = new TimePlot(m_doc, this);
-    auto* plotDock = new QDockWidget(this);
-    plotDock->setObjectName(QStringLiteral("timePlotDock"));
-    plotDock->setWidget(m_timePlot);
-    addDockWidget(Qt::RightDockWidgetArea, plotDock);
+    QDockWidget* plotDock = dock("timePlotDock", m_timePlot, Qt::RightDockWidgetArea);
     resizeDocks({resultsDock, plotDock}, {420, 300}, Qt::Vertical);
     resizeDocks({resultsDock}, {330}, Qt::Horizontal);
+}
 
+void MainWindow::buildStatusBar()
+{
     m_cursorLabel = new QLabel(this);
     m_busyLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_busyLabel);
@@ -123,47 +182,40 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_doc, &model::ScenarioDocument::busyChanged, this,
             [this](bool busy) { m_busyLabel->setText(busy ? tr("computing in the background…") : QString()); });
+}
 
-    buildAnimationBar();
-    buildMenus();
-    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
-    connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
-    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &MainWindow::onSolutionChanged);
-    connect(&m_animTimer, &QTimer::timeout, this, &MainWindow::tick);
-    m_animTimer.setInterval(30);
-
-    m_animSeconds = settings.animationSeconds();
+void MainWindow::restoreSession()
+{
+    model::Settings settings;
+    m_animation->setSeconds(settings.animationSeconds());
     resize(1500, 940);
     restoreGeometry(settings.windowGeometry());
     restoreState(settings.windowState());
     setPresentationMode(settings.presentationMode());
-    retranslateUi();
-    onSolutionChanged();
-}
-
-MainWindow::~MainWindow()
-{
-    // The document is a child QObject, destroyed only in ~QWidget, when this window is already
-    // half gone; its undo stack still signals then (cleanChanged on destruction), so no signal of
-    // the document may reach this window any more.
-    m_doc->undoStack()->disconnect(this);
-    m_doc->disconnect(this);
 }
 
 void MainWindow::buildMenus()
+{
+    buildFileMenu();
+    buildEditMenu();
+    buildViewMenu();
+    buildExperimentsMenu();
+    buildHelpMenu();
+}
+
+void MainWindow::buildFileMenu()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* defaults = file->addAction(tr("&Default scenario"), this, &MainWindow::resetToDefaultScenario);
     defaults->setShortcut(QKeySequence::New);
     defaults->setToolTip(tr("The linear shear of the paper with h = 1 km, V = 10 km/h"));
-    QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::openInteractive);
+    QAction* open = file->addAction(tr("&Open…"), m_files, &ScenarioFileController::openInteractive);
     open->setShortcut(QKeySequence::Open);
     open->setObjectName(QStringLiteral("fileOpen"));
-    m_recentMenu = file->addMenu(tr("Open &recent"));
-    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
-    m_recentMenu->setToolTipsVisible(true);
-    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
-    rebuildRecentMenu();
+    QMenu* recent = file->addMenu(tr("Open &recent"));
+    recent->setObjectName(QStringLiteral("recentMenu"));
+    recent->setToolTipsVisible(true);
+    m_files->setRecentMenu(recent);
     QMenu* library = file->addMenu(tr("Open &library"));
     library->setObjectName(QStringLiteral("libraryMenu"));
     library->setToolTipsVisible(true);
@@ -181,13 +233,13 @@ void MainWindow::buildMenus()
             a->setObjectName(QStringLiteral("library_%1").arg(entry.name));
             a->setToolTip(description);
             a->setStatusTip(description);
-            connect(a, &QAction::triggered, this, [this, path = entry.path] { openScenarioFile(path); });
+            connect(a, &QAction::triggered, m_files, [this, path = entry.path] { m_files->open(path); });
         }
     }
-    QAction* save = file->addAction(tr("&Save"), this, &MainWindow::saveInteractive);
+    QAction* save = file->addAction(tr("&Save"), m_files, &ScenarioFileController::saveInteractive);
     save->setShortcut(QKeySequence::Save);
     save->setObjectName(QStringLiteral("fileSave"));
-    QAction* saveAs = file->addAction(tr("Save &as…"), this, &MainWindow::saveAsInteractive);
+    QAction* saveAs = file->addAction(tr("Save &as…"), m_files, &ScenarioFileController::saveAsInteractive);
     saveAs->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
     saveAs->setObjectName(QStringLiteral("fileSaveAs"));
     file->addSeparator();
@@ -199,7 +251,10 @@ void MainWindow::buildMenus()
     file->addAction(tr("Co&py view to clipboard"), this, &MainWindow::copyView)->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+}
 
+void MainWindow::buildEditMenu()
+{
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = m_doc->undoStack()->createUndoAction(edit, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
@@ -207,7 +262,10 @@ void MainWindow::buildMenus()
     redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
     edit->addAction(undo);
     edit->addAction(redo);
+}
 
+void MainWindow::buildViewMenu()
+{
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("Zoom &in"), this, [this] { m_plane->zoomBy(0.8); })->setShortcut(QKeySequence::ZoomIn);
     view->addAction(tr("Zoom &out"), this, [this] { m_plane->zoomBy(1.25); })->setShortcut(QKeySequence::ZoomOut);
@@ -227,32 +285,6 @@ void MainWindow::buildMenus()
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
-
-    QMenu* exp = menuBar()->addMenu(tr("E&xperiments"));
-    QMenu* group = nullptr;
-    QString groupName;
-    for (const model::Experiment& e : model::experiments()) {
-        if (e.group != groupName) {
-            groupName = e.group;
-            group = exp->addMenu(groupName);
-        }
-        QAction* a = group->addAction(e.title);
-        a->setObjectName(QStringLiteral("experiment_%1").arg(e.id));
-        a->setToolTip(e.description);
-        a->setStatusTip(e.description);
-        connect(a, &QAction::triggered, this, [this, state = e.state, title = e.title] {
-            m_doc->loadState(state, tr("Experiment: %1").arg(title));
-            setCurrentFile(QString()); // Save asks where, rather than overwriting the open file
-        });
-    }
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Zermelo Navigator"), this, [this] {
-        QMessageBox::about(this, tr("About Zermelo Navigator"),
-                           tr("<h3>Zermelo Navigator</h3><p>Time-optimal navigation of an airship in a stationary "
-                              "wind field (Zermelo's problem).</p><p>Drag A and B, change the wind and the airspeed, "
-                              "and compare the optimal path with the naive strategies.</p>"));
-    });
 }
 
 void MainWindow::buildLanguageMenu(QMenu* view)
@@ -279,6 +311,38 @@ void MainWindow::buildLanguageMenu(QMenu* view)
     menu->actions().constFirst()->setToolTip(tr("Czech for a Czech or Slovak system locale, English otherwise"));
 }
 
+void MainWindow::buildExperimentsMenu()
+{
+    QMenu* exp = menuBar()->addMenu(tr("E&xperiments"));
+    QMenu* group = nullptr;
+    QString groupName;
+    for (const model::Experiment& e : model::experiments()) {
+        if (e.group != groupName) {
+            groupName = e.group;
+            group = exp->addMenu(groupName);
+        }
+        QAction* a = group->addAction(e.title);
+        a->setObjectName(QStringLiteral("experiment_%1").arg(e.id));
+        a->setToolTip(e.description);
+        a->setStatusTip(e.description);
+        connect(a, &QAction::triggered, this, [this, state = e.state, title = e.title] {
+            m_doc->loadState(state, tr("Experiment: %1").arg(title));
+            m_files->setCurrentFile(QString()); // Save asks where, rather than overwriting the open file
+        });
+    }
+}
+
+void MainWindow::buildHelpMenu()
+{
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Zermelo Navigator"), this, [this] {
+        QMessageBox::about(this, tr("About Zermelo Navigator"),
+                           tr("<h3>Zermelo Navigator</h3><p>Time-optimal navigation of an airship in a stationary "
+                              "wind field (Zermelo's problem).</p><p>Drag A and B, change the wind and the airspeed, "
+                              "and compare the optimal path with the naive strategies.</p>"));
+    });
+}
+
 void MainWindow::retranslateUi()
 {
     const std::pair<const char*, QString> docks[] = {{"scenarioDock", tr("Scenario")},
@@ -287,12 +351,7 @@ void MainWindow::retranslateUi()
     for (const auto& [name, title] : docks)
         if (auto* dock = findChild<QDockWidget*>(QLatin1String(name)))
             dock->setWindowTitle(title);
-    m_animationBar->setWindowTitle(tr("Animation"));
-    m_playAction->setText(tr("Fly"));
-    m_playAction->setToolTip(tr("Fly the airship along the optimal path (Space)"));
-    m_stopAction->setText(tr("Stop"));
-    m_stopAction->setToolTip(tr("Stop and hide the airship"));
-    m_animSlider->setToolTip(tr("Scrub along the optimal flight"));
+    m_animation->retranslateUi();
     updateTitle();
 }
 
@@ -311,110 +370,6 @@ void MainWindow::changeEvent(QEvent* event)
     m_controlsScroll->setWidget(m_controls); // deletes the old panel
     setPresentationMode(m_plane->presentationMode());
     retranslateUi();
-    setAnimationTime(m_animTime);
-}
-
-void MainWindow::buildAnimationBar()
-{
-    auto* bar = new QToolBar(this);
-    m_animationBar = bar;
-    bar->setObjectName(QStringLiteral("animationBar"));
-    m_playAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), QString());
-    m_playAction->setShortcut(QKeySequence(Qt::Key_Space));
-    m_playAction->setShortcutContext(Qt::WindowShortcut);
-    connect(m_playAction, &QAction::triggered, this, &MainWindow::togglePlay);
-    QAction* stop = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), QString());
-    m_stopAction = stop;
-    connect(stop, &QAction::triggered, this, [this] {
-        m_animTimer.stop();
-        setAnimationTime(std::nullopt);
-    });
-    m_animSlider = new QSlider(Qt::Horizontal, bar);
-    m_animSlider->setObjectName(QStringLiteral("animationSlider"));
-    m_animSlider->setRange(0, 1000);
-    m_animSlider->setMinimumWidth(300);
-    bar->addWidget(m_animSlider);
-    m_animLabel = new QLabel(bar);
-    m_animLabel->setMinimumWidth(220);
-    bar->addWidget(m_animLabel);
-    connect(m_animSlider, &QSlider::sliderMoved, this, [this](int pos) {
-        const Solution& s = m_doc->solution();
-        if (!s)
-            return;
-        m_animTimer.stop();
-        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-        setAnimationTime(s.travelTime * pos / 1000.0);
-    });
-    addToolBar(Qt::BottomToolBarArea, bar);
-}
-
-void MainWindow::setAnimationTime(std::optional<double> t)
-{
-    const Solution& s = m_doc->solution();
-    if (!s)
-        t.reset();
-    m_animTime = t;
-    m_plane->setAnimationTime(t);
-    m_timePlot->setCursorTime(t);
-    if (t) {
-        const QSignalBlocker block(m_animSlider);
-        m_animSlider->setValue(static_cast<int>(std::lround(1000.0 * *t / std::max(s.travelTime, 1e-300))));
-        m_animLabel->setText(tr("t = %1 h of %2 h").arg(*t, 0, 'f', 4).arg(s.travelTime, 0, 'f', 4));
-    } else {
-        const QSignalBlocker block(m_animSlider);
-        m_animSlider->setValue(0);
-        m_animLabel->setText(s ? tr("T = %1 h").arg(s.travelTime, 0, 'f', 4) : QString());
-    }
-    if (!m_animTimer.isActive())
-        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-}
-
-void MainWindow::togglePlay()
-{
-    const Solution& s = m_doc->solution();
-    if (m_animTimer.isActive()) {
-        m_animTimer.stop();
-        m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-        return;
-    }
-    if (!s) {
-        showStatus(tr("There is no optimal path to fly."), true);
-        return;
-    }
-    if (!m_animTime || *m_animTime >= s.travelTime)
-        setAnimationTime(0.0);
-    m_animClock.start();
-    m_animTimer.start();
-    m_playAction->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
-}
-
-void MainWindow::tick()
-{
-    const Solution& s = m_doc->solution();
-    if (!s || !m_animTime) {
-        m_animTimer.stop();
-        setAnimationTime(std::nullopt);
-        return;
-    }
-    const double dt = m_animClock.restart() / 1000.0;
-    const double t = *m_animTime + s.travelTime * dt / m_animSeconds;
-    if (t >= s.travelTime) {
-        m_animTimer.stop();
-        setAnimationTime(s.travelTime);
-        return;
-    }
-    setAnimationTime(t);
-}
-
-void MainWindow::onSolutionChanged()
-{
-    const Solution& s = m_doc->solution();
-    if (!s) {
-        m_animTimer.stop();
-        setAnimationTime(std::nullopt);
-        return;
-    }
-    setAnimationTime(m_animTime ? std::optional<double>(std::min(*m_animTime, s.travelTime)) : std::nullopt);
 }
 
 void MainWindow::updateTitle()
@@ -426,7 +381,7 @@ void MainWindow::updateTitle()
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
     // "[*]" is where Qt shows the modified marker.
-    const QString name = m_currentFile.isEmpty() ? what : tr("%1 (%2)").arg(QFileInfo(m_currentFile).fileName(), what);
+    const QString name = m_files->currentFile().isEmpty() ? what : tr("%1 (%2)").arg(QFileInfo(m_files->currentFile()).fileName(), what);
     setWindowTitle(tr("%1 — Zermelo Navigator").arg(name + QStringLiteral("[*]")));
     setWindowModified(!m_doc->undoStack()->isClean());
 }
@@ -458,7 +413,7 @@ QString MainWindow::solutionSummary() const { return model::resultSummary(*m_doc
 void MainWindow::resetToDefaultScenario()
 {
     m_doc->loadState(model::ScenarioState::defaults(), tr("Default scenario"));
-    setCurrentFile(QString());
+    m_files->setCurrentFile(QString());
 }
 
 void MainWindow::saveSession()
@@ -470,7 +425,7 @@ void MainWindow::saveSession()
     settings.setWindowGeometry(saveGeometry());
     settings.setWindowState(saveState());
     settings.setPresentationMode(m_plane->presentationMode());
-    settings.setAnimationSeconds(m_animSeconds);
+    settings.setAnimationSeconds(m_animation->seconds());
     settings.sync();
 }
 
@@ -480,96 +435,10 @@ void MainWindow::closeEvent(QCloseEvent* event)
     QMainWindow::closeEvent(event);
 }
 
-bool MainWindow::openScenarioFile(const QString& path)
-{
-    const model::ScenarioFileResult r = model::readScenarioFile(path);
-    if (!r) {
-        showMessage(r.error);
-        return false;
-    }
-    m_messageBar->hide();
-    const bool bundled = path.startsWith(QLatin1String(":/"));
-    m_doc->loadState(*r.state, tr("Open %1").arg(QFileInfo(path).fileName()));
-    m_doc->undoStack()->setClean();
-    setCurrentFile(bundled ? QString() : path);
-    if (!bundled) {
-        model::Settings settings;
-        settings.addRecentFile(QFileInfo(path).absoluteFilePath());
-        settings.setScenarioDirectory(QFileInfo(path).absolutePath());
-        rebuildRecentMenu();
-    }
-    showStatus(r.state->description.isEmpty() ? tr("Opened %1").arg(model::displayName(path))
-                                              : tr("Opened %1: %2").arg(model::displayName(path), r.state->description),
-               false);
-    return true;
-}
-
-bool MainWindow::saveScenarioFile(const QString& path)
-{
-    model::ScenarioState st = m_doc->state();
-    st.view = m_plane->visibleBox();
-    QString error;
-    if (!model::writeScenarioFile(st, path, &error)) {
-        showMessage(error);
-        return false;
-    }
-    m_messageBar->hide();
-    m_doc->undoStack()->setClean();
-    setCurrentFile(path);
-    model::Settings settings;
-    settings.addRecentFile(QFileInfo(path).absoluteFilePath());
-    settings.setScenarioDirectory(QFileInfo(path).absolutePath());
-    rebuildRecentMenu();
-    showStatus(tr("Saved %1").arg(model::displayName(path)), false);
-    return true;
-}
-
-void MainWindow::setCurrentFile(const QString& path)
-{
-    m_currentFile = path;
-    updateTitle();
-}
-
-QStringList MainWindow::recentFiles()
-{
-    model::Settings settings;
-    const QStringList all = settings.recentFiles();
-    QStringList existing;
-    for (const QString& p : all)
-        if (QFileInfo(p).isFile())
-            existing << p;
-    if (existing != all)
-        settings.setRecentFiles(existing);
-    return existing;
-}
-
-void MainWindow::rebuildRecentMenu()
-{
-    if (!m_recentMenu)
-        return;
-    // Not clear(): this may run inside one of these actions' triggered().
-    for (QAction* a : m_recentMenu->actions()) {
-        m_recentMenu->removeAction(a);
-        a->setObjectName(QString());
-        a->deleteLater();
-    }
-    const QStringList paths = recentFiles();
-    for (int i = 0; i < paths.size(); ++i) {
-        const QString label = tr("&%1 %2").arg(i + 1).arg(QFileInfo(paths[i]).fileName());
-        QAction* a = m_recentMenu->addAction(label, this, [this, path = paths[i]] { openScenarioFile(path); });
-        a->setObjectName(QStringLiteral("recentFile_%1").arg(i));
-        a->setToolTip(QDir::toNativeSeparators(paths[i]));
-        a->setStatusTip(QDir::toNativeSeparators(paths[i]));
-    }
-    if (paths.isEmpty())
-        m_recentMenu->addAction(tr("No recent files"))->setEnabled(false);
-    m_recentMenu->addSeparator();
-    QAction* clear = m_recentMenu->addAction(tr("&Clear the list"), this, [this] {
-        model::Settings().setRecentFiles({});
-        rebuildRecentMenu();
-    });
-    clear->setEnabled(!paths.isEmpty());
-}
+bool MainWindow::openScenarioFile(const QString& path) { return m_files->open(path); }
+bool MainWindow::saveScenarioFile(const QString& path) { return m_files->save(path); }
+const QString& MainWindow::currentFile() const { return m_files->currentFile(); }
+QStringList MainWindow::recentFiles() { return m_files->recentFiles(); }
 
 QString MainWindow::messageText() const { return m_messageBar->isHidden() ? QString() : m_messageLabel->text(); }
 
@@ -584,70 +453,19 @@ bool MainWindow::waitUntilIdle(int timeoutMs) { return settle(*m_plane, *m_doc, 
 
 void MainWindow::setRenderSize(const QSize& size) { layOutAt(*m_plane, size); }
 
-void MainWindow::openInteractive()
-{
-    model::Settings settings;
-    QString dir = settings.scenarioDirectory();
-    if (dir.isEmpty() || !QDir(dir).exists())
-        dir = QDir::homePath();
-    const QString path
-        = QFileDialog::getOpenFileName(this, tr("Open scenario"), dir, tr("Zermelo scenario (*.json);;All files (*)"));
-    if (!path.isEmpty())
-        openScenarioFile(path);
-}
-
-void MainWindow::saveInteractive()
-{
-    if (m_currentFile.isEmpty())
-        saveAsInteractive();
-    else
-        saveScenarioFile(m_currentFile);
-}
-
-void MainWindow::saveAsInteractive()
-{
-    model::Settings settings;
-    QString dir = settings.scenarioDirectory();
-    if (dir.isEmpty() || !QDir(dir).exists())
-        dir = QDir::homePath();
-    const QString suggested = m_currentFile.isEmpty() ? QStringLiteral("scenario.json") : QFileInfo(m_currentFile).fileName();
-    QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QDir(dir).filePath(suggested),
-                                                tr("Zermelo scenario (*.json)"));
-    if (path.isEmpty())
-        return;
-    if (QFileInfo(path).suffix().isEmpty())
-        path += QStringLiteral(".json");
-    saveScenarioFile(path);
-}
-
-namespace {
-
-/// The single local .json file of a drag, or an empty string.
-QString droppedScenario(const QMimeData* mime)
-{
-    if (!mime || !mime->hasUrls() || mime->urls().size() != 1)
-        return QString();
-    const QUrl url = mime->urls().front();
-    if (!url.isLocalFile() || QFileInfo(url.toLocalFile()).suffix().compare(QLatin1String("json"), Qt::CaseInsensitive) != 0)
-        return QString();
-    return url.toLocalFile();
-}
-
-} // namespace
-
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
-    if (!droppedScenario(event->mimeData()).isEmpty())
+    if (!ScenarioFileController::droppedScenario(event->mimeData()).isEmpty())
         event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* event)
 {
-    const QString path = droppedScenario(event->mimeData());
+    const QString path = ScenarioFileController::droppedScenario(event->mimeData());
     if (path.isEmpty())
         return;
     event->acceptProposedAction();
-    openScenarioFile(path);
+    m_files->open(path);
 }
 
 void MainWindow::showStatus(const QString& text, bool error)
@@ -677,26 +495,10 @@ void MainWindow::exportViewInteractive()
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".png");
     model::Settings settings;
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Export size"));
-    auto* form = new QFormLayout(&dialog);
-    auto* width = new QSpinBox(&dialog);
-    auto* height = new QSpinBox(&dialog);
-    width->setRange(16, 20000);
-    height->setRange(16, 20000);
-    width->setSuffix(tr(" px"));
-    height->setSuffix(tr(" px"));
-    width->setValue(settings.exportSize().width());
-    height->setValue(settings.exportSize().height());
-    form->addRow(tr("Width"), width);
-    form->addRow(tr("Height"), height);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    if (dialog.exec() != QDialog::Accepted)
+    const std::optional<QSize> asked = askExportSize(this, settings.exportSize());
+    if (!asked)
         return;
-    const QSize size(width->value(), height->value());
+    const QSize size = *asked;
     settings.setExportSize(size);
     QString error;
     if (exportView(path, size, &error))

@@ -1,31 +1,28 @@
-/// The main window: plane view, controls, results, heading plot, animation, menus and exports.
+/// The main window: plane view under a message bar, the controls, results and heading plot in
+/// docks, the animation (AnimationController), the scenario files (ScenarioFileController), the
+/// menus and the exports. It wires its parts; they do the work.
 #pragma once
 
 #include "scenario_document.h"
 
-#include <QElapsedTimer>
 #include <QImage>
 #include <QMainWindow>
 #include <QSize>
 #include <QString>
 #include <QStringList>
-#include <QTimer>
 
-#include <optional>
-
-class QAction;
 class QFrame;
 class QLabel;
 class QMenu;
 class QScrollArea;
-class QSlider;
-class QToolBar;
 
 namespace zermelo::ui {
 
+class AnimationController;
 class ControlPanel;
 class PlaneView;
 class ResultsPanel;
+class ScenarioFileController;
 class TimePlot;
 
 class MainWindow : public QMainWindow {
@@ -53,25 +50,22 @@ public:
     /// Saves the scenario (with the visible view box) and makes it the current file.
     bool saveScenarioFile(const QString& path);
     /// The file the scenario was opened from or saved to; empty for a new or bundled scenario.
-    const QString& currentFile() const { return m_currentFile; }
+    const QString& currentFile() const;
     /// The recent scenario files, most recent first, without the ones that no longer exist.
     QStringList recentFiles();
     /// The text of the message bar above the plane view, empty when it is hidden.
     QString messageText() const;
-    /// Makes the view box the document's now (not after the debounce) and waits until no
-    /// background job is left, so a render shows everything; again while what arrives changes the
-    /// plane's layout (a colour scale joining it), so the overlays are computed for the box shown.
-    /// False on timeout.
+    /// settle(): the view box the document's now, every background job waited for (a render
+    /// then shows everything). False on timeout.
     bool waitUntilIdle(int timeoutMs);
-    /// For rendering without showing the window: lays the plane view out at `size` now (an unshown
-    /// widget would only do so when shown), so that the view box, and what the background jobs
-    /// compute for it, is the one an export at that size shows.
+    /// layOutAt(): the plane view laid out at `size` now, for rendering without showing the window.
     void setRenderSize(const QSize& size);
 
     PlaneView* planeView() const { return m_plane; }
     TimePlot* timePlot() const { return m_timePlot; }
     ControlPanel* controlPanel() const { return m_controls; }
     ResultsPanel* resultsPanel() const { return m_results; }
+    AnimationController* animation() const { return m_animation; }
     void setPresentationMode(bool on);
     /// Writes the scenario and the layout to the settings (also done on close).
     void saveSession();
@@ -85,17 +79,23 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    // The constructor's parts.
+    void buildCentral();
+    void buildDocks();
+    void buildStatusBar();
+    void restoreSession();
+
     void buildMenus();
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildViewMenu();
     /// View → Language: System default, English, Čeština (applied at once and remembered).
     void buildLanguageMenu(QMenu* view);
-    /// Dock and tool bar titles, the animation controls and the window title.
+    void buildExperimentsMenu();
+    void buildHelpMenu();
+    /// Dock titles, the animation's texts and the window title.
     void retranslateUi();
-    void buildAnimationBar();
     void updateTitle();
-    void onSolutionChanged();
-    void setAnimationTime(std::optional<double> t);
-    void togglePlay();
-    void tick();
     void exportViewInteractive();
     void exportPathCsvInteractive();
     void exportFamiliesCsvInteractive();
@@ -103,35 +103,20 @@ private:
     QString askSavePath(const QString& title, const QString& filter, const QString& suggested);
     void showStatus(const QString& text, bool error);
     void showMessage(const QString& text);
-    void openInteractive();
-    void saveInteractive();
-    void saveAsInteractive();
-    void rebuildRecentMenu();
-    void setCurrentFile(const QString& path);
 
     model::ScenarioDocument* m_doc;
-    PlaneView* m_plane;
-    TimePlot* m_timePlot;
-    ControlPanel* m_controls;
-    QScrollArea* m_controlsScroll;
-    ResultsPanel* m_results;
-    QLabel* m_cursorLabel;
-    QLabel* m_busyLabel;
-    QFrame* m_messageBar;
-    QLabel* m_messageLabel;
-    QMenu* m_recentMenu = nullptr;
-    QString m_currentFile;
-
-    QAction* m_playAction = nullptr;
-    QAction* m_stopAction = nullptr;
-    QToolBar* m_animationBar = nullptr;
+    PlaneView* m_plane = nullptr;
+    TimePlot* m_timePlot = nullptr;
+    ControlPanel* m_controls = nullptr;
+    QScrollArea* m_controlsScroll = nullptr;
+    ResultsPanel* m_results = nullptr;
+    AnimationController* m_animation = nullptr;
+    ScenarioFileController* m_files = nullptr;
+    QLabel* m_cursorLabel = nullptr;
+    QLabel* m_busyLabel = nullptr;
+    QFrame* m_messageBar = nullptr;
+    QLabel* m_messageLabel = nullptr;
     QAction* m_presentationAction = nullptr;
-    QSlider* m_animSlider = nullptr;
-    QLabel* m_animLabel = nullptr;
-    QTimer m_animTimer;
-    QElapsedTimer m_animClock;
-    std::optional<double> m_animTime;
-    double m_animSeconds = 8.0;
 };
 
 } // namespace zermelo::ui

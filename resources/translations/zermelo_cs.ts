@@ -901,6 +901,45 @@
     </message>
 </context>
 <context>
+    <name>zermelo::ui::AnimationController</name>
+    <message>
+        <source>Animation</source>
+        <translation>Animace</translation>
+    </message>
+    <message>
+        <source>Fly</source>
+        <translation>Letět</translation>
+    </message>
+    <message>
+        <source>Fly the airship along the optimal path (Space)</source>
+        <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Zastavit</translation>
+    </message>
+    <message>
+        <source>Stop and hide the airship</source>
+        <translation>Zastavit a skrýt vzducholoď</translation>
+    </message>
+    <message>
+        <source>Scrub along the optimal flight</source>
+        <translation>Posun po optimálním letu</translation>
+    </message>
+    <message>
+        <source>t = %1 h of %2 h</source>
+        <translation>t = %1 h z %2 h</translation>
+    </message>
+    <message>
+        <source>T = %1 h</source>
+        <translation>T = %1 h</translation>
+    </message>
+    <message>
+        <source>There is no optimal path to fly.</source>
+        <translation>Není žádná optimální trasa, po které letět.</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::ui::ControlPanel</name>
     <message>
         <source>Wind field</source>
@@ -1298,42 +1337,6 @@
         <translation>Směr letu a rychlost vůči zemi</translation>
     </message>
     <message>
-        <source>Animation</source>
-        <translation>Animace</translation>
-    </message>
-    <message>
-        <source>Fly</source>
-        <translation>Letět</translation>
-    </message>
-    <message>
-        <source>Fly the airship along the optimal path (Space)</source>
-        <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
-    </message>
-    <message>
-        <source>Stop</source>
-        <translation>Zastavit</translation>
-    </message>
-    <message>
-        <source>Stop and hide the airship</source>
-        <translation>Zastavit a skrýt vzducholoď</translation>
-    </message>
-    <message>
-        <source>Scrub along the optimal flight</source>
-        <translation>Posun po optimálním letu</translation>
-    </message>
-    <message>
-        <source>t = %1 h of %2 h</source>
-        <translation>t = %1 h z %2 h</translation>
-    </message>
-    <message>
-        <source>T = %1 h</source>
-        <translation>T = %1 h</translation>
-    </message>
-    <message>
-        <source>There is no optimal path to fly.</source>
-        <translation>Není žádná optimální trasa, po které letět.</translation>
-    </message>
-    <message>
         <source>Custom wind</source>
         <translation>Vlastní vítr</translation>
     </message>
@@ -1348,50 +1351,6 @@
     <message>
         <source>Default scenario</source>
         <translation>Výchozí scénář</translation>
-    </message>
-    <message>
-        <source>Open %1</source>
-        <translation>Otevřít %1</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>Otevřeno: %1</translation>
-    </message>
-    <message>
-        <source>Opened %1: %2</source>
-        <translation>Otevřeno %1: %2</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>Uloženo: %1</translation>
-    </message>
-    <message>
-        <source>&amp;%1 %2</source>
-        <translation>&amp;%1 %2</translation>
-    </message>
-    <message>
-        <source>No recent files</source>
-        <translation>Žádné nedávné soubory</translation>
-    </message>
-    <message>
-        <source>&amp;Clear the list</source>
-        <translation>&amp;Vymazat seznam</translation>
-    </message>
-    <message>
-        <source>Open scenario</source>
-        <translation>Otevřít scénář</translation>
-    </message>
-    <message>
-        <source>Zermelo scenario (*.json);;All files (*)</source>
-        <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
-    </message>
-    <message>
-        <source>Save scenario</source>
-        <translation>Uložit scénář</translation>
-    </message>
-    <message>
-        <source>Zermelo scenario (*.json)</source>
-        <translation>Scénář Zermelo (*.json)</translation>
     </message>
     <message>
         <source>Export view</source>
@@ -1617,6 +1576,53 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>An overlay could not be computed: %1</source>
         <translation>Vrstvu nelze spočítat: %1</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::ScenarioFileController</name>
+    <message>
+        <source>Open %1</source>
+        <translation>Otevřít %1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Otevřeno: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2</source>
+        <translation>Otevřeno %1: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Uloženo: %1</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Žádné nedávné soubory</translation>
+    </message>
+    <message>
+        <source>&amp;Clear the list</source>
+        <translation>&amp;Vymazat seznam</translation>
+    </message>
+    <message>
+        <source>Open scenario</source>
+        <translation>Otevřít scénář</translation>
+    </message>
+    <message>
+        <source>Zermelo scenario (*.json);;All files (*)</source>
+        <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>Uložit scénář</translation>
+    </message>
+    <message>
+        <source>Zermelo scenario (*.json)</source>
+        <translation>Scénář Zermelo (*.json)</translation>
     </message>
 </context>
 <context>
