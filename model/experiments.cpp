@@ -26,7 +26,8 @@ ScenarioState shear(double h, std::vector<Vec2> starts)
     return s;
 }
 
-std::vector<Experiment> build()
+/// The seed's experiments: h = 1, 10, 0.1 km; starts on the x axis, on the y axis, in the quadrants.
+std::vector<Experiment> seedExperiments()
 {
     std::vector<Experiment> out;
     const std::vector<Vec2> xAxis{{2.0, 0.0}, {1.0, 0.0}, {0.5, 0.0}, {-0.5, 0.0}, {-1.0, 0.0}, {-2.0, 0.0}};
@@ -66,55 +67,69 @@ std::vector<Experiment> build()
             out.push_back(e);
         }
     }
-    {
-        Experiment e;
-        e.id = QStringLiteral("uniform-unreachable");
-        e.name = e.id;
-        e.title = ExperimentText::tr("Uniform wind faster than the airship (unreachable cone)");
-        e.description = ExperimentText::tr("A uniform 15 km/h wind against V = 10 km/h: only starts inside the "
-                                           "upwind cone can reach B, as the time-to-go map shows");
-        e.group = ExperimentText::tr("More");
-        e.state.fieldName = "uniform";
-        e.state.parameters = {{"u0", 15.0}, {"v0", 0.0}};
-        e.state.airspeed = 10.0;
-        e.state.start = Vec2(-1.5, 0.8);
-        e.state.extraStarts = {{-1.5, -0.8}, {1.5, 1.0}, {1.5, -1.0}, {0.5, 2.0}, {0.5, -2.0}};
-        e.state.overlays.timeToGo = true;
-        e.state.title = e.title;
-        e.state.description = e.description;
-        out.push_back(e);
-    }
-    {
-        Experiment e;
-        e.id = QStringLiteral("vortex");
-        e.name = e.id;
-        e.title = ExperimentText::tr("Smooth vortex");
-        e.description = ExperimentText::tr("A smooth vortex beside B: the extremals into B curl around its core");
-        e.group = ExperimentText::tr("More");
-        e.state.fieldName = "vortex";
-        e.state.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
-        e.state.start = Vec2(1.8, 1.2);
-        e.state.overlays.backwardFamily = true;
-        e.state.title = e.title;
-        e.state.description = e.description;
-        out.push_back(e);
-    }
-    {
-        Experiment e;
-        e.id = QStringLiteral("jet");
-        e.name = e.id;
-        e.title = ExperimentText::tr("Sinusoidal jet");
-        e.description = ExperimentText::tr("A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along "
-                                           "the fast lanes");
-        e.group = ExperimentText::tr("More");
-        e.state.fieldName = "jet";
-        e.state.parameters = {{"U", 8.0}, {"L", 1.0}};
-        e.state.start = Vec2(-2.0, 1.2);
-        e.state.overlays.wavefronts = true;
-        e.state.title = e.title;
-        e.state.description = e.description;
-        out.push_back(e);
-    }
+    return out;
+}
+
+Experiment uniformCone()
+{
+    Experiment e;
+    e.id = QStringLiteral("uniform-unreachable");
+    e.name = e.id;
+    e.title = ExperimentText::tr("Uniform wind faster than the airship (unreachable cone)");
+    e.description = ExperimentText::tr("A uniform 15 km/h wind against V = 10 km/h: only starts inside the "
+                                       "upwind cone can reach B, as the time-to-go map shows");
+    e.group = ExperimentText::tr("More");
+    e.state.fieldName = "uniform";
+    e.state.parameters = {{"u0", 15.0}, {"v0", 0.0}};
+    e.state.airspeed = 10.0;
+    e.state.start = Vec2(-1.5, 0.8);
+    e.state.extraStarts = {{-1.5, -0.8}, {1.5, 1.0}, {1.5, -1.0}, {0.5, 2.0}, {0.5, -2.0}};
+    e.state.overlays.timeToGo = true;
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
+Experiment vortex()
+{
+    Experiment e;
+    e.id = QStringLiteral("vortex");
+    e.name = e.id;
+    e.title = ExperimentText::tr("Smooth vortex");
+    e.description = ExperimentText::tr("A smooth vortex beside B: the extremals into B curl around its core");
+    e.group = ExperimentText::tr("More");
+    e.state.fieldName = "vortex";
+    e.state.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
+    e.state.start = Vec2(1.8, 1.2);
+    e.state.overlays.backwardFamily = true;
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
+Experiment jet()
+{
+    Experiment e;
+    e.id = QStringLiteral("jet");
+    e.name = e.id;
+    e.title = ExperimentText::tr("Sinusoidal jet");
+    e.description = ExperimentText::tr("A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along "
+                                       "the fast lanes");
+    e.group = ExperimentText::tr("More");
+    e.state.fieldName = "jet";
+    e.state.parameters = {{"U", 8.0}, {"L", 1.0}};
+    e.state.start = Vec2(-2.0, 1.2);
+    e.state.overlays.wavefronts = true;
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
+std::vector<Experiment> build()
+{
+    std::vector<Experiment> out = seedExperiments();
+    for (Experiment e : {uniformCone(), vortex(), jet()})
+        out.push_back(std::move(e));
     return out;
 }
 

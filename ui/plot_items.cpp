@@ -343,25 +343,29 @@ void QuiverPlot::draw(QCPPainter* painter)
 
     // Scale key: an arrow of V km/h (or of the fastest wind in view) at the bottom right.
     const double keySpeed = m_scale > 0.0 ? std::min(m_airspeed, maxSpeed > 0 ? maxSpeed * 1.0 : m_airspeed) : 0.0;
-    if (keySpeed > 0.0) {
-        const QString text = QObject::tr("%1 km/h").arg(QString::number(keySpeed, 'g', 3));
-        painter->setFont(m_keyFont);
-        const QFontMetricsF fm(m_keyFont);
-        const double len = keySpeed * m_scale;
-        const double w = len + fm.horizontalAdvance(text) + 28, h = fm.height() + 12;
-        const QRectF box(rect.right() - w - 10, rect.bottom() - h - 10, w, h);
-        m_keyRect = box;
-        painter->setPen(QPen(QColor(150, 150, 150), 1));
-        painter->setBrush(QColor(255, 255, 255, 225));
-        painter->drawRoundedRect(box, 4, 4);
-        QPen pen(mPen.color(), lineWidth);
-        painter->setPen(pen);
-        const QPointF a(box.left() + 10, box.center().y());
-        drawArrow(painter, a, a + QPointF(len, 0), head);
-        painter->setPen(Qt::black);
-        painter->drawText(QRectF(a.x() + len + 8, box.top(), fm.horizontalAdvance(text) + 8, box.height()),
-                          Qt::AlignVCenter | Qt::AlignLeft, text);
-    }
+    if (keySpeed > 0.0)
+        drawKey(painter, keySpeed, rect, head, lineWidth);
+}
+
+void QuiverPlot::drawKey(QCPPainter* painter, double keySpeed, const QRectF& rect, double head, double lineWidth)
+{
+    const QString text = QObject::tr("%1 km/h").arg(QString::number(keySpeed, 'g', 3));
+    painter->setFont(m_keyFont);
+    const QFontMetricsF fm(m_keyFont);
+    const double len = keySpeed * m_scale;
+    const double w = len + fm.horizontalAdvance(text) + 28, h = fm.height() + 12;
+    const QRectF box(rect.right() - w - 10, rect.bottom() - h - 10, w, h);
+    m_keyRect = box;
+    painter->setPen(QPen(QColor(150, 150, 150), 1));
+    painter->setBrush(QColor(255, 255, 255, 225));
+    painter->drawRoundedRect(box, 4, 4);
+    QPen pen(mPen.color(), lineWidth);
+    painter->setPen(pen);
+    const QPointF a(box.left() + 10, box.center().y());
+    drawArrow(painter, a, a + QPointF(len, 0), head);
+    painter->setPen(Qt::black);
+    painter->drawText(QRectF(a.x() + len + 8, box.top(), fm.horizontalAdvance(text) + 8, box.height()),
+                      Qt::AlignVCenter | Qt::AlignLeft, text);
 }
 
 void QuiverPlot::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const

@@ -135,6 +135,9 @@ protected:
     void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
 
 private:
+    /// The key at the bottom right of `rect`: an arrow of keySpeed km/h at the current scale.
+    void drawKey(QCPPainter* painter, double keySpeed, const QRectF& rect, double head, double lineWidth);
+
     WindFieldPtr m_field;
     double m_airspeed = 1.0;
     double m_spacing = 46.0;

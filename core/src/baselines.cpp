@@ -85,6 +85,69 @@ double headingTowards(const Vec2& from, const Vec2& to, double fallback)
 
 } // namespace
 
+namespace {
+
+using State = std::array<double, 2>;
+
+/// Pursuit: the heading always points at B, so dx/dt = V (B − x)/|B − x| + w(x).
+struct PursuitRhs {
+    const WindField& field;
+    double v;
+    Vec2 b;
+    void operator()(const State& s, State& ds, double) const
+    {
+        const Vec2 p(s[0], s[1]);
+        const Vec2 d = b - p;
+        const double r = d.norm();
+        const Vec2 w = field.velocity(p);
+        const Vec2 e = r > 0.0 ? Vec2(d / r) : Vec2::Zero();
+        ds[0] = v * e.x() + w.x();
+        ds[1] = v * e.y() + w.y();
+    }
+    Vec2 velocity(const Vec2& p) const
+    {
+        State ds{};
+        (*this)(State{p.x(), p.y()}, ds, 0.0);
+        return Vec2(ds[0], ds[1]);
+    }
+};
+
+/// Why the pursuit ends at p, time t and distance r from B without arriving (None: it goes on).
+Diagnostic pursuitStops(const PursuitRhs& rhs, const Vec2& p, double t, double r, double farAway, double maxTime,
+                        std::size_t steps)
+{
+    if (r > farAway)
+        return Diagnostic(C::PursuitBlownAway, {t, p});
+    if (t >= maxTime && rhs.velocity(p).norm() <= 1e-6 * rhs.v)
+        return Diagnostic(C::PursuitStalls, {p}); // an equilibrium: the wind there is exactly opposite to the heading at B
+    if (t >= maxTime)
+        return Diagnostic(C::PursuitTimeout, {maxTime, p, r});
+    if (steps > kMaxPursuitSteps)
+        return Diagnostic(C::PursuitStepLimit, {static_cast<std::int64_t>(kMaxPursuitSteps), p});
+    return {};
+}
+
+/// The flown nodes resampled uniformly in time, the heading pointing at B (kept where at B).
+std::vector<PathSample> pursuitPath(const std::vector<Node>& nodes, int samples, const Vec2& a, const Vec2& b, bool arrived)
+{
+    std::vector<double> times;
+    const auto points = resample(nodes, samples, times);
+    std::vector<PathSample> path;
+    path.reserve(points.size());
+    double beta = headingTowards(a, b, 0.0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        beta = headingTowards(points[k], b, beta);
+        path.push_back({times[k], points[k].x(), points[k].y(), beta});
+    }
+    if (arrived && !path.empty()) {
+        path.back().x = b.x();
+        path.back().y = b.y();
+    }
+    return path;
+}
+
+} // namespace
+
 BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& options)
 {
     BaselineResult out;
@@ -101,96 +164,87 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
     if (!(maxTime > 0.0) || !std::isfinite(maxTime))
         maxTime = 100.0 * length / v; // a fallback that still bounds the flight
 
-    // Pursuit: the heading always points at B, so dx/dt = V (B − x)/|B − x| + w(x). The direction field
-    // is singular at B; the flight stops within a radius ε of B and the last stretch is flown at the
-    // closing speed V + w·e there, e the unit vector towards B.
+    // The direction field is singular at B; the flight stops within a radius ε of B and the last
+    // stretch is flown at the closing speed V + w·e there, e the unit vector towards B.
     const double radius = 1e-9 * length + 1e-12;
-    const double farAway = 100.0 * length;
-    using State = std::array<double, 2>;
-    const auto rhs = [&](const State& s, State& ds, double) {
-        const Vec2 p(s[0], s[1]);
-        const Vec2 d = b - p;
-        const double r = d.norm();
-        const Vec2 w = field.velocity(p);
-        const Vec2 e = r > 0.0 ? Vec2(d / r) : Vec2::Zero();
-        ds[0] = v * e.x() + w.x();
-        ds[1] = v * e.y() + w.y();
-    };
-    const auto velocity = [&](const Vec2& p) {
-        State ds{};
-        rhs(State{p.x(), p.y()}, ds, 0.0);
-        return Vec2(ds[0], ds[1]);
-    };
-
+    const PursuitRhs rhs{field, v, b};
     auto stepper = odeint::make_controlled(1e-12, 1e-10, odeint::runge_kutta_dopri5<State>());
     State s{a.x(), a.y()};
     double t = 0.0;
     double dt = std::min(maxTime, length / (v + field.velocity(a).norm())) * 1e-2;
-    std::vector<Node> nodes{{0.0, a, velocity(a)}};
-    std::size_t steps = 0;
-    for (;;) {
+    std::vector<Node> nodes{{0.0, a, rhs.velocity(a)}};
+    for (std::size_t steps = 1;; ++steps) {
         const Vec2 p(s[0], s[1]);
         const double r = (b - p).norm();
         if (r <= radius) {
             const Vec2 e = r > 0.0 ? Vec2((b - p) / r) : Vec2::Zero();
             const double closing = v + field.velocity(p).dot(e);
-            const double rest = closing > 0.0 ? r / closing : 0.0;
             out.arrived = true;
-            out.time = t + rest;
-            nodes.push_back({out.time, b, velocity(p)});
+            out.time = t + (closing > 0.0 ? r / closing : 0.0);
+            nodes.push_back({out.time, b, rhs.velocity(p)});
             break;
         }
-        if (r > farAway) {
-            fail(out, Diagnostic(C::PursuitBlownAway, {t, p}));
-            break;
-        }
-        if (t >= maxTime && velocity(p).norm() <= 1e-6 * v) {
-            // an equilibrium of the pursuit: the wind there is exactly opposite to the heading at B
-            fail(out, Diagnostic(C::PursuitStalls, {p}));
-            break;
-        }
-        if (t >= maxTime) {
-            fail(out, Diagnostic(C::PursuitTimeout, {maxTime, p, r}));
-            break;
-        }
-        if (++steps > kMaxPursuitSteps) {
-            fail(out, Diagnostic(C::PursuitStepLimit, {static_cast<std::int64_t>(kMaxPursuitSteps), p}));
+        if (Diagnostic stop = pursuitStops(rhs, p, t, r, 100.0 * length, maxTime, steps)) {
+            fail(out, std::move(stop));
             break;
         }
         // No step may carry the airship farther than half the remaining distance: it cannot then
         // jump across B, where the heading reverses.
-        const double speed = v + field.velocity(p).norm();
-        dt = std::min({dt, 0.5 * r / speed, maxTime - t});
+        dt = std::min({dt, 0.5 * r / (v + field.velocity(p).norm()), maxTime - t});
         const State before = s;
         const double tBefore = t;
         int rejected = 0;
-        while (stepper.try_step(rhs, s, t, dt) == odeint::fail) {
+        while (stepper.try_step(rhs, s, t, dt) == odeint::fail)
             if (++rejected > 500 || !(dt > 0.0))
                 break;
-        }
         if (rejected > 500 || !std::isfinite(s[0]) || !std::isfinite(s[1]) || !(t > tBefore)) {
             s = before;
             fail(out, Diagnostic(C::PursuitIntegrationFailed, {Vec2(before[0], before[1])}));
             break;
         }
-        const Vec2 q(s[0], s[1]);
-        nodes.push_back({t, q, velocity(q)});
+        nodes.push_back({t, Vec2(s[0], s[1]), rhs.velocity(Vec2(s[0], s[1]))});
     }
-
-    std::vector<double> times;
-    const auto points = resample(nodes, options.samples, times);
-    out.path.reserve(points.size());
-    double beta = headingTowards(a, b, 0.0);
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        beta = headingTowards(points[k], b, beta);
-        out.path.push_back({times[k], points[k].x(), points[k].y(), beta});
-    }
-    if (out.arrived && !out.path.empty()) {
-        out.path.back().x = b.x();
-        out.path.back().y = b.y();
-    }
+    out.path = pursuitPath(nodes, options.samples, a, b, out.arrived);
     return out;
 }
+
+namespace {
+
+/// The straight track's path, uniform in time: ℓ(t) by linear interpolation of the cumulative
+/// table (ell, time), the heading the one that keeps the ground velocity on the track (B pinned
+/// at the end when arrived).
+std::vector<PathSample> trackPath(const WindField& field, const Scenario& scenario, const std::vector<double>& ell,
+                                  const std::vector<double>& time, int requested, bool arrived)
+{
+    const double v = scenario.airspeed;
+    const Vec2 a = scenario.start, b = scenario.target;
+    const Vec2 e = (b - a) / (b - a).norm();
+    const Vec2 n(-e.y(), e.x());
+    // Samples uniform in time: ℓ(t) by linear interpolation of the cumulative table.
+    const double tEnd = time.back();
+    const int samples = tEnd > 0.0 ? requested : 1;
+    std::vector<PathSample> path;
+    path.reserve(static_cast<std::size_t>(samples));
+    std::size_t seg = 0;
+    for (int k = 0; k < samples; ++k) {
+        const double t = samples == 1 ? 0.0 : (k == samples - 1 ? tEnd : tEnd * k / (samples - 1));
+        while (seg + 2 < time.size() && time[seg + 1] < t)
+            ++seg;
+        double l = 0.0;
+        if (time.size() >= 2) {
+            const double u = time[seg + 1] > time[seg] ? (t - time[seg]) / (time[seg + 1] - time[seg]) : 0.0;
+            l = ell[seg] + std::clamp(u, 0.0, 1.0) * (ell[seg + 1] - ell[seg]);
+        }
+        const Vec2 p = (arrived && k == samples - 1) ? b : Vec2(a + l * e);
+        const Vec2 w = field.velocity(a + l * e);
+        const double across = std::clamp(w.dot(n), -v, v);
+        const Vec2 air = std::sqrt(v * v - across * across) * e - across * n;
+        path.push_back({t, p.x(), p.y(), wrapAngle(std::atan2(air.y(), air.x()))});
+    }
+    return path;
+}
+
+} // namespace
 
 BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions& options)
 {
@@ -265,26 +319,7 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
         fail(out, std::move(failure));
     }
 
-    // Samples uniform in time: ℓ(t) by linear interpolation of the cumulative table.
-    const double tEnd = time.back();
-    const int samples = tEnd > 0.0 ? options.samples : 1;
-    out.path.reserve(static_cast<std::size_t>(samples));
-    std::size_t seg = 0;
-    for (int k = 0; k < samples; ++k) {
-        const double t = samples == 1 ? 0.0 : (k == samples - 1 ? tEnd : tEnd * k / (samples - 1));
-        while (seg + 2 < time.size() && time[seg + 1] < t)
-            ++seg;
-        double l = 0.0;
-        if (time.size() >= 2) {
-            const double u = time[seg + 1] > time[seg] ? (t - time[seg]) / (time[seg + 1] - time[seg]) : 0.0;
-            l = ell[seg] + std::clamp(u, 0.0, 1.0) * (ell[seg + 1] - ell[seg]);
-        }
-        const Vec2 p = (out.arrived && k == samples - 1) ? b : Vec2(a + l * e);
-        const Vec2 w = field.velocity(a + l * e);
-        const double across = std::clamp(w.dot(n), -v, v);
-        const Vec2 air = std::sqrt(v * v - across * across) * e - across * n;
-        out.path.push_back({t, p.x(), p.y(), wrapAngle(std::atan2(air.y(), air.x()))});
-    }
+    out.path = trackPath(field, scenario, ell, time, options.samples, out.arrived);
     return out;
 }
 
