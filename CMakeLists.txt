@@ -14,9 +14,13 @@ option(ZERMELO_BUILD_UI "Build the Qt model, the user interface and the applicat
 option(ZERMELO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ZERMELO_WERROR "Treat the project's warnings as errors (CI)" OFF)
 
 add_library(zermelo_warnings INTERFACE)
 target_compile_options(zermelo_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(ZERMELO_WERROR)
+  target_compile_options(zermelo_warnings INTERFACE -Werror)
+endif()
 
 if(ZERMELO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

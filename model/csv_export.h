@@ -7,14 +7,15 @@
 
 namespace zermelo::model {
 
-/// The optimal path: t,x,y,beta,u,v,ground_speed,H with t in h, x and y in km, beta in degrees
-/// (the heading, counter-clockwise from +x, in (−180, 180]), u and v the wind (km/h), the ground
-/// speed (km/h) and H = 1 + λ·f, which is 0 along an extremal. False with *error when there is no path.
+/// The optimal path: t,x,y,beta,u,v,ground_speed,H with t in h, x and y in km, beta in radians
+/// (the heading, counter-clockwise from +x, in [0, 2π), as on the command line), u and v the wind
+/// (km/h), the ground speed (km/h) and H = 1 + λ·f, which is 0 along an extremal. False with
+/// *error when there is no path.
 bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 
 /// Every shown family member and wavefront: kind,member,heading,t,x,y with kind one of
-/// optimal, other, backward, forward, wavefront, pursuit, straight; heading in degrees (the
-/// member's defining heading; empty for wavefronts and baselines), t in h (for wavefronts the
+/// optimal, other, backward, forward, wavefront, pursuit, straight; heading in radians in [0, 2π)
+/// (the member's defining heading; empty for wavefronts and baselines), t in h (for wavefronts the
 /// front's time), x and y in km.
 bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Zermelo Navigator needs (as root, or through sudo), then configures
-# and builds the release preset. Quick when nothing changed: apt is skipped when all are present.
+# and builds the release preset (or the preset named first; further arguments go to the configure
+# step, e.g. -DZERMELO_WERROR=ON). Quick when nothing changed: apt is skipped when all are present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,5 +24,5 @@ if ((${#missing[@]})); then
 fi
 
 preset=${1:-release}
-cmake --preset "$preset" >/dev/null
+cmake --preset "$preset" "${@:2}" >/dev/null
 cmake --build --preset "$preset"

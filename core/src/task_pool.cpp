@@ -9,7 +9,7 @@ namespace zermelo::detail {
 int TaskPool::threadCount(int threads)
 {
     const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return threads > 0 ? threads : std::min(2, hardware);
+    return threads > 0 ? threads : hardware;
 }
 
 TaskPool::TaskPool(int threads)

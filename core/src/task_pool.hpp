@@ -18,7 +18,7 @@ namespace zermelo::detail {
 /// starting threads. One batch at a time, submitted from the thread that owns the pool.
 class TaskPool {
 public:
-    /// threads ≤ 0 picks min(2, hardware threads) (the machines we target have two cores);
+    /// threads ≤ 0 picks the hardware's thread count (the results never depend on the count);
     /// 1 runs every job on the calling thread.
     explicit TaskPool(int threads = 0);
     ~TaskPool();

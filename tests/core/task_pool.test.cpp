@@ -74,6 +74,9 @@ TEST_CASE("TaskPool: cancellation stops handing out indices", "[core][task-pool]
 
 TEST_CASE("TaskPool: each thread keeps its own pool", "[core][task-pool]")
 {
+    // The default is the hardware's thread count.
+    CHECK(TaskPool(0).threads() == static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    CHECK(TaskPool(-3).threads() == TaskPool(0).threads());
     TaskPool& a = TaskPool::ofThisThread(2);
     CHECK(&TaskPool::ofThisThread(2) == &a); // kept, not made anew
     CHECK(a.threads() == 2);

@@ -28,8 +28,8 @@ struct SolverOptions {
     double absTol = 1e-13;
     /// Samples of each returned path; 0 returns no paths (faster, for tables).
     int pathSamples = 400;
-    /// Threads the shooting search runs on, the caller's included; 0 picks min(2, hardware
-    /// threads). The result is the same for every count.
+    /// Threads the shooting search runs on, the caller's included; 0 picks the hardware's thread
+    /// count. The result is the same for every count.
     int threads = 0;
     /// When set and true, the solver gives up and returns SolveStatus::Cancelled.
     const std::atomic<bool>* cancel = nullptr;

@@ -1,0 +1,127 @@
+// The panels on their own: the results, the heading plot, the slider with its spin box, and the
+// control panel's overlay switches, each over a document of its own.
+#include "control_panel.h"
+#include "result_text.h"
+#include "results_panel.h"
+#include "slider_spin.h"
+#include "time_plot.h"
+
+#include "../model/test_support.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QSlider>
+
+#include <catch2/catch.hpp>
+
+using namespace zermelo;
+using namespace zermelo::model;
+using namespace zermelo::ui;
+
+TEST_CASE("Panels: the results panel shows the document's rows, T and the status in bold", "[ui][panels]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    REQUIRE(doc.waitForIdle(60000));
+    ResultsPanel panel(&doc);
+    panel.flush();
+    const auto* label = panel.findChild<QLabel*>(QStringLiteral("resultsLabel"));
+    REQUIRE(label);
+    for (const auto& [name, value] : resultRows(doc)) {
+        CHECK(label->text().contains(name.toHtmlEscaped()));
+        CHECK(label->text().contains(value.toHtmlEscaped()));
+    }
+    CHECK(label->text().contains(QStringLiteral("<b>") + resultRows(doc)[4].second.toHtmlEscaped())); // the status
+    CHECK(isKeyRow(QStringLiteral("T")));
+    CHECK(isKeyRow(QStringLiteral("Status")));
+    CHECK_FALSE(isKeyRow(QStringLiteral("V")));
+    CHECK(panel.text() == resultSummary(doc));
+    CHECK(label->text().contains(QStringLiteral("font-size:10pt")));
+    panel.setPresentationMode(true);
+    CHECK(label->text().contains(QStringLiteral("font-size:16pt")));
+    // A new solution reaches the panel through the event loop.
+    doc.setStart(Vec2(1.5, 1.0));
+    QCoreApplication::processEvents();
+    CHECK(panel.text().contains(QStringLiteral("(1.500, 1.000) km")));
+}
+
+TEST_CASE("Panels: the heading plot follows the optimal path", "[ui][panels]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    TimePlot plot(&doc);
+    REQUIRE(doc.solution());
+    CHECK(plot.headingPoints() == static_cast<int>(doc.solution().best()->path.size()));
+    CHECK(plot.xAxis->range().upper == Approx(doc.solution().travelTime));
+    plot.setCursorTime(0.5 * doc.solution().travelTime);
+    // No path, no curve.
+    doc.setStart(doc.state().target);
+    CHECK(plot.headingPoints() == 0);
+}
+
+TEST_CASE("Panels: a slider and its spin box stay in step", "[ui][panels]")
+{
+    SliderSpin linear(0.0, 10.0, false, -100.0, 100.0, 2, QStringLiteral(" km"));
+    QSignalSpy edited(&linear, &SliderSpin::valueEdited);
+    linear.setValue(5.0);
+    CHECK(edited.isEmpty()); // programmatic: no edit
+    CHECK(linear.slider()->value() == 500);
+    linear.slider()->setValue(250); // the user drags
+    REQUIRE(edited.size() == 1);
+    CHECK(edited.front().front().toDouble() == Approx(2.5));
+    CHECK(linear.spinBox()->value() == Approx(2.5));
+    linear.spinBox()->setValue(50.0); // beyond the slider's sweep, inside the spin box's range
+    CHECK(linear.slider()->value() == 1000);
+    CHECK(linear.value() == 50.0);
+    CHECK(edited.size() == 2);
+
+    SliderSpin log(0.1, 10.0, true, 0.001, 1000.0, 3, QString());
+    log.setValue(1.0);
+    CHECK(log.slider()->value() == 500); // the geometric middle
+    log.slider()->setValue(1000);
+    CHECK(log.value() == Approx(10.0));
+    log.slider()->setValue(750);
+    CHECK(log.value() == Approx(3.16).epsilon(1e-3)); // three significant digits
+    QSignalSpy started(&log, &SliderSpin::interactionStarted), finished(&log, &SliderSpin::interactionFinished);
+    emit log.slider()->sliderPressed();
+    emit log.slider()->sliderReleased();
+    CHECK(started.size() == 1);
+    CHECK(finished.size() == 1);
+}
+
+TEST_CASE("Panels: the control panel's switches are the document's overlays", "[ui][panels]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    ControlPanel panel(&doc);
+    const std::pair<const char*, bool Overlays::*> switches[] = {
+        {"showQuiver", &Overlays::quiver},           {"showWindSpeed", &Overlays::windSpeed},
+        {"showFastRegion", &Overlays::fastRegion},   {"showOtherExtremals", &Overlays::otherExtremals},
+        {"showBackwardFamily", &Overlays::backwardFamily}, {"showForwardFan", &Overlays::forwardFan},
+        {"showWavefronts", &Overlays::wavefronts},   {"showTimeToGo", &Overlays::timeToGo},
+        {"showBaselines", &Overlays::baselines}};
+    for (const auto& [name, on] : switches) {
+        QCheckBox* box = panel.overlayBox(QLatin1String(name));
+        REQUIRE(box);
+        INFO(name);
+        CHECK(box->isChecked() == doc.state().overlays.*on);
+        box->toggle(); // the user
+        CHECK(doc.state().overlays.*on == box->isChecked());
+        Overlays o = doc.state().overlays; // the document (an undo, a file)
+        o.*on = !(o.*on);
+        doc.setOverlays(o);
+        CHECK(box->isChecked() == o.*on);
+    }
+    CHECK(doc.undoStack()->count() == 18);
+    // The parameters follow the field.
+    doc.setFieldName("vortex");
+    CHECK(panel.parameterControl("r0"));
+    CHECK_FALSE(panel.parameterControl("h"));
+    panel.parameterControl("k")->spinBox()->setValue(5.0);
+    CHECK(doc.state().parameters.at("k") == 5.0);
+    panel.startX()->setValue(0.25);
+    CHECK(doc.state().start.x() == 0.25);
+    REQUIRE(doc.waitForIdle(60000));
+}
