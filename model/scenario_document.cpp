@@ -158,12 +158,22 @@ void ScenarioDocument::updateBusy()
     }
 }
 
-void ScenarioDocument::beginInteraction() { m_token = ++m_tokenCounter; }
+void ScenarioDocument::beginInteraction()
+{
+    const bool was = interacting();
+    m_token = ++m_tokenCounter;
+    if (!was)
+        emit interactionChanged(true);
+}
+
 void ScenarioDocument::endInteraction()
 {
+    const bool was = interacting();
     m_token = 0;
     if (m_flightsCoarse && !m_solving)
         startFlights(); // refine what was computed coarsely during the drag
+    if (was)
+        emit interactionChanged(false);
 }
 
 void ScenarioDocument::push(ScenarioState next, const QString& text, EditKind kind, bool affectsView)
@@ -327,10 +337,13 @@ void ScenarioDocument::resolve()
     }
     if (closedFormFor(*m_field, m_state.target) != ClosedForm::None) {
         m_solveJob.cancel();
+        QElapsedTimer clock;
+        clock.start();
         Solution main = solveSafely(coreScenario(m_state, m_field, m_state.start), nullptr);
         std::vector<StartSolution> extras;
         for (const Vec2& p : m_state.extraStarts)
             extras.push_back({p, solveSafely(coreScenario(m_state, m_field, p), nullptr)});
+        m_solveNanoseconds += clock.nsecsElapsed();
         acceptSolutions(std::move(main), std::move(extras));
         return;
     }
@@ -424,11 +437,13 @@ void ScenarioDocument::startFlights()
         duration = std::max(duration, *std::max_element(times.begin(), times.end()) * 1.001);
     duration = std::clamp(duration, 1e-6, 50.0 * crossing);
     const double maxGap = 0.12 * diagonal(m_state.view);
-    // During a drag the fronts use fewer extremals, so the pool keeps up; refined on release.
+    // During a drag the fronts use fewer extremals, so the pool keeps up (refined on release), and
+    // the overlays are computed on one thread, leaving the other cores to the window.
     m_flightsCoarse = interacting() && fronts;
     const int count = fronts ? (m_flightsCoarse ? 120 : 360) : 72;
+    const int threads = interacting() ? 1 : 0;
 
-    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap, count](const std::atomic<bool>& cancel) {
+    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap, count, threads](const std::atomic<bool>& cancel) {
         FlightResults r;
         if (validateScenario(scenario))
             return r;
@@ -444,6 +459,7 @@ void ScenarioDocument::startFlights()
                 o.duration = duration;
                 o.bounds = bounds;
                 o.cancel = &cancel;
+                o.threads = threads;
                 r.fan = zermelo::forwardFan(scenario, o);
                 if (fronts && !cancel.load()) {
                     std::vector<double> usable;

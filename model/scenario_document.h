@@ -101,6 +101,8 @@ public:
     /// The first reason an overlay that is switched on could not be computed (None when all were).
     const Diagnostic& overlayError() const;
     const Revisions& revisions() const { return m_revisions; }
+    /// Nanoseconds spent in the solves made on the calling thread (the closed forms), so far.
+    qint64 solveNanoseconds() const { return m_solveNanoseconds; }
     /// The wavefront times in use: the chosen ones, or quarters of the optimal time.
     std::vector<double> wavefrontTimesInUse() const;
 
@@ -139,6 +141,8 @@ signals:
     void solutionChanged();  ///< solution(), extraSolutions() changed
     void overlaysChanged();  ///< flights(), backwardFamily(), mapResults() changed
     void busyChanged(bool busy);
+    /// An interaction began or ended (views draw its frames faster, and the last one in full).
+    void interactionChanged(bool interacting);
     void fieldWarningChanged(); ///< fieldWarning() changed
 
 private:
@@ -172,6 +176,7 @@ private:
     BackwardResults m_backward;
     MapResults m_map;
     Revisions m_revisions;
+    qint64 m_solveNanoseconds = 0;
     bool m_lastBusy = false;
 
     struct SolveResults {

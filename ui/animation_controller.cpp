@@ -65,6 +65,9 @@ void AnimationController::retranslateUi()
 
 void AnimationController::showPlayIcon(bool playing)
 {
+    if (m_playing == playing)
+        return; // the style's icons are loaded anew on every call: only when it changes
+    m_playing = playing;
     m_play->setIcon(m_bar->style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
 }
 

@@ -64,6 +64,7 @@ private:
     QElapsedTimer m_clock;
     std::optional<double> m_time;
     double m_seconds = 8.0;
+    bool m_playing = false; ///< the play action shows the pause icon
 };
 
 } // namespace zermelo::ui

@@ -276,6 +276,16 @@ void PlaneView::doRefresh()
 {
     StageTimer timer(m_stages.redraw);
     const qint64 labelsBefore = m_labels->layoutNanoseconds();
+    // While A or B is dragged the faint families are drawn without antialiasing and without their
+    // sub-pixel segments (the costliest part of a frame); the frame after the release is drawn in
+    // full quality again.
+    const bool smooth = !m_doc->interacting();
+    for (PolylineSet* p : {m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras}) {
+        p->setAntialiased(smooth);
+        p->setSparse(!smooth);
+    }
+    m_optimal->setSparse(!smooth); // antialiased still
+    m_ghost->setSparse(!smooth);
     if (m_fullRefresh) {
         m_fullRefresh = false;
         ++m_fullCount;
@@ -284,11 +294,6 @@ void PlaneView::doRefresh()
     } else {
         ++m_layerCount;
         ++m_stages.layerRedraws;
-        // While A or B is dragged the faint families are drawn without antialiasing (the costliest
-        // part of a frame); the frame after the release is drawn in full quality again.
-        const bool smooth = !m_doc->interacting();
-        for (PolylineSet* p : {m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras})
-            p->setAntialiased(smooth);
         m_dynamicLayer->replot();
     }
     m_stages.labels += m_labels->layoutNanoseconds() - labelsBefore;

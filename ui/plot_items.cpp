@@ -35,6 +35,20 @@ void drawLabel(QCPPainter* painter, const QRectF& rect, const QString& text, con
     painter->drawText(rect, Qt::AlignCenter, text);
 }
 
+/// The polyline without the points closer than half a pixel to the last one kept (the first and
+/// the last always kept): the same stroke to the eye, with fewer segments for the stroker.
+void thinned(const QVector<QPointF>& px, QVector<QPointF>& out)
+{
+    out.clear();
+    out.push_back(px.front());
+    for (qsizetype k = 1; k + 1 < px.size(); ++k) {
+        const QPointF d = px[k] - out.back();
+        if (d.x() * d.x() + d.y() * d.y() >= 0.25)
+            out.push_back(px[k]);
+    }
+    out.push_back(px.back());
+}
+
 /// The points of a line tried for its label, those inside the view; failing those, the middle of
 /// its visible part (none when it is not in view).
 QVector<QPointF> labelAnchors(const Polyline& line, double preferred, const QRectF& clip,
@@ -127,7 +141,7 @@ void PolylineSet::draw(QCPPainter* painter)
     LabelLayout layout(clip, m_labelsDrawn && m_labelObstacles ? m_labelObstacles() : QVector<QRectF>(), 0.0, false);
     painter->setFont(m_labelFont);
     const QFontMetricsF fm(m_labelFont);
-    QVector<QPointF> px;
+    QVector<QPointF> px, stroke;
     for (const Polyline& line : m_lines) {
         if (line.points.size() < 2)
             continue;
@@ -142,7 +156,12 @@ void PolylineSet::draw(QCPPainter* painter)
         }
         painter->setPen(pen);
         painter->setBrush(Qt::NoBrush);
-        painter->drawPolyline(px.constData(), static_cast<int>(px.size()));
+        if (m_sparse) {
+            thinned(px, stroke);
+            painter->drawPolyline(stroke.constData(), static_cast<int>(stroke.size()));
+        } else {
+            painter->drawPolyline(px.constData(), static_cast<int>(px.size()));
+        }
 
         if (m_arrows && line.headings.size() == line.points.size()) {
             QPen arrowPen = pen;

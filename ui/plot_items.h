@@ -48,6 +48,9 @@ public:
     void clear() { m_lines.clear(); }
     /// Heading arrows every `spacing` pixels of path length, `length` pixels long.
     void setHeadingArrows(bool on, double spacing = 70.0, double length = 22.0);
+    /// Strokes the lines without the points that lie within half a pixel of the previous one
+    /// drawn (the arrows and labels still use every point); for the frames of a drag.
+    void setSparse(bool on) { m_sparse = on; }
     void setLabelFont(const QFont& font) { m_labelFont = font; }
     const QFont& labelFont() const { return m_labelFont; }
     /// Where along each line its label goes first (fraction of the points).
@@ -69,6 +72,7 @@ protected:
 private:
     QVector<Polyline> m_lines;
     bool m_arrows = false;
+    bool m_sparse = false;
     double m_arrowSpacing = 70.0, m_arrowLength = 22.0;
     double m_labelFraction = 0.5;
     QFont m_labelFont;

@@ -28,6 +28,12 @@ TimePlot::TimePlot(model::ScenarioDocument* document, QWidget* parent)
     retranslateUi();
     setPresentationMode(false);
     connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    // During a drag the curves are drawn without antialiasing; the frame after it in full.
+    connect(m_doc, &model::ScenarioDocument::interactionChanged, this, [this](bool interacting) {
+        m_heading->setAntialiased(!interacting);
+        m_speed->setAntialiased(!interacting);
+        replot(rpQueuedReplot);
+    });
     rebuild();
 }
 

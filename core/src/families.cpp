@@ -48,7 +48,7 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
     std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
     for (auto& m : members)
         m.path.reserve(static_cast<std::size_t>(options.samples));
-    detail::TaskPool& pool = detail::TaskPool::ofThisThread();
+    detail::TaskPool& pool = detail::TaskPool::ofThisThread(options.threads);
     const auto done = pool.run(options.count, [&](int i) {
         auto& m = members[static_cast<std::size_t>(i)];
         m.heading = kTwoPi * i / options.count;

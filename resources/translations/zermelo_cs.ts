@@ -1579,6 +1579,17 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     </message>
 </context>
 <context>
+    <name>zermelo::ui::ResultsPanel</name>
+    <message>
+        <source>&amp;Copy the results</source>
+        <translation>&amp;Kopírovat výsledky</translation>
+    </message>
+    <message>
+        <source>Copy the results as text to the clipboard</source>
+        <translation>Zkopírovat výsledky jako text do schránky</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::ui::ScenarioFileController</name>
     <message>
         <source>Open %1</source>

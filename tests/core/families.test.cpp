@@ -204,3 +204,24 @@ TEST_CASE("Families: bad input throws, cancellation returns promptly", "[core][f
             CHECK_THAT(f.members[i].heading, WithinAbs(kTwoPi * static_cast<double>(i) / 20000.0, 1e-15));
     }
 }
+
+TEST_CASE("Families: the members do not depend on the number of threads", "[core][families][threads]")
+{
+    const auto s = scenarioWith(makeField("vortex", {}, 10.0));
+    FamilyOptions o;
+    o.count = 48;
+    o.samples = 40;
+    o.duration = 0.4;
+    o.threads = 1;
+    const Family one = forwardFan(s, o);
+    o.threads = 3;
+    const Family three = forwardFan(s, o);
+    REQUIRE(one.members.size() == three.members.size());
+    for (std::size_t i = 0; i < one.members.size(); ++i) {
+        REQUIRE(one.members[i].path.size() == three.members[i].path.size());
+        for (std::size_t k = 0; k < one.members[i].path.size(); ++k) {
+            CHECK(one.members[i].path[k].x == three.members[i].path[k].x);
+            CHECK(one.members[i].path[k].y == three.members[i].path[k].y);
+        }
+    }
+}

@@ -1,7 +1,8 @@
 // ui_drag_bench: replays 200 mouse moves dragging A across a 1280 × 800 window on the offscreen
-// platform with every overlay but the time-to-go map on, and prints the per-event time (the
-// synchronous solve, the widget updates and the redraw). Background jobs (fan, wavefronts,
-// baselines) keep running meanwhile, as they would for a user.
+// platform with every overlay but the time-to-go map on, and prints the per-event time and where
+// it is spent: the synchronous solve, the plane's overlay geometry, its label layout, its redraw,
+// and the rest (the panels, the event itself). Background jobs (fan, wavefronts, baselines) keep
+// running meanwhile, as they would for a user.
 #include "zermelo/allocator.hpp"
 #include "main_window.h"
 #include "plane_view.h"
@@ -66,6 +67,12 @@ int main(int argc, char* argv[])
     if (QCoreApplication::arguments().contains(QStringLiteral("--plane-only")))
         for (QDockWidget* dock : w.findChildren<QDockWidget*>())
             dock->hide();
+    // --hide NAME hides one dock (scenarioDock, resultsDock, timePlotDock), to tell its share.
+    const QStringList args = QCoreApplication::arguments();
+    for (qsizetype i = args.indexOf(QStringLiteral("--hide")); i > 0 && i + 1 < args.size();
+         i = args.indexOf(QStringLiteral("--hide"), i + 1))
+        if (auto* dock = w.findChild<QDockWidget*>(args[i + 1]))
+            dock->hide();
     view.setPlottingHint(QCP::phImmediateRefresh, true);
     view.replot();
     QApplication::processEvents();
@@ -74,29 +81,36 @@ int main(int argc, char* argv[])
     if (const int at = static_cast<int>(QCoreApplication::arguments().indexOf(QStringLiteral("--events"))); at > 0)
         events = std::max(10, QCoreApplication::arguments().value(at + 1).toInt());
     const QPoint a = view.pixelOf(doc.state().start);
-    std::vector<double> total, solveOnly, redrawOnly;
+    std::vector<double> total, solveOnly, geometry, labels, redraw, rest, redrawOnly;
     QElapsedTimer clock;
     const int undoBefore = doc.undoStack()->count();
-    const int full0 = view.fullRedraws(), layer0 = view.layerRedraws();
-    int replots = 0;
-    QObject::connect(&view, &QCustomPlot::afterReplot, &view, [&replots] { ++replots; });
+    view.resetStages();
+    PlaneView::Stages stagesDuring;
     QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, a);
     for (int k = 1; k <= events; ++k) {
         // A loop of radius 150 px through A and back, 200 events.
         const double phi = 2.0 * kPi * k / events;
         const QPoint p = a + QPoint(static_cast<int>(std::lround(150.0 * std::sin(phi))),
                                     static_cast<int>(std::lround(-150.0 * (1.0 - std::cos(phi)) * 0.5)));
+        const qint64 solve0 = doc.solveNanoseconds();
+        view.resetStages();
         clock.start();
         QTest::mouseMove(&view, p);
-        const double afterMove = clock.nsecsElapsed() * 1e-6;
         QApplication::processEvents();
-        total.push_back(clock.nsecsElapsed() * 1e-6);
-        solveOnly.push_back(afterMove);
+        const double ms = clock.nsecsElapsed() * 1e-6;
+        const PlaneView::Stages& st = view.stages();
+        const double solveMs = (doc.solveNanoseconds() - solve0) * 1e-6;
+        total.push_back(ms);
+        solveOnly.push_back(solveMs);
+        geometry.push_back(st.geometry * 1e-6);
+        labels.push_back(st.labels * 1e-6);
+        redraw.push_back(st.redraw * 1e-6);
+        rest.push_back(ms - solveMs - (st.geometry + st.redraw) * 1e-6);
+        stagesDuring.fullRedraws += st.fullRedraws;
+        stagesDuring.layerRedraws += st.layerRedraws;
     }
     QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, a);
     const int undoSteps = doc.undoStack()->count() - undoBefore;
-    const int fullDuring = view.fullRedraws() - full0, layerDuring = view.layerRedraws() - layer0;
-    const int replotsDuring = replots;
     for (int k = 0; k < 50; ++k) {
         clock.start();
         view.replot(QCustomPlot::rpImmediateRefresh);
@@ -104,14 +118,24 @@ int main(int argc, char* argv[])
     }
     doc.waitForIdle(120000);
 
-    const Stats t = stats(total), s = stats(solveOnly), r = stats(redrawOnly);
-    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: all but the map\n", events);
-    std::printf("  per event (solve + widgets + redraw): median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.median, t.p95, t.max);
-    std::printf("  of which the move handler (closed-form solve, signals): median %.3f ms, p95 %.3f ms\n", s.median, s.p95);
+    const Stats t = stats(total), r = stats(redrawOnly);
+    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: %s%s\n", events,
+                QCoreApplication::arguments().contains(QStringLiteral("--light")) ? "the optimal path only" : "all but the map",
+                QCoreApplication::arguments().contains(QStringLiteral("--plane-only")) ? ", docks hidden" : "");
+    std::printf("  per event: median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.median, t.p95, t.max);
+    const std::pair<const char*, std::vector<double>*> stages[] = {{"solve (closed form, on the GUI thread)", &solveOnly},
+                                                                   {"overlay geometry", &geometry},
+                                                                   {"label layout (within the redraw)", &labels},
+                                                                   {"redraw of the plane", &redraw},
+                                                                   {"the rest (panels, heading plot, event)", &rest}};
+    for (const auto& [name, values] : stages) {
+        const Stats s = stats(*values);
+        std::printf("    %-40s median %6.3f ms, p95 %6.3f ms\n", name, s.median, s.p95);
+    }
     std::printf("  a full redraw alone: median %.2f ms, p95 %.2f ms\n", r.median, r.p95);
-    std::printf("  redraws during the drag: %d of the moving layer only, %d full (%d whole-plot replots ran)\n",
-                layerDuring, fullDuring, replotsDuring);
+    std::printf("  redraws during the drag: %d of the moving layer only, %d full\n", stagesDuring.layerRedraws,
+                stagesDuring.fullRedraws);
     std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
-    std::printf("  goal: median <= 16 ms: %s\n", t.median <= 16.0 ? "met" : "NOT met");
-    return t.median <= 16.0 && undoSteps == 1 ? 0 : 1;
+    std::printf("  goal: median <= 8 ms: %s\n", t.median <= 8.0 ? "met" : "NOT met");
+    return t.median <= 8.0 && undoSteps == 1 ? 0 : 1;
 }

@@ -27,20 +27,22 @@ TEST_CASE("Panels: the results panel shows the document's rows, T and the status
     REQUIRE(doc.waitForIdle(60000));
     ResultsPanel panel(&doc);
     panel.flush();
-    const auto* label = panel.findChild<QLabel*>(QStringLiteral("resultsLabel"));
-    REQUIRE(label);
-    for (const auto& [name, value] : resultRows(doc)) {
-        CHECK(label->text().contains(name.toHtmlEscaped()));
-        CHECK(label->text().contains(value.toHtmlEscaped()));
+    const auto rows = resultRows(doc);
+    const auto shown = panel.shownRows();
+    REQUIRE(shown.size() == static_cast<qsizetype>(rows.size()));
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        CHECK(shown[static_cast<qsizetype>(k)] == rows[k]);
+        CHECK(panel.rowBold(static_cast<int>(k)) == isKeyRow(rows[k].first)); // T and the status
     }
-    CHECK(label->text().contains(QStringLiteral("<b>") + resultRows(doc)[4].second.toHtmlEscaped())); // the status
     CHECK(isKeyRow(QStringLiteral("T")));
     CHECK(isKeyRow(QStringLiteral("Status")));
     CHECK_FALSE(isKeyRow(QStringLiteral("V")));
     CHECK(panel.text() == resultSummary(doc));
-    CHECK(label->text().contains(QStringLiteral("font-size:10pt")));
+    const auto* value = panel.findChild<QLabel*>(QStringLiteral("resultValue_0"));
+    REQUIRE(value);
+    CHECK(value->font().pointSizeF() == 10.0);
     panel.setPresentationMode(true);
-    CHECK(label->text().contains(QStringLiteral("font-size:16pt")));
+    CHECK(value->font().pointSizeF() == 16.0);
     // A new solution reaches the panel through the event loop.
     doc.setStart(Vec2(1.5, 1.0));
     QCoreApplication::processEvents();
@@ -56,6 +58,15 @@ TEST_CASE("Panels: the heading plot follows the optimal path", "[ui][panels]")
     CHECK(plot.headingPoints() == static_cast<int>(doc.solution().best()->path.size()));
     CHECK(plot.xAxis->range().upper == Approx(doc.solution().travelTime));
     plot.setCursorTime(0.5 * doc.solution().travelTime);
+    // The frames of a drag are drawn without antialiasing, the one after it in full.
+    REQUIRE(plot.graphCount() == 2);
+    CHECK(plot.graph(0)->antialiased());
+    doc.beginInteraction();
+    CHECK_FALSE(plot.graph(0)->antialiased());
+    CHECK_FALSE(plot.graph(1)->antialiased());
+    doc.endInteraction();
+    CHECK(plot.graph(0)->antialiased());
+    CHECK(plot.graph(1)->antialiased());
     // No path, no curve.
     doc.setStart(doc.state().target);
     CHECK(plot.headingPoints() == 0);

@@ -36,6 +36,9 @@ struct FamilyOptions {
     double absTol = 1e-10;
     std::size_t maxSteps = 100000;
     const std::atomic<bool>* cancel = nullptr; ///< when set and true, returns what is done so far
+    /// Threads the members are computed on, the caller's included (0: the hardware's count); the
+    /// result is the same for every count.
+    int threads = 0;
 };
 
 /// The backward family of extremals into the target (the optimal synthesis), one per β_B.
