@@ -482,16 +482,22 @@ void ScenarioDocument::startFlights()
     updateBusy();
 }
 
+template <class Job, class Results>
+void ScenarioDocument::dropOverlay(Job& job, Results& results, bool shown, quint64& revision)
+{
+    job.cancel();
+    if (shown) {
+        results = {};
+        ++revision;
+        emit overlaysChanged();
+    }
+    updateBusy();
+}
+
 void ScenarioDocument::startBackward()
 {
     if (!m_state.overlays.backwardFamily || !m_field) {
-        m_backwardJob.cancel();
-        if (!m_backward.family.members.empty() || m_backward.error) {
-            m_backward = {};
-            ++m_revisions.backward;
-            emit overlaysChanged();
-        }
-        updateBusy();
+        dropOverlay(m_backwardJob, m_backward, !m_backward.family.members.empty() || m_backward.error, m_revisions.backward);
         return;
     }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
@@ -518,13 +524,7 @@ void ScenarioDocument::startBackward()
 void ScenarioDocument::startMap()
 {
     if (!m_state.overlays.timeToGo || !m_field) {
-        m_mapJob.cancel();
-        if (m_map.map || m_map.error) {
-            m_map = {};
-            ++m_revisions.map;
-            emit overlaysChanged();
-        }
-        updateBusy();
+        dropOverlay(m_mapJob, m_map, m_map.map || m_map.error, m_revisions.map);
         return;
     }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);

@@ -152,6 +152,10 @@ private:
     void startFlights();
     void startBackward();
     void startMap();
+    /// An overlay switched off: its job cancelled, and what it showed (when `shown`) emptied
+    /// with its revision raised.
+    template <class Job, class Results>
+    void dropOverlay(Job& job, Results& results, bool shown, quint64& revision);
     void updateBusy();
     void scanField();
     Box overlayBounds() const;
