@@ -50,6 +50,7 @@ QByteArray solutionJson(const Solution& s)
     QJsonObject o;
     o["status"] = QString::fromLatin1(statusName(s.status));
     o["message"] = QString::fromStdString(s.message);
+    o["code"] = QString::fromLatin1(diagnosticId(s.diagnostic.code)); // "none" on success
     o["time"] = jsonNumber(s.travelTime);
     o["heading_start"] = jsonNumber(s.headingAtStart);
     o["heading_end"] = jsonNumber(s.headingAtTarget);

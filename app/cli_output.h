@@ -13,8 +13,8 @@
 
 namespace zermelo::cli {
 
-/// {"status", "message", "time", "heading_start", "heading_end", "method", "extremals": [...]},
-/// angles in radians, null figures when there is no path.
+/// {"status", "message", "code", "time", "heading_start", "heading_end", "method", "extremals": [...]},
+/// angles in radians, null figures when there is no path; "code" is the diagnostic's stable name.
 QByteArray solutionJson(const Solution& solution);
 
 /// The solution in words: the scenario, the time, the headings in degrees and radians, every extremal.

@@ -110,6 +110,7 @@ TEST_CASE("CLI --solve: unreachable start exits 1 with null figures", "[app][cli
     CHECK(o["heading_start"].isNull());
     CHECK(o["heading_end"].isNull());
     CHECK(!o["message"].toString().isEmpty());
+    CHECK(o["code"].toString() == "closed-form.uniform-unreachable");
     CHECK(o["extremals"].toArray().isEmpty());
 }
 
