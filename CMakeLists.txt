@@ -19,13 +19,17 @@ set(ZERMELO_SCENARIO_MIME_TYPE "application/x-zermelo-scenario") # *.zermelo.jso
 set(ZERMELO_HOMEPAGE "https://github.com/zermelonavigator/zermelo-navigator")
 set(ZERMELO_MAINTAINER "Zermelo Navigator maintainers <maintainers@users.noreply.zermelonavigator.example>")
 
-option(ZERMELO_BUILD_UI "Build the Qt user interface and the application" ON)
+option(ZERMELO_BUILD_UI "Build the Qt model, the user interface and the application" ON)
 option(ZERMELO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ZERMELO_WERROR "Treat the project's warnings as errors (CI)" OFF)
 
 add_library(zermelo_warnings INTERFACE)
 target_compile_options(zermelo_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(ZERMELO_WERROR)
+  target_compile_options(zermelo_warnings INTERFACE -Werror)
+endif()
 
 if(ZERMELO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -34,6 +38,7 @@ endif()
 
 add_subdirectory(core)
 if(ZERMELO_BUILD_UI)
+  add_subdirectory(model)
   add_subdirectory(ui)
   add_subdirectory(app)
   add_subdirectory(resources) # installation and the .deb

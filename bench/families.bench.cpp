@@ -1,6 +1,7 @@
 #include "zermelo/baselines.hpp"
 #include "zermelo/families.hpp"
 #include "zermelo/grid_solver.hpp"
+#include "zermelo/time_to_go_map.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -38,7 +38,7 @@ QDoubleSpinBox* coordinateBox(QWidget* parent, const QString& tip)
 }
 
 /// The slider's sweep for a parameter: a window around the default within the allowed range.
-SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
+SliderSpin* parameterWidget(const FieldPreset& preset, const ParameterSpec& spec, QWidget* parent)
 {
     const double d = spec.defaultValue;
     const double span = 4.0 * std::max(1.0, std::abs(d));
@@ -52,26 +52,37 @@ SliderSpin* parameterWidget(const ParameterSpec& spec, QWidget* parent)
     if (!(hi > lo))
         hi = lo + 1.0;
     auto* w = new SliderSpin(lo, hi, log, spec.minValue, spec.maxValue, 3, QString(), parent);
-    w->setToolTip(coreText(spec.description));
+    w->setToolTip(model::parameterDescription(preset, spec));
     return w;
 }
 
 } // namespace
 
-ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
+ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     : QWidget(parent)
     , m_doc(document)
 {
     setObjectName(QStringLiteral("controlPanel"));
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(buildFieldGroup());
+    layout->addWidget(buildShipGroup());
+    layout->addWidget(buildOverlayGroup());
+    layout->addStretch(1);
+    connectCustomWind();
+    connectControls();
+    connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
+    syncFromDocument();
+}
 
+QWidget* ControlPanel::buildFieldGroup()
+{
     auto* fieldGroup = new QGroupBox(tr("Wind field"), this);
     auto* fieldLayout = new QVBoxLayout(fieldGroup);
     m_fieldCombo = new QComboBox(fieldGroup);
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
     for (const FieldPreset& p : fieldPresets())
-        m_fieldCombo->addItem(coreText(p.title), QString::fromStdString(p.name));
+        m_fieldCombo->addItem(model::presetTitle(p), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
     m_formula->setWordWrap(true);
@@ -81,7 +92,13 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     fieldLayout->addWidget(m_formula);
     fieldLayout->addLayout(m_paramLayout);
 
-    m_custom = new QWidget(fieldGroup);
+    fieldLayout->addWidget(buildCustomWind(fieldGroup));
+    return fieldGroup;
+}
+
+QWidget* ControlPanel::buildCustomWind(QWidget* parentGroup)
+{
+    m_custom = new QWidget(parentGroup);
     m_custom->setObjectName(QStringLiteral("customWind"));
     auto* custom = new QGridLayout(m_custom);
     custom->setContentsMargins(0, 0, 0, 0);
@@ -131,9 +148,13 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     custom->addWidget(m_exprWarning, 6, 0, 1, 2);
     custom->addWidget(hint, 7, 0, 1, 2);
     custom->setColumnStretch(1, 1);
-    fieldLayout->addWidget(m_custom);
-    m_synced = CustomWind{QString::fromLatin1(DefaultExpressions::u), QString::fromLatin1(DefaultExpressions::v),
-                          DefaultExpressions::parameters()};
+    return m_custom;
+}
+
+void ControlPanel::connectCustomWind()
+{
+    m_synced = CustomWind{QString::fromLatin1(model::DefaultExpressions::u), QString::fromLatin1(model::DefaultExpressions::v),
+                          model::DefaultExpressions::parameters()};
     m_uEdit->setTextSilently(m_synced.u);
     m_vEdit->setTextSilently(m_synced.v);
     m_paramsEdit->setText(formatParameterText(m_synced.parameters));
@@ -144,9 +165,11 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     connect(m_uEdit, &QPlainTextEdit::textChanged, this, edited);
     connect(m_vEdit, &QPlainTextEdit::textChanged, this, edited);
     connect(m_paramsEdit, &QLineEdit::textEdited, this, edited);
-    connect(m_doc, &ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
-    layout->addWidget(fieldGroup);
+    connect(m_doc, &model::ScenarioDocument::fieldWarningChanged, this, &ControlPanel::updateExpressionWarning);
+}
 
+QWidget* ControlPanel::buildShipGroup()
+{
     auto* shipGroup = new QGroupBox(tr("Airship and points"), this);
     auto* grid = new QGridLayout(shipGroup);
     m_airspeed = new SliderSpin(1.0, 50.0, false, 0.01, 10000.0, 2, tr(" km/h"), shipGroup);
@@ -168,8 +191,11 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     grid->addWidget(new QLabel(tr("B"), shipGroup), 2, 0);
     grid->addWidget(m_bx, 2, 1);
     grid->addWidget(m_by, 2, 2);
-    layout->addWidget(shipGroup);
+    return shipGroup;
+}
 
+QWidget* ControlPanel::buildOverlayGroup()
+{
     auto* overlayGroup = new QGroupBox(tr("Show"), this);
     auto* ov = new QGridLayout(overlayGroup);
     const auto check = [&](const char* name, const QString& text, const QString& tip, int row, int col) {
@@ -202,9 +228,11 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
     m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
     m_timesError->setVisible(false);
     ov->addWidget(m_timesError, 6, 0, 1, 2);
-    layout->addWidget(overlayGroup);
-    layout->addStretch(1);
+    return overlayGroup;
+}
 
+void ControlPanel::connectControls()
+{
     connect(m_fieldCombo, &QComboBox::currentIndexChanged, this, [this](int index) {
         const std::string name = m_fieldCombo->itemData(index).toString().toStdString();
         if (name != kExpressionFieldName) {
@@ -217,15 +245,15 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
         if (m_validateTimer.isActive() || m_uEdit->text() != m_synced.u || m_vEdit->text() != m_synced.v)
             validateCustom();
     });
-    connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &ScenarioDocument::setAirspeed);
-    connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
-    connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+    connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &model::ScenarioDocument::setAirspeed);
+    connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &model::ScenarioDocument::beginInteraction);
+    connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &model::ScenarioDocument::endInteraction);
     connect(m_ax, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(v, m_doc->state().start.y())); });
     connect(m_ay, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(m_doc->state().start.x(), v)); });
     connect(m_bx, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(v, m_doc->state().target.y())); });
     connect(m_by, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(m_doc->state().target.x(), v)); });
     connect(m_times, &QLineEdit::editingFinished, this, [this] {
-        const auto times = parseTimes(m_times->text());
+        const auto times = model::parseTimes(m_times->text());
         m_timesError->setVisible(!times);
         if (!times) {
             m_timesError->setText(tr("Enter positive times in hours, e.g. 0.05, 0.1, 0.2"));
@@ -233,8 +261,6 @@ ControlPanel::ControlPanel(ScenarioDocument* document, QWidget* parent)
         }
         m_doc->setWavefrontTimes(*times);
     });
-    connect(m_doc, &ScenarioDocument::scenarioChanged, this, &ControlPanel::syncFromDocument);
-    syncFromDocument();
 }
 
 SliderSpin* ControlPanel::parameterControl(const std::string& key) const
@@ -247,7 +273,7 @@ QCheckBox* ControlPanel::overlayBox(const QString& objectName) const { return fi
 
 void ControlPanel::rebuildParameters()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     if (m_paramsFor == st.fieldName)
         return;
     m_paramsFor = st.fieldName;
@@ -255,18 +281,18 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
-    m_formula->setText(preset ? coreText(preset->description) : QString());
+    m_formula->setText(preset ? model::presetFormula(*preset) : QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
-        SliderSpin* w = parameterWidget(spec, this);
+        SliderSpin* w = parameterWidget(*preset, spec, this);
         w->setObjectName(QStringLiteral("param_%1").arg(QString::fromStdString(spec.key)));
         const std::string key = spec.key;
         connect(w, &SliderSpin::valueEdited, this, [this, key](double v) { m_doc->setParameter(key, v); });
-        connect(w, &SliderSpin::interactionStarted, m_doc, &ScenarioDocument::beginInteraction);
-        connect(w, &SliderSpin::interactionFinished, m_doc, &ScenarioDocument::endInteraction);
+        connect(w, &SliderSpin::interactionStarted, m_doc, &model::ScenarioDocument::beginInteraction);
+        connect(w, &SliderSpin::interactionFinished, m_doc, &model::ScenarioDocument::endInteraction);
         auto* label = new QLabel(QString::fromStdString(spec.key), this);
-        label->setToolTip(coreText(spec.description));
+        label->setToolTip(model::parameterDescription(*preset, spec));
         m_paramLayout->addRow(label, w);
         m_params[key] = w;
     }
@@ -274,7 +300,7 @@ void ControlPanel::rebuildParameters()
 
 void ControlPanel::syncFromDocument()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     {
         const QSignalBlocker block(m_fieldCombo);
         m_fieldCombo->setCurrentIndex(m_fieldCombo->findData(QString::fromStdString(st.fieldName)));
@@ -306,7 +332,7 @@ void ControlPanel::syncFromDocument()
     setBox(m_ay, st.start.y());
     setBox(m_bx, st.target.x());
     setBox(m_by, st.target.y());
-    const Overlays& o = st.overlays;
+    const model::Overlays& o = st.overlays;
     const std::pair<QCheckBox*, bool> flags[] = {{m_quiver, o.quiver},         {m_speed, o.windSpeed},
                                                  {m_fast, o.fastRegion},       {m_others, o.otherExtremals},
                                                  {m_backward, o.backwardFamily}, {m_fan, o.forwardFan},
@@ -317,7 +343,7 @@ void ControlPanel::syncFromDocument()
         box->setChecked(on);
     }
     if (!m_times->hasFocus())
-        m_times->setText(formatTimes(st.wavefrontTimes));
+        m_times->setText(model::formatTimes(st.wavefrontTimes));
 }
 
 QString ControlPanel::uErrorText() const { return m_uError->text(); }
@@ -327,7 +353,7 @@ QString ControlPanel::expressionWarningText() const { return m_exprWarning->text
 
 void ControlPanel::syncCustom()
 {
-    const ScenarioState& st = m_doc->state();
+    const model::ScenarioState& st = m_doc->state();
     m_custom->setVisible(st.isExpression());
     updateExpressionWarning();
     if (!st.isExpression())
@@ -376,7 +402,7 @@ void ControlPanel::validateCustom()
     const ExpressionFieldResult r = ExpressionField::create(u.toStdString(), v.toStdString(), params.parameters);
     if (!r) {
         const ExpressionError& e = *r.error;
-        const QString message = QString::fromStdString(e.message);
+        const QString message = model::diagnosticText(e.diagnostic);
         const QString which = QString::fromStdString(e.which);
         if (e.which == "u" || e.which == "v") {
             const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.position).arg(message)
@@ -402,7 +428,7 @@ void ControlPanel::validateCustom()
 
 void ControlPanel::updateExpressionWarning()
 {
-    const QString& w = m_doc->fieldWarning();
+    const QString w = model::diagnosticText(m_doc->fieldWarning());
     const bool show = m_doc->state().isExpression() && !w.isEmpty();
     m_exprWarning->setText(show ? tr("In the current view %1; paths through there cannot be flown.").arg(w) : QString());
     m_exprWarning->setVisible(show);
@@ -410,7 +436,7 @@ void ControlPanel::updateExpressionWarning()
 
 void ControlPanel::pushOverlays()
 {
-    Overlays o;
+    model::Overlays o;
     o.quiver = m_quiver->isChecked();
     o.windSpeed = m_speed->isChecked();
     o.fastRegion = m_fast->isChecked();

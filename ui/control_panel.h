@@ -25,7 +25,7 @@ class ControlPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit ControlPanel(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit ControlPanel(model::ScenarioDocument* document, QWidget* parent = nullptr);
 
     // For tests and shortcuts.
     QComboBox* fieldCombo() const { return m_fieldCombo; }
@@ -66,11 +66,19 @@ private:
     void updateExpressionWarning();
     void showCustomErrors(int uPos, const QString& uText, int vPos, const QString& vText, int pPos, const QString& pText);
 
+    // The constructor's parts.
+    QWidget* buildFieldGroup();
+    QWidget* buildCustomWind(QWidget* parentGroup);
+    QWidget* buildShipGroup();
+    QWidget* buildOverlayGroup();
+    void connectCustomWind();
+    void connectControls();
+
     void syncFromDocument();
     void rebuildParameters();
     void pushOverlays();
 
-    ScenarioDocument* m_doc;
+    model::ScenarioDocument* m_doc;
     QComboBox* m_fieldCombo;
     QLabel* m_formula;
     QFormLayout* m_paramLayout;

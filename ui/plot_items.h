@@ -48,6 +48,9 @@ public:
     void clear() { m_lines.clear(); }
     /// Heading arrows every `spacing` pixels of path length, `length` pixels long.
     void setHeadingArrows(bool on, double spacing = 70.0, double length = 22.0);
+    /// Strokes the lines without the points that lie within half a pixel of the previous one
+    /// drawn (the arrows and labels still use every point); for the frames of a drag.
+    void setSparse(bool on) { m_sparse = on; }
     void setLabelFont(const QFont& font) { m_labelFont = font; }
     const QFont& labelFont() const { return m_labelFont; }
     /// Where along each line its label goes first (fraction of the points).
@@ -69,6 +72,7 @@ protected:
 private:
     QVector<Polyline> m_lines;
     bool m_arrows = false;
+    bool m_sparse = false;
     double m_arrowSpacing = 70.0, m_arrowLength = 22.0;
     double m_labelFraction = 0.5;
     QFont m_labelFont;
@@ -102,6 +106,8 @@ public:
     void setObstacles(std::function<QVector<QRectF>()> obstacles) { m_obstacles = std::move(obstacles); }
     /// The labels of the last drawing.
     const QVector<PlacedLabel>& placed() const { return m_placed; }
+    /// Nanoseconds spent laying labels out, over all drawings so far (the drawing itself excluded).
+    qint64 layoutNanoseconds() const { return m_layoutNs; }
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -111,6 +117,7 @@ private:
     QVector<PolylineSet*> m_sources;
     std::function<QVector<QRectF>()> m_obstacles;
     QVector<PlacedLabel> m_placed;
+    qint64 m_layoutNs = 0;
 };
 
 /// The wind as arrows on a grid aligned to round coordinates, about `spacing` pixels apart; all
@@ -132,6 +139,9 @@ protected:
     void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
 
 private:
+    /// The key at the bottom right of `rect`: an arrow of keySpeed km/h at the current scale.
+    void drawKey(QCPPainter* painter, double keySpeed, const QRectF& rect, double head, double lineWidth);
+
     WindFieldPtr m_field;
     double m_airspeed = 1.0;
     double m_spacing = 46.0;

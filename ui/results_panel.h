@@ -4,40 +4,49 @@
 #include "scenario_document.h"
 
 #include <QString>
+#include <QVector>
 #include <QTimer>
 #include <QWidget>
 
 #include <utility>
 #include <vector>
 
+class QAction;
+class QGridLayout;
+class QAction;
+class QGridLayout;
 class QLabel;
 
 namespace zermelo::ui {
-
-/// The rows of the results, (name, value), plain text; shared by the panel and solutionSummary().
-std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc);
-
-/// resultRows() as "name: value" lines.
-QString resultSummary(const ScenarioDocument& doc);
 
 class ResultsPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit ResultsPanel(ScenarioDocument* document, QWidget* parent = nullptr);
+    explicit ResultsPanel(model::ScenarioDocument* document, QWidget* parent = nullptr);
     void setPresentationMode(bool on);
     QString text() const;
     /// Applies pending updates now (tests).
     void flush() { rebuild(); }
+    /// The (name, value) rows as shown, and whether a row's value is in bold (T and the status).
+    QVector<std::pair<QString, QString>> shownRows() const;
+    bool rowBold(int row) const;
 
 protected:
     void changeEvent(QEvent* event) override;
 
 private:
     void rebuild();
+    void retranslateUi();
 
-    ScenarioDocument* m_doc;
-    QLabel* m_label;
+    struct Row {
+        QLabel* name = nullptr;
+        QLabel* value = nullptr;
+    };
+    model::ScenarioDocument* m_doc;
+    QGridLayout* m_grid;
+    QVector<Row> m_rows;
+    QAction* m_copy = nullptr;
     QTimer m_pending;
     bool m_presentation = false;
 };

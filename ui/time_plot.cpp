@@ -6,7 +6,7 @@
 
 namespace zermelo::ui {
 
-TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
+TimePlot::TimePlot(model::ScenarioDocument* document, QWidget* parent)
     : QCustomPlot(parent)
     , m_doc(document)
 {
@@ -27,7 +27,13 @@ TimePlot::TimePlot(ScenarioDocument* document, QWidget* parent)
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     retranslateUi();
     setPresentationMode(false);
-    connect(m_doc, &ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &TimePlot::rebuild);
+    // During a drag the curves are drawn without antialiasing; the frame after it in full.
+    connect(m_doc, &model::ScenarioDocument::interactionChanged, this, [this](bool interacting) {
+        m_heading->setAntialiased(!interacting);
+        m_speed->setAntialiased(!interacting);
+        replot(rpQueuedReplot);
+    });
     rebuild();
 }
 

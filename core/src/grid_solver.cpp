@@ -3,6 +3,8 @@
 
 #include "task_pool.hpp"
 
+#include "zermelo/diagnostic.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -148,16 +150,15 @@ private:
 void requireGrid(const GridSpec& grid)
 {
     if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxNodesPerSide || grid.ny > kMaxNodesPerSide)
-        throw std::invalid_argument("a grid of the value function needs between 2 and " + std::to_string(kMaxNodesPerSide)
-                                    + " nodes a side");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridNodes, {std::int64_t{kMaxNodesPerSide}}));
     if (!grid.box.valid())
-        throw std::invalid_argument("the box of a value-function grid must be finite with xMin < xMax and yMin < yMax");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
 }
 
 void requireOptions(const GridSolverOptions& options)
 {
     if (options.stencilRadius < 2 || options.stencilRadius > 8)
-        throw std::invalid_argument("the stencil radius of the grid solver must lie in [2, 8]");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridStencil, {std::int64_t{2}, std::int64_t{8}}));
 }
 
 /// Dijkstra over the grid graph from one end point, with a predecessor per node (the next node
@@ -445,7 +446,7 @@ ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, Grid
                             const GridSolverOptions& options)
 {
     if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+        throw DiagnosticError(*problem);
     requireGrid(grid);
     requireOptions(options);
     Dijkstra dijkstra(scenario, grid, direction, options);
@@ -541,10 +542,10 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
 GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
 {
     if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+        throw DiagnosticError(*problem);
     requireOptions(options.solver);
     if (options.cells < 8 || options.cells > kMaxNodesPerSide)
-        throw std::invalid_argument("a grid route needs between 8 and " + std::to_string(kMaxNodesPerSide) + " cells");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxNodesPerSide}}));
     const GridSpec grid = routeGrid(scenario, options.include, options.cells);
     GridRoute out = routeOn(scenario, grid, options.solver);
     if (!out.found)
@@ -563,9 +564,9 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
 TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
 {
     if (view.nx < 1 || view.ny < 1 || view.nx > 4096 || view.ny > 4096)
-        throw std::invalid_argument("a time-to-go grid needs between 1 and 4096 cells a side");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize));
     if (!view.box.valid())
-        throw std::invalid_argument("the box of a time-to-go grid must be finite with xMin < xMax and yMin < yMax");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
     const double hx = view.box.width() / view.nx, hy = view.box.height() / view.ny;
     // The solver's grid: the view grown by a quarter on every side and taking in B, in whole cells
     // of the view's size where that fits, coarser otherwise.

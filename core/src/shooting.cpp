@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
+#include <cstdint>
 
 namespace zermelo {
 
@@ -193,7 +193,10 @@ private:
         return best;
     }
 
-    Solution cancelledSolution() const { return failure(SolveStatus::Cancelled, SolveMethod::Shooting, "cancelled"); }
+    Solution cancelledSolution() const
+    {
+        return failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
+    }
 
     Solution solution()
     {
@@ -226,33 +229,31 @@ private:
 
     void describeFailure(Solution& sol) const
     {
-        std::ostringstream os;
+        using C = DiagnosticCode;
         if (m_failedRays == m_rays && m_rays > 0) {
             sol.status = SolveStatus::IntegrationFailed;
-            sol.message = "the integration failed for every heading (step limit or non-finite wind)";
+            detail::setDiagnostic(sol, Diagnostic(C::IntegrationFailedEverywhere));
             return;
         }
         sol.status = SolveStatus::NotFound;
+        Diagnostic why;
         if (std::isfinite(m_gridTime) && m_gridTime > m_searchedHorizon) {
-            os << "no extremal from A reaches B within the time bound T_max = " << m_searchedHorizon
-               << " h; a grid solution reaches B in about " << m_gridTime << " h";
+            why = Diagnostic(C::NoExtremalWithin, {m_searchedHorizon});
+            why.note(Diagnostic(C::GridBeyondTimeBound, {m_gridTime}));
         } else if (std::isfinite(m_gridTime)) {
-            os << "a grid solution reaches B in about " << m_gridTime
-               << " h, but no exact extremal through A and B could be refined from it (the paths from A depend too "
-                  "sensitively on the heading)";
-        } else if (m_gridRan) {
-            os << "no extremal from A reaches B within T_max = " << m_searchedHorizon
-               << " h, and a grid solution around A and B finds no way to B either: B appears unreachable from A";
+            why = Diagnostic(C::GridOnly, {m_gridTime});
         } else {
-            os << "no extremal from A reaches B within T_max = " << m_searchedHorizon << " h";
+            why = Diagnostic(C::NoExtremalWithin, {m_searchedHorizon});
+            if (m_gridRan)
+                why.note(Diagnostic(C::GridFindsNoWay));
         }
         if (m_cut || m_gridCut)
-            os << " (the search was cut short by its time limit of " << m_options.timeLimit << " s)";
+            why.note(Diagnostic(C::SearchCut, {m_options.timeLimit}));
         if (m_rejected > 0)
-            os << " (" << m_rejected << " path(s) through B violate the minimum principle)";
+            why.note(Diagnostic(C::MinimumPrincipleRejected, {std::int64_t{m_rejected}}));
         if (m_failedRays > 0)
-            os << "; the integration failed for " << m_failedRays << " of " << m_rays << " headings";
-        sol.message = os.str();
+            why.note(Diagnostic(C::IntegrationFailedFor, {std::int64_t{m_failedRays}, std::int64_t{m_rays}}));
+        detail::setDiagnostic(sol, std::move(why));
     }
 
     const Scenario& m_sc;
@@ -292,12 +293,12 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options)
     if (auto err = validateScenario(scenario))
         return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
     if (options.headingSamples < 8 || options.headingSamples > 100000)
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "headingSamples must lie in [8, 100000]");
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, Diagnostic(DiagnosticCode::HeadingSamplesOutOfRange));
     if (!(options.timeLimit > 0.0) || !std::isfinite(options.timeLimit))
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time limit must be positive and finite");
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, Diagnostic(DiagnosticCode::TimeLimitInvalid));
     const double tMax = options.maxTime > 0.0 ? options.maxTime : automaticMaxTime(scenario);
     if (!std::isfinite(tMax) || !(tMax > 0.0))
-        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, "the time bound must be positive and finite");
+        return failure(SolveStatus::InvalidInput, SolveMethod::Shooting, Diagnostic(DiagnosticCode::TimeBoundInvalid));
     return Search(scenario, options, tMax).run();
 }
 

@@ -44,7 +44,773 @@
     </message>
 </context>
 <context>
-    <name>ScenarioState</name>
+    <name>zermelo::model::CoreText</name>
+    <message>
+        <source>scenario.no-field</source>
+        <translation>není zadáno žádné větrné pole</translation>
+    </message>
+    <message>
+        <source>scenario.airspeed-not-finite</source>
+        <translation>vlastní rychlost V musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>scenario.airspeed-not-positive</source>
+        <translation>vlastní rychlost V musí být kladná</translation>
+    </message>
+    <message>
+        <source>scenario.airspeed-too-large</source>
+        <translation>vlastní rychlost V je nesmyslně velká (přes 1e6 km/h)</translation>
+    </message>
+    <message>
+        <source>scenario.start-not-finite</source>
+        <translation>start A musí mít konečné souřadnice</translation>
+    </message>
+    <message>
+        <source>scenario.target-not-finite</source>
+        <translation>cíl B musí mít konečné souřadnice</translation>
+    </message>
+    <message>
+        <source>scenario.coordinates-too-large</source>
+        <translation>souřadnice za ±1e6 km nejsou podporovány</translation>
+    </message>
+    <message>
+        <source>scenario.start-at-target</source>
+        <translation>start A leží v cíli B: není kam letět</translation>
+    </message>
+    <message>
+        <source>scenario.wind-not-finite-at-ends</source>
+        <translation>vítr ve startu nebo v cíli není konečný</translation>
+    </message>
+    <message>
+        <source>wind.not-finite-at</source>
+        <translation>vítr v %1 není konečný</translation>
+    </message>
+    <message>
+        <source>box.invalid</source>
+        <translation>oblast není platná (musí být konečná a mít min &lt; max)</translation>
+    </message>
+    <message>
+        <source>field.unknown</source>
+        <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
+    </message>
+    <message>
+        <source>field.unknown-parameter-none</source>
+        <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
+    </message>
+    <message>
+        <source>field.unknown-parameter</source>
+        <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
+    </message>
+    <message>
+        <source>field.parameter-not-finite</source>
+        <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>field.parameter-out-of-range</source>
+        <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
+    </message>
+    <message>
+        <source>field.parameter-zero</source>
+        <translation>parametr „%1“ pole „%2“ nesmí být nula</translation>
+    </message>
+    <message>
+        <source>field.argument-not-finite</source>
+        <translation>%1 musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>field.shear-length-zero</source>
+        <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
+    </message>
+    <message>
+        <source>field.vortex-radius-not-positive</source>
+        <translation>r0 musí být kladné</translation>
+    </message>
+    <message>
+        <source>field.jet-length-zero</source>
+        <translation>L nesmí být nula</translation>
+    </message>
+    <message>
+        <source>expression.jacobian-step</source>
+        <translation>krok Jacobiho matice musí být konečné kladné číslo v km</translation>
+    </message>
+    <message>
+        <source>expression.too-long</source>
+        <translation>výraz je delší než %1 znaků</translation>
+    </message>
+    <message>
+        <source>expression.empty</source>
+        <translation>výraz je prázdný</translation>
+    </message>
+    <message>
+        <source>expression.unexpected-character</source>
+        <translation>nečekaný znak „%1“</translation>
+    </message>
+    <message>
+        <source>expression.control-character</source>
+        <translation>nečekaný řídicí znak (kód %1)</translation>
+    </message>
+    <message>
+        <source>expression.invalid-utf8</source>
+        <translation>text není platné UTF-8</translation>
+    </message>
+    <message>
+        <source>expression.non-ascii</source>
+        <translation>nečekaný znak „%1“ (rozumí se jen ASCII: pište * místo ·, - místo −, x^2 místo x²)</translation>
+    </message>
+    <message>
+        <source>expression.unmatched-close</source>
+        <translation>„)“ bez odpovídající „(“</translation>
+    </message>
+    <message>
+        <source>expression.top-level-comma</source>
+        <translation>„,“ mimo argumenty funkce (očekává se jedna hodnota)</translation>
+    </message>
+    <message>
+        <source>expression.assignment</source>
+        <translation>„=“ přiřazuje, což není dovoleno (porovnání se píše ==)</translation>
+    </message>
+    <message>
+        <source>expression.unclosed</source>
+        <translation>„(“ není nikdy uzavřena</translation>
+    </message>
+    <message>
+        <source>expression.unknown-name</source>
+        <translation>neznámé jméno „%1“</translation>
+    </message>
+    <message>
+        <source>expression.unknown-function</source>
+        <translation>neznámá funkce „%1“</translation>
+    </message>
+    <message>
+        <source>expression.unknown-names</source>
+        <translation>neznámá jména %1</translation>
+    </message>
+    <message>
+        <source>expression.known-names</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e)</translation>
+    </message>
+    <message>
+        <source>expression.known-names-one-parameter</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e, parametr %1)</translation>
+    </message>
+    <message>
+        <source>expression.known-names-parameters</source>
+        <translation> (proměnné jsou x a y, konstanty pi a e, parametry %1)</translation>
+    </message>
+    <message>
+        <source>expression.needs-parentheses</source>
+        <translation>funkce „%1“ potřebuje argumenty v závorkách</translation>
+    </message>
+    <message>
+        <source>expression.syntax</source>
+        <translation>chyba zápisu: %1</translation>
+    </message>
+    <message>
+        <source>expression.cannot-parse</source>
+        <translation>výraz nelze přečíst</translation>
+    </message>
+    <message>
+        <source>expression.one-value</source>
+        <translation>očekává se jedna hodnota</translation>
+    </message>
+    <message>
+        <source>expression.out-of-memory</source>
+        <translation>nedostatek paměti</translation>
+    </message>
+    <message>
+        <source>expression.parameter-too-long</source>
+        <translation>parametr „%1“ je delší než %2 znaků</translation>
+    </message>
+    <message>
+        <source>expression.parameter-not-name</source>
+        <translation>parametr „%1“ není jméno (písmeno nebo _ a za ním písmena, číslice nebo _)</translation>
+    </message>
+    <message>
+        <source>expression.parameter-variable</source>
+        <translation>parametr „%1“ je proměnná pole</translation>
+    </message>
+    <message>
+        <source>expression.parameter-constant</source>
+        <translation>parametr „%1“ je vestavěná konstanta</translation>
+    </message>
+    <message>
+        <source>expression.parameter-function</source>
+        <translation>parametr „%1“ je jméno funkce</translation>
+    </message>
+    <message>
+        <source>expression.parameter-not-finite</source>
+        <translation>parametr „%1“ musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>solver.cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>solver.heading-samples</source>
+        <translation>headingSamples musí ležet v [8, 100000]</translation>
+    </message>
+    <message>
+        <source>solver.time-bound</source>
+        <translation>časová mez musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>solver.integration-failed-everywhere</source>
+        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
+    </message>
+    <message>
+        <source>solver.time-limit</source>
+        <translation>časový limit musí být kladný a konečný</translation>
+    </message>
+    <message>
+        <source>solver.no-extremal</source>
+        <translation>žádná extremála z A nedosáhne B do T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>solver.grid-finds-no-way</source>
+        <translation> a ani řešení na mřížce kolem A a B cestu do B nenachází: B se z A zdá nedosažitelné</translation>
+    </message>
+    <message>
+        <source>solver.grid-beyond-time-bound</source>
+        <translation>; řešení na mřížce dosáhne B asi za %1 h, za touto mezí</translation>
+    </message>
+    <message>
+        <source>solver.grid-only</source>
+        <translation>řešení na mřížce dosáhne B asi za %1 h, ale přesnou extremálu přes A a B z něj upřesnit nešlo (dráhy z A závisí na směru letu příliš citlivě)</translation>
+    </message>
+    <message>
+        <source>solver.search-cut</source>
+        <translation> (hledání ukončil časový limit %1 s)</translation>
+    </message>
+    <message>
+        <source>grid.nodes</source>
+        <translation>mřížka funkce hodnoty potřebuje mezi 2 a %1 uzly na stranu</translation>
+    </message>
+    <message>
+        <source>grid.stencil</source>
+        <translation>poloměr šablony řešiče na mřížce musí ležet v [%1, %2]</translation>
+    </message>
+    <message>
+        <source>grid.route-cells</source>
+        <translation>cesta na mřížce potřebuje mezi %1 a %2 buňkami</translation>
+    </message>
+    <message>
+        <source>solver.minimum-principle-rejected</source>
+        <translation> (trasy přes B porušující princip minima: %1)</translation>
+    </message>
+    <message>
+        <source>solver.integration-failed-for</source>
+        <translation>; integrace selhala pro %1 z %2 směrů letu</translation>
+    </message>
+    <message>
+        <source>closed-form.shear-only</source>
+        <translation>analytické řešení platí jen pro lineární střih větru</translation>
+    </message>
+    <message>
+        <source>closed-form.target-off-axis</source>
+        <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
+    </message>
+    <message>
+        <source>closed-form.airspeed-mismatch</source>
+        <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
+    </message>
+    <message>
+        <source>closed-form.straight-only</source>
+        <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
+    </message>
+    <message>
+        <source>closed-form.none</source>
+        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
+    </message>
+    <message>
+        <source>closed-form.shear-time-bound</source>
+        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>closed-form.uniform-unreachable</source>
+        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
+    </message>
+    <message>
+        <source>closed-form.uniform-time-bound</source>
+        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
+    </message>
+    <message>
+        <source>baseline.samples</source>
+        <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
+    </message>
+    <message>
+        <source>baseline.max-time</source>
+        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-blown-away</source>
+        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-stalls</source>
+        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-timeout</source>
+        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-step-limit</source>
+        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
+    </message>
+    <message>
+        <source>baseline.pursuit-integration-failed</source>
+        <translation>integrace stíhací křivky selhala v %1</translation>
+    </message>
+    <message>
+        <source>baseline.cross-wind</source>
+        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>baseline.head-wind</source>
+        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
+    </message>
+    <message>
+        <source>family.members</source>
+        <translation>rodina extremál potřebuje 1 až %1 členů</translation>
+    </message>
+    <message>
+        <source>family.samples</source>
+        <translation>člen rodiny potřebuje 2 až %1 vzorků</translation>
+    </message>
+    <message>
+        <source>family.too-large</source>
+        <translation>rodina s tolika členy × vzorky je nesmyslně velká</translation>
+    </message>
+    <message>
+        <source>family.duration</source>
+        <translation>doba trvání rodiny musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>family.bounds</source>
+        <translation>hranice rodiny musí být platná oblast</translation>
+    </message>
+    <message>
+        <source>map.grid-size</source>
+        <translation>mřížka mapy času do cíle potřebuje 1 až 4096 buněk na stranu</translation>
+    </message>
+    <message>
+        <source>map.grid-box</source>
+        <translation>oblast mřížky mapy času do cíle musí být konečná s xMin &lt; xMax a yMin &lt; yMax</translation>
+    </message>
+    <message>
+        <source>map.headings</source>
+        <translation>mapa času do cíle potřebuje 3 až %1 směrů letu</translation>
+    </message>
+    <message>
+        <source>map.samples</source>
+        <translation>mapa času do cíle potřebuje 2 až %1 vzorků na extremálu</translation>
+    </message>
+    <message>
+        <source>map.too-large</source>
+        <translation>mapa času do cíle s tolika směry × vzorky je nesmyslně velká</translation>
+    </message>
+    <message>
+        <source>map.horizon</source>
+        <translation>horizont mapy času do cíle musí být konečný a nezáporný</translation>
+    </message>
+    <message>
+        <source>integration.duration</source>
+        <translation>doba integrace musí být kladná a konečná</translation>
+    </message>
+    <message>
+        <source>integration.samples</source>
+        <translation>integrovaná trasa potřebuje nejméně 2 vzorky</translation>
+    </message>
+    <message>
+        <source>unexpected</source>
+        <translation>neočekávaná chyba: %1</translation>
+    </message>
+    <message>
+        <source>preset.calm.title</source>
+        <translation>Bezvětří</translation>
+    </message>
+    <message>
+        <source>preset.calm.formula</source>
+        <translation>w = 0 (všude bezvětří)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.title</source>
+        <translation>Stálý vítr</translation>
+    </message>
+    <message>
+        <source>preset.uniform.formula</source>
+        <translation>u = u0, v = v0 (všude stejný vítr)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.u0</source>
+        <translation>vítr ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.uniform.v0</source>
+        <translation>vítr ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.title</source>
+        <translation>Lineární střih větru (článek)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.formula</source>
+        <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
+    </message>
+    <message>
+        <source>preset.linear-shear.h</source>
+        <translation>délka střihu: |u| = V při |y| = h (km)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.title</source>
+        <translation>Rotace jako tuhé těleso</translation>
+    </message>
+    <message>
+        <source>preset.rotation.formula</source>
+        <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.omega</source>
+        <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.cx</source>
+        <translation>střed x (km)</translation>
+    </message>
+    <message>
+        <source>preset.rotation.cy</source>
+        <translation>střed y (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.title</source>
+        <translation>Hladký vír</translation>
+    </message>
+    <message>
+        <source>preset.vortex.formula</source>
+        <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.k</source>
+        <translation>síla víru (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.r0</source>
+        <translation>poloměr jádra (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.cx</source>
+        <translation>střed x (km)</translation>
+    </message>
+    <message>
+        <source>preset.vortex.cy</source>
+        <translation>střed y (km)</translation>
+    </message>
+    <message>
+        <source>preset.jet.title</source>
+        <translation>Sinusové proudění</translation>
+    </message>
+    <message>
+        <source>preset.jet.formula</source>
+        <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
+    </message>
+    <message>
+        <source>preset.jet.U</source>
+        <translation>největší rychlost větru (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.jet.L</source>
+        <translation>poloviční vlnová délka (km)</translation>
+    </message>
+    <message>
+        <source>method.closed-form</source>
+        <translation>analytické řešení</translation>
+    </message>
+    <message>
+        <source>method.shooting</source>
+        <translation>metoda střelby</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::CsvExport</name>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Nelze zapsat %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>Nelze otevřít %1: %2</translation>
+    </message>
+    <message>
+        <source>There is no optimal path to export.</source>
+        <translation>Není žádná optimální trasa k exportu.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::Experiments</name>
+    <message>
+        <source>Linear shear, V = 10 km/h, h = %1 km</source>
+        <translation>Lineární střih větru, V = 10 km/h, h = %1 km</translation>
+    </message>
+    <message>
+        <source>Starts on the x axis</source>
+        <translation>Starty na ose x</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear u = -(V/h)·y with h = %1 km: six starts on the x axis, where the wind is calm</source>
+        <translation>Lineární střih větru z článku, u = −(V/h)·y, h = %1 km: šest startů na ose x, kde je bezvětří</translation>
+    </message>
+    <message>
+        <source>Starts on the y axis</source>
+        <translation>Starty na ose y</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear with h = %1 km: six starts on the y axis, across the shear</source>
+        <translation>Lineární střih větru z článku, h = %1 km: šest startů na ose y, napříč střihem</translation>
+    </message>
+    <message>
+        <source>Starts in the four quadrants</source>
+        <translation>Starty ve čtyřech kvadrantech</translation>
+    </message>
+    <message>
+        <source>The seed&apos;s linear shear with h = %1 km: eight starts in the four quadrants</source>
+        <translation>Lineární střih větru z článku, h = %1 km: osm startů ve čtyřech kvadrantech</translation>
+    </message>
+    <message>
+        <source>h = %1 km: %2</source>
+        <translation>h = %1 km: %2</translation>
+    </message>
+    <message>
+        <source>Uniform wind faster than the airship (unreachable cone)</source>
+        <translation>Stálý vítr rychlejší než vzducholoď (kužel nedosažitelnosti)</translation>
+    </message>
+    <message>
+        <source>A uniform 15 km/h wind against V = 10 km/h: only starts inside the upwind cone can reach B, as the time-to-go map shows</source>
+        <translation>Stálý vítr 15 km/h proti V = 10 km/h: B dosáhnou jen starty uvnitř kužele proti větru, jak ukazuje mapa zbývajícího času</translation>
+    </message>
+    <message>
+        <source>More</source>
+        <translation>Další</translation>
+    </message>
+    <message>
+        <source>Smooth vortex</source>
+        <translation>Hladký vír</translation>
+    </message>
+    <message>
+        <source>A smooth vortex beside B: the extremals into B curl around its core</source>
+        <translation>Hladký vír vedle B: extremály do B se stáčejí kolem jeho jádra</translation>
+    </message>
+    <message>
+        <source>Sinusoidal jet</source>
+        <translation>Sinusové proudění</translation>
+    </message>
+    <message>
+        <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
+        <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ResultText</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>(%1, %2) km</source>
+        <translation>(%1, %2) km</translation>
+    </message>
+    <message>
+        <source>%1 h = %2 min</source>
+        <translation>%1 h = %2 min</translation>
+    </message>
+    <message>
+        <source>solving…</source>
+        <translation>řeší se…</translation>
+    </message>
+    <message>
+        <source>optimal path found (%1)</source>
+        <translation>optimální trasa nalezena (%1)</translation>
+    </message>
+    <message>
+        <source>unreachable</source>
+        <translation>nedosažitelné</translation>
+    </message>
+    <message>
+        <source>no extremal found</source>
+        <translation>extremála nenalezena</translation>
+    </message>
+    <message>
+        <source>integration failed</source>
+        <translation>integrace selhala</translation>
+    </message>
+    <message>
+        <source>invalid input</source>
+        <translation>neplatný vstup</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>zrušeno</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>počítá se…</translation>
+    </message>
+    <message>
+        <source>not flown</source>
+        <translation>nepočítáno</translation>
+    </message>
+    <message>
+        <source>never arrives: %1</source>
+        <translation>nedoletí: %1</translation>
+    </message>
+    <message>
+        <source>; the optimum saves %1 %</source>
+        <translation>; optimum ušetří %1 %</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Pole</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>%1 km/h</source>
+        <translation>%1 km/h</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stav</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>β_A</source>
+        <translation>β_A</translation>
+    </message>
+    <message>
+        <source>β_B</source>
+        <translation>β_B</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Proč</translation>
+    </message>
+    <message>
+        <source>Extremals</source>
+        <translation>Extremály</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Pursuit</source>
+        <translation>Stíhací křivka</translation>
+    </message>
+    <message>
+        <source>Straight track</source>
+        <translation>Přímá trať</translation>
+    </message>
+    <message>
+        <source>Other starts</source>
+        <translation>Další starty</translation>
+    </message>
+    <message>
+        <source>%1 of %2 solved</source>
+        <translation>vyřešeno %1 z %2</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioDocument</name>
+    <message>
+        <source>Move A</source>
+        <translation>Posunout A</translation>
+    </message>
+    <message>
+        <source>Move B</source>
+        <translation>Posunout B</translation>
+    </message>
+    <message>
+        <source>Change airspeed</source>
+        <translation>Změnit vlastní rychlost</translation>
+    </message>
+    <message>
+        <source>Change wind field</source>
+        <translation>Změnit větrné pole</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Změnit %1</translation>
+    </message>
+    <message>
+        <source>Edit custom wind</source>
+        <translation>Upravit vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>Change overlays</source>
+        <translation>Změnit zobrazení</translation>
+    </message>
+    <message>
+        <source>Change wavefront times</source>
+        <translation>Změnit časy vlnoploch</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioFile</name>
+    <message>
+        <source>%1: cannot read the file: %2</source>
+        <translation>%1: soubor nelze přečíst: %2</translation>
+    </message>
+    <message>
+        <source>%1: the file is too large to be a scenario (%2 bytes)</source>
+        <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
+        <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
+    </message>
+    <message>
+        <source>%1: expected a JSON object {&quot;version&quot;: 1, &quot;field&quot;: …}, got %2</source>
+        <translation>%1: očekává se objekt JSON {&quot;version&quot;: 1, &quot;field&quot;: …}, zadáno %2</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>seznam</translation>
+    </message>
+    <message>
+        <source>a single value</source>
+        <translation>jediná hodnota</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the file: %2</source>
+        <translation>%1: soubor nelze zapsat: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::ScenarioState</name>
     <message>
         <source>nothing (the key is missing)</source>
         <translation>nic (klíč chybí)</translation>
@@ -98,20 +864,12 @@
         <translation>vlastní rychlost V v km/h</translation>
     </message>
     <message>
-        <source>key &quot;airspeed&quot;: the airspeed V must be positive and at most %1 km/h, got %2</source>
-        <translation>klíč „airspeed“: vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
-    </message>
-    <message>
         <source>[x, y] in km with |x|, |y| ≤ %1</source>
         <translation>[x, y] v km, kde |x|, |y| ≤ %1</translation>
     </message>
     <message>
         <source>a list of [x, y]</source>
         <translation>seznam [x, y]</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: expected [x, y] in km with |x|, |y| ≤ %2, got %3</source>
-        <translation>klíč „extraStarts[%1]“: očekává se [x, y] v km, kde |x|, |y| ≤ %2, zadáno %3</translation>
     </message>
     <message>
         <source>an object of true/false switches</source>
@@ -150,51 +908,55 @@
         <translation>klíč „expressions.%1“: očekává se řetězec</translation>
     </message>
     <message>
-        <source>key &quot;parameters&quot;: %1</source>
-        <translation>klíč „parameters“: %1</translation>
+        <source>the airspeed V must be positive and at most %1 km/h, got %2</source>
+        <translation>vlastní rychlost V musí být kladná a nejvýše %1 km/h, zadáno %2</translation>
     </message>
     <message>
-        <source>key &quot;%1&quot;: position %2: %3</source>
-        <translation>klíč „%1“: pozice %2: %3</translation>
+        <source>expected %1, got %2</source>
+        <translation>očekává se %1, zadáno %2</translation>
     </message>
     <message>
-        <source>key &quot;start&quot;: %1</source>
-        <translation>klíč „start“: %1</translation>
-    </message>
-    <message>
-        <source>key &quot;extraStarts[%1]&quot;: %2</source>
-        <translation>klíč „extraStarts[%1]“: %2</translation>
+        <source>position %1: %2</source>
+        <translation>pozice %1: %2</translation>
     </message>
 </context>
 <context>
-    <name>zermelo::ui::AboutDialog</name>
+    <name>zermelo::ui::AnimationController</name>
     <message>
-        <source>Version %1</source>
-        <translation>Verze %1</translation>
+        <source>Animation</source>
+        <translation>Animace</translation>
     </message>
     <message>
-        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
-        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
+        <source>Fly</source>
+        <translation>Letět</translation>
     </message>
     <message>
-        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
-        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
+        <source>Fly the airship along the optimal path (Space)</source>
+        <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
     </message>
     <message>
-        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
-        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
+        <source>Stop</source>
+        <translation>Zastavit</translation>
     </message>
     <message>
-        <source>Built with:</source>
-        <translation>Využívá knihovny:</translation>
+        <source>Stop and hide the airship</source>
+        <translation>Zastavit a skrýt vzducholoď</translation>
     </message>
     <message>
-        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
-        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
+        <source>Scrub along the optimal flight</source>
+        <translation>Posun po optimálním letu</translation>
     </message>
     <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
+        <source>t = %1 h of %2 h</source>
+        <translation>t = %1 h z %2 h</translation>
+    </message>
+    <message>
+        <source>T = %1 h</source>
+        <translation>T = %1 h</translation>
+    </message>
+    <message>
+        <source>There is no optimal path to fly.</source>
+        <translation>Není žádná optimální trasa, po které letět.</translation>
     </message>
 </context>
 <context>
@@ -405,383 +1167,6 @@
     </message>
 </context>
 <context>
-    <name>zermelo::ui::CoreText</name>
-    <message>
-        <source>Calm</source>
-        <translation>Bezvětří</translation>
-    </message>
-    <message>
-        <source>Uniform wind</source>
-        <translation>Stálý vítr</translation>
-    </message>
-    <message>
-        <source>Linear shear (the paper)</source>
-        <translation>Lineární střih větru (článek)</translation>
-    </message>
-    <message>
-        <source>Solid-body rotation</source>
-        <translation>Rotace jako tuhé těleso</translation>
-    </message>
-    <message>
-        <source>Smooth vortex</source>
-        <translation>Hladký vír</translation>
-    </message>
-    <message>
-        <source>Sinusoidal jet</source>
-        <translation>Sinusové proudění</translation>
-    </message>
-    <message>
-        <source>w = 0</source>
-        <translation>w = 0 (všude bezvětří)</translation>
-    </message>
-    <message>
-        <source>u = u0, v = v0</source>
-        <translation>u = u0, v = v0 (všude stejný vítr)</translation>
-    </message>
-    <message>
-        <source>u = -(V/h)·y, v = 0</source>
-        <translation>u = −(V/h)·y, v = 0 (vítr roste lineárně s y)</translation>
-    </message>
-    <message>
-        <source>w = ω·(-(y - cy), x - cx)</source>
-        <translation>w = ω·(−(y − cy), x − cx) (otáčení kolem středu)</translation>
-    </message>
-    <message>
-        <source>w = k·(-(y - cy), x - cx)·exp(-r²/r0²)</source>
-        <translation>w = k·(−(y − cy), x − cx)·exp(−r²/r0²) (vír s jádrem o poloměru r0)</translation>
-    </message>
-    <message>
-        <source>u = U·sin(π·y/L), v = 0</source>
-        <translation>u = U·sin(π·y/L), v = 0 (pruhy proudění podél osy x)</translation>
-    </message>
-    <message>
-        <source>wind towards +x (km/h)</source>
-        <translation>vítr ve směru +x (km/h)</translation>
-    </message>
-    <message>
-        <source>wind towards +y (km/h)</source>
-        <translation>vítr ve směru +y (km/h)</translation>
-    </message>
-    <message>
-        <source>shear length: |u| = V at |y| = h (km)</source>
-        <translation>délka střihu: |u| = V při |y| = h (km)</translation>
-    </message>
-    <message>
-        <source>angular velocity, counter-clockwise &gt; 0 (1/h)</source>
-        <translation>úhlová rychlost, proti směru hodinových ručiček &gt; 0 (1/h)</translation>
-    </message>
-    <message>
-        <source>centre x (km)</source>
-        <translation>střed x (km)</translation>
-    </message>
-    <message>
-        <source>centre y (km)</source>
-        <translation>střed y (km)</translation>
-    </message>
-    <message>
-        <source>strength (1/h)</source>
-        <translation>síla víru (1/h)</translation>
-    </message>
-    <message>
-        <source>core radius (km)</source>
-        <translation>poloměr jádra (km)</translation>
-    </message>
-    <message>
-        <source>peak wind speed (km/h)</source>
-        <translation>největší rychlost větru (km/h)</translation>
-    </message>
-    <message>
-        <source>half wavelength (km)</source>
-        <translation>poloviční vlnová délka (km)</translation>
-    </message>
-    <message>
-        <source>closed-form</source>
-        <translation>analytické řešení</translation>
-    </message>
-    <message>
-        <source>shooting</source>
-        <translation>metoda střelby</translation>
-    </message>
-    <message>
-        <source>no wind field is set</source>
-        <translation>není zadáno žádné větrné pole</translation>
-    </message>
-    <message>
-        <source>the airspeed V must be a finite number</source>
-        <translation>vlastní rychlost V musí být konečné číslo</translation>
-    </message>
-    <message>
-        <source>the airspeed V must be positive</source>
-        <translation>vlastní rychlost V musí být kladná</translation>
-    </message>
-    <message>
-        <source>the airspeed V is absurdly large (more than 1e6 km/h)</source>
-        <translation>vlastní rychlost V je nesmyslně velká (přes 1e6 km/h)</translation>
-    </message>
-    <message>
-        <source>the start A must have finite coordinates</source>
-        <translation>start A musí mít konečné souřadnice</translation>
-    </message>
-    <message>
-        <source>the target B must have finite coordinates</source>
-        <translation>cíl B musí mít konečné souřadnice</translation>
-    </message>
-    <message>
-        <source>coordinates beyond ±1e6 km are not supported</source>
-        <translation>souřadnice za ±1e6 km nejsou podporovány</translation>
-    </message>
-    <message>
-        <source>the start A is at the target B: there is nothing to fly</source>
-        <translation>start A leží v cíli B: není kam letět</translation>
-    </message>
-    <message>
-        <source>the wind is not finite at the start or at the target</source>
-        <translation>vítr ve startu nebo v cíli není konečný</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>zrušeno</translation>
-    </message>
-    <message>
-        <source>headingSamples must lie in [8, 100000]</source>
-        <translation>headingSamples musí ležet v [8, 100000]</translation>
-    </message>
-    <message>
-        <source>the time bound must be positive and finite</source>
-        <translation>časová mez musí být kladná a konečná</translation>
-    </message>
-    <message>
-        <source>the integration failed for every heading (step limit or non-finite wind)</source>
-        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
-    </message>
-    <message>
-        <source>the closed form applies only to the linear shear field</source>
-        <translation>analytické řešení platí jen pro lineární střih větru</translation>
-    </message>
-    <message>
-        <source>the closed form needs the target B on the zero-wind line y = 0</source>
-        <translation>analytické řešení vyžaduje cíl B na bezvětrné přímce y = 0</translation>
-    </message>
-    <message>
-        <source>the linear shear was built for a different airspeed than the scenario&apos;s</source>
-        <translation>lineární střih byl sestaven pro jinou vlastní rychlost, než má scénář</translation>
-    </message>
-    <message>
-        <source>the straight-line closed form applies only to calm and uniform wind</source>
-        <translation>analytické řešení po přímce platí jen pro bezvětří a stálý vítr</translation>
-    </message>
-    <message>
-        <source>the maximum flight time must be finite and non-negative (0 picks it automatically)</source>
-        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
-    </message>
-    <message>
-        <source>the airspeed V</source>
-        <translation>vlastní rychlost V</translation>
-    </message>
-    <message>
-        <source>h must not be zero (the shear u = -(V/h)·y would be infinite)</source>
-        <translation>h nesmí být nula (střih u = −(V/h)·y by byl nekonečný)</translation>
-    </message>
-    <message>
-        <source>r0 must be positive</source>
-        <translation>r0 musí být kladné</translation>
-    </message>
-    <message>
-        <source>L must not be zero</source>
-        <translation>L nesmí být nula</translation>
-    </message>
-    <message>
-        <source> (%1 path(s) through B violate the minimum principle)%2</source>
-        <translation> (trasy přes B porušující princip minima: %1)%2</translation>
-    </message>
-    <message>
-        <source>there is no closed form for the field &apos;%1&apos; with this target (only calm, uniform, and linear shear with B on y = 0)</source>
-        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
-    </message>
-    <message>
-        <source>no extremal of the linear shear reaches B within the time bound T_max = %1 h</source>
-        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
-    </message>
-    <message>
-        <source>unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps every path from A away from B (A is outside the cone of starts that reach B)</source>
-        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
-    </message>
-    <message>
-        <source>the straight flight takes longer than the time bound T_max = %1 h</source>
-        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
-    </message>
-    <message>
-        <source>a baseline path needs between 2 and %1 samples</source>
-        <translation>srovnávací trasa potřebuje 2 až %1 vzorků</translation>
-    </message>
-    <message>
-        <source>blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2</source>
-        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
-    </message>
-    <message>
-        <source>pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B</source>
-        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
-    </message>
-    <message>
-        <source>pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)</source>
-        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
-    </message>
-    <message>
-        <source>pursuit integration stopped after %1 steps at %2</source>
-        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
-    </message>
-    <message>
-        <source>pursuit integration failed at %1</source>
-        <translation>integrace stíhací křivky selhala v %1</translation>
-    </message>
-    <message>
-        <source>the wind is not finite at %1</source>
-        <translation>vítr v %1 není konečný</translation>
-    </message>
-    <message>
-        <source>the cross wind exceeds the airspeed at %1</source>
-        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
-    </message>
-    <message>
-        <source>the head wind leaves no ground speed towards B at %1</source>
-        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
-    </message>
-    <message>
-        <source>unknown wind field &apos;%1&apos; (known: %2)</source>
-        <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
-    </message>
-    <message>
-        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (it takes none)</source>
-        <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
-    </message>
-    <message>
-        <source>unknown parameter &apos;%1&apos; for field &apos;%2&apos; (known: %3)</source>
-        <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
-    </message>
-    <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must be a finite number</source>
-        <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
-    </message>
-    <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must lie in [%3, %4], got %5</source>
-        <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
-    </message>
-    <message>
-        <source>parameter &apos;%1&apos; of field &apos;%2&apos; must not be zero</source>
-        <translation>parametr „%1“ pole „%2“ nesmí být nula</translation>
-    </message>
-    <message>
-        <source>%1 must be a finite number</source>
-        <translation>%1 musí být konečné číslo</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within T_max = %1 h, and a grid solution around A and B finds no way to B either: B appears unreachable from A%2</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h a ani řešení na mřížce kolem A a B cestu do B nenachází: B se z A zdá nedosažitelné%2</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within the time bound T_max = %1 h; a grid solution reaches B in about %2 h%3</source>
-        <translation>žádná extremála z A nedosáhne B do časové meze T_max = %1 h; řešení na mřížce dosáhne B asi za %2 h%3</translation>
-    </message>
-    <message>
-        <source>a grid solution reaches B in about %1 h, but no exact extremal through A and B could be refined from it (the paths from A depend too sensitively on the heading)%2</source>
-        <translation>řešení na mřížce dosáhne B asi za %1 h, ale přesnou extremálu přes A a B z něj upřesnit nešlo (dráhy z A závisí na směru letu příliš citlivě)%2</translation>
-    </message>
-    <message>
-        <source>no extremal from A reaches B within T_max = %1 h%2</source>
-        <translation>žádná extremála z A nedosáhne B do T_max = %1 h%2</translation>
-    </message>
-    <message>
-        <source> (the search was cut short by its time limit of %1 s)%2</source>
-        <translation> (hledání ukončil časový limit %1 s)%2</translation>
-    </message>
-    <message>
-        <source>; the integration failed for %1 of %2 headings</source>
-        <translation>; integrace selhala pro %1 z %2 směrů letu</translation>
-    </message>
-    <message>
-        <source>the time limit must be positive and finite</source>
-        <translation>časový limit musí být kladný a konečný</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::CsvExport</name>
-    <message>
-        <source>Could not write %1: %2</source>
-        <translation>Nelze zapsat %1: %2</translation>
-    </message>
-    <message>
-        <source>Could not open %1: %2</source>
-        <translation>Nelze otevřít %1: %2</translation>
-    </message>
-    <message>
-        <source>There is no optimal path to export.</source>
-        <translation>Není žádná optimální trasa k exportu.</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::Experiments</name>
-    <message>
-        <source>Linear shear, V = 10 km/h, h = %1 km</source>
-        <translation>Lineární střih větru, V = 10 km/h, h = %1 km</translation>
-    </message>
-    <message>
-        <source>Starts on the x axis</source>
-        <translation>Starty na ose x</translation>
-    </message>
-    <message>
-        <source>The seed&apos;s linear shear u = -(V/h)·y with h = %1 km: six starts on the x axis, where the wind is calm</source>
-        <translation>Lineární střih větru z článku, u = −(V/h)·y, h = %1 km: šest startů na ose x, kde je bezvětří</translation>
-    </message>
-    <message>
-        <source>Starts on the y axis</source>
-        <translation>Starty na ose y</translation>
-    </message>
-    <message>
-        <source>The seed&apos;s linear shear with h = %1 km: six starts on the y axis, across the shear</source>
-        <translation>Lineární střih větru z článku, h = %1 km: šest startů na ose y, napříč střihem</translation>
-    </message>
-    <message>
-        <source>Starts in the four quadrants</source>
-        <translation>Starty ve čtyřech kvadrantech</translation>
-    </message>
-    <message>
-        <source>The seed&apos;s linear shear with h = %1 km: eight starts in the four quadrants</source>
-        <translation>Lineární střih větru z článku, h = %1 km: osm startů ve čtyřech kvadrantech</translation>
-    </message>
-    <message>
-        <source>h = %1 km: %2</source>
-        <translation>h = %1 km: %2</translation>
-    </message>
-    <message>
-        <source>Uniform wind faster than the airship (unreachable cone)</source>
-        <translation>Stálý vítr rychlejší než vzducholoď (kužel nedosažitelnosti)</translation>
-    </message>
-    <message>
-        <source>A uniform 15 km/h wind against V = 10 km/h: only starts inside the upwind cone can reach B, as the time-to-go map shows</source>
-        <translation>Stálý vítr 15 km/h proti V = 10 km/h: B dosáhnou jen starty uvnitř kužele proti větru, jak ukazuje mapa zbývajícího času</translation>
-    </message>
-    <message>
-        <source>More</source>
-        <translation>Další</translation>
-    </message>
-    <message>
-        <source>Smooth vortex</source>
-        <translation>Hladký vír</translation>
-    </message>
-    <message>
-        <source>A smooth vortex beside B: the extremals into B curl around its core</source>
-        <translation>Hladký vír vedle B: extremály do B se stáčejí kolem jeho jádra</translation>
-    </message>
-    <message>
-        <source>Sinusoidal jet</source>
-        <translation>Sinusové proudění</translation>
-    </message>
-    <message>
-        <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
-        <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
-    </message>
-</context>
-<context>
     <name>zermelo::ui::MainWindow</name>
     <message>
         <source>Restore session</source>
@@ -940,6 +1325,14 @@
         <translation>&amp;O programu Zermelo Navigator</translation>
     </message>
     <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
+    </message>
+    <message>
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
@@ -964,42 +1357,6 @@
         <translation>Směr letu a rychlost vůči zemi</translation>
     </message>
     <message>
-        <source>Animation</source>
-        <translation>Animace</translation>
-    </message>
-    <message>
-        <source>Fly</source>
-        <translation>Letět</translation>
-    </message>
-    <message>
-        <source>Fly the airship along the optimal path (Space)</source>
-        <translation>Provést vzducholoď po optimální trase (mezerník)</translation>
-    </message>
-    <message>
-        <source>Stop</source>
-        <translation>Zastavit</translation>
-    </message>
-    <message>
-        <source>Stop and hide the airship</source>
-        <translation>Zastavit a skrýt vzducholoď</translation>
-    </message>
-    <message>
-        <source>Scrub along the optimal flight</source>
-        <translation>Posun po optimálním letu</translation>
-    </message>
-    <message>
-        <source>t = %1 h of %2 h</source>
-        <translation>t = %1 h z %2 h</translation>
-    </message>
-    <message>
-        <source>T = %1 h</source>
-        <translation>T = %1 h</translation>
-    </message>
-    <message>
-        <source>There is no optimal path to fly.</source>
-        <translation>Není žádná optimální trasa, po které letět.</translation>
-    </message>
-    <message>
         <source>Custom wind</source>
         <translation>Vlastní vítr</translation>
     </message>
@@ -1014,50 +1371,6 @@
     <message>
         <source>Default scenario</source>
         <translation>Výchozí scénář</translation>
-    </message>
-    <message>
-        <source>Open %1</source>
-        <translation>Otevřít %1</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>Otevřeno: %1</translation>
-    </message>
-    <message>
-        <source>Opened %1: %2</source>
-        <translation>Otevřeno %1: %2</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>Uloženo: %1</translation>
-    </message>
-    <message>
-        <source>&amp;%1 %2</source>
-        <translation>&amp;%1 %2</translation>
-    </message>
-    <message>
-        <source>No recent files</source>
-        <translation>Žádné nedávné soubory</translation>
-    </message>
-    <message>
-        <source>&amp;Clear the list</source>
-        <translation>&amp;Vymazat seznam</translation>
-    </message>
-    <message>
-        <source>Open scenario</source>
-        <translation>Otevřít scénář</translation>
-    </message>
-    <message>
-        <source>Zermelo scenario (*.json);;All files (*)</source>
-        <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
-    </message>
-    <message>
-        <source>Save scenario</source>
-        <translation>Uložit scénář</translation>
-    </message>
-    <message>
-        <source>Zermelo scenario (*.json)</source>
-        <translation>Scénář Zermelo (*.json)</translation>
     </message>
     <message>
         <source>Export view</source>
@@ -1280,210 +1593,67 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>Time to go (h)</source>
         <translation>Zbývající čas (h)</translation>
     </message>
+    <message>
+        <source>An overlay could not be computed: %1</source>
+        <translation>Vrstvu nelze spočítat: %1</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::ResultsPanel</name>
     <message>
-        <source>%1°</source>
-        <translation>%1°</translation>
+        <source>&amp;Copy the results</source>
+        <translation>&amp;Kopírovat výsledky</translation>
     </message>
     <message>
-        <source>(%1, %2) km</source>
-        <translation>(%1, %2) km</translation>
-    </message>
-    <message>
-        <source>%1 h = %2 min</source>
-        <translation>%1 h = %2 min</translation>
-    </message>
-    <message>
-        <source>solving…</source>
-        <translation>řeší se…</translation>
-    </message>
-    <message>
-        <source>optimal path found (%1)</source>
-        <translation>optimální trasa nalezena (%1)</translation>
-    </message>
-    <message>
-        <source>unreachable</source>
-        <translation>nedosažitelné</translation>
-    </message>
-    <message>
-        <source>no extremal found</source>
-        <translation>extremála nenalezena</translation>
-    </message>
-    <message>
-        <source>integration failed</source>
-        <translation>integrace selhala</translation>
-    </message>
-    <message>
-        <source>invalid input</source>
-        <translation>neplatný vstup</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>zrušeno</translation>
-    </message>
-    <message>
-        <source>computing…</source>
-        <translation>počítá se…</translation>
-    </message>
-    <message>
-        <source>not flown</source>
-        <translation>nepočítáno</translation>
-    </message>
-    <message>
-        <source>never arrives: %1</source>
-        <translation>nedoletí: %1</translation>
-    </message>
-    <message>
-        <source>; the optimum saves %1 %</source>
-        <translation>; optimum ušetří %1 %</translation>
-    </message>
-    <message>
-        <source>Field</source>
-        <translation>Pole</translation>
-    </message>
-    <message>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <source>%1 km/h</source>
-        <translation>%1 km/h</translation>
-    </message>
-    <message>
-        <source>A</source>
-        <translation>A</translation>
-    </message>
-    <message>
-        <source>B</source>
-        <translation>B</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Stav</translation>
-    </message>
-    <message>
-        <source>T</source>
-        <translation>T</translation>
-    </message>
-    <message>
-        <source>β_A</source>
-        <translation>β_A</translation>
-    </message>
-    <message>
-        <source>β_B</source>
-        <translation>β_B</translation>
-    </message>
-    <message>
-        <source>Why</source>
-        <translation>Proč</translation>
-    </message>
-    <message>
-        <source>Extremals</source>
-        <translation>Extremály</translation>
-    </message>
-    <message>
-        <source>…</source>
-        <translation>…</translation>
-    </message>
-    <message>
-        <source>Pursuit</source>
-        <translation>Stíhací křivka</translation>
-    </message>
-    <message>
-        <source>Straight track</source>
-        <translation>Přímá trať</translation>
-    </message>
-    <message>
-        <source>Other starts</source>
-        <translation>Další starty</translation>
-    </message>
-    <message>
-        <source>%1 of %2 solved</source>
-        <translation>vyřešeno %1 z %2</translation>
-    </message>
-    <message>
-        <source>Custom wind</source>
-        <translation>Vlastní vítr</translation>
+        <source>Copy the results as text to the clipboard</source>
+        <translation>Zkopírovat výsledky jako text do schránky</translation>
     </message>
 </context>
 <context>
-    <name>zermelo::ui::ScenarioDocument</name>
+    <name>zermelo::ui::ScenarioFileController</name>
     <message>
-        <source>Move A</source>
-        <translation>Posunout A</translation>
+        <source>Open %1</source>
+        <translation>Otevřít %1</translation>
     </message>
     <message>
-        <source>Move B</source>
-        <translation>Posunout B</translation>
+        <source>Opened %1</source>
+        <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <source>Change airspeed</source>
-        <translation>Změnit vlastní rychlost</translation>
+        <source>Opened %1: %2</source>
+        <translation>Otevřeno %1: %2</translation>
     </message>
     <message>
-        <source>Change wind field</source>
-        <translation>Změnit větrné pole</translation>
+        <source>Saved %1</source>
+        <translation>Uloženo: %1</translation>
     </message>
     <message>
-        <source>Change %1</source>
-        <translation>Změnit %1</translation>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <source>Edit custom wind</source>
-        <translation>Upravit vlastní vítr</translation>
+        <source>No recent files</source>
+        <translation>Žádné nedávné soubory</translation>
     </message>
     <message>
-        <source>Custom wind</source>
-        <translation>Vlastní vítr</translation>
+        <source>&amp;Clear the list</source>
+        <translation>&amp;Vymazat seznam</translation>
     </message>
     <message>
-        <source>Change overlays</source>
-        <translation>Změnit zobrazení</translation>
+        <source>Open scenario</source>
+        <translation>Otevřít scénář</translation>
     </message>
     <message>
-        <source>Change wavefront times</source>
-        <translation>Změnit časy vlnoploch</translation>
+        <source>Zermelo scenario (*.json);;All files (*)</source>
+        <translation>Scénář Zermelo (*.json);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <source>Solving…</source>
-        <translation>Řeší se…</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::ScenarioFile</name>
-    <message>
-        <source>%1: cannot read the file: %2</source>
-        <translation>%1: soubor nelze přečíst: %2</translation>
+        <source>Save scenario</source>
+        <translation>Uložit scénář</translation>
     </message>
     <message>
-        <source>%1: the file is too large to be a scenario (%2 bytes)</source>
-        <translation>%1: soubor je na scénář příliš velký (%2 bajtů)</translation>
-    </message>
-    <message>
-        <source>%1: not valid JSON at offset %2 (line %3, column %4): %5</source>
-        <translation>%1: neplatný JSON na pozici %2 (řádek %3, sloupec %4): %5</translation>
-    </message>
-    <message>
-        <source>%1: expected a JSON object {&quot;version&quot;: 1, &quot;field&quot;: …}, got %2</source>
-        <translation>%1: očekává se objekt JSON {&quot;version&quot;: 1, &quot;field&quot;: …}, zadáno %2</translation>
-    </message>
-    <message>
-        <source>a list</source>
-        <translation>seznam</translation>
-    </message>
-    <message>
-        <source>a single value</source>
-        <translation>jediná hodnota</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot write the file: %2</source>
-        <translation>%1: soubor nelze zapsat: %2</translation>
+        <source>Zermelo scenario (*.json)</source>
+        <translation>Scénář Zermelo (*.json)</translation>
     </message>
 </context>
 <context>
@@ -1519,6 +1689,37 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Solving…</source>
         <translation>Řeší se…</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::AboutDialog</name>
+    <message>
+        <source>Version %1</source>
+        <translation>Verze %1</translation>
+    </message>
+    <message>
+        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
+        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
+    </message>
+    <message>
+        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
+        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
+    </message>
+    <message>
+        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
+        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
+    </message>
+    <message>
+        <source>Built with:</source>
+        <translation>Využívá knihovny:</translation>
+    </message>
+    <message>
+        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
+        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
+    </message>
+    <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
     </message>
 </context>
 </TS>

@@ -21,6 +21,8 @@
 
 using namespace zermelo;
 using namespace zermelo::ui;
+using zermelo::model::applyLanguage;
+using zermelo::model::Language;
 
 namespace {
 

@@ -1,10 +1,10 @@
 // The Czech interface: nothing the user sees is left in English, the catalogue is complete, the
 // texts of the core map to Czech, and the language follows the locale and switches at runtime.
 #include "control_panel.h"
-#include "core_text.h"
 #include "language.h"
 #include "main_window.h"
 #include "plane_view.h"
+#include "result_text.h"
 #include "results_panel.h"
 #include "test_support.h"
 #include "time_plot.h"
@@ -42,6 +42,7 @@
 #include <vector>
 
 using namespace zermelo;
+using namespace zermelo::model;
 using namespace zermelo::ui;
 
 namespace {
@@ -224,7 +225,7 @@ Catalogue readCatalogue()
 
 TEST_CASE("Translation: every string of the Czech window is translated", "[ui][translation]")
 {
-    test::IsolatedSettings settings;
+    ui::test::IsolatedSettings settings;
     const auto english = textsIn(Language::English);
     const auto czech = textsIn(Language::Czech);
     applyLanguage(Language::English);
@@ -254,99 +255,25 @@ TEST_CASE("Translation: the catalogue is complete and up to date", "[ui][transla
     // A tr() in a free function lands in the namespace's context, which no lookup at runtime uses:
     // call Class::tr or a Q_DECLARE_TR_FUNCTIONS struct's tr instead.
     CHECK_FALSE(c.contexts.contains(QStringLiteral("zermelo::ui")));
+    CHECK_FALSE(c.contexts.contains(QStringLiteral("zermelo::model")));
 
     // A tr() added after the last lupdate run is missing from the catalogue: run the lupdate target.
     QStringList missing;
-    const QDir ui(QStringLiteral(ZERMELO_SOURCE_DIR "/ui"));
-    for (const QString& name : ui.entryList({QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files)) {
-        QFile f(ui.filePath(name));
-        REQUIRE(f.open(QIODevice::ReadOnly));
-        for (const QString& text : trLiterals(QString::fromUtf8(f.readAll())))
-            if (!c.sources.contains(text))
-                missing << QStringLiteral("%1: \"%2\"").arg(name, text);
+    int files = 0;
+    for (const char* folder : {"/model", "/ui"}) {
+        const QDir dir(QStringLiteral(ZERMELO_SOURCE_DIR) + QLatin1String(folder));
+        for (const QString& name : dir.entryList({QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files)) {
+            QFile f(dir.filePath(name));
+            REQUIRE(f.open(QIODevice::ReadOnly));
+            ++files;
+            for (const QString& text : trLiterals(QString::fromUtf8(f.readAll())))
+                if (!c.sources.contains(text))
+                    missing << QStringLiteral("%1%2: \"%3\"").arg(QLatin1String(folder), name, text);
+        }
     }
+    CHECK(files > 30); // both folders were read
     INFO("not in zermelo_cs.ts (build the lupdate target): " << missing.join(QLatin1Char('\n')).toStdString());
     CHECK(missing.isEmpty());
-}
-
-TEST_CASE("Translation: the texts of the core map to Czech", "[ui][translation][core]")
-{
-    REQUIRE(applyLanguage(Language::Czech));
-    const auto czech = [](const std::string& english) {
-        const QString cs = coreText(english);
-        INFO(english << " -> " << cs.toStdString());
-        CHECK(cs != QString::fromStdString(english));
-        CHECK_FALSE(cs.contains(QLatin1String("the ")));
-        return cs;
-    };
-
-    SECTION("presets: titles, formulas and parameter descriptions")
-    {
-        for (const FieldPreset& p : fieldPresets()) {
-            czech(p.title);
-            czech(p.description);
-            for (const ParameterSpec& s : p.parameters)
-                czech(s.description);
-        }
-        CHECK(coreText(std::string("optimal-but-unknown text")) == QStringLiteral("optimal-but-unknown text"));
-    }
-
-    SECTION("solver, baseline and field messages as the core writes them")
-    {
-        std::vector<std::string> messages;
-        Scenario sc;
-        sc.field = makeField("uniform", {{"u0", 15.0}, {"v0", 0.0}}, 10.0);
-        sc.start = Vec2(1.5, 0.8);
-        messages.push_back(solve(sc).message); // downwind of B: outside the unreachable cone
-        messages.push_back(flyPursuit(sc).message); // blown away
-        sc.field = makeField("uniform", {{"u0", 0.0}, {"v0", 15.0}}, 10.0);
-        sc.start = Vec2(2.0, 0.0);
-        messages.push_back(flyStraightTrack(sc).message); // the cross wind exceeds the airspeed
-        SolverOptions quick;
-        quick.maxTime = 1e-3;
-        sc.field = makeField("uniform", {{"u0", 1.0}, {"v0", 0.0}}, 10.0);
-        messages.push_back(solve(sc, quick).message); // the straight flight takes longer
-        sc.field = makeField("linear-shear", {{"h", 1.0}}, 10.0);
-        messages.push_back(solve(sc, quick).message); // closed form, time bound
-        sc.field = makeField("vortex", {}, 10.0);
-        messages.push_back(solveShooting(sc, quick).message); // no extremal from A reaches B
-        SolverOptions closed;
-        closed.method = MethodChoice::ClosedForm;
-        messages.push_back(solve(sc, closed).message); // no closed form for the vortex
-        sc.start = sc.target;
-        messages.push_back(*validateScenario(sc));
-        const auto thrown = [&messages](auto&& f) {
-            try {
-                f();
-                FAIL("no exception");
-            } catch (const std::invalid_argument& e) {
-                messages.emplace_back(e.what());
-            }
-        };
-        thrown([] { makeField("nowhere", {}, 10.0); });
-        thrown([] { makeField("calm", {{"k", 1.0}}, 10.0); });
-        thrown([] { makeField("vortex", {{"h", 1.0}}, 10.0); });
-        thrown([] { makeField("vortex", {{"r0", -1.0}}, 10.0); });
-        thrown([] { makeField("linear-shear", {{"h", 0.0}}, 10.0); });
-        for (const std::string& m : messages) {
-            REQUIRE_FALSE(m.empty());
-            czech(m);
-        }
-        // Numbers and names are carried over.
-        CHECK(coreText(std::string("pursuit integration failed at (1.5, -2)")).contains(QLatin1String("(1.5, -2)")));
-    }
-
-    SECTION("every pattern has its translation")
-    {
-        for (QString pattern : coreTextPatterns()) {
-            for (int k = 1; k <= 9; ++k)
-                pattern.replace(QStringLiteral("%%1").arg(k), QStringLiteral("7"));
-            const QString cs = coreText(pattern);
-            INFO(pattern.toStdString() << " -> " << cs.toStdString());
-            CHECK(cs != pattern);
-        }
-    }
-    applyLanguage(Language::English);
 }
 
 TEST_CASE("Translation: the locale picks the language, the menu switches it at runtime", "[ui][translation]")
@@ -358,7 +285,7 @@ TEST_CASE("Translation: the locale picks the language, the menu switches it at r
     CHECK(languageFromCode(languageCode(Language::Czech)) == Language::Czech);
     CHECK(languageFromCode(QStringLiteral("klingon")) == Language::System);
 
-    test::IsolatedSettings settings;
+    ui::test::IsolatedSettings settings;
     REQUIRE(applyLanguage(Language::English));
     MainWindow w;
     w.show();
@@ -394,7 +321,7 @@ TEST_CASE("Translation: the locale picks the language, the menu switches it at r
 // explicitly: ui_tests "[.screenshot]"; writes /tmp/cs.png, /tmp/cs-unreachable.png, /tmp/cs-custom.png.
 TEST_CASE("Screenshot of the Czech window", "[.screenshot]")
 {
-    test::IsolatedSettings settings;
+    ui::test::IsolatedSettings settings;
     REQUIRE(applyLanguage(Language::Czech));
     {
         MainWindow w;

@@ -2,7 +2,7 @@
 /// independent global check of the extremal search that knows nothing of Zermelo's equation.
 #pragma once
 
-#include "zermelo/families.hpp"
+#include "zermelo/time_to_go_map.hpp"
 #include "zermelo/scenario.hpp"
 
 #include <atomic>

@@ -1,11 +1,13 @@
 /// Stationary 2-D wind fields w(x, y) = (u, v): the interface, the presets and a factory by name.
 #pragma once
 
+#include "zermelo/diagnostic.hpp"
 #include "zermelo/types.hpp"
 
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -67,7 +69,7 @@ public:
         j.setZero();
         c = {};
     }
-    std::string name() const override { return "calm"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {}; }
 };
 
@@ -83,7 +85,7 @@ public:
         j.setZero();
         c = {};
     }
-    std::string name() const override { return "uniform"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
     const Vec2& wind() const { return m_w; }
 
@@ -101,7 +103,7 @@ public:
     Mat2 jacobian(const Vec2&) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
-    std::string name() const override { return "linear-shear"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"h", m_h}}; }
     double airspeed() const { return m_airspeed; }
     double h() const { return m_h; }
@@ -120,7 +122,7 @@ public:
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
-    std::string name() const override { return "rotation"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
 private:
@@ -137,7 +139,7 @@ public:
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
-    std::string name() const override { return "vortex"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
 private:
@@ -154,7 +156,7 @@ public:
     Mat2 jacobian(const Vec2& p) const override;
     void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
     void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
-    std::string name() const override { return "jet"; }
+    std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
 
 private:
@@ -186,9 +188,17 @@ const std::vector<FieldPreset>& fieldPresets();
 /// The preset of that name, or nullptr.
 const FieldPreset* findPreset(std::string_view name);
 
+/// Why `value` cannot be the parameter `key` of the preset `field` (unknown field or key, not
+/// finite, out of its ParameterSpec range, zero where that is refused), or std::nullopt.
+std::optional<Diagnostic> checkParameter(std::string_view field, std::string_view key, double value);
+
+/// checkParameter for every entry of params, in key order; the first refusal.
+std::optional<Diagnostic> checkParameters(std::string_view field, const ParameterMap& params);
+
 /// Builds a preset. Missing parameters take their defaults; unknown keys, values out of range,
-/// non-finite values and an unknown name throw std::invalid_argument with a message naming the
-/// offending key. The airspeed is used only by "linear-shear" and must then be finite and > 0.
+/// non-finite values and an unknown name throw DiagnosticError (an std::invalid_argument) with a
+/// message naming the offending key (checkParameters). The airspeed is used only by
+/// "linear-shear" and must then be finite and > 0.
 WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double airspeed);
 
 /// Central-difference Jacobian of field.velocity at p with step `step` (km); for checks and for

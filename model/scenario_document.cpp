@@ -1,0 +1,552 @@
+#include "scenario_document.h"
+
+#include <zermelo/closed_form.hpp>
+#include <zermelo/expression_field.hpp>
+#include <zermelo/solver.hpp>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <QUndoCommand>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace zermelo::model {
+
+namespace {
+
+/// Replaces the document's state; consecutive commands of the same kind carrying the same
+/// non-zero interaction token merge, so a whole drag is one undo step.
+class StateCommand final : public QUndoCommand {
+public:
+    StateCommand(ScenarioDocument* doc, ScenarioState before, ScenarioState after, const QString& text,
+                 ScenarioDocument::EditKind kind, quint64 token, bool affectsView)
+        : QUndoCommand(text)
+        , m_doc(doc)
+        , m_before(std::move(before))
+        , m_after(std::move(after))
+        , m_kind(kind)
+        , m_token(token)
+        , m_affectsView(affectsView)
+    {
+    }
+
+    void undo() override { m_doc->applyState(m_before, m_affectsView); }
+    void redo() override { m_doc->applyState(m_after, m_affectsView); }
+    int id() const override { return m_token != 0 ? static_cast<int>(m_kind) : -1; }
+
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* o = dynamic_cast<const StateCommand*>(other);
+        if (!o || o->m_token != m_token || o->m_kind != m_kind || o->m_affectsView != m_affectsView)
+            return false;
+        m_after = o->m_after;
+        return true;
+    }
+
+private:
+    ScenarioDocument* m_doc;
+    ScenarioState m_before, m_after;
+    ScenarioDocument::EditKind m_kind;
+    quint64 m_token;
+    bool m_affectsView;
+};
+
+bool sameBox(const Box& a, const Box& b)
+{
+    return a.xMin == b.xMin && a.xMax == b.xMax && a.yMin == b.yMin && a.yMax == b.yMax;
+}
+
+double diagonal(const Box& b) { return std::hypot(b.width(), b.height()); }
+
+Solution failure(SolveStatus status, Diagnostic why)
+{
+    Solution s;
+    s.status = status;
+    s.message = describe(why);
+    s.diagnostic = std::move(why);
+    return s;
+}
+
+/// The diagnostic of an exception from the core: its own, or Unexpected with its what().
+Diagnostic diagnosticOf(const std::exception& e)
+{
+    if (const auto* d = dynamic_cast<const DiagnosticError*>(&e))
+        return d->diagnostic();
+    return Diagnostic(DiagnosticCode::Unexpected, {std::string(e.what())});
+}
+
+} // namespace
+
+Solution solveSafely(const Scenario& scenario, const std::atomic<bool>* cancel)
+{
+    try {
+        SolverOptions options;
+        options.cancel = cancel;
+        return solve(scenario, options);
+    } catch (const std::exception& e) {
+        return failure(SolveStatus::InvalidInput, diagnosticOf(e));
+    }
+}
+
+ScenarioDocument::ScenarioDocument(QObject* parent)
+    : QObject(parent)
+    , m_solveJob(this, [this](SolveResults&& r) { acceptSolutions(std::move(r.main), std::move(r.extras)); })
+    , m_flightJob(this,
+                  [this](FlightResults&& r) {
+                      m_flights = std::move(r);
+                      m_flightsCurrent = true;
+                      ++m_revisions.flights;
+                      emit overlaysChanged();
+                      updateBusy();
+                  })
+    , m_backwardJob(this,
+                    [this](BackwardResults&& b) {
+                        m_backward = std::move(b);
+                        ++m_revisions.backward;
+                        emit overlaysChanged();
+                        updateBusy();
+                    })
+    , m_mapJob(this, [this](MapResults&& m) {
+        m_map = std::move(m);
+        ++m_revisions.map;
+        emit overlaysChanged();
+        updateBusy();
+    })
+{
+    m_undo.setUndoLimit(500);
+    m_state.fieldName.clear(); // forces the first applyState to build everything
+    applyState(ScenarioState::defaults(), true);
+}
+
+ScenarioDocument::~ScenarioDocument()
+{
+    m_solveJob.cancelAndWait();
+    m_flightJob.cancelAndWait();
+    m_backwardJob.cancelAndWait();
+    m_mapJob.cancelAndWait();
+}
+
+bool ScenarioDocument::busy() const
+{
+    return m_solveJob.busy() || m_flightJob.busy() || m_backwardJob.busy() || m_mapJob.busy();
+}
+
+bool ScenarioDocument::waitForIdle(int timeoutMs)
+{
+    QElapsedTimer timer;
+    timer.start();
+    while (busy()) {
+        if (timer.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        if (busy())
+            QThread::msleep(1);
+    }
+    QCoreApplication::processEvents();
+    return true;
+}
+
+void ScenarioDocument::updateBusy()
+{
+    const bool b = busy();
+    if (b != m_lastBusy) {
+        m_lastBusy = b;
+        emit busyChanged(b);
+    }
+}
+
+void ScenarioDocument::beginInteraction()
+{
+    const bool was = interacting();
+    m_token = ++m_tokenCounter;
+    if (!was)
+        emit interactionChanged(true);
+}
+
+void ScenarioDocument::endInteraction()
+{
+    const bool was = interacting();
+    m_token = 0;
+    if (m_flightsCoarse && !m_solving)
+        startFlights(); // refine what was computed coarsely during the drag
+    if (was)
+        emit interactionChanged(false);
+}
+
+void ScenarioDocument::push(ScenarioState next, const QString& text, EditKind kind, bool affectsView)
+{
+    if (!affectsView)
+        next.view = m_state.view;
+    if (next == m_state)
+        return;
+    m_undo.push(new StateCommand(this, m_state, std::move(next), text, kind, m_token, affectsView));
+}
+
+void ScenarioDocument::setStart(const Vec2& p)
+{
+    ScenarioState n = m_state;
+    n.start = p;
+    push(std::move(n), tr("Move A"), EditKind::Start);
+}
+
+void ScenarioDocument::setTarget(const Vec2& p)
+{
+    ScenarioState n = m_state;
+    n.target = p;
+    push(std::move(n), tr("Move B"), EditKind::Target);
+}
+
+void ScenarioDocument::setAirspeed(double v)
+{
+    ScenarioState n = m_state;
+    n.airspeed = v;
+    push(std::move(n), tr("Change airspeed"), EditKind::Airspeed);
+}
+
+void ScenarioDocument::setFieldName(const std::string& name)
+{
+    const FieldPreset* preset = findPreset(name);
+    if (!preset || name == m_state.fieldName)
+        return;
+    ScenarioState n = m_state;
+    n.fieldName = name;
+    n.parameters.clear();
+    for (const ParameterSpec& p : preset->parameters)
+        n.parameters[p.key] = p.defaultValue;
+    push(std::move(n), tr("Change wind field"), EditKind::Field);
+}
+
+void ScenarioDocument::setParameter(const std::string& key, double value)
+{
+    ScenarioState n = m_state;
+    n.parameters[key] = value;
+    push(std::move(n), tr("Change %1").arg(QString::fromStdString(key)), EditKind::Parameter);
+}
+
+bool ScenarioDocument::setExpressions(const std::string& u, const std::string& v, const ParameterMap& parameters)
+{
+    if (!ExpressionField::create(u, v, parameters))
+        return false;
+    ScenarioState n = m_state;
+    n.fieldName = kExpressionFieldName;
+    n.uExpression = u;
+    n.vExpression = v;
+    n.parameters = parameters;
+    push(std::move(n), m_state.isExpression() ? tr("Edit custom wind") : tr("Custom wind"), EditKind::Expression);
+    return true;
+}
+
+void ScenarioDocument::setOverlays(const Overlays& overlays)
+{
+    ScenarioState n = m_state;
+    n.overlays = overlays;
+    push(std::move(n), tr("Change overlays"), EditKind::Overlays);
+}
+
+void ScenarioDocument::setWavefrontTimes(const std::vector<double>& times)
+{
+    ScenarioState n = m_state;
+    n.wavefrontTimes = times;
+    push(std::move(n), tr("Change wavefront times"), EditKind::Wavefronts);
+}
+
+void ScenarioDocument::loadState(const ScenarioState& state, const QString& undoText)
+{
+    push(state, undoText, EditKind::Whole, true);
+}
+
+void ScenarioDocument::setView(const Box& view)
+{
+    if (!view.valid() || sameBox(view, m_state.view))
+        return;
+    m_state.view = view;
+    scanField();
+    if (m_state.overlays.forwardFan || m_state.overlays.wavefronts)
+        startFlights();
+    startBackward();
+    startMap();
+}
+
+void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
+{
+    ScenarioState s = next;
+    if (!affectsView)
+        s.view = m_state.view;
+    const ScenarioState old = std::exchange(m_state, s);
+    const bool first = old.fieldName.empty();
+
+    const bool fieldChanged = first || old.fieldName != s.fieldName || old.parameters != s.parameters
+        || old.airspeed != s.airspeed
+        || (s.isExpression() && (old.uExpression != s.uExpression || old.vExpression != s.vExpression));
+    ++m_revisions.state;
+    if (fieldChanged) {
+        ++m_revisions.field;
+        try {
+            m_field = buildField(s);
+            m_fieldError = {};
+        } catch (const std::exception& e) {
+            m_field.reset();
+            m_fieldError = diagnosticOf(e);
+        }
+    }
+    const bool viewMoved = first || !sameBox(old.view, s.view);
+    if (fieldChanged || viewMoved)
+        scanField();
+    const bool targetMoved = first || old.target != s.target;
+    const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts;
+    const bool flightInputs = old.overlays.forwardFan != s.overlays.forwardFan
+        || old.overlays.wavefronts != s.overlays.wavefronts || old.wavefrontTimes != s.wavefrontTimes;
+
+    emit scenarioChanged();
+    if (viewMoved && affectsView)
+        emit viewChanged();
+
+    if (solveInputs)
+        resolve();
+    else if (flightInputs || (viewMoved && (s.overlays.forwardFan || s.overlays.wavefronts)))
+        startFlights();
+    if (fieldChanged || targetMoved || viewMoved || old.overlays.backwardFamily != s.overlays.backwardFamily)
+        startBackward();
+    if (fieldChanged || targetMoved || viewMoved || old.overlays.timeToGo != s.overlays.timeToGo)
+        startMap();
+    updateBusy();
+}
+
+void ScenarioDocument::scanField()
+{
+    Diagnostic warning;
+    if (m_field && m_state.isExpression() && m_state.view.valid()) {
+        if (auto where = scanForNonFinite(*m_field, m_state.view, 49))
+            warning = std::move(*where);
+    }
+    if (warning != m_fieldWarning) {
+        m_fieldWarning = warning;
+        emit fieldWarningChanged();
+    }
+}
+
+void ScenarioDocument::resolve()
+{
+    if (!m_field) {
+        m_solveJob.cancel();
+        acceptSolutions(failure(SolveStatus::InvalidInput, m_fieldError), {});
+        return;
+    }
+    if (closedFormFor(*m_field, m_state.target) != ClosedForm::None) {
+        m_solveJob.cancel();
+        QElapsedTimer clock;
+        clock.start();
+        Solution main = solveSafely(coreScenario(m_state, m_field, m_state.start), nullptr);
+        std::vector<StartSolution> extras;
+        for (const Vec2& p : m_state.extraStarts)
+            extras.push_back({p, solveSafely(coreScenario(m_state, m_field, p), nullptr)});
+        m_solveNanoseconds += clock.nsecsElapsed();
+        acceptSolutions(std::move(main), std::move(extras));
+        return;
+    }
+    if (m_solution && m_solution.best())
+        m_stalePath = m_solution.best()->path;
+    m_solution = failure(SolveStatus::NotFound, {}); // solving(): the views say so
+    m_extraSolutions.clear();
+    m_solving = true;
+    m_flightsCurrent = false;
+    ++m_revisions.solution;
+    emit solutionChanged();
+    const ScenarioState state = m_state;
+    const WindFieldPtr field = m_field;
+    m_solveJob.start([state, field](const std::atomic<bool>& cancel) {
+        SolveResults r;
+        r.main = solveSafely(coreScenario(state, field, state.start), &cancel);
+        for (const Vec2& p : state.extraStarts) {
+            if (cancel.load())
+                break;
+            r.extras.push_back({p, solveSafely(coreScenario(state, field, p), &cancel)});
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::acceptSolutions(Solution main, std::vector<StartSolution> extras)
+{
+    m_solution = std::move(main);
+    m_extraSolutions = std::move(extras);
+    m_solving = false;
+    m_stalePath.clear();
+    ++m_revisions.solution;
+    emit solutionChanged();
+    startFlights();
+    updateBusy();
+}
+
+Box ScenarioDocument::overlayBounds() const
+{
+    const Box& v = m_state.view;
+    const double mx = 0.25 * v.width(), my = 0.25 * v.height();
+    return Box{v.xMin - mx, v.xMax + mx, v.yMin - my, v.yMax + my};
+}
+
+const Diagnostic& ScenarioDocument::overlayError() const
+{
+    static const Diagnostic none;
+    const Overlays& o = m_state.overlays;
+    if (o.timeToGo && m_map.error)
+        return m_map.error;
+    if (o.backwardFamily && m_backward.error)
+        return m_backward.error;
+    if ((o.forwardFan || o.wavefronts) && m_flights.error)
+        return m_flights.error;
+    return none;
+}
+
+std::vector<double> ScenarioDocument::wavefrontTimesInUse() const
+{
+    if (!m_state.wavefrontTimes.empty())
+        return m_state.wavefrontTimes;
+    const double base = m_solution ? m_solution.travelTime
+                                   : 0.5 * diagonal(m_state.view) / std::max(m_state.airspeed, 1e-9);
+    if (!(base > 0.0) || !std::isfinite(base))
+        return {};
+    return {0.25 * base, 0.5 * base, 0.75 * base, base};
+}
+
+void ScenarioDocument::startFlights()
+{
+    m_flightsCurrent = false;
+    if (!m_field || m_solving) {
+        m_flightJob.cancel();
+        if (!m_field) {
+            m_flights = {};
+            m_flightsCurrent = true;
+            ++m_revisions.flights;
+            emit overlaysChanged();
+        }
+        updateBusy();
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    const bool fan = m_state.overlays.forwardFan, fronts = m_state.overlays.wavefronts;
+    const std::vector<double> times = fronts ? wavefrontTimesInUse() : std::vector<double>{};
+    const Box bounds = overlayBounds();
+    const double crossing = diagonal(m_state.view) / std::max(m_state.airspeed, 1e-9);
+    double duration = m_solution ? 1.3 * m_solution.travelTime : crossing;
+    if (!times.empty())
+        duration = std::max(duration, *std::max_element(times.begin(), times.end()) * 1.001);
+    duration = std::clamp(duration, 1e-6, 50.0 * crossing);
+    const double maxGap = 0.12 * diagonal(m_state.view);
+    // During a drag the fronts use fewer extremals, so the pool keeps up (refined on release), and
+    // the overlays are computed on one thread, leaving the other cores to the window.
+    m_flightsCoarse = interacting() && fronts;
+    const int count = fronts ? (m_flightsCoarse ? 120 : 360) : 72;
+    const int threads = interacting() ? 1 : 0;
+
+    m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap, count, threads](const std::atomic<bool>& cancel) {
+        FlightResults r;
+        if (validateScenario(scenario))
+            return r;
+        try {
+            r.pursuit = flyPursuit(scenario);
+            if (cancel.load())
+                return r;
+            r.straightTrack = flyStraightTrack(scenario);
+            if ((fan || fronts) && !cancel.load()) {
+                FamilyOptions o;
+                o.count = count;
+                o.samples = 160;
+                o.duration = duration;
+                o.bounds = bounds;
+                o.cancel = &cancel;
+                o.threads = threads;
+                r.fan = zermelo::forwardFan(scenario, o);
+                if (fronts && !cancel.load()) {
+                    std::vector<double> usable;
+                    for (double t : times)
+                        if (t <= r.fan.duration)
+                            usable.push_back(t);
+                    r.fronts = wavefronts(r.fan, usable, maxGap);
+                }
+                if (!fan) {
+                    // Only the fronts were asked for: the members themselves are not drawn.
+                    r.fan.members.clear();
+                }
+            }
+        } catch (const std::exception& e) {
+            // An overlay that cannot be computed is left empty and says why.
+            r.error = diagnosticOf(e);
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+template <class Job, class Results>
+void ScenarioDocument::dropOverlay(Job& job, Results& results, bool shown, quint64& revision)
+{
+    job.cancel();
+    if (shown) {
+        results = {};
+        ++revision;
+        emit overlaysChanged();
+    }
+    updateBusy();
+}
+
+void ScenarioDocument::startBackward()
+{
+    if (!m_state.overlays.backwardFamily || !m_field) {
+        dropOverlay(m_backwardJob, m_backward, !m_backward.family.members.empty() || m_backward.error, m_revisions.backward);
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    const Box bounds = overlayBounds();
+    const double duration = 2.0 * diagonal(bounds) / std::max(m_state.airspeed, 1e-9);
+    m_backwardJob.start([scenario, bounds, duration](const std::atomic<bool>& cancel) {
+        FamilyOptions o;
+        o.count = 72;
+        o.samples = 200;
+        o.duration = duration;
+        o.bounds = bounds;
+        o.cancel = &cancel;
+        BackwardResults r;
+        try {
+            r.family = zermelo::backwardFamily(scenario, o);
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e);
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::startMap()
+{
+    if (!m_state.overlays.timeToGo || !m_field) {
+        dropOverlay(m_mapJob, m_map, m_map.map || m_map.error, m_revisions.map);
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    GridSpec grid;
+    grid.box = m_state.view;
+    const double aspect = grid.box.height() / grid.box.width();
+    grid.nx = aspect <= 1.0 ? 120 : std::max(8, static_cast<int>(120 / aspect));
+    grid.ny = aspect <= 1.0 ? std::max(8, static_cast<int>(120 * aspect)) : 120;
+    m_mapJob.start([scenario, grid](const std::atomic<bool>& cancel) {
+        MapResults r;
+        try {
+            MapOptions o;
+            o.cancel = &cancel;
+            TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
+            r.isochrones = isochrones(map, 8, &cancel);
+            r.map = std::move(map);
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e); // shown by the view
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+} // namespace zermelo::model
