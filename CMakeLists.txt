@@ -34,11 +34,15 @@ endif()
 if(ZERMELO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis is unreliable under the sanitizers' instrumentation (its manual says so
+  # for -Wmaybe-uninitialized): libstdc++'s <regex> trips it in every sanitized build. The
+  # release build keeps the warning.
+  target_compile_options(zermelo_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(core)
 if(ZERMELO_BUILD_UI)
-  add_subdirectory(model)
+  add_subdirectory(ui/model) # the fixed layout keeps the Qt side under ui/: the model, then the widgets
   add_subdirectory(ui)
   add_subdirectory(app)
   add_subdirectory(resources) # installation and the .deb
