@@ -205,6 +205,7 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
     finishSolution(sol);
     sol.check.method = CheckMethod::ClosedForm;
     sol.check.certified = static_cast<bool>(sol);
+    detail::classifyExtremals(sol, scenario, options);
     if (!sol) {
         // Every start is reachable in the linear shear (one can always fly towards y = 0, where the
         // wind vanishes), so only the time bound can leave us without an extremal.
@@ -285,6 +286,7 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
     finishSolution(sol);
     sol.check.method = CheckMethod::ClosedForm;
     sol.check.certified = static_cast<bool>(sol);
+    detail::classifyExtremals(sol, scenario, options);
     if (!sol) {
         std::ostringstream os;
         if (w.norm() >= V) {

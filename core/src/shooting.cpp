@@ -219,6 +219,7 @@ private:
             c.method = CheckMethod::Grid;
             c.certified = confirmed;
         }
+        detail::classifyExtremals(sol, m_sc, m_options);
         if (!sol)
             describeFailure(sol);
         return sol;

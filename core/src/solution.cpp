@@ -20,6 +20,17 @@ const char* methodName(SolveMethod method)
     return method == SolveMethod::ClosedForm ? "closed-form" : "shooting";
 }
 
+const char* extremalClassName(ExtremalClass kind)
+{
+    switch (kind) {
+    case ExtremalClass::Unclassified: return "unclassified";
+    case ExtremalClass::GloballyOptimal: return "globally-optimal";
+    case ExtremalClass::LocallyOptimal: return "locally-optimal";
+    case ExtremalClass::NotLocallyOptimal: return "not-locally-optimal";
+    }
+    return "unclassified";
+}
+
 const char* checkMethodName(CheckMethod method)
 {
     switch (method) {

@@ -22,4 +22,9 @@ inline Solution failure(SolveStatus status, SolveMethod method, std::string mess
 /// any is left, marks the solution converged with the fastest one's figures.
 void finishSolution(Solution& sol);
 
+/// Fills conjugateTime and kind of every candidate (core/src/classify.cpp): NotLocallyOptimal with
+/// a conjugate point before B or a negative margin V + w·e_β, else LocallyOptimal, and the fastest
+/// GloballyOptimal when sol.check certified it. Call once the check is set.
+void classifyExtremals(Solution& sol, const Scenario& scenario, const SolverOptions& options);
+
 } // namespace zermelo::detail

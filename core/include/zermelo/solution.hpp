@@ -14,6 +14,15 @@ struct PathSample {
     Vec2 position() const { return {x, y}; }
 };
 
+/// What an extremal through A and B is, by its conjugate points and the global check
+/// (core/include/zermelo/conjugate.hpp).
+enum class ExtremalClass {
+    Unclassified,      ///< not known: its Jacobi field could not be integrated
+    GloballyOptimal,   ///< the fastest, certified by the solution's global check, and locally optimal
+    LocallyOptimal,    ///< no conjugate point before B and the minimum principle holds: no nearby path is faster
+    NotLocallyOptimal  ///< a conjugate point before B (conjugateTime), or V + w·e_β < 0 (it maximises the Hamiltonian)
+};
+
 /// An extremal of Zermelo's problem through A and B.
 /// Invariant: path.front() is A at t = 0, path.back() is (to the solver's tolerance) B at t = time.
 struct Extremal {
@@ -23,6 +32,10 @@ struct Extremal {
     double miss = 0.0;            ///< residual (km): how far the computed path's far end lies from the
                                   ///< point it must reach (B when shot from A, A when shot back from B)
     std::vector<PathSample> path; ///< densely sampled, increasing t
+    /// The first conjugate time (h from A) in (0, time): where the fan of extremals from A focuses
+    /// on this one before it reaches B; NaN when there is none.
+    double conjugateTime = kNaN;
+    ExtremalClass kind = ExtremalClass::Unclassified;
 };
 
 enum class SolveStatus { Converged, Unreachable, NotFound, IntegrationFailed, InvalidInput, Cancelled };
@@ -33,6 +46,9 @@ enum class SolveMethod { ClosedForm, Shooting };
 const char* statusName(SolveStatus status);
 /// "closed-form" or "shooting".
 const char* methodName(SolveMethod method);
+
+/// "globally-optimal", "locally-optimal", "not-locally-optimal" or "unclassified".
+const char* extremalClassName(ExtremalClass kind);
 
 /// How the fastest extremal was shown to be the global optimum.
 enum class CheckMethod {
