@@ -121,17 +121,18 @@ Caustic caustic(const JacobiFan& fan, const CausticOptions& options)
     struct Point {
         CausticPoint p;
         int ray;
-        int sense; ///< the sign J takes after it
+        int sense; ///< the sign ρ takes after it, relative to its start
     };
     std::vector<Point> points;
     std::vector<std::size_t> first(fan.rays.size() + 1, 0);
     for (std::size_t r = 0; r < fan.rays.size(); ++r) {
         first[r] = points.size();
+        // Every ray starts with the same sign of ρ = δx·e⊥ (conjugate.cpp: +V t from A, −V t into B),
+        // so the order's parity tells the sense in which it changes.
         const JacobiField& ray = fan.rays[r];
-        const int s0 = initialSign(ray);
         for (const ConjugatePoint& c : ray.conjugatePoints)
             if (c.order <= options.maxOrder)
-                points.push_back({{c.position, c.time, ray.heading, c.order}, static_cast<int>(r), c.order % 2 == 0 ? s0 : -s0});
+                points.push_back({{c.position, c.time, ray.heading, c.order}, static_cast<int>(r), c.order % 2 == 0 ? 1 : -1});
     }
     first[fan.rays.size()] = points.size();
     const std::size_t n = fan.rays.size();
@@ -389,12 +390,50 @@ std::vector<char> reachedEarlier(const FanView& fan, double gap, const std::vect
     return out;
 }
 
-/// The chord error of segment s at sample k: (safety/8)·(Hermite second difference across β).
-double chordError(const FanView& fan, int s, int k)
+/// The wavefront between rays s and s + 1 at sample k as the cubic Hermite interpolant in β of
+/// their positions and Jacobi fields: its point and derivative at u ∈ [0, 1] (in units of Δβ).
+struct HermiteEdge {
+    Vec2 p0, m0, p1, m1;
+    HermiteEdge(const FanView& fan, int s, int k)
+        : p0(fan.x(s, k)), m0(fan.dx(s, k) * fan.dBeta()), p1(fan.x(fan.nextRay(s), k)), m1(fan.dx(fan.nextRay(s), k) * fan.dBeta())
+    {
+    }
+    Vec2 at(double u) const
+    {
+        const double u2 = u * u, u3 = u2 * u;
+        return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
+    }
+    Vec2 derivative(double u) const
+    {
+        const double u2 = u * u;
+        return (6 * u2 - 6 * u) * p0 + (3 * u2 - 4 * u + 1) * m0 + (-6 * u2 + 6 * u) * p1 + (3 * u2 - 2 * u) * m1;
+    }
+};
+
+/// The crossing of the two edges' Hermite curves by Newton's method from the chords' crossing
+/// (u, v); false (and u, v unchanged) when it does not converge inside the edges.
+bool refineCrossing(const HermiteEdge& a, const HermiteEdge& b, double& u, double& v)
 {
-    const int r = fan.nextRay(s);
-    const double db = fan.dBeta();
-    return detail::FrontTuning{}.safety / 8.0 * detail::hermiteCurvature(fan.x(s, k), fan.dx(s, k) * db, fan.x(r, k), fan.dx(r, k) * db);
+    double x = u, y = v;
+    for (int it = 0; it < 8; ++it) {
+        const Vec2 f = a.at(x) - b.at(y);
+        const Vec2 da = a.derivative(x), db = -b.derivative(y);
+        const double det = detail::cross(da, db);
+        if (!(std::abs(det) > 0.0))
+            return false;
+        const Vec2 step = detail::solve2(da, db, f, det);
+        x -= step.x();
+        y -= step.y();
+        if (!(x > -0.25 && x < 1.25 && y > -0.25 && y < 1.25))
+            return false;
+        if (step.norm() < 1e-13)
+            break;
+    }
+    if ((a.at(x) - b.at(y)).norm() > 1e-9 * (1.0 + a.p0.norm()))
+        return false;
+    u = x;
+    v = y;
+    return true;
 }
 
 /// The cut points at every sample time, each with the segments it lies on.
@@ -422,11 +461,18 @@ std::vector<TimedCut> cutPoints(const FanView& fan, double gap)
         cut.k = k;
         cut.a = c.a;
         cut.b = c.b;
-        cut.point.position = c.p;
+        // On the Hermite curves of the two edges (the front between the rays, O(Δβ⁴) from it where
+        // the chords are O(Δβ²)); how far that moved the point from the chords' crossing is its
+        // stated error (the chords' error, an upper estimate of the curves').
+        const HermiteEdge ea(fan, c.a, k), eb(fan, c.b, k);
+        double u = c.u, v = c.v;
+        const bool refined = refineCrossing(ea, eb, u, v);
+        cut.point.position = refined ? ea.at(u) : c.p;
         cut.point.time = fan.t(k);
-        cut.point.headings[0] = wrapAngle(fan.heading(c.a) + c.u * fan.dBeta());
-        cut.point.headings[1] = wrapAngle(fan.heading(c.b) + c.v * fan.dBeta());
-        cut.point.error = (chordError(fan, c.a, k) + chordError(fan, c.b, k)) / std::max(c.sine, 1e-6);
+        cut.point.headings[0] = wrapAngle(fan.heading(c.a) + u * fan.dBeta());
+        cut.point.headings[1] = wrapAngle(fan.heading(c.b) + v * fan.dBeta());
+        cut.point.error = refined ? (cut.point.position - c.p).norm()
+                                  : ((ea.at(c.u) - c.p).norm() + (eb.at(c.v) - c.p).norm()) / std::max(c.sine, 1e-6);
         out.push_back(cut);
     }
     return out;

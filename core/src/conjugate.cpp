@@ -33,8 +33,18 @@ double focusAt(const Field& field, double airspeed, double direction, const Jaco
     return vx * s[5] - vy * s[4];
 }
 
+/// ρ = δx·e⊥_β, the variation along the normal of the heading. The variation is normal to the
+/// heading all along (λ·δx is conserved and zero at the origin, λ ∥ e_β), δx = ρ e⊥_β, so
+/// J = ±ρ (V + w·e_β): ρ changes sign exactly where J does, and where the margin V + w·e_β
+/// vanishes (J ≡ 0 there, up to round-off) it still tells where the fan focuses.
+inline double normalVariation(const JacobiState& s)
+{
+    const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]);
+    return (s[5] * s[2] - s[4] * s[3]) * inv;
+}
+
 /// One integration: samples uniform in t, each step's end and each sample checked for a change of
-/// sign of J against the last non-zero value, the root refined inside the step it lies in.
+/// sign of ρ against the last non-zero value, the root refined inside the step it lies in.
 template <class Field>
 class JacobiIntegration {
 public:
@@ -103,25 +113,24 @@ private:
                                      : std::atan2(s[3], s[2]) + m_offset + kTwoPi * (m_turns + branchCrossings(m_c, m_s, s[2], s[3]));
         m_out.path.push_back({t, s[0], s[1], beta});
         m_out.variation.emplace_back(s[4], s[5]);
-        const double J = t == 0.0 ? 0.0 : focusAt(m_field, m_V, m_o.direction, s);
-        m_out.focus.push_back(J);
+        m_out.focus.push_back(t == 0.0 ? 0.0 : focusAt(m_field, m_V, m_o.direction, s));
         if (t > 0.0)
-            watch(t, s, J);
+            watch(t, normalVariation(s));
         return m_o.bounds && !m_o.bounds->contains(Vec2(s[0], s[1]));
     }
 
-    void watch(double t, const JacobiState& s) { watch(t, s, focusAt(m_field, m_V, m_o.direction, s)); }
+    void watch(double t, const JacobiState& s) { watch(t, normalVariation(s)); }
 
-    /// A change of sign of J between the last non-zero value (at m_tLast, inside the current
+    /// A change of sign of ρ between the last non-zero value (at m_tLast, inside the current
     /// step or at its start) and t: the root on the dense output.
-    void watch(double t, const JacobiState& /*s*/, double J)
+    void watch(double t, double rho)
     {
-        if (J == 0.0 || !std::isfinite(J))
+        if (rho == 0.0 || !std::isfinite(rho))
             return;
-        if (m_jLast != 0.0 && (J > 0.0) != (m_jLast > 0.0))
-            locate(m_tLast, m_jLast, t, J);
+        if (m_last != 0.0 && (rho > 0.0) != (m_last > 0.0))
+            locate(m_tLast, m_last, t, rho);
         m_tLast = t;
-        m_jLast = J;
+        m_last = rho;
     }
 
     void locate(double a, double fa, double b, double fb)
@@ -129,7 +138,7 @@ private:
         JacobiState s{};
         const auto F = [&](double t) {
             m_stepper.calc_state(t, s);
-            return focusAt(m_field, m_V, m_o.direction, s);
+            return normalVariation(s);
         };
         std::uintmax_t iterations = 60;
         const auto tol = boost::math::tools::eps_tolerance<double>(40);
@@ -155,7 +164,7 @@ private:
     Stepper m_stepper;
     double m_offset = 0.0, m_c = 1.0, m_s = 0.0;
     int m_turns = 0;
-    double m_tLast = 0.0, m_jLast = 0.0;
+    double m_tLast = 0.0, m_last = 0.0;
 };
 
 void requireOptions(const JacobiOptions& o)

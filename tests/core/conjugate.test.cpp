@@ -120,6 +120,10 @@ TEST_CASE("Conjugate: Jacobi fields match finite differences of neighbouring ext
                 CHECK((jf.variation[u] - fd[u]).norm() <= 1e-5 * scale);
                 const double J = finiteDifferenceFocus(*c.field, 10.0, direction, jf.path[u], fd[u]);
                 CHECK_THAT(jf.focus[u], WithinAbs(J, 1e-4 * (1.0 + std::abs(J))));
+                // The variation stays normal to the heading: λ·δx is conserved (d/dt (λ·δx) =
+                // λ'·δx + λ·δẋ = −λᵀ∇w δx + λ·(V δe_β + ∇w δx) = V λ·δe_β = 0, as δe_β ⊥ e_β ∥ λ),
+                // and it is 0 at the origin. So J = 0 only where δx = 0: a cusp of the wavefront.
+                CHECK(std::abs(jf.variation[u].dot(headingVector(jf.path[u].beta))) <= 1e-6 * scale);
             }
         }
     }

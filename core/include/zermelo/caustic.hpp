@@ -48,7 +48,7 @@ struct CutPoint {
     Vec2 position;                    ///< km
     double time = kNaN;               ///< h: one of the fan's sample times
     double headings[2] = {kNaN, kNaN}; ///< β0 of the two extremals through it (interpolated between rays)
-    double error = 0.0;               ///< km: bound of the position's error from the rays' chords
+    double error = 0.0;               ///< km: estimated bound of the position's error (see CutLocus)
 };
 
 /// Options of cutLocus().
@@ -70,11 +70,18 @@ struct CutLocusOptions {
 /// triangles, by more than a quarter of a time step. The cut points of successive times whose
 /// crossing segments are neighbours in heading are joined into polylines.
 ///
-/// Resolution: in time, the fan's sample step Δt (a point reached by a third extremal less than
-/// Δt/4 earlier is not excluded); in space, each point's `error`: the chords' distance from the
-/// true front, (safety/8)·|x_ββ|Δβ² estimated by the cubic-Hermite second difference of the two
-/// segments from their Jacobi fields (front_cells.hpp, safety 2), divided by the sine of the angle
-/// at which they cross; `resolution` is the largest of them.
+/// Each crossing found on the chords is then moved onto the crossing of the two edges' cubic
+/// Hermite interpolants in β (from the rays' positions and Jacobi fields at t_k), which follow the
+/// true front to O(Δβ⁴) where the chords are O(Δβ²) off, by Newton's method.
+///
+/// Resolution: in time, the fan's sample step Δt: the branches are sampled at the t_k, and a point
+/// reached by a third extremal less than Δt/4 earlier is not excluded. In space, each point's
+/// `error`: how far the Hermite refinement moved it from the chords' crossing, i.e. the chords'
+/// error, an upper estimate of that of the refined point (where Newton's method fails the chords'
+/// crossing stays, with its distance from the two curves over the sine of the crossing angle).
+/// With 360 rays it is below 1e-4 km close to the caustic's cusp where the cut locus starts and
+/// grows where the fan spreads (to ~0.01 km 3 km from A in the default vortex and jet);
+/// `resolution` is the largest over the points.
 struct CutLocus {
     std::vector<std::vector<CutPoint>> branches;
     double resolution = 0.0; ///< km

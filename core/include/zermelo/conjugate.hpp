@@ -40,10 +40,13 @@ struct ConjugatePoint {
 /// = a_x b_y − a_y b_x). So J = V² t in calm air, and J = V t (V + w·e_β0) + O(t²) in any wind: it
 /// starts with the sign of the minimum-principle margin V + w·e_β (positive along a time-optimal
 /// extremal). J vanishes where the fan of extremals from the origin focuses: ∂x/∂β0 parallel to
-/// the velocity, the wavefront through x(t) singular (a cusp). Each change of sign of J for t > 0
-/// is a conjugate point, located by Brent–Dekker/TOMS 748 root finding on the integrator's dense
-/// output (to about 1e-10 of the step); a double zero (J touching 0 without changing sign) is not
-/// one, and two changes of sign within one step are seen only where a sample falls between them.
+/// the velocity; and since the variation stays normal to the heading (λ·δx is conserved and 0 at
+/// the origin, λ ∥ e_β), δx = ρ e⊥_β and J = ±ρ (V + w·e_β), so J = 0 exactly where δx = 0: the
+/// wavefront through x(t) has a cusp there. Each change of sign of J for t > 0 is a conjugate
+/// point, located as a change of sign of ρ (the same points, and still meaningful on an extremal
+/// whose margin is 0, where J vanishes identically) by TOMS 748 root finding on the integrator's
+/// dense output (to about 1e-12 of the step); a double zero (touching 0 without changing sign) is
+/// not one, and two changes of sign within one step are seen only where a sample falls between them.
 struct JacobiField {
     double heading = 0.0;                         ///< β0 (rad)
     double direction = 1.0;                       ///< as in JacobiOptions
