@@ -153,6 +153,9 @@ TEST_CASE("Global optimum: random scenarios against the grid value function", "[
         // And the grid is within its stated resolution of the optimum.
         CHECK(grid.time - sol.travelTime <= grid.resolution);
         worstBelowGrid = std::max(worstBelowGrid, (grid.time - sol.travelTime) / grid.time);
+        // The optimum has no conjugate point before B (its classification, core/src/classify.cpp).
+        CHECK_FALSE(std::isfinite(sol.best()->conjugateTime));
+        CHECK(sol.best()->kind != ExtremalClass::NotLocallyOptimal);
         certifiedByFront += sol.check.method == CheckMethod::Front && sol.check.certified;
         gridChecks += sol.check.method == CheckMethod::Grid;
         certified += sol.check.certified;
