@@ -183,3 +183,34 @@ TEST_CASE("Cut locus: two extremals of the solver arrive there at the same time,
         CHECK(checked >= 3);
     }
 }
+
+TEST_CASE("Cut locus: B lies on it where the solver finds two optimal extremals", "[core][caustic][cut-locus]")
+{
+    // The benchmark jet: two globally optimal extremals of equal time reach B (their classification
+    // by the solver); so B is a point of A's cut locus, reached at T*.
+    const Scenario s = scenario("jet", {1.5, 1.0});
+    const Solution sol = solve(s);
+    REQUIRE(sol);
+    int optimal = 0;
+    for (const Extremal& e : sol.candidates)
+        optimal += e.kind == ExtremalClass::GloballyOptimal;
+    REQUIRE(optimal == 2);
+    const JacobiFan fan = forwardJacobiFan(s, fanOptions(0.4));
+    const CutLocus cut = cutLocus(fan);
+    // The nearest chord of the polylines, and the time there; the branches are sampled every
+    // Δt = 0.4/199 h, so B lies within a step's travel of a chord.
+    double best = 1e300, time = kNaN;
+    for (const auto& b : cut.branches)
+        for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+            const Vec2 a = b[i].position, d = b[i + 1].position - a;
+            const double u = std::clamp((s.target - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+            const double dist = (a + u * d - s.target).norm();
+            if (dist < best) {
+                best = dist;
+                time = b[i].time + u * (b[i + 1].time - b[i].time);
+            }
+        }
+    const double dt = 0.4 / 199;
+    CHECK(best <= 2.0 * (s.airspeed + 8.0) * dt + cut.resolution);
+    CHECK_THAT(time, WithinAbs(sol.travelTime, 2.0 * dt));
+}
