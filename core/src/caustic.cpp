@@ -313,11 +313,15 @@ std::vector<Crossing> frontCrossings(const FanView& fan, int k, double gap)
         if ((p - q).norm() <= gap)
             segs.push_back({s, p, q, p.cwiseMin(q), p.cwiseMax(q)});
     }
-    std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) { return a.lo.x() < b.lo.x(); });
-    std::vector<Crossing> out;
+    // Sorted by their smallest x through a key per segment (moving the segments themselves costs more).
+    std::vector<std::pair<double, int>> order(segs.size());
     for (std::size_t i = 0; i < segs.size(); ++i)
-        for (std::size_t j = i + 1; j < segs.size() && segs[j].lo.x() <= segs[i].hi.x(); ++j) {
-            const Segment &A = segs[i], &B = segs[j];
+        order[i] = {segs[i].lo.x(), static_cast<int>(i)};
+    std::sort(order.begin(), order.end());
+    std::vector<Crossing> out;
+    for (std::size_t i = 0; i < order.size(); ++i)
+        for (std::size_t j = i + 1; j < order.size() && order[j].first <= segs[static_cast<std::size_t>(order[i].second)].hi.x(); ++j) {
+            const Segment &A = segs[static_cast<std::size_t>(order[i].second)], &B = segs[static_cast<std::size_t>(order[j].second)];
             if (B.lo.y() > A.hi.y() || B.hi.y() < A.lo.y() || fan.distance(A.s, B.s) < 2)
                 continue; // apart, or neighbours sharing a ray
             double u = 0.0, v = 0.0;

@@ -17,7 +17,7 @@ struct PathSample {
 /// What an extremal through A and B is, by its conjugate points and the global check
 /// (core/include/zermelo/conjugate.hpp).
 enum class ExtremalClass {
-    Unclassified,      ///< not known: its Jacobi field could not be integrated
+    Unclassified,      ///< not classified (yet), or its Jacobi field could not be integrated
     GloballyOptimal,   ///< the fastest, certified by the solution's global check, and locally optimal
     LocallyOptimal,    ///< no conjugate point before B and the minimum principle holds: no nearby path is faster
     NotLocallyOptimal  ///< a conjugate point before B (conjugateTime), or V + w·e_β < 0 (it maximises the Hamiltonian)
