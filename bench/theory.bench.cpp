@@ -84,6 +84,19 @@ BENCHMARK(BM_CausticCutLocusJet)->Unit(benchmark::kMillisecond)->Repetitions(5)-
 static void BM_CausticCutLocusVortex(benchmark::State& state) { causticAndCutLocus(state, vortex(), 0.5); }
 BENCHMARK(BM_CausticCutLocusVortex)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// All of it from scratch: the fan with its Jacobi fields, then its caustic and cut locus.
+static void BM_FanCausticCutLocusJet(benchmark::State& state)
+{
+    const zermelo::Scenario s = jet();
+    zermelo::JacobiFan previous;
+    for (auto _ : state) {
+        previous = zermelo::forwardJacobiFan(s, fanOptions(0.4));
+        benchmark::DoNotOptimize(zermelo::caustic(previous));
+        benchmark::DoNotOptimize(zermelo::cutLocus(previous));
+    }
+}
+BENCHMARK(BM_FanCausticCutLocusJet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
 // The corridor of the benchmark jet on a 256² view over [−1.5, 3] × [−1.75, 2.75] (goal ≤ 300 ms):
 // two grid value functions on 384² nodes (the view and a quarter of it on every side).
 static void BM_CorridorJet(benchmark::State& state)
