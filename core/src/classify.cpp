@@ -18,8 +18,8 @@
 //   ∂x/∂a = (h/2) [cos β − cos β0 + cos β0 (1 + 2ab) − cos β (1 + 2b²)] = h tan β (sin β0 − sin β),
 // so δx = (1 + a²) ∂x/∂a = h (sin β − sin β0) / cos²β0 · (−tan β, 1). With ẋ = (V cos β − k y, V sin β),
 //   J = h (sin β − sin β0) / cos²β0 · (V cos β − k y + V sin²β / cos β) = V (sin β − sin β0) (h sec β − y) / cos²β0,
-// and h sec β − y = h sec β0 − y0 is constant along the extremal (it is the conserved λ_x of a wind
-// that does not depend on x, times −1/k). So
+// and h sec β − y = (V − k y cos β)/(k cos β) = −1/(k λ_x) = h sec β0 − y0 is constant along the
+// extremal (λ_x = −cos β/(V + u cos β) is conserved: the wind does not depend on x). So
 //   J(t) = V (sin β(t) − sin β0) (h sec β0 − y0) / cos²β0 = V m0 (sin β − sin β0) / (k cos³β0).
 // β increases monotonically on its branch (dβ/dt = k cos²β > 0) without reaching ±π/2, where sin β is
 // monotonic, so sin β(t) ≠ sin β0 for t > 0: J keeps the sign of m0 (≈ V m0 t near the start), and
