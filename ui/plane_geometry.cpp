@@ -120,21 +120,24 @@ QVector<Polyline> isochroneLines(const model::MapResults& mr)
     if (!mr.map)
         return lines;
     const Box& box = mr.map->grid.box;
+    // Each level's label goes on its polyline that passes nearest the right-hand middle of the map.
+    const Vec2 anchor(box.xMax - 0.3 * box.width(), box.yMin + 0.5 * box.height());
     for (const Isoline& l : mr.isochrones) {
-        std::size_t labelAt = l.segments.size();
+        std::size_t labelAt = l.lines.size();
         double best = 1e300;
-        for (std::size_t k = 0; k < l.segments.size(); ++k) {
-            const Vec2 m = 0.5 * (l.segments[k][0] + l.segments[k][1]);
-            const double d = std::abs(m.y() - box.yMin - 0.5 * box.height()) + std::abs(m.x() - box.xMax + 0.3 * box.width());
-            if (d < best) {
-                best = d;
-                labelAt = k;
+        for (std::size_t k = 0; k < l.lines.size(); ++k)
+            for (const Vec2& p : l.lines[k]) {
+                const double d = std::abs(p.y() - anchor.y()) + std::abs(p.x() - anchor.x());
+                if (d < best) {
+                    best = d;
+                    labelAt = k;
+                }
             }
-        }
-        for (std::size_t k = 0; k < l.segments.size(); ++k) {
+        for (std::size_t k = 0; k < l.lines.size(); ++k) {
             Polyline line;
-            line.points = {QPointF(l.segments[k][0].x(), l.segments[k][0].y()),
-                           QPointF(l.segments[k][1].x(), l.segments[k][1].y())};
+            line.points.reserve(static_cast<qsizetype>(l.lines[k].size()));
+            for (const Vec2& p : l.lines[k])
+                line.points.push_back(QPointF(p.x(), p.y()));
             if (k == labelAt)
                 line.label = hoursText(l.level);
             lines.push_back(line);

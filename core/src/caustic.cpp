@@ -115,7 +115,7 @@ std::vector<int> match(std::vector<Link>& links, std::size_t points)
 Caustic caustic(const JacobiFan& fan, const CausticOptions& options)
 {
     if (options.maxOrder < 1)
-        throw std::invalid_argument("the caustic needs conjugate points of order 1 at least");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::CausticOrder));
     const double gap = gapOrAutomatic(options.maxGap, fan);
     // The points, flattened, with the first of each ray's.
     struct Point {

@@ -170,13 +170,13 @@ private:
 void requireOptions(const JacobiOptions& o)
 {
     if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-        throw std::invalid_argument("the duration of a Jacobi field must be positive and finite");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FamilyDuration));
     if (o.samples < 2)
-        throw std::invalid_argument("a Jacobi field needs at least 2 samples");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::IntegrationSamples));
     if (o.bounds && !o.bounds->valid())
-        throw std::invalid_argument("the bounds of a Jacobi field must be a valid box");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FamilyBounds));
     if (o.direction != 1.0 && o.direction != -1.0)
-        throw std::invalid_argument("the direction of a Jacobi field is +1 or -1");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::JacobiDirection));
 }
 
 /// Integrates into `out`, reusing the storage it has.
@@ -204,13 +204,13 @@ void integrateInto(const WindField& field, double airspeed, const Vec2& origin, 
 JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool backward)
 {
     if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+        throw DiagnosticError(*problem);
     if (options.count < 3 || options.count > 100000)
-        throw std::invalid_argument("a fan of Jacobi fields needs between 3 and 100000 rays");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FanRays, {std::int64_t{3}, std::int64_t{100000}}));
     if (options.samples < 2 || options.samples > 100000)
-        throw std::invalid_argument("a ray of a fan needs between 2 and 100000 samples");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FamilySamples, {std::int64_t{100000}}));
     if (static_cast<double>(options.count) * options.samples > 5e7)
-        throw std::invalid_argument("a fan of that many rays × samples is absurdly large");
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FamilyTooLarge));
     JacobiOptions jo;
     jo.duration = options.duration;
     jo.direction = backward ? -1.0 : 1.0;
@@ -249,8 +249,14 @@ JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& ori
                         const JacobiOptions& options)
 {
     requireOptions(options);
-    if (!(airspeed > 0.0) || !std::isfinite(airspeed) || !isFinite(origin) || !std::isfinite(heading))
-        throw std::invalid_argument("a Jacobi field needs a positive airspeed and a finite origin and heading");
+    if (!std::isfinite(airspeed))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::AirspeedNotFinite));
+    if (!(airspeed > 0.0))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::AirspeedNotPositive));
+    if (!isFinite(origin))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::StartNotFinite));
+    if (!std::isfinite(heading))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FieldArgumentNotFinite, {std::string("heading")}));
     JacobiField out;
     integrateInto(field, airspeed, origin, heading, options, out);
     return out;

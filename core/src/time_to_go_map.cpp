@@ -303,19 +303,24 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
     return out;
 }
 
+Isoline isolineOnCells(const std::vector<double>& values, const GridSpec& grid, double level)
+{
+    const Vec2 first = grid.cellCentre(0, 0);
+    return isoline(values, grid.nx, grid.ny, first.x(), first.y(), grid.box.width() / grid.nx,
+                   grid.box.height() / grid.ny, level);
+}
+
 std::vector<Isoline> isochrones(const TimeToGoMap& map, int count, const std::atomic<bool>* cancel)
 {
     double maxValue = 0.0;
     for (double v : map.values)
         if (std::isfinite(v))
             maxValue = std::max(maxValue, v);
-    const GridSpec& g = map.grid;
-    const double dx = g.box.width() / g.nx, dy = g.box.height() / g.ny;
     std::vector<Isoline> out;
     for (double level : niceLevels(maxValue, count)) {
         if (detail::cancelledFlag(cancel))
             break;
-        out.push_back(isoline(map.values, g.nx, g.ny, g.box.xMin + 0.5 * dx, g.box.yMin + 0.5 * dy, dx, dy, level));
+        out.push_back(isolineOnCells(map.values, map.grid, level));
     }
     return out;
 }

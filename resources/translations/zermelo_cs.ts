@@ -422,6 +422,34 @@
         <translation>integrovaná trasa potřebuje nejméně 2 vzorky</translation>
     </message>
     <message>
+        <source>fan.rays</source>
+        <translation>vějíř Jacobiho polí potřebuje %1 až %2 paprsků</translation>
+    </message>
+    <message>
+        <source>jacobi.direction</source>
+        <translation>směr Jacobiho pole je +1 (z A) nebo -1 (do B)</translation>
+    </message>
+    <message>
+        <source>caustic.order</source>
+        <translation>kaustika potřebuje konjugované body alespoň prvního řádu</translation>
+    </message>
+    <message>
+        <source>corridor.margin</source>
+        <translation>okraj mřížky koridoru musí ležet v [0, %1]</translation>
+    </message>
+    <message>
+        <source>corridor.fractions</source>
+        <translation>podíly vrstevnic koridoru musí ležet v (0, %1]</translation>
+    </message>
+    <message>
+        <source>corridor.optimal-time</source>
+        <translation>optimální čas koridoru musí být kladný a konečný (nebo nezadaný)</translation>
+    </message>
+    <message>
+        <source>contour.values</source>
+        <translation>hodnot vrstevnice musí být tolik, kolik má její mřížka uzlů</translation>
+    </message>
+    <message>
         <source>unexpected</source>
         <translation>neočekávaná chyba: %1</translation>
     </message>

@@ -16,12 +16,15 @@ TEST_CASE("Contour: isolines of a cone are circles", "[core][contour]")
             values[static_cast<std::size_t>(j) * n + i] = std::hypot(x0 + i * dx, x0 + j * dx);
     const double level = GENERATE(0.5, 1.0, 1.7);
     const Isoline line = isoline(values, n, n, x0, x0, dx, dx, level);
-    REQUIRE(line.segments.size() > 20);
+    REQUIRE(line.lines.size() == 1); // one closed polyline, its first point repeated at the end
+    const auto& circle = line.lines.front();
+    REQUIRE(circle.size() > 20);
+    CHECK(circle.front() == circle.back());
     double length = 0.0;
-    for (const auto& s : line.segments) {
-        CHECK(s[0].norm() == Approx(level).margin(0.01));
-        CHECK(s[1].norm() == Approx(level).margin(0.01));
-        length += (s[1] - s[0]).norm();
+    for (std::size_t k = 0; k < circle.size(); ++k) {
+        CHECK(circle[k].norm() == Approx(level).margin(0.01));
+        if (k > 0)
+            length += (circle[k] - circle[k - 1]).norm();
     }
     CHECK(length == Approx(2.0 * kPi * level).epsilon(0.01));
 }
@@ -30,11 +33,18 @@ TEST_CASE("Contour: NaN cells are skipped, nice levels are round", "[core][conto
 {
     std::vector<double> values{0.0, 1.0, std::nan(""), 0.0, 1.0, 2.0, 0.0, 1.0, 2.0};
     const Isoline line = isoline(values, 3, 3, 0.0, 0.0, 1.0, 1.0, 0.5);
-    for (const auto& s : line.segments) {
-        CHECK(std::isfinite(s[0].x()));
-        CHECK(std::isfinite(s[1].y()));
-    }
-    CHECK(line.segments.size() == 2); // the two complete cells of the left column; the NaN cell is skipped
+    std::size_t points = 0;
+    for (const auto& l : line.lines)
+        for (const Vec2& p : l) {
+            CHECK(std::isfinite(p.x()));
+            CHECK(std::isfinite(p.y()));
+            ++points;
+        }
+    // The two complete cells of the left column, joined through their shared edge into one line of
+    // three points; the cells with the NaN corner are skipped.
+    REQUIRE(line.lines.size() == 1);
+    CHECK(points == 3);
+    CHECK_THROWS_AS(isoline(values, 2, 3, 0.0, 0.0, 1.0, 1.0, 0.5), std::invalid_argument);
     const auto levels = niceLevels(0.93, 8);
     REQUIRE(!levels.empty());
     CHECK(levels.size() >= 4);

@@ -132,7 +132,7 @@ TEST_CASE("Corridor: the jet, never below the optimum, about zero along the opti
         CHECK_FALSE(k.lines.empty());
 }
 
-TEST_CASE("Corridor: the contour tracer joins marching squares into polylines", "[core][corridor][contour]")
+TEST_CASE("Contour: marching squares joined into polylines through the cell centres", "[core][contour]")
 {
     const GridSpec g = view({-1.0, 1.0, -1.0, 1.0}, 101);
     std::vector<double> cone(static_cast<std::size_t>(g.nx) * g.ny);
@@ -141,7 +141,7 @@ TEST_CASE("Corridor: the contour tracer joins marching squares into polylines", 
             cone[static_cast<std::size_t>(j) * g.nx + i] = (g.cellCentre(i, j) - Vec2(0.1, -0.2)).norm();
     const double h = g.box.width() / g.nx;
     for (const double r : {0.2, 0.5, 0.7}) {
-        const auto lines = corridorContour(cone, g, r);
+        const auto lines = isolineOnCells(cone, g, r).lines;
         REQUIRE(lines.size() == 1);
         const auto& circle = lines.front();
         CHECK((circle.front() - circle.back()).norm() == 0.0);
@@ -150,7 +150,7 @@ TEST_CASE("Corridor: the contour tracer joins marching squares into polylines", 
             CHECK_THAT((p - Vec2(0.1, -0.2)).norm(), WithinAbs(r, h * h / r)); // the chord of |x| along an edge
     }
     // A circle cut by the edge of the grid (only its bottom edge, y = −0.99) is one open polyline.
-    const auto cut = corridorContour(cone, g, 0.85);
+    const auto cut = isolineOnCells(cone, g, 0.85).lines;
     REQUIRE(cut.size() == 1);
     CHECK((cut.front().front() - cut.front().back()).norm() > 0.5);
     // Cells with a corner without a value are left out: a hole across the circle's east end (x = 0.6,
@@ -158,10 +158,10 @@ TEST_CASE("Corridor: the contour tracer joins marching squares into polylines", 
     std::vector<double> holed = cone;
     for (int j = 30; j < 50; ++j)
         holed[static_cast<std::size_t>(j) * g.nx + 80] = kNaN;
-    const auto split = corridorContour(holed, g, 0.5);
+    const auto split = isolineOnCells(holed, g, 0.5).lines;
     REQUIRE(split.size() == 1);
     CHECK((split.front().front() - split.front().back()).norm() > 0.0);
-    CHECK_THROWS_AS(corridorContour(std::vector<double>(3), g, 0.5), std::invalid_argument);
+    CHECK_THROWS_AS(isolineOnCells(std::vector<double>(3), g, 0.5).lines, std::invalid_argument);
 }
 
 TEST_CASE("Corridor: bad input is refused", "[core][corridor]")

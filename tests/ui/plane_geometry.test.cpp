@@ -77,14 +77,15 @@ TEST_CASE("Plane geometry: families, fronts and isochrones", "[ui][plane][geomet
     mr.map->grid.box = Box{0.0, 2.0, 0.0, 2.0};
     Isoline a, b;
     a.level = 0.1;
-    a.segments = {{Vec2(0.1, 1.0), Vec2(0.2, 1.0)}, {Vec2(1.5, 1.0), Vec2(1.6, 1.0)}};
+    a.lines = {{Vec2(0.1, 1.0), Vec2(0.2, 1.0)}, {Vec2(1.5, 1.0), Vec2(1.6, 1.0), Vec2(1.7, 1.1)}};
     b.level = 0.2;
-    b.segments = {{Vec2(0.5, 0.2), Vec2(0.5, 0.3)}};
+    b.lines = {{Vec2(0.5, 0.2), Vec2(0.5, 0.3)}};
     mr.isochrones = {a, b};
     const QVector<Polyline> iso = isochroneLines(mr);
     REQUIRE(iso.size() == 3);
     CHECK(iso[0].label.isEmpty());
-    CHECK(iso[1].label == hoursText(0.1)); // the segment nearest the centre right (1.4, 1)
+    CHECK(iso[1].label == hoursText(0.1)); // the line nearest the centre right (1.4, 1)
+    CHECK(iso[1].points.size() == 3);
     CHECK(iso[2].label == hoursText(0.2));
     CHECK(isochroneLines(MapResults{}).isEmpty());
 }

@@ -107,6 +107,13 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "map.horizon"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "integration.duration"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "integration.samples"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "fan.rays"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "jacobi.direction"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "caustic.order"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "corridor.margin"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "corridor.fractions"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "corridor.optimal-time"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "contour.values"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "unexpected"),
 };
 

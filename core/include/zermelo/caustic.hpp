@@ -39,7 +39,7 @@ struct Caustic {
 };
 
 /// The caustic of the fan (the forward one from A, or the family into B). Throws
-/// std::invalid_argument for maxOrder < 1.
+/// DiagnosticError (a std::invalid_argument) for maxOrder < 1.
 Caustic caustic(const JacobiFan& fan, const CausticOptions& options = {});
 
 /// A point of the cut locus: reached by two distinct extremals of the fan at the same time, and

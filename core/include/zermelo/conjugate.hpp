@@ -64,7 +64,7 @@ struct JacobiField {
 
 /// The Jacobi field along the extremal from `origin` with heading `heading` (the variational
 /// equations of dynamics.hpp, JacobiRhs, integrated with the extremal by Dormand–Prince 5(4)).
-/// Throws std::invalid_argument for a non-positive duration, fewer than 2 samples or a bad box.
+/// Throws DiagnosticError (a std::invalid_argument) for a non-positive duration, fewer than 2 samples or a bad box.
 JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& origin, double heading,
                         const JacobiOptions& options);
 
@@ -78,7 +78,7 @@ JacobiField jacobiField(const Scenario& scenario, const Extremal& extremal, int 
 double startMargin(const Scenario& scenario, const Extremal& extremal);
 
 /// Options of the fans of Jacobi fields. count in [3, 100000], samples in [2, 100000],
-/// count × samples ≤ 5e7; otherwise std::invalid_argument.
+/// count × samples ≤ 5e7; otherwise DiagnosticError.
 struct JacobiFanOptions {
     int count = 360;            ///< rays, uniformly spaced headings β0 = 2π i / count
     int samples = 200;          ///< per ray, uniform in t over [0, duration]
@@ -100,7 +100,7 @@ struct JacobiFan {
 };
 
 /// The fan from A (forward, over β_A) with Jacobi fields, on the calling thread's pool. Throws
-/// std::invalid_argument for an invalid scenario or options.
+/// DiagnosticError (a std::invalid_argument) for an invalid scenario or options.
 JacobiFan forwardJacobiFan(const Scenario& scenario, const JacobiFanOptions& options);
 
 /// The family into B (backward, over β_B) with Jacobi fields: its conjugate points are the focal

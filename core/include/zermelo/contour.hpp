@@ -3,19 +3,23 @@
 
 #include "zermelo/types.hpp"
 
-#include <array>
 #include <vector>
 
 namespace zermelo {
 
-/// The pieces of one isoline: straight segments between points on cell edges (km).
+/// One isoline of a gridded function: polylines (km) joined through the grid cells' shared edges.
+/// An open polyline ends where the level leaves the grid or the region with values; a closed one
+/// repeats its first point at the end.
 struct Isoline {
     double level = 0.0;
-    std::vector<std::array<Vec2, 2>> segments;
+    std::vector<std::vector<Vec2>> lines;
 };
 
-/// Marching squares over values[j * nx + i] sampled at points (x0 + i·dx, y0 + j·dy).
-/// Cells with a NaN corner are skipped; saddles are resolved by the cell-centre average.
+/// Marching squares over values[j·nx + i] sampled at the nodes (x0 + i·dx, y0 + j·dy), nx, ny ≥ 1.
+/// Cells with a non-finite corner are skipped; saddles are resolved by the mean of the corners.
+/// Each crossing is interpolated linearly along its edge, from the edge's lower-left node, so the
+/// two cells sharing an edge share its point exactly. Throws DiagnosticError (a
+/// std::invalid_argument) when values does not hold nx·ny numbers.
 Isoline isoline(const std::vector<double>& values, int nx, int ny, double x0, double y0, double dx, double dy,
                 double level);
 

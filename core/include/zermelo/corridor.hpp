@@ -61,11 +61,7 @@ struct Corridor {
 };
 
 /// The corridor over the view `grid` (nx, ny in [2, 1024], a valid box). Throws
-/// std::invalid_argument for an invalid scenario, grid or options.
+/// DiagnosticError (a std::invalid_argument) for an invalid scenario, grid or options.
 Corridor nearOptimalCorridor(const Scenario& scenario, const GridSpec& grid, const CorridorOptions& options = {});
-
-/// The polylines of one level of a grid function sampled at the cell centres of `grid`
-/// (values[j·nx + i]), by marching squares, joined through shared cell edges.
-std::vector<std::vector<Vec2>> corridorContour(const std::vector<double>& values, const GridSpec& grid, double level);
 
 } // namespace zermelo

@@ -121,6 +121,14 @@ enum class DiagnosticCode {
     // --- single integrations (integrateExtremal)
     IntegrationDuration,          ///< —
     IntegrationSamples,           ///< —
+    // --- Jacobi fields, the caustic, the corridor and contours
+    FanRays,                      ///< the smallest number of rays, the largest
+    JacobiDirection,              ///< —
+    CausticOrder,                 ///< —
+    CorridorMargin,               ///< the largest margin
+    CorridorFractions,            ///< the largest fraction
+    CorridorOptimalTime,          ///< —
+    ContourValues,                ///< —
     // --- anything else an exception carried
     Unexpected,                   ///< the exception's (English) what()
 };

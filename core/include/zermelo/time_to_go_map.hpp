@@ -21,6 +21,10 @@ struct GridSpec {
     }
 };
 
+/// One level of a function sampled at the cell centres of `grid` (values[j·nx + i]), by
+/// marching squares (isoline) through those centres.
+Isoline isolineOnCells(const std::vector<double>& values, const GridSpec& grid, double level);
+
 /// T(x, y): the least time-to-go over the backward extremals into B; NaN where no extremal
 /// reaches the cell within the horizon. values[j * nx + i] belongs to cellCentre(i, j).
 struct TimeToGoMap {
