@@ -34,7 +34,9 @@ Mode modeFor(int argc, char** argv)
             return Mode::Console;
         if (isOneOf(argv[i], {"--export-png", "--export-pdf", "--export-svg", "--export-csv"}))
             mode = Mode::Render;
-        else if (mode == Mode::Window && isOneOf(argv[i], {"--solve", "--solve-batch", "--scenario", "--size"}))
+        else if (mode == Mode::Window
+                 && isOneOf(argv[i], {"--solve", "--solve-batch", "--scenario", "--size", "--export-map", "--map-box",
+                                      "--map-size"}))
             mode = Mode::Console;
     }
     return mode;
@@ -49,7 +51,11 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
         case Action::Version: std::fprintf(out, "zermelo-navigator %s\n", ZERMELO_VERSION); return ExitOk;
         case Action::Solve: return runSolve(r, out, err);
         case Action::Batch: return runBatch(r, out, err);
-        case Action::Export: return runExports(r, out, err);
+        case Action::Export: {
+            const int rendered = r.exports.rendered() ? runExports(r, out, err) : ExitOk;
+            const int map = runMapExport(r, out, err);
+            return rendered != ExitOk ? rendered : map;
+        }
         }
     } catch (const BadInput& e) {
         std::fprintf(err, "zermelo-navigator: %s\n", e.what());

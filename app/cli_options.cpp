@@ -39,7 +39,8 @@ std::optional<Vec2> parsePoint(const QString& text)
 QStringList withExpressionOptions(const QStringList& arguments)
 {
     static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
-                                       "export-png", "export-pdf", "export-svg", "export-csv", "size"};
+                                       "export-png", "export-pdf", "export-svg", "export-csv", "size",
+                                       "export-map", "map-box", "map-size"};
     QStringList out;
     bool value = false, positional = false;
     for (qsizetype i = 0; i < arguments.size(); ++i) {
@@ -86,6 +87,10 @@ void addOptions(QCommandLineParser& p)
         {"export-svg", "Render the plane view to an SVG drawing.", "FILE.svg"},
         {"export-csv", "Write the optimal path as CSV.", "FILE.csv"},
         {"size", "Size of --export-png/-pdf/-svg in pixels (default 1280x800).", "WxH"},
+        {"export-map", "Write the minimum time to go to B from the grid solution as CSV (x,y,time per cell centre; "
+                       "time empty where B cannot be reached).", "FILE.csv"},
+        {"map-box", "With --export-map: the region in km (default: the scenario's view).", "X0,X1,Y0,Y1"},
+        {"map-size", "With --export-map: cells a side (default 256).", "N"},
     });
     // Documented in the description as --u EXPR and --v EXPR.
     for (const char* name : {kUOption, kVOption}) {
@@ -101,13 +106,16 @@ Action actionOf(const QCommandLineParser& p)
 {
     if (!p.positionalArguments().isEmpty())
         throw BadInput("unexpected argument '" + str(p.positionalArguments().front()) + "'");
-    const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv");
+    const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv")
+        || p.isSet("export-map");
     if (p.isSet("solve") && p.isSet("solve-batch"))
         throw BadInput("--solve and --solve-batch exclude each other");
     if (exports && (p.isSet("solve") || p.isSet("solve-batch")))
         throw BadInput("the exports and --solve/--solve-batch exclude each other");
     if (p.isSet("size") && !(p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg")))
         throw BadInput("--size needs --export-png, --export-pdf or --export-svg");
+    if ((p.isSet("map-box") || p.isSet("map-size")) && !p.isSet("export-map"))
+        throw BadInput("--map-box and --map-size need --export-map");
     if (p.isSet("solve"))
         return Action::Solve;
     if (p.isSet("solve-batch"))
@@ -148,6 +156,29 @@ Exports exportsOf(const QCommandLineParser& p)
     }
     e.csv = p.value("export-csv");
     e.size = exportSize(p);
+    e.map = p.value("export-map");
+    if (p.isSet("map-box")) {
+        const QStringList parts = p.value("map-box").split(QLatin1Char(','));
+        std::optional<double> v[4];
+        for (qsizetype k = 0; k < parts.size() && k < 4; ++k)
+            v[k] = parseNumber(parts[k]);
+        const bool numbers = parts.size() == 4 && v[0] && v[1] && v[2] && v[3];
+        const Box box = numbers ? Box{*v[0], *v[1], *v[2], *v[3]} : Box{};
+        if (!numbers || !box.valid() || std::abs(box.xMin) > kMaxCoordinate || std::abs(box.xMax) > kMaxCoordinate
+            || std::abs(box.yMin) > kMaxCoordinate || std::abs(box.yMax) > kMaxCoordinate)
+            throw BadInput("--map-box: expected X0,X1,Y0,Y1 in km with X0 < X1, Y0 < Y1, each within ±"
+                           + std::to_string(static_cast<long long>(kMaxCoordinate)) + ", got '" + str(p.value("map-box"))
+                           + "'");
+        e.mapBox = box;
+    }
+    if (p.isSet("map-size")) {
+        bool ok = false;
+        const int n = p.value("map-size").trimmed().toInt(&ok);
+        if (!ok || n < 2 || n > kMaxMapSize)
+            throw BadInput("--map-size: expected a whole number of cells from 2 to " + std::to_string(kMaxMapSize)
+                           + ", got '" + str(p.value("map-size")) + "'");
+        e.mapSize = n;
+    }
     return e;
 }
 

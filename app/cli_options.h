@@ -31,6 +31,8 @@ inline constexpr int kIdleTimeoutMs = 60000; ///< background jobs before an expo
 inline constexpr int kMinExportSide = 16;    ///< pixels, as the window's export
 inline constexpr int kMaxExportSide = 8000;  ///< pixels
 inline const QSize kDefaultExportSize(1280, 800);
+inline constexpr int kDefaultMapSize = 256;  ///< cells a side of --export-map
+inline constexpr int kMaxMapSize = 2048;     ///< cells a side
 
 enum class Action { Help, Version, Solve, Batch, Export };
 
@@ -38,7 +40,12 @@ enum class Action { Help, Version, Solve, Batch, Export };
 struct Exports {
     QString png, pdf, svg, csv;
     QSize size = kDefaultExportSize;
+    QString map;                 ///< --export-map: the grid solution's time-to-go map as CSV
+    std::optional<Box> mapBox;   ///< --map-box; without it the scenario's view
+    int mapSize = kDefaultMapSize; ///< --map-size: cells a side
     bool images() const { return !png.isEmpty() || !pdf.isEmpty() || !svg.isEmpty(); }
+    /// Anything the headless renderer makes (the images and the path's CSV); the map needs none.
+    bool rendered() const { return images() || !csv.isEmpty(); }
 };
 
 struct Request {

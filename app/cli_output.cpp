@@ -43,6 +43,71 @@ void appendNumber(std::string& line, double v)
 
 QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
+/// true or false where the extremal was classified, null where it was not.
+QJsonValue locallyOptimalJson(ExtremalClass kind)
+{
+    switch (kind) {
+    case ExtremalClass::GloballyOptimal:
+    case ExtremalClass::LocallyOptimal: return true;
+    case ExtremalClass::NotLocallyOptimal: return false;
+    case ExtremalClass::Unclassified: break;
+    }
+    return QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject checkJson(const GlobalCheck& c)
+{
+    QJsonObject o{{"method", QString::fromLatin1(checkMethodName(c.method))},
+                  {"grid_time", jsonNumber(c.gridTime)},
+                  {"certified", c.certified}};
+    o["certified_up_to"] = jsonNumber(c.certifiedUpTo);
+    o["front_resolution"] = jsonNumber(c.frontResolution);
+    o["rays"] = c.rays;
+    o["grid_resolution"] = jsonNumber(c.gridResolution);
+    o["grid_gap"] = jsonNumber(c.gridGap);
+    o["search_cut"] = c.searchCut;
+    return o;
+}
+
+/// "globally optimal", "locally optimal", … (the JSON's class without its hyphens).
+std::string classWords(ExtremalClass kind)
+{
+    std::string words = extremalClassName(kind);
+    std::replace(words.begin(), words.end(), '-', ' ');
+    return words;
+}
+
+/// The global check in one line of text (without its newline).
+std::string checkText(const Solution& s)
+{
+    const GlobalCheck& c = s.check;
+    char buf[256];
+    std::string out = "Global check: ";
+    switch (c.method) {
+    case CheckMethod::ClosedForm: out += "closed form (every extremal known exactly)"; break;
+    case CheckMethod::Front:
+        std::snprintf(buf, sizeof buf, "front of %d extremals, no arrival missed before %.6g h", c.rays, c.certifiedUpTo);
+        out += buf;
+        break;
+    case CheckMethod::Grid:
+        if (std::isfinite(c.gridTime))
+            std::snprintf(buf, sizeof buf, "grid solution %.6g h (resolution %.2g h)", c.gridTime, c.gridResolution);
+        else
+            std::snprintf(buf, sizeof buf, "the grid solution finds no way to B");
+        out += buf;
+        break;
+    case CheckMethod::None: out += "none"; break;
+    }
+    if (c.method == CheckMethod::Front && std::isfinite(c.gridTime)) {
+        std::snprintf(buf, sizeof buf, "; grid solution %.6g h", c.gridTime);
+        out += buf;
+    }
+    out += c.certified ? "; certified" : "; not certified";
+    if (c.searchCut)
+        out += " (the search reached its time limit)";
+    return out;
+}
+
 } // namespace
 
 QByteArray solutionJson(const Solution& s)
@@ -59,8 +124,12 @@ QByteArray solutionJson(const Solution& s)
     for (const auto& e : s.candidates)
         list.append(QJsonObject{{"time", jsonNumber(e.time)},
                                 {"heading_start", jsonNumber(e.headingStart)},
-                                {"heading_end", jsonNumber(e.headingEnd)}});
+                                {"heading_end", jsonNumber(e.headingEnd)},
+                                {"class", QString::fromLatin1(extremalClassName(e.kind))},
+                                {"conjugate_time", jsonNumber(e.conjugateTime)},
+                                {"locally_optimal", locallyOptimalJson(e.kind)}});
     o["extremals"] = list;
+    o["global_check"] = checkJson(s.check);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -83,7 +152,10 @@ std::string solutionText(const Scenario& sc, const Solution& s)
     if (!s) {
         std::snprintf(buf, sizeof buf, "No path (%s, %s): %s\n", statusName(s.status), methodName(s.method),
                       s.message.c_str());
-        return out + buf;
+        out += buf;
+        if (s.check.gridRan)
+            out += checkText(s) + '\n';
+        return out;
     }
     std::snprintf(buf, sizeof buf, "Minimum time: %.10g h (%.4f min), by the %s method\n", s.travelTime,
                   60.0 * s.travelTime, methodName(s.method));
@@ -95,10 +167,16 @@ std::string solutionText(const Scenario& sc, const Solution& s)
     out += buf;
     for (std::size_t i = 0; i < s.candidates.size(); ++i) {
         const auto& e = s.candidates[i];
-        std::snprintf(buf, sizeof buf, "  %zu. T = %.10g h, heading at A %.4f°, at B %.4f°%s\n", i + 1, e.time,
-                      degrees(e.headingStart), degrees(e.headingEnd), i == 0 ? "  (fastest)" : "");
+        std::snprintf(buf, sizeof buf, "  %zu. T = %.10g h, heading at A %.4f°, at B %.4f°: %s", i + 1, e.time,
+                      degrees(e.headingStart), degrees(e.headingEnd), classWords(e.kind).c_str());
         out += buf;
+        if (std::isfinite(e.conjugateTime)) {
+            std::snprintf(buf, sizeof buf, ", conjugate point at t = %.6g h", e.conjugateTime);
+            out += buf;
+        }
+        out += i == 0 ? "  (fastest)\n" : "\n";
     }
+    out += checkText(s) + '\n';
     return out;
 }
 

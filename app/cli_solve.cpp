@@ -3,8 +3,13 @@
 
 #include "cli_output.h"
 
+#include "csv_export.h"
+
+#include <zermelo/grid_solver.hpp>
+
 #include <zermelo/solver.hpp>
 
+#include <QDir>
 #include <QFile>
 
 #include <cmath>
@@ -76,6 +81,34 @@ int runBatch(const Request& r, std::FILE* out, std::FILE* err)
         }
     }
     std::fwrite(buffer.data(), 1, buffer.size(), out);
+    return ExitOk;
+}
+
+int runMapExport(const Request& r, std::FILE* out, std::FILE* err)
+{
+    if (r.exports.map.isEmpty())
+        return ExitOk;
+    const Scenario scenario = scenarioOf(r, r.state.start);
+    GridSpec grid;
+    grid.box = r.exports.mapBox.value_or(r.state.view);
+    grid.nx = grid.ny = r.exports.mapSize;
+    TimeToGoMap map;
+    try {
+        map = gridTimeToGoMap(scenario, grid);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(err, "zermelo-navigator: --export-map: %s\n", e.what());
+        return ExitBadInput;
+    }
+    QString error;
+    if (!model::writeTimeToGoMapCsv(map, r.exports.map, &error)) {
+        std::fprintf(err, "zermelo-navigator: --export-map: %s\n", qPrintable(error));
+        return ExitBadInput;
+    }
+    std::size_t reached = 0;
+    for (const double v : map.values)
+        reached += std::isfinite(v) ? 1 : 0;
+    std::fprintf(out, "Wrote %s (%d x %d cells, B reachable from %zu)\n", qPrintable(QDir::toNativeSeparators(r.exports.map)),
+                 grid.nx, grid.ny, reached);
     return ExitOk;
 }
 

@@ -15,4 +15,9 @@ int runSolve(const Request& request, std::FILE* out, std::FILE* err);
 /// read, whatever each row's status; ExitBadInput when it cannot be read.
 int runBatch(const Request& request, std::FILE* out, std::FILE* err);
 
+/// --export-map: the grid solution's time-to-go map of the request's scenario (its view or
+/// --map-box, --map-size cells a side) written as CSV; ExitOk, or ExitBadInput when it cannot be
+/// written. Does nothing (ExitOk) without --export-map.
+int runMapExport(const Request& request, std::FILE* out, std::FILE* err);
+
 } // namespace zermelo::cli

@@ -534,3 +534,127 @@ TEST_CASE("CLI: the flags alone and on top of a scenario file are checked by the
         CHECK(onFile.out.isEmpty());
     }
 }
+
+TEST_CASE("CLI --solve --json: the global check and the class of every extremal", "[app][cli][check]")
+{
+    SECTION("the jet of the global-optimum issue: the fast westward extremal, certified")
+    {
+        const Run r = runApp({"--solve", "--field", "jet", "--param", "U=8.76", "--param", "L=1.04", "--speed", "5.5",
+                              "--from", "0.742,-0.28", "--json"});
+        REQUIRE(r.exitCode == 0);
+        const QJsonObject o = json(r);
+        // The issue's independent solvers found T ≈ 0.0881 h with β_A ≈ 179.5°.
+        CHECK_THAT(o["time"].toDouble(), WithinRel(0.0881, 0.01));
+        const QJsonObject check = o["global_check"].toObject();
+        CHECK((check["method"].toString() == "front" || check["method"].toString() == "grid"));
+        CHECK(check["certified"].toBool());
+        CHECK((check["grid_time"].isNull() || check["grid_time"].toDouble() >= o["time"].toDouble() * (1.0 - 1e-6)));
+        const QJsonArray extremals = o["extremals"].toArray();
+        REQUIRE(extremals.size() >= 2);
+        CHECK(extremals[0].toObject()["class"].toString() == "globally-optimal");
+        CHECK(extremals[0].toObject()["conjugate_time"].isNull());
+        int withConjugate = 0;
+        for (const QJsonValue& v : extremals) {
+            const QJsonObject e = v.toObject();
+            const QString kind = e["class"].toString();
+            REQUIRE(QSet<QString>{"globally-optimal", "locally-optimal", "not-locally-optimal", "unclassified"}.contains(kind));
+            if (kind == "unclassified")
+                CHECK(e["locally_optimal"].isNull());
+            else
+                CHECK(e["locally_optimal"].toBool() == (kind != "not-locally-optimal"));
+            if (!e["conjugate_time"].isNull()) {
+                ++withConjugate;
+                CHECK(kind == "not-locally-optimal");
+                CHECK(e["conjugate_time"].toDouble() > 0.0);
+                CHECK(e["conjugate_time"].toDouble() < e["time"].toDouble());
+            }
+        }
+        CHECK(withConjugate >= 1); // the slow loops of this jet pass a focus of the fan before B
+        const Run text = runApp({"--solve", "--field", "jet", "--param", "U=8.76", "--param", "L=1.04", "--speed", "5.5",
+                                 "--from", "0.742,-0.28"});
+        CHECK(text.out.contains("Global check: "));
+        CHECK(text.out.contains("; certified"));
+        CHECK(text.out.contains("conjugate point at t = "));
+    }
+    SECTION("the linear shear with B on y = 0: the closed form is its own certificate")
+    {
+        const Run r = runApp({"--solve", "--param", "h=1", "--from", "1.5,1", "--json"});
+        REQUIRE(r.exitCode == 0);
+        const QJsonObject check = json(r)["global_check"].toObject();
+        CHECK(check["method"].toString() == "closed-form");
+        CHECK(check["certified"].toBool());
+        CHECK(check["grid_time"].isNull());
+    }
+}
+
+TEST_CASE("CLI --export-map: the grid solution's time to go, cell by cell", "[app][cli][map]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString path = dir.filePath("map.csv");
+    const auto rows = [&] {
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+        QStringList lines = csvRows(f.readAll());
+        REQUIRE(!lines.isEmpty());
+        CHECK(lines.takeFirst() == "x,y,time");
+        return lines;
+    };
+    SECTION("calm air: |x − B| / V, never below it (an upper bound), within the stencil's directions")
+    {
+        const Run r = runApp({"--export-map", path, "--field", "calm", "--speed", "10", "--to", "0.3,-0.2", "--map-box",
+                              "-1,1,-1,1", "--map-size", "20"});
+        INFO(r.err.toStdString());
+        REQUIRE(r.exitCode == 0);
+        const QStringList lines = rows();
+        REQUIRE(lines.size() == 400);
+        for (const QString& line : lines) {
+            const QStringList c = line.split(',');
+            REQUIRE(c.size() == 3);
+            const double x = c[0].toDouble(), y = c[1].toDouble(), t = c[2].toDouble();
+            CHECK(std::abs(x) < 1.0);
+            CHECK(std::abs(y) < 1.0);
+            const double exact = std::hypot(x - 0.3, y + 0.2) / 10.0;
+            CHECK(t >= exact * (1.0 - 1e-9));
+            CHECK(t <= exact * 1.01 + 0.2 / 10.0); // 0.75 % of direction and a cell's link near B
+        }
+    }
+    SECTION("a uniform wind faster than V: empty outside the cone from which B can be reached")
+    {
+        const Run r = runApp({"--export-map", path, "--field", "uniform", "--param", "u0=15", "--param", "v0=0", "--speed",
+                              "10", "--map-box", "-2,2,-2,2", "--map-size", "32"});
+        REQUIRE(r.exitCode == 0);
+        int inside = 0, outside = 0;
+        for (const QString& line : rows()) {
+            const QStringList c = line.split(',');
+            REQUIRE(c.size() == 3);
+            const double x = c[0].toDouble(), y = c[1].toDouble();
+            // B = 0 is reached, carried by the wind, only from the upwind points within the
+            // half-angle asin(V/|w|) of the −x axis.
+            const double angle = std::atan2(std::abs(y), -x);
+            if (angle > std::asin(10.0 / 15.0) + 0.15) {
+                CHECK(c[2].isEmpty());
+                ++outside;
+            } else if (angle < std::asin(10.0 / 15.0) - 0.15 && std::hypot(x, y) > 0.3) {
+                CHECK_FALSE(c[2].isEmpty());
+                ++inside;
+            }
+        }
+        CHECK(inside > 50);
+        CHECK(outside > 300);
+    }
+    SECTION("bad boxes and sizes exit 2")
+    {
+        for (const QStringList& args : {QStringList{"--export-map", path, "--map-box", "1,0,0,1"},
+                                        QStringList{"--export-map", path, "--map-box", "0,1,0"},
+                                        QStringList{"--export-map", path, "--map-size", "1"},
+                                        QStringList{"--export-map", path, "--map-size", "ten"},
+                                        QStringList{"--solve", "--from", "1,1", "--map-size", "20"}}) {
+            const Run r = runApp(args);
+            INFO(args.join(' ').toStdString());
+            CHECK(r.exitCode == 2);
+            CHECK(r.err.contains("--map-"));
+        }
+        CHECK_FALSE(QFile::exists(path));
+    }
+}

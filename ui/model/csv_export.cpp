@@ -110,4 +110,20 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     return finish(file, path, error);
 }
 
+bool writeTimeToGoMapCsv(const TimeToGoMap& map, const QString& path, QString* error)
+{
+    QSaveFile file(path);
+    if (!open(file, path, error))
+        return false;
+    QTextStream out(&file);
+    out << "x,y,time\n";
+    for (int j = 0; j < map.grid.ny; ++j)
+        for (int i = 0; i < map.grid.nx; ++i) {
+            const Vec2 c = map.grid.cellCentre(i, j);
+            out << num(c.x()) << ',' << num(c.y()) << ',' << num(map.at(i, j)) << '\n';
+        }
+    out.flush();
+    return finish(file, path, error);
+}
+
 } // namespace zermelo::model

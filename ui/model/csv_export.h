@@ -3,6 +3,8 @@
 
 #include "scenario_document.h"
 
+#include <zermelo/time_to_go_map.hpp>
+
 #include <QString>
 
 namespace zermelo::model {
@@ -18,5 +20,9 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
 /// (the member's defining heading; empty for wavefronts and baselines), t in h (for wavefronts the
 /// front's time), x and y in km.
 bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error);
+
+/// A time-to-go map: x,y,time per cell centre (km, km, h), row by row from the bottom; time is
+/// empty where B cannot be reached from the cell.
+bool writeTimeToGoMapCsv(const TimeToGoMap& map, const QString& path, QString* error);
 
 } // namespace zermelo::model
