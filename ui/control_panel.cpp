@@ -215,6 +215,9 @@ QWidget* ControlPanel::buildOverlayGroup()
     m_fronts = check("showWavefronts", tr("Wavefronts"), tr("Points reachable from A at the chosen times (fronts of the forward fan)"), 3, 0);
     m_map = check("showTimeToGo", tr("Time-to-go map"), tr("The least time to B from every point, with isochrones (computed in the background)"), 3, 1);
     m_baselines = check("showBaselines", tr("Baselines"), tr("Pursuit (always point at B) and straight ground track"), 4, 0);
+    m_caustic = check("showCaustic", tr("Caustic"), tr("Where neighbouring extremals from A focus (their conjugate points): past it an extremal is no longer even locally optimal"), 4, 1);
+    m_cutLocus = check("showCutLocus", tr("Cut locus"), tr("Where two optimal paths from A meet in the same time: past it an extremal is no longer the fastest"), 5, 0);
+    m_corridor = check("showCorridor", tr("Near-optimal corridor"), tr("The extra time of the best path from A to B through each point, with contours at 1 %, 5 % and 10 % of the optimal time (computed in the background)"), 5, 1);
     auto* timesRow = new QHBoxLayout();
     timesRow->addWidget(new QLabel(tr("Wavefront times"), overlayGroup));
     m_times = new QLineEdit(overlayGroup);
@@ -223,11 +226,11 @@ QWidget* ControlPanel::buildOverlayGroup()
     m_times->setToolTip(tr("Times in hours, separated by commas; empty for quarters of the optimal time"));
     timesRow->addWidget(m_times, 1);
     timesRow->addWidget(new QLabel(tr("h"), overlayGroup));
-    ov->addLayout(timesRow, 5, 0, 1, 2);
+    ov->addLayout(timesRow, 6, 0, 1, 2);
     m_timesError = new QLabel(overlayGroup);
     m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
     m_timesError->setVisible(false);
-    ov->addWidget(m_timesError, 6, 0, 1, 2);
+    ov->addWidget(m_timesError, 7, 0, 1, 2);
     return overlayGroup;
 }
 
@@ -337,7 +340,8 @@ void ControlPanel::syncFromDocument()
                                                  {m_fast, o.fastRegion},       {m_others, o.otherExtremals},
                                                  {m_backward, o.backwardFamily}, {m_fan, o.forwardFan},
                                                  {m_fronts, o.wavefronts},     {m_map, o.timeToGo},
-                                                 {m_baselines, o.baselines}};
+                                                 {m_baselines, o.baselines},   {m_caustic, o.caustic},
+                                                 {m_cutLocus, o.cutLocus},     {m_corridor, o.corridor}};
     for (const auto& [box, on] : flags) {
         const QSignalBlocker block(box);
         box->setChecked(on);
@@ -446,6 +450,9 @@ void ControlPanel::pushOverlays()
     o.wavefronts = m_fronts->isChecked();
     o.timeToGo = m_map->isChecked();
     o.baselines = m_baselines->isChecked();
+    o.caustic = m_caustic->isChecked();
+    o.cutLocus = m_cutLocus->isChecked();
+    o.corridor = m_corridor->isChecked();
     m_doc->setOverlays(o);
 }
 

@@ -86,7 +86,7 @@ private:
     std::map<std::string, SliderSpin*> m_params;
     SliderSpin* m_airspeed;
     QDoubleSpinBox *m_ax, *m_ay, *m_bx, *m_by;
-    QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines;
+    QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines, *m_caustic, *m_cutLocus, *m_corridor;
     QLineEdit* m_times;
     QLabel* m_timesError;
 

@@ -336,6 +336,15 @@ void MainWindow::buildExperimentsMenu()
 void MainWindow::buildHelpMenu()
 {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* theory = help->addAction(tr("&Why several extremals? Conjugate points, caustic, cut locus"), this, [this] {
+        auto* box = new QMessageBox(QMessageBox::Information, tr("Conjugate points, the caustic and the cut locus"),
+                                    model::theoryExplanation(), QMessageBox::Close, this);
+        box->setObjectName(QStringLiteral("theoryExplanation"));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setModal(false); // the window stays usable beside it: drag A while reading
+        box->show();
+    });
+    theory->setObjectName(QStringLiteral("showTheoryExplanation"));
     help->addAction(tr("&About Zermelo Navigator"), this, [this] { showAboutBox(this); });
 }
 

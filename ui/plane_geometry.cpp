@@ -39,6 +39,48 @@ QString solveFailure(const Solution& sol)
     return why;
 }
 
+/// An extremal other than the fastest: its time and what it is.
+QString otherLabel(const Extremal& e)
+{
+    switch (e.kind) {
+    case ExtremalClass::GloballyOptimal: // a tie with the fastest: B on the cut locus of A
+        return PlaneText::tr("%1, also optimal").arg(hoursText(e.time));
+    case ExtremalClass::LocallyOptimal: return PlaneText::tr("%1, locally optimal").arg(hoursText(e.time));
+    case ExtremalClass::NotLocallyOptimal:
+        return std::isfinite(e.conjugateTime)
+            ? PlaneText::tr("%1, conjugate point at t = %2").arg(hoursText(e.time), hoursText(e.conjugateTime))
+            : PlaneText::tr("%1, not locally optimal").arg(hoursText(e.time));
+    case ExtremalClass::Unclassified: break;
+    }
+    return hoursText(e.time);
+}
+
+/// Polylines of the branches of a caustic or a cut locus; the longest labelled.
+template <class Branches>
+QVector<Polyline> branchLines(const Branches& branches, const QString& label)
+{
+    QVector<Polyline> lines;
+    std::size_t longest = branches.size();
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+        if (branches[k].size() < 2)
+            continue;
+        if (longest == branches.size() || branches[k].size() > branches[longest].size())
+            longest = k;
+    }
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+        if (branches[k].size() < 2)
+            continue;
+        Polyline line;
+        line.points.reserve(static_cast<qsizetype>(branches[k].size()));
+        for (const auto& p : branches[k])
+            line.points.push_back(QPointF(p.position.x(), p.position.y()));
+        if (k == longest)
+            line.label = label;
+        lines.push_back(std::move(line));
+    }
+    return lines;
+}
+
 } // namespace
 
 QString hoursText(double t) { return PlaneText::tr("%1 h").arg(QString::number(t, 'f', t < 0.1 ? 4 : 3)); }
@@ -61,7 +103,7 @@ SolutionLines solutionLines(const model::ScenarioDocument& doc)
     if (sol && sol.best()) {
         out.optimal.push_back(pathLine(sol.best()->path, PlaneText::tr("T = %1").arg(hoursText(sol.travelTime)), true));
         for (std::size_t k = 1; k < sol.candidates.size(); ++k)
-            out.others.push_back(pathLine(sol.candidates[k].path, hoursText(sol.candidates[k].time), false));
+            out.others.push_back(pathLine(sol.candidates[k].path, otherLabel(sol.candidates[k]), false));
     }
     if (doc.solving() && !doc.stalePath().empty())
         out.ghost.push_back(pathLine(doc.stalePath(), QString(), false));
@@ -141,6 +183,61 @@ QVector<Polyline> isochroneLines(const model::MapResults& mr)
             if (k == labelAt)
                 line.label = hoursText(l.level);
             lines.push_back(line);
+        }
+    }
+    return lines;
+}
+
+QVector<QPointF> conjugatePoints(const Solution& sol)
+{
+    QVector<QPointF> out;
+    for (std::size_t k = 1; k < sol.candidates.size(); ++k) {
+        const Extremal& e = sol.candidates[k];
+        if (!std::isfinite(e.conjugateTime) || e.path.size() < 2)
+            continue;
+        const auto next = std::lower_bound(e.path.begin(), e.path.end(), e.conjugateTime,
+                                           [](const PathSample& s, double t) { return s.t < t; });
+        if (next == e.path.end())
+            continue;
+        if (next == e.path.begin()) {
+            out.push_back(QPointF(next->x, next->y));
+            continue;
+        }
+        const PathSample& a = *(next - 1);
+        const double f = next->t > a.t ? (e.conjugateTime - a.t) / (next->t - a.t) : 0.0;
+        out.push_back(QPointF(a.x + f * (next->x - a.x), a.y + f * (next->y - a.y)));
+    }
+    return out;
+}
+
+QVector<Polyline> causticLines(const model::TheoryResults& theory)
+{
+    return theory.caustic ? branchLines(theory.caustic->branches, PlaneText::tr("caustic")) : QVector<Polyline>();
+}
+
+QVector<Polyline> cutLocusLines(const model::TheoryResults& theory)
+{
+    return theory.cutLocus ? branchLines(theory.cutLocus->branches, PlaneText::tr("cut locus")) : QVector<Polyline>();
+}
+
+QVector<Polyline> corridorLines(const model::CorridorResults& results)
+{
+    QVector<Polyline> lines;
+    if (!results.corridor)
+        return lines;
+    for (const CorridorContour& c : results.corridor->contours) {
+        std::size_t longest = 0;
+        for (std::size_t k = 0; k < c.lines.size(); ++k)
+            if (c.lines[k].size() > c.lines[longest].size())
+                longest = k;
+        for (std::size_t k = 0; k < c.lines.size(); ++k) {
+            Polyline line;
+            line.points.reserve(static_cast<qsizetype>(c.lines[k].size()));
+            for (const Vec2& p : c.lines[k])
+                line.points.push_back(QPointF(p.x(), p.y()));
+            if (k == longest)
+                line.label = PlaneText::tr("+%1 %").arg(QString::number(100.0 * c.fraction, 'g', 3));
+            lines.push_back(std::move(line));
         }
     }
     return lines;

@@ -23,7 +23,8 @@ QString hoursText(double t);
 Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings);
 
 /// The curves of the solutions: the optimal path (labelled "T = …", with headings), the other
-/// extremals through A and B (labelled with their times), the optimal paths of the extra starts
+/// extremals through A and B (labelled with their times and classes: "0.443 h, locally optimal",
+/// "0.447 h, conjugate point at t = 0.423 h"), the optimal paths of the extra starts
 /// (labelled when there are any) and the previous path while a new one is solved.
 struct SolutionLines {
     QVector<Polyline> optimal, others, extras, ghost;
@@ -41,6 +42,20 @@ QVector<Polyline> wavefrontLines(const std::vector<Wavefront>& fronts);
 
 /// The isochrones' segments; one label per level, on the segment nearest the view's centre right.
 QVector<Polyline> isochroneLines(const model::MapResults& results);
+
+/// The conjugate points of the other extremals through A and B (km): where the fan from A
+/// focuses on one before it reaches B; each marked with a small × on its extremal.
+QVector<QPointF> conjugatePoints(const Solution& solution);
+
+/// The caustic's branches (the locus of first conjugate points of the fan from A), unlabelled
+/// but the longest, "caustic".
+QVector<Polyline> causticLines(const model::TheoryResults& theory);
+
+/// The cut locus's branches, the longest labelled "cut locus".
+QVector<Polyline> cutLocusLines(const model::TheoryResults& theory);
+
+/// The corridor's contours, each level labelled "+1 %" (of the optimal time) once.
+QVector<Polyline> corridorLines(const model::CorridorResults& corridor);
 
 /// The colours of the time-to-go map span its finite times [lo, hi]; without any, finite is false
 /// (no colour scale, every cell transparent) and the range is [0, 1].

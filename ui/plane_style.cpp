@@ -51,6 +51,10 @@ PlaneStyle planeStyle(bool presentation, const QFont& base)
     st.ghost = curve(QPen(QColor(120, 120, 120, 130), 2.0 * s, Qt::DotLine), 0.5);
     st.optimal = CurveStyle{QPen(Palette::optimal, 3.0 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin),
                             sized(base, presentation ? 17 : 10, true), 0.45};
+    st.caustic = curve(QPen(withAlpha(Palette::caustic, 220), 2.2 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), 0.5);
+    st.cutLocus = curve(QPen(withAlpha(Palette::cutLocus, 220), 2.6 * s, Qt::DashDotDotLine, Qt::RoundCap), 0.6);
+    st.corridor = curve(QPen(withAlpha(Palette::corridor, 200), 1.4 * s, Qt::DotLine), 0.3);
+    st.conjugateMark = QPen(Palette::conjugate, 2.0 * s, Qt::SolidLine, Qt::RoundCap);
     st.headingArrowSpacing = 75 * s;
     st.headingArrowLength = 20 * s;
     st.airshipScale = presentation ? 1.6 : 1.0;

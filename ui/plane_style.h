@@ -27,6 +27,8 @@ struct PlaneStyle {
     int quiverSpacing = 46; ///< pixels between the wind arrows
     QPen isochrones;
     CurveStyle backward, fan, fronts, pursuit, straight, others, extras, ghost, optimal;
+    CurveStyle caustic, cutLocus, corridor;
+    QPen conjugateMark; ///< the × on a conjugate point
     double headingArrowSpacing = 75.0, headingArrowLength = 20.0; ///< pixels, along the optimal path
     double airshipScale = 1.0;
     QMargins messagePadding{10, 6, 10, 6};

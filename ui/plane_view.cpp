@@ -130,17 +130,21 @@ void PlaneView::createCurves()
     m_quiver = new QuiverPlot(xAxis, yAxis);
     m_isochrones = new PolylineSet(xAxis, yAxis);
     m_backward = new PolylineSet(xAxis, yAxis);
+    m_corridor = new PolylineSet(xAxis, yAxis);
     m_fan = new PolylineSet(xAxis, yAxis);
     m_fronts = new PolylineSet(xAxis, yAxis);
+    m_caustic = new PolylineSet(xAxis, yAxis);
+    m_cutLocus = new PolylineSet(xAxis, yAxis);
     m_pursuit = new PolylineSet(xAxis, yAxis);
     m_straight = new PolylineSet(xAxis, yAxis);
     m_others = new PolylineSet(xAxis, yAxis);
     m_extras = new PolylineSet(xAxis, yAxis);
     m_ghost = new PolylineSet(xAxis, yAxis);
+    m_conjugate = new CrossMarks(xAxis, yAxis);
     m_optimal = new PolylineSet(xAxis, yAxis);
     m_labels = new PathLabels(xAxis, yAxis);
     // The optimal path's time first, then the baselines': they get the best places.
-    m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_fronts});
+    m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_cutLocus, m_caustic, m_fronts, m_corridor});
     m_markers = new MarkerSet(xAxis, yAxis);
     m_airship = new AirshipItem(xAxis, yAxis);
     m_airship->setVisible(false);
@@ -150,8 +154,9 @@ void PlaneView::createCurves()
     addLayer(QStringLiteral("dynamic"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
     m_dynamicLayer = layer(QStringLiteral("dynamic"));
     m_dynamicLayer->setMode(QCPLayer::lmBuffered);
-    for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras,
-                                                               m_ghost, m_optimal, m_labels, m_markers, m_airship})
+    for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_corridor, m_fan, m_fronts, m_caustic, m_cutLocus, m_pursuit,
+                                                               m_straight, m_others, m_extras, m_ghost, m_conjugate,
+                                                               m_optimal, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
 }
 
@@ -182,6 +187,8 @@ void PlaneView::createItems()
     // labels and the message.
     m_labels->setObstacles([this] {
         QVector<QRectF> out = m_markers->occupied();
+        if (m_conjugate->visible())
+            out += m_conjugate->occupied();
         if (legend->visible())
             out.push_back(legend->outerRect());
         if (m_quiver->visible())
@@ -242,6 +249,10 @@ void PlaneView::retranslateUi()
     m_backward->setName(tr("Extremals into B"));
     m_fan->setName(tr("Extremals from A"));
     m_fronts->setName(tr("Wavefronts from A"));
+    m_caustic->setName(tr("Caustic: where the extremals from A focus"));
+    m_cutLocus->setName(tr("Cut locus: two optimal paths from A meet"));
+    m_corridor->setName(tr("Near-optimal corridor: extra time of a path through each point"));
+    m_conjugate->setName(tr("Conjugate point: the extremal stops being optimal"));
     m_pursuit->setName(tr("Pursuit (always point at B)"));
     m_straight->setName(tr("Straight ground track"));
     m_others->setName(tr("Other extremals through A and B"));
@@ -280,7 +291,7 @@ void PlaneView::doRefresh()
     // sub-pixel segments (the costliest part of a frame); the frame after the release is drawn in
     // full quality again.
     const bool smooth = !m_doc->interacting();
-    for (PolylineSet* p : {m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras}) {
+    for (PolylineSet* p : {m_fan, m_fronts, m_pursuit, m_straight, m_others, m_extras, m_caustic, m_cutLocus, m_corridor}) {
         p->setAntialiased(smooth);
         p->setSparse(!smooth);
     }
@@ -331,7 +342,7 @@ void PlaneView::applyStyle()
     const std::pair<PolylineSet*, const CurveStyle*> curves[] = {
         {m_backward, &st.backward}, {m_fan, &st.fan},       {m_fronts, &st.fronts}, {m_pursuit, &st.pursuit},
         {m_straight, &st.straight}, {m_others, &st.others}, {m_extras, &st.extras}, {m_ghost, &st.ghost},
-        {m_optimal, &st.optimal}};
+        {m_optimal, &st.optimal},   {m_caustic, &st.caustic}, {m_cutLocus, &st.cutLocus}, {m_corridor, &st.corridor}};
     for (const auto& [set, style] : curves) {
         set->setPen(style->pen);
         set->setLabelFont(style->labelFont);
@@ -339,6 +350,8 @@ void PlaneView::applyStyle()
     }
     m_optimal->setHeadingArrows(true, st.headingArrowSpacing, st.headingArrowLength);
     m_markers->setSizeScale(st.scale);
+    m_conjugate->setPen(st.conjugateMark);
+    m_conjugate->setSizeScale(st.scale);
     m_markers->setLabelFont(st.markerFont);
     m_airship->setSizeScale(st.airshipScale);
     m_airship->setLabelFont(st.smallFont);
@@ -386,6 +399,10 @@ void PlaneView::onScenarioChanged()
     m_pursuit->setVisible(ov.baselines);
     m_straight->setVisible(ov.baselines);
     m_others->setVisible(ov.otherExtremals);
+    m_conjugate->setVisible(ov.otherExtremals);
+    m_caustic->setVisible(ov.caustic);
+    m_cutLocus->setVisible(ov.cutLocus);
+    m_corridor->setVisible(ov.corridor);
     updateMarkers();
     updateMessage();
     updateLegend();
@@ -406,6 +423,7 @@ void PlaneView::onSolutionChanged()
         m_others->setLines(std::move(lines.others));
         m_extras->setLines(std::move(lines.extras));
         m_ghost->setLines(std::move(lines.ghost));
+        m_conjugate->setPoints(conjugatePoints(m_doc->solution()));
         m_drawn.solution = m_doc->revisions().solution;
     }
     if (!m_doc->solution())
@@ -424,6 +442,12 @@ void PlaneView::onOverlaysChanged()
         StageTimer timer(m_stages.geometry);
         if (now.flights != m_drawn.flights)
             updateFlightCurves();
+        if (now.theory != m_drawn.theory) {
+            m_caustic->setLines(causticLines(m_doc->theory()));
+            m_cutLocus->setLines(cutLocusLines(m_doc->theory()));
+        }
+        if (now.corridor != m_drawn.corridor)
+            m_corridor->setLines(corridorLines(m_doc->corridor()));
         if (backwardChanged)
             updateBackwardCurves();
         if (mapChanged)
@@ -432,6 +456,8 @@ void PlaneView::onOverlaysChanged()
     m_drawn.flights = now.flights;
     m_drawn.backward = now.backward;
     m_drawn.map = now.map;
+    m_drawn.theory = now.theory;
+    m_drawn.corridor = now.corridor;
     m_timeMap->setVisible(m_doc->mapResults().map && m_doc->state().overlays.timeToGo);
     updateColorScales();
     updateMessage();
@@ -517,6 +543,8 @@ void PlaneView::updateLegend()
     const std::pair<QCPAbstractPlottable*, bool> entries[] = {
         {m_optimal, hasLines(m_optimal)},   {m_extras, hasLines(m_extras)},       {m_others, hasLines(m_others)},
         {m_ghost, hasLines(m_ghost)},       {m_pursuit, hasLines(m_pursuit)},     {m_straight, hasLines(m_straight)},
+        {m_conjugate, m_conjugate->visible() && !m_conjugate->points().isEmpty()},
+        {m_caustic, hasLines(m_caustic)},   {m_cutLocus, hasLines(m_cutLocus)},   {m_corridor, hasLines(m_corridor)},
         {m_fan, hasLines(m_fan)},           {m_fronts, hasLines(m_fronts)},       {m_backward, hasLines(m_backward)},
         {m_isochrones, hasLines(m_isochrones)}, {m_quiver, m_quiver->visible()}, {m_region, m_region->visible()},
         {m_airship, m_airship->visible()}};
@@ -815,6 +843,8 @@ QRectF PlaneView::messageRect() const
     return m_message->visible() ? QRectF(m_message->topLeft->pixelPosition(), m_message->bottomRight->pixelPosition()) : QRectF();
 }
 QVector<PlacedLabel> PlaneView::pathLabels() const { return m_labels->placed(); }
+QVector<QPointF> PlaneView::conjugateMarks() const { return m_conjugate->visible() ? m_conjugate->points() : QVector<QPointF>(); }
+
 QVector<QRectF> PlaneView::isochroneLabels() const { return m_isochrones->visible() ? m_isochrones->drawnLabels() : QVector<QRectF>(); }
 QRectF PlaneView::windKeyRect() const { return m_quiver->visible() ? m_quiver->keyRect() : QRectF(); }
 

@@ -71,6 +71,10 @@ public:
     /// The labels of the optimal path, the baselines, the other extremals and paths and the
     /// wavefronts as last drawn (pixels); no two overlap.
     QVector<PlacedLabel> pathLabels() const;
+    /// The names in the legend, in its order (empty while it is hidden).
+    QStringList legendNames() const { return m_drawnLegend; }
+    /// The conjugate points marked (×) on the other extremals, km.
+    QVector<QPointF> conjugateMarks() const;
     /// The boxes of the isochrones' labels and of the wind key as last drawn (pixels).
     QVector<QRectF> isochroneLabels() const;
     QRectF windKeyRect() const;
@@ -152,6 +156,10 @@ private:
     PolylineSet* m_fan = nullptr;
     PolylineSet* m_fronts = nullptr;
     PolylineSet* m_isochrones = nullptr;
+    PolylineSet* m_corridor = nullptr; ///< the near-optimal corridor's contours
+    PolylineSet* m_caustic = nullptr;
+    PolylineSet* m_cutLocus = nullptr;
+    CrossMarks* m_conjugate = nullptr; ///< × on the other extremals' conjugate points
     PolylineSet* m_pursuit = nullptr;
     PolylineSet* m_straight = nullptr;
     PolylineSet* m_others = nullptr;

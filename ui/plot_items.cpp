@@ -551,6 +551,47 @@ void MarkerSet::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
 
 // ---------------------------------------------------------------------------------------------
 
+CrossMarks::CrossMarks(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+QVector<QRectF> CrossMarks::occupied() const
+{
+    QVector<QRectF> out;
+    const double r = halfSize() + pen().widthF();
+    for (const QPointF& p : m_points) {
+        const QPointF c(keyAxis()->coordToPixel(p.x()), valueAxis()->coordToPixel(p.y()));
+        out.push_back(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r));
+    }
+    return out;
+}
+
+void CrossMarks::draw(QCPPainter* painter)
+{
+    const double r = halfSize();
+    for (const QPointF& p : m_points) {
+        const QPointF c(keyAxis()->coordToPixel(p.x()), valueAxis()->coordToPixel(p.y()));
+        if (!std::isfinite(c.x()) || !std::isfinite(c.y()))
+            continue;
+        // A white halo first, so the cross reads on the curve it marks and on any map below.
+        for (const QPen& pen : {QPen(Qt::white, pen().widthF() + 2.0 * m_sizeScale, Qt::SolidLine, Qt::RoundCap), pen()}) {
+            painter->setPen(pen);
+            painter->drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
+            painter->drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+        }
+    }
+}
+
+void CrossMarks::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    const QPointF c = rect.center();
+    const double r = std::min(5.0, 0.4 * rect.height());
+    painter->setPen(pen());
+    painter->drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
+    painter->drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+}
+
 AirshipItem::AirshipItem(QCPAxis* keyAxis, QCPAxis* valueAxis)
     : PlainPlottable(keyAxis, valueAxis)
 {

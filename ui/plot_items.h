@@ -200,6 +200,27 @@ private:
     QFont m_font;
 };
 
+/// Small crosses (×) at points (km), a fixed size in pixels: the conjugate points on the other
+/// extremals through A and B.
+class CrossMarks : public PlainPlottable {
+public:
+    CrossMarks(QCPAxis* keyAxis, QCPAxis* valueAxis);
+    void setPoints(QVector<QPointF> points) { m_points = std::move(points); }
+    const QVector<QPointF>& points() const { return m_points; }
+    void setSizeScale(double s) { m_sizeScale = s; }
+    /// The boxes (pixels) the crosses cover under the current axes (labels keep clear of them).
+    QVector<QRectF> occupied() const;
+
+protected:
+    void draw(QCPPainter* painter) override;
+    void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
+
+private:
+    double halfSize() const { return 5.0 * m_sizeScale; }
+    QVector<QPointF> m_points;
+    double m_sizeScale = 1.0;
+};
+
 /// The airship at one instant of the optimal flight: hull along the heading, and the heading
 /// velocity V·e_β, the wind w and the ground velocity V·e_β + w as arrows (one common scale).
 class AirshipItem : public PlainPlottable {
@@ -230,6 +251,10 @@ inline const QColor front{150, 40, 160};
 inline const QColor pursuit{200, 30, 30};
 inline const QColor straight{110, 70, 20};
 inline const QColor isochrone{40, 40, 40};
+inline const QColor caustic{215, 0, 110};
+inline const QColor cutLocus{0, 0, 0};
+inline const QColor corridor{0, 120, 190};
+inline const QColor conjugate{215, 0, 110};
 inline const QColor start{20, 150, 60};
 inline const QColor target{200, 20, 20};
 inline const QColor fast{220, 60, 40};

@@ -635,6 +635,18 @@
         <source>A sinusoidal jet u = U·sin(π·y/L): the wavefronts stretch along the fast lanes</source>
         <translation>Sinusové proudění u = U·sin(π·y/L): vlnoplochy se protahují podél rychlých pruhů</translation>
     </message>
+    <message>
+        <source>Why seven extremals? The caustic and the cut locus</source>
+        <translation>Proč sedm extremál? Kaustika a řezné místo</translation>
+    </message>
+    <message>
+        <source>The smooth vortex: seven extremals join A to B; the caustic and the cut locus of the fan from A show why only one is the fastest (Help explains)</source>
+        <translation>Hladký vír: A a B spojuje sedm extremál; kaustika a řezné místo vějíře z A ukazují, proč je nejrychlejší jen jedna (vysvětluje Nápověda)</translation>
+    </message>
+    <message>
+        <source>Why several extremals, and why only one wins. Every extremal obeys Zermelo&apos;s equation, so each is a candidate; but an extremal is only optimal until two things can happen to it. First, its neighbours in the fan from A may cross it: where the fan focuses (a conjugate point, marked × on the other extremals), a slightly different heading reaches the same point in the same time, and past it the extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A arrive at the same time, and past it an extremal is no longer the fastest. In the vortex, B lies beyond the caustic and the cut locus for all but one of the seven extremals: the others loop round the core, pass a conjugate point or meet a faster path, and lose. Drag A and watch the extremals change their class as the caustic and the cut locus sweep past B.</source>
+        <translation>Proč je extremál několik a proč vyhraje jen jedna. Každá extremála splňuje Zermelovu rovnici, a je tedy kandidátem; optimální však zůstává jen do chvíle, než se jí stane jedna ze dvou věcí. Zaprvé ji mohou protnout její sousedky z vějíře z A: kde se vějíř soustředí (konjugovaný bod, na ostatních extremálách označený ×), dosáhne stejného bodu ve stejném čase i trochu jiný směr letu a za tímto bodem už extremála není optimální ani lokálně. Konjugované body celého vějíře tvoří kaustiku; vlnoplochy se skládají do vlaštovčích ocasů s hroty na ní. Zadruhé může extremálu, která je stále lokálně optimální, porazit úplně jiná: řezné místo je tam, kam dvě optimální extremály z A doletí ve stejném čase, a za ním už extremála není nejrychlejší. Ve víru leží B za kaustikou a řezným místem pro všechny extremály kromě jedné: ostatní obkrouží jádro, projdou konjugovaným bodem nebo potkají rychlejší cestu, a prohrají. Táhněte A a sledujte, jak extremály mění svou třídu, když kaustika a řezné místo přejdou přes B.</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::ResultText</name>
@@ -761,6 +773,66 @@
     <message>
         <source>Custom wind</source>
         <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>globally optimal</source>
+        <translation>globálně optimální</translation>
+    </message>
+    <message>
+        <source>locally optimal</source>
+        <translation>lokálně optimální</translation>
+    </message>
+    <message>
+        <source>not locally optimal: conjugate point at t = %1 h</source>
+        <translation>není lokálně optimální: konjugovaný bod v t = %1 h</translation>
+    </message>
+    <message>
+        <source>not locally optimal</source>
+        <translation>není lokálně optimální</translation>
+    </message>
+    <message>
+        <source>not classified</source>
+        <translation>nezařazena</translation>
+    </message>
+    <message>
+        <source>Exact: every extremal is known in closed form</source>
+        <translation>Přesně: každá extremála je známa analyticky</translation>
+    </message>
+    <message>
+        <source>Certified: no faster path (the front of %1 extremals from A is complete up to %2 h)</source>
+        <translation>Ověřeno: rychlejší cesta není (čelo %1 extremál z A je úplné až do %2 h)</translation>
+    </message>
+    <message>
+        <source>Checked against a grid solution: %1 h, %2 % above</source>
+        <translation>Porovnáno s řešením na mřížce: %1 h, o %2 % víc</translation>
+    </message>
+    <message>
+        <source>Not certified: a grid solution takes %1 h, %2 % above</source>
+        <translation>Neověřeno: řešení na mřížce trvá %1 h, o %2 % víc</translation>
+    </message>
+    <message>
+        <source>Not certified: the grid solution finds no way to B either</source>
+        <translation>Neověřeno: ani řešení na mřížce nenachází cestu do B</translation>
+    </message>
+    <message>
+        <source>Not certified: the search reached its time limit</source>
+        <translation>Neověřeno: hledání dosáhlo časového limitu</translation>
+    </message>
+    <message>
+        <source>Not certified</source>
+        <translation>Neověřeno</translation>
+    </message>
+    <message>
+        <source>Global check</source>
+        <translation>Globální kontrola</translation>
+    </message>
+    <message>
+        <source>  %1.</source>
+        <translation>  %1.</translation>
+    </message>
+    <message>
+        <source>%1 h, β_A = %2, %3</source>
+        <translation>%1 h, β_A = %2, %3</translation>
     </message>
 </context>
 <context>
@@ -946,6 +1018,37 @@
     <message>
         <source>position %1: %2</source>
         <translation>pozice %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::AboutDialog</name>
+    <message>
+        <source>Version %1</source>
+        <translation>Verze %1</translation>
+    </message>
+    <message>
+        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
+        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
+    </message>
+    <message>
+        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
+        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
+    </message>
+    <message>
+        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
+        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
+    </message>
+    <message>
+        <source>Built with:</source>
+        <translation>Využívá knihovny:</translation>
+    </message>
+    <message>
+        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
+        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
+    </message>
+    <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
     </message>
 </context>
 <context>
@@ -1193,6 +1296,30 @@
         <source>In the current view %1; paths through there cannot be flown.</source>
         <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
     </message>
+    <message>
+        <source>Caustic</source>
+        <translation>Kaustika</translation>
+    </message>
+    <message>
+        <source>Where neighbouring extremals from A focus (their conjugate points): past it an extremal is no longer even locally optimal</source>
+        <translation>Kde se sousední extremály z A soustředí (jejich konjugované body): za ní už extremála není optimální ani lokálně</translation>
+    </message>
+    <message>
+        <source>Cut locus</source>
+        <translation>Řezné místo</translation>
+    </message>
+    <message>
+        <source>Where two optimal paths from A meet in the same time: past it an extremal is no longer the fastest</source>
+        <translation>Kde se dvě optimální cesty z A potkají ve stejném čase: za ním už extremála není nejrychlejší</translation>
+    </message>
+    <message>
+        <source>Near-optimal corridor</source>
+        <translation>Koridor téměř optimálních cest</translation>
+    </message>
+    <message>
+        <source>The extra time of the best path from A to B through each point, with contours at 1 %, 5 % and 10 % of the optimal time (computed in the background)</source>
+        <translation>Časová ztráta nejlepší cesty z A do B přes každý bod, s vrstevnicemi 1 %, 5 % a 10 % optimálního času (počítá se na pozadí)</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::MainWindow</name>
@@ -1353,14 +1480,6 @@
         <translation>&amp;O programu Zermelo Navigator</translation>
     </message>
     <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
@@ -1443,6 +1562,14 @@
     <message>
         <source>The view was copied to the clipboard.</source>
         <translation>Pohled byl zkopírován do schránky.</translation>
+    </message>
+    <message>
+        <source>&amp;Why several extremals? Conjugate points, caustic, cut locus</source>
+        <translation>&amp;Proč více extremál? Konjugované body, kaustika, řezné místo</translation>
+    </message>
+    <message>
+        <source>Conjugate points, the caustic and the cut locus</source>
+        <translation>Konjugované body, kaustika a řezné místo</translation>
     </message>
 </context>
 <context>
@@ -1625,6 +1752,50 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>An overlay could not be computed: %1</source>
         <translation>Vrstvu nelze spočítat: %1</translation>
     </message>
+    <message>
+        <source>%1, also optimal</source>
+        <translation>%1, také optimální</translation>
+    </message>
+    <message>
+        <source>%1, locally optimal</source>
+        <translation>%1, lokálně optimální</translation>
+    </message>
+    <message>
+        <source>%1, conjugate point at t = %2</source>
+        <translation>%1, konjugovaný bod v t = %2</translation>
+    </message>
+    <message>
+        <source>%1, not locally optimal</source>
+        <translation>%1, není lokálně optimální</translation>
+    </message>
+    <message>
+        <source>caustic</source>
+        <translation>kaustika</translation>
+    </message>
+    <message>
+        <source>cut locus</source>
+        <translation>řezné místo</translation>
+    </message>
+    <message>
+        <source>+%1 %</source>
+        <translation>+%1 %</translation>
+    </message>
+    <message>
+        <source>Caustic: where the extremals from A focus</source>
+        <translation>Kaustika: kde se extremály z A soustředí</translation>
+    </message>
+    <message>
+        <source>Cut locus: two optimal paths from A meet</source>
+        <translation>Řezné místo: potkávají se dvě optimální cesty z A</translation>
+    </message>
+    <message>
+        <source>Near-optimal corridor: extra time of a path through each point</source>
+        <translation>Koridor téměř optimálních cest: časová ztráta cesty přes každý bod</translation>
+    </message>
+    <message>
+        <source>Conjugate point: the extremal stops being optimal</source>
+        <translation>Konjugovaný bod: extremála přestává být optimální</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::ResultsPanel</name>
@@ -1717,37 +1888,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Solving…</source>
         <translation>Řeší se…</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::AboutDialog</name>
-    <message>
-        <source>Version %1</source>
-        <translation>Verze %1</translation>
-    </message>
-    <message>
-        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
-        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
-    </message>
-    <message>
-        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
-        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
-    </message>
-    <message>
-        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
-        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
-    </message>
-    <message>
-        <source>Built with:</source>
-        <translation>Využívá knihovny:</translation>
-    </message>
-    <message>
-        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
-        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
-    </message>
-    <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
     </message>
 </context>
 </TS>

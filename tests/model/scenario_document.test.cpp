@@ -149,3 +149,67 @@ TEST_CASE("ScenarioDocument: overlays are computed in the background", "[model][
     doc.setOverlays(o);
     CHECK_FALSE(doc.mapResults().map);
 }
+
+TEST_CASE("ScenarioDocument: the caustic, the cut locus and the corridor in the background", "[model][document][theory]")
+{
+    ScenarioDocument doc;
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "vortex";
+    st.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}};
+    st.start = Vec2(1.8, 1.2);
+    st.overlays.caustic = st.overlays.cutLocus = st.overlays.corridor = true;
+    doc.loadState(st, QStringLiteral("vortex"));
+    REQUIRE(doc.waitForIdle(120000));
+    REQUIRE(doc.solution());
+    const TheoryResults& th = doc.theory();
+    CHECK_FALSE(th.error);
+    REQUIRE(th.caustic);
+    REQUIRE(th.cutLocus);
+    CHECK_FALSE(th.caustic->branches.empty());
+    // Every conjugate point the classification found along an extremal through A and B (its own
+    // Jacobi field) lies on the caustic that the fan of 360 neighbouring extremals traces.
+    int checked = 0;
+    for (const Extremal& e : doc.solution().candidates) {
+        if (!std::isfinite(e.conjugateTime))
+            continue;
+        const auto next = std::lower_bound(e.path.begin(), e.path.end(), e.conjugateTime,
+                                           [](const PathSample& s, double t) { return s.t < t; });
+        REQUIRE(next != e.path.end());
+        REQUIRE(next != e.path.begin());
+        const PathSample& prev = *(next - 1);
+        const double f = (e.conjugateTime - prev.t) / (next->t - prev.t);
+        const Vec2 point = prev.position() + f * (next->position() - prev.position());
+        // The nearest point of the caustic, between its points (the chords between the rays).
+        double nearest = 1e300;
+        for (const auto& branch : th.caustic->branches)
+            for (std::size_t k = 0; k < branch.size(); ++k) {
+                nearest = std::min(nearest, (branch[k].position - point).norm());
+                if (k + 1 < branch.size()) {
+                    const Vec2 a = branch[k].position, d = branch[k + 1].position - a;
+                    const double u = std::clamp((point - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+                    nearest = std::min(nearest, (a + u * d - point).norm());
+                }
+            }
+        INFO("conjugate time " << e.conjugateTime << " h at (" << point.x() << ", " << point.y() << ")");
+        // km, in a 5 km view: the chords of the fan's 1° spacing (1e-4 km seen on four of the five,
+        // 0.04 km on the one whose conjugate point lies 0.2 km from B).
+        CHECK(nearest < 0.05);
+        ++checked;
+    }
+    CHECK(checked >= 1);
+    REQUIRE(doc.corridor().corridor);
+    const Corridor& c = *doc.corridor().corridor;
+    CHECK(c.contours.size() == 3);
+    // Nowhere below the optimum by more than the grid's resolution; about zero at A itself.
+    double lowest = 1e300;
+    for (const double v : c.extra)
+        if (std::isfinite(v))
+            lowest = std::min(lowest, v);
+    CHECK(lowest >= -0.02 * doc.solution().travelTime);
+    // Switched off, they are dropped.
+    Overlays o = doc.state().overlays;
+    o.caustic = o.cutLocus = o.corridor = false;
+    doc.setOverlays(o);
+    CHECK_FALSE(doc.theory().caustic);
+    CHECK_FALSE(doc.corridor().corridor);
+}

@@ -2,6 +2,7 @@
 // the failure message goes.
 #include "plane_view.h"
 
+#include "experiments.h"
 #include "main_window.h"
 #include "test_support.h"
 
@@ -420,4 +421,44 @@ TEST_CASE("PlaneView: the animated airship turns smoothly through heading 0", "[
     }
     INFO("A = (" << st.start.x() << ", " << st.start.y() << ")");
     CHECK(largestTurn < 0.05); // rad per 1/4000 of the flight
+}
+
+TEST_CASE("PlaneView: the caustic, the cut locus, the corridor and the conjugate points", "[ui][plane][theory]")
+{
+    Window w;
+    const std::vector<Experiment> all = experiments();
+    const auto story = std::find_if(all.begin(), all.end(), [](const Experiment& e) { return e.id == "vortex-caustic"; });
+    REQUIRE(story != all.end());
+    w.load(story->state);
+    PlaneView& view = w.view();
+    const Solution& s = w.doc().solution();
+    REQUIRE(s);
+    // The vortex's slower extremals: each with a conjugate point before B gets its × and says so.
+    int conjugate = 0;
+    for (const Extremal& e : s.candidates)
+        conjugate += std::isfinite(e.conjugateTime) ? 1 : 0;
+    REQUIRE(conjugate >= 1);
+    CHECK(view.conjugateMarks().size() == conjugate);
+    bool said = false;
+    for (const PlacedLabel& l : view.pathLabels())
+        said = said || l.text.contains(QStringLiteral("conjugate point at t = "));
+    CHECK(said);
+    const QStringList legend = view.legendNames();
+    const auto has = [&legend](const char* start) {
+        return std::any_of(legend.begin(), legend.end(), [start](const QString& n) { return n.startsWith(QLatin1String(start)); });
+    };
+    CHECK(has("Caustic"));
+    CHECK(has("Cut locus"));
+    CHECK(has("Conjugate point"));
+    CHECK_FALSE(has("Near-optimal corridor"));
+    Overlays o = w.doc().state().overlays;
+    o.corridor = true;
+    w.setOverlays(o);
+    CHECK(view.legendNames().filter(QStringLiteral("Near-optimal corridor")).size() == 1);
+    // Off again, everything of theirs leaves the legend.
+    o.caustic = o.cutLocus = o.corridor = o.otherExtremals = false;
+    w.setOverlays(o);
+    CHECK(view.legendNames().filter(QStringLiteral("Caustic")).isEmpty());
+    CHECK(view.legendNames().filter(QStringLiteral("Conjugate")).isEmpty());
+    CHECK(view.conjugateMarks().isEmpty());
 }

@@ -100,6 +100,19 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
                 ++member;
             }
     }
+    // The caustic: t is the time along the ray from A of each conjugate point, heading that ray's
+    // β_A. The cut locus: t the time both extremals reach the point, heading the first one's β_A.
+    const TheoryResults& th = doc.theory();
+    if (ov.caustic && th.caustic)
+        for (std::size_t k = 0; k < th.caustic->branches.size(); ++k)
+            for (const CausticPoint& p : th.caustic->branches[k])
+                out << "caustic," << k << ',' << num(rad(p.heading)) << ',' << num(p.time) << ',' << num(p.position.x())
+                    << ',' << num(p.position.y()) << '\n';
+    if (ov.cutLocus && th.cutLocus)
+        for (std::size_t k = 0; k < th.cutLocus->branches.size(); ++k)
+            for (const CutPoint& p : th.cutLocus->branches[k])
+                out << "cut-locus," << k << ',' << num(rad(p.headings[0])) << ',' << num(p.time) << ','
+                    << num(p.position.x()) << ',' << num(p.position.y()) << '\n';
     if (ov.baselines) {
         if (fl.pursuit)
             writePath("pursuit", 0, kNaN, fl.pursuit->path);

@@ -125,10 +125,31 @@ Experiment jet()
     return e;
 }
 
+/// The vortex of vortex(), with the fan from A, its wavefronts, its caustic and its cut locus.
+Experiment vortexTheory()
+{
+    Experiment e;
+    e.id = QStringLiteral("vortex-caustic");
+    e.name = e.id;
+    e.title = ExperimentText::tr("Why seven extremals? The caustic and the cut locus");
+    e.description = ExperimentText::tr("The smooth vortex: seven extremals join A to B; the caustic and the cut "
+                                       "locus of the fan from A show why only one is the fastest (Help explains)");
+    e.group = ExperimentText::tr("More");
+    e.state = vortex().state;
+    e.state.overlays.backwardFamily = false;
+    e.state.overlays.forwardFan = true;
+    e.state.overlays.wavefronts = true;
+    e.state.overlays.caustic = true;
+    e.state.overlays.cutLocus = true;
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
 std::vector<Experiment> build()
 {
     std::vector<Experiment> out = seedExperiments();
-    for (Experiment e : {uniformCone(), vortex(), jet()})
+    for (Experiment e : {uniformCone(), vortex(), vortexTheory(), jet()})
         out.push_back(std::move(e));
     return out;
 }
@@ -136,5 +157,21 @@ std::vector<Experiment> build()
 } // namespace
 
 std::vector<Experiment> experiments() { return build(); }
+
+QString theoryExplanation()
+{
+    return ExperimentText::tr(
+        "Why several extremals, and why only one wins. Every extremal obeys Zermelo's equation, so each is a "
+        "candidate; but an extremal is only optimal until two things can happen to it. First, its neighbours in "
+        "the fan from A may cross it: where the fan focuses (a conjugate point, marked × on the other "
+        "extremals), a slightly different heading reaches the same point in the same time, and past it the "
+        "extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the "
+        "wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally "
+        "optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A "
+        "arrive at the same time, and past it an extremal is no longer the fastest. In the vortex, B lies "
+        "beyond the caustic and the cut locus for all but one of the seven extremals: the others loop round "
+        "the core, pass a conjugate point or meet a faster path, and lose. Drag A and watch the extremals "
+        "change their class as the caustic and the cut locus sweep past B.");
+}
 
 } // namespace zermelo::model

@@ -23,4 +23,8 @@ struct Experiment {
 /// change of language shows).
 std::vector<Experiment> experiments();
 
+/// One paragraph on conjugate points, the caustic and the cut locus, for the help and the
+/// vortex-caustic experiment, in the current language.
+QString theoryExplanation();
+
 } // namespace zermelo::model

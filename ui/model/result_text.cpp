@@ -71,6 +71,47 @@ QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineRe
 
 } // namespace
 
+QString extremalClassText(const Extremal& e)
+{
+    switch (e.kind) {
+    case ExtremalClass::GloballyOptimal: return ResultText::tr("globally optimal");
+    case ExtremalClass::LocallyOptimal: return ResultText::tr("locally optimal");
+    case ExtremalClass::NotLocallyOptimal:
+        return std::isfinite(e.conjugateTime)
+            ? ResultText::tr("not locally optimal: conjugate point at t = %1 h").arg(number(e.conjugateTime, 4))
+            : ResultText::tr("not locally optimal");
+    case ExtremalClass::Unclassified: break;
+    }
+    return ResultText::tr("not classified");
+}
+
+QString globalCheckText(const Solution& s)
+{
+    const GlobalCheck& c = s.check;
+    const bool bothTimes = s && std::isfinite(c.gridTime) && s.travelTime > 0.0;
+    const QString above = bothTimes ? number(std::max(0.0, 100.0 * (c.gridTime - s.travelTime) / s.travelTime), 1) : QString();
+    switch (c.method) {
+    case CheckMethod::ClosedForm: return ResultText::tr("Exact: every extremal is known in closed form");
+    case CheckMethod::Front:
+        if (c.certified)
+            return ResultText::tr("Certified: no faster path (the front of %1 extremals from A is complete up to %2 h)")
+                .arg(c.rays)
+                .arg(number(c.certifiedUpTo, 4));
+        break;
+    case CheckMethod::Grid:
+        if (bothTimes && c.certified)
+            return ResultText::tr("Checked against a grid solution: %1 h, %2 % above").arg(number(c.gridTime, 4), above);
+        break;
+    case CheckMethod::None: return QString();
+    }
+    if (bothTimes)
+        return ResultText::tr("Not certified: a grid solution takes %1 h, %2 % above").arg(number(c.gridTime, 4), above);
+    if (c.gridRan && !std::isfinite(c.gridTime))
+        return ResultText::tr("Not certified: the grid solution finds no way to B either");
+    return c.searchCut ? ResultText::tr("Not certified: the search reached its time limit")
+                       : ResultText::tr("Not certified");
+}
+
 std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
 {
     const ScenarioState& st = doc.state();
@@ -88,7 +129,18 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
     } else if (!doc.solving()) {
         rows.emplace_back(ResultText::tr("Why"), diagnosticText(s.diagnostic));
     }
+    if (!doc.solving()) {
+        if (const QString check = globalCheckText(s); !check.isEmpty())
+            rows.emplace_back(ResultText::tr("Global check"), check);
+    }
     rows.emplace_back(ResultText::tr("Extremals"), doc.solving() ? ResultText::tr("…") : QString::number(s.candidates.size()));
+    if (!doc.solving())
+        for (std::size_t k = 0; k < s.candidates.size(); ++k) {
+            const Extremal& e = s.candidates[k];
+            rows.emplace_back(ResultText::tr("  %1.").arg(k + 1), ResultText::tr("%1 h, β_A = %2, %3")
+                                                                   .arg(number(e.time, 4), degrees(e.headingStart),
+                                                                        extremalClassText(e)));
+        }
     rows.emplace_back(ResultText::tr("Pursuit"), baselineText(doc, doc.flights().pursuit));
     rows.emplace_back(ResultText::tr("Straight track"), baselineText(doc, doc.flights().straightTrack));
     if (!doc.extraSolutions().empty()) {

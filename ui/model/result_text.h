@@ -1,5 +1,6 @@
 /// The read-outs of a document as text: field, V, A, B, status, T (h and min), β_A and β_B
-/// (degrees), extremals, baselines and the saving of the optimum, in the current language.
+/// (degrees), the global check, every extremal with its class, baselines and the saving of the
+/// optimum, in the current language.
 #pragma once
 
 #include "scenario_document.h"
@@ -18,6 +19,15 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
 
 /// resultRows() as "name: value" lines.
 QString resultSummary(const ScenarioDocument& doc);
+
+/// What an extremal through A and B is, in words: "globally optimal", "locally optimal", "not
+/// locally optimal: conjugate point at t = 0.4228 h", "not locally optimal", "not classified".
+QString extremalClassText(const Extremal& extremal);
+
+/// How the optimum is known to be the global one, in a line a student reads: "Certified: …",
+/// "Checked against a grid solution: 0.0883 h, 0.2 % above", "Exact: …", or "Not certified: …";
+/// empty where nothing was checked (invalid input, cancelled).
+QString globalCheckText(const Solution& solution);
 
 /// The row names the panel sets in bold (T and the status), as resultRows writes them.
 bool isKeyRow(const QString& name);

@@ -61,6 +61,17 @@ bool sameBox(const Box& a, const Box& b)
 
 double diagonal(const Box& b) { return std::hypot(b.width(), b.height()); }
 
+/// The box a view's grid of about `cells` a side covers, its cells square-ish.
+GridSpec viewGrid(const Box& view, int cells)
+{
+    GridSpec grid;
+    grid.box = view;
+    const double aspect = grid.box.height() / grid.box.width();
+    grid.nx = aspect <= 1.0 ? cells : std::max(8, static_cast<int>(cells / aspect));
+    grid.ny = aspect <= 1.0 ? std::max(8, static_cast<int>(cells * aspect)) : cells;
+    return grid;
+}
+
 Solution failure(SolveStatus status, Diagnostic why)
 {
     Solution s;
@@ -115,6 +126,19 @@ ScenarioDocument::ScenarioDocument(QObject* parent)
         emit overlaysChanged();
         updateBusy();
     })
+    , m_theoryJob(this,
+                  [this](TheoryResults&& t) {
+                      m_theory = std::move(t);
+                      ++m_revisions.theory;
+                      emit overlaysChanged();
+                      updateBusy();
+                  })
+    , m_corridorJob(this, [this](CorridorResults&& c) {
+        m_corridor = std::move(c);
+        ++m_revisions.corridor;
+        emit overlaysChanged();
+        updateBusy();
+    })
 {
     m_undo.setUndoLimit(500);
     m_state.fieldName.clear(); // forces the first applyState to build everything
@@ -127,11 +151,14 @@ ScenarioDocument::~ScenarioDocument()
     m_flightJob.cancelAndWait();
     m_backwardJob.cancelAndWait();
     m_mapJob.cancelAndWait();
+    m_theoryJob.cancelAndWait();
+    m_corridorJob.cancelAndWait();
 }
 
 bool ScenarioDocument::busy() const
 {
-    return m_solveJob.busy() || m_flightJob.busy() || m_backwardJob.busy() || m_mapJob.busy();
+    return m_solveJob.busy() || m_flightJob.busy() || m_backwardJob.busy() || m_mapJob.busy() || m_theoryJob.busy()
+        || m_corridorJob.busy();
 }
 
 bool ScenarioDocument::waitForIdle(int timeoutMs)
@@ -172,6 +199,10 @@ void ScenarioDocument::endInteraction()
     m_token = 0;
     if (m_flightsCoarse && !m_solving)
         startFlights(); // refine what was computed coarsely during the drag
+    if (m_theoryCoarse)
+        startTheory();
+    if (m_corridorCoarse)
+        startCorridor();
     if (was)
         emit interactionChanged(false);
 }
@@ -312,6 +343,10 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
         startBackward();
     if (fieldChanged || targetMoved || viewMoved || old.overlays.timeToGo != s.overlays.timeToGo)
         startMap();
+    if (solveInputs || viewMoved || old.overlays.caustic != s.overlays.caustic || old.overlays.cutLocus != s.overlays.cutLocus)
+        startTheory();
+    if (solveInputs || viewMoved || old.overlays.corridor != s.overlays.corridor)
+        startCorridor();
     updateBusy();
 }
 
@@ -395,6 +430,10 @@ const Diagnostic& ScenarioDocument::overlayError() const
     const Overlays& o = m_state.overlays;
     if (o.timeToGo && m_map.error)
         return m_map.error;
+    if ((o.caustic || o.cutLocus) && m_theory.error)
+        return m_theory.error;
+    if (o.corridor && m_corridor.error)
+        return m_corridor.error;
     if (o.backwardFamily && m_backward.error)
         return m_backward.error;
     if ((o.forwardFan || o.wavefronts) && m_flights.error)
@@ -528,21 +567,85 @@ void ScenarioDocument::startMap()
         return;
     }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
-    GridSpec grid;
-    grid.box = m_state.view;
-    const double aspect = grid.box.height() / grid.box.width();
-    grid.nx = aspect <= 1.0 ? 120 : std::max(8, static_cast<int>(120 / aspect));
-    grid.ny = aspect <= 1.0 ? std::max(8, static_cast<int>(120 * aspect)) : 120;
+    const GridSpec grid = viewGrid(m_state.view, 120);
     m_mapJob.start([scenario, grid](const std::atomic<bool>& cancel) {
         MapResults r;
         try {
-            MapOptions o;
+            GridSolverOptions o;
             o.cancel = &cancel;
-            TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
+            TimeToGoMap map = zermelo::gridTimeToGoMap(scenario, grid, o);
             r.isochrones = isochrones(map, 8, &cancel);
             r.map = std::move(map);
         } catch (const std::exception& e) {
             r.error = diagnosticOf(e); // shown by the view
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::startTheory()
+{
+    const Overlays& o = m_state.overlays;
+    if (!(o.caustic || o.cutLocus) || !m_field) {
+        dropOverlay(m_theoryJob, m_theory, m_theory.caustic || m_theory.cutLocus || m_theory.error, m_revisions.theory);
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    const Box bounds = overlayBounds();
+    // The fan spans the time to cross the view twice: its caustic and cut locus over the whole view.
+    const double duration = std::clamp(2.0 * diagonal(m_state.view) / std::max(m_state.airspeed, 1e-9), 1e-6, 1e3);
+    // During a drag a coarser fan keeps up (refined on release, see endInteraction).
+    m_theoryCoarse = interacting();
+    const int rays = m_theoryCoarse ? 120 : 360;
+    const bool wantCaustic = o.caustic, wantCut = o.cutLocus;
+    m_theoryJob.start([scenario, bounds, duration, rays, wantCaustic, wantCut](const std::atomic<bool>& cancel) {
+        TheoryResults r;
+        if (validateScenario(scenario))
+            return r;
+        try {
+            JacobiFanOptions fo;
+            fo.count = rays;
+            fo.samples = 200;
+            fo.duration = duration;
+            fo.bounds = bounds;
+            fo.cancel = &cancel;
+            const JacobiFan fan = forwardJacobiFan(scenario, fo);
+            if (!fan.complete || cancel.load())
+                return r;
+            if (wantCaustic)
+                r.caustic = zermelo::caustic(fan);
+            if (wantCut && !cancel.load())
+                r.cutLocus = zermelo::cutLocus(fan);
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e);
+        }
+        return r;
+    });
+    updateBusy();
+}
+
+void ScenarioDocument::startCorridor()
+{
+    if (!m_state.overlays.corridor || !m_field) {
+        dropOverlay(m_corridorJob, m_corridor, m_corridor.corridor || m_corridor.error, m_revisions.corridor);
+        return;
+    }
+    const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    m_corridorCoarse = interacting();
+    const GridSpec grid = viewGrid(m_state.view, m_corridorCoarse ? 64 : 128);
+    m_corridorJob.start([scenario, grid](const std::atomic<bool>& cancel) {
+        CorridorResults r;
+        if (validateScenario(scenario))
+            return r;
+        try {
+            CorridorOptions o;
+            o.solver.cancel = &cancel;
+            Corridor c = nearOptimalCorridor(scenario, grid, o);
+            if (c.complete)
+                r.corridor = std::move(c);
+        } catch (const std::exception& e) {
+            r.error = diagnosticOf(e);
         }
         return r;
     });

@@ -6,6 +6,8 @@
 #include "scenario_state.h"
 
 #include <zermelo/baselines.hpp>
+#include <zermelo/caustic.hpp>
+#include <zermelo/corridor.hpp>
 #include <zermelo/families.hpp>
 #include <zermelo/time_to_go_map.hpp>
 #include <zermelo/wavefronts.hpp>
@@ -49,6 +51,19 @@ struct MapResults {
     Diagnostic error; ///< why the map could not be computed (None when it was, or was not asked for)
 };
 
+/// The caustic and the cut locus of the fan of extremals from A (with their Jacobi fields).
+struct TheoryResults {
+    std::optional<Caustic> caustic;
+    std::optional<CutLocus> cutLocus;
+    Diagnostic error; ///< why they could not be computed (None when they were, or were not asked for)
+};
+
+/// The near-optimal corridor A → B over the view.
+struct CorridorResults {
+    std::optional<Corridor> corridor;
+    Diagnostic error; ///< why it could not be computed (None when it was, or was not asked for)
+};
+
 /// Revision numbers of what the document holds: each grows whenever its part changes, so a view
 /// rebuilds only the parts that did (never equal for two different contents of a part).
 struct Revisions {
@@ -58,6 +73,8 @@ struct Revisions {
     quint64 flights = 0;  ///< flights()
     quint64 backward = 0; ///< backwardFamily()
     quint64 map = 0;      ///< mapResults()
+    quint64 theory = 0;   ///< theory()
+    quint64 corridor = 0; ///< corridor()
 };
 
 /// Owns the ScenarioState and the QUndoStack. Every edit is a command; edits of the same kind
@@ -97,7 +114,11 @@ public:
     bool flightsCurrent() const { return m_flightsCurrent; }
     const Family& backwardFamily() const { return m_backward.family; }
     const Diagnostic& backwardError() const { return m_backward.error; }
+    /// The time-to-go map of the view from the grid solution of the value function (so it exists
+    /// wherever B can be reached, whether or not an extremal of a family gets there).
     const MapResults& mapResults() const { return m_map; }
+    const TheoryResults& theory() const { return m_theory; }
+    const CorridorResults& corridor() const { return m_corridor; }
     /// The first reason an overlay that is switched on could not be computed (None when all were).
     const Diagnostic& overlayError() const;
     const Revisions& revisions() const { return m_revisions; }
@@ -139,7 +160,7 @@ signals:
     void scenarioChanged();  ///< the state changed (edit, undo, redo, load)
     void viewChanged();      ///< the view box changed by the document (load, undo of a load), not by setView()
     void solutionChanged();  ///< solution(), extraSolutions() changed
-    void overlaysChanged();  ///< flights(), backwardFamily(), mapResults() changed
+    void overlaysChanged();  ///< flights(), backwardFamily(), mapResults(), theory(), corridor() changed
     void busyChanged(bool busy);
     /// An interaction began or ended (views draw its frames faster, and the last one in full).
     void interactionChanged(bool interacting);
@@ -152,6 +173,8 @@ private:
     void startFlights();
     void startBackward();
     void startMap();
+    void startTheory();
+    void startCorridor();
     /// An overlay switched off: its job cancelled, and what it showed (when `shown`) emptied
     /// with its revision raised.
     template <class Job, class Results>
@@ -179,6 +202,10 @@ private:
     bool m_flightsCoarse = false;
     BackwardResults m_backward;
     MapResults m_map;
+    TheoryResults m_theory;
+    bool m_theoryCoarse = false;
+    CorridorResults m_corridor;
+    bool m_corridorCoarse = false;
     Revisions m_revisions;
     qint64 m_solveNanoseconds = 0;
     bool m_lastBusy = false;
@@ -191,6 +218,8 @@ private:
     AsyncJob<FlightResults> m_flightJob;
     AsyncJob<BackwardResults> m_backwardJob;
     AsyncJob<MapResults> m_mapJob;
+    AsyncJob<TheoryResults> m_theoryJob;
+    AsyncJob<CorridorResults> m_corridorJob;
 };
 
 /// Solves one start without throwing (exceptions become InvalidInput).

@@ -33,6 +33,9 @@ constexpr OverlayKey kOverlayKeys[] = {
     {"forwardFan", &Overlays::forwardFan},
     {"wavefronts", &Overlays::wavefronts},
     {"timeToGo", &Overlays::timeToGo},
+    {"caustic", &Overlays::caustic},
+    {"cutLocus", &Overlays::cutLocus},
+    {"corridor", &Overlays::corridor},
     {"baselines", &Overlays::baselines},
 };
 

@@ -26,6 +26,9 @@ struct Overlays {
     bool forwardFan = false;     ///< extremals from A
     bool wavefronts = false;     ///< fronts of the forward fan at chosen times
     bool timeToGo = false;       ///< time-to-go map with isochrones
+    bool caustic = false;        ///< the caustic of the fan from A: where neighbouring extremals focus
+    bool cutLocus = false;       ///< the cut locus of A: where two optimal extremals from A meet
+    bool corridor = false;       ///< the near-optimal corridor A → B with its contours
     bool baselines = true;       ///< pursuit and straight-track flights
     bool operator==(const Overlays&) const = default;
 };
