@@ -12,8 +12,6 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -830,17 +828,6 @@ private:
 
     FrontResult& finish(FrontResult& out)
     {
-        if (std::getenv("ZERMELO_FRONT_DEBUG")) {
-            std::size_t steps = 0, samples = 0, far = 0;
-            for (const Ray& r : m_rays) {
-                steps += r.steps;
-                samples += r.samples.size();
-                far += r.end == Ray::End::Far;
-            }
-            std::fprintf(stderr, "front %s: rays %zu steps %zu samples %zu far %zu newton %d roots %zu K %d W %.3g cert %.4g cut %d\n",
-                         m_req.backward ? "backward" : "forward", m_rays.size(), steps, samples, far, m_newtonSolves,
-                         m_roots.size(), m_steps, m_windBound, m_unresolvedFrom, m_cut);
-        }
         out.rays = static_cast<int>(m_rays.size());
         out.failedRays = static_cast<int>(std::count_if(m_rays.begin(), m_rays.end(), [](const Ray& r) { return r.end == Ray::End::Failed; }));
         out.newtonSolves = m_newtonSolves;
