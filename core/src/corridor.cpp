@@ -15,37 +15,12 @@ namespace zermelo {
 
 namespace {
 
-constexpr int kMaxNodesPerSide = 1024; // as gridValueFunction allows
-
-/// The solver's grid: the view grown by `margin` of its size on every side and taking in A and B
-/// with two stencil reaches around them, in whole cells of the view's spacing (so that the view's
-/// cell centres are nodes) where that fits in kMaxNodesPerSide, coarser otherwise.
-GridSpec solverGrid(const Scenario& scenario, const GridSpec& view, double margin, int stencilRadius)
-{
-    const double hx = view.box.width() / view.nx, hy = view.box.height() / view.ny;
-    const double rx = 2.0 * stencilRadius * hx, ry = 2.0 * stencilRadius * hy;
-    const Vec2 &A = scenario.start, &B = scenario.target;
-    const double x0 = std::min({view.box.xMin - margin * view.box.width(), A.x() - rx, B.x() - rx});
-    const double x1 = std::max({view.box.xMax + margin * view.box.width(), A.x() + rx, B.x() + rx});
-    const double y0 = std::min({view.box.yMin - margin * view.box.height(), A.y() - ry, B.y() - ry});
-    const double y1 = std::max({view.box.yMax + margin * view.box.height(), A.y() + ry, B.y() + ry});
-    const int left = static_cast<int>(std::ceil((view.box.xMin - x0) / hx)), right = static_cast<int>(std::ceil((x1 - view.box.xMax) / hx));
-    const int below = static_cast<int>(std::ceil((view.box.yMin - y0) / hy)), above = static_cast<int>(std::ceil((y1 - view.box.yMax) / hy));
-    const double fx = std::ceil((view.nx + left + right) / static_cast<double>(kMaxNodesPerSide));
-    const double fy = std::ceil((view.ny + below + above) / static_cast<double>(kMaxNodesPerSide));
-    GridSpec grid;
-    grid.box = {view.box.xMin - left * hx, view.box.xMax + right * hx, view.box.yMin - below * hy, view.box.yMax + above * hy};
-    grid.nx = std::max(2, static_cast<int>(std::ceil((view.nx + left + right) / fx)));
-    grid.ny = std::max(2, static_cast<int>(std::ceil((view.ny + below + above) / fy)));
-    return grid;
-}
-
 void requireInput(const Scenario& scenario, const GridSpec& grid, const CorridorOptions& options)
 {
     if (const auto problem = validateScenario(scenario))
         throw DiagnosticError(*problem);
-    if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxNodesPerSide || grid.ny > kMaxNodesPerSide)
-        throw DiagnosticError(Diagnostic(DiagnosticCode::GridNodes, {std::int64_t{kMaxNodesPerSide}}));
+    if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxGridNodesPerSide || grid.ny > kMaxGridNodesPerSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridNodes, {std::int64_t{kMaxGridNodesPerSide}}));
     if (!grid.box.valid())
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
     if (!(options.margin >= 0.0 && options.margin <= 2.0))
@@ -62,7 +37,7 @@ void requireInput(const Scenario& scenario, const GridSpec& grid, const Corridor
 Corridor nearOptimalCorridor(const Scenario& scenario, const GridSpec& grid, const CorridorOptions& options)
 {
     requireInput(scenario, grid, options);
-    const GridSpec solver = solverGrid(scenario, grid, options.margin, options.solver.stencilRadius);
+    const GridSpec solver = gridAround(grid, options.margin, {scenario.start, scenario.target}, options.solver.stencilRadius);
     // The two value functions are independent: one on a thread of its own, one here.
     ValueGrid from;
     std::exception_ptr failure;

@@ -20,7 +20,6 @@ namespace zermelo {
 
 namespace {
 
-constexpr int kMaxNodesPerSide = 1024;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Where the wind is faster than this many times V, the cone of possible ground directions is
 /// narrower than ±42° and the grid uses the stencil of twice the radius inside it.
@@ -149,8 +148,8 @@ private:
 
 void requireGrid(const GridSpec& grid)
 {
-    if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxNodesPerSide || grid.ny > kMaxNodesPerSide)
-        throw DiagnosticError(Diagnostic(DiagnosticCode::GridNodes, {std::int64_t{kMaxNodesPerSide}}));
+    if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxGridNodesPerSide || grid.ny > kMaxGridNodesPerSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridNodes, {std::int64_t{kMaxGridNodesPerSide}}));
     if (!grid.box.valid())
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
 }
@@ -544,8 +543,8 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
     if (const auto problem = validateScenario(scenario))
         throw DiagnosticError(*problem);
     requireOptions(options.solver);
-    if (options.cells < 8 || options.cells > kMaxNodesPerSide)
-        throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxNodesPerSide}}));
+    if (options.cells < 8 || options.cells > kMaxGridNodesPerSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxGridNodesPerSide}}));
     const GridSpec grid = routeGrid(scenario, options.include, options.cells);
     GridRoute out = routeOn(scenario, grid, options.solver);
     if (!out.found)
@@ -561,29 +560,36 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
     return out;
 }
 
+GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>& points, int stencilRadius)
+{
+    const double hx = view.box.width() / view.nx, hy = view.box.height() / view.ny;
+    const double rx = 2.0 * stencilRadius * hx, ry = 2.0 * stencilRadius * hy;
+    double x0 = view.box.xMin - margin * view.box.width(), x1 = view.box.xMax + margin * view.box.width();
+    double y0 = view.box.yMin - margin * view.box.height(), y1 = view.box.yMax + margin * view.box.height();
+    for (const Vec2& p : points) {
+        x0 = std::min(x0, p.x() - rx);
+        x1 = std::max(x1, p.x() + rx);
+        y0 = std::min(y0, p.y() - ry);
+        y1 = std::max(y1, p.y() + ry);
+    }
+    const int left = static_cast<int>(std::ceil((view.box.xMin - x0) / hx)), right = static_cast<int>(std::ceil((x1 - view.box.xMax) / hx));
+    const int below = static_cast<int>(std::ceil((view.box.yMin - y0) / hy)), above = static_cast<int>(std::ceil((y1 - view.box.yMax) / hy));
+    const double fx = std::ceil((view.nx + left + right) / static_cast<double>(kMaxGridNodesPerSide));
+    const double fy = std::ceil((view.ny + below + above) / static_cast<double>(kMaxGridNodesPerSide));
+    GridSpec grid;
+    grid.box = {view.box.xMin - left * hx, view.box.xMax + right * hx, view.box.yMin - below * hy, view.box.yMax + above * hy};
+    grid.nx = std::max(2, static_cast<int>(std::ceil((view.nx + left + right) / fx)));
+    grid.ny = std::max(2, static_cast<int>(std::ceil((view.ny + below + above) / fy)));
+    return grid;
+}
+
 TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
 {
     if (view.nx < 1 || view.ny < 1 || view.nx > 4096 || view.ny > 4096)
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize));
     if (!view.box.valid())
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
-    const double hx = view.box.width() / view.nx, hy = view.box.height() / view.ny;
-    // The solver's grid: the view grown by a quarter on every side and taking in B, in whole cells
-    // of the view's size where that fits, coarser otherwise.
-    const Vec2 B = scenario.target;
-    const double reachX = options.stencilRadius * hx, reachY = options.stencilRadius * hy;
-    const double x0 = std::min(view.box.xMin - 0.25 * view.box.width(), B.x() - 2.0 * reachX);
-    const double x1 = std::max(view.box.xMax + 0.25 * view.box.width(), B.x() + 2.0 * reachX);
-    const double y0 = std::min(view.box.yMin - 0.25 * view.box.height(), B.y() - 2.0 * reachY);
-    const double y1 = std::max(view.box.yMax + 0.25 * view.box.height(), B.y() + 2.0 * reachY);
-    const int left = static_cast<int>(std::ceil((view.box.xMin - x0) / hx)), right = static_cast<int>(std::ceil((x1 - view.box.xMax) / hx));
-    const int below = static_cast<int>(std::ceil((view.box.yMin - y0) / hy)), above = static_cast<int>(std::ceil((y1 - view.box.yMax) / hy));
-    const double fx = std::ceil((view.nx + left + right) / static_cast<double>(kMaxNodesPerSide));
-    const double fy = std::ceil((view.ny + below + above) / static_cast<double>(kMaxNodesPerSide));
-    GridSpec grid;
-    grid.box = {view.box.xMin - left * hx, view.box.xMax + right * hx, view.box.yMin - below * hy, view.box.yMax + above * hy};
-    grid.nx = std::max(2, static_cast<int>(std::ceil((view.nx + left + right) / fx)));
-    grid.ny = std::max(2, static_cast<int>(std::ceil((view.ny + below + above) / fy)));
+    const GridSpec grid = gridAround(view, 0.25, {scenario.target}, options.stencilRadius);
     const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::ToTarget, options);
 
     TimeToGoMap out;

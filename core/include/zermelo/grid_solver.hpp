@@ -13,6 +13,9 @@
 namespace zermelo {
 
 /// Options of the grid solver.
+/// The most nodes a side of a grid of the value function.
+inline constexpr int kMaxGridNodesPerSide = 1024;
+
 struct GridSolverOptions {
     /// The stencil: every primitive offset (i, j) with max(|i|, |j|) ≤ radius links a node to
     /// another (48 directions for 4, at most 14 degrees apart, next to the axes; 80 for 5). Where
@@ -97,10 +100,15 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options = 
 /// linear shear, rotation) in tests/core/grid_solver.test.cpp.
 double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, double cellSize, int stencilRadius);
 
+/// The solver's grid for a view's grid: the view grown by `margin` of its size on every side (paths
+/// that detour out of the view stay inside) and taking in `points` (A, B) with two stencil reaches
+/// around each, in whole cells of the view's spacing (so that the view's cell centres are nodes)
+/// where that fits in the solver's 1024 nodes a side, coarser otherwise.
+GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>& points, int stencilRadius);
+
 /// The time-to-go map of the view from the grid solver: `grid` is the view's grid; the solver runs
-/// on a grid of the same spacing grown by a quarter of the view on every side (paths that detour
-/// out of the view stay inside), and wider where B lies outside, at most 2048 nodes a side (the
-/// spacing grows beyond that). NaN where no way to B is found. Throws like gridValueFunction.
+/// on gridAround(grid, 0.25, {B}, radius). NaN where no way to B is found. Throws like
+/// gridValueFunction.
 TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& grid, const GridSolverOptions& options = {});
 
 } // namespace zermelo
