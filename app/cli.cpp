@@ -6,6 +6,8 @@
 #include "cli_render.h"
 #include "cli_solve.h"
 
+#include "scenario_file.h"
+
 #include <cstring>
 
 namespace zermelo::cli {
@@ -22,6 +24,11 @@ bool isOneOf(const char* arg, std::initializer_list<const char*> names)
     return false;
 }
 
+void reportBadInput(const BadInput& e, std::FILE* err)
+{
+    std::fprintf(err, "zermelo-navigator: %s\nTry 'zermelo-navigator --help' for the options.\n", e.what());
+}
+
 } // namespace
 
 Mode modeFor(int argc, char** argv)
@@ -34,7 +41,7 @@ Mode modeFor(int argc, char** argv)
             return Mode::Console;
         if (isOneOf(argv[i], {"--export-png", "--export-pdf", "--export-svg", "--export-csv"}))
             mode = Mode::Render;
-        else if (mode == Mode::Window && isOneOf(argv[i], {"--solve", "--solve-batch", "--scenario", "--size"}))
+        else if (mode == Mode::Window && isOneOf(argv[i], {"--solve", "--solve-batch"}))
             mode = Mode::Console;
     }
     return mode;
@@ -50,11 +57,31 @@ int run(const QStringList& arguments, std::FILE* out, std::FILE* err)
         case Action::Solve: return runSolve(r, out, err);
         case Action::Batch: return runBatch(r, out, err);
         case Action::Export: return runExports(r, out, err);
+        case Action::Window: throw BadInput("nothing to do (use --solve, --solve-batch or an --export option)");
         }
     } catch (const BadInput& e) {
-        std::fprintf(err, "zermelo-navigator: %s\n", e.what());
+        reportBadInput(e, err);
     }
     return ExitBadInput;
+}
+
+WindowStart windowStart(const QStringList& arguments, bool headless, std::FILE* out, std::FILE* err)
+{
+    Request r;
+    try {
+        r = parseRequest(arguments);
+        if (r.action != Action::Window)
+            return {run(arguments, out, err), {}};
+        if (headless && !r.openFile.isEmpty())
+            throw BadInput("no display to open " + model::displayName(r.openFile).toStdString()
+                           + " in (DISPLAY and WAYLAND_DISPLAY are unset); --solve and the exports work without one");
+    } catch (const BadInput& e) {
+        reportBadInput(e, err);
+        return {ExitBadInput, {}};
+    }
+    if (headless)
+        return {renderDefaultView(out, err), {}};
+    return {std::nullopt, r.openFile};
 }
 
 } // namespace zermelo::cli

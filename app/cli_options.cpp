@@ -34,9 +34,10 @@ std::optional<Vec2> parsePoint(const QString& text)
     return Vec2(*x, *y);
 }
 
+/// The arguments as the parser reads them: Qt's own options left out (with their values), and
 /// --u and --v under the parser's names for them (QCommandLineParser reserves "v" for -v,
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
-QStringList withExpressionOptions(const QStringList& arguments)
+QStringList forTheParser(const QStringList& arguments)
 {
     static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size"};
@@ -52,6 +53,11 @@ QStringList withExpressionOptions(const QStringList& arguments)
         if (a == QLatin1String("--")) {
             positional = true;
             out << a;
+            continue;
+        }
+        bool qtValue = false;
+        if (isQtOption(a, &qtValue)) {
+            i += qtValue ? 1 : 0;
             continue;
         }
         if (a.startsWith(QLatin1String("--"))) {
@@ -79,7 +85,7 @@ void addOptions(QCommandLineParser& p)
         {"from", "Start point A in km.", "X,Y"},
         {"to", "Target point B in km (default 0,0).", "X,Y"},
         {"json", "With --solve: print the result as JSON."},
-        {"scenario", "A scenario file, or a bundled scenario by name, for --solve, --solve-batch and the exports.",
+        {"scenario", "A scenario file, or a bundled scenario by name, for --solve, --solve-batch and the exports, or alone to open it in the window.",
          "FILE|NAME"},
         {"export-png", "Render the plane view to a PNG image.", "FILE.png"},
         {"export-pdf", "Render the plane view to a PDF document.", "FILE.pdf"},
@@ -96,12 +102,44 @@ void addOptions(QCommandLineParser& p)
     }
 }
 
+/// The options that set up a scenario for --solve, --solve-batch and the exports.
+constexpr const char* kScenarioFlags[] = {"field", "param", "speed", "from", "to", "json", kUOption, kVOption};
+
+/// The flag as the user typed it: --u and --v for the parser's names of them.
+std::string flagName(const QString& name)
+{
+    if (name == QLatin1String(kUOption))
+        return "--u";
+    if (name == QLatin1String(kVOption))
+        return "--v";
+    return (name.size() == 1 ? "-" : "--") + str(name);
+}
+
+/// No action flag: the window, on --scenario or on one positional FILE (the desktop's %f).
+Action windowAction(const QCommandLineParser& p)
+{
+    const QStringList files = p.positionalArguments();
+    if (files.size() > 1)
+        throw BadInput("unexpected argument '" + str(files[1]) + "' (the window opens one scenario file)");
+    if (!files.isEmpty() && p.isSet("scenario"))
+        throw BadInput("unexpected argument '" + str(files[0]) + "': --scenario names the scenario already");
+    if (!files.isEmpty() && !QFileInfo(files[0]).isFile())
+        throw BadInput("'" + str(files[0]) + "' is not a file (the window opens a scenario file given by its name)");
+    for (const char* flag : kScenarioFlags)
+        if (p.isSet(QString::fromLatin1(flag)))
+            throw BadInput(flagName(QString::fromLatin1(flag))
+                           + " needs --solve, --solve-batch or an --export option (the window opens a scenario as it is)");
+    return Action::Window;
+}
+
 /// The action the flags ask for; the combinations that exclude each other are refused.
 Action actionOf(const QCommandLineParser& p)
 {
-    if (!p.positionalArguments().isEmpty())
-        throw BadInput("unexpected argument '" + str(p.positionalArguments().front()) + "'");
     const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv");
+    const bool action = exports || p.isSet("solve") || p.isSet("solve-batch");
+    if (action && !p.positionalArguments().isEmpty())
+        throw BadInput("unexpected argument '" + str(p.positionalArguments().front())
+                       + "' (a scenario file for --solve, --solve-batch and the exports goes with --scenario)");
     if (p.isSet("solve") && p.isSet("solve-batch"))
         throw BadInput("--solve and --solve-batch exclude each other");
     if (exports && (p.isSet("solve") || p.isSet("solve-batch")))
@@ -114,7 +152,19 @@ Action actionOf(const QCommandLineParser& p)
         return Action::Batch;
     if (exports)
         return Action::Export;
-    throw BadInput("nothing to do (use --solve, --solve-batch or an --export option; see --help)");
+    return windowAction(p);
+}
+
+/// The parser's refusal: an unknown option as it was typed, anything else in Qt's words.
+std::string parseError(const QCommandLineParser& p)
+{
+    const QStringList unknown = p.unknownOptionNames();
+    if (!unknown.isEmpty())
+        return "unknown option '" + flagName(unknown.front()) + "'";
+    QString text = p.errorText();
+    if (text.endsWith(QLatin1Char('.')))
+        text.chop(1);
+    return str(text.left(1).toLower() + text.mid(1));
 }
 
 QSize exportSize(const QCommandLineParser& p)
@@ -151,20 +201,27 @@ Exports exportsOf(const QCommandLineParser& p)
     return e;
 }
 
-/// The state of --scenario FILE|NAME, or the defaults without it; the file's name in *source.
-model::ScenarioState baseState(const QCommandLineParser& p, QString* source)
+/// The file of --scenario FILE|NAME: the file, or the bundled scenario of that name.
+QString scenarioPath(const QCommandLineParser& p)
 {
-    if (!p.isSet("scenario"))
-        return model::ScenarioState::defaults();
     const QString arg = p.value("scenario");
     const std::optional<QString> path = model::resolveScenario(arg);
     if (!path)
         throw BadInput("--scenario: '" + str(arg) + "' is neither a readable file nor a bundled scenario ("
                        + str(libraryNames()) + ")");
-    const model::ScenarioFileResult r = model::readScenarioFile(*path);
+    return *path;
+}
+
+/// The state of --scenario FILE|NAME, or the defaults without it; the file's name in *source.
+model::ScenarioState baseState(const QCommandLineParser& p, QString* source)
+{
+    if (!p.isSet("scenario"))
+        return model::ScenarioState::defaults();
+    const QString path = scenarioPath(p);
+    const model::ScenarioFileResult r = model::readScenarioFile(path);
     if (!r)
         throw BadInput(str(r.error));
-    *source = model::displayName(*path);
+    *source = model::displayName(path);
     return *r.state;
 }
 
@@ -256,6 +313,28 @@ void validate(const Request& r, bool checkStarts)
 
 } // namespace
 
+bool isQtOption(const QString& argument, bool* takesValue)
+{
+    // QGuiApplication's (with the xcb platform's) and QApplication's options, as their
+    // documentation lists them; Qt reads "-name value", "--name value" and, for some, "-name=value".
+    static const QStringList valued = {"platform", "platformpluginpath", "platformtheme", "plugin", "qwindowgeometry",
+                                       "qwindowicon", "qwindowtitle", "session", "display", "geometry", "title", "icon",
+                                       "name", "visual", "ncols", "cmap", "im", "inputstyle", "style", "stylesheet",
+                                       "qmljsdebugger"};
+    static const QStringList flags = {"reverse", "testability", "nograb", "dograb", "sync", "widgetcount"};
+    *takesValue = false;
+    if (!argument.startsWith(QLatin1Char('-')) || argument == QLatin1String("-"))
+        return false;
+    const QString body = argument.mid(argument.startsWith(QLatin1String("--")) ? 2 : 1);
+    const qsizetype eq = body.indexOf(QLatin1Char('='));
+    const QString name = eq < 0 ? body : body.left(eq);
+    if (valued.contains(name)) {
+        *takesValue = eq < 0;
+        return true;
+    }
+    return eq < 0 && flags.contains(name);
+}
+
 std::optional<double> parseNumber(const QString& text)
 {
     bool ok = false;
@@ -271,8 +350,8 @@ Request parseRequest(const QStringList& arguments)
     addOptions(p);
     const QCommandLineOption help = p.addHelpOption();
     const QCommandLineOption version = p.addVersionOption();
-    if (!p.parse(withExpressionOptions(arguments)))
-        throw BadInput(str(p.errorText()));
+    if (!p.parse(forTheParser(arguments)))
+        throw BadInput(parseError(p));
     Request r;
     if (p.isSet(help)) {
         r.helpText = p.helpText();
@@ -283,6 +362,13 @@ Request parseRequest(const QStringList& arguments)
         return r;
     }
     r.action = actionOf(p);
+    if (r.action == Action::Window) {
+        if (p.isSet("scenario"))
+            r.openFile = scenarioPath(p);
+        else if (!p.positionalArguments().isEmpty())
+            r.openFile = p.positionalArguments().front();
+        return r;
+    }
     if (r.action == Action::Export)
         r.exports = exportsOf(p);
     r.json = p.isSet("json");

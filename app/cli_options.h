@@ -32,7 +32,8 @@ inline constexpr int kMinExportSide = 16;    ///< pixels, as the window's export
 inline constexpr int kMaxExportSide = 8000;  ///< pixels
 inline const QSize kDefaultExportSize(1280, 800);
 
-enum class Action { Help, Version, Solve, Batch, Export };
+/// Window: no action flag, so the window opens (on `Request::openFile` when one is named).
+enum class Action { Help, Version, Solve, Batch, Export, Window };
 
 /// The files the exports write (empty: not asked for) and the size of the images.
 struct Exports {
@@ -52,12 +53,22 @@ struct Request {
     bool json = false;          ///< --solve --json
     QString batchFile;          ///< --solve-batch FILE
     Exports exports;
+    /// Window: the scenario file to open, as given (--scenario FILE|NAME resolved, or the one
+    /// positional FILE, as the desktop passes it); not read or validated here, the window does
+    /// that and shows its refusal. Empty: the window opens on the last session's scenario.
+    QString openFile;
 };
 
 /// Parses the arguments (as QCoreApplication::arguments() gives them) and validates the scenario
 /// once (model::validateState); throws BadInput with the reason, naming the flag or, with a
-/// scenario file, the file and the key.
+/// scenario file, the file and the key. Unknown options and stray arguments are refused; Qt's
+/// own options (-platform, -style, -qwindowgeometry, -reverse, …; see isQtOption) are passed over,
+/// as QApplication takes them and QCoreApplication leaves them.
 Request parseRequest(const QStringList& arguments);
+
+/// Whether `argument` is one of Qt's own command-line options (QGuiApplication's and
+/// QApplication's, with one dash or two); *takesValue tells whether the next argument is its value.
+bool isQtOption(const QString& argument, bool* takesValue);
 
 /// A strictly parsed finite double ("1e3", "-0.5"; not "", "abc", "nan", "1,5").
 std::optional<double> parseNumber(const QString& text);

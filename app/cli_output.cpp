@@ -185,11 +185,15 @@ QString helpDescription()
 {
     return QStringLiteral(
         "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a stationary "
-        "wind field. Without options it opens the window.\n\n")
+        "wind field. Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
+        "and no other option, it opens the window on that scenario (a file that does not validate is\n"
+        "refused in the window, which stays on the last session's scenario). Qt's own options (-platform,\n"
+        "-style, -qwindowgeometry, -reverse, ...) are accepted; any other unknown option is refused.\n\n")
         + fieldHelp()
         + QStringLiteral(
             "\nScenario files (--scenario FILE or NAME): the JSON the window saves, or a bundled scenario by\n"
-            "name (%1). The options given on top of it override its values.\n"
+            "name (%1). With --solve, --solve-batch or an export, the options given on top of it override\n"
+            "its values.\n"
             "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
             "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
             "the optimal path (t,x,y,beta,u,v,ground_speed,H: h, km, km, rad, km/h, km/h, km/h, 1). They can be\n"

@@ -58,14 +58,18 @@ int main(int argc, char* argv[])
     const bool headless = noDisplay();
     if (headless)
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
+    QApplication app(argc, argv); // takes Qt's own options (-platform, -style, …) out of the arguments
     setIdentity();
+    const zermelo::cli::WindowStart start = zermelo::cli::windowStart(QCoreApplication::arguments(), headless, stdout, stderr);
+    if (start.exitCode)
+        return *start.exitCode;
     zermelo::ui::applyDesktopIdentity(); // the window icon; the .desktop entry the desktop matches windows to
     zermelo::model::applyLanguage(zermelo::model::Settings().language()); // the window only: the command line stays English
 
-    if (headless)
-        return zermelo::cli::renderDefaultView(stdout, stderr);
     zermelo::ui::MainWindow window;
+    // A file that does not validate leaves the session's scenario open, with the refusal shown.
+    if (!start.file.isEmpty() && !window.openScenarioFile(start.file))
+        std::fprintf(stderr, "zermelo-navigator: %s\n", qPrintable(window.messageText()));
     window.show();
     return app.exec();
 }

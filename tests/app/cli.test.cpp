@@ -534,3 +534,168 @@ TEST_CASE("CLI: the flags alone and on top of a scenario file are checked by the
         CHECK(onFile.out.isEmpty());
     }
 }
+
+namespace {
+
+/// The app run with `env` changed (an empty value removes the variable).
+Run runAppWith(const QStringList& args, const QList<QPair<QString, QString>>& env)
+{
+    QProcess p;
+    QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+    for (const auto& [name, value] : env) {
+        if (value.isEmpty())
+            e.remove(name);
+        else
+            e.insert(name, value);
+    }
+    p.setProcessEnvironment(e);
+    p.start(QStringLiteral(ZERMELO_APP_PATH), args);
+    REQUIRE(p.waitForStarted(10000));
+    p.closeWriteChannel();
+    REQUIRE(p.waitForFinished(60000));
+    REQUIRE(p.exitStatus() == QProcess::NormalExit);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+/// The window started offscreen with its settings in `configHome`: still running after `ms`
+/// (it opened; a refusal would have exited), then killed. Gives what it wrote on standard error.
+QByteArray windowKeepsRunning(const QStringList& args, const QString& configHome, int ms = 2500)
+{
+    QProcess p;
+    QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+    e.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    e.insert(QStringLiteral("XDG_CONFIG_HOME"), configHome);
+    p.setProcessEnvironment(e);
+    p.start(QStringLiteral(ZERMELO_APP_PATH), args);
+    REQUIRE(p.waitForStarted(10000));
+    const bool exited = p.waitForFinished(ms);
+    QByteArray err = p.readAllStandardError();
+    INFO(args.join(' ').toStdString() << "\n" << err.toStdString());
+    CHECK_FALSE(exited);
+    p.kill();
+    p.waitForFinished(10000);
+    return err + p.readAllStandardError();
+}
+
+void writeFile(const QString& path, const QByteArray& content)
+{
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(content);
+}
+
+} // namespace
+
+TEST_CASE("CLI: an unknown option or a stray argument exits 2 in every mode, pointing to --help", "[app][cli][args]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString csv = dir.filePath("starts.csv"), png = dir.filePath("x.png");
+    writeFile(csv, "1.5,1\n");
+    struct Case {
+        QStringList args;
+        const char* says;
+    };
+    const std::vector<Case> cases = {
+        {{"--bogus"}, "unknown option '--bogus'"},                    // the window (offscreen: used to wait forever)
+        {{"--colour=red"}, "unknown option '--colour'"},              // an option of a newer version
+        {{"-x"}, "unknown option '-x'"},
+        {{"--solve", "--from", "1.5,1", "--bogus"}, "unknown option '--bogus'"},
+        {{"--solve-batch", csv, "--threads", "4"}, "unknown option '--threads'"},
+        {{"--export-png", png, "--bogus"}, "unknown option '--bogus'"},
+        {{"--solve", "--from", "1.5,1", "stray"}, "unexpected argument 'stray'"},
+        {{"--export-png", png, "stray"}, "unexpected argument 'stray'"},
+        {{"-qwindowgeometry", "800x600", "--bogus"}, "unknown option '--bogus'"}, // Qt's option and its value pass
+    };
+    for (const Case& c : cases) {
+        for (const bool display : {true, false}) {
+            // With the offscreen platform the window could open; without any display it would render a PNG.
+            const Run r = runAppWith(c.args, {{"QT_QPA_PLATFORM", display ? "offscreen" : ""}, {"DISPLAY", ""},
+                                              {"WAYLAND_DISPLAY", ""}, {"XDG_CONFIG_HOME", dir.path()}});
+            INFO(c.args.join(' ').toStdString() << (display ? " (offscreen)" : " (no display)") << "\n"
+                                                << r.err.toStdString());
+            CHECK(r.exitCode == 2);
+            CHECK(r.err.contains(c.says));
+            CHECK(r.err.contains("--help"));
+            CHECK(r.out.isEmpty());
+        }
+    }
+    CHECK_FALSE(QFile::exists(png));
+}
+
+TEST_CASE("CLI: Qt's own options keep working in every mode", "[app][cli][args]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const Run solve = runApp({"-style", "Fusion", "-reverse", "--solve", "--from", "1.5,1", "--json"});
+    INFO(solve.err.toStdString());
+    CHECK(solve.exitCode == 0);
+    CHECK(json(solve)["status"].toString() == "ok");
+    const Run version = runApp({"--version", "-platform", "offscreen", "-stylesheet=none.qss"});
+    CHECK(version.exitCode == 0);
+    CHECK(version.out.startsWith("zermelo-navigator "));
+    const QString png = dir.filePath("v.png");
+    const Run exported = runApp({"-platform", "offscreen", "--export-png", png, "--size", "64x48", "-qwindowgeometry",
+                                 "640x480+0+0", "--scenario", "vortex"});
+    INFO(exported.err.toStdString());
+    CHECK(exported.exitCode == 0);
+    CHECK(QImage(png).size() == QSize(64, 48));
+    // The window takes them too and opens.
+    windowKeepsRunning({"-style", "Fusion", "-qwindowgeometry", "640x480", "-reverse"}, dir.path());
+}
+
+TEST_CASE("CLI: the window opens the scenario file it is given, as the desktop gives it", "[app][cli][args][window]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    QFile bundled(QStringLiteral(ZERMELO_SOURCE_DIR "/resources/scenarios/vortex.json"));
+    REQUIRE(bundled.open(QIODevice::ReadOnly));
+    const QString good = dir.filePath("mine.zermelo.json"), bad = dir.filePath("broken.zermelo.json");
+    writeFile(good, bundled.readAll());
+    writeFile(bad, R"({"version": 1, "field": "calm", "airspeed": -3, "start": [1, 1], "target": [0, 0]})");
+
+    SECTION("a good file, as FILE or with --scenario, opens without a word of ours (Qt's warnings aside)")
+    {
+        CHECK_FALSE(windowKeepsRunning({good}, dir.path()).contains("zermelo-navigator:"));
+        CHECK_FALSE(windowKeepsRunning({"--scenario", good}, dir.path()).contains("zermelo-navigator:"));
+        CHECK_FALSE(windowKeepsRunning({"--scenario", "vortex"}, dir.path()).contains("zermelo-navigator:"));
+    }
+    SECTION("a file that does not validate opens the window, the refusal naming the file and the key")
+    {
+        const QByteArray err = windowKeepsRunning({bad}, dir.path());
+        INFO(err.toStdString());
+        CHECK(err.contains("zermelo-navigator: "));
+        CHECK(err.contains("broken.zermelo.json"));
+        CHECK(err.contains("airspeed"));
+    }
+    SECTION("what cannot be opened exits 2 before any window")
+    {
+        const struct {
+            QStringList args;
+            const char* says;
+        } cases[] = {
+            {{dir.filePath("nowhere.json")}, "nowhere.json' is not a file"},
+            {{dir.path()}, "is not a file"},
+            {{good, bad}, "unexpected argument"},
+            {{"--scenario", "vortex", good}, "--scenario names the scenario already"},
+            {{"--scenario", "no-such-scenario"}, "neither a readable file nor a bundled scenario"},
+            {{"--scenario", "vortex", "--speed", "12"}, "--speed needs --solve"},
+            {{good, "--u", "y"}, "--u needs --solve"},
+            {{"--size", "800x600"}, "--size needs --export-png"},
+        };
+        for (const auto& c : cases) {
+            const Run r = runApp(c.args);
+            INFO(c.args.join(' ').toStdString() << "\n" << r.err.toStdString());
+            CHECK(r.exitCode == 2);
+            CHECK(r.err.contains(c.says));
+        }
+    }
+    SECTION("without a display the file is refused rather than ignored")
+    {
+        const Run r = runAppWith({good}, {{"QT_QPA_PLATFORM", ""}, {"DISPLAY", ""}, {"WAYLAND_DISPLAY", ""}});
+        INFO(r.err.toStdString());
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.contains("no display to open"));
+        CHECK(r.err.contains("mine.zermelo.json"));
+    }
+}
