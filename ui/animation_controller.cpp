@@ -1,5 +1,6 @@
 #include "animation_controller.h"
 
+#include "language.h"
 #include "plane_view.h"
 #include "time_plot.h"
 
@@ -36,6 +37,7 @@ AnimationController::AnimationController(model::ScenarioDocument* document, Plan
     m_slider->setMinimumWidth(300);
     m_bar->addWidget(m_slider);
     m_label = new QLabel(m_bar);
+    m_label->setObjectName(QStringLiteral("timeReadout"));
     m_label->setMinimumWidth(220);
     m_bar->addWidget(m_label);
     connect(m_slider, &QSlider::sliderMoved, this, [this](int pos) {
@@ -82,10 +84,10 @@ void AnimationController::setTime(std::optional<double> t)
     const QSignalBlocker block(m_slider);
     if (t) {
         m_slider->setValue(static_cast<int>(std::lround(1000.0 * *t / std::max(s.travelTime, 1e-300))));
-        m_label->setText(tr("t = %1 h of %2 h").arg(*t, 0, 'f', 4).arg(s.travelTime, 0, 'f', 4));
+        m_label->setText(tr("t = %1 h of %2 h").arg(model::formatNumber(*t, 4), model::formatNumber(s.travelTime, 4)));
     } else {
         m_slider->setValue(0);
-        m_label->setText(s ? tr("T = %1 h").arg(s.travelTime, 0, 'f', 4) : QString());
+        m_label->setText(s ? tr("T = %1 h").arg(model::formatNumber(s.travelTime, 4)) : QString());
     }
     if (!m_timer.isActive())
         showPlayIcon(false);

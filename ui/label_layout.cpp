@@ -1,6 +1,7 @@
 #include "label_layout.h"
 
 #include <QFontMetricsF>
+#include <QLineF>
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +41,30 @@ bool LabelLayout::fits(const QRectF& text) const
         return false;
     const double c = m_clearance;
     const QRectF clear = box.adjusted(-c, -c, c, c);
-    return std::none_of(m_taken.begin(), m_taken.end(), [&clear](const QRectF& o) { return o.intersects(clear); });
+    return std::none_of(m_taken.begin(), m_taken.end(), [&clear](const QRectF& o) { return o.intersects(clear); })
+        && !crosses(m_curve, box);
+}
+
+bool crosses(const QVector<QPointF>& curve, const QRectF& box)
+{
+    const QLineF edges[] = {{box.topLeft(), box.topRight()}, {box.topRight(), box.bottomRight()},
+                            {box.bottomRight(), box.bottomLeft()}, {box.bottomLeft(), box.topLeft()}};
+    for (qsizetype k = 0; k < curve.size(); ++k) {
+        if (box.contains(curve[k]))
+            return true;
+        if (k == 0)
+            continue;
+        const QPointF& a = curve[k - 1];
+        const QPointF& b = curve[k];
+        if (std::max(a.x(), b.x()) < box.left() || std::min(a.x(), b.x()) > box.right() || std::max(a.y(), b.y()) < box.top()
+            || std::min(a.y(), b.y()) > box.bottom())
+            continue;
+        const QLineF segment(a, b);
+        for (const QLineF& e : edges)
+            if (segment.intersects(e, nullptr) == QLineF::BoundedIntersection)
+                return true;
+    }
+    return false;
 }
 
 void LabelLayout::take(const QRectF& text) { m_taken.push_back(labelBox(text)); }
@@ -98,9 +122,12 @@ QVector<MessageBand> messageBands(const QRectF& plane, const QRectF& legend, con
     return bands;
 }
 
-double messageCost(const QRectF& box, const QRectF& plane, const QRectF& legend, const QVector<QRectF>& markers)
+double messageCost(const QRectF& box, const QRectF& plane, const QRectF& legend, const QVector<QRectF>& markers,
+                   const QVector<QRectF>& keepClear)
 {
     double cost = box.intersects(legend) ? 1e12 : 0.0;
+    for (const QRectF& k : keepClear)
+        cost += box.intersects(k) ? 1e12 : 0.0;
     if (box.top() < plane.top() || box.bottom() > plane.bottom())
         cost += 1e6; // cut off
     if (box.height() > 0.45 * plane.height())

@@ -43,6 +43,9 @@ public:
     LabelLayout(const QRectF& clip, QVector<QRectF> taken, double clearance, bool wholeBoxInside);
 
     bool fits(const QRectF& text) const;
+    /// The curve (pixels) the next labels name: their boxes must not cross it either, so that
+    /// the curve never runs through its own label. Empty: no such rule.
+    void setCurve(QVector<QPointF> curve) { m_curve = std::move(curve); }
     /// Marks the label's box as taken.
     void take(const QRectF& text);
     const QVector<QRectF>& taken() const { return m_taken; }
@@ -61,9 +64,13 @@ public:
 private:
     QRectF m_clip;
     QVector<QRectF> m_taken;
+    QVector<QPointF> m_curve;
     double m_clearance;
     bool m_wholeBox;
 };
+
+/// Whether the polyline `curve` (pixels) passes through `box`.
+bool crosses(const QVector<QPointF>& curve, const QRectF& box);
 
 /// A band of the plane a message may take: its left and right edges and the line it hangs from
 /// (top) or stands on (bottom).
@@ -76,9 +83,11 @@ struct MessageBand {
 /// room for some 30 characters), the top below the legend, the bottom left of the wind key.
 QVector<MessageBand> messageBands(const QRectF& plane, const QRectF& legend, const QRectF& windKey, double charWidth);
 
-/// What a message placed at `box` costs: covering the legend (1e12), being cut off by the plane
-/// (1e6), hiding much of it (1e4: taller than 45 %), and the area it covers of the markers.
-double messageCost(const QRectF& box, const QRectF& plane, const QRectF& legend, const QVector<QRectF>& markers);
+/// What a message placed at `box` costs: covering the legend or a box it must keep clear of
+/// (1e12 each: the "computing…" tag), being cut off by the plane (1e6), hiding much of it (1e4:
+/// taller than 45 %), and the area it covers of the markers.
+double messageCost(const QRectF& box, const QRectF& plane, const QRectF& legend, const QVector<QRectF>& markers,
+                   const QVector<QRectF>& keepClear = {});
 
 /// Tries `count` candidates in order and returns the first of cost 0, else the one of least cost
 /// (the earliest of equal costs).

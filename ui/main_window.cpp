@@ -35,7 +35,9 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
@@ -43,6 +45,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -161,10 +164,18 @@ void MainWindow::buildDocks()
     m_controlsScroll->setWidget(m_controls);
     m_controlsScroll->setWidgetResizable(true);
     m_controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    m_controlsScroll->setMinimumWidth(m_controls->sizeHint().width() + 24);
+    // Narrower than the controls only in presentation mode (their fonts grow): it scrolls then.
+    m_controlsScroll->setMinimumWidth(std::min(m_controls->sizeHint().width() + 24, 240));
     dock("scenarioDock", m_controlsScroll, Qt::LeftDockWidgetArea);
     m_results = new ResultsPanel(m_doc, this);
-    QDockWidget* resultsDock = dock("resultsDock", m_results, Qt::RightDockWidgetArea);
+    // Scrolled rather than cut where the rows outgrow the dock (presentation mode at 1024 × 768).
+    auto* resultsScroll = new QScrollArea(this);
+    resultsScroll->setObjectName(QStringLiteral("resultsScroll"));
+    resultsScroll->setWidget(m_results);
+    resultsScroll->setWidgetResizable(true);
+    resultsScroll->setFrameShape(QFrame::NoFrame);
+    resultsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    QDockWidget* resultsDock = dock("resultsDock", resultsScroll, Qt::RightDockWidgetArea);
     m_timePlot = new TimePlot(m_doc, this);
     QDockWidget* plotDock = dock("timePlotDock", m_timePlot, Qt::RightDockWidgetArea);
     resizeDocks({resultsDock, plotDock}, {420, 300}, Qt::Vertical);
@@ -178,7 +189,7 @@ void MainWindow::buildStatusBar()
     statusBar()->addPermanentWidget(m_busyLabel);
     statusBar()->addPermanentWidget(m_cursorLabel);
     connect(m_plane, &PlaneView::cursorMoved, this, [this](const QPointF& p) {
-        m_cursorLabel->setText(std::isfinite(p.x()) ? tr("x = %1 km, y = %2 km").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3)
+        m_cursorLabel->setText(std::isfinite(p.x()) ? tr("x = %1 km, y = %2 km").arg(model::formatNumber(p.x()), model::formatNumber(p.y()))
                                                     : QString());
     });
     connect(m_doc, &model::ScenarioDocument::busyChanged, this,
@@ -271,17 +282,34 @@ void MainWindow::buildViewMenu()
     view->addAction(tr("Zoom &in"), this, [this] { m_plane->zoomBy(0.8); })->setShortcut(QKeySequence::ZoomIn);
     view->addAction(tr("Zoom &out"), this, [this] { m_plane->zoomBy(1.25); })->setShortcut(QKeySequence::ZoomOut);
     view->addAction(tr("&Reset view"), this, [this] { m_plane->resetView(); })->setShortcut(QKeySequence(tr("Ctrl+0")));
+    QAction* fit = view->addAction(tr("&Fit to paths"), this, [this] { m_plane->fitToPaths(); });
+    fit->setObjectName(QStringLiteral("fitToPaths"));
+    fit->setShortcut(QKeySequence(tr("Ctrl+F")));
+    fit->setToolTip(tr("Frame A, B and every curve shown"));
     view->addSeparator();
     QAction* legendAction = view->addAction(tr("Show &legend"));
     legendAction->setCheckable(true);
     legendAction->setChecked(m_plane->legendShown());
     connect(legendAction, &QAction::toggled, m_plane, &PlaneView::setLegendShown);
     m_presentationAction = view->addAction(tr("&Presentation mode"));
+    m_presentationAction->setObjectName(QStringLiteral("presentationMode"));
     m_presentationAction->setCheckable(true);
     m_presentationAction->setChecked(m_plane->presentationMode());
     m_presentationAction->setShortcut(QKeySequence(tr("F5")));
     m_presentationAction->setToolTip(tr("Large fonts and thick lines for a projector"));
-    connect(m_presentationAction, &QAction::toggled, this, &MainWindow::setPresentationMode);
+    // F5 (the menu) goes full screen as well; setPresentationMode() alone keeps the window's size.
+    connect(m_presentationAction, &QAction::toggled, this, [this](bool on) {
+        setPresentationMode(on);
+        if (on != isFullScreen())
+            setWindowState(on ? windowState() | Qt::WindowFullScreen : windowState() & ~Qt::WindowFullScreen);
+        // The plane first: the side panels take a fifth of the screen each and scroll the rest.
+        const int screenWidth = screen() ? screen()->geometry().width() : width();
+        const int side = on ? std::max(240, screenWidth / 5) : 330;
+        const QList<QDockWidget*> docks = {findChild<QDockWidget*>(QStringLiteral("scenarioDock")),
+                                           findChild<QDockWidget*>(QStringLiteral("resultsDock"))};
+        if (!docks.contains(nullptr))
+            resizeDocks(docks, {side, side}, Qt::Horizontal);
+    });
     buildLanguageMenu(view);
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -385,8 +413,8 @@ void MainWindow::updateTitle()
 void MainWindow::setPresentationMode(bool on)
 {
     if (m_presentationAction && m_presentationAction->isChecked() != on) {
-        m_presentationAction->setChecked(on); // re-enters through toggled
-        return;
+        const QSignalBlocker quiet(m_presentationAction);
+        m_presentationAction->setChecked(on);
     }
     m_plane->setPresentationMode(on);
     m_timePlot->setPresentationMode(on);

@@ -1,6 +1,7 @@
 #include "plane_geometry.h"
 
 #include "core_text.h"
+#include "language.h"
 
 #include <QCoreApplication>
 
@@ -25,23 +26,31 @@ QVector<QPointF> toPoints(const std::vector<PathSample>& path)
     return out;
 }
 
+/// A diagnostic as a sentence of its own: its first letter a capital.
+QString sentence(QString text)
+{
+    if (!text.isEmpty())
+        text[0] = text[0].toUpper();
+    return text;
+}
+
 QString solveFailure(const Solution& sol)
 {
     const QString why = model::diagnosticText(sol.diagnostic);
     switch (sol.status) {
-    case SolveStatus::Unreachable: return PlaneText::tr("A cannot reach B: the wind is too strong.\n%1").arg(why);
-    case SolveStatus::NotFound: return PlaneText::tr("No extremal from A reaches B.\n%1").arg(why);
+    case SolveStatus::Unreachable: return PlaneText::tr("A cannot reach B: the wind is too strong.\n%1").arg(sentence(why));
+    case SolveStatus::NotFound: return PlaneText::tr("No extremal from A reaches B.\n%1").arg(sentence(why));
     case SolveStatus::InvalidInput: return PlaneText::tr("Invalid scenario: %1").arg(why);
     case SolveStatus::IntegrationFailed: return PlaneText::tr("The integration failed: %1").arg(why);
     case SolveStatus::Cancelled:
     case SolveStatus::Converged: break;
     }
-    return why;
+    return sentence(why);
 }
 
 } // namespace
 
-QString hoursText(double t) { return PlaneText::tr("%1 h").arg(QString::number(t, 'f', t < 0.1 ? 4 : 3)); }
+QString hoursText(double t) { return PlaneText::tr("%1 h").arg(model::formatNumber(t, t < 0.1 ? 4 : 3)); }
 
 Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings)
 {

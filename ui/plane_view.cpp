@@ -1,6 +1,7 @@
 #include "plane_view.h"
 
 #include "label_layout.h"
+#include "language.h"
 #include "plane_geometry.h"
 #include "plane_style.h"
 
@@ -104,6 +105,9 @@ void PlaneView::createColorMaps()
     m_speedScale = new QCPColorScale(this);
     m_speedScale->setType(QCPAxis::atRight);
     m_speedScale->setGradient(speedGradient);
+    // Its range is the wind's in view, not the user's: no dragging or wheel on it.
+    m_speedScale->setRangeDrag(false);
+    m_speedScale->setRangeZoom(false);
     m_speedMap->setColorScale(m_speedScale); // the scale joins the layout while the map is shown
     m_speedScale->setVisible(false);
 
@@ -228,6 +232,7 @@ void PlaneView::connectDocument()
 
 void PlaneView::retranslateUi()
 {
+    setLocale(model::interfaceLocale()); // the axes' numbers: QCustomPlot fixes its locale when built
     setToolTip(tr("Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.\n"
                   "Keys: arrows pan, + and − zoom, Home resets the view."));
     xAxis->setLabel(tr("x (km)"));
@@ -479,6 +484,17 @@ void PlaneView::updateMessage()
     layoutMessage();
 }
 
+QRectF PlaneView::busyRect() const
+{
+    const QRectF plane = axisRect()->rect();
+    const QFontMetricsF fm(m_busy->font());
+    const QMargins pad = m_busy->padding();
+    const double w = fm.horizontalAdvance(m_busy->text()) + pad.left() + pad.right() + 2.0;
+    const double h = fm.height() + pad.top() + pad.bottom() + 2.0;
+    // Where position (0.99, 0.01) of the axis rect, aligned top right, puts it.
+    return QRectF(plane.left() + 0.99 * plane.width() - w, plane.top() + 0.01 * plane.height(), w, h);
+}
+
 void PlaneView::layoutMessage()
 {
     if (!m_message->visible())
@@ -496,6 +512,7 @@ void PlaneView::layoutMessage()
     if (const QString headline = m_messageText.section(QLatin1Char('\n'), 0, 0); headline != m_messageText)
         texts << headline;
     const QVector<QRectF> markerBoxes = m_markers->occupied();
+    const QVector<QRectF> keepClear{busyRect()}; // the tag comes and goes with the background jobs: its corner stays free
     const QMargins pad = m_message->padding();
     // Places the message in a band and measures where QCustomPlot puts it.
     const auto place = [&](std::size_t candidate) {
@@ -506,7 +523,7 @@ void PlaneView::layoutMessage()
         m_message->setText(wrapped(text, m_message->font(), std::max(textWidth, 1.0)));
         m_message->setPositionAlignment((b.top ? Qt::AlignTop : Qt::AlignBottom) | Qt::AlignHCenter);
         m_message->position->setCoords(0.5 * (b.left + b.right), b.y);
-        return messageCost(messageRect(), plane, legendBox, markerBoxes);
+        return messageCost(messageRect(), plane, legendBox, markerBoxes, keepClear);
     };
     place(cheapest(static_cast<std::size_t>(texts.size() * bands.size()), place));
 }
@@ -583,7 +600,11 @@ void PlaneView::updateSpeedMap()
     const QCPRange xr = xAxis->range(), yr = yAxis->range();
     const int nx = 160, ny = std::clamp(static_cast<int>(160 * yr.size() / xr.size()), 16, 400);
     m_speedMap->data()->setSize(nx, ny);
-    m_speedMap->data()->setRange(xr, yr);
+    // Cell centres half a cell inside: the image covers the plane exactly and spills nowhere (an
+    // SVG export does not clip it), as the time-to-go map's.
+    const double dx = xr.size() / nx, dy = yr.size() / ny;
+    m_speedMap->data()->setRange(QCPRange(xr.lower + 0.5 * dx, xr.upper - 0.5 * dx),
+                                 QCPRange(yr.lower + 0.5 * dy, yr.upper - 0.5 * dy));
     double maxSpeed = 0.0;
     for (int i = 0; i < nx; ++i)
         for (int j = 0; j < ny; ++j) {
@@ -653,6 +674,7 @@ void PlaneView::updateLayout()
     if (enforceAspect())
         QCustomPlot::updateLayout();
     layoutMessage(); // for this size and legend (an export's too)
+    updateSpeedMap(); // an export's ranges are its own: so is its wind-speed image
 }
 
 void PlaneView::onRangeChanged()
@@ -685,6 +707,24 @@ void PlaneView::resetView()
         m_box.yMin = std::min(m_box.yMin, p.y() - m);
         m_box.yMax = std::max(m_box.yMax, p.y() + m);
     }
+    fitBox(m_box);
+    m_box = visibleBox();
+    refresh();
+}
+
+void PlaneView::fitToPaths()
+{
+    const model::ScenarioState& st = m_doc->state();
+    std::vector<Vec2> points{st.start, st.target};
+    points.insert(points.end(), st.extraStarts.begin(), st.extraStarts.end());
+    for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_pursuit, m_straight, m_backward, m_fan, m_fronts}) {
+        if (!set->visible())
+            continue;
+        for (const Polyline& line : set->lines())
+            for (const QPointF& p : line.points)
+                points.emplace_back(p.x(), p.y());
+    }
+    m_box = model::framingBox(points);
     fitBox(m_box);
     m_box = visibleBox();
     refresh();

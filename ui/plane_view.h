@@ -32,6 +32,9 @@ public:
     void setAnimationTime(std::optional<double> t);
 
     void resetView();               ///< the scenario's default box
+    /// Frames A, B, the extra starts and every curve shown (paths, extremals, baselines,
+    /// families, wavefronts; not the isochrones, which fill the view), with a margin.
+    void fitToPaths();
     void zoomBy(double factor);     ///< < 1 zooms in, about the centre
     void panBy(double fx, double fy); ///< by fractions of the visible width and height
 
@@ -68,6 +71,8 @@ public:
     std::optional<double> airshipHeading() const;
     /// The message's box in pixels (empty when hidden).
     QRectF messageRect() const;
+    /// The box of the "computing…" tag in pixels, shown or not: the message keeps clear of it.
+    QRectF busyRect() const;
     /// The labels of the optimal path, the baselines, the other extremals and paths and the
     /// wavefronts as last drawn (pixels); no two overlap.
     QVector<PlacedLabel> pathLabels() const;

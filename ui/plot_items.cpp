@@ -1,6 +1,7 @@
 #include "plot_items.h"
 
 #include "label_layout.h"
+#include "language.h"
 
 #include <QElapsedTimer>
 #include <QPainterPath>
@@ -257,7 +258,20 @@ void PathLabels::draw(QCPPainter* painter)
             const auto pixel = [&](qsizetype k) {
                 return QPointF(x->coordToPixel(line.points[k].x()), y->coordToPixel(line.points[k].y()));
             };
-            const auto slot = layout.place(labelAnchors(line, set->labelPosition(), layout.clip(), pixel), labelSize(fm, line.label));
+            // Clear of its own curve (the curve must not run through its label) where there is
+            // room, else anywhere free.
+            QVector<QPointF> curve;
+            curve.reserve(line.points.size());
+            for (qsizetype k = 0; k < line.points.size(); ++k)
+                if (const QPointF p = pixel(k); curve.isEmpty() || std::abs(p.x() - curve.back().x()) + std::abs(p.y() - curve.back().y()) >= 2.0)
+                    curve.push_back(p);
+            const QVector<QPointF> anchors = labelAnchors(line, set->labelPosition(), layout.clip(), pixel);
+            const QSizeF size = labelSize(fm, line.label);
+            layout.setCurve(std::move(curve));
+            std::optional<LabelSlot> slot = layout.place(anchors, size);
+            layout.setCurve({});
+            if (!slot)
+                slot = layout.place(anchors, size);
             if (!slot)
                 continue; // no room anywhere: left out rather than drawn over another
             m_placed.push_back({line.label, labelBox(slot->text), slot->anchor, slot->leader, set});
@@ -312,9 +326,12 @@ void QuiverPlot::draw(QCPPainter* painter)
     if (!(pxPerKm > 0.0))
         return;
     const double step = niceStep(m_spacing / pxPerKm);
+    // The grid is offset by a fraction of a step far from 0 and 1/2: on whole (or half) steps it
+    // would sit on the zeros of a field such as the jet's U·sin(π y/L) and every arrow vanish.
+    constexpr double offset = 0.381966; // (3 − √5)/2
     const QCPRange xr = x->range(), yr = y->range();
-    const double i0 = std::ceil(xr.lower / step), i1 = std::floor(xr.upper / step);
-    const double j0 = std::ceil(yr.lower / step), j1 = std::floor(yr.upper / step);
+    const double i0 = std::ceil(xr.lower / step - offset), i1 = std::floor(xr.upper / step - offset);
+    const double j0 = std::ceil(yr.lower / step - offset), j1 = std::floor(yr.upper / step - offset);
     if ((i1 - i0 + 1) * (j1 - j0 + 1) > 40000)
         return;
     struct Sample {
@@ -325,7 +342,7 @@ void QuiverPlot::draw(QCPPainter* painter)
     double maxSpeed = 0.0;
     for (double i = i0; i <= i1; ++i)
         for (double j = j0; j <= j1; ++j) {
-            const Vec2 p(i * step, j * step);
+            const Vec2 p((i + offset) * step, (j + offset) * step);
             const Vec2 w = m_field->velocity(p);
             if (!isFinite(w))
                 continue;
@@ -368,7 +385,7 @@ void QuiverPlot::draw(QCPPainter* painter)
 
 void QuiverPlot::drawKey(QCPPainter* painter, double keySpeed, const QRectF& rect, double head, double lineWidth)
 {
-    const QString text = QObject::tr("%1 km/h").arg(QString::number(keySpeed, 'g', 3));
+    const QString text = QObject::tr("%1 km/h").arg(model::formatNumber(keySpeed, 3, 'g'));
     painter->setFont(m_keyFont);
     const QFontMetricsF fm(m_keyFont);
     const double len = keySpeed * m_scale;

@@ -1,7 +1,10 @@
 #include "time_plot.h"
 
+#include "language.h"
+
 #include <zermelo/dynamics.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace zermelo::ui {
@@ -19,8 +22,10 @@ TimePlot::TimePlot(model::ScenarioDocument* document, QWidget* parent)
     m_cursor->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
     m_cursor->setVisible(false);
     m_empty = new QCPItemText(this);
-    m_empty->position->setType(QCPItemPosition::ptAxisRectRatio);
+    m_empty->position->setType(QCPItemPosition::ptViewportRatio);
     m_empty->position->setCoords(0.5, 0.5);
+    m_empty->setClipToAxisRect(false); // the whole plot is its room, not the axis rect
+    m_empty->setTextAlignment(Qt::AlignCenter);
     m_empty->setColor(QColor(120, 120, 120));
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));
@@ -39,6 +44,7 @@ TimePlot::TimePlot(model::ScenarioDocument* document, QWidget* parent)
 
 void TimePlot::retranslateUi()
 {
+    setLocale(model::interfaceLocale()); // the axes' numbers: QCustomPlot fixes its locale when built
     setToolTip(tr("The heading β of the optimal path (left axis) and the ground speed (right axis) "
                   "against the time since A."));
     xAxis->setLabel(tr("t (h)"));
@@ -46,7 +52,7 @@ void TimePlot::retranslateUi()
     yAxis2->setLabel(tr("ground speed (km/h)"));
     m_heading->setName(tr("heading β"));
     m_speed->setName(tr("ground speed"));
-    m_empty->setText(tr("No optimal path"));
+    updateEmptyText();
 }
 
 void TimePlot::changeEvent(QEvent* event)
@@ -69,6 +75,9 @@ void TimePlot::setPresentationMode(bool on)
     for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
         a->setTickLabelFont(tick);
         a->setLabelFont(label);
+        // Ticks outside the axis rect: the legend in its corner then covers none of them.
+        a->setTickLength(0, static_cast<int>(5 * s));
+        a->setSubTickLength(0, static_cast<int>(3 * s));
     }
     yAxis->setLabelColor(QColor(0, 90, 200));
     yAxis->setTickLabelColor(QColor(0, 90, 200));
@@ -78,6 +87,8 @@ void TimePlot::setPresentationMode(bool on)
     m_heading->setPen(QPen(QColor(0, 90, 200), 2.2 * s));
     m_speed->setPen(QPen(QColor(200, 100, 0), 2.2 * s, Qt::DashLine));
     m_empty->setFont(label);
+    updateEmptyText();
+    fitToSize();
     xAxis->ticker()->setTickCount(on ? 3 : 4);
     yAxis->ticker()->setTickCount(on ? 4 : 5);
     yAxis2->ticker()->setTickCount(on ? 4 : 5);
@@ -108,8 +119,8 @@ void TimePlot::rebuild()
     }
     m_heading->setData(t, beta, true);
     m_speed->setData(t, speed, true);
-    m_empty->setText(m_doc->solving() ? tr("Solving…") : tr("No optimal path"));
     m_empty->setVisible(t.isEmpty());
+    updateEmptyText();
     if (!t.isEmpty()) {
         xAxis->setRange(0.0, t.back() > 0 ? t.back() : 1.0);
         bool found = false;
@@ -122,6 +133,44 @@ void TimePlot::rebuild()
         yAxis2->setRange(lo, sr.upper > lo ? sr.upper * 1.08 : lo + 1.0);
     }
     replot(rpQueuedReplot);
+}
+
+void TimePlot::updateEmptyText()
+{
+    const QString text = m_doc->solving() ? tr("Solving…") : tr("No optimal path");
+    const QFontMetricsF fm(m_empty->font());
+    const double room = 0.92 * width();
+    QStringList lines;
+    for (const QString& word : text.split(QLatin1Char(' '))) {
+        if (!lines.isEmpty() && fm.horizontalAdvance(lines.back() + QLatin1Char(' ') + word) <= room)
+            lines.back() += QLatin1Char(' ') + word;
+        else
+            lines << word;
+    }
+    m_empty->setText(lines.join(QLatin1Char('\n')));
+}
+
+void TimePlot::resizeEvent(QResizeEvent* event)
+{
+    QCustomPlot::resizeEvent(event);
+    updateEmptyText();
+    fitToSize();
+}
+
+void TimePlot::fitToSize()
+{
+    legend->setVisible(width() >= (m_presentation ? 640 : 360));
+    // As many time ticks as their labels have room for (about 110 px each on a projector).
+    xAxis->ticker()->setTickCount(std::clamp(width() / (m_presentation ? 110 : 80), 2, m_presentation ? 3 : 4));
+    const double room = 0.85 * height();
+    for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
+        QFont f = a->labelFont();
+        f.setPointSizeF(m_presentation ? 17 : 10);
+        const double along = a == xAxis ? 0.85 * width() : room;
+        while (f.pointSizeF() > 7 && QFontMetricsF(f).horizontalAdvance(a->label()) > along)
+            f.setPointSizeF(f.pointSizeF() - 1);
+        a->setLabelFont(f);
+    }
 }
 
 void TimePlot::setCursorTime(std::optional<double> t)

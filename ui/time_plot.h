@@ -21,9 +21,16 @@ public:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void rebuild();
+    /// "No optimal path" (or "Solving…") centred on the plot, broken into lines where it is wider
+    /// than the plot, never cut off.
+    void updateEmptyText();
+    /// The legend where the plot is wide enough for it beside the curves (else the coloured axis
+    /// labels name them), and the axis labels' fonts small enough for the plot's height.
+    void fitToSize();
     /// Axis labels, legend names and the tool tip in the current language.
     void retranslateUi();
 

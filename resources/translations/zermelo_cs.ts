@@ -616,7 +616,7 @@
     </message>
     <message>
         <source>(%1, %2) km</source>
-        <translation>(%1, %2) km</translation>
+        <translation>(%1; %2) km</translation>
     </message>
     <message>
         <source>%1 h = %2 min</source>
@@ -1291,6 +1291,18 @@
     <message>
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to paths</source>
+        <translation>&amp;Zarámovat dráhy</translation>
+    </message>
+    <message>
+        <source>Ctrl+F</source>
+        <translation>Ctrl+F</translation>
+    </message>
+    <message>
+        <source>Frame A, B and every curve shown</source>
+        <translation>Zarámovat A, B a všechny zobrazené křivky</translation>
     </message>
     <message>
         <source>Show &amp;legend</source>

@@ -87,8 +87,11 @@ TEST_CASE("Translation: the texts of the core map to Czech by their codes", "[mo
             CHECK(d.code == code);
             czechDiagnostic(d);
         }
-        // Numbers and names are carried over.
-        CHECK(diagnosticText(Diagnostic(C::PursuitIntegrationFailed, {Vec2(1.5, -2.0)})).contains(QLatin1String("(1.5, -2)")));
+        // Numbers and names are carried over, the numbers in Czech (a decimal comma, so the
+        // coordinates apart by a semicolon); English keeps the point.
+        CHECK(diagnosticText(Diagnostic(C::PursuitIntegrationFailed, {Vec2(1.5, -2.0)})).contains(QLatin1String("(1,5; -2)")));
+        CHECK(diagnosticText(Diagnostic(C::ParameterOutOfRange, {std::string("r0"), std::string("vortex"), 0.25, 4.0, 0.125}))
+                  .contains(QLatin1String("0,125")));
     }
 
     SECTION("every code has its Czech text, keyed by the code and not by the English sentence")

@@ -1,6 +1,8 @@
 // The label-layout engine, on its own: boxes in pixels, no widget.
 #include "label_layout.h"
 
+#include <QLineF>
+
 #include <catch2/catch.hpp>
 
 using namespace zermelo::ui;
@@ -85,8 +87,34 @@ TEST_CASE("Label layout: the message's bands and costs", "[ui][labels][message]"
     CHECK(messageCost(QRectF(400, 580, 200, 50), plane, legend, markers) >= 1e6);  // cut off
     CHECK(messageCost(QRectF(400, 20, 200, 400), plane, legend, markers) >= 1e4);  // hides the plot
     CHECK(messageCost(QRectF(495, 295, 10, 10), plane, legend, markers) == Approx(25.0));
+    // A box to keep clear of (the "computing…" tag) weighs as much as the legend.
+    CHECK(messageCost(QRectF(400, 20, 200, 50), plane, legend, markers, {QRectF(580, 10, 60, 20)}) >= 1e12);
+    CHECK(messageCost(QRectF(400, 20, 200, 50), plane, legend, markers, {QRectF(620, 10, 60, 20)}) == 0.0);
     const std::vector<double> costs{5.0, 2.0, 0.0, 1.0};
     CHECK(cheapest(costs.size(), [&](std::size_t k) { return costs[k]; }) == 2);
     const std::vector<double> noFree{5.0, 2.0, 3.0, 2.0};
     CHECK(cheapest(noFree.size(), [&](std::size_t k) { return noFree[k]; }) == 1);
+}
+
+TEST_CASE("Label layout: a label keeps off the curve it names", "[ui][labels]")
+{
+    // A curve rising to the right through the anchor runs through the usual slot (above right).
+    const QVector<QPointF> curve{{100, 300}, {200, 200}, {300, 100}};
+    const QPointF anchor(200, 200);
+    const QSizeF size(80, 18);
+    CHECK(crosses(curve, besideSlots(anchor, size)[0]));
+    CHECK_FALSE(crosses(curve, QRectF(400, 400, 10, 10)));
+    CHECK(crosses({{0, 0}, {50, 50}}, QRectF(10, 10, 5, 5))); // a segment's inner part, no point inside
+
+    LabelLayout free(QRectF(0, 0, 600, 400), {}, 1.0, true);
+    const auto usual = free.place({anchor}, size);
+    REQUIRE(usual);
+    CHECK(crosses(curve, labelBox(usual->text))); // without the rule: on the curve
+
+    LabelLayout layout(QRectF(0, 0, 600, 400), {}, 1.0, true);
+    layout.setCurve(curve);
+    const auto slot = layout.place({anchor}, size);
+    REQUIRE(slot);
+    CHECK_FALSE(crosses(curve, labelBox(slot->text)));
+    CHECK(QLineF(slot->anchor, slot->text.center()).length() < 100.0); // still beside its point
 }

@@ -3,16 +3,19 @@
 #include "control_panel.h"
 #include "csv_export.h"
 #include "plane_view.h"
+#include "results_panel.h"
 #include "slider_spin.h"
 #include "test_support.h"
 #include "time_plot.h"
 
 #include <zermelo/solver.hpp>
 
+#include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
+#include <QScrollArea>
 #include <QTest>
 #include <QTextStream>
 #include <QXmlStreamReader>
@@ -329,4 +332,26 @@ TEST_CASE("MainWindow: summary, experiments and the restored session", "[ui][win
     restored.resetToDefaultScenario();
     CHECK(restored.document()->state().extraStarts.empty());
     CHECK(restored.document()->state().start.x() == Approx(ScenarioState::defaults().start.x()));
+}
+
+TEST_CASE("MainWindow: F5 goes full screen in presentation mode and back; the results scroll", "[ui][window][presentation]")
+{
+    ui::test::WindowFixture w;
+    auto* f5 = w.window.findChild<QAction*>(QStringLiteral("presentationMode"));
+    REQUIRE(f5);
+    CHECK(f5->shortcut() == QKeySequence(QStringLiteral("F5")));
+    CHECK_FALSE(w.window.isFullScreen());
+    f5->trigger();
+    QCoreApplication::processEvents();
+    CHECK(w.window.planeView()->presentationMode());
+    CHECK(w.window.windowState().testFlag(Qt::WindowFullScreen));
+    f5->trigger();
+    QCoreApplication::processEvents();
+    CHECK_FALSE(w.window.planeView()->presentationMode());
+    CHECK_FALSE(w.window.windowState().testFlag(Qt::WindowFullScreen));
+    // The results panel scrolls where its rows outgrow the dock rather than being cut.
+    auto* scroll = w.window.findChild<QScrollArea*>(QStringLiteral("resultsScroll"));
+    REQUIRE(scroll);
+    CHECK(scroll->widget() == static_cast<QWidget*>(w.window.resultsPanel()));
+    CHECK(scroll->widgetResizable());
 }

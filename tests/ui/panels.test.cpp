@@ -136,3 +136,41 @@ TEST_CASE("Panels: the control panel's switches are the document's overlays", "[
     CHECK(doc.state().start.x() == 0.25);
     REQUIRE(doc.waitForIdle(60000));
 }
+
+TEST_CASE("Panels: the heading plot's \"No optimal path\" and legend stay readable on a projector", "[ui][panels][presentation]")
+{
+    model::test::IsolatedSettings settings;
+    ScenarioDocument doc;
+    TimePlot plot(&doc);
+    const int width = GENERATE(220, 330, 700);
+    const bool presentation = GENERATE(false, true);
+    INFO(width << " px, presentation " << presentation);
+    plot.resize(width, 260);
+    plot.show();
+    plot.setPresentationMode(presentation);
+    plot.replot();
+    // The legend in its corner covers no tick: the ticks point out of the axis rect. Where the
+    // plot is too narrow for it beside the curves, it goes (the coloured axis labels name them).
+    CHECK(plot.legend->visible() == (width >= (presentation ? 640 : 360)));
+    for (const QCPAxis* a : {plot.xAxis, plot.yAxis, plot.yAxis2}) {
+        CHECK(a->tickLengthIn() == 0);
+        CHECK(a->subTickLengthIn() == 0);
+        CHECK(a->tickLengthOut() > 0);
+    }
+    // The axis labels fit along their axes: the ground speed's is not cut at the top.
+    for (const QCPAxis* a : {plot.yAxis, plot.yAxis2})
+        CHECK(QFontMetricsF(a->labelFont()).horizontalAdvance(a->label()) <= plot.height());
+    // No path: the words, whole and inside the plot, in as many lines as it takes.
+    doc.setStart(doc.state().target);
+    REQUIRE(doc.waitForIdle(60000));
+    plot.replot();
+    const QCPItemText* empty = nullptr;
+    for (int k = 0; k < plot.itemCount(); ++k)
+        if (auto* t = qobject_cast<QCPItemText*>(plot.item(k)); t && t->visible())
+            empty = t;
+    REQUIRE(empty);
+    CHECK(QString(empty->text()).replace(QLatin1Char('\n'), QLatin1Char(' ')) == QStringLiteral("No optimal path"));
+    const QRectF box(empty->topLeft->pixelPosition(), empty->bottomRight->pixelPosition());
+    INFO("text box " << box.left() << ".." << box.right() << " x " << box.top() << ".." << box.bottom());
+    CHECK(QRectF(plot.rect()).contains(box));
+}

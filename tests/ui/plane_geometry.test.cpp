@@ -140,6 +140,11 @@ TEST_CASE("Plane geometry: markers, the airship and the failure message", "[ui][
     {
         doc.setStart(Vec2(1.5, 0.8)); // downwind of B
         CHECK(failureMessage(doc).contains(QStringLiteral("A cannot reach B")));
+        // Each line a sentence: the core's reason on the second line starts with a capital too.
+        const QStringList lines = failureMessage(doc).split(QLatin1Char('\n'));
+        REQUIRE(lines.size() >= 2);
+        for (const QString& line : lines)
+            CHECK((!line.isEmpty() && line.at(0).isUpper()));
         CHECK_FALSE(airshipAt(doc, 0.0));
         doc.setStart(s.target);
         model::Overlays o = doc.state().overlays;

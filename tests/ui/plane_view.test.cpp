@@ -2,10 +2,15 @@
 // the failure message goes.
 #include "plane_view.h"
 
+#include "experiments.h"
+#include "label_layout.h"
 #include "main_window.h"
+#include "plane_geometry.h"
 #include "test_support.h"
 
+#include <QAction>
 #include <QFile>
+#include <QTest>
 
 #include <catch2/catch.hpp>
 
@@ -376,6 +381,9 @@ TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend
     // Clear of the legend, of A and B, and of the labels of the baselines.
     REQUIRE(view.legend->visible());
     CHECK_FALSE(rect.intersects(view.legend->outerRect()));
+    // Clear of the corner of the "computing…" tag, which shows whenever a background job runs.
+    CHECK(plane.contains(view.busyRect()));
+    CHECK_FALSE(rect.intersects(view.busyRect()));
     for (const Vec2& p : {st.start, st.target})
         CHECK_FALSE(rect.contains(QPointF(view.pixelOf(p))));
     for (const PlacedLabel& l : view.pathLabels()) {
@@ -420,4 +428,182 @@ TEST_CASE("PlaneView: the animated airship turns smoothly through heading 0", "[
     }
     INFO("A = (" << st.start.x() << ", " << st.start.y() << ")");
     CHECK(largestTurn < 0.05); // rad per 1/4000 of the flight
+}
+
+namespace {
+
+/// Whether every point of every line of `set` lies in `box`.
+bool allInside(const QVector<Polyline>& lines, const Box& box)
+{
+    for (const Polyline& line : lines)
+        for (const QPointF& p : line.points)
+            if (!box.contains(Vec2(p.x(), p.y())))
+                return false;
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("PlaneView: the experiments open framed, and Fit to paths frames every shown curve", "[ui][plane][fit]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    for (const Experiment& e : experiments()) {
+        INFO(e.name.toStdString());
+        w.load(e.state);
+        const SolutionLines lines = solutionLines(w.doc());
+        REQUIRE_FALSE(lines.optimal.isEmpty());
+        CHECK(allInside(lines.optimal, view.visibleBox()));
+        CHECK(allInside(lines.extras, view.visibleBox()));
+    }
+    // h = 0.1 km, the quadrants: the paths swing out along x (they left the seed's ±2.6 km view).
+    const std::vector<Experiment> all = experiments();
+    const auto quadrants =
+        std::find_if(all.begin(), all.end(), [](const Experiment& e) { return e.name == QLatin1String("seed-h0.1-quadrants"); });
+    REQUIRE(quadrants != all.end());
+    CHECK(quadrants->state.view.width() > 5.2 + 0.5);
+
+    // Panned and zoomed away, Fit to paths (the View menu's action) brings every shown curve back.
+    w.load(quadrants->state);
+    Overlays on = w.doc().state().overlays;
+    REQUIRE_FALSE((on.backwardFamily || on.forwardFan || on.wavefronts));
+    on.baselines = true;
+    on.otherExtremals = true;
+    w.setOverlays(on);
+    view.zoomBy(0.2);
+    view.panBy(3.0, 2.0);
+    view.replot();
+    const SolutionLines before = solutionLines(w.doc());
+    REQUIRE_FALSE(allInside(before.optimal, view.visibleBox()));
+    QAction* fit = w.window.findChild<QAction*>(QStringLiteral("fitToPaths"));
+    REQUIRE(fit);
+    CHECK_FALSE(fit->shortcut().isEmpty());
+    fit->trigger();
+    view.replot();
+    const Box shown = view.visibleBox();
+    const SolutionLines after = solutionLines(w.doc());
+    CHECK(allInside(after.optimal, shown));
+    CHECK(allInside(after.extras, shown));
+    CHECK(allInside(after.others, shown));
+    CHECK(allInside(baselineLines(w.doc().flights().pursuit, QStringLiteral("p")), shown));
+    CHECK(allInside(baselineLines(w.doc().flights().straightTrack, QStringLiteral("s")), shown));
+    for (const Vec2& p : {w.doc().state().start, w.doc().state().target})
+        CHECK(shown.contains(p));
+    // Framed, not lost in empty space: the curves span most of the box one way or the other.
+    std::vector<Vec2> points{w.doc().state().start, w.doc().state().target};
+    const QVector<Polyline> pursuit = baselineLines(w.doc().flights().pursuit, QStringLiteral("p")),
+                            straight = baselineLines(w.doc().flights().straightTrack, QStringLiteral("s"));
+    for (const QVector<Polyline>* set : {&after.optimal, &after.others, &after.extras, &pursuit, &straight})
+        for (const Polyline& line : *set)
+            for (const QPointF& p : line.points)
+                points.emplace_back(p.x(), p.y());
+    const Box extent = framingBox(points, 0.0, 0.0);
+    CHECK(std::min(shown.width() / extent.width(), shown.height() / extent.height()) < 1.4);
+}
+
+TEST_CASE("PlaneView: the wind-speed colour scale cannot be dragged or zoomed", "[ui][plane]")
+{
+    Window w;
+    Overlays on = w.doc().state().overlays;
+    on.windSpeed = true;
+    w.setOverlays(on);
+    const QCPColorScale* speed = w.view().speedScale();
+    REQUIRE(speed->visible());
+    CHECK_FALSE(speed->rangeDrag());
+    CHECK_FALSE(speed->rangeZoom());
+    CHECK_FALSE(w.view().timeScale()->rangeDrag());
+    // A drag across the scale leaves its range as the wind made it.
+    const QCPRange before = speed->dataRange();
+    const QPoint c = speed->rect().center();
+    QTest::mousePress(&w.view(), Qt::LeftButton, {}, c);
+    QTest::mouseMove(&w.view(), c + QPoint(0, 80));
+    QTest::mouseRelease(&w.view(), Qt::LeftButton, {}, c + QPoint(0, 80));
+    w.view().replot();
+    CHECK(speed->dataRange().lower == Approx(before.lower));
+    CHECK(speed->dataRange().upper == Approx(before.upper));
+}
+
+TEST_CASE("PlaneView: an export's wind-speed image covers the export's own range, and no more", "[ui][plane][export]")
+{
+    // A uniform wind: the wind-speed map is one colour (the scale's top) over the whole plane.
+    Window w;
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "uniform";
+    st.parameters = {{"u0", 4.0}, {"v0", 0.0}};
+    st.overlays = Overlays{};
+    st.overlays.quiver = false;
+    st.overlays.fastRegion = false;
+    st.overlays.otherExtremals = false;
+    st.overlays.baselines = false;
+    st.overlays.windSpeed = true;
+    w.load(st);
+    const auto top = [](QRgb c) { return std::abs(qRed(c) - 245) < 12 && std::abs(qGreen(c) - 205) < 12 && std::abs(qBlue(c) - 160) < 12; };
+    // Much wider than the window: the export shows more of x than the window does.
+    QString error;
+    const QString png = w.settings.path("wide.png");
+    REQUIRE(w.window.exportView(png, QSize(2400, 600), &error));
+    const QImage image(png);
+    REQUIRE(image.size() == QSize(2400, 600));
+    // The plane's columns near its left and right edges are covered by the map (they lie outside
+    // the window's range, for which the image used to be computed).
+    for (const double fx : {0.07, 0.93}) {
+        int covered = 0;
+        const int x = static_cast<int>(fx * image.width());
+        for (int y = 0; y < image.height(); ++y)
+            covered += top(image.pixel(x, y)) ? 1 : 0;
+        INFO("column " << x);
+        CHECK(covered > image.height() / 2);
+    }
+    // Nothing of the image outside the plane: its cells' centres lie half a cell inside the axes'
+    // ranges, so that the cells' edges are the plane's (the image used to spill half a cell out).
+    w.view().replot();
+    const QCPColorMap* map = nullptr;
+    for (int k = 0; k < w.view().plottableCount(); ++k)
+        if (auto* m = qobject_cast<QCPColorMap*>(w.view().plottable(k)); m && m->visible())
+            map = m;
+    REQUIRE(map);
+    const QCPColorMapData& d = *map->data();
+    const QCPRange xr = w.view().xAxis->range(), yr = w.view().yAxis->range();
+    const double hx = 0.5 * (d.keyRange().size()) / (d.keySize() - 1), hy = 0.5 * (d.valueRange().size()) / (d.valueSize() - 1);
+    CHECK(d.keyRange().lower - hx == Approx(xr.lower).margin(1e-9 * xr.size()));
+    CHECK(d.keyRange().upper + hx == Approx(xr.upper).margin(1e-9 * xr.size()));
+    CHECK(d.valueRange().lower - hy == Approx(yr.lower).margin(1e-9 * yr.size()));
+    CHECK(d.valueRange().upper + hy == Approx(yr.upper).margin(1e-9 * yr.size()));
+}
+
+TEST_CASE("PlaneView: the jet's wind arrows never all vanish, at any zoom", "[ui][plane][quiver]")
+{
+    // u = U·sin(π y/L) is zero on every whole multiple of L: a grid of whole steps sat on them.
+    Window w;
+    ScenarioState st = ScenarioState::defaults();
+    st.fieldName = "jet";
+    st.parameters = {{"U", 8.0}, {"L", 1.0}};
+    st.start = Vec2(1.5, 0.5);
+    w.load(st);
+    REQUIRE(w.doc().state().overlays.quiver);
+    for (int k = 0; k < 14; ++k) {
+        INFO("zoom step " << k << ", visible width " << w.view().visibleBox().width() << " km");
+        w.view().replot();
+        CHECK_FALSE(w.view().windKeyRect().isEmpty()); // the key is drawn only for arrows of some length
+        w.view().zoomBy(1.3);
+    }
+}
+
+TEST_CASE("PlaneView: the optimal path's label keeps off the path", "[ui][plane][labels]")
+{
+    const bool presentation = GENERATE(false, true);
+    const Vec2 start = GENERATE(Vec2(1.5, 1.0), Vec2(-1.5, 1.0), Vec2(0.7, -0.5), Vec2(2.0, 0.0), Vec2(0.0, 2.0));
+    INFO("presentation " << presentation << ", A = (" << start.x() << ", " << start.y() << ")");
+    Window w;
+    w.window.setPresentationMode(presentation);
+    ScenarioState st = ScenarioState::defaults();
+    st.start = start;
+    w.load(st);
+    PlaneView& view = w.view();
+    view.replot();
+    const QVector<QPointF> path = pixels(view, w.doc().solution().best()->path);
+    const QVector<PlacedLabel> labels = view.pathLabels();
+    const auto it = std::find_if(labels.begin(), labels.end(), [](const PlacedLabel& l) { return l.text.startsWith(QLatin1String("T = ")); });
+    REQUIRE(it != labels.end());
+    CHECK_FALSE(crosses(path, it->rect));
 }

@@ -2,10 +2,13 @@
 // screenshot). Run explicitly: ui_tests "[.screenshot]"; files go to $ZERMELO_SCREENSHOT_DIR or /tmp.
 #include "main_window.h"
 
+#include "language.h"
 #include "plane_view.h"
 #include "test_support.h"
 
+#include <QAction>
 #include <QDir>
+#include <QScreen>
 #include <QTest>
 
 #include <catch2/catch.hpp>
@@ -67,4 +70,44 @@ TEST_CASE("Screenshots of the window", "[.screenshot]")
     w.setPresentationMode(true);
     w.resetToDefaultScenario();
     save(w, QStringLiteral("zermelo-presentation.png"));
+}
+
+// For the projector: the window full screen in presentation mode (and in the plain mode) on the
+// screen it runs on, in English and in Czech. Run under a screen of the size to look at, e.g.
+//   xvfb-run -s "-screen 0 1024x768x24" env QT_QPA_PLATFORM=xcb ui_tests "[.screenshot-projector]"
+// writes projector-<width>x<height>-<en|cs>-<presentation|plain>-<scenario>.png.
+TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
+{
+    ui::test::IsolatedSettings settings;
+    for (const Language language : {Language::English, Language::Czech}) {
+        REQUIRE(applyLanguage(language));
+        MainWindow w;
+        w.show();
+        for (const bool presentation : {true, false}) {
+            auto* f5 = w.findChild<QAction*>(QStringLiteral("presentationMode"));
+            REQUIRE(f5);
+            if (f5->isChecked() != presentation)
+                f5->trigger();
+            // Without a window manager (xvfb) full screen and maximised are only asked for: the
+            // window takes the whole screen itself.
+            w.setGeometry(w.screen()->geometry());
+            QTest::qWait(300);
+            const QSize screen = w.size();
+            const QString prefix = QStringLiteral("projector-%1x%2-%3-%4-")
+                                       .arg(screen.width())
+                                       .arg(screen.height())
+                                       .arg(languageCode(language), QLatin1String(presentation ? "presentation" : "plain"));
+            w.resetToDefaultScenario();
+            save(w, prefix + QStringLiteral("default.png"));
+            for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable"}) {
+                auto* a = w.findChild<QAction*>(QLatin1String(id));
+                REQUIRE(a);
+                a->trigger();
+                save(w, prefix + QLatin1String(id).mid(11) + QStringLiteral(".png"));
+            }
+            REQUIRE(w.openScenarioFile(QStringLiteral(":/scenarios/jet.json")));
+            save(w, prefix + QStringLiteral("jet.png"));
+        }
+    }
+    applyLanguage(Language::English);
 }

@@ -1,8 +1,10 @@
 // The Czech interface: nothing the user sees is left in English, the catalogue is complete, the
 // texts of the core map to Czech, and the language follows the locale and switches at runtime.
 #include "control_panel.h"
+#include "csv_export.h"
 #include "language.h"
 #include "main_window.h"
+#include "plane_geometry.h"
 #include "plane_view.h"
 #include "result_text.h"
 #include "results_panel.h"
@@ -341,4 +343,65 @@ TEST_CASE("Screenshot of the Czech window", "[.screenshot]")
         save("/tmp/cs-custom.png");
     }
     applyLanguage(Language::English);
+}
+
+TEST_CASE("Translation: numbers follow the interface's language; files stay in the C locale", "[ui][translation][numbers]")
+{
+    ui::test::IsolatedSettings settings;
+    // A digit, a decimal point of the wrong kind for the language, a digit.
+    static const QRegularExpression point(QStringLiteral("\\d\\.\\d")), comma(QStringLiteral("\\d,\\d"));
+    const auto check = [](MainWindow& w, const QRegularExpression& wrong, const QRegularExpression& right) {
+        w.document()->waitForIdle(60000);
+        QCoreApplication::processEvents();
+        w.planeView()->replot();
+        w.timePlot()->replot();
+        const QString results = w.resultsPanel()->text();
+        INFO(results.toStdString());
+        CHECK(results.contains(right));
+        CHECK_FALSE(results.contains(wrong));
+        const ui::SolutionLines lines = ui::solutionLines(*w.document());
+        REQUIRE_FALSE(lines.optimal.isEmpty());
+        INFO(lines.optimal.front().label.toStdString());
+        CHECK(lines.optimal.front().label.contains(right));
+        auto* readout = w.findChild<QLabel*>(QStringLiteral("timeReadout"));
+        REQUIRE(readout);
+        INFO(readout->text().toStdString());
+        CHECK(readout->text().contains(right));
+        for (QCPAxis* axis : {w.planeView()->xAxis, w.timePlot()->xAxis}) {
+            const QString ticks = axis->tickVectorLabels().join(QLatin1Char(' '));
+            INFO(ticks.toStdString());
+            CHECK_FALSE(ticks.contains(wrong));
+        }
+        CHECK(ui::hoursText(0.2626).contains(right));
+    };
+    REQUIRE(applyLanguage(Language::Czech));
+    {
+        MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        w.resetToDefaultScenario();
+        check(w, point, comma);
+        CHECK(formatNumber(0.2626, 4) == QStringLiteral("0,2626"));
+        CHECK(formatNumber(1234.5, 1) == QStringLiteral("1234,5")); // no group separator
+        // The time plot's ticks of t in h are fractions: in Czech with a decimal comma.
+        CHECK(w.timePlot()->xAxis->tickVectorLabels().join(QLatin1Char(' ')).contains(comma));
+        // The files and the CSV stay in the C locale.
+        const QString csv = settings.path(QStringLiteral("path.csv"));
+        REQUIRE(model::writePathCsv(*w.document(), csv, nullptr));
+        QFile f(csv);
+        REQUIRE(f.open(QIODevice::ReadOnly));
+        const QStringList rows = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        REQUIRE(rows.size() > 2);
+        CHECK(rows[1].split(QLatin1Char(',')).size() == rows[0].split(QLatin1Char(',')).size());
+        CHECK(rows[1].contains(point));
+    }
+    REQUIRE(applyLanguage(Language::English));
+    {
+        MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        w.resetToDefaultScenario();
+        check(w, comma, point);
+        CHECK(formatNumber(0.2626, 4) == QStringLiteral("0.2626"));
+    }
 }

@@ -1,5 +1,7 @@
 #include "core_text.h"
 
+#include "language.h"
+
 #include <QCoreApplication>
 
 #include <string>
@@ -152,6 +154,20 @@ QString lookUp(const QString& key, const std::string& english)
     return text == key ? QString::fromStdString(english) : text;
 }
 
+/// An argument in the interface's language: numbers as formatNumber writes them (%g's six
+/// significant digits), a point's coordinates apart by "; " where the decimal point is a comma.
+QString argumentText(const DiagnosticArg& arg)
+{
+    if (const double* v = std::get_if<double>(&arg))
+        return formatNumber(*v, 6, 'g');
+    if (const Vec2* p = std::get_if<Vec2>(&arg)) {
+        const bool comma = interfaceLocale().decimalPoint() == QLatin1String(",");
+        return QStringLiteral("(%1%2 %3)").arg(formatNumber(p->x(), 6, 'g'), QLatin1String(comma ? ";" : ","),
+                                               formatNumber(p->y(), 6, 'g'));
+    }
+    return QString::fromStdString(formatArgument(arg));
+}
+
 /// %1…%9 of `form` replaced by the formatted arguments in one pass (an argument may contain "%1").
 QString substitute(const QString& form, const std::vector<DiagnosticArg>& args)
 {
@@ -163,7 +179,7 @@ QString substitute(const QString& form, const std::vector<DiagnosticArg>& args)
             && form.at(i + 1) <= QLatin1Char('9')) {
             const auto n = static_cast<std::size_t>(form.at(i + 1).unicode() - '1');
             if (n < args.size()) {
-                out += QString::fromStdString(formatArgument(args[n]));
+                out += argumentText(args[n]);
                 ++i;
                 continue;
             }

@@ -1,6 +1,10 @@
 #include "experiments.h"
 
+#include "scenario_document.h"
+
 #include <QCoreApplication>
+
+#include <cmath>
 
 namespace zermelo::model {
 
@@ -11,6 +15,26 @@ struct ExperimentText {
     Q_DECLARE_TR_FUNCTIONS(zermelo::model::Experiments)
 };
 
+/// The seed's view, widened where the optimal paths from the starts leave it (h = 0.1 km: they
+/// swing far along x), with a margin of 5 % and rounded out to 0.1 km.
+Box framedView(const ScenarioState& s, const Box& seed)
+{
+    std::vector<Vec2> points{s.target};
+    const WindFieldPtr field = buildField(s);
+    std::vector<Vec2> starts{s.start};
+    starts.insert(starts.end(), s.extraStarts.begin(), s.extraStarts.end());
+    for (const Vec2& a : starts) {
+        points.push_back(a);
+        const Solution solution = solveSafely(coreScenario(s, field, a), nullptr);
+        if (const Extremal* best = solution.best())
+            for (const PathSample& p : best->path)
+                points.push_back(p.position());
+    }
+    const Box paths = framingBox(points, 0.05);
+    return Box{std::min(seed.xMin, std::floor(paths.xMin * 10.0) / 10.0), std::max(seed.xMax, std::ceil(paths.xMax * 10.0) / 10.0),
+               std::min(seed.yMin, std::floor(paths.yMin * 10.0) / 10.0), std::max(seed.yMax, std::ceil(paths.yMax * 10.0) / 10.0)};
+}
+
 ScenarioState shear(double h, std::vector<Vec2> starts)
 {
     ScenarioState s;
@@ -20,9 +44,9 @@ ScenarioState shear(double h, std::vector<Vec2> starts)
     s.target = Vec2(0.0, 0.0);
     s.start = starts.front();
     s.extraStarts.assign(starts.begin() + 1, starts.end());
-    s.view = Box{-2.6, 2.6, -2.6, 2.6};
     s.overlays.baselines = false;
     s.overlays.otherExtremals = false;
+    s.view = framedView(s, Box{-2.6, 2.6, -2.6, 2.6});
     return s;
 }
 

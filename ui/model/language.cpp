@@ -66,6 +66,7 @@ bool applyLanguage(Language choice)
     remove(s.app);
     remove(s.qt);
     s.language = Language::English;
+    QLocale::setDefault(interfaceLocale());
     if (target != Language::Czech)
         return true;
     auto app = std::make_unique<QTranslator>();
@@ -80,9 +81,23 @@ bool applyLanguage(Language choice)
     s.app = std::move(app);
     s.qt = std::move(qt);
     s.language = Language::Czech;
+    QLocale::setDefault(interfaceLocale());
     return true;
 }
 
 Language currentLanguage() { return installed().language; }
+
+QLocale interfaceLocale()
+{
+    QLocale locale = currentLanguage() == Language::Czech ? QLocale(QLocale::Czech, QLocale::CzechRepublic)
+                                                          : QLocale(QLocale::English, QLocale::UnitedStates);
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale;
+}
+
+QString formatNumber(double value, int precision, char format)
+{
+    return interfaceLocale().toString(value, format, precision);
+}
 
 } // namespace zermelo::model

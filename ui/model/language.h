@@ -28,4 +28,13 @@ bool applyLanguage(Language choice);
 /// The language applied last (English before any applyLanguage()).
 Language currentLanguage();
 
+/// The locale of the interface language (Czech: "0,2626"; English: "0.2626"), without group
+/// separators; applyLanguage() makes it QLocale's default, so spin boxes and plots follow it.
+/// Files, CSV and the command line keep the C locale (QString::number).
+QLocale interfaceLocale();
+
+/// A number as the interface shows it: in interfaceLocale(), with `precision` digits after the
+/// decimal point ('f') or significant digits ('g'). Every number the user reads goes through here.
+QString formatNumber(double value, int precision = 3, char format = 'f');
+
 } // namespace zermelo::model

@@ -1,6 +1,7 @@
 #include "result_text.h"
 
 #include "core_text.h"
+#include "language.h"
 
 #include <QStringList>
 
@@ -15,7 +16,7 @@ struct ResultText {
     Q_DECLARE_TR_FUNCTIONS(zermelo::model::ResultText)
 };
 
-QString number(double v, int decimals = 3) { return QString::number(v, 'f', decimals); }
+QString number(double v, int decimals = 3) { return formatNumber(v, decimals); }
 QString degrees(double rad) { return ResultText::tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, 2)); }
 QString point(const Vec2& p) { return ResultText::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
 QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(number(h, 4), number(h * 60.0, 2)); }
@@ -25,7 +26,7 @@ QString fieldText(const ScenarioState& st)
     const FieldPreset* preset = findPreset(st.fieldName);
     QStringList params;
     for (const auto& [key, value] : st.parameters)
-        params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), QString::number(value, 'g', 6));
+        params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), formatNumber(value, 6, 'g'));
     QString text = preset ? presetTitle(*preset)
         : st.isExpression() ? ResultText::tr("Custom wind")
                             : QString::fromStdString(st.fieldName);

@@ -418,4 +418,22 @@ QString formatTimes(const std::vector<double>& times)
     return parts.join(QStringLiteral(", "));
 }
 
+Box framingBox(const std::vector<Vec2>& points, double margin, double minSide)
+{
+    Box b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+    for (const Vec2& p : points) {
+        if (!isFinite(p))
+            continue;
+        b.xMin = std::min(b.xMin, p.x());
+        b.xMax = std::max(b.xMax, p.x());
+        b.yMin = std::min(b.yMin, p.y());
+        b.yMax = std::max(b.yMax, p.y());
+    }
+    if (!std::isfinite(b.xMin))
+        return ScenarioState::defaults().view;
+    const double m = margin * std::max({b.width(), b.height(), minSide});
+    const double wx = std::max(0.0, minSide - b.width()) / 2.0, wy = std::max(0.0, minSide - b.height()) / 2.0;
+    return Box{b.xMin - m - wx, b.xMax + m + wx, b.yMin - m - wy, b.yMax + m + wy};
+}
+
 } // namespace zermelo::model

@@ -105,6 +105,10 @@ WindFieldPtr buildField(const ScenarioState& state, double jacobianScale);
 /// The core scenario for start point `start` (throws like buildField).
 Scenario coreScenario(const ScenarioState& state, const WindFieldPtr& field, const Vec2& start);
 
+/// The box that frames `points` (km): their bounds widened on each side by `margin` times the
+/// larger side, at least `minSide` km a side; the default box for no finite point.
+Box framingBox(const std::vector<Vec2>& points, double margin = 0.08, double minSide = 1.0);
+
 /// Parses "0.1, 0.25 0.5" into times (h). Returns std::nullopt on a malformed or non-positive entry.
 std::optional<std::vector<double>> parseTimes(const QString& text);
 /// The inverse of parseTimes.
