@@ -302,13 +302,14 @@ void MainWindow::buildViewMenu()
         setPresentationMode(on);
         if (on != isFullScreen())
             setWindowState(on ? windowState() | Qt::WindowFullScreen : windowState() & ~Qt::WindowFullScreen);
-        // The plane first: the side panels take a fifth of the screen each and scroll the rest.
+        // The plane first: the scenario takes a fifth of the screen, the results a quarter (their
+        // words do not scroll as well as the controls), and each scrolls the rest.
         const int screenWidth = screen() ? screen()->geometry().width() : width();
-        const int side = on ? std::max(240, screenWidth / 5) : 330;
+        const int left = on ? std::max(240, screenWidth / 5) : 330, right = on ? std::max(256, screenWidth / 4) : 330;
         const QList<QDockWidget*> docks = {findChild<QDockWidget*>(QStringLiteral("scenarioDock")),
                                            findChild<QDockWidget*>(QStringLiteral("resultsDock"))};
         if (!docks.contains(nullptr))
-            resizeDocks(docks, {side, side}, Qt::Horizontal);
+            resizeDocks(docks, {left, right}, Qt::Horizontal);
     });
     buildLanguageMenu(view);
     view->addSeparator();

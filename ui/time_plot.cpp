@@ -162,7 +162,7 @@ void TimePlot::fitToSize()
     legend->setVisible(width() >= (m_presentation ? 640 : 360));
     // As many time ticks as their labels have room for (about 110 px each on a projector).
     xAxis->ticker()->setTickCount(std::clamp(width() / (m_presentation ? 110 : 80), 2, m_presentation ? 3 : 4));
-    const double room = 0.85 * height();
+    const double room = 0.8 * (height() - 60); // the axis rect's height: the plot less the x axis
     for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
         QFont f = a->labelFont();
         f.setPointSizeF(m_presentation ? 17 : 10);

@@ -159,7 +159,7 @@ TEST_CASE("Panels: the heading plot's \"No optimal path\" and legend stay readab
     }
     // The axis labels fit along their axes: the ground speed's is not cut at the top.
     for (const QCPAxis* a : {plot.yAxis, plot.yAxis2})
-        CHECK(QFontMetricsF(a->labelFont()).horizontalAdvance(a->label()) <= plot.height());
+        CHECK(QFontMetricsF(a->labelFont()).horizontalAdvance(a->label()) <= plot.axisRect()->height());
     // No path: the words, whole and inside the plot, in as many lines as it takes.
     doc.setStart(doc.state().target);
     REQUIRE(doc.waitForIdle(60000));
