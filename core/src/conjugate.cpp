@@ -204,7 +204,7 @@ void integrateInto(const WindField& field, double airspeed, const Vec2& origin, 
 JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool backward)
 {
     if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+        throw DiagnosticError(*problem);
     if (options.count < 3 || options.count > 100000)
         throw std::invalid_argument("a fan of Jacobi fields needs between 3 and 100000 rays");
     if (options.samples < 2 || options.samples > 100000)

@@ -43,7 +43,7 @@ GridSpec solverGrid(const Scenario& scenario, const GridSpec& view, double margi
 void requireInput(const Scenario& scenario, const GridSpec& grid, const CorridorOptions& options)
 {
     if (const auto problem = validateScenario(scenario))
-        throw std::invalid_argument(*problem);
+        throw DiagnosticError(*problem);
     if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxNodesPerSide || grid.ny > kMaxNodesPerSide)
         throw std::invalid_argument("a corridor grid needs between 2 and " + std::to_string(kMaxNodesPerSide) + " cells a side");
     if (!grid.box.valid())
