@@ -4,6 +4,7 @@
 #include "zermelo/caustic.hpp"
 #include "zermelo/families.hpp"
 #include "zermelo/solver.hpp"
+#include "zermelo/wavefronts.hpp"
 
 #include <catch2/catch.hpp>
 
