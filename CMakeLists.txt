@@ -23,6 +23,7 @@ option(ZERMELO_BUILD_UI "Build the Qt model, the user interface and the applicat
 option(ZERMELO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ZERMELO_FUZZ "Build the libFuzzer targets of tests/fuzz with ASan + UBSan (clang)" OFF)
 option(ZERMELO_WERROR "Treat the project's warnings as errors (CI)" OFF)
 
 add_library(zermelo_warnings INTERFACE)
@@ -38,6 +39,16 @@ if(ZERMELO_SANITIZE)
   # for -Wmaybe-uninitialized): libstdc++'s <regex> trips it in every sanitized build. The
   # release build keeps the warning.
   target_compile_options(zermelo_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
+
+if(ZERMELO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ZERMELO_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # Everything instrumented for coverage and checked; only the fuzz targets link libFuzzer's main
+  # (tests/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(core)

@@ -40,18 +40,23 @@ int runSolve(const Request& r, std::FILE* out, std::FILE* err)
 
 int runBatch(const Request& r, std::FILE* out, std::FILE* err)
 {
-    Scenario scenario = scenarioOf(r, r.state.start);
-    SolverOptions options;
-    options.pathSamples = 0; // tables need no paths
     QFile file(r.batchFile);
     if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
         std::fprintf(err, "zermelo-navigator: --solve-batch: cannot read '%s': %s\n", qPrintable(file.fileName()),
                      qPrintable(file.errorString()));
         return ExitBadInput;
     }
+    return runBatch(r, file, file.fileName(), out, err);
+}
+
+int runBatch(const Request& r, QIODevice& input, const QString& name, std::FILE* out, std::FILE* err)
+{
+    Scenario scenario = scenarioOf(r, r.state.start);
+    SolverOptions options;
+    options.pathSamples = 0; // tables need no paths
     std::string buffer = batchHeader();
-    for (int lineNo = 1; !file.atEnd(); ++lineNo) {
-        const QString raw = QString::fromUtf8(file.readLine()).trimmed();
+    for (int lineNo = 1; !input.atEnd(); ++lineNo) {
+        const QString raw = QString::fromUtf8(input.readLine()).trimmed();
         if (raw.isEmpty())
             continue;
         const QStringList cells = raw.split(QLatin1Char(','));
@@ -64,8 +69,7 @@ int runBatch(const Request& r, std::FILE* out, std::FILE* err)
             continue; // a header line
         if (!x || !y) {
             buffer += invalidBatchRow(raw);
-            std::fprintf(err, "zermelo-navigator: %s line %d: expected x,y with finite numbers\n", qPrintable(file.fileName()),
-                         lineNo);
+            std::fprintf(err, "zermelo-navigator: %s line %d: expected x,y with finite numbers\n", qPrintable(name), lineNo);
             continue;
         }
         scenario.start = Vec2(*x, *y);

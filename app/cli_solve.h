@@ -3,6 +3,9 @@
 
 #include "cli_options.h"
 
+#include <QIODevice>
+#include <QString>
+
 #include <cstdio>
 
 namespace zermelo::cli {
@@ -14,5 +17,8 @@ int runSolve(const Request& request, std::FILE* out, std::FILE* err);
 /// Solves every x,y row of the request's batch file and prints the table; ExitOk once the file is
 /// read, whatever each row's status; ExitBadInput when it cannot be read.
 int runBatch(const Request& request, std::FILE* out, std::FILE* err);
+
+/// The same for rows read from `input` (open for reading); `name` is the file as messages show it.
+int runBatch(const Request& request, QIODevice& input, const QString& name, std::FILE* out, std::FILE* err);
 
 } // namespace zermelo::cli

@@ -44,6 +44,26 @@ if(ZERMELO_BUILD_UI)
   catch_discover_tests(app_tests TEST_PREFIX "app: " PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
+# The fuzzers' entry points (tests/fuzz/fuzz_entry.h): the libFuzzer targets of the fuzz preset,
+# and in every build the regression test that feeds them the seed corpus and the kept crashes.
+if(ZERMELO_BUILD_UI)
+  add_library(zermelo_fuzz_entry STATIC fuzz/fuzz_entry.cpp fuzz/fuzz_entry.h)
+  target_include_directories(zermelo_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  target_link_libraries(zermelo_fuzz_entry PUBLIC zermelo_cli PRIVATE zermelo_warnings)
+  if(ZERMELO_FUZZ)
+    foreach(target expression scenario batch cli)
+      add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp fuzz/fuzz_main.h)
+      target_link_libraries(fuzz_${target} PRIVATE zermelo_fuzz_entry zermelo_warnings)
+      target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    endforeach()
+  else()
+    add_executable(fuzz_regression_tests model_main.cpp fuzz/regression.test.cpp)
+    target_link_libraries(fuzz_regression_tests PRIVATE zermelo_fuzz_entry Catch2::Catch2 zermelo_warnings)
+    target_compile_definitions(fuzz_regression_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    catch_discover_tests(fuzz_regression_tests TEST_PREFIX "fuzz: " PROPERTIES LABELS fuzz)
+  endif()
+endif()
+
 # The installed files: cmake --install into a temporary DESTDIR, checked where the desktop and
 # man look for them, with the validators when they are installed (exit 77: skipped).
 if(ZERMELO_BUILD_UI)

@@ -246,7 +246,7 @@ TEST_CASE("ExpressionField: refused expressions name the expression and the posi
         CHECK_THAT(field->velocity({1.0, 0.0}).x(), WithinRel(double((longest.size() + 1) / 2), 1e-12));
         const ExpressionError e = refuse(longest + "+x", "0");
         CHECK(e.position == static_cast<int>(ExpressionField::kMaxExpressionLength));
-        CHECK_THAT(e.message, Contains("4096"));
+        CHECK_THAT(e.message, Contains("1024"));
     }
 }
 
@@ -379,21 +379,21 @@ TEST_CASE("ExpressionField: garbage never crashes", "[core][expr][fuzz]")
     CHECK(accepted > 0);
     SECTION("pathological but well formed: deep nesting, long chains, huge numbers")
     {
-        const std::string deep = std::string(2000, '(') + "x" + std::string(2000, ')');
+        const std::string deep = std::string(500, '(') + "x" + std::string(500, ')');
         CHECK(build(deep, "0")->velocity({2.0, 0.0}).x() == 2.0);
         std::string minus;
-        for (int i = 0; i < 1000; ++i)
+        for (int i = 0; i < 300; ++i)
             minus += "-(";
         minus += 'x';
-        minus.append(1000, ')');
+        minus.append(300, ')');
         CHECK(build(minus, "0")->velocity({2.0, 0.0}).x() == 2.0);
         std::string ternary = "x";
-        for (int i = 0; i < 150; ++i)
+        for (int i = 0; i < 60; ++i)
             ternary = "(x > " + std::to_string(i % 7) + " ? " + ternary + " : 0)";
         REQUIRE(ternary.size() <= ExpressionField::kMaxExpressionLength);
         CHECK(build(ternary, "0")->velocity({7.5, 0.0}).x() == 7.5);
         std::string power = "x";
-        for (int i = 0; i < 1000; ++i)
+        for (int i = 0; i < 500; ++i)
             power += "^x";
         (void)build(power, "0")->velocity({1.0001, 0.0});
         CHECK(std::isinf(build("1e308*10", "0")->velocity({0.0, 0.0}).x()));

@@ -316,17 +316,17 @@ TEST_CASE("Expression UI: extreme input neither crashes nor hangs", "[ui][expr]"
         while (longText.size() < 10000)
             longText += QStringLiteral("x+");
         CHECK(validateTimed(longText) < 1000);
-        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("4096"));
-        CHECK(u->errorPosition() == 4096);
+        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("1024"));
+        CHECK(u->errorPosition() == 1024);
         CHECK(w.doc().field() == good);
     }
     SECTION("deep parentheses")
     {
-        for (int depth : {100, 1000, 2047, 5000}) {
+        for (int depth : {100, 511, 1000, 5000}) {
             const QString text = QString(depth, u'(') + u'x' + QString(depth, u')');
             CHECK(validateTimed(text) < 2000);
             // Within the length limit the nesting is fine (the wind u = x); beyond it, refused.
-            if (text.size() <= 4096)
+            if (text.size() <= 1024)
                 CHECK(w.doc().state().uExpression == text.toStdString());
             else
                 CHECK_FALSE(w.panel().uErrorText().isEmpty());

@@ -60,7 +60,12 @@ ScenarioFileResult readScenarioFile(const QString& path)
         r.error = ScenarioFileText::tr("%1: the file is too large to be a scenario (%2 bytes)").arg(name).arg(file.size());
         return r;
     }
-    const QByteArray bytes = file.readAll();
+    return parseScenarioBytes(file.readAll(), name);
+}
+
+ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name)
+{
+    ScenarioFileResult r;
     QJsonParseError parseError{};
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {

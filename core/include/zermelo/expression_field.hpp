@@ -75,8 +75,10 @@ double defaultJacobianStep(double scale = 1.0);
 /// thread; the least recently used copy is dropped first).
 class ExpressionField final : public WindField {
 public:
-    /// Longest accepted expression, in bytes.
-    static constexpr std::size_t kMaxExpressionLength = 4096;
+    /// Longest accepted expression, in bytes. It bounds the work of parsing (muParser's grows faster
+    /// than the length: 4096 bytes of "x+x+…" took 2 s under ASan, found by tests/fuzz) and of every
+    /// evaluation, and the nesting (at most 511 parentheses deep); a wind takes a few dozen.
+    static constexpr std::size_t kMaxExpressionLength = 1024;
     /// Longest accepted parameter name.
     static constexpr std::size_t kMaxNameLength = 64;
 
