@@ -98,6 +98,9 @@ MainWindow::MainWindow(QWidget* parent)
         showStatus(status, false);
     });
     connect(m_files, &ScenarioFileController::currentFileChanged, this, &MainWindow::updateTitle);
+    // A settings file that cannot be read, is corrupt or cannot be written: said once, in place.
+    if (const QString problem = model::Settings().problem(); !problem.isEmpty())
+        showMessage(problem);
     buildMenus();
     connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
     connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);

@@ -41,8 +41,17 @@ bool ScenarioFileController::open(const QString& path)
     return true;
 }
 
-bool ScenarioFileController::save(const QString& path)
+bool ScenarioFileController::save(const QString& path, bool overwriteChanged)
 {
+    const QFileInfo before(path);
+    const bool current = !m_currentFile.isEmpty() && QFileInfo(m_currentFile) == before;
+    const bool deleted = current && !before.exists();
+    if (current && !overwriteChanged && before.exists() && (before.lastModified() != m_fileTime || before.size() != m_fileSize)) {
+        emit refused(tr("%1 was changed on disk since it was opened or saved, so it was not overwritten: save under "
+                        "another name (Save as…) or open it again.")
+                         .arg(model::displayName(path)));
+        return false;
+    }
     model::ScenarioState st = m_doc->state();
     st.view = m_visibleBox();
     QString error;
@@ -53,7 +62,8 @@ bool ScenarioFileController::save(const QString& path)
     m_doc->undoStack()->setClean();
     setCurrentFile(path);
     remember(path);
-    emit succeeded(tr("Saved %1").arg(model::displayName(path)));
+    emit succeeded(deleted ? tr("Saved %1 (it had been deleted from the disk and was written anew)").arg(model::displayName(path))
+                           : tr("Saved %1").arg(model::displayName(path)));
     return true;
 }
 
@@ -68,6 +78,9 @@ void ScenarioFileController::remember(const QString& path)
 void ScenarioFileController::setCurrentFile(const QString& path)
 {
     m_currentFile = path;
+    const QFileInfo info(path);
+    m_fileTime = path.isEmpty() ? QDateTime() : info.lastModified();
+    m_fileSize = path.isEmpty() ? -1 : info.size();
     emit currentFileChanged();
 }
 
@@ -152,7 +165,7 @@ void ScenarioFileController::saveAsInteractive()
         return;
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".zermelo.json"); // the desktop knows the type by this suffix
-    save(path);
+    save(path, true); // the dialog asked before replacing a file
 }
 
 QString ScenarioFileController::droppedScenario(const QMimeData* mime)

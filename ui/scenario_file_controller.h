@@ -5,6 +5,7 @@
 
 #include "scenario_document.h"
 
+#include <QDateTime>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -27,8 +28,11 @@ public:
     /// Opens a scenario file (a path or ":/scenarios/NAME.json") as one undo step; false (with
     /// refused() emitted) when it does not validate.
     bool open(const QString& path);
-    /// Saves the scenario with the visible view box and makes it the current file.
-    bool save(const QString& path);
+    /// Saves the scenario with the visible view box (atomically: the old file or the whole new
+    /// one) and makes it the current file. The current file changed on disk by someone else since
+    /// it was opened or saved is not overwritten unless `overwriteChanged` (Save as…): refused()
+    /// says so and the scenario stays open as it is; one deleted meanwhile is written anew.
+    bool save(const QString& path, bool overwriteChanged = false);
     void openInteractive();
     void saveInteractive(); ///< to the current file, or as a new one
     void saveAsInteractive();
@@ -60,6 +64,9 @@ private:
     QWidget* m_dialogParent;
     QMenu* m_recentMenu = nullptr;
     QString m_currentFile;
+    /// The current file's modification time and size when it was opened or saved.
+    QDateTime m_fileTime;
+    qint64 m_fileSize = -1;
 };
 
 } // namespace zermelo::ui

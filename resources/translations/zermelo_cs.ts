@@ -544,6 +544,10 @@
         <source>There is no optimal path to export.</source>
         <translation>Není žádná optimální trasa k exportu.</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je plný</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::Experiments</name>
@@ -918,6 +922,52 @@
     <message>
         <source>position %1: %2</source>
         <translation>pozice %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::Settings</name>
+    <message>
+        <source>The settings file %1 cannot be read: the defaults are used and the file is left as it is.</source>
+        <translation>Soubor nastavení %1 nelze přečíst: použije se výchozí nastavení a soubor zůstane beze změny.</translation>
+    </message>
+    <message>
+        <source>The settings file %1 is corrupt: the defaults are used and the file is left as it is.</source>
+        <translation>Soubor nastavení %1 je poškozený: použije se výchozí nastavení a soubor zůstane beze změny.</translation>
+    </message>
+    <message>
+        <source>The settings cannot be saved to %1 (the folder is read-only): changes last until the program ends.</source>
+        <translation>Nastavení nelze uložit do %1 (složka je jen pro čtení): změny platí jen do ukončení programu.</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::ui::AboutDialog</name>
+    <message>
+        <source>Version %1</source>
+        <translation>Verze %1</translation>
+    </message>
+    <message>
+        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
+        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
+    </message>
+    <message>
+        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
+        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
+    </message>
+    <message>
+        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
+        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
+    </message>
+    <message>
+        <source>Built with:</source>
+        <translation>Využívá knihovny:</translation>
+    </message>
+    <message>
+        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
+        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
+    </message>
+    <message>
+        <source>About Zermelo Navigator</source>
+        <translation>O programu Zermelo Navigator</translation>
     </message>
 </context>
 <context>
@@ -1325,14 +1375,6 @@
         <translation>&amp;O programu Zermelo Navigator</translation>
     </message>
     <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).&lt;/p&gt;&lt;p&gt;Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Zermelo Navigator&lt;/h3&gt;&lt;p&gt;Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).&lt;/p&gt;&lt;p&gt;Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
@@ -1586,16 +1628,32 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <translation>Neznámý formát exportu „%1“: použijte .png, .pdf nebo .svg.</translation>
     </message>
     <message>
-        <source>Could not write %1.</source>
-        <translation>Nelze zapsat %1.</translation>
-    </message>
-    <message>
         <source>Time to go (h)</source>
         <translation>Zbývající čas (h)</translation>
     </message>
     <message>
         <source>An overlay could not be computed: %1</source>
         <translation>Vrstvu nelze spočítat: %1</translation>
+    </message>
+    <message>
+        <source>the PDF could not be written (is the disk full?)</source>
+        <translation>PDF nelze zapsat (není disk plný?)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the folder %2 does not exist.</source>
+        <translation>Nelze zapsat %1: složka %2 neexistuje.</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2.</source>
+        <translation>Nelze zapsat %1: %2.</translation>
+    </message>
+    <message>
+        <source>the image could not be encoded</source>
+        <translation>obrázek nelze zakódovat</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je plný</translation>
     </message>
 </context>
 <context>
@@ -1655,6 +1713,14 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>Zermelo scenario (*.json)</source>
         <translation>Scénář Zermelo (*.json)</translation>
     </message>
+    <message>
+        <source>%1 was changed on disk since it was opened or saved, so it was not overwritten: save under another name (Save as…) or open it again.</source>
+        <translation>%1 se na disku změnil od otevření nebo uložení, proto nebyl přepsán: uložte jej pod jiným jménem (Uložit jako…) nebo jej otevřete znovu.</translation>
+    </message>
+    <message>
+        <source>Saved %1 (it had been deleted from the disk and was written anew)</source>
+        <translation>Uloženo: %1 (soubor byl z disku smazán a byl zapsán znovu)</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::TimePlot</name>
@@ -1689,37 +1755,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Solving…</source>
         <translation>Řeší se…</translation>
-    </message>
-</context>
-<context>
-    <name>zermelo::ui::AboutDialog</name>
-    <message>
-        <source>Version %1</source>
-        <translation>Verze %1</translation>
-    </message>
-    <message>
-        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
-        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
-    </message>
-    <message>
-        <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
-        <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
-    </message>
-    <message>
-        <source>It grew out of the student paper %1 by O.&amp;nbsp;Kureš, M.&amp;nbsp;Mikloš and L.&amp;nbsp;Trnka.</source>
-        <translation>Program vznikl ze studentské práce %1 autorů O.&amp;nbsp;Kureše, M.&amp;nbsp;Mikloše a&amp;nbsp;L.&amp;nbsp;Trnky.</translation>
-    </message>
-    <message>
-        <source>Built with:</source>
-        <translation>Využívá knihovny:</translation>
-    </message>
-    <message>
-        <source>Copyright © 2026 the Zermelo Navigator authors. Free software under the MIT licence.</source>
-        <translation>Copyright © 2026 autoři programu Zermelo Navigator. Svobodný software šířený pod licencí MIT.</translation>
-    </message>
-    <message>
-        <source>About Zermelo Navigator</source>
-        <translation>O programu Zermelo Navigator</translation>
     </message>
 </context>
 </TS>

@@ -20,8 +20,17 @@ QString num(double v) { return std::isfinite(v) ? QString::number(v, 'g', 12) : 
 /// Headings in the CSV files are radians in [0, 2π), as on the command line.
 double rad(double beta) { return wrapAngle(beta); }
 
-bool finish(QSaveFile& file, const QString& path, QString* error)
+/// Writes the whole table and commits. A short write (a full disk, a file size limit) is an error:
+/// QTextStream on the file itself would drop the rest silently and commit half a file.
+bool finish(QSaveFile& file, const QString& path, const QByteArray& bytes, QString* error)
 {
+    if (file.write(bytes) != bytes.size()) {
+        const QString reason = file.error() != QFileDevice::NoError ? file.errorString() : CsvExport::tr("the disk is full");
+        file.cancelWriting();
+        if (error)
+            *error = CsvExport::tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), reason);
+        return false;
+    }
     if (!file.commit()) {
         if (error)
             *error = CsvExport::tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
@@ -53,7 +62,8 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
     QSaveFile file(path);
     if (!open(file, path, error))
         return false;
-    QTextStream out(&file);
+    QByteArray bytes;
+    QTextStream out(&bytes, QIODevice::WriteOnly);
     out << "t,x,y,beta,u,v,ground_speed,H\n";
     const WindField& field = *doc.field();
     const double V = doc.state().airspeed;
@@ -64,7 +74,7 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
             << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta)) << '\n';
     }
     out.flush();
-    return finish(file, path, error);
+    return finish(file, path, bytes, error);
 }
 
 bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error)
@@ -72,7 +82,8 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     QSaveFile file(path);
     if (!open(file, path, error))
         return false;
-    QTextStream out(&file);
+    QByteArray bytes;
+    QTextStream out(&bytes, QIODevice::WriteOnly);
     out << "kind,member,heading,t,x,y\n";
     const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p) {
         for (const PathSample& s : p)
@@ -107,7 +118,7 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
             writePath("straight", 0, kNaN, fl.straightTrack->path);
     }
     out.flush();
-    return finish(file, path, error);
+    return finish(file, path, bytes, error);
 }
 
 } // namespace zermelo::model

@@ -98,8 +98,10 @@ bool writeScenarioFile(const ScenarioState& state, const QString& path, QString*
             *error = ScenarioFileText::tr("%1: cannot write the file: %2").arg(displayName(path), file.errorString());
         return false;
     }
-    file.write(QJsonDocument(state.toJson()).toJson(QJsonDocument::Indented));
-    if (!file.commit()) {
+    // A short write (a full disk) is an error, never a committed half file.
+    const QByteArray bytes = QJsonDocument(state.toJson()).toJson(QJsonDocument::Indented);
+    if (file.write(bytes) != bytes.size() || !file.commit()) {
+        file.cancelWriting();
         if (error)
             *error = ScenarioFileText::tr("%1: cannot write the file: %2").arg(displayName(path), file.errorString());
         return false;

@@ -8,6 +8,7 @@
 #include <QSize>
 #include <QString>
 #include <QStringList>
+#include <QVariant>
 
 #include <memory>
 #include <optional>
@@ -63,11 +64,23 @@ public:
     Language language() const;
     void setLanguage(Language language);
 
+    /// What is wrong with the store, for a message: it cannot be read (the defaults are used), is
+    /// corrupt, or cannot be written (a read-only home: changes last until the program ends);
+    /// empty when it is fine. A store that cannot be read or is corrupt is never written, so the
+    /// user's file stays as it was.
+    QString problem() const;
+    /// The store's file (an INI file, or the platform's).
+    QString fileName() const;
+
     void clear();
-    void sync();
+    /// Writes the changes; false (with problem() saying why) when they could not be saved.
+    bool sync();
 
 private:
+    void set(const char* key, const QVariant& value);
+
     std::unique_ptr<QSettings> m_settings;
+    bool m_readOnly = false; ///< unreadable or corrupt at construction: never written
 };
 
 } // namespace zermelo::model
