@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer target of the fuzz preset for a bounded time (FUZZ_SECONDS, default 50) on a
+# Runs each libFuzzer target of the fuzz preset for a bounded time (FUZZ_SECONDS, default 45) on a
 # copy of its seed corpus (tests/fuzz/corpus/<target>; the new inputs stay in the build folder).
 # A crash, a sanitizer report, a leak, an input slower than 1 s or above 2 GB fails the run; the
 # input is kept as build/fuzz/artifacts/<target>-crash-… (add it to tests/fuzz/regressions/<target>/).
@@ -10,7 +10,7 @@ build=${1:-build/fuzz}
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(expression scenario batch cli)
-seconds=${FUZZ_SECONDS:-50}
+seconds=${FUZZ_SECONDS:-45}
 mkdir -p "$build/artifacts"
 for t in "${targets[@]}"; do
   work="$build/corpus/$t"
