@@ -33,6 +33,11 @@ if(ZERMELO_BUILD_UI)
   add_executable(ui_drag_bench ui/drag_benchmark.cpp)
   target_link_libraries(ui_drag_bench PRIVATE zermelo::widgets Qt6::Test zermelo_warnings)
 
+  # The soak test (resident memory, threads, file handles over 20,000 drag moves and 100,000 batch
+  # rows); run by .ci/run, not a ctest test.
+  add_executable(ui_soak ui/soak.cpp)
+  target_link_libraries(ui_soak PRIVATE zermelo::widgets zermelo_cli Qt6::Test zermelo_warnings)
+
   # The command line, run as a process.
   file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)
   add_executable(app_tests core_main.cpp ${ZERMELO_APP_TESTS})
