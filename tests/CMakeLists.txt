@@ -33,6 +33,11 @@ if(ZERMELO_BUILD_UI)
   add_executable(ui_drag_bench ui/drag_benchmark.cpp)
   target_link_libraries(ui_drag_bench PRIVATE zermelo::widgets Qt6::Test zermelo_warnings)
 
+  # The soak test (resident memory, threads, file handles over 20,000 drag moves and 100,000 batch
+  # rows); run by .ci/run, not a ctest test.
+  add_executable(ui_soak ui/soak.cpp)
+  target_link_libraries(ui_soak PRIVATE zermelo::widgets zermelo_cli Qt6::Test zermelo_warnings)
+
   # The command line, run as a process.
   file(GLOB ZERMELO_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.test.cpp)
   add_executable(app_tests core_main.cpp ${ZERMELO_APP_TESTS})
@@ -42,6 +47,26 @@ if(ZERMELO_BUILD_UI)
     ZERMELO_APP_PATH="$<TARGET_FILE:zermelo-navigator>")
   add_dependencies(app_tests zermelo-navigator)
   catch_discover_tests(app_tests TEST_PREFIX "app: " PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
+# The fuzzers' entry points (tests/fuzz/fuzz_entry.h): the libFuzzer targets of the fuzz preset,
+# and in every build the regression test that feeds them the seed corpus and the kept crashes.
+if(ZERMELO_BUILD_UI)
+  add_library(zermelo_fuzz_entry STATIC fuzz/fuzz_entry.cpp fuzz/fuzz_entry.h)
+  target_include_directories(zermelo_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  target_link_libraries(zermelo_fuzz_entry PUBLIC zermelo_cli PRIVATE zermelo_warnings)
+  if(ZERMELO_FUZZ)
+    foreach(target expression scenario batch cli)
+      add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp fuzz/fuzz_main.h)
+      target_link_libraries(fuzz_${target} PRIVATE zermelo_fuzz_entry zermelo_warnings)
+      target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    endforeach()
+  else()
+    add_executable(fuzz_regression_tests model_main.cpp fuzz/regression.test.cpp)
+    target_link_libraries(fuzz_regression_tests PRIVATE zermelo_fuzz_entry Catch2::Catch2 zermelo_warnings)
+    target_compile_definitions(fuzz_regression_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    catch_discover_tests(fuzz_regression_tests TEST_PREFIX "fuzz: " PROPERTIES LABELS fuzz)
+  endif()
 endif()
 
 # The installed files: cmake --install into a temporary DESTDIR, checked where the desktop and

@@ -5,6 +5,7 @@
 #include "slider_spin.h"
 
 #include <zermelo/expression_field.hpp>
+#include <zermelo/scenario.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -28,7 +29,7 @@ namespace {
 QDoubleSpinBox* coordinateBox(QWidget* parent, const QString& tip)
 {
     auto* box = new QDoubleSpinBox(parent);
-    box->setRange(-10000.0, 10000.0);
+    box->setRange(-kMaxCoordinate, kMaxCoordinate); // as the scenario allows: a drag far out still shows
     box->setDecimals(3);
     box->setSingleStep(0.1);
     box->setSuffix(QObject::tr(" km"));

@@ -572,6 +572,10 @@
         <source>There is no optimal path to export.</source>
         <translation>Není žádná optimální trasa k exportu.</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je plný</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::Experiments</name>
@@ -1018,6 +1022,21 @@
     <message>
         <source>position %1: %2</source>
         <translation>pozice %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>zermelo::model::Settings</name>
+    <message>
+        <source>The settings file %1 cannot be read: the defaults are used and the file is left as it is.</source>
+        <translation>Soubor nastavení %1 nelze přečíst: použije se výchozí nastavení a soubor zůstane beze změny.</translation>
+    </message>
+    <message>
+        <source>The settings file %1 is corrupt: the defaults are used and the file is left as it is.</source>
+        <translation>Soubor nastavení %1 je poškozený: použije se výchozí nastavení a soubor zůstane beze změny.</translation>
+    </message>
+    <message>
+        <source>The settings cannot be saved to %1 (the folder is read-only): changes last until the program ends.</source>
+        <translation>Nastavení nelze uložit do %1 (složka je jen pro čtení): změny platí jen do ukončení programu.</translation>
     </message>
 </context>
 <context>
@@ -1753,10 +1772,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <translation>Neznámý formát exportu „%1“: použijte .png, .pdf nebo .svg.</translation>
     </message>
     <message>
-        <source>Could not write %1.</source>
-        <translation>Nelze zapsat %1.</translation>
-    </message>
-    <message>
         <source>Time to go (h)</source>
         <translation>Zbývající čas (h)</translation>
     </message>
@@ -1807,6 +1822,26 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Conjugate point: the extremal stops being optimal</source>
         <translation>Konjugovaný bod: extremála přestává být optimální</translation>
+    </message>
+    <message>
+        <source>the PDF could not be written (is the disk full?)</source>
+        <translation>PDF nelze zapsat (není disk plný?)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the folder %2 does not exist.</source>
+        <translation>Nelze zapsat %1: složka %2 neexistuje.</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2.</source>
+        <translation>Nelze zapsat %1: %2.</translation>
+    </message>
+    <message>
+        <source>the image could not be encoded</source>
+        <translation>obrázek nelze zakódovat</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je plný</translation>
     </message>
 </context>
 <context>
@@ -1865,6 +1900,14 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Zermelo scenario (*.json)</source>
         <translation>Scénář Zermelo (*.json)</translation>
+    </message>
+    <message>
+        <source>%1 was changed on disk since it was opened or saved, so it was not overwritten: save under another name (Save as…) or open it again.</source>
+        <translation>%1 se na disku změnil od otevření nebo uložení, proto nebyl přepsán: uložte jej pod jiným jménem (Uložit jako…) nebo jej otevřete znovu.</translation>
+    </message>
+    <message>
+        <source>Saved %1 (it had been deleted from the disk and was written anew)</source>
+        <translation>Uloženo: %1 (soubor byl z disku smazán a byl zapsán znovu)</translation>
     </message>
 </context>
 <context>

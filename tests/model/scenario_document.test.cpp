@@ -213,3 +213,25 @@ TEST_CASE("ScenarioDocument: the caustic, the cut locus and the corridor in the 
     CHECK_FALSE(doc.theory().caustic);
     CHECK_FALSE(doc.corridor().corridor);
 }
+
+TEST_CASE("ScenarioDocument: a view that answers an undo with an edit cannot cut off the redo steps", "[model][document][undo]")
+{
+    ScenarioDocument doc;
+    doc.setAirspeed(11.0);
+    doc.setAirspeed(12.0);
+    doc.setAirspeed(13.0);
+    // A control that shows V rounded to whole km/h and writes back what it shows whenever the
+    // state changes (as a careless widget would, without blocking its signals).
+    QObject::connect(&doc, &ScenarioDocument::scenarioChanged, &doc,
+                     [&doc] { doc.setAirspeed(std::round(doc.state().airspeed) + 0.25); });
+    QUndoStack& undo = *doc.undoStack();
+    const int steps = undo.index();
+    while (undo.canUndo())
+        undo.undo();
+    CHECK(doc.state().airspeed == ScenarioState::defaults().airspeed);
+    CHECK(undo.count() == steps);
+    while (undo.canRedo())
+        undo.redo();
+    CHECK(undo.index() == steps);
+    CHECK(doc.state().airspeed == 13.0);
+}

@@ -1,5 +1,7 @@
 #include "scenario_document.h"
 
+#include <QScopeGuard>
+
 #include <zermelo/closed_form.hpp>
 #include <zermelo/expression_field.hpp>
 #include <zermelo/solver.hpp>
@@ -211,7 +213,10 @@ void ScenarioDocument::push(ScenarioState next, const QString& text, EditKind ki
 {
     if (!affectsView)
         next.view = m_state.view;
-    if (next == m_state)
+    // A view that answers an applied state (an undo, a redo, the first application of an edit)
+    // with an edit of its own, e.g. a control rounding the value it shows, would push a command
+    // from inside the stack's undo or redo and cut off the steps still to redo: it edits nothing.
+    if (next == m_state || m_applying > 0)
         return;
     m_undo.push(new StateCommand(this, m_state, std::move(next), text, kind, m_token, affectsView));
 }
@@ -303,6 +308,8 @@ void ScenarioDocument::setView(const Box& view)
 
 void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
 {
+    ++m_applying;
+    const auto applied = qScopeGuard([this] { --m_applying; });
     ScenarioState s = next;
     if (!affectsView)
         s.view = m_state.view;

@@ -186,6 +186,7 @@ private:
     ScenarioState m_state;
     QUndoStack m_undo;
     quint64 m_token = 0;
+    int m_applying = 0; ///< inside applyState: edits are refused (see push)
     quint64 m_tokenCounter = 0;
 
     WindFieldPtr m_field;

@@ -60,7 +60,12 @@ ScenarioFileResult readScenarioFile(const QString& path)
         r.error = ScenarioFileText::tr("%1: the file is too large to be a scenario (%2 bytes)").arg(name).arg(file.size());
         return r;
     }
-    const QByteArray bytes = file.readAll();
+    return parseScenarioBytes(file.readAll(), name);
+}
+
+ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name)
+{
+    ScenarioFileResult r;
     QJsonParseError parseError{};
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
@@ -93,8 +98,10 @@ bool writeScenarioFile(const ScenarioState& state, const QString& path, QString*
             *error = ScenarioFileText::tr("%1: cannot write the file: %2").arg(displayName(path), file.errorString());
         return false;
     }
-    file.write(QJsonDocument(state.toJson()).toJson(QJsonDocument::Indented));
-    if (!file.commit()) {
+    // A short write (a full disk) is an error, never a committed half file.
+    const QByteArray bytes = QJsonDocument(state.toJson()).toJson(QJsonDocument::Indented);
+    if (file.write(bytes) != bytes.size() || !file.commit()) {
+        file.cancelWriting();
         if (error)
             *error = ScenarioFileText::tr("%1: cannot write the file: %2").arg(displayName(path), file.errorString());
         return false;
