@@ -56,6 +56,7 @@ int main(int argc, char* argv[])
     Overlays o;
     o.quiver = o.windSpeed = o.fastRegion = o.otherExtremals = true;
     o.backwardFamily = o.forwardFan = o.wavefronts = o.baselines = true;
+    o.caustic = o.cutLocus = o.corridor = true; // their jobs run in the background while A moves
     o.timeToGo = false;
     // --light: only the optimal path, to tell the overlays' share.
     if (QCoreApplication::arguments().contains(QStringLiteral("--light")))
