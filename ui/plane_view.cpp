@@ -303,6 +303,7 @@ void PlaneView::doRefresh()
     m_optimal->setSparse(!smooth); // antialiased still
     m_ghost->setSparse(!smooth);
     if (m_fullRefresh) {
+        fitLegend();
         m_fullRefresh = false;
         ++m_fullCount;
         ++m_stages.fullRedraws;
@@ -336,6 +337,8 @@ void PlaneView::applyStyle()
         scale->axis()->setSubTickPen(st.subTickPen);
         scale->setBarWidth(st.colorBarWidth);
     }
+    m_legendFont = st.smallFont;
+    m_legendIconSize = st.legendIconSize;
     legend->setFont(st.smallFont);
     legend->setIconSize(st.legendIconSize);
     m_quiver->setPen(st.quiverPen);
@@ -552,6 +555,24 @@ void PlaneView::layoutMessage()
         return messageCost(messageRect(), plane, legendBox, markerBoxes, keepClear);
     };
     place(cheapest(static_cast<std::size_t>(texts.size() * bands.size()), place));
+}
+
+void PlaneView::fitLegend()
+{
+    // The style's size while the legend leaves most of the plane free; smaller (to 55 % at the
+    // least) where it would not, as on a projector's 1024 × 768 with many overlays on.
+    const QRect plane = axisRect()->rect();
+    if (!legend->visible() || plane.width() < 100 || plane.height() < 100 || m_legendFont.pointSizeF() <= 0)
+        return;
+    for (double scale = 1.0;; scale -= 0.075) {
+        QFont font = m_legendFont;
+        font.setPointSizeF(m_legendFont.pointSizeF() * scale);
+        legend->setFont(font);
+        legend->setIconSize(QSize(static_cast<int>(m_legendIconSize.width() * scale), static_cast<int>(m_legendIconSize.height() * scale)));
+        const QSize need = legend->minimumOuterSizeHint();
+        if (scale < 0.6 || (need.width() <= 0.55 * plane.width() && need.height() <= 0.6 * plane.height()))
+            return;
+    }
 }
 
 void PlaneView::updateLegend()

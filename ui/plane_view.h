@@ -132,6 +132,8 @@ private:
     /// Places the message clear of the legend and wraps it to the room there.
     void layoutMessage();
     void updateLegend();
+    /// Shrinks the legend's font where the legend would cover most of the plane.
+    void fitLegend();
     void updateSpeedMap();
     /// The colour scales of the maps switched on join the layout (wind speed, then time to go);
     /// the others leave it. The time scale is drawn once its map is there.
@@ -194,6 +196,8 @@ private:
     model::Revisions m_drawn;
     model::Overlays m_drawnOverlays;
     QStringList m_drawnLegend;
+    QFont m_legendFont;    ///< the style's, before fitLegend shrinks it
+    QSize m_legendIconSize;
 };
 
 } // namespace zermelo::ui

@@ -99,7 +99,7 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
                                        .arg(languageCode(language), QLatin1String(presentation ? "presentation" : "plain"));
             w.resetToDefaultScenario();
             save(w, prefix + QStringLiteral("default.png"));
-            for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable"}) {
+            for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable", "experiment_vortex-caustic"}) {
                 auto* a = w.findChild<QAction*>(QLatin1String(id));
                 REQUIRE(a);
                 a->trigger();
