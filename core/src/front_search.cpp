@@ -68,8 +68,10 @@ using RayStepper = DenseDopri5Of<JacobiState, JacobiErrorChecker>;
 
 /// One ray of the front: the extremal from the origin with one initial heading, sampled at the
 /// common times t_k = k·Δt, k = 0, 1, …, until the horizon, a failure, or until it is so far
-/// from the goal that it cannot come back before the horizon.
-struct Ray {
+/// from the goal that it cannot come back before the horizon. (Each on cache lines of its own:
+/// neighbours in m_rays are traced by different threads at once, and a ray writes its vectors'
+/// ends at every sample.)
+struct alignas(64) Ray {
     enum class End { Horizon, Far, Failed };
     double beta = 0.0;
     std::vector<FrontSample> samples;
@@ -92,8 +94,8 @@ struct NewtonStart {
     double beta = 0.0, time = 0.0, dBeta = 0.0, dTime = 0.0;
 };
 
-/// A pair of neighbouring rays, a before b in heading.
-struct Interval {
+/// A pair of neighbouring rays, a before b in heading (on cache lines of its own, as a Ray).
+struct alignas(64) Interval {
     Interval(int first, int second) : a(first), b(second) {}
     int a = 0, b = 0;
     std::vector<int> tried;    ///< cells (their k) from which a Newton solve has already started
@@ -281,6 +283,10 @@ private:
                 ray.stepper = std::make_unique<RayStepper>(denseDopri5<JacobiState, JacobiErrorChecker>(m_tune.rayRelTol * 0.01 * std::max(m_d0, 1e-3), m_tune.rayRelTol));
                 const JacobiState s0{m_origin.x(), m_origin.y(), std::cos(ray.beta), std::sin(ray.beta), 0.0, 0.0, 1.0};
                 ray.stepper->initialize(s0, 0.0, std::min(m_dt, 0.05 * m_d0 / (m_V + windAt(m_origin))));
+                // Room for the whole horizon at once: a ray that goes on does not reallocate (nor
+                // take the allocator's lock while other threads trace theirs).
+                for (auto* v : {&ray.timeCurvature, &ray.reach, &ray.spread})
+                    v->reserve(static_cast<std::size_t>(m_steps) + 1);
                 ray.samples.reserve(static_cast<std::size_t>(m_steps) + 1);
                 ray.samples.push_back({m_origin, Vec2::Zero()});
             }
@@ -655,12 +661,26 @@ private:
         double betaEnd = 0.0;
     };
 
-    /// x, ∂x/∂β and ẋ at time t of the extremal with initial heading beta (Fehlberg 7(8)).
+    /// The presets that withConcreteField inlines have exact second derivatives; any other field
+    /// may take them by finite differences (WindField's default).
+    static constexpr bool kExactCurvature = !std::is_same_v<Field, WindField>;
+
+    /// x, ∂x/∂β and ẋ at time t of the extremal with initial heading beta: Bulirsch–Stoer where
+    /// the wind's second derivatives are exact, else Dormand–Prince (steppers.hpp).
     Shot shoot(double beta, double t, double relTol) const
+    {
+        const double absTol = relTol * 0.1 * std::max(m_d0, 1e-3);
+        if constexpr (kExactCurvature)
+            return shootWith(JacobiShooter(absTol, relTol), beta, t);
+        else
+            return shootWith(JacobiDopri5(JacobiErrorChecker(absTol, relTol)), beta, t);
+    }
+
+    template <class Stepper>
+    Shot shootWith(Stepper stepper, double beta, double t) const
     {
         Shot out;
         const JacobiRhs<Field> rhs{&m_field, m_V, m_direction};
-        JacobiDopri5 stepper(JacobiErrorChecker(relTol * 0.1 * std::max(m_d0, 1e-3), relTol));
         JacobiState s{m_origin.x(), m_origin.y(), std::cos(beta), std::sin(beta), 0.0, 0.0, 1.0};
         double now = 0.0, dt = std::min(t, 0.05 * m_d0 / (m_V + windAt(m_origin)));
         std::size_t steps = 0;
@@ -735,20 +755,51 @@ private:
 
     // --- Rounds --------------------------------------------------------------------------------
 
+    /// What one interval's job of a round produced: its report and, as it asked, the ray that
+    /// halves it or its Newton solves.
+    struct Outcome {
+        Report report;
+        Ray fresh;
+        std::vector<std::optional<Root>> roots;
+    };
+
+    /// One interval judged and what it asks for that touches no other interval done at once: the
+    /// ray that halves it traced, its Newton solves run. (Rays to go on are shared with the
+    /// neighbours being judged at the same time: they wait for the round's second batch.)
+    Outcome judgeAndWork(Interval& iv) const
+    {
+        Outcome out;
+        out.report = evaluate(iv);
+        if (out.report.kind == Report::Kind::Split) {
+            out.fresh.beta = m_rays[static_cast<std::size_t>(iv.a)].beta + 0.5 * dBeta(iv);
+            trace(out.fresh, true);
+        } else if (out.report.kind == Report::Kind::Work) {
+            for (const NewtonStart& s : out.report.newton)
+                out.roots.push_back(newton(s));
+        }
+        return out;
+    }
+
     std::vector<Interval> round(std::vector<Interval>& pending)
     {
+        // Each interval's job touches only itself, its new ray and its solves: one batch on the
+        // pool, then the outcomes are taken in order (so the budgets, the roots and the new rays
+        // come out the same on any number of threads), then the rays to go on, a second batch.
+        // Work past a budget is done and dropped: at most one round's.
+        std::vector<Outcome> outcomes(pending.size());
+        const auto done = m_pool.run(static_cast<int>(pending.size()), [&](int i) {
+            outcomes[static_cast<std::size_t>(i)] = judgeAndWork(pending[static_cast<std::size_t>(i)]);
+        }, m_req.cancel);
+        if (!TaskPool::allRan(done)) {
+            m_cancelled = true;
+            return {};
+        }
         std::vector<Interval> next;
-        std::vector<Interval> splits; // to halve
-        std::vector<NewtonStart> solves;
         std::vector<int> extend;
-        // The intervals are judged on the pool (each touches only itself), then acted on in order.
-        std::vector<Report> reports(pending.size());
-        m_pool.run(static_cast<int>(pending.size()), [&](int i) {
-            reports[static_cast<std::size_t>(i)] = evaluate(pending[static_cast<std::size_t>(i)]);
-        });
         for (std::size_t p = 0; p < pending.size(); ++p) {
             Interval& iv = pending[p];
-            Report& rep = reports[p];
+            Outcome& o = outcomes[p];
+            const Report& rep = o.report;
             m_resolution = std::max(m_resolution, rep.resolution);
             m_unresolvedFrom = std::min(m_unresolvedFrom, rep.unresolvedFrom);
             switch (rep.kind) {
@@ -756,18 +807,23 @@ private:
                 m_done.push_back(std::move(iv));
                 break;
             case Report::Kind::Split:
-                if (static_cast<int>(m_rays.size() + splits.size()) < m_tune.maxRays) {
-                    splits.push_back(iv);
+                if (static_cast<int>(m_rays.size()) < m_tune.maxRays) {
+                    const int id = static_cast<int>(m_rays.size());
+                    m_rays.push_back(std::move(o.fresh));
+                    next.push_back(half(iv, iv.a, id));
+                    next.push_back(half(iv, id, iv.b));
                 } else {
                     m_cut = true;
                     m_unresolvedFrom = std::min(m_unresolvedFrom, rep.firstOpen);
                 }
                 break;
             case Report::Kind::Work:
-                for (const auto& s : rep.newton) {
-                    if (m_newtonSolves + static_cast<int>(solves.size()) < m_tune.maxNewton)
-                        solves.push_back(s);
-                    else {
+                for (const auto& r : o.roots) {
+                    if (m_newtonSolves < m_tune.maxNewton) {
+                        ++m_newtonSolves;
+                        if (r)
+                            addRoot(*r);
+                    } else {
                         m_cut = true;
                         m_unresolvedFrom = std::min(m_unresolvedFrom, rep.firstOpen);
                     }
@@ -775,41 +831,34 @@ private:
                 for (const int r : rep.extend)
                     if (std::find(extend.begin(), extend.end(), r) == extend.end())
                         extend.push_back(r);
-                next.push_back(iv);
+                next.push_back(std::move(iv));
                 break;
             }
         }
-        // The new rays, the solves and the extensions are independent: one batch on the pool.
-        std::vector<Ray> fresh(splits.size());
-        for (std::size_t i = 0; i < splits.size(); ++i)
-            fresh[i].beta = m_rays[static_cast<std::size_t>(splits[i].a)].beta + 0.5 * dBeta(splits[i]);
-        std::vector<std::optional<Root>> roots(solves.size());
-        const std::size_t nf = fresh.size(), ns = solves.size();
-        const auto done = m_pool.run(static_cast<int>(nf + ns + extend.size()), [&](int job) {
-            const auto k = static_cast<std::size_t>(job);
-            if (k < nf)
-                trace(fresh[k], true);
-            else if (k < nf + ns)
-                roots[k - nf] = newton(solves[k - nf]);
-            else
-                trace(m_rays[static_cast<std::size_t>(extend[k - nf - ns])], false);
+        const auto extended = m_pool.run(static_cast<int>(extend.size()), [&](int i) {
+            trace(m_rays[static_cast<std::size_t>(extend[static_cast<std::size_t>(i)])], false);
         }, m_req.cancel);
-        if (!TaskPool::allRan(done)) {
+        if (!TaskPool::allRan(extended)) {
             m_cancelled = true;
             return {};
         }
-        m_newtonSolves += static_cast<int>(ns);
-        for (const auto& r : roots)
-            if (r)
-                addRoot(*r);
-        m_rays.reserve(m_rays.size() + fresh.size());
-        for (std::size_t i = 0; i < splits.size(); ++i) {
-            const int id = static_cast<int>(m_rays.size());
-            m_rays.push_back(std::move(fresh[i]));
-            next.push_back({splits[i].a, id});
-            next.push_back({id, splits[i].b});
-        }
         return next;
+    }
+
+    /// A half (rays a, b) of a halved interval. Its cells lie inside the parent's, in heading and
+    /// in time, so what cleared a cell of the parent clears the same cell of the half: the bound
+    /// kept the goal off a larger image, or no heading of the parent could be back in time. Only
+    /// the parent's cells that stayed open, and those it never judged, are judged again.
+    Interval half(const Interval& parent, int a, int b) const
+    {
+        Interval iv(a, b);
+        const std::size_t n = std::min(m_rays[static_cast<std::size_t>(a)].samples.size(), m_rays[static_cast<std::size_t>(b)].samples.size());
+        iv.checked = std::min(parent.checked, n > 0 ? n - 1 : 0);
+        for (const std::size_t k : parent.open)
+            if (k < iv.checked)
+                iv.open.push_back(k);
+        iv.clearUntil.assign(parent.clearUntil.begin(), parent.clearUntil.begin() + static_cast<std::ptrdiff_t>(iv.checked));
+        return iv;
     }
 
     FrontResult& cutShort(FrontResult& out, std::vector<Interval>& pending)

@@ -81,10 +81,21 @@ using DenseDopri5Of = odeint::dense_output_runge_kutta<odeint::controlled_runge_
     odeint::runge_kutta_dopri5<State>, Checker, StepAdjuster, odeint::initially_resizer,
     odeint::explicit_error_stepper_fsal_tag>>;
 
-/// Dormand–Prince 5(4) with the Jacobi field's looser error control, for single shots. (Not
-/// Fehlberg 7(8): its error estimate, (41/840)(k1 + k11 − k12 − k13)·h, vanishes where the right-hand
-/// side depends on t alone, as along a heading at rest in a wind u(y) (the jet flown due south):
-/// it took five steps through a whole period of the jet and missed B by 2e-4 km at 1e-12.)
+/// Bulirsch–Stoer (Gragg's modified midpoint, extrapolated, odeint's) on the extremal with its
+/// Jacobi field, for the single shots of Newton's method in (β, t). Its error estimate is the
+/// difference of two extrapolation orders, which does not vanish where the right-hand side depends
+/// on t alone (as along a heading at rest in a wind u(y), the jet flown due south, where
+/// Fehlberg 7(8)'s estimate (41/840)(k1 + k11 − k12 − k13)·h does: it took five steps through a
+/// whole period of the jet and missed B by 2e-4 km at 1e-12). On the benchmark's jet at 1e-12 a
+/// shot took 520 evaluations of the right-hand side against Dormand–Prince 5(4)'s 1960, and along
+/// the jet's heading at rest it ended 3e-14 km from the exact point against 6e-13.
+/// It holds the Jacobi field to the extremal's tolerance, so it needs exact second derivatives of
+/// the wind: where they come from finite differences (noise ~1e-5) its extrapolation cannot
+/// converge, and the shots take JacobiDopri5 instead.
+using JacobiShooter = odeint::bulirsch_stoer<JacobiState>;
+
+/// Dormand–Prince 5(4) with the Jacobi field's looser error control, for single shots in winds
+/// whose second derivatives are finite differences.
 using JacobiDopri5 = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<JacobiState>, JacobiErrorChecker,
                                                     StepAdjuster, odeint::initially_resizer, odeint::explicit_error_stepper_fsal_tag>;
 

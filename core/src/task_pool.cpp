@@ -66,6 +66,13 @@ std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, cons
     drain();
     std::exception_ptr error;
     {
+        // The helpers still on their last jobs: watched for a while before this thread sleeps
+        // (woken by a helper, it would start late by the scheduler's wake-up time, tens of
+        // microseconds in a virtual machine, after every batch that a helper ends).
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+        for (int spin = 1; m_active.load(std::memory_order_acquire) != 0; ++spin)
+            if (spin % 64 == 0 && std::chrono::steady_clock::now() > until)
+                break;
         // Helpers that have not woken yet find m_job cleared and skip this batch.
         std::unique_lock lock(m_mutex);
         m_idle.wait(lock, [this] { return m_active == 0; });

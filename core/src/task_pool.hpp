@@ -61,7 +61,7 @@ private:
     int m_n = 0;
     std::uint64_t m_generation = 0;
     std::atomic<std::uint64_t> m_published{0}; ///< m_generation, for the helpers' spin before they sleep
-    int m_active = 0; ///< helpers working on the batch
+    std::atomic<int> m_active{0}; ///< helpers working on the batch (changed under m_mutex, watched without it)
     bool m_stop = false;
     std::exception_ptr m_error;
     std::atomic<int> m_next{0};
