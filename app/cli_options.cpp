@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -368,8 +369,27 @@ bool isQtOption(const QString& argument, bool* takesValue)
 
 std::optional<double> parseNumber(const QString& text)
 {
+    // The common case, a plain ASCII number, by std::from_chars (QString::toDouble goes through
+    // QLocale and took longer than a closed-form solve in --solve-batch); anything else, and
+    // anything from_chars does not take whole, by Qt as before. Both round correctly, so where
+    // both take a string they give the same double.
+    const QString trimmed = text.trimmed();
+    if (trimmed.size() > 0 && trimmed.size() < 64) {
+        char buf[64];
+        qsizetype n = 0;
+        for (const QChar c : trimmed) {
+            if (c.unicode() > 127)
+                break;
+            buf[n++] = static_cast<char>(c.unicode());
+        }
+        const char* first = buf + (n > 1 && buf[0] == '+' && buf[1] != '-' ? 1 : 0); // Qt takes "+1", not "+-1"
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(first, buf + n, v);
+        if (n == trimmed.size() && ec == std::errc() && end == buf + n && std::isfinite(v))
+            return v;
+    }
     bool ok = false;
-    const double v = text.trimmed().toDouble(&ok);
+    const double v = trimmed.toDouble(&ok);
     if (!ok || !std::isfinite(v))
         return std::nullopt;
     return v;

@@ -11,6 +11,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -32,12 +33,14 @@ std::size_t byteOffset(const std::string& text, int position)
 
 double degrees(double rad) { return rad * 180.0 / kPi; }
 
+/// v as printf's %.15g writes it (std::to_chars with a precision is specified so), at a fraction
+/// of snprintf's cost: the batch writes five numbers a row. Nothing for NaN and infinities.
 void appendNumber(std::string& line, double v)
 {
     if (std::isfinite(v)) {
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%.15g", v);
-        line += buf;
+        const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 15);
+        line.append(buf, ec == std::errc() ? end : buf);
     }
 }
 

@@ -63,9 +63,8 @@ struct ShearRoot {
 };
 
 /// Every root of F on both branches, for h > 0, start (X, Y) relative to B.
-std::vector<ShearRoot> shearRoots(double X, double Y, double h, double V, double sMax)
+std::vector<ShearRoot> shearRoots(double X, double Y, double h, double sMax)
 {
-    const double k = V / h;
     std::vector<ShearRoot> roots;
     const auto tol = boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits - 1);
     for (const double sigma : {1.0, -1.0}) {
@@ -73,7 +72,10 @@ std::vector<ShearRoot> shearRoots(double X, double Y, double h, double V, double
         const double s0 = std::abs(eta);
         const auto F = [&](double s) {
             const auto [p, q] = shearHeadings(s, eta);
-            return arrivingAtB(q, sigma, k, V).at(p - q, 0.0).x - X;
+            // As arrivingAtB(q, …).at(p − q, 0).x, without its angles and with one logarithm.
+            using detail::ShearExtremal;
+            const double secQ = sigma * std::sqrt(1.0 + q * q);
+            return ShearExtremal::displacement(q, secQ, sigma, h, p - q, ShearExtremal::asinhDifference(p, q), 0.0).x() - X;
         };
         // Far out x_A ~ −σ h s²/4, so F takes the sign −σ for large s; look for the first s
         // beyond which it surely keeps that sign, then scan geometrically in s − s0.
@@ -179,7 +181,7 @@ Solution solveLinearShear(const Scenario& scenario, const SolverOptions& options
     const double X = scenario.start.x() - B.x(), Y = mirror * scenario.start.y();
     const double tMax = options.maxTime > 0.0 ? options.maxTime : std::numeric_limits<double>::infinity();
 
-    std::vector<ShearRoot> roots = shearRoots(X, Y, h, V, k * tMax);
+    std::vector<ShearRoot> roots = shearRoots(X, Y, h, k * tMax);
     // The singular extremal β ≡ ∓π/2 between the branches: straight vertical flight, which
     // reaches B exactly when X = sign(Y)·Y²/(2h).
     if (Y != 0.0 && std::abs(X - std::copysign(Y * Y / (2.0 * h), Y)) <= 1e-12 * (std::abs(X) + std::abs(Y) + h)

@@ -51,15 +51,36 @@ public:
     /// The point where tan β has changed by d = r·(t − t0).
     PathSample at(double d, double t) const
     {
-        const double a = m_a, sa = m_sa, b = a + d;
-        const double sb = m_sigma * std::sqrt(1.0 + b * b);
+        const double b = m_a + d;
+        const Vec2 x = m_p0 + displacement(m_a, m_sa, m_sigma, m_h, d, std::asinh(b) - m_asinhA, m_p0.y());
+        return {t, x.x(), x.y(), m_beta0 + (std::atan(b) - m_atanA)};
+    }
+
+    /// asinh b − asinh a = asinh(b √(1+a²) − a √(1+b²)) (sinh of a difference), one logarithm
+    /// instead of two; the argument is d(a + b)/(b √(1+a²) + a √(1+b²)) where a and b have one
+    /// sign, so it keeps its digits when b is close to a, where the two asinh would cancel.
+    /// (b = a = 0 makes it 0/0: the two asinh then.)
+    static double asinhDifference(double b, double a)
+    {
+        const double ra = std::sqrt(1.0 + a * a), rb = std::sqrt(1.0 + b * b);
+        const double arg = a * b >= 0.0 ? (b - a) * (a + b) / (b * ra + a * rb) : b * ra - a * rb;
+        return std::isfinite(arg) ? std::asinh(arg) : std::asinh(b) - std::asinh(a); // (overflow: tan β beyond 1e154)
+    }
+
+    /// The displacement x − x0 along the extremal of branch sigma from tan β0 = a (sa = sec β0, y0
+    /// its ordinate) to where tan β = b = a + d, in the cancellation-free form above, given
+    /// asinh b − asinh a. Needs no angle, so a root search over extremals pays for no arctangent.
+    static Vec2 displacement(double a, double sa, double sigma, double h, double d, double asinhDiff, double y0)
+    {
+        const double b = a + d;
+        const double sb = sigma * std::sqrt(1.0 + b * b);
         const double ab = a * b;
         const double p = ab >= 0.0 ? (1.0 + a * a + b * b) / (sa * sb + ab) : sa * sb - ab;
         const double inv = 1.0 / (sa + sb);
-        const double dy = m_h * d * (a + b) * inv;
+        const double dy = h * d * (a + b) * inv;
         const double e = d * (1.0 - d * (a + b) + p) * inv;
-        const double dx = 0.5 * m_h * (m_sigma * (std::asinh(b) - m_asinhA) + e) - m_p0.y() * d;
-        return {t, m_p0.x() + dx, m_p0.y() + dy, m_beta0 + (std::atan(b) - m_atanA)};
+        const double dx = 0.5 * h * (sigma * asinhDiff + e) - y0 * d;
+        return {dx, dy};
     }
 
 private:

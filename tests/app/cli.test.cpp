@@ -166,6 +166,42 @@ TEST_CASE("CLI --solve-batch: one row per input row, in order, past failures", "
     CHECK(cells(5)[6] == "1");
 }
 
+TEST_CASE("CLI --solve-batch: every spelling of a number reads as Qt reads it, and numbers print as %.15g", "[app][cli]")
+{
+    // The batch reads plain ASCII numbers by std::from_chars and hands the rest to Qt: the valid
+    // spellings of (3, 4) must all give the row of "3,4", and those Qt refuses stay refused.
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString path = dir.filePath("starts.csv");
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::WriteOnly));
+    const QStringList valid = {"3,4", "+3,4", "3.0,+4E0", ".3e1,40e-1", " 3 , 4 ", "003,4.000"};
+    const QStringList invalid = {"+-3,4", "0x3,4", "3,4e", "1e400,0", "3,inf", "nan,4", QString::fromUtf8("\uff13,4"), "3 4,4"};
+    for (const QString& row : valid + invalid)
+        f.write((row + "\n").toUtf8());
+    f.close();
+    const Run r = runApp({"--solve-batch", path, "--field", "calm", "--speed", "7"});
+    REQUIRE(r.exitCode == 0);
+    const QStringList rows = csvRows(r.out);
+    REQUIRE(rows.size() == 1 + valid.size() + invalid.size());
+    const QStringList first = rows[1].split(',');
+    REQUIRE(first.size() == 7);
+    CHECK(first[2] == "ok");
+    CHECK_THAT(first[3].toDouble(), WithinRel(5.0 / 7.0, 1e-12));
+    for (const QString& cell : first.mid(3, 3)) {
+        INFO(cell.toStdString());
+        CHECK(cell == QString::asprintf("%.15g", cell.toDouble())); // as printf writes it
+    }
+    for (int i = 1; i < valid.size(); ++i) {
+        INFO(valid[i].toStdString());
+        CHECK(rows[1 + i].split(',').mid(2) == first.mid(2));
+    }
+    for (int i = 0; i < invalid.size(); ++i) {
+        INFO(invalid[i].toStdString());
+        CHECK(rows[1 + valid.size() + i].contains("invalid-input"));
+    }
+}
+
 TEST_CASE("CLI --solve-batch: a missing file exits 2", "[app][cli]")
 {
     const Run r = runApp({"--solve-batch", "/nonexistent/starts.csv"});

@@ -6,10 +6,12 @@
 #include "zermelo/wind_field.hpp"
 
 #include "test_support.hpp"
+#include "shear_extremal.hpp" // core/src (private)
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 using namespace zermelo;
@@ -339,4 +341,30 @@ TEST_CASE("Closed form: one rule says when it applies", "[core][closed-form][dis
     CHECK(solve(s).method == SolveMethod::ClosedForm);
     s.target = Vec2(0.0, 1e-9);
     CHECK(solve(s).method == SolveMethod::Shooting);
+}
+
+TEST_CASE("Linear shear: asinh b − asinh a in one logarithm, against long double", "[core][closed-form]")
+{
+    // The root search evaluates asinh b − asinh a as asinh(b√(1+a²) − a√(1+b²)); checked against
+    // the difference of two long-double asinh on both signs, near-equal pairs, zero and huge tangents.
+    using detail::ShearExtremal;
+    std::mt19937_64 rng(20261221);
+    std::uniform_real_distribution<double> exponent(-8.0, 8.0), unit(-1.0, 1.0);
+    std::vector<std::pair<double, double>> pairs = {{0.0, 0.0}, {1.0, 0.0}, {0.0, -3.0}, {1e200, 1e199}, {-1e170, 2.0}, {5.0, 5.0}};
+    for (int i = 0; i < 20000; ++i) {
+        const double a = std::copysign(std::pow(10.0, exponent(rng)), unit(rng));
+        const double b = i % 2 == 0 ? std::copysign(std::pow(10.0, exponent(rng)), unit(rng)) : a * (1.0 + 1e-9 * unit(rng));
+        pairs.emplace_back(b, a);
+    }
+    for (const auto& [b, a] : pairs) {
+        const long double ref = std::asinh(static_cast<long double>(b)) - std::asinh(static_cast<long double>(a));
+        const double got = ShearExtremal::asinhDifference(b, a);
+        INFO("a = " << a << ", b = " << b);
+        // long double's own cancellation: 1e-18 of the larger asinh.
+        const double scale = static_cast<double>(std::abs(std::asinh(static_cast<long double>(a))) + std::abs(std::asinh(static_cast<long double>(b))));
+        // A few units in the last place; beyond tan β = 1e154 the squares overflow and it takes
+        // the two asinh, within their own rounding.
+        const bool huge = std::max(std::abs(a), std::abs(b)) > 1e150;
+        CHECK(std::abs(got - static_cast<double>(ref)) <= 2e-15 * std::abs(static_cast<double>(ref)) + (huge ? 4e-16 : 1e-18) * scale);
+    }
 }
