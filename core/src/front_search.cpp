@@ -114,6 +114,7 @@ struct Report {
     double unresolvedFrom = kInf; ///< the earliest time of a cell that cannot be resolved further
     double firstOpen = kInf;      ///< the earliest time of a cell not yet excluded or explained
     double resolution = 0.0;      ///< the largest error bound of a cell explained by a root
+    double splitAt = 0.5;         ///< where the new ray of a split goes, as a fraction of Δβ from ray a
 };
 
 template <class Field>
@@ -583,6 +584,7 @@ private:
             rep.newton.push_back(startFrom(iv, bestK));
             run.clear();
         };
+        double spreadA = 0.0, spreadB = 0.0; // the largest |∂x/∂β| of each ray at the cells to halve
         std::size_t previousK = std::numeric_limits<std::size_t>::max();
         double mBetaNext = 0.0; // the Hermite estimate at t_{k+1} of the previous cell, reused at t_k
         for (const std::size_t k : cellsToJudge(iv, n)) {
@@ -602,8 +604,11 @@ private:
                 continue;
             }
             rep.firstOpen = std::min(rep.firstOpen, tk);
-            if (fate == Fate::Halve)
+            if (fate == Fate::Halve) {
                 split = true;
+                spreadA = std::max({spreadA, a.spread[k], a.spread[k + 1]});
+                spreadB = std::max({spreadB, b.spread[k], b.spread[k + 1]});
+            }
             else if (fate == Fate::Unresolved)
                 rep.unresolvedFrom = std::min(rep.unresolvedFrom, tk);
             else
@@ -613,12 +618,29 @@ private:
         judgeTail(a, b, iv, n, db, canSplit, split, rep);
         if (split) {
             rep.kind = Report::Kind::Split;
+            rep.splitAt = splitFraction(spreadA, spreadB);
             rep.newton.clear();
             rep.extend.clear();
         } else if (!rep.newton.empty() || !rep.extend.empty()) {
             rep.kind = Report::Kind::Work;
         }
         return rep;
+    }
+
+    /// Where the new ray of a split goes. Halving, unless the cells to halve stretch far more at
+    /// one ray than at the other (|∂x/∂β| kSkew times or more): the front's bend then sits at that
+    /// ray (beside a separatrix, where |∂x/∂β| peaks like a power of the distance to it, as in the
+    /// jet), and the new ray goes an eighth of the way from it, so that the interval next to the
+    /// peak shrinks eightfold per ray instead of twofold. Any split point leaves valid halves (the
+    /// certificate is about the cells finally judged); this one only spends fewer rays.
+    static double splitFraction(double spreadA, double spreadB)
+    {
+        constexpr double kSkew = 16.0, kNear = 0.125;
+        if (spreadA > kSkew * spreadB)
+            return kNear;
+        if (spreadB > kSkew * spreadA)
+            return 1.0 - kNear;
+        return 0.5;
     }
 
     /// Beyond the last time both rays have: done at the horizon; where a ray ended far, the
@@ -771,7 +793,7 @@ private:
         Outcome out;
         out.report = evaluate(iv);
         if (out.report.kind == Report::Kind::Split) {
-            out.fresh.beta = m_rays[static_cast<std::size_t>(iv.a)].beta + 0.5 * dBeta(iv);
+            out.fresh.beta = m_rays[static_cast<std::size_t>(iv.a)].beta + out.report.splitAt * dBeta(iv);
             trace(out.fresh, true);
         } else if (out.report.kind == Report::Kind::Work) {
             for (const NewtonStart& s : out.report.newton)
