@@ -43,6 +43,19 @@ QJsonObject json(const Run& r)
     return d.object();
 }
 
+/// --solve-batch over a file of these rows (in a temporary directory), the flags after it.
+Run runBatch(const QByteArray& rows, const QStringList& flags)
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString path = dir.filePath("starts.csv");
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::WriteOnly));
+    f.write(rows);
+    f.close();
+    return runApp(QStringList{"--solve-batch", path} + flags);
+}
+
 QStringList csvRows(const QByteArray& out)
 {
     QStringList rows = QString::fromUtf8(out).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
@@ -143,14 +156,7 @@ TEST_CASE("CLI --solve without --json reads as words", "[app][cli]")
 
 TEST_CASE("CLI --solve-batch: one row per input row, in order, past failures", "[app][cli]")
 {
-    QTemporaryDir dir;
-    REQUIRE(dir.isValid());
-    const QString path = dir.filePath("starts.csv");
-    QFile f(path);
-    REQUIRE(f.open(QIODevice::WriteOnly));
-    f.write("x,y\n1,0\n0,0\nnot,numbers\n-1,1\n3,4\n");
-    f.close();
-    const Run r = runApp({"--solve-batch", path, "--field", "calm", "--speed", "10"});
+    const Run r = runBatch("x,y\n1,0\n0,0\nnot,numbers\n-1,1\n3,4\n", {"--field", "calm", "--speed", "10"});
     REQUIRE(r.exitCode == 0);
     const QStringList rows = csvRows(r.out);
     REQUIRE(rows.size() == 6);
@@ -170,17 +176,9 @@ TEST_CASE("CLI --solve-batch: every spelling of a number reads as Qt reads it, a
 {
     // The batch reads plain ASCII numbers by std::from_chars and hands the rest to Qt: the valid
     // spellings of (3, 4) must all give the row of "3,4", and those Qt refuses stay refused.
-    QTemporaryDir dir;
-    REQUIRE(dir.isValid());
-    const QString path = dir.filePath("starts.csv");
-    QFile f(path);
-    REQUIRE(f.open(QIODevice::WriteOnly));
     const QStringList valid = {"3,4", "+3,4", "3.0,+4E0", ".3e1,40e-1", " 3 , 4 ", "003,4.000"};
     const QStringList invalid = {"+-3,4", "0x3,4", "3,4e", "1e400,0", "3,inf", "nan,4", QString::fromUtf8("\uff13,4"), "3 4,4"};
-    for (const QString& row : valid + invalid)
-        f.write((row + "\n").toUtf8());
-    f.close();
-    const Run r = runApp({"--solve-batch", path, "--field", "calm", "--speed", "7"});
+    const Run r = runBatch(((valid + invalid).join('\n') + '\n').toUtf8(), {"--field", "calm", "--speed", "7"});
     REQUIRE(r.exitCode == 0);
     const QStringList rows = csvRows(r.out);
     REQUIRE(rows.size() == 1 + valid.size() + invalid.size());
