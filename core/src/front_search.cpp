@@ -80,6 +80,7 @@ struct alignas(64) Ray {
     End end = End::Failed;
     std::unique_ptr<RayStepper> stepper; ///< to go on from where the ray stopped (a small Ray to move)
     std::size_t steps = 0;
+    int home = 0; ///< the pool's thread that traces it and judges the cells from it (TaskPool::run)
 };
 
 /// A root of x(β, t) = goal.
@@ -267,7 +268,7 @@ private:
             Ray& r = m_rays[static_cast<std::size_t>(i)];
             if (r.end != Ray::End::Failed && r.stepper)
                 trace(r, true);
-        }, m_req.cancel);
+        }, m_req.cancel, [&](int i) { return m_rays[static_cast<std::size_t>(i)].home; });
         if (!TaskPool::allRan(done)) {
             m_cancelled = cancelled();
             return false;
@@ -361,11 +362,15 @@ private:
     /// Traces new rays on the pool and appends them; false when cancelled or past the deadline.
     bool traceNew(const std::vector<double>& headings)
     {
+        // Neighbours in heading share a home: a block of headings per thread, so that an interval's
+        // two rays are mostly in one core's cache.
         std::vector<Ray> fresh(headings.size());
-        for (std::size_t i = 0; i < headings.size(); ++i)
+        for (std::size_t i = 0; i < headings.size(); ++i) {
             fresh[i].beta = headings[i];
+            fresh[i].home = static_cast<int>(i * static_cast<std::size_t>(m_pool.threads()) / headings.size());
+        }
         const auto done = m_pool.run(static_cast<int>(fresh.size()), [&](int i) { trace(fresh[static_cast<std::size_t>(i)], true); },
-                                     m_req.cancel);
+                                     m_req.cancel, [&](int i) { return fresh[static_cast<std::size_t>(i)].home; });
         m_rays.reserve(m_rays.size() + fresh.size());
         for (auto& r : fresh)
             m_rays.push_back(std::move(r));
@@ -794,6 +799,7 @@ private:
         out.report = evaluate(iv);
         if (out.report.kind == Report::Kind::Split) {
             out.fresh.beta = m_rays[static_cast<std::size_t>(iv.a)].beta + out.report.splitAt * dBeta(iv);
+            out.fresh.home = m_rays[static_cast<std::size_t>(iv.a)].home;
             trace(out.fresh, true);
         } else if (out.report.kind == Report::Kind::Work) {
             for (const NewtonStart& s : out.report.newton)
@@ -811,7 +817,7 @@ private:
         std::vector<Outcome> outcomes(pending.size());
         const auto done = m_pool.run(static_cast<int>(pending.size()), [&](int i) {
             outcomes[static_cast<std::size_t>(i)] = judgeAndWork(pending[static_cast<std::size_t>(i)]);
-        }, m_req.cancel);
+        }, m_req.cancel, [&](int i) { return m_rays[static_cast<std::size_t>(pending[static_cast<std::size_t>(i)].a)].home; });
         if (!TaskPool::allRan(done)) {
             m_cancelled = true;
             return {};
@@ -859,7 +865,7 @@ private:
         }
         const auto extended = m_pool.run(static_cast<int>(extend.size()), [&](int i) {
             trace(m_rays[static_cast<std::size_t>(extend[static_cast<std::size_t>(i)])], false);
-        }, m_req.cancel);
+        }, m_req.cancel, [&](int i) { return m_rays[static_cast<std::size_t>(extend[static_cast<std::size_t>(i)])].home; });
         if (!TaskPool::allRan(extended)) {
             m_cancelled = true;
             return {};

@@ -16,8 +16,10 @@ int TaskPool::threadCount(int threads)
 TaskPool::TaskPool(int threads)
 {
     const int count = threadCount(threads);
+    m_queues.resize(static_cast<std::size_t>(count));
+    m_cursors = std::make_unique<std::atomic<int>[]>(static_cast<std::size_t>(count));
     for (int i = 1; i < count; ++i)
-        m_helpers.emplace_back([this] { helperLoop(); });
+        m_helpers.emplace_back([this, i] { helperLoop(i); });
 }
 
 TaskPool& TaskPool::ofThisThread(int threads)
@@ -40,7 +42,8 @@ TaskPool::~TaskPool()
         t.join();
 }
 
-std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel)
+std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel,
+                                const std::function<int(int)>& home)
 {
     std::vector<char> done(static_cast<std::size_t>(std::max(n, 0)), 0);
     const auto stopped = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
@@ -56,14 +59,19 @@ std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, cons
         m_job = &job;
         m_done = &done;
         m_cancel = cancel;
-        m_n = n;
         m_error = nullptr;
-        m_next.store(0);
+        const int count = threads();
+        for (auto& q : m_queues)
+            q.clear();
+        for (int i = 0; i < n; ++i)
+            m_queues[static_cast<std::size_t>(home ? ((home(i) % count) + count) % count : 0)].push_back(i);
+        for (int t = 0; t < count; ++t)
+            m_cursors[static_cast<std::size_t>(t)].store(0);
         ++m_generation;
         m_published.store(m_generation, std::memory_order_release);
     }
     m_wake.notify_all();
-    drain();
+    drain(0);
     std::exception_ptr error;
     {
         // The helpers still on their last jobs: watched for a while before this thread sleeps
@@ -85,25 +93,34 @@ std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, cons
     return done;
 }
 
-void TaskPool::drain()
+void TaskPool::drain(int worker)
 {
-    for (int i = m_next.fetch_add(1); i < m_n; i = m_next.fetch_add(1)) {
-        if (m_cancel && m_cancel->load(std::memory_order_relaxed))
-            return;
-        try {
-            (*m_job)(i);
-            (*m_done)[static_cast<std::size_t>(i)] = 1;
-        } catch (...) {
-            const std::lock_guard lock(m_mutex);
-            if (!m_error)
-                m_error = std::current_exception();
-            m_next.store(m_n); // no further index is started
-            return;
+    // Its own queue first, then the others' (from the next thread on), one index at a time.
+    const int count = threads();
+    for (int k = 0; k < count; ++k) {
+        const auto q = static_cast<std::size_t>((worker + k) % count);
+        const std::vector<int>& queue = m_queues[q];
+        const int size = static_cast<int>(queue.size());
+        for (int pos = m_cursors[q].fetch_add(1); pos < size; pos = m_cursors[q].fetch_add(1)) {
+            if (m_cancel && m_cancel->load(std::memory_order_relaxed))
+                return;
+            const int i = queue[static_cast<std::size_t>(pos)];
+            try {
+                (*m_job)(i);
+                (*m_done)[static_cast<std::size_t>(i)] = 1;
+            } catch (...) {
+                const std::lock_guard lock(m_mutex);
+                if (!m_error)
+                    m_error = std::current_exception();
+                for (int t = 0; t < count; ++t) // no further index is started
+                    m_cursors[static_cast<std::size_t>(t)].store(static_cast<int>(m_queues[static_cast<std::size_t>(t)].size()));
+                return;
+            }
         }
     }
 }
 
-void TaskPool::helperLoop()
+void TaskPool::helperLoop(int worker)
 {
     std::uint64_t seen = 0;
     for (;;) {
@@ -124,7 +141,7 @@ void TaskPool::helperLoop()
                 continue; // woke after the batch had finished
             ++m_active;
         }
-        drain();
+        drain(worker);
         {
             const std::lock_guard lock(m_mutex);
             if (--m_active == 0)

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -36,7 +37,11 @@ public:
     /// Calls job(i) once for every i in [0, n), spread over the threads, and returns when all have
     /// returned. Once *cancel is true no further index is started. Returns, per index, whether its
     /// job ran to the end. The first exception a job throws stops the batch and is rethrown here.
-    std::vector<char> run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel = nullptr);
+    /// With `home`, job i goes first to thread home(i) mod threads() (0 the caller, then the
+    /// helpers, the same ones batch after batch), and to another thread only once that one has
+    /// run out of its own: jobs on the same data then find it in their core's cache.
+    std::vector<char> run(int n, const std::function<void(int)>& job, const std::atomic<bool>* cancel = nullptr,
+                          const std::function<int(int)>& home = {});
 
     /// Whether every job of a batch ran to the end, from what run() returned.
     static bool allRan(const std::vector<char>& done)
@@ -47,8 +52,8 @@ public:
 private:
     /// The threads a pool of `threads` (as for the constructor) has.
     static int threadCount(int threads);
-    void drain();
-    void helperLoop();
+    void drain(int worker);
+    void helperLoop(int worker);
 
     std::vector<std::thread> m_helpers;
     std::mutex m_mutex;
@@ -58,13 +63,15 @@ private:
     const std::function<void(int)>* m_job = nullptr;
     std::vector<char>* m_done = nullptr;
     const std::atomic<bool>* m_cancel = nullptr;
-    int m_n = 0;
     std::uint64_t m_generation = 0;
     std::atomic<std::uint64_t> m_published{0}; ///< m_generation, for the helpers' spin before they sleep
     std::atomic<int> m_active{0}; ///< helpers working on the batch (changed under m_mutex, watched without it)
     bool m_stop = false;
     std::exception_ptr m_error;
-    std::atomic<int> m_next{0};
+    /// The batch's jobs by thread (all in the first when no home was given), each with the
+    /// position of the next one to start.
+    std::vector<std::vector<int>> m_queues;
+    std::unique_ptr<std::atomic<int>[]> m_cursors;
 };
 
 } // namespace zermelo::detail

@@ -52,6 +52,41 @@ TEST_CASE("TaskPool: a job's exception reaches the caller and the pool stays usa
     CHECK(std::all_of(done.begin(), done.end(), [](char d) { return d == 1; }));
 }
 
+TEST_CASE("TaskPool: jobs with a home thread run exactly once, there first, elsewhere when it is busy", "[core][task-pool]")
+{
+    const int threads = GENERATE(1, 2, 3);
+    TaskPool pool(threads);
+    for (const int n : {2, 7, 1000}) {
+        // Homes out of range (negative, beyond the count) wrap; every index still runs once.
+        std::vector<std::atomic<int>> runs(static_cast<std::size_t>(n));
+        const auto done = pool.run(n, [&](int i) { runs[static_cast<std::size_t>(i)].fetch_add(1); }, nullptr,
+                                   [](int i) { return i % 5 - 2; });
+        for (int i = 0; i < n; ++i) {
+            CHECK(runs[static_cast<std::size_t>(i)].load() == 1);
+            CHECK(done[static_cast<std::size_t>(i)] == 1);
+        }
+    }
+    // Every job homed on one helper, and whichever thread takes job 0 waits in it until all the
+    // others are done: the other threads must take them over from that queue for the batch to end.
+    if (threads > 1) {
+        std::atomic<int> finished{0};
+        const int n = 40;
+        pool.run(n, [&](int i) {
+            if (i == 0)
+                while (finished.load() < n - 1)
+                    std::this_thread::yield();
+            finished.fetch_add(1);
+        }, nullptr, [](int) { return 1; });
+        CHECK(finished.load() == n);
+    }
+    // An exception still stops the batch and reaches the caller.
+    CHECK_THROWS_WITH(pool.run(50, [](int i) {
+                          if (i == 7)
+                              throw std::runtime_error("job 7 failed");
+                      }, nullptr, [](int i) { return i; }),
+                      "job 7 failed");
+}
+
 TEST_CASE("TaskPool: cancellation stops handing out indices", "[core][task-pool]")
 {
     std::atomic<bool> cancel{true};
