@@ -137,6 +137,8 @@ int main(int argc, char* argv[])
     std::printf("  redraws during the drag: %d of the moving layer only, %d full\n", stagesDuring.layerRedraws,
                 stagesDuring.fullRedraws);
     std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
-    std::printf("  goal: median <= 8 ms: %s\n", t.median <= 8.0 ? "met" : "NOT met");
-    return t.median <= 8.0 && undoSteps == 1 ? 0 : 1;
+    // The goal of a drag with the caustic, the cut locus and the corridor on (README, Benchmarks).
+    constexpr double kGoalMs = 16.0;
+    std::printf("  goal: median <= %.0f ms: %s\n", kGoalMs, t.median <= kGoalMs ? "met" : "NOT met");
+    return t.median <= kGoalMs && undoSteps == 1 ? 0 : 1;
 }
