@@ -7,6 +7,22 @@
 
 namespace zermelo::detail {
 
+namespace {
+
+/// Watches until done() holds, for at most `limit`. A thread that would sleep on a
+/// condition variable instead is woken late by the scheduler's wake-up time, tens of microseconds
+/// in a virtual machine. (The clock is read every 64 looks only.)
+template <class Done>
+void watchFor(std::chrono::microseconds limit, Done done)
+{
+    const auto until = std::chrono::steady_clock::now() + limit;
+    for (int spin = 1; !done(); ++spin)
+        if (spin % 64 == 0 && std::chrono::steady_clock::now() > until)
+            return;
+}
+
+} // namespace
+
 int TaskPool::threadCount(int threads)
 {
     const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -74,13 +90,9 @@ std::vector<char> TaskPool::run(int n, const std::function<void(int)>& job, cons
     drain(0);
     std::exception_ptr error;
     {
-        // The helpers still on their last jobs: watched for a while before this thread sleeps
-        // (woken by a helper, it would start late by the scheduler's wake-up time, tens of
-        // microseconds in a virtual machine, after every batch that a helper ends).
-        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-        for (int spin = 1; m_active.load(std::memory_order_acquire) != 0; ++spin)
-            if (spin % 64 == 0 && std::chrono::steady_clock::now() > until)
-                break;
+        // The helpers still on their last jobs: watched for a while before this thread sleeps, so
+        // that it is not woken late after every batch that a helper ends.
+        watchFor(std::chrono::microseconds(200), [this] { return m_active.load(std::memory_order_acquire) == 0; });
         // Helpers that have not woken yet find m_job cleared and skip this batch.
         std::unique_lock lock(m_mutex);
         m_idle.wait(lock, [this] { return m_active == 0; });
@@ -127,10 +139,7 @@ void TaskPool::helperLoop(int worker)
         // Searches hand out batches tens of microseconds apart: a helper that went to sleep at
         // once would be woken late for every one of them (two cores ran a search slower than one).
         // So it watches for the next batch for 100 µs before it sleeps.
-        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(100);
-        for (int spin = 1; m_published.load(std::memory_order_acquire) == seen; ++spin)
-            if (spin % 64 == 0 && std::chrono::steady_clock::now() > until)
-                break;
+        watchFor(std::chrono::microseconds(100), [&] { return m_published.load(std::memory_order_acquire) != seen; });
         {
             std::unique_lock lock(m_mutex);
             m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });
