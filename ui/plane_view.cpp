@@ -1,5 +1,6 @@
 #include "plane_view.h"
 
+#include "core_text.h"
 #include "label_layout.h"
 #include "language.h"
 #include "plane_geometry.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace zermelo::ui {
 
@@ -114,7 +116,9 @@ void PlaneView::createColorMaps()
     m_timeMap = new QCPColorMap(xAxis, yAxis);
     m_timeMap->setInterpolate(true);
     QCPColorGradient timeGradient = gradient(QColor(255, 250, 215), QColor(200, 230, 200), QColor(175, 195, 235));
-    timeGradient.setNanHandling(QCPColorGradient::nhTransparent);
+    // Grey where B cannot be reached (no extremal): the unreachable region is drawn, not left out.
+    timeGradient.setNanHandling(QCPColorGradient::nhNanColor);
+    timeGradient.setNanColor(Palette::unreachable);
     m_timeScale = new QCPColorScale(this);
     m_timeScale->setType(QCPAxis::atRight);
     m_timeScale->setGradient(timeGradient);
@@ -152,6 +156,8 @@ void PlaneView::createCurves()
     m_markers = new MarkerSet(xAxis, yAxis);
     m_airship = new AirshipItem(xAxis, yAxis);
     m_airship->setVisible(false);
+    m_failedKey = new LegendKey(xAxis, yAxis, LegendKey::Symbol::Cross);
+    m_unreachableKey = new LegendKey(xAxis, yAxis, LegendKey::Symbol::Region);
 
     // Everything that moves while A is dragged lives on its own buffered layer, so a drag redraws
     // only that layer; the wind, the region, the maps and the backward family stay cached below.
@@ -266,7 +272,33 @@ void PlaneView::retranslateUi()
     m_optimal->setName(tr("Optimal path, arrows = heading β"));
     m_markers->setName(tr("Start A, target B"));
     m_airship->setName(tr("Airship"));
+    m_failedKey->setName(tr("×: a start from which B cannot be reached"));
+    m_unreachableKey->setName(tr("Grey: B cannot be reached from there"));
     m_busy->setText(tr("computing…"));
+    // The legend's short names, for a legend that would cover too much of the plane otherwise.
+    m_briefNames = {{m_optimal, tr("Optimal path")},
+                    {m_extras, tr("Other starts' optima")},
+                    {m_others, tr("Other extremals")},
+                    {m_ghost, tr("Previous path")},
+                    {m_pursuit, tr("Pursuit")},
+                    {m_straight, tr("Straight track")},
+                    {m_conjugate, tr("Conjugate points")},
+                    {m_caustic, tr("Caustic")},
+                    {m_cutLocus, tr("Cut locus")},
+                    {m_corridor, tr("Near-optimal corridor")},
+                    {m_fan, tr("Extremals from A")},
+                    {m_fronts, tr("Wavefronts")},
+                    {m_backward, tr("Extremals into B")},
+                    {m_isochrones, tr("Isochrones")},
+                    {m_quiver, tr("Wind w")},
+                    {m_region, tr("|w| > V")},
+                    {m_airship, tr("Airship")},
+                    {m_failedKey, tr("× cannot reach B")},
+                    {m_unreachableKey, tr("Grey: B unreachable")}};
+    m_fullNames.clear();
+    for (const auto& [p, brief] : m_briefNames)
+        m_fullNames.insert(p, p->name());
+    m_drawnLegend.clear(); // the notes' texts are words too
 }
 
 void PlaneView::changeEvent(QEvent* event)
@@ -375,7 +407,7 @@ void PlaneView::setPresentationMode(bool on)
         return;
     m_presentation = on;
     applyStyle();
-    refresh();
+    refresh(true); // the legend's size is fitted anew
 }
 
 void PlaneView::setLegendShown(bool on)
@@ -560,40 +592,169 @@ void PlaneView::layoutMessage()
     place(model::cheapest(static_cast<std::size_t>(texts.size() * bands.size()), place));
 }
 
+void PlaneView::setLegendBrief(bool brief)
+{
+    for (const auto& [p, name] : m_briefNames)
+        p->setName(brief ? name : m_fullNames.value(p, p->name()));
+    for (int k = 0; k < legend->itemCount(); ++k)
+        if (auto* note = dynamic_cast<NoteLegendItem*>(legend->item(k)))
+            note->setBrief(brief);
+    m_legendBrief = brief;
+}
+
 void PlaneView::fitLegend()
 {
-    // The style's size while the legend leaves most of the plane free; smaller (to 55 % at the
-    // least) where it would not, as on a projector's 1024 × 768 with many overlays on.
+    // At most a fifth of the plane: the style's size with the full names, smaller to a readable
+    // least (16 px on a projector, 10 px otherwise), then the short names likewise; then into the
+    // corner where it covers the least of what is drawn.
     const QRect plane = axisRect()->rect();
     if (!legend->visible() || plane.width() < 100 || plane.height() < 100 || m_legendFont.pointSizeF() <= 0)
         return;
-    for (double scale = 1.0;; scale -= 0.075) {
+    const double room = kLegendShare * plane.width() * plane.height();
+    const int leastPixels = m_presentation ? 16 : 10;
+    const auto fits = [&] {
+        const QSize need = legend->minimumOuterSizeHint();
+        return double(need.width()) * need.height() <= room && need.width() <= 0.7 * plane.width()
+            && need.height() <= 0.8 * plane.height();
+    };
+    const auto apply = [&](double scale) {
         QFont font = m_legendFont;
         font.setPointSizeF(m_legendFont.pointSizeF() * scale);
         legend->setFont(font);
-        legend->setIconSize(QSize(static_cast<int>(m_legendIconSize.width() * scale), static_cast<int>(m_legendIconSize.height() * scale)));
-        const QSize need = legend->minimumOuterSizeHint();
-        if (scale < 0.6 || (need.width() <= 0.55 * plane.width() && need.height() <= 0.6 * plane.height()))
-            return;
+        // Icons no taller than the text: the rows are as tall as the type needs.
+        const int textHeight = QFontMetrics(font).height();
+        legend->setIconSize(QSize(static_cast<int>(m_legendIconSize.width() * scale),
+                                  std::min(static_cast<int>(m_legendIconSize.height() * scale), textHeight)));
+    };
+    const auto readable = [&](double scale) {
+        QFont font = m_legendFont;
+        font.setPointSizeF(m_legendFont.pointSizeF() * scale);
+        return QFontInfo(font).pixelSize() >= leastPixels;
+    };
+    bool done = false;
+    for (const bool brief : {false, true}) {
+        setLegendBrief(brief);
+        for (double scale = 1.0; !done && (scale == 1.0 || readable(scale)); scale -= 0.05) {
+            apply(scale);
+            done = fits();
+        }
+        if (done)
+            break;
     }
+    if (!done) { // the least readable size with the short names: View → Show legend hides it
+        double scale = 1.0;
+        while (scale > 0.3 && readable(scale - 0.05))
+            scale -= 0.05;
+        apply(scale);
+    }
+    placeLegend();
+    m_legendFittedFor = plane.size();
+}
+
+void PlaneView::placeLegend()
+{
+    // The corner where the legend covers the least: the optimal path (the airship flies along it
+    // in Play) most, the markers and the wind key as much, the other curves a little.
+    const QRect plane = axisRect()->rect();
+    const QSize need = legend->minimumOuterSizeHint();
+    const int margin = 6; // the inset layout's own distance from the axis rect's edges
+    const Qt::Alignment corners[] = {Qt::AlignTop | Qt::AlignLeft, Qt::AlignTop | Qt::AlignRight,
+                                     Qt::AlignBottom | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight};
+    const auto boxAt = [&](Qt::Alignment a) {
+        const int x = a & Qt::AlignLeft ? plane.left() + margin : plane.right() - margin - need.width();
+        const int y = a & Qt::AlignTop ? plane.top() + margin : plane.bottom() - margin - need.height();
+        return QRectF(x, y, need.width(), need.height());
+    };
+    const auto pointsCost = [this](const PolylineSet* set, const QRectF& box, double weight) {
+        double cost = 0.0;
+        if (!set->visible())
+            return cost;
+        for (const Polyline& line : set->lines()) {
+            const qsizetype step = std::max<qsizetype>(1, line.points.size() / 200);
+            for (qsizetype k = 0; k < line.points.size(); k += step)
+                if (box.contains(xAxis->coordToPixel(line.points[k].x()), yAxis->coordToPixel(line.points[k].y())))
+                    cost += weight;
+        }
+        return cost;
+    };
+    const auto overlap = [](const QRectF& a, const QRectF& b) {
+        const QRectF i = a.intersected(b);
+        return i.isEmpty() ? 0.0 : i.width() * i.height();
+    };
+    Qt::Alignment best = corners[0];
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (const Qt::Alignment a : corners) {
+        const QRectF box = boxAt(a);
+        double cost = pointsCost(m_optimal, box, 50.0) + pointsCost(m_extras, box, 10.0);
+        for (const PolylineSet* set : {m_others, m_pursuit, m_straight, m_caustic, m_cutLocus, m_fronts})
+            cost += pointsCost(set, box, 3.0);
+        for (const QRectF& r : m_markers->occupied())
+            cost += 5.0 * overlap(box, r);
+        if (m_quiver->visible())
+            cost += 2.0 * overlap(box, m_quiver->keyRect());
+        cost += overlap(box, busyRect());
+        if (cost < bestCost - 1e-9) {
+            bestCost = cost;
+            best = a;
+        }
+    }
+    axisRect()->insetLayout()->setInsetAlignment(0, best);
 }
 
 void PlaneView::updateLegend()
 {
     const auto hasLines = [](const PolylineSet* s) { return s->visible() && !s->lines().isEmpty(); };
-    const std::pair<QCPAbstractPlottable*, bool> entries[] = {
+    const model::ScenarioState& st = m_doc->state();
+    const model::Overlays& ov = st.overlays;
+    const Box view = visibleBox();
+    const auto inView = [&view](const PolylineSet* s) {
+        for (const Polyline& line : s->lines())
+            for (const QPointF& p : line.points)
+                if (p.x() >= view.xMin && p.x() <= view.xMax && p.y() >= view.yMin && p.y() <= view.yMax)
+                    return true;
+        return false;
+    };
+    // Overlays that are on but draw nothing say why, in grey (once their results are in).
+    QHash<const PlainPlottable*, std::pair<QString, QString>> notes; // full and brief
+    const model::TheoryResults& theory = m_doc->theory();
+    if (ov.caustic && !m_doc->busy() && !inView(m_caustic))
+        notes.insert(m_caustic, {theory.error ? tr("No caustic: %1").arg(model::diagnosticText(theory.error))
+                                              : tr("No caustic in view: the extremals from A do not focus here"),
+                                 tr("No caustic in view")});
+    if (ov.cutLocus && !m_doc->busy() && !inView(m_cutLocus))
+        notes.insert(m_cutLocus, {theory.error ? tr("No cut locus: %1").arg(model::diagnosticText(theory.error))
+                                               : tr("No cut locus in view: one optimal path from A reaches each point"),
+                                  tr("No cut locus in view")});
+    if (ov.otherExtremals && m_doc->solution() && m_doc->solution().best() && !hasLines(m_others))
+        notes.insert(m_others, {tr("No other extremal through A and B"), tr("No other extremal")});
+    if (ov.fastRegion && m_region->visible() && !fastInView())
+        notes.insert(m_region, {tr("|w| > V nowhere in view"), tr("No |w| > V in view")});
+    bool failedStart = false;
+    for (const model::Marker& m : model::markers(*m_doc))
+        failedStart = failedStart || m.style == model::MarkerStyle::Failed;
+    bool unreachableCells = false;
+    if (m_timeMap->visible() && m_doc->mapResults().map)
+        for (const double t : m_doc->mapResults().map->values)
+            if (!std::isfinite(t)) {
+                unreachableCells = true;
+                break;
+            }
+    const std::pair<PlainPlottable*, bool> entries[] = {
         {m_optimal, hasLines(m_optimal)},   {m_extras, hasLines(m_extras)},       {m_others, hasLines(m_others)},
         {m_ghost, hasLines(m_ghost)},       {m_pursuit, hasLines(m_pursuit)},     {m_straight, hasLines(m_straight)},
         {m_conjugate, m_conjugate->visible() && !m_conjugate->points().isEmpty()},
         {m_caustic, hasLines(m_caustic)},   {m_cutLocus, hasLines(m_cutLocus)},   {m_corridor, hasLines(m_corridor)},
         {m_fan, hasLines(m_fan)},           {m_fronts, hasLines(m_fronts)},       {m_backward, hasLines(m_backward)},
-        {m_isochrones, hasLines(m_isochrones)}, {m_quiver, m_quiver->visible()}, {m_region, m_region->visible()},
-        {m_airship, m_airship->visible()}};
+        {m_isochrones, hasLines(m_isochrones)}, {m_unreachableKey, unreachableCells}, {m_failedKey, failedStart},
+        {m_quiver, m_quiver->visible()},    {m_region, m_region->visible()},      {m_airship, m_airship->visible()}};
     QStringList names;
     if (m_legendShown)
-        for (const auto& [p, wanted] : entries)
-            if (wanted)
-                names << p->name();
+        for (const auto& [p, wanted] : entries) {
+            if (const auto note = notes.constFind(p); note != notes.constEnd())
+                names << note->first;
+            else if (wanted)
+                names << m_fullNames.value(p, p->name());
+        }
     // Legend items are layerables: recreating them invalidates the cached layers, so the legend
     // is rebuilt only when its entries change.
     if (names == m_drawnLegend && legend->itemCount() == names.size())
@@ -602,10 +763,30 @@ void PlaneView::updateLegend()
     m_fullRefresh = true;
     legend->clearItems();
     if (m_legendShown)
-        for (const auto& [p, wanted] : entries)
-            if (wanted)
+        for (const auto& [p, wanted] : entries) {
+            if (const auto note = notes.constFind(p); note != notes.constEnd())
+                legend->addItem(new NoteLegendItem(legend, p, note->first, note->second));
+            else if (wanted)
                 p->addToLegend();
+        }
     legend->setVisible(m_legendShown && legend->itemCount() > 0);
+}
+
+bool PlaneView::fastInView() const
+{
+    const WindFieldPtr& field = m_doc->field();
+    if (!field)
+        return false;
+    const Box view = visibleBox();
+    const double v = m_doc->state().airspeed;
+    constexpr int n = 32;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Vec2 p(view.xMin + view.width() * i / n, view.yMin + view.height() * j / n);
+            if (field->velocity(p).norm() > v)
+                return true;
+        }
+    return false;
 }
 
 void PlaneView::updateColorScales()
@@ -725,12 +906,18 @@ void PlaneView::updateLayout()
     // or the ticks (and their labels) would cover only the part of the axes seen before.
     if (enforceAspect())
         QCustomPlot::updateLayout();
+    // A plane of a new size (the window's layout, an export) fits and places its legend anew.
+    if (legend->visible() && axisRect()->rect().size() != m_legendFittedFor) {
+        fitLegend();
+        QCustomPlot::updateLayout();
+    }
     layoutMessage(); // for this size and legend (an export's too)
     updateSpeedMap(); // an export's ranges are its own: so is its wind-speed image
 }
 
 void PlaneView::onRangeChanged()
 {
+    updateLegend(); // what is in view ("|w| > V nowhere in view", the caustic)
     m_speedDirty = true;
     m_fullRefresh = true;
     if (!m_fitting)

@@ -10,9 +10,12 @@
 #include <qcustomplot.h>
 
 #include <QElapsedTimer>
+#include <QHash>
 #include <QTimer>
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace zermelo::ui {
 
@@ -134,6 +137,11 @@ private:
     void updateLegend();
     /// Shrinks the legend's font where the legend would cover most of the plane.
     void fitLegend();
+    /// The legend's corner: where it covers the least of the optimal path, the markers, the key.
+    void placeLegend();
+    void setLegendBrief(bool brief);
+    /// Somewhere in view |w| > V (sampled on a 33 × 33 grid).
+    bool fastInView() const;
     void updateSpeedMap();
     /// The colour scales of the maps switched on join the layout (wind speed, then time to go);
     /// the others leave it. The time scale is drawn once its map is there.
@@ -196,6 +204,14 @@ private:
     model::Revisions m_drawn;
     model::Overlays m_drawnOverlays;
     QStringList m_drawnLegend;
+    /// The legend covers at most this share of the plane.
+    static constexpr double kLegendShare = 0.2;
+    bool m_legendBrief = false;
+    QSize m_legendFittedFor; ///< the plane's size fitLegend last ran for
+    std::vector<std::pair<PlainPlottable*, QString>> m_briefNames;
+    QHash<const PlainPlottable*, QString> m_fullNames;
+    LegendKey* m_failedKey = nullptr;
+    LegendKey* m_unreachableKey = nullptr;
     QFont m_legendFont;    ///< the style's, before fitLegend shrinks it
     QSize m_legendIconSize;
 };

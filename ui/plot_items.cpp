@@ -672,4 +672,70 @@ void AirshipItem::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
     painter->drawEllipse(rect.center(), rect.width() * 0.4, rect.height() * 0.3);
 }
 
+// ---------------------------------------------------------------------------------------------
+
+LegendKey::LegendKey(QCPAxis* keyAxis, QCPAxis* valueAxis, Symbol symbol)
+    : PlainPlottable(keyAxis, valueAxis)
+    , m_symbol(symbol)
+{
+}
+
+void LegendKey::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    const QPointF c = rect.center();
+    const double a = 0.35 * std::min(rect.width(), rect.height()) + 1.0;
+    switch (m_symbol) {
+    case Symbol::Cross:
+        // As MarkerSet draws a start from which B cannot be reached.
+        painter->setPen(QPen(Palette::target, std::max(1.5, 0.15 * a)));
+        painter->drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
+        painter->drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
+        break;
+    case Symbol::Region:
+        painter->setPen(QPen(Palette::unreachable.darker(150), 1.0));
+        painter->setBrush(Palette::unreachable);
+        painter->drawRect(rect.adjusted(1, 1, -1, -1));
+        break;
+    }
+}
+
+NoteLegendItem::NoteLegendItem(QCPLegend* legend, const PlainPlottable* plottable, QString text, QString brief)
+    : QCPAbstractLegendItem(legend)
+    , m_plottable(plottable)
+    , m_text(std::move(text))
+    , m_briefText(std::move(brief))
+{
+    setTextColor(QColor(110, 110, 110));
+}
+
+void NoteLegendItem::draw(QCPPainter* painter)
+{
+    const QSize icon = mParentLegend->iconSize();
+    QFont font = mFont;
+    font.setItalic(true);
+    painter->setFont(font);
+    painter->setPen(mTextColor);
+    const QFontMetrics fm(font);
+    const int textHeight = std::max(fm.height(), icon.height());
+    painter->drawText(QRect(mRect.x() + icon.width() + mParentLegend->iconTextPadding(), mRect.y(),
+                            fm.horizontalAdvance(text()) + 2, textHeight),
+                      Qt::AlignLeft | Qt::AlignVCenter, text());
+    const QRect iconRect(QPoint(mRect.x(), mRect.y() + (textHeight - icon.height()) / 2), icon);
+    painter->save();
+    painter->setClipRect(iconRect, Qt::IntersectClip);
+    painter->setOpacity(0.3); // the overlay is on, but nothing of it is drawn
+    m_plottable->drawIcon(painter, iconRect);
+    painter->restore();
+}
+
+QSize NoteLegendItem::minimumOuterSizeHint() const
+{
+    QFont font = mFont;
+    font.setItalic(true);
+    const QFontMetrics fm(font);
+    const QSize icon = mParentLegend->iconSize();
+    return QSize(icon.width() + mParentLegend->iconTextPadding() + fm.horizontalAdvance(text()) + 2 + mMargins.left() + mMargins.right(),
+                 std::max(fm.height(), icon.height()) + mMargins.top() + mMargins.bottom());
+}
+
 } // namespace zermelo::ui

@@ -33,6 +33,8 @@ public:
     QPointF pixelDirection(double beta) const;
     /// Draws an arrow from `from` to `to` (pixels) with a filled head of `head` pixels.
     static void drawArrow(QCPPainter* painter, const QPointF& from, const QPointF& to, double head);
+    /// The legend's icon in `rect`, for legend items of our own (NoteLegendItem).
+    void drawIcon(QCPPainter* painter, const QRectF& rect) const { drawLegendIcon(painter, rect); }
 };
 
 /// Many polylines with one pen; heading arrows along them (optional) and labels that do not
@@ -234,12 +236,46 @@ private:
     QFont m_font;
 };
 
+/// A legend entry that draws nothing on the plane: a symbol (the unreachable starts' ×, the grey
+/// of the unreachable region) explained in the legend.
+class LegendKey : public PlainPlottable {
+public:
+    enum class Symbol { Cross, Region };
+    LegendKey(QCPAxis* keyAxis, QCPAxis* valueAxis, Symbol symbol);
+
+protected:
+    void draw(QCPPainter*) override {}
+    void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
+
+private:
+    Symbol m_symbol;
+};
+
+/// A legend entry for an overlay that is switched on but has nothing to draw: its icon faded and
+/// the reason in grey ("No caustic in view: …"), so that an empty overlay does not look broken.
+class NoteLegendItem : public QCPAbstractLegendItem {
+public:
+    /// `brief`: the text for a legend short of room (setBrief).
+    NoteLegendItem(QCPLegend* legend, const PlainPlottable* plottable, QString text, QString brief);
+    const QString& text() const { return m_brief ? m_briefText : m_text; }
+    void setBrief(bool on) { m_brief = on; }
+
+protected:
+    void draw(QCPPainter* painter) override;
+    QSize minimumOuterSizeHint() const override;
+
+private:
+    const PlainPlottable* m_plottable;
+    QString m_text, m_briefText;
+    bool m_brief = false;
+};
+
 /// Colours shared by the views (colour-blind safe where it matters).
 namespace Palette {
 inline const QColor optimal{0, 90, 200};
 inline const QColor other{90, 90, 90};
 inline const QColor backward{0, 140, 120};
-inline const QColor fan{200, 120, 0};
+inline const QColor fan{165, 85, 0}; // dark enough to read on the |w| > V hatching
 inline const QColor front{150, 40, 160};
 inline const QColor pursuit{200, 30, 30};
 inline const QColor straight{110, 70, 20};
@@ -254,6 +290,7 @@ inline const QColor fast{220, 60, 40};
 inline const QColor heading{0, 90, 200};
 inline const QColor wind{20, 150, 60};
 inline const QColor ground{20, 20, 20};
+inline const QColor unreachable{110, 110, 120, 120}; ///< where B cannot be reached from (the time-to-go map)
 } // namespace Palette
 
 } // namespace zermelo::ui

@@ -1420,7 +1420,7 @@
     </message>
     <message>
         <source>Near-optimal corridor</source>
-        <translation>Koridor téměř optimálních cest</translation>
+        <translation>Téměř optimální koridor</translation>
     </message>
     <message>
         <source>The extra time of the best path from A to B through each point, with contours at 1 %, 5 % and 10 % of the optimal time (computed in the background)</source>
@@ -1693,6 +1693,22 @@
         <source>Conjugate points, the caustic and the cut locus</source>
         <translation>Konjugované body, kaustika a řezné místo</translation>
     </message>
+    <message>
+        <source>Show or hide the side &amp;panels</source>
+        <translation>Zobrazit nebo skrýt boční &amp;panely</translation>
+    </message>
+    <message>
+        <source>F9</source>
+        <translation>F9</translation>
+    </message>
+    <message>
+        <source>The whole window for the plane, and back</source>
+        <translation>Celé okno pro rovinu, a zpět</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Kurz</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::PlaneView</name>
@@ -1849,6 +1865,114 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>the disk is full</source>
         <translation>disk je plný</translation>
+    </message>
+    <message>
+        <source>×: a start from which B cannot be reached</source>
+        <translation>×: start, ze kterého nelze B dosáhnout</translation>
+    </message>
+    <message>
+        <source>Grey: B cannot be reached from there</source>
+        <translation>Šedě: odtud nelze B dosáhnout</translation>
+    </message>
+    <message>
+        <source>Optimal path</source>
+        <translation>Optimální trasa</translation>
+    </message>
+    <message>
+        <source>Other starts&apos; optima</source>
+        <translation>Optima z dalších startů</translation>
+    </message>
+    <message>
+        <source>Other extremals</source>
+        <translation>Další extremály</translation>
+    </message>
+    <message>
+        <source>Previous path</source>
+        <translation>Předchozí trasa</translation>
+    </message>
+    <message>
+        <source>Pursuit</source>
+        <translation>Stíhací křivka</translation>
+    </message>
+    <message>
+        <source>Straight track</source>
+        <translation>Přímá trať</translation>
+    </message>
+    <message>
+        <source>Conjugate points</source>
+        <translation>Konjugované body</translation>
+    </message>
+    <message>
+        <source>Caustic</source>
+        <translation>Kaustika</translation>
+    </message>
+    <message>
+        <source>Cut locus</source>
+        <translation>Řezné místo</translation>
+    </message>
+    <message>
+        <source>Near-optimal corridor</source>
+        <translation>Téměř optimální koridor</translation>
+    </message>
+    <message>
+        <source>Wavefronts</source>
+        <translation>Vlnoplochy</translation>
+    </message>
+    <message>
+        <source>Isochrones</source>
+        <translation>Izochrony</translation>
+    </message>
+    <message>
+        <source>|w| &gt; V</source>
+        <translation>|w| &gt; V</translation>
+    </message>
+    <message>
+        <source>× cannot reach B</source>
+        <translation>× nedosáhne B</translation>
+    </message>
+    <message>
+        <source>Grey: B unreachable</source>
+        <translation>Šedě: B nedosažitelný</translation>
+    </message>
+    <message>
+        <source>No caustic: %1</source>
+        <translation>Bez kaustiky: %1</translation>
+    </message>
+    <message>
+        <source>No caustic in view: the extremals from A do not focus here</source>
+        <translation>Kaustika v záběru není: extremály z A se zde nesbíhají</translation>
+    </message>
+    <message>
+        <source>No caustic in view</source>
+        <translation>Kaustika v záběru není</translation>
+    </message>
+    <message>
+        <source>No cut locus: %1</source>
+        <translation>Bez řezného místa: %1</translation>
+    </message>
+    <message>
+        <source>No cut locus in view: one optimal path from A reaches each point</source>
+        <translation>Řezné místo v záběru není: do každého bodu vede z A jedna optimální trasa</translation>
+    </message>
+    <message>
+        <source>No cut locus in view</source>
+        <translation>Řezné místo v záběru není</translation>
+    </message>
+    <message>
+        <source>No other extremal through A and B</source>
+        <translation>Žádná další extremála přes A a B</translation>
+    </message>
+    <message>
+        <source>No other extremal</source>
+        <translation>Žádná další extremála</translation>
+    </message>
+    <message>
+        <source>|w| &gt; V nowhere in view</source>
+        <translation>|w| &gt; V nikde v záběru</translation>
+    </message>
+    <message>
+        <source>No |w| &gt; V in view</source>
+        <translation>|w| &gt; V v záběru není</translation>
     </message>
 </context>
 <context>
