@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -82,6 +83,9 @@ QWidget* ControlPanel::buildFieldGroup()
     m_fieldCombo = new QComboBox(fieldGroup);
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
     m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
+    // As narrow as a side bar asks; the list opens as wide as its entries.
+    m_fieldCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_fieldCombo->setMinimumContentsLength(12);
     for (const FieldPreset& p : fieldPresets())
         m_fieldCombo->addItem(model::presetTitle(p), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
@@ -186,12 +190,11 @@ QWidget* ControlPanel::buildShipGroup()
     m_ay->setObjectName(QStringLiteral("startY"));
     m_bx->setObjectName(QStringLiteral("targetX"));
     m_by->setObjectName(QStringLiteral("targetY"));
+    m_shipGrid = grid;
     grid->addWidget(new QLabel(tr("A"), shipGroup), 1, 0);
-    grid->addWidget(m_ax, 1, 1);
-    grid->addWidget(m_ay, 1, 2);
-    grid->addWidget(new QLabel(tr("B"), shipGroup), 2, 0);
-    grid->addWidget(m_bx, 2, 1);
-    grid->addWidget(m_by, 2, 2);
+    m_targetLabel = new QLabel(tr("B"), shipGroup);
+    placeCoordinateBoxes();
+    fitCoordinateBoxes();
     return shipGroup;
 }
 
@@ -199,11 +202,13 @@ QWidget* ControlPanel::buildOverlayGroup()
 {
     auto* overlayGroup = new QGroupBox(tr("Show"), this);
     auto* ov = new QGridLayout(overlayGroup);
+    m_overlayGrid = ov;
     const auto check = [&](const char* name, const QString& text, const QString& tip, int row, int col) {
         auto* c = new QCheckBox(text, overlayGroup);
         c->setObjectName(QString::fromLatin1(name));
         c->setToolTip(tip);
         ov->addWidget(c, row, col);
+        m_overlayBoxes.push_back(c);
         connect(c, &QCheckBox::toggled, this, &ControlPanel::pushOverlays);
         return c;
     };
@@ -227,12 +232,70 @@ QWidget* ControlPanel::buildOverlayGroup()
     m_times->setToolTip(tr("Times in hours, separated by commas; empty for quarters of the optimal time"));
     timesRow->addWidget(m_times, 1);
     timesRow->addWidget(new QLabel(tr("h"), overlayGroup));
+    m_timesRow = timesRow;
     ov->addLayout(timesRow, 6, 0, 1, 2);
     m_timesError = new QLabel(overlayGroup);
     m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
     m_timesError->setVisible(false);
     ov->addWidget(m_timesError, 7, 0, 1, 2);
     return overlayGroup;
+}
+
+void ControlPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange)
+        fitCoordinateBoxes();
+}
+
+void ControlPanel::fitCoordinateBoxes()
+{
+    // The range's extreme (a million km) would make a box as wide as its text: a side bar on a
+    // projector has room for two boxes of everyday coordinates only (longer ones scroll in the box).
+    for (QDoubleSpinBox* box : {m_ax, m_ay, m_bx, m_by})
+        box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-00.000") + box->suffix()) + 30);
+}
+
+void ControlPanel::placeCoordinateBoxes()
+{
+    // x beside y; in a narrow side bar y under x (two boxes of a projector's font do not fit).
+    for (QDoubleSpinBox* box : {m_ax, m_ay, m_bx, m_by})
+        m_shipGrid->removeWidget(box);
+    if (m_narrow) {
+        m_shipGrid->addWidget(m_ax, 1, 1, 1, 3);
+        m_shipGrid->addWidget(m_ay, 2, 1, 1, 3);
+        m_shipGrid->addWidget(m_bx, 3, 1, 1, 3);
+        m_shipGrid->addWidget(m_by, 4, 1, 1, 3);
+    } else {
+        m_shipGrid->addWidget(m_ax, 1, 1);
+        m_shipGrid->addWidget(m_ay, 1, 2);
+        m_shipGrid->addWidget(m_bx, 2, 1);
+        m_shipGrid->addWidget(m_by, 2, 2);
+    }
+    m_shipGrid->removeWidget(m_targetLabel);
+    m_shipGrid->addWidget(m_targetLabel, m_narrow ? 3 : 2, 0); // in the row of B's x
+}
+
+void ControlPanel::setNarrow(bool narrow)
+{
+    if (narrow == m_narrow)
+        return;
+    m_narrow = narrow;
+    // The check boxes in one column or two; the wavefront times and their error below them.
+    const int columns = narrow ? 1 : 2;
+    for (QCheckBox* c : m_overlayBoxes)
+        m_overlayGrid->removeWidget(c);
+    m_overlayGrid->removeItem(m_timesRow);
+    m_overlayGrid->removeWidget(m_timesError);
+    int k = 0;
+    for (QCheckBox* c : m_overlayBoxes) {
+        m_overlayGrid->addWidget(c, k / columns, k % columns);
+        ++k;
+    }
+    const int rows = (k + columns - 1) / columns;
+    m_overlayGrid->addLayout(m_timesRow, rows, 0, 1, columns);
+    m_overlayGrid->addWidget(m_timesError, rows + 1, 0, 1, columns);
+    placeCoordinateBoxes();
 }
 
 void ControlPanel::connectControls()

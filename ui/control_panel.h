@@ -8,11 +8,14 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
+class QGridLayout;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 
@@ -37,6 +40,9 @@ public:
     QDoubleSpinBox* targetX() const { return m_bx; }
     QDoubleSpinBox* targetY() const { return m_by; }
     QCheckBox* overlayBox(const QString& objectName) const;
+    /// One column of overlay check boxes instead of two, for a narrow side bar.
+    void setNarrow(bool narrow);
+    bool narrow() const { return m_narrow; }
 
     /// The custom wind's editors (shown for the field "expr"). Edits are validated
     /// kValidationDelayMs after the last keystroke; a valid result is committed to the document.
@@ -55,7 +61,13 @@ public:
     /// Validates the editors now instead of after the delay (tests, Enter).
     void validateNow() { validateCustom(); }
 
+protected:
+    /// FontChange (presentation mode): the coordinate boxes' widths follow the font.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void fitCoordinateBoxes();
+    void placeCoordinateBoxes();
     struct CustomWind {
         QString u, v;
         ParameterMap parameters;
@@ -89,6 +101,12 @@ private:
     QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines, *m_caustic, *m_cutLocus, *m_corridor;
     QLineEdit* m_times;
     QLabel* m_timesError;
+    QGridLayout* m_overlayGrid = nullptr;
+    QGridLayout* m_shipGrid = nullptr;
+    QLabel* m_targetLabel = nullptr;
+    QHBoxLayout* m_timesRow = nullptr;
+    std::vector<QCheckBox*> m_overlayBoxes; ///< in the order they are laid out
+    bool m_narrow = false;
 
     QWidget* m_custom;
     ExpressionEdit *m_uEdit, *m_vEdit;

@@ -30,6 +30,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QResizeEvent>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -39,12 +40,14 @@
 #include <QMessageBox>
 #include <QScreen>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -87,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent)
     , m_doc(new model::ScenarioDocument(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
+    setLocale(model::interfaceLocale()); // the spin boxes' numbers (no group separator), see changeEvent
     if (const auto last = model::Settings().lastScenario())
         m_doc->loadState(*last, tr("Restore session"));
     m_doc->undoStack()->clear();
@@ -165,26 +169,123 @@ void MainWindow::buildDocks()
         return d;
     };
     m_controls = new ControlPanel(m_doc, this);
+    m_controls->installEventFilter(this);
     m_controlsScroll = new QScrollArea(this);
+    m_controlsScroll->setObjectName(QStringLiteral("scenarioScroll"));
     m_controlsScroll->setWidget(m_controls);
     m_controlsScroll->setWidgetResizable(true);
+    m_controlsScroll->setFrameShape(QFrame::NoFrame);
     m_controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    // Narrower than the controls only in presentation mode (their fonts grow): it scrolls then.
-    m_controlsScroll->setMinimumWidth(std::min(m_controls->sizeHint().width() + 24, 240));
+    m_controlsScroll->setMinimumWidth(200);
     dock("scenarioDock", m_controlsScroll, Qt::LeftDockWidgetArea);
     m_results = new ResultsPanel(m_doc, this);
-    // Scrolled rather than cut where the rows outgrow the dock (presentation mode at 1024 × 768).
+    // Scrolled rather than cut where the rows outgrow the dock.
     auto* resultsScroll = new QScrollArea(this);
     resultsScroll->setObjectName(QStringLiteral("resultsScroll"));
     resultsScroll->setWidget(m_results);
     resultsScroll->setWidgetResizable(true);
     resultsScroll->setFrameShape(QFrame::NoFrame);
     resultsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    QDockWidget* resultsDock = dock("resultsDock", resultsScroll, Qt::RightDockWidgetArea);
+    resultsScroll->setMinimumWidth(200);
+    dock("resultsDock", resultsScroll, Qt::RightDockWidgetArea);
     m_timePlot = new TimePlot(m_doc, this);
-    QDockWidget* plotDock = dock("timePlotDock", m_timePlot, Qt::RightDockWidgetArea);
-    resizeDocks({resultsDock, plotDock}, {420, 300}, Qt::Vertical);
-    resizeDocks({resultsDock}, {330}, Qt::Horizontal);
+    dock("timePlotDock", m_timePlot, Qt::RightDockWidgetArea);
+    // The layout follows the window's width (applyLayout), once the window has one.
+    m_layoutTimer.setSingleShot(true);
+    m_layoutTimer.setInterval(0);
+    connect(&m_layoutTimer, &QTimer::timeout, this, [this] { applyLayout(false); });
+}
+
+QList<QDockWidget*> MainWindow::panelDocks() const
+{
+    QList<QDockWidget*> out;
+    for (const char* name : {"scenarioDock", "resultsDock", "timePlotDock"})
+        if (auto* d = findChild<QDockWidget*>(QLatin1String(name)))
+            out << d;
+    return out;
+}
+
+void MainWindow::applyLayout(bool force)
+{
+    const QList<QDockWidget*> docks = panelDocks();
+    if (docks.size() != 3)
+        return;
+    QDockWidget *scenario = docks[0], *results = docks[1], *plot = docks[2];
+    const bool compact = width() < kCompactBelowWidth;
+    const bool changed = force || !m_compact || *m_compact != compact;
+    m_compact = compact;
+    if (changed) {
+        for (QDockWidget* d : docks) {
+            d->setFloating(false);
+            // The side bar's tabs name the panels: no title bars under them.
+            if (compact && !d->titleBarWidget()) {
+                d->setTitleBarWidget(new QWidget(d));
+            } else if (!compact && d->titleBarWidget()) {
+                QWidget* bar = d->titleBarWidget();
+                d->setTitleBarWidget(nullptr);
+                delete bar;
+            }
+        }
+        if (compact) {
+            // One side bar: the panels as its tabs; the plane keeps the rest of the width.
+            setTabPosition(Qt::RightDockWidgetArea, QTabWidget::North);
+            addDockWidget(Qt::RightDockWidgetArea, scenario);
+            tabifyDockWidget(scenario, results);
+            tabifyDockWidget(results, plot);
+            scenario->raise();
+        } else {
+            addDockWidget(Qt::LeftDockWidgetArea, scenario);
+            addDockWidget(Qt::RightDockWidgetArea, results);
+            splitDockWidget(results, plot, Qt::Vertical);
+            resizeDocks({results, plot}, {height() * 55 / 100, height() * 35 / 100}, Qt::Vertical);
+        }
+        m_controls->setNarrow(compact || m_plane->presentationMode());
+        retranslateUi(); // the tabs' titles are shorter than the docks'
+    }
+    if (compact) {
+        // 27 % of the width for the side bar, its splitter included: the plane keeps over 70 %.
+        resizeDocks({scenario}, {width() * 27 / 100}, Qt::Horizontal);
+    } else if (changed) {
+        const bool presentation = m_plane->presentationMode();
+        // The scenario as wide as its controls need (fitScenarioWidth), a fifth on a projector.
+        fitScenarioWidth();
+        const int left = std::max(m_controlsScroll->minimumWidth(), presentation ? std::max(300, width() / 5) : 330);
+        const int right = presentation ? std::max(320, width() / 4) : 330;
+        resizeDocks({scenario, results}, {left, right}, Qt::Horizontal);
+    }
+}
+
+void MainWindow::fitScenarioWidth()
+{
+    // In the wide layout the scenario dock is never narrower than its controls (Czech words are
+    // longer, a parameter's row may widen them): a dock narrower than its controls would scroll.
+    // In the side bar the controls fold to its width instead (ControlPanel::setNarrow).
+    const int need = m_controls->minimumSizeHint().width() + m_controlsScroll->verticalScrollBar()->sizeHint().width() + 4;
+    m_controlsScroll->setMinimumWidth(m_compact.value_or(false) ? 200 : need);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    // The controls' layout changed (fonts, words, rows): the dock's least width follows.
+    if (watched == m_controls && event->type() == QEvent::LayoutRequest)
+        QTimer::singleShot(0, this, [this] { fitScenarioWidth(); });
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event)
+{
+    QMainWindow::resizeEvent(event);
+    m_layoutTimer.start();
+}
+
+void MainWindow::togglePanels()
+{
+    const QList<QDockWidget*> docks = panelDocks();
+    const bool anyShown = std::any_of(docks.begin(), docks.end(), [](const QDockWidget* d) { return d->isVisible(); });
+    for (QDockWidget* d : docks)
+        d->setVisible(!anyShown);
+    if (!anyShown)
+        applyLayout(true);
 }
 
 void MainWindow::buildStatusBar()
@@ -205,10 +306,15 @@ void MainWindow::restoreSession()
 {
     model::Settings settings;
     m_animation->setSeconds(settings.animationSeconds());
-    resize(1500, 940);
+    // The first start fits the screen it opens on (a projector's 1024 × 768 among them).
+    QSize first(1500, 940);
+    if (const QScreen* s = screen())
+        first = first.boundedTo(s->availableGeometry().size() - QSize(16, 48));
+    resize(first);
     restoreGeometry(settings.windowGeometry());
     restoreState(settings.windowState());
     setPresentationMode(settings.presentationMode());
+    applyLayout(true);
 }
 
 void MainWindow::buildMenus()
@@ -307,15 +413,11 @@ void MainWindow::buildViewMenu()
         setPresentationMode(on);
         if (on != isFullScreen())
             setWindowState(on ? windowState() | Qt::WindowFullScreen : windowState() & ~Qt::WindowFullScreen);
-        // The plane first: the scenario takes a fifth of the screen, the results a quarter (their
-        // words do not scroll as well as the controls), and each scrolls the rest.
-        const int screenWidth = screen() ? screen()->geometry().width() : width();
-        const int left = on ? std::max(240, screenWidth / 5) : 330, right = on ? std::max(256, screenWidth / 4) : 330;
-        const QList<QDockWidget*> docks = {findChild<QDockWidget*>(QStringLiteral("scenarioDock")),
-                                           findChild<QDockWidget*>(QStringLiteral("resultsDock"))};
-        if (!docks.contains(nullptr))
-            resizeDocks(docks, {left, right}, Qt::Horizontal);
     });
+    QAction* panels = view->addAction(tr("Show or hide the side &panels"), this, &MainWindow::togglePanels);
+    panels->setObjectName(QStringLiteral("togglePanels"));
+    panels->setShortcut(QKeySequence(tr("F9")));
+    panels->setToolTip(tr("The whole window for the plane, and back"));
     buildLanguageMenu(view);
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -351,7 +453,9 @@ void MainWindow::buildExperimentsMenu()
     QMenu* exp = menuBar()->addMenu(tr("E&xperiments"));
     QMenu* group = nullptr;
     QString groupName;
+    m_experimentTitles.clear();
     for (const model::Experiment& e : model::experiments()) {
+        m_experimentTitles.emplace_back(e.id, e.state.title);
         if (e.group != groupName) {
             groupName = e.group;
             group = exp->addMenu(groupName);
@@ -384,9 +488,11 @@ void MainWindow::buildHelpMenu()
 
 void MainWindow::retranslateUi()
 {
+    // As tabs of the narrow layout's side bar the titles are short.
+    const bool tabs = m_compact.value_or(false);
     const std::pair<const char*, QString> docks[] = {{"scenarioDock", tr("Scenario")},
                                                      {"resultsDock", tr("Results")},
-                                                     {"timePlotDock", tr("Heading and ground speed")}};
+                                                     {"timePlotDock", tabs ? tr("Heading") : tr("Heading and ground speed")}};
     for (const auto& [name, title] : docks)
         if (auto* dock = findChild<QDockWidget*>(QLatin1String(name)))
             dock->setWindowTitle(title);
@@ -399,15 +505,30 @@ void MainWindow::changeEvent(QEvent* event)
     QMainWindow::changeEvent(event);
     if (event->type() != QEvent::LanguageChange)
         return;
+    // Numbers in the new language: a widget keeps the locale it was made with (QLocale::setDefault
+    // reaches none), and the spin boxes format and parse by it. Set on the window, it reaches every
+    // child that has none of its own, the controls made below among them.
+    setLocale(model::interfaceLocale());
     // The menus are built anew (their texts, the experiments, the recent files), and so are the
     // controls, which hold no state of their own beyond what syncs from the document.
     const QList<QMenu*> menus = menuBar()->findChildren<QMenu*>(QString(), Qt::FindDirectChildrenOnly);
     menuBar()->clear();
     qDeleteAll(menus);
+    const auto before = m_experimentTitles;
     buildMenus();
+    // An experiment's title (the document's, as it was loaded) is shown in the new language.
+    for (const auto& [id, old] : before)
+        for (const auto& [newId, title] : m_experimentTitles)
+            if (newId == id && !old.isEmpty()) {
+                for (QString& shown : m_shownTitles)
+                    if (shown == old)
+                        shown = title;
+                m_shownTitles.insert(old, title);
+            }
     m_controls = new ControlPanel(m_doc, m_controlsScroll);
     m_controlsScroll->setWidget(m_controls); // deletes the old panel
-    setPresentationMode(m_plane->presentationMode());
+    m_controls->installEventFilter(this);
+    setPresentationMode(m_plane->presentationMode()); // the panel's fonts, and the docks' widths for its words
     retranslateUi();
 }
 
@@ -415,7 +536,7 @@ void MainWindow::updateTitle()
 {
     const model::ScenarioState& st = m_doc->state();
     const FieldPreset* preset = findPreset(st.fieldName);
-    const QString what = !st.title.isEmpty() ? st.title
+    const QString what = !st.title.isEmpty() ? m_shownTitles.value(st.title, st.title)
         : preset                             ? model::presetTitle(*preset)
         : st.isExpression()                  ? tr("Custom wind")
                                              : QString();
@@ -434,10 +555,15 @@ void MainWindow::setPresentationMode(bool on)
     m_plane->setPresentationMode(on);
     m_timePlot->setPresentationMode(on);
     m_results->setPresentationMode(on);
+    // 30 % larger on a projector (17 px for the usual 10 pt): a side bar of 27 % of 1024 px still
+    // holds every control without scrolling sideways.
     QFont f = QApplication::font();
     if (on)
-        f.setPointSizeF(f.pointSizeF() * 1.5);
+        f.setPointSizeF(f.pointSizeF() * 1.3);
     m_controls->setFont(f);
+    m_controls->setNarrow(on || m_compact.value_or(false)); // one column of the larger check boxes
+    if (m_compact)
+        applyLayout(true); // the panels' widths for the new fonts
 }
 
 QImage MainWindow::renderView(const QSize& size) { return renderPlane(*m_plane, size); }

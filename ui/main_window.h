@@ -5,12 +5,19 @@
 
 #include "scenario_document.h"
 
+#include <QHash>
 #include <QImage>
 #include <QMainWindow>
 #include <QSize>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 
+#include <optional>
+#include <utility>
+#include <vector>
+
+class QDockWidget;
 class QFrame;
 class QLabel;
 class QMenu;
@@ -67,11 +74,20 @@ public:
     ResultsPanel* resultsPanel() const { return m_results; }
     AnimationController* animation() const { return m_animation; }
     void setPresentationMode(bool on);
+    /// Below this width (px) the panels are tabs of one side bar about 27 % of the width wide, so
+    /// that the plane keeps more than 70 % (a projector's 1024 × 768); from it on, the scenario on
+    /// the left and the results over the heading plot on the right.
+    static constexpr int kCompactBelowWidth = 1400;
+    bool compactLayout() const { return m_compact.value_or(false); }
+    /// F9: hides the side panels (the plane takes the window) or shows them again.
+    void togglePanels();
     /// Writes the scenario and the layout to the settings (also done on close).
     void saveSession();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
     /// QEvent::LanguageChange: menus and the controls are rebuilt, the other texts retranslated.
     void changeEvent(QEvent* event) override;
     /// A .json file dropped onto the window is opened.
@@ -84,6 +100,11 @@ private:
     void buildDocks();
     void buildStatusBar();
     void restoreSession();
+    /// The docks as the width asks (see kCompactBelowWidth): rearranged when the mode changes or
+    /// when `force`d; in the narrow layout the side bar's width follows the window's.
+    void applyLayout(bool force);
+    QList<QDockWidget*> panelDocks() const;
+    void fitScenarioWidth();
 
     void buildMenus();
     void buildFileMenu();
@@ -117,6 +138,12 @@ private:
     QFrame* m_messageBar = nullptr;
     QLabel* m_messageLabel = nullptr;
     QAction* m_presentationAction = nullptr;
+    std::optional<bool> m_compact; ///< the layout applied: narrow (one side bar) or wide
+    QTimer m_layoutTimer;          ///< applies the layout after a resize
+    /// The experiments' ids and titles in the language of the menus.
+    std::vector<std::pair<QString, QString>> m_experimentTitles;
+    /// A title in an earlier language → the same title in the current one (the window title).
+    QHash<QString, QString> m_shownTitles;
 };
 
 } // namespace zermelo::ui

@@ -8,9 +8,11 @@
 #include <QGridLayout>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QStringList>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace zermelo::ui {
@@ -94,9 +96,8 @@ void ResultsPanel::rebuild()
             l->setTextFormat(Qt::PlainText);
             l->setAlignment(Qt::AlignTop | Qt::AlignLeft);
         }
-        m_grid->addWidget(row.name, r, 0);
-        m_grid->addWidget(row.value, r, 1);
         m_rows.push_back(row);
+        m_placed = -1; // the new row takes its place below
     }
     QFont base = font();
     base.setPointSizeF(m_presentation ? 16 : 10);
@@ -119,6 +120,42 @@ void ResultsPanel::rebuild()
             row.name->setText(name);
         if (row.value->text() != value)
             row.value->setText(value);
+    }
+    placeRows();
+}
+
+void ResultsPanel::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    placeRows();
+}
+
+void ResultsPanel::placeRows()
+{
+    // Name beside value while the names take at most 40 % of the width; in a narrow side bar (a
+    // projector's) each value goes under its name instead of wrapping a word per line.
+    int names = 0;
+    for (const Row& r : m_rows)
+        if (r.name->isVisibleTo(this))
+            names = std::max(names, r.name->sizeHint().width());
+    const bool stacked = names > 0.4 * width();
+    if (stacked == m_stacked && m_placed == m_rows.size())
+        return;
+    m_stacked = stacked;
+    m_placed = static_cast<int>(m_rows.size());
+    for (qsizetype k = 0; k < m_rows.size(); ++k) {
+        const Row& row = m_rows[k];
+        const int r = static_cast<int>(k);
+        m_grid->removeWidget(row.name);
+        m_grid->removeWidget(row.value);
+        if (stacked) {
+            m_grid->addWidget(row.name, 2 * r, 0, 1, 2);
+            m_grid->addWidget(row.value, 2 * r + 1, 0, 1, 2);
+        } else {
+            m_grid->addWidget(row.name, r, 0);
+            m_grid->addWidget(row.value, r, 1);
+        }
+        row.value->setIndent(stacked ? row.name->fontMetrics().averageCharWidth() * 2 : -1);
     }
 }
 

@@ -23,6 +23,8 @@ class ResultsPanel : public QWidget {
     Q_OBJECT
 
 public:
+    /// Whether each value is shown under its name (a narrow panel) rather than beside it.
+    bool stacked() const { return m_stacked; }
     explicit ResultsPanel(model::ScenarioDocument* document, QWidget* parent = nullptr);
     void setPresentationMode(bool on);
     QString text() const;
@@ -34,10 +36,13 @@ public:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void rebuild();
     void retranslateUi();
+    /// The rows into the grid: side by side, or each value under its name where the panel is narrow.
+    void placeRows();
 
     struct Row {
         QLabel* name = nullptr;
@@ -49,6 +54,8 @@ private:
     QAction* m_copy = nullptr;
     QTimer m_pending;
     bool m_presentation = false;
+    bool m_stacked = false;
+    int m_placed = -1; ///< rows placed in the grid for the current m_stacked; -1: place them anew
 };
 
 } // namespace zermelo::ui

@@ -88,10 +88,9 @@ void TimePlot::setPresentationMode(bool on)
     m_speed->setPen(QPen(QColor(200, 100, 0), 2.2 * s, Qt::DashLine));
     m_empty->setFont(label);
     updateEmptyText();
+    for (QCPAxis* a : {xAxis, yAxis, yAxis2})
+        a->ticker()->setTickStepStrategy(QCPAxisTicker::tssMeetTickCount); // the count is a limit, not a hint
     fitToSize();
-    xAxis->ticker()->setTickCount(on ? 3 : 4);
-    yAxis->ticker()->setTickCount(on ? 4 : 5);
-    yAxis2->ticker()->setTickCount(on ? 4 : 5);
     replot(rpQueuedReplot);
 }
 
@@ -160,8 +159,15 @@ void TimePlot::resizeEvent(QResizeEvent* event)
 void TimePlot::fitToSize()
 {
     legend->setVisible(width() >= (m_presentation ? 640 : 360));
-    // As many time ticks as their labels have room for (about 110 px each on a projector).
-    xAxis->ticker()->setTickCount(std::clamp(width() / (m_presentation ? 110 : 80), 2, m_presentation ? 3 : 4));
+    // As many ticks as their labels have room for, with a label's width of space between two
+    // (fewer ticks before smaller text): "0.05", "0.125" or "-160" side by side never touch.
+    const QFontMetricsF tickMetrics(xAxis->tickLabelFont());
+    const double label = tickMetrics.horizontalAdvance(QStringLiteral("0.000"));
+    const double across = axisRect()->width() > 0 ? axisRect()->width() : 0.7 * width();
+    const double up = axisRect()->height() > 0 ? axisRect()->height() : 0.7 * height();
+    xAxis->ticker()->setTickCount(std::clamp(static_cast<int>(across / (2.0 * label)), 1, 6));
+    for (QCPAxis* a : {yAxis, yAxis2})
+        a->ticker()->setTickCount(std::clamp(static_cast<int>(up / (2.5 * tickMetrics.height())), 1, 6));
     const double room = 0.8 * (height() - 60); // the axis rect's height: the plot less the x axis
     for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
         QFont f = a->labelFont();

@@ -22,6 +22,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QGroupBox>
 #include <QHeaderView>
@@ -34,6 +35,7 @@
 #include <QSet>
 #include <QSpinBox>
 #include <QTabBar>
+#include <QTest>
 #include <QTextDocument>
 #include <QXmlStreamReader>
 
@@ -405,4 +407,61 @@ TEST_CASE("Translation: numbers follow the interface's language; files stay in t
         check(w, comma, point);
         CHECK(formatNumber(0.2626, 4) == QStringLiteral("0.2626"));
     }
+}
+
+TEST_CASE("Translation: after a switch at runtime the boxes format and parse numbers in the new language",
+          "[ui][translation][numbers]")
+{
+    ui::test::IsolatedSettings settings;
+    REQUIRE(applyLanguage(Language::English));
+    MainWindow w;
+    w.resize(1024, 768);
+    w.show();
+    w.resetToDefaultScenario();
+    auto* vortex = w.findChild<QAction*>(QStringLiteral("experiment_vortex"));
+    REQUIRE(vortex);
+    vortex->trigger();
+    const QString englishTitle = w.windowTitle();
+    const auto trigger = [&w](const char* name) {
+        auto* a = w.findChild<QAction*>(QLatin1String(name));
+        REQUIRE(a);
+        a->trigger();
+        QCoreApplication::processEvents(); // the LanguageChange event
+        QCoreApplication::processEvents();
+    };
+    // Types `text` into a coordinate box as a person does (select all, type, Enter).
+    const auto type = [&w](QDoubleSpinBox* (ControlPanel::*box)() const, const QString& text) {
+        QDoubleSpinBox* b = (w.controlPanel()->*box)();
+        REQUIRE(b);
+        b->setFocus();
+        b->selectAll();
+        QTest::keyClicks(b, text);
+        QTest::keyClick(b, Qt::Key_Return);
+        QCoreApplication::processEvents();
+        return b;
+    };
+    trigger("language_cs");
+    REQUIRE(currentLanguage() == Language::Czech);
+    // The boxes show the Czech decimal comma, and a Czech number typed is read as one.
+    QDoubleSpinBox* ax = type(&ControlPanel::startX, QStringLiteral("-1,5"));
+    CHECK(w.document()->state().start.x() == Approx(-1.5));
+    CHECK(ax->text().contains(QStringLiteral("1,500")));
+    QDoubleSpinBox* ay = w.controlPanel()->startY();
+    CHECK(ay->text().contains(QLatin1Char(',')));
+    CHECK_FALSE(ay->text().contains(QLatin1Char('.')));
+    // The window's title is the experiment's, in Czech now.
+    CHECK(w.windowTitle() != englishTitle);
+
+    trigger("language_en");
+    REQUIRE(currentLanguage() == Language::English);
+    ax = w.controlPanel()->startX();
+    CHECK(ax->text().contains(QStringLiteral("-1.500")));
+    CHECK_FALSE(ax->text().contains(QLatin1Char(',')));
+    type(&ControlPanel::startY, QStringLiteral("1.25"));
+    CHECK(w.document()->state().start.y() == Approx(1.25));
+    // A large number has no group separator ("1,800" would read as 1.8 in Czech, 1800 here).
+    type(&ControlPanel::targetX, QStringLiteral("1800"));
+    CHECK(w.document()->state().target.x() == Approx(1800.0));
+    CHECK_FALSE(w.controlPanel()->targetX()->text().contains(QLatin1Char(',')));
+    CHECK(w.windowTitle() == englishTitle);
 }
