@@ -237,6 +237,10 @@ void PlaneView::connectDocument()
     connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &PlaneView::onSolutionChanged);
     connect(m_doc, &model::ScenarioDocument::overlaysChanged, this, &PlaneView::onOverlaysChanged);
     connect(m_doc, &model::ScenarioDocument::viewChanged, this, &PlaneView::onDocumentViewChanged);
+    connect(m_doc, &model::ScenarioDocument::interactionChanged, this, [this](bool interacting) {
+        if (!interacting)
+            keepPathsInView(); // a drag of A or B, or of a slider, has ended
+    });
     connect(m_doc, &model::ScenarioDocument::busyChanged, this, [this](bool busy) {
         m_busy->setVisible(busy);
         refresh(false);
@@ -465,6 +469,7 @@ void PlaneView::onSolutionChanged()
         m_ghost->setLines(std::move(lines.ghost));
         m_conjugate->setPoints(model::conjugatePoints(m_doc->solution()));
         m_drawn.solution = m_doc->revisions().solution;
+        keepPathsInView();
     }
     if (!m_doc->solution())
         m_airship->setVisible(false);
@@ -920,14 +925,17 @@ void PlaneView::onRangeChanged()
     updateLegend(); // what is in view ("|w| > V nowhere in view", the caustic)
     m_speedDirty = true;
     m_fullRefresh = true;
-    if (!m_fitting)
+    if (!m_fitting) {
         m_box = visibleBox();
+        m_userFramed = true; // a pan or a zoom: the user frames the view from now on
+    }
     m_viewTimer.start();
 }
 
 void PlaneView::onDocumentViewChanged()
 {
     m_box = m_doc->state().view;
+    m_userFramed = false;
     fitBox(m_box);
     refresh();
 }
@@ -948,6 +956,7 @@ void PlaneView::resetView()
     }
     fitBox(m_box);
     m_box = visibleBox();
+    m_userFramed = false;
     refresh();
 }
 
@@ -956,17 +965,60 @@ void PlaneView::fitToPaths()
     const model::ScenarioState& st = m_doc->state();
     std::vector<Vec2> points{st.start, st.target};
     points.insert(points.end(), st.extraStarts.begin(), st.extraStarts.end());
-    for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_pursuit, m_straight, m_backward, m_fan, m_fronts}) {
+    for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_backward, m_fan, m_fronts}) {
         if (!set->visible())
             continue;
         for (const Polyline& line : set->lines())
             for (const QPointF& p : line.points)
                 points.emplace_back(p.x(), p.y());
     }
+    // The baselines that arrive: a pursuit blown away would shrink the optimum to a dot.
+    const model::FlightResults& fl = m_doc->flights();
+    if (m_doc->state().overlays.baselines)
+        for (const auto* r : {&fl.pursuit, &fl.straightTrack})
+            if (*r && (*r)->arrived)
+                for (const auto& s : (*r)->path)
+                    points.push_back(s.position());
     m_box = model::framingBox(points);
     fitBox(m_box);
     m_box = visibleBox();
+    m_userFramed = false;
     refresh();
+}
+
+void PlaneView::keepPathsInView()
+{
+    // After an edit (V, h, A, B, an experiment) A, B and the optimal paths stay in view: the view
+    // grows to take them in, unless the user has panned or zoomed since the view was last set.
+    if (m_userFramed || m_doc->interacting())
+        return;
+    const model::ScenarioState& st = m_doc->state();
+    std::vector<Vec2> points{st.start, st.target};
+    for (const PolylineSet* set : {m_optimal, m_extras})
+        for (const Polyline& line : set->lines())
+            for (const QPointF& p : line.points)
+                points.emplace_back(p.x(), p.y());
+    const Box view = visibleBox();
+    const double margin = 0.02 * std::max(view.width(), view.height());
+    Box need = view;
+    bool outside = false;
+    for (const Vec2& p : points) {
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+            continue;
+        outside = outside || p.x() < view.xMin + margin || p.x() > view.xMax - margin || p.y() < view.yMin + margin
+            || p.y() > view.yMax - margin;
+        need.xMin = std::min(need.xMin, p.x());
+        need.xMax = std::max(need.xMax, p.x());
+        need.yMin = std::min(need.yMin, p.y());
+        need.yMax = std::max(need.yMax, p.y());
+    }
+    if (!outside)
+        return;
+    const double pad = 0.08 * std::max(need.width(), need.height());
+    m_box = Box{need.xMin - pad, need.xMax + pad, need.yMin - pad, need.yMax + pad};
+    fitBox(m_box);
+    m_box = visibleBox();
+    m_viewTimer.start(); // the document's view follows
 }
 
 void PlaneView::zoomBy(double factor)

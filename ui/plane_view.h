@@ -139,6 +139,7 @@ private:
     void fitLegend();
     /// The legend's corner: where it covers the least of the optimal path, the markers, the key.
     void placeLegend();
+    void keepPathsInView();
     void setLegendBrief(bool brief);
     /// Somewhere in view |w| > V (sampled on a 33 × 33 grid).
     bool fastInView() const;
@@ -207,7 +208,10 @@ private:
     /// The legend covers at most this share of the plane.
     static constexpr double kLegendShare = 0.2;
     bool m_legendBrief = false;
-    QSize m_legendFittedFor; ///< the plane's size fitLegend last ran for
+    QSize m_legendFittedFor;
+    /// The user panned or zoomed since the view was last set (a file, an experiment, a fit, a
+    /// reset): keepPathsInView leaves the view alone then.
+    bool m_userFramed = false; ///< the plane's size fitLegend last ran for
     std::vector<std::pair<PlainPlottable*, QString>> m_briefNames;
     QHash<const PlainPlottable*, QString> m_fullNames;
     LegendKey* m_failedKey = nullptr;

@@ -543,20 +543,86 @@ TEST_CASE("PlaneView: the experiments open framed, and Fit to paths frames every
     CHECK(allInside(after.optimal, shown));
     CHECK(allInside(after.extras, shown));
     CHECK(allInside(after.others, shown));
-    CHECK(allInside(baselineLines(w.doc().flights().pursuit, QStringLiteral("p")), shown));
-    CHECK(allInside(baselineLines(w.doc().flights().straightTrack, QStringLiteral("s")), shown));
+    // The baselines that arrive (one that never does is not framed: it would shrink the rest).
+    for (const auto* baseline : {&w.doc().flights().pursuit, &w.doc().flights().straightTrack})
+        if (*baseline && (*baseline)->arrived)
+            CHECK(allInside(baselineLines(*baseline, QStringLiteral("b")), shown));
     for (const Vec2& p : {w.doc().state().start, w.doc().state().target})
         CHECK(shown.contains(p));
     // Framed, not lost in empty space: the curves span most of the box one way or the other.
     std::vector<Vec2> points{w.doc().state().start, w.doc().state().target};
-    const QVector<Polyline> pursuit = baselineLines(w.doc().flights().pursuit, QStringLiteral("p")),
-                            straight = baselineLines(w.doc().flights().straightTrack, QStringLiteral("s"));
+    const auto arrived = [](const std::optional<BaselineResult>& r) { return r && r->arrived ? r : std::nullopt; };
+    const QVector<Polyline> pursuit = baselineLines(arrived(w.doc().flights().pursuit), QStringLiteral("p")),
+                            straight = baselineLines(arrived(w.doc().flights().straightTrack), QStringLiteral("s"));
     for (const QVector<Polyline>* set : {&after.optimal, &after.others, &after.extras, &pursuit, &straight})
         for (const Polyline& line : *set)
             for (const QPointF& p : line.points)
                 points.emplace_back(p.x(), p.y());
     const Box extent = framingBox(points, 0.0, 0.0);
     CHECK(std::min(shown.width() / extent.width(), shown.height() / extent.height()) < 1.4);
+}
+
+TEST_CASE("PlaneView: edits keep A, B and the optimal path in view unless the user framed the view", "[ui][plane][fit]")
+{
+    Window w(QSize(1024, 768));
+    PlaneView& view = w.view();
+    w.load(ScenarioState::defaults());
+    const auto optimalInView = [&] {
+        view.replot();
+        const Box shown = view.visibleBox();
+        return allInside(solutionLines(w.doc()).optimal, shown) && shown.contains(w.doc().state().start)
+            && shown.contains(w.doc().state().target);
+    };
+    REQUIRE(optimalInView());
+    // h = 0.3 km (and A far out): the optimum swings out of the default view; the view follows.
+    for (const double h : {0.3, 0.1}) {
+        INFO("h = " << h);
+        w.doc().setParameter("h", h);
+        REQUIRE(w.doc().waitForIdle(120000));
+        CHECK(optimalInView());
+    }
+    w.doc().setStart(Vec2(-7.0, 3.0));
+    REQUIRE(w.doc().waitForIdle(120000));
+    CHECK(optimalInView());
+
+    // Once the user zooms, the view is theirs: an edit no longer moves it.
+    view.zoomBy(0.5);
+    view.replot();
+    const Box mine = view.visibleBox();
+    w.doc().setParameter("h", 1.0);
+    w.doc().setStart(Vec2(-9.0, -2.0));
+    REQUIRE(w.doc().waitForIdle(120000));
+    view.replot();
+    CHECK(view.visibleBox().xMin == Approx(mine.xMin));
+    CHECK(view.visibleBox().xMax == Approx(mine.xMax));
+    // Until the view is set again (here Fit to paths): then edits are followed again.
+    view.fitToPaths();
+    w.doc().setStart(Vec2(12.0, 1.0));
+    REQUIRE(w.doc().waitForIdle(120000));
+    CHECK(optimalInView());
+}
+
+TEST_CASE("PlaneView: Fit to paths frames what arrives, not a baseline that never does", "[ui][plane][fit]")
+{
+    Window w(QSize(1024, 768));
+    PlaneView& view = w.view();
+    ScenarioState st = uniformCone();
+    st.overlays.timeToGo = false;
+    st.overlays.baselines = true;
+    w.load(st);
+    const auto& pursuit = w.doc().flights().pursuit;
+    REQUIRE(pursuit);
+    REQUIRE_FALSE(pursuit->arrived); // blown downwind, far away
+    view.fitToPaths();
+    view.replot();
+    const Box shown = view.visibleBox();
+    CHECK(allInside(solutionLines(w.doc()).optimal, shown));
+    CHECK(shown.contains(w.doc().state().start));
+    CHECK(shown.contains(w.doc().state().target));
+    CHECK_FALSE(shown.contains(pursuit->path.back().position()));
+    // The optimum is not a dot: it spans a good part of the view.
+    const Vec2 ab = w.doc().state().target - w.doc().state().start;
+    CHECK(std::max(std::abs(ab.x()) / shown.width(), std::abs(ab.y()) / shown.height()) > 0.3);
 }
 
 TEST_CASE("PlaneView: the wind-speed colour scale cannot be dragged or zoomed", "[ui][plane]")
