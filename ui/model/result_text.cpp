@@ -120,15 +120,21 @@ QString globalCheckText(const Solution& s)
     return text;
 }
 
-std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
+std::vector<std::pair<QString, QString>> scenarioRows(const ScenarioDocument& doc)
 {
     const ScenarioState& st = doc.state();
-    const Solution& s = doc.solution();
     std::vector<std::pair<QString, QString>> rows;
     rows.emplace_back(ResultText::tr("Field"), fieldText(st));
     rows.emplace_back(ResultText::tr("V"), ResultText::tr("%1 km/h").arg(number(st.airspeed, 3)));
     rows.emplace_back(ResultText::tr("A"), point(st.start));
     rows.emplace_back(ResultText::tr("B"), point(st.target));
+    return rows;
+}
+
+std::vector<std::pair<QString, QString>> solutionRows(const ScenarioDocument& doc)
+{
+    const Solution& s = doc.solution();
+    std::vector<std::pair<QString, QString>> rows;
     rows.emplace_back(ResultText::tr("Status"), statusText(doc));
     if (s) {
         rows.emplace_back(ResultText::tr("T"), duration(s.travelTime));
@@ -157,6 +163,14 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
             solved += e.solution ? 1 : 0;
         rows.emplace_back(ResultText::tr("Other starts"), ResultText::tr("%1 of %2 solved").arg(solved).arg(doc.extraSolutions().size()));
     }
+    return rows;
+}
+
+std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
+{
+    std::vector<std::pair<QString, QString>> rows = scenarioRows(doc);
+    for (auto& row : solutionRows(doc))
+        rows.push_back(std::move(row));
     return rows;
 }
 

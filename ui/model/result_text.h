@@ -14,8 +14,15 @@
 namespace zermelo::model {
 
 /// The rows of the results, (name, value), plain text; shared by the results panel, the window's
-/// summary and the headless start.
+/// summary, the headless start and the handout: scenarioRows() then solutionRows().
 std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc);
+
+/// The scenario's rows of resultRows(): the field with its parameters, V, A and B.
+std::vector<std::pair<QString, QString>> scenarioRows(const ScenarioDocument& doc);
+
+/// The rest of resultRows(): the status, T, β_A and β_B (or why there is no path), the global
+/// check, the extremals with their classes, the baselines with the savings, the other starts.
+std::vector<std::pair<QString, QString>> solutionRows(const ScenarioDocument& doc);
 
 /// resultRows() as "name: value" lines.
 QString resultSummary(const ScenarioDocument& doc);
