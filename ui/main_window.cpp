@@ -8,6 +8,7 @@
 #include "core_text.h"
 #include "csv_export.h"
 #include "experiments.h"
+#include "handout.h"
 #include "headless_renderer.h"
 #include "language.h"
 #include "plane_export.h"
@@ -265,6 +266,17 @@ void MainWindow::buildFileMenu()
     file->addAction(tr("Export optimal path as &CSV…"), this, &MainWindow::exportPathCsvInteractive)
         ->setShortcut(QKeySequence(tr("Ctrl+Shift+E")));
     file->addAction(tr("Export families and &wavefronts as CSV…"), this, &MainWindow::exportFamiliesCsvInteractive);
+    QAction* handout = file->addAction(tr("Export &handout…"), this, [this] {
+        const QString path = askSavePath(tr("Export handout"), tr("PDF document (*.pdf)"), QStringLiteral("handout.pdf"));
+        if (path.isEmpty())
+            return;
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        const HandoutResult written = writeHandout(m_doc->state(), path);
+        QApplication::restoreOverrideCursor();
+        showStatus(written ? tr("Exported %1").arg(QDir::toNativeSeparators(path)) : written.error, !written);
+    });
+    handout->setObjectName(QStringLiteral("fileExportHandout"));
+    handout->setToolTip(tr("One A4 page of PDF for the class: the figure, the scenario, the results and the heading plot"));
     file->addAction(tr("Co&py view to clipboard"), this, &MainWindow::copyView)->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);

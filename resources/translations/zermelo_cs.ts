@@ -657,6 +657,153 @@
     </message>
 </context>
 <context>
+    <name>zermelo::model::HandoutText</name>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 a %2</translation>
+    </message>
+    <message>
+        <source>The thick line is the optimal path, T = %1 h; its arrows show the heading β.</source>
+        <translation>Silná čára je optimální trasa, T = %1 h; její šipky ukazují směr letu β.</translation>
+    </message>
+    <message>
+        <source>No optimal path is drawn: none was found (see the results).</source>
+        <translation>Optimální trasa není nakreslena: žádná nebyla nalezena (viz výsledky).</translation>
+    </message>
+    <message>
+        <source>The dashed lines, labelled with their times, are the other extremals through A and B.</source>
+        <translation>Čárkované čáry popsané svými časy jsou další extremály přes A a B.</translation>
+    </message>
+    <message>
+        <source>A × marks a conjugate point: past it an extremal is no longer even locally optimal.</source>
+        <translation>Znak × označuje konjugovaný bod: za ním už extremála není optimální ani lokálně.</translation>
+    </message>
+    <message>
+        <source>The thinner lines are the optimal paths from the other starts.</source>
+        <translation>Tenčí čáry jsou optimální trasy z dalších startů.</translation>
+    </message>
+    <message>
+        <source>A red × marks another start from which no path to B was found.</source>
+        <translation>Červený znak × označuje další start, z něhož nebyla nalezena žádná trasa do B.</translation>
+    </message>
+    <message>
+        <source>For comparison, the baselines: pursuit (always heading for B) and the straight ground track.</source>
+        <translation>Pro srovnání naivní strategie: stíhací křivka (míří stále na B) a přímá trať.</translation>
+    </message>
+    <message>
+        <source>For comparison, the baseline pursuit (always heading for B).</source>
+        <translation>Pro srovnání naivní strategie: stíhací křivka (míří stále na B).</translation>
+    </message>
+    <message>
+        <source>For comparison, the baseline straight ground track.</source>
+        <translation>Pro srovnání naivní strategie: přímá trať.</translation>
+    </message>
+    <message>
+        <source>The small arrows show the wind w(x, y); the key gives their scale.</source>
+        <translation>Malé šipky ukazují vítr w(x, y); jejich měřítko udává vzorová šipka.</translation>
+    </message>
+    <message>
+        <source>The hatched area is where the wind is faster than the airship (|w| &gt; V): there it cannot hold its place.</source>
+        <translation>Vyšrafovaná oblast je tam, kde je vítr rychlejší než vzducholoď (|w| &gt; V): tam se vzducholoď neudrží na místě.</translation>
+    </message>
+    <message>
+        <source>The colours show the wind speed |w| in km/h, on the scale beside the plane.</source>
+        <translation>Barvy ukazují rychlost větru |w| v km/h podle stupnice vedle roviny.</translation>
+    </message>
+    <message>
+        <source>The colours show the least time to go to B in h, on the scale beside the plane; the isochrones join the points of equal time to go.</source>
+        <translation>Barvy ukazují nejkratší zbývající čas do B v h podle stupnice vedle roviny; izochrony spojují body se stejným zbývajícím časem.</translation>
+    </message>
+    <message>
+        <source>The thin lines into B are the extremals that arrive at B from every direction.</source>
+        <translation>Tenké čáry do B jsou extremály, které přilétají do B ze všech směrů.</translation>
+    </message>
+    <message>
+        <source>The thin lines from A are the fan of extremals leaving A in every direction.</source>
+        <translation>Tenké čáry z A jsou vějíř extremál, které vylétají z A všemi směry.</translation>
+    </message>
+    <message>
+        <source>The wavefronts show how far the airship gets from A in %1 h.</source>
+        <translation>Vlnoplochy ukazují, kam až se vzducholoď z A dostane za %1 h.</translation>
+    </message>
+    <message>
+        <source>The caustic is where neighbouring extremals from A focus (their conjugate points).</source>
+        <translation>Kaustika je místo, kde se sousední extremály z A soustředí (jejich konjugované body).</translation>
+    </message>
+    <message>
+        <source>The cut locus is where two optimal paths from A arrive at the same time.</source>
+        <translation>Řezné místo je tam, kam dvě optimální cesty z A doletí ve stejném čase.</translation>
+    </message>
+    <message>
+        <source>The corridor&apos;s contours: a path made to pass through them takes %1 % longer than the optimum.</source>
+        <translation>Vrstevnice koridoru: cesta vedená přes ně trvá o %1 % déle než optimum.</translation>
+    </message>
+    <message>
+        <source>u(x, y) = %1, v(x, y) = %2 (km/h)</source>
+        <translation>u(x, y) = %1, v(x, y) = %2 (km/h)</translation>
+    </message>
+    <message>
+        <source>Custom wind</source>
+        <translation>Vlastní vítr</translation>
+    </message>
+    <message>
+        <source>The start A is at the target B: there is nothing to fly, so there is no path, time or heading.</source>
+        <translation>Start A leží v cíli B: není kam letět, a proto tu není žádná trasa, čas ani směr letu.</translation>
+    </message>
+    <message>
+        <source>B cannot be reached from A: no flight of the airship gets there.</source>
+        <translation>Z A nelze do B doletět: žádný let vzducholodi tam nevede.</translation>
+    </message>
+    <message>
+        <source>B cannot be reached from A: %1.</source>
+        <translation>Z A nelze do B doletět: %1.</translation>
+    </message>
+    <message>
+        <source>This scenario cannot be solved.</source>
+        <translation>Tento scénář nelze vyřešit.</translation>
+    </message>
+    <message>
+        <source>This scenario cannot be solved: %1.</source>
+        <translation>Tento scénář nelze vyřešit: %1.</translation>
+    </message>
+    <message>
+        <source>No path from A to B was found.</source>
+        <translation>Žádná trasa z A do B nebyla nalezena.</translation>
+    </message>
+    <message>
+        <source>No path from A to B was found: %1.</source>
+        <translation>Žádná trasa z A do B nebyla nalezena: %1.</translation>
+    </message>
+    <message>
+        <source>Positions in km, to one scale on both axes; A is the start, B the target.</source>
+        <translation>Polohy v km, v obou osách ve stejném měřítku; A je start, B cíl.</translation>
+    </message>
+    <message>
+        <source>d MMMM yyyy</source>
+        <translation>d. MMMM yyyy</translation>
+    </message>
+    <message>
+        <source>Wind</source>
+        <translation>Vítr</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Scénář</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Výsledky</translation>
+    </message>
+    <message>
+        <source>What the figure shows</source>
+        <translation>Co ukazuje obrázek</translation>
+    </message>
+    <message>
+        <source>Heading β and ground speed along the optimal path</source>
+        <translation>Směr letu β a rychlost vůči zemi na optimální trase</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::model::PlaneGeometry</name>
     <message>
         <source>A cannot reach B: the wind is too strong.
@@ -1428,6 +1575,17 @@
     </message>
 </context>
 <context>
+    <name>zermelo::ui::Handout</name>
+    <message>
+        <source>Could not write %1: a handout is a PDF document, its name ends in .pdf.</source>
+        <translation>Nelze zapsat %1: podklady pro výuku jsou dokument PDF a jeho název končí na .pdf.</translation>
+    </message>
+    <message>
+        <source>Zermelo Navigator</source>
+        <translation>Zermelo Navigator</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::ui::MainWindow</name>
     <message>
         <source>%1 already exists. Replace it?</source>
@@ -1692,6 +1850,22 @@
     <message>
         <source>Conjugate points, the caustic and the cut locus</source>
         <translation>Konjugované body, kaustika a řezné místo</translation>
+    </message>
+    <message>
+        <source>Export &amp;handout…</source>
+        <translation>Exportovat po&amp;dklady pro výuku…</translation>
+    </message>
+    <message>
+        <source>Export handout</source>
+        <translation>Exportovat podklady pro výuku</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation>Dokument PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>One A4 page of PDF for the class: the figure, the scenario, the results and the heading plot</source>
+        <translation>Jedna stránka A4 v PDF pro výuku: obrázek, scénář, výsledky a graf směru letu</translation>
     </message>
 </context>
 <context>
