@@ -39,7 +39,7 @@ Mode modeFor(int argc, char** argv)
             break;
         if (isOneOf(argv[i], {"--help", "-h", "--help-all", "--version", "-v"}))
             return Mode::Console;
-        if (isOneOf(argv[i], {"--export-png", "--export-pdf", "--export-svg", "--export-csv"}))
+        if (isOneOf(argv[i], {"--export-png", "--export-pdf", "--export-svg", "--export-csv", "--export-handout"}))
             mode = Mode::Render;
         else if (mode == Mode::Window && isOneOf(argv[i], {"--solve", "--solve-batch", "--export-map"}))
             mode = Mode::Console;

@@ -14,7 +14,7 @@ namespace zermelo::cli {
 enum class Mode {
     Window,  ///< no command-line action: the window (a QApplication; then windowStart)
     Console, ///< --solve, --solve-batch, --help, --version (and mistakes): a QCoreApplication, no display
-    Render   ///< --export-png/-pdf/-svg/-csv: a QApplication, on the offscreen platform unless one is chosen
+    Render   ///< --export-png/-pdf/-svg/-csv/-handout: a QApplication, on the offscreen platform unless one is chosen
 };
 
 /// The mode argv asks for; --help and --version win over everything else.

@@ -42,7 +42,7 @@ QStringList forTheParser(const QStringList& arguments)
 {
     static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size",
-                                       "export-map", "map-box", "map-size"};
+                                       "export-handout", "export-map", "map-box", "map-size"};
     QStringList out;
     bool value = false, positional = false;
     for (qsizetype i = 0; i < arguments.size(); ++i) {
@@ -93,6 +93,8 @@ void addOptions(QCommandLineParser& p)
         {"export-pdf", "Render the plane view to a PDF document.", "FILE.pdf"},
         {"export-svg", "Render the plane view to an SVG drawing.", "FILE.svg"},
         {"export-csv", "Write the optimal path as CSV.", "FILE.csv"},
+        {"export-handout", "Write a one-page handout for the class: the plane view, the scenario, the results and the "
+                           "heading plot on an A4 page of PDF.", "FILE.pdf"},
         {"size", "Size of --export-png/-pdf/-svg in pixels (default 1280x800).", "WxH"},
         {"export-map", "Write the minimum time to go to B, from the fan of extremals into B, as CSV (x,y,time,error "
                        "per cell centre, h; time empty where B cannot be reached, error the estimated error).", "FILE.csv"},
@@ -142,7 +144,7 @@ Action windowAction(const QCommandLineParser& p)
 Action actionOf(const QCommandLineParser& p)
 {
     const bool exports = p.isSet("export-png") || p.isSet("export-pdf") || p.isSet("export-svg") || p.isSet("export-csv")
-        || p.isSet("export-map");
+        || p.isSet("export-handout") || p.isSet("export-map");
     const bool action = exports || p.isSet("solve") || p.isSet("solve-batch");
     if (action && !p.positionalArguments().isEmpty())
         throw BadInput("unexpected argument '" + str(p.positionalArguments().front())
@@ -196,7 +198,10 @@ Exports exportsOf(const QCommandLineParser& p)
         const char* option;
         const char* suffix;
         QString* path;
-    } images[] = {{"export-png", "png", &e.png}, {"export-pdf", "pdf", &e.pdf}, {"export-svg", "svg", &e.svg}};
+    } images[] = {{"export-png", "png", &e.png},
+                  {"export-pdf", "pdf", &e.pdf},
+                  {"export-svg", "svg", &e.svg},
+                  {"export-handout", "pdf", &e.handout}};
     for (const auto& image : images) {
         if (!p.isSet(image.option))
             continue;

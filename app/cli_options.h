@@ -44,12 +44,13 @@ enum class Action { Help, Version, Solve, Batch, Export, Window };
 struct Exports {
     QString png, pdf, svg, csv;
     QSize size = kDefaultExportSize;
+    QString handout;             ///< --export-handout: the one-page PDF handout (its own layout, not --size)
     QString map;                 ///< --export-map: the grid solution's time-to-go map as CSV
     std::optional<Box> mapBox;   ///< --map-box; without it the scenario's view
     int mapSize = kDefaultMapSize; ///< --map-size: cells a side
     bool images() const { return !png.isEmpty() || !pdf.isEmpty() || !svg.isEmpty(); }
-    /// Anything the headless renderer makes (the images and the path's CSV); the map needs none.
-    bool rendered() const { return images() || !csv.isEmpty(); }
+    /// Anything the headless renderer makes (the images, the path's CSV, the handout); the map needs none.
+    bool rendered() const { return images() || !csv.isEmpty() || !handout.isEmpty(); }
 };
 
 struct Request {

@@ -247,9 +247,11 @@ QString helpDescription()
             "its values.\n"
             "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
             "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
-            "the optimal path (t,x,y,beta,u,v,ground_speed,H,beta_deg: h, km, km, rad, km/h, km/h, km/h, 1, deg). They can be\n"
-            "combined, and wait up to %6 s\n"
-            "for the background computations.\n"
+            "the optimal path (t,x,y,beta,u,v,ground_speed,H,beta_deg: h, km, km, rad, km/h, km/h, km/h, 1, deg),\n"
+            "--export-handout FILE.pdf for a handout for the class (one A4 page, two at most: the title and\n"
+            "date, the plane view as vectors, the scenario, the results with the baselines and the global\n"
+            "check, the heading plot and notes on the figure; in English). They can be combined, and wait up\n"
+            "to %6 s for the background computations.\n"
             "\nExit codes: 0 success; 1 no path (--solve; --export-csv without an optimal path); 2 bad\n"
             "arguments or input, the reason on standard error (for a scenario file: the file and the key).\n")
               .arg(libraryNames())

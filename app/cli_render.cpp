@@ -4,6 +4,7 @@
 #include "cli.h"
 
 #include "csv_export.h"
+#include "handout.h"
 #include "headless_renderer.h"
 #include "result_text.h"
 
@@ -12,12 +13,11 @@
 
 namespace zermelo::cli {
 
-int runExports(const Request& r, std::FILE* out, std::FILE* err)
+namespace {
+
+/// The images and the path's CSV, from one headless view at the export size.
+int runViewExports(const Request& r, std::FILE* out, std::FILE* err)
 {
-    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
-        std::fputs("zermelo-navigator: the exports need a QApplication (see cli::modeFor)\n", err);
-        return ExitBadInput;
-    }
     ui::HeadlessRenderer renderer(r.exports.size);
     renderer.load(r.state);
     if (!renderer.waitUntilIdle(kIdleTimeoutMs))
@@ -50,6 +50,36 @@ int runExports(const Request& r, std::FILE* out, std::FILE* err)
         }
     }
     return code;
+}
+
+/// The handout, from a headless view of its own at the page's figure size.
+int runHandoutExport(const Request& r, std::FILE* out, std::FILE* err)
+{
+    const ui::HandoutResult written = ui::writeHandout(r.state, r.exports.handout);
+    if (!written.settled)
+        std::fprintf(err, "zermelo-navigator: the background computations did not finish within %d s; the handout may "
+                          "lack some overlays\n",
+                     kIdleTimeoutMs / 1000);
+    if (!written) {
+        std::fprintf(err, "zermelo-navigator: --export-handout: %s\n", qPrintable(written.error));
+        return ExitBadInput;
+    }
+    std::fprintf(out, "Wrote %s (A4, %d %s)\n", qPrintable(QDir::toNativeSeparators(r.exports.handout)), written.pages,
+                 written.pages == 1 ? "page" : "pages");
+    return ExitOk;
+}
+
+} // namespace
+
+int runExports(const Request& r, std::FILE* out, std::FILE* err)
+{
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+        std::fputs("zermelo-navigator: the exports need a QApplication (see cli::modeFor)\n", err);
+        return ExitBadInput;
+    }
+    const int view = r.exports.images() || !r.exports.csv.isEmpty() ? runViewExports(r, out, err) : ExitOk;
+    const int handout = r.exports.handout.isEmpty() ? ExitOk : runHandoutExport(r, out, err);
+    return view != ExitOk ? view : handout;
 }
 
 int renderDefaultView(std::FILE* out, std::FILE* err)

@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSet>
 #include <QStringList>
 #include <QTemporaryDir>
@@ -532,11 +533,60 @@ TEST_CASE("CLI exports: bad --size and other mistakes exit 2", "[app][cli][expor
     CHECK(noPath.exitCode == 1);
 }
 
+TEST_CASE("CLI --export-handout: one A4 page of PDF, refused into a missing folder", "[app][cli][export][handout]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString pdf = dir.filePath("handout.pdf");
+    const Run r = runApp({"--export-handout", pdf});
+    INFO(r.err.toStdString());
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.contains("handout.pdf"));
+    const QByteArray bytes = readAll(pdf);
+    CHECK(bytes.startsWith("%PDF-"));
+    CHECK(bytes.trimmed().endsWith("%%EOF"));
+    // One page object ("/Type /Page", not the tree's "/Type /Pages"), A4: 595 × 842 points.
+    static const QRegularExpression page(QStringLiteral("/Type\\s*/Page(?![a-zA-Z])"));
+    int pages = 0;
+    for (auto it = page.globalMatch(QString::fromLatin1(bytes)); it.hasNext(); it.next())
+        ++pages;
+    CHECK(pages == 1);
+    static const QRegularExpression box(QStringLiteral("/MediaBox\\s*\\[\\s*0\\s+0\\s+([\\d.]+)\\s+([\\d.]+)"));
+    const QRegularExpressionMatch m = box.match(QString::fromLatin1(bytes));
+    REQUIRE(m.hasMatch());
+    CHECK_THAT(m.captured(1).toDouble(), WithinAbs(595.3, 1.0));
+    CHECK_THAT(m.captured(2).toDouble(), WithinAbs(841.9, 1.0));
+
+    SECTION("with the other exports, and without a path")
+    {
+        const Run both = runApp({"--field", "uniform", "--param", "u0=15", "--from", "2,0", "--export-handout", pdf,
+                                 "--export-png", dir.filePath("v.png")});
+        INFO(both.err.toStdString());
+        CHECK(both.exitCode == 0);
+        CHECK(QFile::exists(dir.filePath("v.png")));
+        CHECK(readAll(pdf).startsWith("%PDF-"));
+    }
+    SECTION("a missing folder: exit 2 with the reason")
+    {
+        const Run missing = runApp({"--export-handout", dir.filePath("no/such/folder/h.pdf")});
+        CHECK(missing.exitCode == 2);
+        CHECK(missing.err.contains("--export-handout"));
+        CHECK(missing.err.contains("does not exist"));
+        CHECK(missing.out.isEmpty());
+    }
+    SECTION("another suffix: exit 2")
+    {
+        const Run wrong = runApp({"--export-handout", dir.filePath("h.png")});
+        CHECK(wrong.exitCode == 2);
+        CHECK(wrong.err.contains(".pdf"));
+    }
+}
+
 TEST_CASE("CLI --help documents the scenario files, the exports and the exit codes", "[app][cli]")
 {
     const Run h = runApp({"--help"});
     REQUIRE(h.exitCode == 0);
-    for (const char* text : {"--scenario", "--export-png", "--export-pdf", "--export-svg", "--export-csv", "--size",
+    for (const char* text : {"--scenario", "--export-png", "--export-pdf", "--export-svg", "--export-csv", "--export-handout", "--size",
                              "1280x800", "seed-h1-x-axis", "Exit codes"})
         CHECK(h.out.contains(text));
 }

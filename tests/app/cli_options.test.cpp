@@ -65,6 +65,12 @@ TEST_CASE("CLI options: the action each combination of flags asks for", "[cli][o
     CHECK(e.exports.csv == QLatin1String("v.csv"));
     CHECK(e.exports.images());
     CHECK(e.exports.size == kDefaultExportSize);
+    const Request h = parseRequest(args({"--export-handout", "h.pdf"}));
+    CHECK(h.action == Action::Export);
+    CHECK(h.exports.handout == QLatin1String("h.pdf"));
+    CHECK(h.exports.rendered());
+    CHECK_FALSE(h.exports.images());
+    CHECK_THROWS_AS(parseRequest(args({"--export-handout", "h.png"})), BadInput);
     const Request window = parseRequest(QStringList{"zermelo-navigator", batch});
     CHECK(window.action == Action::Window);
     CHECK(window.openFile == batch); // opened as given: the window reads and validates it
