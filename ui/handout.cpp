@@ -130,62 +130,6 @@ void drawPlot(QCustomPlot& plot, QCPPainter& painter, const QPointF& topLeft)
     painter.restore();
 }
 
-/// How much of what matters the legend would hide at `box` (pixels): A and B, the other starts,
-/// the wind's key, and the samples of the optimal path, the other extremals and the baselines.
-double hidden(const PlaneView& view, const model::ScenarioDocument& doc, const QRectF& box)
-{
-    const auto at = [&](const Vec2& p) { return box.contains(QPointF(view.pixelOf(p))); };
-    const auto along = [&](const std::vector<PathSample>& path, double weight) {
-        double sum = 0.0;
-        const std::size_t step = std::max<std::size_t>(1, path.size() / 100);
-        for (std::size_t k = 0; k < path.size(); k += step)
-            sum += at(path[k].position()) ? weight : 0.0;
-        return sum;
-    };
-    const model::ScenarioState& st = doc.state();
-    double sum = (at(st.start) ? 100.0 : 0.0) + (at(st.target) ? 100.0 : 0.0);
-    for (const Vec2& p : st.extraStarts)
-        sum += at(p) ? 30.0 : 0.0;
-    if (view.windKeyRect().intersects(box))
-        sum += 1000.0;
-    const Solution& s = doc.solution();
-    for (std::size_t k = 0; k < s.candidates.size(); ++k)
-        sum += along(s.candidates[k].path, k == 0 ? 2.0 : 0.5);
-    for (const auto& baseline : {doc.flights().pursuit, doc.flights().straightTrack})
-        if (baseline)
-            sum += along(baseline->path, 0.5);
-    return sum;
-}
-
-/// The legend moved to the corner of the plane where it hides least (the window keeps it at the
-/// top left, where on a page it may cover A or the path); the path labels keep clear of it
-/// wherever it is, as they are laid out when drawn.
-void placeLegend(PlaneView& view, const model::ScenarioDocument& doc)
-{
-    if (!view.legend->visible())
-        return;
-    view.replot();
-    const QRectF plane = view.axisRect()->rect(), legend = view.legend->outerRect();
-    const QPointF inset = legend.topLeft() - plane.topLeft(); // its margin from the plane's corner
-    const std::pair<Qt::Alignment, QPointF> corners[] = {
-        {Qt::AlignTop | Qt::AlignLeft, plane.topLeft() + inset},
-        {Qt::AlignTop | Qt::AlignRight, QPointF(plane.right() - inset.x() - legend.width(), plane.top() + inset.y())},
-        {Qt::AlignBottom | Qt::AlignLeft, QPointF(plane.left() + inset.x(), plane.bottom() - inset.y() - legend.height())},
-        {Qt::AlignBottom | Qt::AlignRight,
-         QPointF(plane.right() - inset.x() - legend.width(), plane.bottom() - inset.y() - legend.height())}};
-    Qt::Alignment best = corners[0].first;
-    double least = hidden(view, doc, legend);
-    for (const auto& [alignment, topLeft] : corners) {
-        const double h = hidden(view, doc, QRectF(topLeft, legend.size()));
-        if (h < least - 1e-9) {
-            least = h;
-            best = alignment;
-        }
-    }
-    view.axisRect()->insetLayout()->setInsetAlignment(0, best);
-    view.replot();
-}
-
 /// The title at the left (wrapped) and the date at the right; returns the height used.
 double drawHeader(QPainter& painter, const model::HandoutTexts& text, double width)
 {
@@ -246,7 +190,7 @@ int drawHandout(HeadlessRenderer& renderer, QPdfWriter& writer, const QDate& dat
     const double top = drawHeader(painter, text, width) + gap * 0.5;
     PlaneView& view = renderer.view();
     const PlaneView::ExportScope scope(view);
-    placeLegend(view, renderer.document());
+    view.replot(); // laid out at its size: the view puts its legend where it hides least
     drawPlot(view, painter, QPointF(0, top));
     const double columns = top + view.height() + gap;
 
