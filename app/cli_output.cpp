@@ -127,9 +127,8 @@ std::string solutionText(const Scenario& sc, const Solution& s)
         out += '\n';
     }
     if (!s) {
-        std::snprintf(buf, sizeof buf, "No path (%s, %s): %s\n", statusName(s.status), methodName(s.method),
-                      s.message.c_str());
-        out += buf;
+        // The plain reason first; the status and the method, for a script, after it.
+        out += "No path: " + s.message + " [" + statusName(s.status) + ", " + methodName(s.method) + "]\n";
         if (s.check.gridRan)
             out += checkLine(s);
         return out;
@@ -191,7 +190,7 @@ std::string expressionMessage(const ExpressionError& e, const std::string& u, co
                     + "\": " + e.message;
     if (e.position < 0)
         return out;
-    out += " at position " + std::to_string(e.position);
+    out += " at position " + std::to_string(e.shownPosition()); // as a person counts, from 1
     // The window of at most 70 code points around the position, on one line (tabs and newlines
     // become spaces so that the caret lines up).
     const int from = std::max(0, e.position - 35);

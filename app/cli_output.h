@@ -27,7 +27,7 @@ std::string batchRow(double x, double y, const Solution& solution);
 /// The row of an input line that is not x,y: kept, quoted, so the output still lines up.
 std::string invalidBatchRow(const QString& raw);
 
-/// "--u "1+foo": unknown name 'foo' (…) at position 2", then the text (a window of it when long)
+/// "--u "1+foo": unknown name 'foo' (…) at position 3" (counted from 1), then the text (a window of it when long)
 /// with a caret under the offending character; a refused parameter: "--param: …".
 std::string expressionMessage(const ExpressionError& e, const std::string& u, const std::string& v);
 

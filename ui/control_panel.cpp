@@ -401,7 +401,7 @@ void ControlPanel::validateCustom()
     const ParameterText params = parseParameterText(m_paramsEdit->text());
     if (!params) {
         showCustomErrors(-1, {}, -1, {}, params.errorPosition,
-                         tr("parameters, position %1: %2").arg(params.errorPosition).arg(params.error));
+                         tr("parameters, position %1: %2").arg(params.errorPosition + 1).arg(params.error));
         return;
     }
     const ExpressionFieldResult r = ExpressionField::create(u.toStdString(), v.toStdString(), params.parameters);
@@ -410,7 +410,7 @@ void ControlPanel::validateCustom()
         const QString message = model::diagnosticText(e.diagnostic);
         const QString which = QString::fromStdString(e.which);
         if (e.which == "u" || e.which == "v") {
-            const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.position).arg(message)
+            const QString text = e.position >= 0 ? tr("%1, position %2: %3").arg(which).arg(e.shownPosition()).arg(message)
                                                  : tr("%1: %2").arg(which, message);
             if (e.which == "u")
                 showCustomErrors(e.position, text, -1, {}, -1, {});
@@ -435,7 +435,7 @@ void ControlPanel::updateExpressionWarning()
 {
     const QString w = model::diagnosticText(m_doc->fieldWarning());
     const bool show = m_doc->state().isExpression() && !w.isEmpty();
-    m_exprWarning->setText(show ? tr("In the current view %1; paths through there cannot be flown.").arg(w) : QString());
+    m_exprWarning->setText(show ? tr("%1; paths through there cannot be flown.").arg(w) : QString());
     m_exprWarning->setVisible(show);
 }
 

@@ -47,31 +47,31 @@
     <name>zermelo::model::CoreText</name>
     <message>
         <source>scenario.no-field</source>
-        <translation>není zadáno žádné větrné pole</translation>
+        <translation>není zadán žádný vítr</translation>
     </message>
     <message>
         <source>scenario.airspeed-not-finite</source>
-        <translation>vlastní rychlost V musí být konečné číslo</translation>
+        <translation>vlastní rychlost V není číslo (musí být konečná)</translation>
     </message>
     <message>
         <source>scenario.airspeed-not-positive</source>
-        <translation>vlastní rychlost V musí být kladná</translation>
+        <translation>vlastní rychlost V musí být větší než nula</translation>
     </message>
     <message>
         <source>scenario.airspeed-too-large</source>
-        <translation>vlastní rychlost V je nesmyslně velká (přes %1 km/h)</translation>
+        <translation>vlastní rychlost V je příliš velká (nejvýše %1 km/h)</translation>
     </message>
     <message>
         <source>scenario.start-not-finite</source>
-        <translation>start A musí mít konečné souřadnice</translation>
+        <translation>start A není bod (jeho souřadnice musí být konečné)</translation>
     </message>
     <message>
         <source>scenario.target-not-finite</source>
-        <translation>cíl B musí mít konečné souřadnice</translation>
+        <translation>cíl B není bod (jeho souřadnice musí být konečné)</translation>
     </message>
     <message>
         <source>scenario.coordinates-too-large</source>
-        <translation>souřadnice za ±%1 km nejsou podporovány</translation>
+        <translation>A nebo B leží příliš daleko (souřadnice za ±%1 km nejsou podporovány)</translation>
     </message>
     <message>
         <source>scenario.start-at-target</source>
@@ -79,11 +79,31 @@
     </message>
     <message>
         <source>scenario.wind-not-finite-at-ends</source>
-        <translation>vítr ve startu nebo v cíli není konečný</translation>
+        <translation>vítr nemá v A nebo v B hodnotu (není tam konečný)</translation>
     </message>
     <message>
         <source>wind.not-finite-at</source>
-        <translation>vítr v %1 není konečný</translation>
+        <translation>vítr nemá v %1 hodnotu (není tam konečný)</translation>
+    </message>
+    <message>
+        <source>wind.expression-not-finite-at</source>
+        <translation>%1 = %2 není konečné v x = %3 km, y = %4 km</translation>
+    </message>
+    <message>
+        <source>wind.expression-singular-near</source>
+        <translation>%1 = %2 není konečné poblíž x = %3 km, y = %4 km: vítr má v záběru singularitu</translation>
+    </message>
+    <message>
+        <source>wind.hint-division</source>
+        <translation> (dělení nulou?)</translation>
+    </message>
+    <message>
+        <source>wind.hint-logarithm</source>
+        <translation> (logaritmus nuly nebo záporného čísla?)</translation>
+    </message>
+    <message>
+        <source>wind.hint-square-root</source>
+        <translation> (odmocnina ze záporného čísla?)</translation>
     </message>
     <message>
         <source>box.invalid</source>
@@ -91,23 +111,23 @@
     </message>
     <message>
         <source>field.unknown</source>
-        <translation>neznámé větrné pole „%1“ (známá: %2)</translation>
+        <translation>větrné pole „%1“ neexistuje (známá: %2)</translation>
     </message>
     <message>
         <source>field.unknown-parameter-none</source>
-        <translation>neznámý parametr „%1“ pole „%2“ (pole nemá žádné parametry)</translation>
+        <translation>pole „%2“ nemá žádné parametry (zadáno „%1“)</translation>
     </message>
     <message>
         <source>field.unknown-parameter</source>
-        <translation>neznámý parametr „%1“ pole „%2“ (známé: %3)</translation>
+        <translation>pole „%2“ nemá parametr „%1“ (známé: %3)</translation>
     </message>
     <message>
         <source>field.parameter-not-finite</source>
-        <translation>parametr „%1“ pole „%2“ musí být konečné číslo</translation>
+        <translation>parametr „%1“ pole „%2“ není číslo (musí být konečný)</translation>
     </message>
     <message>
         <source>field.parameter-out-of-range</source>
-        <translation>parametr „%1“ pole „%2“ musí ležet v [%3, %4], zadáno %5</translation>
+        <translation>parametr „%1“ pole „%2“ je mimo rozsah (musí ležet v [%3, %4], zadáno %5)</translation>
     </message>
     <message>
         <source>field.parameter-zero</source>
@@ -115,7 +135,7 @@
     </message>
     <message>
         <source>field.argument-not-finite</source>
-        <translation>%1 musí být konečné číslo</translation>
+        <translation>%1 není číslo (musí být konečné)</translation>
     </message>
     <message>
         <source>field.shear-length-zero</source>
@@ -123,7 +143,7 @@
     </message>
     <message>
         <source>field.vortex-radius-not-positive</source>
-        <translation>r0 musí být kladné</translation>
+        <translation>r0 musí být větší než nula</translation>
     </message>
     <message>
         <source>field.jet-length-zero</source>
@@ -131,11 +151,11 @@
     </message>
     <message>
         <source>expression.jacobian-step</source>
-        <translation>krok Jacobiho matice musí být konečné kladné číslo v km</translation>
+        <translation>krok Jacobiho matice není platný (musí být konečné kladné číslo v km)</translation>
     </message>
     <message>
         <source>expression.too-long</source>
-        <translation>výraz je delší než %1 znaků</translation>
+        <translation>výraz je příliš dlouhý (přes %1 znaků)</translation>
     </message>
     <message>
         <source>expression.empty</source>
@@ -143,11 +163,11 @@
     </message>
     <message>
         <source>expression.unexpected-character</source>
-        <translation>nečekaný znak „%1“</translation>
+        <translation>znak „%1“ sem nepatří</translation>
     </message>
     <message>
         <source>expression.control-character</source>
-        <translation>nečekaný řídicí znak (kód %1)</translation>
+        <translation>neviditelný řídicí znak sem nepatří (kód %1)</translation>
     </message>
     <message>
         <source>expression.invalid-utf8</source>
@@ -155,19 +175,19 @@
     </message>
     <message>
         <source>expression.non-ascii</source>
-        <translation>nečekaný znak „%1“ (rozumí se jen ASCII: pište * místo ·, - místo −, x^2 místo x²)</translation>
+        <translation>znaku „%1“ program nerozumí (rozumí jen ASCII: pište * místo ·, - místo −, x^2 místo x²)</translation>
     </message>
     <message>
         <source>expression.unmatched-close</source>
-        <translation>„)“ bez odpovídající „(“</translation>
+        <translation>„)“ nemá odpovídající „(“</translation>
     </message>
     <message>
         <source>expression.top-level-comma</source>
-        <translation>„,“ mimo argumenty funkce (očekává se jedna hodnota)</translation>
+        <translation>„,“ stojí mimo argumenty funkce (očekává se jedna hodnota)</translation>
     </message>
     <message>
         <source>expression.assignment</source>
-        <translation>„=“ přiřazuje, což není dovoleno (porovnání se píše ==)</translation>
+        <translation>„=“ není dovoleno (přiřazuje; porovnání se píše ==)</translation>
     </message>
     <message>
         <source>expression.unclosed</source>
@@ -203,7 +223,7 @@
     </message>
     <message>
         <source>expression.syntax</source>
-        <translation>chyba zápisu: %1</translation>
+        <translation>výraz nelze přečíst (%1)</translation>
     </message>
     <message>
         <source>expression.cannot-parse</source>
@@ -211,7 +231,7 @@
     </message>
     <message>
         <source>expression.one-value</source>
-        <translation>očekává se jedna hodnota</translation>
+        <translation>výraz dává několik hodnot (očekává se jedna)</translation>
     </message>
     <message>
         <source>expression.out-of-memory</source>
@@ -219,7 +239,7 @@
     </message>
     <message>
         <source>expression.parameter-too-long</source>
-        <translation>parametr „%1“ je delší než %2 znaků</translation>
+        <translation>parametr „%1“ má příliš dlouhé jméno (přes %2 znaků)</translation>
     </message>
     <message>
         <source>expression.parameter-not-name</source>
@@ -239,7 +259,7 @@
     </message>
     <message>
         <source>expression.parameter-not-finite</source>
-        <translation>parametr „%1“ musí být konečné číslo</translation>
+        <translation>parametr „%1“ není číslo (musí být konečný)</translation>
     </message>
     <message>
         <source>solver.cancelled</source>
@@ -247,19 +267,19 @@
     </message>
     <message>
         <source>solver.heading-samples</source>
-        <translation>headingSamples musí ležet v [%1, %2]</translation>
+        <translation>příliš málo nebo příliš mnoho směrů letu (headingSamples musí ležet v [%1, %2])</translation>
     </message>
     <message>
         <source>solver.time-bound</source>
-        <translation>časová mez musí být kladná a konečná</translation>
+        <translation>časová mez není platná (musí být kladná a konečná)</translation>
     </message>
     <message>
         <source>solver.integration-failed-everywhere</source>
-        <translation>integrace selhala pro všechny směry letu (limit kroků nebo nekonečný vítr)</translation>
+        <translation>z A nejde spočítat žádnou trasu (integrace selhala pro všechny směry letu: limit kroků nebo vítr, který není konečný)</translation>
     </message>
     <message>
         <source>solver.time-limit</source>
-        <translation>časový limit musí být kladný a konečný</translation>
+        <translation>časový limit není platný (musí být kladný a konečný)</translation>
     </message>
     <message>
         <source>solver.no-extremal</source>
@@ -267,7 +287,7 @@
     </message>
     <message>
         <source>solver.grid-finds-no-way</source>
-        <translation> a ani řešení na mřížce kolem A a B cestu do B nenachází: B se z A zdá nedosažitelné</translation>
+        <translation> a ani řešení na mřížce kolem A a B cestu do B nenachází</translation>
     </message>
     <message>
         <source>solver.grid-beyond-time-bound</source>
@@ -275,19 +295,19 @@
     </message>
     <message>
         <source>solver.grid-only</source>
-        <translation>řešení na mřížce dosáhne B asi za %1 h, ale přesnou extremálu přes A a B z něj upřesnit nešlo (dráhy z A závisí na směru letu příliš citlivě)</translation>
+        <translation>řešení na mřížce dosáhne B asi za %1 h, ale přesnou extremálu přes A a B z něj upřesnit nešlo: dráhy z A závisí na směru letu příliš citlivě</translation>
     </message>
     <message>
         <source>solver.search-budget-invalid</source>
-        <translation>rozpočet práce hledání potřebuje aspoň 2 paprsky, 1 Newtonův krok a 1 integrační krok</translation>
+        <translation>rozpočet práce hledání je příliš malý (potřebuje aspoň 2 paprsky, 1 Newtonův krok a 1 integrační krok)</translation>
     </message>
     <message>
         <source>solver.search-cut</source>
-        <translation> (hledání ukončil časový limit %1 s)</translation>
+        <translation>; hledání ukončil časový limit %1 s</translation>
     </message>
     <message>
         <source>solver.search-budget</source>
-        <translation> (hledání se zastavilo na svém rozpočtu práce, po %1 paprscích a %2 integračních krocích)</translation>
+        <translation>; hledání se zastavilo na svém rozpočtu práce, po %1 paprscích a %2 integračních krocích</translation>
     </message>
     <message>
         <source>grid.nodes</source>
@@ -303,11 +323,35 @@
     </message>
     <message>
         <source>solver.minimum-principle-rejected</source>
-        <translation> (trasy přes B porušující princip minima: %1)</translation>
+        <translation>; trasy přes B porušující princip minima: %1</translation>
     </message>
     <message>
         <source>solver.integration-failed-for</source>
         <translation>; integrace selhala pro %1 z %2 směrů letu</translation>
+    </message>
+    <message>
+        <source>solver.lead-no-path</source>
+        <translation>trasa z A do B nebyla nalezena</translation>
+    </message>
+    <message>
+        <source>solver.lead-unreachable</source>
+        <translation>B nelze z A dosáhnout</translation>
+    </message>
+    <message>
+        <source>solver.lead-wind-away</source>
+        <translation>vítr fouká od B rychleji, než vzducholoď letí</translation>
+    </message>
+    <message>
+        <source>solver.lead-beyond-bound</source>
+        <translation>žádná trasa nedosáhne B v prohledaném čase</translation>
+    </message>
+    <message>
+        <source>solver.lead-no-exact-path</source>
+        <translation>přesnou optimální trasu nešlo najít</translation>
+    </message>
+    <message>
+        <source>solver.lead-wind-singular</source>
+        <translation>vítr není na většině tras konečný, např. poblíž %1</translation>
     </message>
     <message>
         <source>closed-form.shear-only</source>
@@ -327,19 +371,19 @@
     </message>
     <message>
         <source>closed-form.none</source>
-        <translation>pro pole „%1“ s tímto cílem neexistuje analytické řešení (jen pro bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
+        <translation>tento vítr nemá analytické řešení („%1“ s tímto cílem: má ho jen bezvětří, stálý vítr a lineární střih s B na y = 0)</translation>
     </message>
     <message>
         <source>closed-form.shear-time-bound</source>
-        <translation>žádná extremála lineárního střihu nedosáhne B v časové mezi T_max = %1 h</translation>
+        <translation>žádná trasa nedosáhne B v časové mezi (žádná extremála lineárního střihu nedosáhne B do T_max = %1 h)</translation>
     </message>
     <message>
         <source>closed-form.uniform-unreachable</source>
-        <translation>nedosažitelné: vítr (%1 km/h) je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a odnáší každou trasu z A pryč od B (A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
+        <translation>vítr fouká od B rychleji, než vzducholoď letí (vítr, %1 km/h, je nejméně tak rychlý jako vlastní rychlost V = %2 km/h a A leží mimo kužel startů, z nichž lze B dosáhnout)</translation>
     </message>
     <message>
         <source>closed-form.uniform-time-bound</source>
-        <translation>přímý let trvá déle než časová mez T_max = %1 h</translation>
+        <translation>let trvá déle než časová mez (přímý let potřebuje víc než T_max = %1 h)</translation>
     </message>
     <message>
         <source>baseline.samples</source>
@@ -347,35 +391,35 @@
     </message>
     <message>
         <source>baseline.max-time</source>
-        <translation>největší čas letu musí být konečný a nezáporný (0 jej zvolí automaticky)</translation>
+        <translation>největší čas letu není platný (musí být konečný a nezáporný; 0 jej zvolí automaticky)</translation>
     </message>
     <message>
         <source>baseline.pursuit-blown-away</source>
-        <translation>odfouknuto: stíhací křivka se do t = %1 h vzdálila od B o více než 100·|AB|, do %2</translation>
+        <translation>vítr ji odnáší pryč od B (do t = %1 h dál než 100 × |AB|)</translation>
     </message>
     <message>
         <source>baseline.pursuit-stalls</source>
-        <translation>stíhací křivka uvízne v %1, kde vítr vyruší vlastní rychlost, a B nikdy nedosáhne</translation>
+        <translation>vítr ji drží na místě v %1 (vítr tam ruší vlastní rychlost)</translation>
     </message>
     <message>
         <source>baseline.pursuit-timeout</source>
-        <translation>stíhací křivka nedosáhla B do T_max = %1 h (byla tehdy v %2, %3 km od B)</translation>
+        <translation>B nedosáhne včas (v T_max = %1 h je stále %3 km od B, v %2)</translation>
     </message>
     <message>
         <source>baseline.pursuit-step-limit</source>
-        <translation>integrace stíhací křivky se zastavila po %1 krocích v %2</translation>
+        <translation>její trasu nešlo spočítat do konce (integrace se zastavila po %1 krocích v %2)</translation>
     </message>
     <message>
         <source>baseline.pursuit-integration-failed</source>
-        <translation>integrace stíhací křivky selhala v %1</translation>
+        <translation>její trasu nešlo spočítat (integrace selhala v %1)</translation>
     </message>
     <message>
         <source>baseline.cross-wind</source>
-        <translation>boční vítr v %1 převyšuje vlastní rychlost</translation>
+        <translation>boční vítr ji odfoukne z přímky (v %1 je rychlejší než vlastní rychlost)</translation>
     </message>
     <message>
         <source>baseline.head-wind</source>
-        <translation>protivítr v %1 nedovolí žádnou rychlost vůči zemi směrem k B</translation>
+        <translation>protivítr ji zadrží (v %1 nedovolí žádnou rychlost vůči zemi směrem k B)</translation>
     </message>
     <message>
         <source>family.members</source>
@@ -652,8 +696,36 @@
         <translation>Hladký vír: A a B spojuje sedm extremál; kaustika a řezné místo vějíře z A ukazují, proč je nejrychlejší jen jedna (vysvětluje Nápověda)</translation>
     </message>
     <message>
-        <source>Why several extremals, and why only one wins. Every extremal obeys Zermelo&apos;s equation, so each is a candidate; but an extremal is only optimal until two things can happen to it. First, its neighbours in the fan from A may cross it: where the fan focuses (a conjugate point, marked × on the other extremals), a slightly different heading reaches the same point in the same time, and past it the extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A arrive at the same time, and past it an extremal is no longer the fastest. In the vortex, B lies beyond the caustic and the cut locus for all but one of the seven extremals: the others loop round the core, pass a conjugate point or meet a faster path, and lose. Drag A and watch the extremals change their class as the caustic and the cut locus sweep past B.</source>
-        <translation>Proč je extremál několik a proč vyhraje jen jedna. Každá extremála splňuje Zermelovu rovnici, a je tedy kandidátem; optimální však zůstává jen do chvíle, než se jí stane jedna ze dvou věcí. Zaprvé ji mohou protnout její sousedky z vějíře z A: kde se vějíř soustředí (konjugovaný bod, na ostatních extremálách označený ×), dosáhne stejného bodu ve stejném čase i trochu jiný směr letu a za tímto bodem už extremála není optimální ani lokálně. Konjugované body celého vějíře tvoří kaustiku; vlnoplochy se skládají do vlaštovčích ocasů s hroty na ní. Zadruhé může extremálu, která je stále lokálně optimální, porazit úplně jiná: řezné místo je tam, kam dvě optimální extremály z A doletí ve stejném čase, a za ním už extremála není nejrychlejší. Ve víru leží B za kaustikou a řezným místem pro všechny extremály kromě jedné: ostatní obkrouží jádro, projdou konjugovaným bodem nebo potkají rychlejší cestu, a prohrají. Táhněte A a sledujte, jak extremály mění svou třídu, když kaustika a řezné místo přejdou přes B.</translation>
+        <source>the custom wind</source>
+        <translation>vlastní vítr</translation>
+    </message>
+    <message>
+        <source>The open scenario (%1) is still being solved.</source>
+        <translation>Otevřený scénář (%1) se ještě řeší.</translation>
+    </message>
+    <message>
+        <source>In the open scenario (%1) no extremal joins A to B, so there is nothing to compare.</source>
+        <translation>V otevřeném scénáři (%1) nespojuje A a B žádná extremála, takže není co porovnávat.</translation>
+    </message>
+    <message>
+        <source>In the open scenario (%1) one extremal joins A to B, and it is the fastest.</source>
+        <translation>V otevřeném scénáři (%1) spojuje A a B jediná extremála a je nejrychlejší.</translation>
+    </message>
+    <message>
+        <source>In the open scenario (%1) %2 extremals join A to B: globally optimal %3, locally optimal %4, not locally optimal %5.</source>
+        <translation>V otevřeném scénáři (%1) spojuje A a B extremál: %2; globálně optimálních %3, lokálně optimálních %4, lokálně neoptimálních %5.</translation>
+    </message>
+    <message>
+        <source>In this wind the fan from A never focuses: there are no conjugate points and no caustic, so every extremal through A and B is at least locally optimal.</source>
+        <translation>V tomto větru se vějíř z A nikdy nesoustředí: nejsou tu konjugované body ani kaustika, takže každá extremála přes A a B je aspoň lokálně optimální.</translation>
+    </message>
+    <message>
+        <source>Turn on the caustic and the cut locus and drag A: where B falls beyond them, more extremals appear.</source>
+        <translation>Zapněte kaustiku a řezné místo a táhněte A: kde se B ocitne za nimi, objeví se další extremály.</translation>
+    </message>
+    <message>
+        <source>Why several extremals, and why only one wins. Every extremal obeys Zermelo&apos;s equation, so each is a candidate; but an extremal is only optimal until two things can happen to it. First, its neighbours in the fan from A may cross it: where the fan focuses (a conjugate point, marked × on the other extremals), a slightly different heading reaches the same point in the same time, and past it the extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A arrive at the same time, and past it an extremal is no longer the fastest. Where B lies beyond the caustic or the cut locus, several extremals join A to B and all but one lose. Drag A and watch the extremals change their class as the caustic and the cut locus sweep past B.</source>
+        <translation>Proč je extremál několik a proč vyhraje jen jedna. Každá extremála splňuje Zermelovu rovnici, a je tedy kandidátem; optimální však zůstává jen do chvíle, než se jí stane jedna ze dvou věcí. Zaprvé ji mohou protnout její sousedky z vějíře z A: kde se vějíř soustředí (konjugovaný bod, na ostatních extremálách označený ×), dosáhne stejného bodu ve stejném čase i trochu jiný směr letu a za tímto bodem už extremála není optimální ani lokálně. Konjugované body celého vějíře tvoří kaustiku; vlnoplochy se skládají do vlaštovčích ocasů s hroty na ní. Zadruhé může extremálu, která je stále lokálně optimální, porazit úplně jiná: řezné místo je tam, kam dvě optimální extremály z A doletí ve stejném čase, a za ním už extremála není nejrychlejší. Kde leží B za kaustikou nebo za řezným místem, spojuje A a B několik extremál a všechny kromě jedné prohrají. Táhněte A a sledujte, jak extremály mění svou třídu, když kaustika a řezné místo přejdou přes B.</translation>
     </message>
 </context>
 <context>
@@ -1399,10 +1471,6 @@
         <translation>parametry: %1</translation>
     </message>
     <message>
-        <source>In the current view %1; paths through there cannot be flown.</source>
-        <translation>V zobrazené oblasti %1; tudy se letět nedá.</translation>
-    </message>
-    <message>
         <source>Caustic</source>
         <translation>Kaustika</translation>
     </message>
@@ -1425,6 +1493,10 @@
     <message>
         <source>The extra time of the best path from A to B through each point, with contours at 1 %, 5 % and 10 % of the optimal time (computed in the background)</source>
         <translation>Časová ztráta nejlepší cesty z A do B přes každý bod, s vrstevnicemi 1 %, 5 % a 10 % optimálního času (počítá se na pozadí)</translation>
+    </message>
+    <message>
+        <source>%1; paths through there cannot be flown.</source>
+        <translation>%1; tudy se letět nedá.</translation>
     </message>
 </context>
 <context>

@@ -273,8 +273,8 @@ TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and th
     };
     const std::vector<Case> cases = {
         {{"--u", "1+foo", "--v", "0"}, "--u \"1+foo\": unknown name 'foo'"},
-        {{"--u", "0", "--v", "sin(x"}, "--v \"sin(x\": '(' is never closed at position 3"},
-        {{"--u", "x +* y", "--v", "0"}, "at position 3"},
+        {{"--u", "0", "--v", "sin(x"}, "--v \"sin(x\": '(' is never closed at position 4"}, // counted from 1
+        {{"--u", "x +* y", "--v", "0"}, "at position 4"},
         {{"--u", "k*y", "--v", "0"}, "unknown name 'k'"},
         {{"--u", "0"}, "--field expr needs both --u EXPR and --v EXPR"},
         {{"--v", "0"}, "needs both"},
@@ -302,7 +302,7 @@ TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and th
     {
         const Run r = runApp({"--solve", "--from", "1,1", "--field", "expr", "--u", "x + 2*bogus", "--v", "0"});
         CHECK(r.exitCode == 2);
-        CHECK(r.err.contains("at position 6\n    x + 2*bogus\n          ^\n"));
+        CHECK(r.err.contains("at position 7\n    x + 2*bogus\n          ^\n")); // the 7th character, under the caret
     }
     SECTION("--u and --v belong to --field expr only")
     {

@@ -110,7 +110,7 @@ TEST_CASE("ScenarioState: one validation for files and the command line", "[mode
     CHECK(expr->key == QStringLiteral("expressions.u"));
     REQUIRE(expr->expression);
     CHECK(expr->expression->diagnostic.code == DiagnosticCode::ExpressionUnknownName);
-    CHECK(expr->reason.startsWith(QStringLiteral("position 2: unknown name 'foo'")));
+    CHECK(expr->reason.startsWith(QStringLiteral("position 3: unknown name 'foo'"))); // counted from 1
     bad.uExpression = std::string("x");
     bad.parameters = {{"sin", 2.0}};
     CHECK(keyOf(bad) == QStringLiteral("parameters"));

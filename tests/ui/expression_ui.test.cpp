@@ -22,6 +22,8 @@ using namespace zermelo;
 using namespace zermelo::model;
 using namespace zermelo::ui;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
+using Catch::Matchers::StartsWith;
 
 namespace {
 
@@ -154,8 +156,8 @@ TEST_CASE("Expression UI: a parse error shows its position and keeps the last go
     SECTION("unknown name in u")
     {
         w.type(w.panel().uEdit(), QStringLiteral("-10*y + foo"));
-        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("u, position 8") && Contains("foo"));
-        CHECK(w.panel().uEdit()->errorPosition() == 8);
+        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("u, position 9") && Contains("foo")); // counted from 1
+        CHECK(w.panel().uEdit()->errorPosition() == 8);                                     // the index
         CHECK(w.panel().uEdit()->extraSelections().size() == 1);
         CHECK(w.panel().uEdit()->extraSelections().front().cursor.selectedText() == QStringLiteral("f"));
         CHECK(w.panel().vErrorText().isEmpty());
@@ -163,14 +165,14 @@ TEST_CASE("Expression UI: a parse error shows its position and keeps the last go
     SECTION("operator error in v")
     {
         w.type(w.panel().vEdit(), QStringLiteral("x +* y"));
-        CHECK_THAT(w.panel().vErrorText().toStdString(), Contains("v, position 3"));
+        CHECK_THAT(w.panel().vErrorText().toStdString(), Contains("v, position 4"));
         CHECK(w.panel().vEdit()->errorPosition() == 3);
         CHECK(w.panel().uErrorText().isEmpty());
     }
     SECTION("bad parameter list")
     {
         w.type(w.panel().parametersEdit(), QStringLiteral("k = 1, r0 = two"));
-        CHECK_THAT(w.panel().parametersErrorText().toStdString(), Contains("position 12") && Contains("r0"));
+        CHECK_THAT(w.panel().parametersErrorText().toStdString(), Contains("position 13") && Contains("r0"));
     }
     SECTION("reserved parameter name")
     {
@@ -204,7 +206,9 @@ TEST_CASE("Expression UI: a wind that is not finite in view is flagged", "[ui][e
     w.type(w.panel().uEdit(), QStringLiteral("sqrt(x)")); // NaN for x < 0, which the view shows
     CHECK(w.panel().uErrorText().isEmpty());
     CHECK(w.doc().state().uExpression == "sqrt(x)");
-    CHECK_THAT(w.panel().expressionWarningText().toStdString(), Contains("not finite at ("));
+    // The expression, where, and the consequence: x and y in km, counted as the view shows them.
+    CHECK_THAT(w.panel().expressionWarningText().toStdString(),
+               StartsWith("u = sqrt(x) is not finite at x = ") && Contains(" km, y = ") && EndsWith("paths through there cannot be flown."));
     CHECK_FALSE(describe(w.doc().fieldWarning()).empty());
     // The solver copes (whatever it reports) in bounded time.
     REQUIRE(w.solveAndWait());
@@ -265,13 +269,13 @@ TEST_CASE("Expression UI: scenario files carry the custom wind", "[ui][expr][sta
         j["expressions"] = e;
         QString error;
         CHECK_FALSE(ScenarioState::fromJson(j, &error));
-        CHECK_THAT(error.toStdString(), Contains("\"expressions.u\"") && Contains("position 2") && Contains("foo"));
+        CHECK_THAT(error.toStdString(), Contains("\"expressions.u\"") && Contains("position 3") && Contains("foo"));
 
         e["u"] = "x";
         e["v"] = "sin(x";
         j["expressions"] = e;
         CHECK_FALSE(ScenarioState::fromJson(j, &error));
-        CHECK_THAT(error.toStdString(), Contains("\"expressions.v\"") && Contains("position 3"));
+        CHECK_THAT(error.toStdString(), Contains("\"expressions.v\"") && Contains("position 4"));
 
         e["v"] = 3;
         j["expressions"] = e;
@@ -360,7 +364,7 @@ TEST_CASE("Expression UI: extreme input neither crashes nor hangs", "[ui][expr]"
         }
         // A surrogate pair (outside the BMP) is one character for the position.
         validate(QStringLiteral("x + \U0001D465"));
-        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("u, position 4"));
+        CHECK_THAT(w.panel().uErrorText().toStdString(), Contains("u, position 5"));
         CHECK(u->extraSelections().front().cursor.selectedText() == QStringLiteral("\U0001D465"));
         // The window stays responsive: background work on whatever was committed finishes.
         REQUIRE(w.solveAndWait());

@@ -25,6 +25,11 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "scenario.start-at-target"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "scenario.wind-not-finite-at-ends"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.not-finite-at"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.expression-not-finite-at"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.expression-singular-near"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.hint-division"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.hint-logarithm"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind.hint-square-root"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "box.invalid"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "field.unknown"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "field.unknown-parameter-none"),
@@ -81,6 +86,12 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "grid.stencil"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "grid.route-cells"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.integration-failed-for"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-no-path"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-unreachable"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-wind-away"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-beyond-bound"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-no-exact-path"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-wind-singular"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "closed-form.shear-only"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "closed-form.target-off-axis"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "closed-form.airspeed-mismatch"),
@@ -162,16 +173,16 @@ QString lookUp(const QString& key, const std::string& english)
     return text == key ? QString::fromStdString(english) : text;
 }
 
-/// An argument in the interface's language: numbers as formatNumber writes them (%g's six
-/// significant digits), a point's coordinates apart by "; " where the decimal point is a comma.
+/// An argument in the interface's language: numbers as formatReadable writes them (the core's
+/// kReadableDigits significant digits), a point's coordinates apart by "; " where the decimal
+/// point is a comma.
 QString argumentText(const DiagnosticArg& arg)
 {
     if (const double* v = std::get_if<double>(&arg))
-        return formatNumber(*v, 6, 'g');
+        return formatReadable(*v);
     if (const Vec2* p = std::get_if<Vec2>(&arg)) {
         const bool comma = interfaceLocale().decimalPoint() == QLatin1String(",");
-        return QStringLiteral("(%1%2 %3)").arg(formatNumber(p->x(), 6, 'g'), QLatin1String(comma ? ";" : ","),
-                                               formatNumber(p->y(), 6, 'g'));
+        return QStringLiteral("(%1%2 %3)").arg(formatReadable(p->x()), QLatin1String(comma ? ";" : ","), formatReadable(p->y()));
     }
     return QString::fromStdString(formatArgument(arg));
 }
@@ -212,10 +223,15 @@ QString diagnosticText(const Diagnostic& d)
 {
     if (!d)
         return QString();
-    QString text = substitute(lookUp(diagnosticKey(d.code), englishFormat(d.code)), d.args);
-    for (const Diagnostic& note : d.notes)
-        text += diagnosticText(note);
-    return text;
+    // As describe(): the leading notes first, the diagnostic and its other notes after them.
+    QString lead, text = substitute(lookUp(diagnosticKey(d.code), englishFormat(d.code)), d.args);
+    for (const Diagnostic& note : d.notes) {
+        if (leadsDiagnostic(note.code))
+            lead += (lead.isEmpty() ? QString() : QStringLiteral("; ")) + diagnosticText(note);
+        else
+            text += diagnosticText(note);
+    }
+    return lead.isEmpty() ? text : QStringLiteral("%1 (%2)").arg(lead, text);
 }
 
 QString presetTitle(const FieldPreset& preset) { return lookUp(presetKey(preset, "title"), preset.title); }

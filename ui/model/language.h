@@ -37,4 +37,14 @@ QLocale interfaceLocale();
 /// decimal point ('f') or significant digits ('g'). Every number the user reads goes through here.
 QString formatNumber(double value, int precision = 3, char format = 'f');
 
+/// A measured number a person reads in a sentence (a diagnostic's argument): kReadableDigits
+/// significant digits, trailing zeros dropped ("2.585", "0.05", "-204.4").
+QString formatReadable(double value);
+
+/// A time (in hours, or minutes), the one rule for every time the interface shows (the results,
+/// the global check, the plane's and the animation's labels): kReadableDigits significant digits,
+/// trailing zeros kept, so that times side by side have as many digits ("0.1000", "0.2626",
+/// "1.424", "15.76"); a diagnostic's time has the same digits, its trailing zeros dropped.
+QString formatTime(double time);
+
 } // namespace zermelo::model

@@ -363,8 +363,10 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
 void ScenarioDocument::scanField()
 {
     Diagnostic warning;
-    if (m_field && m_state.isExpression() && m_state.view.valid()) {
-        if (auto where = scanForNonFinite(*m_field, m_state.view, 49))
+    const auto* expression = dynamic_cast<const ExpressionField*>(m_field.get());
+    if (expression && m_state.isExpression() && m_state.view.valid()) {
+        // 97 samples a side (a ninety-sixth of the view apart) and the poles between them.
+        if (auto where = scanExpressionField(*expression, m_state.view, 97))
             warning = std::move(*where);
     }
     if (warning != m_fieldWarning) {

@@ -100,9 +100,11 @@ public:
     /// The wind field, or null when the parameters are invalid (see fieldError()).
     const WindFieldPtr& field() const { return m_field; }
     const Diagnostic& fieldError() const { return m_fieldError; }
-    /// For a custom wind, WindNotFiniteAt ("the wind is not finite at (x, y)") for a sample of the
-    /// view where it is NaN or infinite (a 49 × 49 scan, redone when the field or the view
-    /// changes); else None.
+    /// For a custom wind, where it is not finite in the view (scanExpressionField over 97 × 97
+    /// samples and the poles between them, redone when the field or the view changes):
+    /// ExpressionNotFiniteAt ("u = x/0 is not finite at x = -2.5 km, y = -2.5 km (division by
+    /// zero?)") or ExpressionSingularNear ("u = 5/(x+1) is not finite near x = -1 km, …: the wind
+    /// has a singularity in view"); else None.
     const Diagnostic& fieldWarning() const { return m_fieldWarning; }
 
     /// The solution for A. While a background solve runs, status is Cancelled-free NotFound with

@@ -326,7 +326,7 @@ std::optional<StateProblem> checkExpressions(const ScenarioState& s)
     if (e.which != "u" && e.which != "v")
         return StateProblem{QStringLiteral("parameters"), message, e};
     const QString key = QStringLiteral("expressions.%1").arg(QString::fromStdString(e.which));
-    return StateProblem{key, e.position < 0 ? message : ScenarioState::tr("position %1: %2").arg(e.position).arg(message), e};
+    return StateProblem{key, e.position < 0 ? message : ScenarioState::tr("position %1: %2").arg(e.shownPosition()).arg(message), e};
 }
 
 /// What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.

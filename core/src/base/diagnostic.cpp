@@ -14,46 +14,53 @@ struct Entry {
     DiagnosticCode code;
     const char* id;
     const char* english;
+    bool lead = false; ///< a plain clause written before its diagnostic (leadsDiagnostic)
 };
 
 using C = DiagnosticCode;
 
 // Notes are appended to their diagnostic's text as they stand, so each begins with its own
-// separator ("; …", " (…)").
+// separator ("; …", " (…)"); the leading notes (lead = true) are clauses of their own.
 constexpr Entry kTable[] = {
     {C::None, "none", ""},
-    {C::NoField, "scenario.no-field", "no wind field is set"},
-    {C::AirspeedNotFinite, "scenario.airspeed-not-finite", "the airspeed V must be a finite number"},
-    {C::AirspeedNotPositive, "scenario.airspeed-not-positive", "the airspeed V must be positive"},
-    {C::AirspeedTooLarge, "scenario.airspeed-too-large", "the airspeed V is absurdly large (more than %1 km/h)"},
-    {C::StartNotFinite, "scenario.start-not-finite", "the start A must have finite coordinates"},
-    {C::TargetNotFinite, "scenario.target-not-finite", "the target B must have finite coordinates"},
-    {C::CoordinatesTooLarge, "scenario.coordinates-too-large", "coordinates beyond ±%1 km are not supported"},
+    {C::NoField, "scenario.no-field", "no wind is set"},
+    {C::AirspeedNotFinite, "scenario.airspeed-not-finite", "the airspeed V is not a number (it must be finite)"},
+    {C::AirspeedNotPositive, "scenario.airspeed-not-positive", "the airspeed V must be more than zero"},
+    {C::AirspeedTooLarge, "scenario.airspeed-too-large", "the airspeed V is too large (at most %1 km/h)"},
+    {C::StartNotFinite, "scenario.start-not-finite", "the start A is not a point (its coordinates must be finite)"},
+    {C::TargetNotFinite, "scenario.target-not-finite", "the target B is not a point (its coordinates must be finite)"},
+    {C::CoordinatesTooLarge, "scenario.coordinates-too-large", "A or B is too far out (coordinates beyond ±%1 km are not supported)"},
     {C::StartAtTarget, "scenario.start-at-target", "the start A is at the target B: there is nothing to fly"},
-    {C::WindNotFiniteAtEnds, "scenario.wind-not-finite-at-ends", "the wind is not finite at the start or at the target"},
-    {C::WindNotFiniteAt, "wind.not-finite-at", "the wind is not finite at %1"},
-    {C::BoxInvalid, "box.invalid", "the box is not valid (finite, with min < max)"},
-    {C::UnknownField, "field.unknown", "unknown wind field '%1' (known: %2)"},
-    {C::UnknownParameterNone, "field.unknown-parameter-none", "unknown parameter '%1' for field '%2' (it takes none)"},
-    {C::UnknownParameter, "field.unknown-parameter", "unknown parameter '%1' for field '%2' (known: %3)"},
-    {C::ParameterNotFinite, "field.parameter-not-finite", "parameter '%1' of field '%2' must be a finite number"},
-    {C::ParameterOutOfRange, "field.parameter-out-of-range", "parameter '%1' of field '%2' must lie in [%3, %4], got %5"},
+    {C::WindNotFiniteAtEnds, "scenario.wind-not-finite-at-ends", "the wind has no value at A or at B (it is not finite there)"},
+    {C::WindNotFiniteAt, "wind.not-finite-at", "the wind has no value at %1 (it is not finite there)"},
+    {C::ExpressionNotFiniteAt, "wind.expression-not-finite-at", "%1 = %2 is not finite at x = %3 km, y = %4 km"},
+    {C::ExpressionSingularNear, "wind.expression-singular-near",
+     "%1 = %2 is not finite near x = %3 km, y = %4 km: the wind has a singularity in view"},
+    {C::HintDivision, "wind.hint-division", " (division by zero?)"},
+    {C::HintLogarithm, "wind.hint-logarithm", " (logarithm of zero or of a negative number?)"},
+    {C::HintSquareRoot, "wind.hint-square-root", " (square root of a negative number?)"},
+    {C::BoxInvalid, "box.invalid", "the box is not valid (it must be finite, with min < max)"},
+    {C::UnknownField, "field.unknown", "there is no wind field called '%1' (known: %2)"},
+    {C::UnknownParameterNone, "field.unknown-parameter-none", "the field '%2' takes no parameters (got '%1')"},
+    {C::UnknownParameter, "field.unknown-parameter", "the field '%2' has no parameter '%1' (known: %3)"},
+    {C::ParameterNotFinite, "field.parameter-not-finite", "parameter '%1' of field '%2' is not a number (it must be finite)"},
+    {C::ParameterOutOfRange, "field.parameter-out-of-range", "parameter '%1' of field '%2' is out of range (it must lie in [%3, %4], got %5)"},
     {C::ParameterZero, "field.parameter-zero", "parameter '%1' of field '%2' must not be zero"},
-    {C::FieldArgumentNotFinite, "field.argument-not-finite", "%1 must be a finite number"},
+    {C::FieldArgumentNotFinite, "field.argument-not-finite", "%1 is not a number (it must be finite)"},
     {C::ShearLengthZero, "field.shear-length-zero", "h must not be zero (the shear u = -(V/h)·y would be infinite)"},
-    {C::VortexRadiusNotPositive, "field.vortex-radius-not-positive", "r0 must be positive"},
+    {C::VortexRadiusNotPositive, "field.vortex-radius-not-positive", "r0 must be more than zero"},
     {C::JetLengthZero, "field.jet-length-zero", "L must not be zero"},
-    {C::JacobianStepInvalid, "expression.jacobian-step", "the Jacobian step must be a finite positive number of km"},
-    {C::ExpressionTooLong, "expression.too-long", "the expression is longer than %1 characters"},
+    {C::JacobianStepInvalid, "expression.jacobian-step", "the Jacobian step is not valid (it must be a finite positive number of km)"},
+    {C::ExpressionTooLong, "expression.too-long", "the expression is too long (more than %1 characters)"},
     {C::ExpressionEmpty, "expression.empty", "the expression is empty"},
-    {C::ExpressionUnexpectedCharacter, "expression.unexpected-character", "unexpected character '%1'"},
-    {C::ExpressionControlCharacter, "expression.control-character", "unexpected control character (code %1)"},
+    {C::ExpressionUnexpectedCharacter, "expression.unexpected-character", "the character '%1' does not belong here"},
+    {C::ExpressionControlCharacter, "expression.control-character", "an invisible control character does not belong here (code %1)"},
     {C::ExpressionInvalidUtf8, "expression.invalid-utf8", "the text is not valid UTF-8"},
     {C::ExpressionNonAscii, "expression.non-ascii",
-     "unexpected character '%1' (only ASCII is understood: write * for ·, - for −, x^2 for x²)"},
-    {C::ExpressionUnmatchedClose, "expression.unmatched-close", "')' without a matching '('"},
-    {C::ExpressionTopLevelComma, "expression.top-level-comma", "',' outside the arguments of a function (one value is expected)"},
-    {C::ExpressionAssignment, "expression.assignment", "'=' assigns, which is not allowed (compare with ==)"},
+     "the character '%1' is not understood (only ASCII is: write * for ·, - for −, x^2 for x²)"},
+    {C::ExpressionUnmatchedClose, "expression.unmatched-close", "a ')' has no matching '('"},
+    {C::ExpressionTopLevelComma, "expression.top-level-comma", "a ',' stands outside the arguments of a function (one value is expected)"},
+    {C::ExpressionAssignment, "expression.assignment", "'=' is not allowed (it assigns; to compare, write ==)"},
     {C::ExpressionUnclosed, "expression.unclosed", "'(' is never closed"},
     {C::ExpressionUnknownName, "expression.unknown-name", "unknown name '%1'"},
     {C::ExpressionUnknownFunction, "expression.unknown-function", "unknown function '%1'"},
@@ -64,57 +71,65 @@ constexpr Entry kTable[] = {
     {C::KnownNamesParameters, "expression.known-names-parameters",
      " (the variables are x and y, the constants pi and e, the parameters %1)"},
     {C::ExpressionNeedsParentheses, "expression.needs-parentheses", "the function '%1' needs its arguments in parentheses"},
-    {C::ExpressionSyntax, "expression.syntax", "%1"},
-    {C::ExpressionCannotParse, "expression.cannot-parse", "cannot be parsed"},
-    {C::ExpressionOneValue, "expression.one-value", "one value is expected"},
+    {C::ExpressionSyntax, "expression.syntax", "the expression cannot be read (%1)"},
+    {C::ExpressionCannotParse, "expression.cannot-parse", "the expression cannot be read"},
+    {C::ExpressionOneValue, "expression.one-value", "the expression gives several values (one is expected)"},
     {C::ExpressionOutOfMemory, "expression.out-of-memory", "out of memory"},
-    {C::ExpressionParameterTooLong, "expression.parameter-too-long", "parameter '%1' is longer than %2 characters"},
+    {C::ExpressionParameterTooLong, "expression.parameter-too-long", "parameter '%1' has too long a name (more than %2 characters)"},
     {C::ExpressionParameterNotName, "expression.parameter-not-name",
      "parameter '%1' is not a name (a letter or _ followed by letters, digits or _)"},
     {C::ExpressionParameterVariable, "expression.parameter-variable", "parameter '%1' is a variable of the field"},
     {C::ExpressionParameterConstant, "expression.parameter-constant", "parameter '%1' is a built-in constant"},
     {C::ExpressionParameterFunction, "expression.parameter-function", "parameter '%1' is the name of a function"},
-    {C::ExpressionParameterNotFinite, "expression.parameter-not-finite", "parameter '%1' must be a finite number"},
+    {C::ExpressionParameterNotFinite, "expression.parameter-not-finite", "parameter '%1' is not a number (it must be finite)"},
     {C::Cancelled, "solver.cancelled", "cancelled"},
-    {C::HeadingSamplesOutOfRange, "solver.heading-samples", "headingSamples must lie in [%1, %2]"},
-    {C::TimeBoundInvalid, "solver.time-bound", "the time bound must be positive and finite"},
-    {C::TimeLimitInvalid, "solver.time-limit", "the time limit must be positive and finite"},
+    {C::HeadingSamplesOutOfRange, "solver.heading-samples", "too few or too many headings (headingSamples must lie in [%1, %2])"},
+    {C::TimeBoundInvalid, "solver.time-bound", "the time bound is not valid (it must be positive and finite)"},
+    {C::TimeLimitInvalid, "solver.time-limit", "the time limit is not valid (it must be positive and finite)"},
     {C::SearchBudgetInvalid, "solver.search-budget-invalid",
-     "the search's work budget needs at least 2 rays, 1 Newton solve and 1 integration step"},
+     "the search's work budget is too small (it needs at least 2 rays, 1 Newton solve and 1 integration step)"},
     {C::IntegrationFailedEverywhere, "solver.integration-failed-everywhere",
-     "the integration failed for every heading (step limit or non-finite wind)"},
+     "no path from A could be computed (the integration failed for every heading: step limit or a wind that is not finite)"},
     {C::NoExtremalWithin, "solver.no-extremal", "no extremal from A reaches B within T_max = %1 h"},
-    {C::GridFindsNoWay, "solver.grid-finds-no-way",
-     ", and a grid solution around A and B finds no way to B either: B appears unreachable from A"},
+    {C::GridFindsNoWay, "solver.grid-finds-no-way", ", and a grid solution around A and B finds no way to B either"},
     {C::GridBeyondTimeBound, "solver.grid-beyond-time-bound", "; a grid solution reaches B in about %1 h, beyond that bound"},
     {C::GridOnly, "solver.grid-only",
-     "a grid solution reaches B in about %1 h, but no exact extremal through A and B could be refined from it (the paths "
-     "from A depend too sensitively on the heading)"},
-    {C::SearchCut, "solver.search-cut", " (the search was cut short by its time limit of %1 s)"},
-    {C::SearchBudget, "solver.search-budget", " (the search stopped at its work budget, after %1 rays and %2 integration steps)"},
-    {C::MinimumPrincipleRejected, "solver.minimum-principle-rejected", " (%1 path(s) through B violate the minimum principle)"},
+     "a grid solution reaches B in about %1 h, but no exact extremal through A and B could be refined from it: the paths "
+     "from A depend too sensitively on the heading"},
+    {C::SearchCut, "solver.search-cut", "; the search was cut short by its time limit of %1 s"},
+    {C::SearchBudget, "solver.search-budget", "; the search stopped at its work budget, after %1 rays and %2 integration steps"},
+    {C::MinimumPrincipleRejected, "solver.minimum-principle-rejected", "; %1 path(s) through B violate the minimum principle"},
     {C::IntegrationFailedFor, "solver.integration-failed-for", "; the integration failed for %1 of %2 headings"},
+    {C::LeadNoPath, "solver.lead-no-path", "no path from A to B was found", true},
+    {C::LeadUnreachable, "solver.lead-unreachable", "B cannot be reached from A", true},
+    {C::LeadWindAway, "solver.lead-wind-away", "the wind blows away from B faster than the airship flies", true},
+    {C::LeadBeyondBound, "solver.lead-beyond-bound", "no path reaches B within the time searched", true},
+    {C::LeadNoExactPath, "solver.lead-no-exact-path", "no exact optimal path could be found", true},
+    {C::LeadWindSingular, "solver.lead-wind-singular", "the wind is not finite along most paths, e.g. near %1", true},
     {C::ClosedFormShearOnly, "closed-form.shear-only", "the closed form applies only to the linear shear field"},
     {C::ClosedFormTargetOffAxis, "closed-form.target-off-axis", "the closed form needs the target B on the zero-wind line y = 0"},
     {C::ClosedFormAirspeedMismatch, "closed-form.airspeed-mismatch",
      "the linear shear was built for a different airspeed than the scenario's"},
     {C::ClosedFormStraightOnly, "closed-form.straight-only", "the straight-line closed form applies only to calm and uniform wind"},
     {C::NoClosedForm, "closed-form.none",
-     "there is no closed form for the field '%1' with this target (only calm, uniform, and linear shear with B on y = 0)"},
-    {C::ShearTimeBound, "closed-form.shear-time-bound", "no extremal of the linear shear reaches B within the time bound T_max = %1 h"},
+     "this wind has no closed form ('%1' with this target: only calm, uniform, and linear shear with B on y = 0 have one)"},
+    {C::ShearTimeBound, "closed-form.shear-time-bound",
+     "no path reaches B within the time bound (no extremal of the linear shear reaches B within T_max = %1 h)"},
     {C::UniformUnreachable, "closed-form.uniform-unreachable",
-     "unreachable: the wind (%1 km/h) is at least as fast as the airspeed V = %2 km/h and sweeps every path from A away "
-     "from B (A is outside the cone of starts that reach B)"},
-    {C::UniformTimeBound, "closed-form.uniform-time-bound", "the straight flight takes longer than the time bound T_max = %1 h"},
+     "the wind blows away from B faster than the airship flies (the wind, %1 km/h, is at least as fast as the airspeed "
+     "V = %2 km/h, and A is outside the cone of starts that reach B)"},
+    {C::UniformTimeBound, "closed-form.uniform-time-bound",
+     "the flight takes longer than the time bound (the straight flight needs more than T_max = %1 h)"},
     {C::BaselineSamples, "baseline.samples", "a baseline path needs between 2 and %1 samples"},
-    {C::BaselineMaxTime, "baseline.max-time", "the maximum flight time must be finite and non-negative (0 picks it automatically)"},
-    {C::PursuitBlownAway, "baseline.pursuit-blown-away", "blown away: pursuit drifted more than 100·|AB| from B by t = %1 h, at %2"},
-    {C::PursuitStalls, "baseline.pursuit-stalls", "pursuit stalls at %1, where the wind cancels the airspeed, and never reaches B"},
-    {C::PursuitTimeout, "baseline.pursuit-timeout", "pursuit did not reach B within T_max = %1 h (at %2 then, %3 km from B)"},
-    {C::PursuitStepLimit, "baseline.pursuit-step-limit", "pursuit integration stopped after %1 steps at %2"},
-    {C::PursuitIntegrationFailed, "baseline.pursuit-integration-failed", "pursuit integration failed at %1"},
-    {C::CrossWindTooStrong, "baseline.cross-wind", "the cross wind exceeds the airspeed at %1"},
-    {C::HeadWindTooStrong, "baseline.head-wind", "the head wind leaves no ground speed towards B at %1"},
+    {C::BaselineMaxTime, "baseline.max-time",
+     "the maximum flight time is not valid (it must be finite and non-negative; 0 picks it automatically)"},
+    {C::PursuitBlownAway, "baseline.pursuit-blown-away", "the wind carries it away from B (more than 100 × |AB| away by t = %1 h)"},
+    {C::PursuitStalls, "baseline.pursuit-stalls", "the wind holds it still at %1 (the wind there cancels the airspeed)"},
+    {C::PursuitTimeout, "baseline.pursuit-timeout", "it does not reach B in time (still %3 km from B at T_max = %1 h, at %2)"},
+    {C::PursuitStepLimit, "baseline.pursuit-step-limit", "its path could not be computed to the end (the integration stopped after %1 steps at %2)"},
+    {C::PursuitIntegrationFailed, "baseline.pursuit-integration-failed", "its path could not be computed (the integration failed at %1)"},
+    {C::CrossWindTooStrong, "baseline.cross-wind", "the cross wind blows it off the track (at %1 it is faster than the airspeed)"},
+    {C::HeadWindTooStrong, "baseline.head-wind", "the head wind holds it back (at %1 it leaves no ground speed towards B)"},
     {C::FamilyMembers, "family.members", "a family needs between 1 and %1 members"},
     {C::FamilySamples, "family.samples", "a family member needs between 2 and %1 samples"},
     {C::FamilyTooLarge, "family.too-large", "a family of that many members × samples is absurdly large"},
@@ -161,7 +176,7 @@ const Entry& entry(DiagnosticCode code)
 std::string number(double v)
 {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
+    std::snprintf(buf, sizeof buf, "%.*g", kReadableDigits, v);
     return buf;
 }
 
@@ -172,7 +187,7 @@ struct ArgumentWriter {
     std::string operator()(const Vec2& p) const
     {
         char buf[96];
-        std::snprintf(buf, sizeof buf, "(%g, %g)", p.x(), p.y());
+        std::snprintf(buf, sizeof buf, "(%.*g, %.*g)", kReadableDigits, p.x(), kReadableDigits, p.y());
         return buf;
     }
 };
@@ -200,6 +215,8 @@ const char* diagnosticId(DiagnosticCode code) { return entry(code).id; }
 
 const char* englishFormat(DiagnosticCode code) { return entry(code).english; }
 
+bool leadsDiagnostic(DiagnosticCode code) { return entry(code).lead; }
+
 std::string formatArgument(const DiagnosticArg& arg) { return std::visit(ArgumentWriter{}, arg); }
 
 std::string substituteArguments(std::string_view format, const std::vector<DiagnosticArg>& args)
@@ -223,10 +240,14 @@ std::string substituteArguments(std::string_view format, const std::vector<Diagn
 
 std::string describe(const Diagnostic& d)
 {
-    std::string text = substituteArguments(englishFormat(d.code), d.args);
-    for (const Diagnostic& n : d.notes)
-        text += describe(n);
-    return text;
+    std::string lead, text = substituteArguments(englishFormat(d.code), d.args);
+    for (const Diagnostic& n : d.notes) {
+        if (leadsDiagnostic(n.code))
+            lead += (lead.empty() ? "" : "; ") + describe(n);
+        else
+            text += describe(n);
+    }
+    return lead.empty() ? text : lead + " (" + text + ")";
 }
 
 DiagnosticError::DiagnosticError(Diagnostic diagnostic)

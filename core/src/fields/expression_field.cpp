@@ -340,7 +340,7 @@ std::string ExpressionError::describe() const
 {
     std::string s = which;
     if (position >= 0)
-        s += ", position " + std::to_string(position);
+        s += ", position " + std::to_string(shownPosition());
     return s + ": " + message;
 }
 
@@ -451,6 +451,94 @@ std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& bo
         }
     }
     return std::nullopt;
+}
+
+namespace {
+
+/// Samples of an n × n grid over a box, in row order from (xMin, yMin), corners exact.
+struct SampleGrid {
+    const Box& box;
+    int n;
+    double x(int i) const { return i + 1 == n ? box.xMax : box.xMin + box.width() * i / (n - 1); }
+    double y(int j) const { return j + 1 == n ? box.yMax : box.yMin + box.height() * j / (n - 1); }
+};
+
+constexpr double kHugeWind = 1e6; // km/h: no wind of this planet; near a pole of the expression
+
+/// Bisects the sign change of component c between p and q (c(p)·c(q) < 0): a pole where the
+/// value at the end grows past ten times the larger of |c(p)|, |c(q)| or turns not finite.
+std::optional<Vec2> poleBetween(const WindField& field, int c, Vec2 p, Vec2 q, double fp, double fq)
+{
+    const double scale = std::max(std::abs(fp), std::abs(fq));
+    for (int k = 0; k < 60; ++k) {
+        const Vec2 m = 0.5 * (p + q);
+        const double fm = field.velocity(m)[c];
+        if (!std::isfinite(fm))
+            return m;
+        if ((fm < 0.0) == (fp < 0.0)) {
+            p = m;
+            fp = fm;
+        } else {
+            q = m;
+            fq = fm;
+        }
+        if (fm == 0.0)
+            return std::nullopt; // a zero, not a pole
+    }
+    if (std::min(std::abs(fp), std::abs(fq)) > 10.0 * scale)
+        return 0.5 * (p + q);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n)
+{
+    if (!box.valid())
+        throw DiagnosticError(Diagnostic(C::BoxInvalid));
+    n = std::clamp(n, 2, 2048);
+    const SampleGrid grid{box, n};
+    std::vector<Vec2> w(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    const auto at = [n](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const Vec2 p(grid.x(i), grid.y(j));
+            const Vec2 v = field.velocity(p);
+            for (int c = 0; c < 2; ++c)
+                if (!std::isfinite(v[c]) || std::abs(v[c]) > kHugeWind)
+                    return WindSingularity{c, p, !std::isfinite(v[c])};
+            w[at(i, j)] = v;
+        }
+    for (const bool alongX : {true, false})
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i + 1 < n; ++i) {
+                const int i0 = alongX ? i : j, j0 = alongX ? j : i, i1 = alongX ? i + 1 : j, j1 = alongX ? j : i + 1;
+                const Vec2 &a = w[at(i0, j0)], &b = w[at(i1, j1)];
+                for (int c = 0; c < 2; ++c)
+                    if (a[c] * b[c] < 0.0)
+                        if (auto pole = poleBetween(field, c, Vec2(grid.x(i0), grid.y(j0)), Vec2(grid.x(i1), grid.y(j1)), a[c], b[c]))
+                            return WindSingularity{c, *pole, false};
+            }
+    return std::nullopt;
+}
+
+std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n)
+{
+    const std::optional<WindSingularity> s = findSingularity(field, box, n);
+    if (!s)
+        return std::nullopt;
+    const std::string which = s->component == 0 ? "u" : "v";
+    const std::string& text = s->component == 0 ? field.uExpression() : field.vExpression();
+    Diagnostic d(s->sampled ? C::ExpressionNotFiniteAt : C::ExpressionSingularNear, {which, text, s->point.x(), s->point.y()});
+    if (s->sampled) {
+        if (text.find('/') != std::string::npos)
+            d.note(Diagnostic(C::HintDivision));
+        else if (text.find("log") != std::string::npos)
+            d.note(Diagnostic(C::HintLogarithm));
+        else if (text.find("sqrt") != std::string::npos)
+            d.note(Diagnostic(C::HintSquareRoot));
+    }
+    return d;
 }
 
 } // namespace zermelo

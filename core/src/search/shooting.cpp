@@ -7,12 +7,14 @@
 #include "search/solver_detail.hpp"
 #include "numerics/task_pool.hpp"
 
+#include "zermelo/fields/expression_field.hpp"
 #include "zermelo/value/grid_solver.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 namespace zermelo {
 
@@ -225,23 +227,32 @@ private:
     void describeFailure(Solution& sol) const
     {
         using C = DiagnosticCode;
+        const std::optional<Diagnostic> singular = singularLead();
         if (m_failedRays == m_rays && m_rays > 0) {
             sol.status = SolveStatus::IntegrationFailed;
-            detail::setDiagnostic(sol, Diagnostic(C::IntegrationFailedEverywhere));
+            Diagnostic why(C::IntegrationFailedEverywhere);
+            if (singular)
+                why.note(*singular);
+            detail::setDiagnostic(sol, std::move(why));
             return;
         }
         sol.status = SolveStatus::NotFound;
-        Diagnostic why;
+        Diagnostic why, lead;
         if (std::isfinite(m_gridTime) && m_gridTime > m_searchedHorizon) {
+            lead = Diagnostic(C::LeadBeyondBound);
             why = Diagnostic(C::NoExtremalWithin, {m_searchedHorizon});
             why.note(Diagnostic(C::GridBeyondTimeBound, {m_gridTime}));
         } else if (std::isfinite(m_gridTime)) {
+            lead = Diagnostic(C::LeadNoExactPath);
             why = Diagnostic(C::GridOnly, {m_gridTime});
         } else {
+            lead = Diagnostic(!m_gridRan ? C::LeadNoPath : windBlowsAway() ? C::LeadWindAway : C::LeadUnreachable);
             why = Diagnostic(C::NoExtremalWithin, {m_searchedHorizon});
             if (m_gridRan)
                 why.note(Diagnostic(C::GridFindsNoWay));
         }
+        // The plain reason first: a wind that is not finite on most paths explains the rest.
+        why.note(singular ? *singular : lead);
         if (m_timedOut)
             why.note(Diagnostic(C::SearchCut, {m_options.timeLimit}));
         else if (m_cut)
@@ -251,6 +262,32 @@ private:
         if (m_failedRays > 0)
             why.note(Diagnostic(C::IntegrationFailedFor, {std::int64_t{m_failedRays}, std::int64_t{m_rays}}));
         detail::setDiagnostic(sol, std::move(why));
+    }
+
+    /// The best the airship can do at A is to fly straight at B: its ground speed towards B is then
+    /// V + w(A)·e_AB, the largest over every heading. Where that is negative the wind at A carries
+    /// it away from B whatever it does.
+    bool windBlowsAway() const
+    {
+        const Vec2 d = m_sc.target - m_sc.start;
+        const Vec2 w = m_sc.field->velocity(m_sc.start);
+        return d.norm() > 0.0 && isFinite(w) && m_sc.airspeed + w.dot(d / d.norm()) < 0.0;
+    }
+
+    /// LeadWindSingular where most rays failed and the wind is not finite somewhere around A and B
+    /// (the box of A and B widened by |AB| on every side, where the rays that failed were flown).
+    std::optional<Diagnostic> singularLead() const
+    {
+        if (m_rays == 0 || 2 * m_failedRays <= m_rays)
+            return std::nullopt;
+        const double r = (m_sc.target - m_sc.start).norm();
+        const Box box{std::min(m_sc.start.x(), m_sc.target.x()) - r, std::max(m_sc.start.x(), m_sc.target.x()) + r,
+                      std::min(m_sc.start.y(), m_sc.target.y()) - r, std::max(m_sc.start.y(), m_sc.target.y()) + r};
+        if (!box.valid())
+            return std::nullopt;
+        if (const std::optional<WindSingularity> s = findSingularity(*m_sc.field, box, 65))
+            return Diagnostic(DiagnosticCode::LeadWindSingular, {s->point});
+        return std::nullopt;
     }
 
     const Scenario& m_sc;

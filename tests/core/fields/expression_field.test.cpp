@@ -17,6 +17,8 @@
 
 using namespace zermelo;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
+using Catch::Matchers::StartsWith;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -201,13 +203,13 @@ TEST_CASE("ExpressionField: refused expressions name the expression and the posi
         {"0", "x*bar + baz", "v", 2, "unknown names 'bar', 'baz'"},
         {"0", "blah(x)", "v", 0, "unknown function 'blah'"},
         {"sin(x", "0", "u", 3, "never closed"},
-        {"0", "x)", "v", 1, "without a matching"},
+        {"0", "x)", "v", 1, "has no matching"},
         {"x +* y", "0", "u", 3, "unexpected operator"},
         {"0", "x = 3", "v", 2, "assigns"},
         {"1, 2", "0", "u", 1, "outside the arguments"},
-        {"x # y", "0", "u", 2, "unexpected character '#'"},
+        {"x # y", "0", "u", 2, "the character '#' does not belong here"},
         {"0", "x·y", "v", 1, "ASCII"},  // a middle dot: position counted in characters, not bytes
-        {"\"abc\"", "0", "u", 0, "unexpected character"},
+        {"\"abc\"", "0", "u", 0, "does not belong here"},
         {"sin(1, 2)", "0", "u", -2, "too many parameters"},
         {"min()", "0", "u", -2, "too few parameters"},
         {"0", "sin x", "v", -2, "parentheses"},
@@ -235,7 +237,10 @@ TEST_CASE("ExpressionField: refused expressions name the expression and the posi
     {
         const ExpressionError e = refuse("a*y", "0", {{"k", 1.0}, {"r0", 2.0}});
         CHECK_THAT(e.message, Contains("'a'") && Contains("x and y") && Contains("pi") && Contains("k, r0"));
-        CHECK(e.describe() == "u, position 0: " + e.message);
+        // Positions are shown as a person counts characters, from 1.
+        CHECK(e.position == 0);
+        CHECK(e.shownPosition() == 1);
+        CHECK(e.describe() == "u, position 1: " + e.message);
     }
     SECTION("length limit")
     {
@@ -320,7 +325,7 @@ TEST_CASE("ExpressionField: non-finite wind is found", "[core][expr]")
         const auto found = scanForNonFinite(*field, view, 21);
         REQUIRE(found);
         CHECK(found->code == DiagnosticCode::WindNotFiniteAt);
-        CHECK(describe(*found) == "the wind is not finite at (0, -1)");
+        CHECK(describe(*found) == "the wind has no value at (0, -1) (it is not finite there)");
         CHECK_FALSE(scanForNonFinite(*field, Box{0.5, 1.0, -1.0, 1.0}, 21));
     }
     SECTION("sqrt(-1) everywhere, log(y) below the x axis")
@@ -328,7 +333,7 @@ TEST_CASE("ExpressionField: non-finite wind is found", "[core][expr]")
         const auto nan = build("0", "sqrt(-1)");
         CHECK(std::isnan(nan->velocity({0.2, 0.2}).y()));
         CHECK(scanForNonFinite(*nan, view, 2) == std::optional<Diagnostic>(Diagnostic(DiagnosticCode::WindNotFiniteAt, {Vec2(-1.0, -1.0)})));
-        CHECK(describe(*scanForNonFinite(*nan, view, 2)) == "the wind is not finite at (-1, -1)");
+        CHECK(describe(*scanForNonFinite(*nan, view, 2)) == "the wind has no value at (-1, -1) (it is not finite there)");
         const auto logy = build("log(y)", "0");
         CHECK(std::isfinite(logy->velocity({0.0, 0.5}).x()));
         CHECK(scanForNonFinite(*logy, view, 10));
@@ -466,4 +471,53 @@ TEST_CASE("ExpressionField: evaluation reuses the compiled bytecode and allocate
     CHECK(first > 0);
     CHECK(rest == 0);
     CHECK(differ == 0); // the same bytecode: the same doubles
+}
+
+TEST_CASE("ExpressionField: a singularity in view is found and named", "[core][expr]")
+{
+    SECTION("a pole between the samples: 5/(x+1) where no sample lands on x = -1")
+    {
+        const auto field = build("5/(x+1)", "0");
+        const Box view{-2.5, 2.55, -2.5, 2.5}; // x = -1 is no sample of 97 over it
+        const auto s = findSingularity(*field, view, 97);
+        REQUIRE(s);
+        CHECK(s->component == 0);
+        CHECK_FALSE(s->sampled);
+        CHECK_THAT(s->point.x(), WithinAbs(-1.0, 1e-9));
+        const auto d = scanExpressionField(*field, view, 97);
+        REQUIRE(d);
+        CHECK(d->code == DiagnosticCode::ExpressionSingularNear);
+        CHECK_THAT(describe(*d), StartsWith("u = 5/(x+1) is not finite near x = -1 km, y = -2.5 km")
+                                      && EndsWith(": the wind has a singularity in view"));
+        // The same on a grid that lands on it: a sample that is not finite, with a hint.
+        const auto on = scanExpressionField(*field, Box{-2.5, 2.5, -2.5, 2.5}, 11);
+        REQUIRE(on);
+        CHECK(on->code == DiagnosticCode::ExpressionNotFiniteAt);
+        CHECK(describe(*on) == "u = 5/(x+1) is not finite at x = -1 km, y = -2.5 km (division by zero?)");
+    }
+    SECTION("x/0 is named with its expression and the coordinates in km")
+    {
+        const auto d = scanExpressionField(*build("x/0", "0"), Box{-2.5, 2.5, -2.5, 2.5}, 97);
+        REQUIRE(d);
+        CHECK(describe(*d) == "u = x/0 is not finite at x = -2.5 km, y = -2.5 km (division by zero?)");
+        const auto v = scanExpressionField(*build("0", "log(y)"), Box{-1.0, 1.0, -1.0, 1.0}, 9);
+        REQUIRE(v);
+        CHECK(describe(*v) == "v = log(y) is not finite at x = -1 km, y = -1 km (logarithm of zero or of a negative number?)");
+    }
+    SECTION("poles of tan and along y are caught, smooth winds and finite jumps are not")
+    {
+        const Box view{-4.0, 4.0, -2.5, 2.5};
+        const auto tanx = findSingularity(*build("tan(x)", "0"), view, 97);
+        REQUIRE(tanx);
+        CHECK_THAT(std::abs(std::cos(tanx->point.x())), WithinAbs(0.0, 1e-6));
+        const auto overY = findSingularity(*build("0", "1/(y-0.3)"), view, 97);
+        REQUIRE(overY);
+        CHECK(overY->component == 1);
+        CHECK_THAT(overY->point.y(), WithinAbs(0.3, 1e-9));
+        for (const char* smooth : {"-10*y", "8*sin(pi*y)", "x*y - 3", "sign(x)", "x < 0.01 ? -1 : 1", "5/(x^2+1)"}) {
+            INFO(smooth);
+            CHECK_FALSE(findSingularity(*build(smooth, "0.5*x"), view, 97));
+        }
+        CHECK_FALSE(scanExpressionField(*build(kVortexU, kVortexV, {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}}), view, 97));
+    }
 }

@@ -8,6 +8,7 @@
 
 using namespace zermelo;
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -130,21 +131,26 @@ TEST_CASE("Baselines: uniform wind faster than V", "[core][baselines]")
         const auto pursuit = flyPursuit(s);
         CHECK_FALSE(pursuit.arrived);
         CHECK(std::isnan(pursuit.time));
-        CHECK_FALSE(pursuit.message.empty());
+        // The plain reason first, the numbers after it, to four digits.
+        REQUIRE(pursuit.diagnostic.code == DiagnosticCode::PursuitTimeout);
+        CHECK_THAT(pursuit.message, StartsWith("it does not reach B in time (still "));
+        // Blown away: said in words, its time to four digits, the far point left out.
+        CHECK(describe(Diagnostic(DiagnosticCode::PursuitBlownAway, {1.42446, Vec2(-204.379, 1.43479)}))
+              == "the wind carries it away from B (more than 100 × |AB| away by t = 1.424 h)");
         REQUIRE(pursuit.path.size() >= 2);
         for (const auto& p : pursuit.path)
             CHECK(isFinite(p.position()));
         const auto track = flyStraightTrack(s);
         CHECK_FALSE(track.arrived);
         CHECK(std::isnan(track.time));
-        CHECK_THAT(track.message, Contains("cross wind exceeds the airspeed"));
+        CHECK_THAT(track.message, StartsWith("the cross wind blows it off the track (at "));
     }
     SECTION("from downwind: the head wind leaves no ground speed")
     {
         const auto s = scenarioWith(std::make_shared<UniformField>(w.x(), w.y()), {1.0, 0.0}, b, v);
         const auto track = flyStraightTrack(s);
         CHECK_FALSE(track.arrived);
-        CHECK_THAT(track.message, Contains("head wind"));
+        CHECK_THAT(track.message, StartsWith("the head wind holds it back (at "));
         const auto pursuit = flyPursuit(s);
         CHECK_FALSE(pursuit.arrived);
         CHECK_FALSE(pursuit.message.empty());
@@ -174,7 +180,7 @@ TEST_CASE("Baselines: straight track in the linear shear", "[core][baselines]")
     {
         const auto r = flyStraightTrack(scenarioWith(field, {0.0, 1.5}, {0.0, 0.0}, v));
         CHECK_FALSE(r.arrived);
-        CHECK_THAT(r.message, Contains("cross wind exceeds the airspeed at (0, 1.5)"));
+        CHECK(r.message == "the cross wind blows it off the track (at (0, 1.5) it is faster than the airspeed)");
     }
 }
 
@@ -187,7 +193,7 @@ TEST_CASE("Baselines: bounds and bad input", "[core][baselines]")
         o.maxTime = 0.05;
         const auto r = flyPursuit(scenarioWith(calm, {1.0, 0.0}, {0.0, 0.0}), o);
         CHECK_FALSE(r.arrived);
-        CHECK_THAT(r.message, Contains("T_max = 0.05 h"));
+        CHECK_THAT(r.message, StartsWith("it does not reach B in time (") && Contains("T_max = 0.05 h"));
         REQUIRE_FALSE(r.path.empty());
         CHECK_THAT(r.path.back().t, WithinAbs(0.05, 1e-12));
     }
@@ -200,7 +206,7 @@ TEST_CASE("Baselines: bounds and bad input", "[core][baselines]")
         const auto s = scenarioWith(rot, {1.0, 1.0}, {0.0, 0.0});
         const auto r = flyPursuit(s);
         CHECK_FALSE(r.arrived);
-        CHECK_THAT(r.message, Contains("stalls"));
+        CHECK_THAT(r.message, StartsWith("the wind holds it still at ("));
         REQUIRE_FALSE(r.path.empty());
         const Vec2 end = r.path.back().position();
         const Vec2 ground = 10.0 * (s.target - end).normalized() + rot->velocity(end);

@@ -15,6 +15,9 @@ namespace zermelo {
 
 /// What went wrong (or what is worth saying). Each code has a fixed list of arguments, named in
 /// its comment in the order they are stored; the English text of each is in diagnostic.cpp.
+/// Every text leads with a plain clause a student reads first (what happened, in words), the
+/// technical details after it. A note marked "lead:" is such a clause for its diagnostic: it is
+/// written before it, the diagnostic and its other notes then in parentheses (leadsDiagnostic).
 /// Codes are never renumbered meaningfully: their stable names (diagnosticId) are what a
 /// translation or a JSON reader keys on.
 enum class DiagnosticCode {
@@ -30,6 +33,11 @@ enum class DiagnosticCode {
     StartAtTarget,           ///< —
     WindNotFiniteAtEnds,     ///< —
     WindNotFiniteAt,         ///< point
+    ExpressionNotFiniteAt,   ///< the component ("u" or "v"), its expression, x (km), y (km); a hint may follow
+    ExpressionSingularNear,  ///< the component ("u" or "v"), its expression, x (km), y (km)
+    HintDivision,            ///< note: —
+    HintLogarithm,           ///< note: —
+    HintSquareRoot,          ///< note: —
     BoxInvalid,              ///< —
     // --- wind fields (makeField, the presets' constructors)
     UnknownField,            ///< name, the known names separated by spaces
@@ -86,6 +94,12 @@ enum class DiagnosticCode {
     SearchBudget,                 ///< note: the rays traced, their integration steps
     MinimumPrincipleRejected,     ///< note: the number of paths
     IntegrationFailedFor,         ///< note: the number of headings, the number traced
+    LeadNoPath,                   ///< lead: —
+    LeadUnreachable,              ///< lead: —
+    LeadWindAway,                 ///< lead: —
+    LeadBeyondBound,              ///< lead: —
+    LeadNoExactPath,              ///< lead: —
+    LeadWindSingular,             ///< lead: a point near which the wind is not finite
     ClosedFormShearOnly,          ///< —
     ClosedFormTargetOffAxis,      ///< —
     ClosedFormAirspeedMismatch,   ///< —
@@ -164,8 +178,16 @@ const char* diagnosticId(DiagnosticCode code);
 /// The English form of a code with %1, %2, … where its arguments go.
 const char* englishFormat(DiagnosticCode code);
 
-/// How an argument is written in every language: numbers as printf's %g, counts in full,
-/// points as "(x, y)" with %g coordinates, names as they are.
+/// True for the notes that lead their diagnostic (the "lead:" codes): describe() writes them first,
+/// joined by "; ", and the diagnostic with its other notes after them in parentheses.
+bool leadsDiagnostic(DiagnosticCode code);
+
+/// The significant digits of the numbers a person reads in a diagnostic (and in the window).
+inline constexpr int kReadableDigits = 4;
+
+/// How an argument is written in every language: numbers to kReadableDigits significant digits
+/// (printf's %.4g: 2.585, 0.05, -204.4), counts in full, points as "(x, y)" with such
+/// coordinates, names as they are.
 std::string formatArgument(const DiagnosticArg& arg);
 
 /// `format` with %1…%9 replaced by the formatted arguments, in one pass.

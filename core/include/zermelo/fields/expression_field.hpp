@@ -23,7 +23,8 @@ struct ExpressionError {
     /// "u" or "v" for an error in that expression; "parameter" for a bad parameter name or value.
     std::string which;
     /// 0-based index of the offending character in the expression, counted in Unicode code points
-    /// (equal to the byte index for ASCII text); −1 when no single character is at fault.
+    /// (equal to the byte index for ASCII text); −1 when no single character is at fault. Texts
+    /// for a person count from 1 (shownPosition).
     int position = -1;
     /// The reason without the position, as data.
     Diagnostic diagnostic;
@@ -33,7 +34,9 @@ struct ExpressionError {
     ExpressionError() = default;
     ExpressionError(std::string which, int position, Diagnostic diagnostic);
 
-    /// "u, position 2: unknown name 'foo'" (or "u: …" when position is −1).
+    /// The position as a person counts characters: position + 1 (the first is 1), or −1.
+    int shownPosition() const { return position < 0 ? -1 : position + 1; }
+    /// "u, position 3: unknown name 'foo'" (counted from 1; "u: …" when position is −1).
     std::string describe() const;
 };
 
@@ -139,5 +142,29 @@ WindFieldPtr makeExpressionField(std::string_view u, std::string_view v, const P
 /// finite. For live validation: it does not prove the field finite between the samples. Throws
 /// DiagnosticError (BoxInvalid) when the box is not valid().
 std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n);
+
+/// A place where a wind is not finite: a sample where a component is NaN or infinite, or a pole
+/// between two neighbouring samples (found by findSingularity).
+struct WindSingularity {
+    int component = 0;    ///< 0 for u, 1 for v
+    Vec2 point;           ///< the sample, or the pole as bisected between two samples (km)
+    bool sampled = false; ///< true where a sample itself is not finite
+};
+
+/// Samples field.velocity on an n × n grid over box (as scanForNonFinite; n clamped to [2, 2048])
+/// and returns the first sample with a component that is not finite or larger than 10⁶ km/h;
+/// failing that, the first pole between two neighbouring samples (along x, then along y): a
+/// component changes sign between them, and bisecting the sign change 60 times makes it grow past
+/// ten times its larger value at the two samples (at a zero it shrinks; at a finite jump, such as
+/// sign(x), it stays). A pole of odd order (1/x, tan) is caught wherever it crosses the box; an
+/// even one (1/x²) only where a sample lands near enough. Throws DiagnosticError (BoxInvalid)
+/// when the box is not valid().
+std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n);
+
+/// For live validation of a custom wind over the view: findSingularity, in words that name the
+/// expression: ExpressionNotFiniteAt ("u = x/0 is not finite at x = -2.5 km, y = -2.5 km"), with a
+/// hint where the expression divides, takes a logarithm or a square root, for a sample that is not
+/// finite, or ExpressionSingularNear for a pole between samples.
+std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n);
 
 } // namespace zermelo
