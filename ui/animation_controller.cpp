@@ -84,10 +84,10 @@ void AnimationController::setTime(std::optional<double> t)
     const QSignalBlocker block(m_slider);
     if (t) {
         m_slider->setValue(static_cast<int>(std::lround(1000.0 * *t / std::max(s.travelTime, 1e-300))));
-        m_label->setText(tr("t = %1 h of %2 h").arg(model::formatNumber(*t, 4), model::formatNumber(s.travelTime, 4)));
+        m_label->setText(tr("t = %1 h of %2 h").arg(model::formatTime(*t), model::formatTime(s.travelTime)));
     } else {
         m_slider->setValue(0);
-        m_label->setText(s ? tr("T = %1 h").arg(model::formatNumber(s.travelTime, 4)) : QString());
+        m_label->setText(s ? tr("T = %1 h").arg(model::formatTime(s.travelTime)) : QString());
     }
     if (!m_timer.isActive())
         showPlayIcon(false);

@@ -87,7 +87,7 @@ QVector<Polyline> branchLines(const Branches& branches, const QString& label)
 
 } // namespace
 
-QString hoursText(double t) { return PlaneText::tr("%1 h").arg(formatNumber(t, t < 0.1 ? 4 : 3)); }
+QString hoursText(double t) { return PlaneText::tr("%1 h").arg(formatTime(t)); }
 
 Polyline pathLine(const std::vector<PathSample>& path, const QString& label, bool headings)
 {

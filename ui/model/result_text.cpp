@@ -3,6 +3,7 @@
 #include "core_text.h"
 #include "language.h"
 
+#include <QRegularExpression>
 #include <QStringList>
 
 #include <cmath>
@@ -17,16 +18,58 @@ struct ResultText {
 };
 
 QString number(double v, int decimals = 3) { return formatNumber(v, decimals); }
-QString degrees(double rad) { return ResultText::tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, 2)); }
+QString degrees(double rad, int decimals = 2)
+{
+    return ResultText::tr("%1°").arg(number(wrapAngleSigned(rad) * 180.0 / kPi, decimals));
+}
+
+/// The decimals of each heading in a list: 2, or more for headings that would print alike at 2
+/// (two extremals a few hundredths of a degree apart), as few as tell every one of them apart
+/// (at most 6; headings alike even then are written alike).
+std::vector<int> headingDecimals(const std::vector<double>& headings)
+{
+    std::vector<int> out(headings.size(), 2);
+    for (std::size_t i = 0; i < headings.size(); ++i) {
+        std::vector<std::size_t> alike;
+        for (std::size_t j = 0; j < headings.size(); ++j)
+            if (degrees(headings[j]) == degrees(headings[i]))
+                alike.push_back(j);
+        if (alike.size() < 2)
+            continue;
+        int d = 2;
+        const auto distinct = [&](int decimals) {
+            QStringList texts;
+            for (std::size_t j : alike)
+                texts << degrees(headings[j], decimals);
+            texts.removeDuplicates();
+            return texts.size() == static_cast<qsizetype>(alike.size());
+        };
+        while (d < 6 && !distinct(d))
+            ++d;
+        out[i] = d;
+    }
+    return out;
+}
 QString point(const Vec2& p) { return ResultText::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
-QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(number(h, 4), number(h * 60.0, 2)); }
+QString hours(double h) { return formatTime(h); }
+QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(hours(h), formatTime(h * 60.0)); }
+
+/// Whether `name` occurs in an expression as a name of its own (not inside a longer name, nor as
+/// the exponent of a number such as 2e3).
+bool usesName(const std::string& expression, const std::string& name)
+{
+    const QRegularExpression word(QStringLiteral("(?<![A-Za-z0-9_.])%1(?![A-Za-z0-9_])")
+                                      .arg(QRegularExpression::escape(QString::fromStdString(name))));
+    return word.match(QString::fromStdString(expression)).hasMatch();
+}
 
 QString fieldText(const ScenarioState& st)
 {
     const FieldPreset* preset = findPreset(st.fieldName);
     QStringList params;
     for (const auto& [key, value] : st.parameters)
-        params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), formatNumber(value, 6, 'g'));
+        if (!st.isExpression() || usesName(st.uExpression, key) || usesName(st.vExpression, key))
+            params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), formatNumber(value, 6, 'g'));
     QString text = preset ? presetTitle(*preset)
         : st.isExpression() ? ResultText::tr("Custom wind")
                             : QString::fromStdString(st.fieldName);
@@ -79,7 +122,7 @@ QString extremalClassText(const Extremal& e)
     case ExtremalClass::LocallyOptimal: return ResultText::tr("locally optimal");
     case ExtremalClass::NotLocallyOptimal:
         return std::isfinite(e.conjugateTime)
-            ? ResultText::tr("not locally optimal: conjugate point at t = %1 h").arg(number(e.conjugateTime, 4))
+            ? ResultText::tr("not locally optimal: conjugate point at t = %1 h").arg(hours(e.conjugateTime))
             : ResultText::tr("not locally optimal");
     case ExtremalClass::Unclassified: break;
     }
@@ -96,7 +139,7 @@ QString globalCheckText(const Solution& s)
     if (c.method == CheckMethod::Front && c.certified)
         return ResultText::tr("Certified: no faster path (the front of %1 extremals from A is complete up to %2 h)")
             .arg(c.rays)
-            .arg(number(c.certifiedUpTo, 4));
+            .arg(hours(c.certifiedUpTo));
     if (!s)
         return c.method == CheckMethod::None ? QString()
             : c.gridRan && !std::isfinite(c.gridTime) ? ResultText::tr("Not certified: the grid solution finds no way to B either")
@@ -105,12 +148,12 @@ QString globalCheckText(const Solution& s)
     QString text;
     if (std::isfinite(c.lowerBound) && c.lowerBound > 0.0 && s.travelTime > 0.0)
         text = ResultText::tr("Optimal within %1 % (no path arrives before %2 h)")
-                   .arg(number(std::max(0.0, 100.0 * (s.travelTime - c.lowerBound) / s.travelTime), 1), number(c.lowerBound, 4));
+                   .arg(number(std::max(0.0, 100.0 * (s.travelTime - c.lowerBound) / s.travelTime), 1), hours(c.lowerBound));
     else
         text = ResultText::tr("Not certified");
     if (bothTimes)
-        text += c.gridAgrees ? ResultText::tr("; a grid solution agrees: %1 h, %2 % above").arg(number(c.gridTime, 4), above)
-                             : ResultText::tr("; a grid solution takes %1 h, %2 % above").arg(number(c.gridTime, 4), above);
+        text += c.gridAgrees ? ResultText::tr("; a grid solution agrees: %1 h, %2 % above").arg(hours(c.gridTime), above)
+                             : ResultText::tr("; a grid solution takes %1 h, %2 % above").arg(hours(c.gridTime), above);
     else if (c.gridRan && !std::isfinite(c.gridTime))
         text += ResultText::tr("; the grid solution finds no way to B");
     if (c.timedOut)
@@ -142,13 +185,18 @@ std::vector<std::pair<QString, QString>> resultRows(const ScenarioDocument& doc)
             rows.emplace_back(ResultText::tr("Global check"), check);
     }
     rows.emplace_back(ResultText::tr("Extremals"), doc.solving() ? ResultText::tr("…") : QString::number(s.candidates.size()));
-    if (!doc.solving())
+    if (!doc.solving()) {
+        std::vector<double> headings;
+        for (const Extremal& e : s.candidates)
+            headings.push_back(e.headingStart);
+        const std::vector<int> decimals = headingDecimals(headings);
         for (std::size_t k = 0; k < s.candidates.size(); ++k) {
             const Extremal& e = s.candidates[k];
             rows.emplace_back(ResultText::tr("  %1.").arg(k + 1), ResultText::tr("%1 h, β_A = %2, %3")
-                                                                   .arg(number(e.time, 4), degrees(e.headingStart),
+                                                                   .arg(hours(e.time), degrees(e.headingStart, decimals[k]),
                                                                         extremalClassText(e)));
         }
+    }
     rows.emplace_back(ResultText::tr("Pursuit"), baselineText(doc, doc.flights().pursuit));
     rows.emplace_back(ResultText::tr("Straight track"), baselineText(doc, doc.flights().straightTrack));
     if (!doc.extraSolutions().empty()) {
