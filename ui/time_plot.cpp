@@ -1,5 +1,6 @@
 #include "time_plot.h"
 
+#include "heading_curve.h"
 #include "language.h"
 
 #include <zermelo/numerics/dynamics.hpp>
@@ -101,19 +102,10 @@ void TimePlot::rebuild()
     QVector<double> t, beta, speed;
     if (sol && sol.best() && m_doc->field()) {
         const auto& path = sol.best()->path;
-        // Unwrapped heading, in degrees, continuous along the path.
-        double prev = 0.0, offset = 0.0;
+        const std::vector<double> degrees = model::headingCurveDegrees(path); // in the results' range
         for (std::size_t k = 0; k < path.size(); ++k) {
-            double b = wrapAngleSigned(path[k].beta);
-            if (k > 0) {
-                while (b + offset - prev > kPi)
-                    offset -= kTwoPi;
-                while (b + offset - prev < -kPi)
-                    offset += kTwoPi;
-            }
-            prev = b + offset;
             t.push_back(path[k].t);
-            beta.push_back(prev * 180.0 / kPi);
+            beta.push_back(degrees[k]);
             speed.push_back(groundVelocity(*m_doc->field(), m_doc->state().airspeed, path[k].position(), path[k].beta).norm());
         }
     }
