@@ -18,6 +18,7 @@
 #include "scenario_file_controller.h"
 #include "settings.h"
 #include "time_plot.h"
+#include "undo_shortcuts.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -107,6 +108,7 @@ MainWindow::MainWindow(QWidget* parent)
     if (const QString problem = model::Settings().problem(); !problem.isEmpty())
         showMessage(problem);
     buildMenus();
+    new UndoShortcuts(m_doc, this); // Ctrl+Z in a box: its typing, else the scenario
     connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
     connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     restoreSession();
@@ -372,7 +374,7 @@ void MainWindow::buildHelpMenu()
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* theory = help->addAction(tr("&Why several extremals? Conjugate points, caustic, cut locus"), this, [this] {
         auto* box = new QMessageBox(QMessageBox::Information, tr("Conjugate points, the caustic and the cut locus"),
-                                    model::theoryExplanation(), QMessageBox::Close, this);
+                                    model::theoryExplanation(*m_doc), QMessageBox::Close, this);
         box->setObjectName(QStringLiteral("theoryExplanation"));
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->setModal(false); // the window stays usable beside it: drag A while reading

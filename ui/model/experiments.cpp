@@ -1,5 +1,6 @@
 #include "experiments.h"
 
+#include "core_text.h"
 #include "scenario_document.h"
 
 #include <QCoreApplication>
@@ -182,7 +183,51 @@ std::vector<Experiment> build()
 
 std::vector<Experiment> experiments() { return build(); }
 
-QString theoryExplanation()
+namespace {
+
+/// What the open scenario shows of it: its field, and its extremals through A and B by class.
+QString openScenarioText(const ScenarioDocument& doc)
+{
+    const ScenarioState& st = doc.state();
+    const FieldPreset* preset = findPreset(st.fieldName);
+    const QString field = preset ? presetTitle(*preset) : ExperimentText::tr("the custom wind");
+    if (doc.solving())
+        return ExperimentText::tr("The open scenario (%1) is still being solved.").arg(field);
+    const Solution& s = doc.solution();
+    if (!s)
+        return ExperimentText::tr("In the open scenario (%1) no extremal joins A to B, so there is nothing to compare.").arg(field);
+    int global = 0, local = 0, notLocal = 0;
+    for (const Extremal& e : s.candidates) {
+        global += e.kind == ExtremalClass::GloballyOptimal ? 1 : 0;
+        local += e.kind == ExtremalClass::LocallyOptimal ? 1 : 0;
+        notLocal += e.kind == ExtremalClass::NotLocallyOptimal ? 1 : 0;
+    }
+    const bool focusFree = st.fieldName == "calm" || st.fieldName == "uniform" || st.fieldName == "linear-shear";
+    QString text;
+    if (s.candidates.size() == 1)
+        text = ExperimentText::tr("In the open scenario (%1) one extremal joins A to B, and it is the fastest.").arg(field);
+    else
+        text = ExperimentText::tr("In the open scenario (%1) %2 extremals join A to B: globally optimal %3, locally "
+                                  "optimal %4, not locally optimal %5.")
+                   .arg(field)
+                   .arg(s.candidates.size())
+                   .arg(global)
+                   .arg(local)
+                   .arg(notLocal);
+    if (focusFree)
+        text += QLatin1Char(' ')
+            + ExperimentText::tr("In this wind the fan from A never focuses: there are no conjugate points and no "
+                                 "caustic, so every extremal through A and B is at least locally optimal.");
+    else if (s.candidates.size() == 1)
+        text += QLatin1Char(' ')
+            + ExperimentText::tr("Turn on the caustic and the cut locus and drag A: where B falls beyond them, more "
+                                 "extremals appear.");
+    return text;
+}
+
+} // namespace
+
+QString theoryExplanation(const ScenarioDocument& doc)
 {
     return ExperimentText::tr(
         "Why several extremals, and why only one wins. Every extremal obeys Zermelo's equation, so each is a "
@@ -192,10 +237,10 @@ QString theoryExplanation()
         "extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the "
         "wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally "
         "optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A "
-        "arrive at the same time, and past it an extremal is no longer the fastest. In the vortex, B lies "
-        "beyond the caustic and the cut locus for all but one of the seven extremals: the others loop round "
-        "the core, pass a conjugate point or meet a faster path, and lose. Drag A and watch the extremals "
-        "change their class as the caustic and the cut locus sweep past B.");
+        "arrive at the same time, and past it an extremal is no longer the fastest. Where B lies beyond the "
+        "caustic or the cut locus, several extremals join A to B and all but one lose. Drag A and watch the "
+        "extremals change their class as the caustic and the cut locus sweep past B.")
+        + QStringLiteral("\n\n") + openScenarioText(doc);
 }
 
 } // namespace zermelo::model

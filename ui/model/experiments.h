@@ -23,8 +23,12 @@ struct Experiment {
 /// change of language shows).
 std::vector<Experiment> experiments();
 
-/// One paragraph on conjugate points, the caustic and the cut locus, for the help and the
-/// vortex-caustic experiment, in the current language.
-QString theoryExplanation();
+class ScenarioDocument;
+
+/// One paragraph on conjugate points, the caustic and the cut locus that holds for any scenario,
+/// then one on the open scenario of `doc`: its field, how many extremals join A to B and of which
+/// class, and whether its wind can focus the fan from A at all (calm, uniform and the linear shear
+/// cannot). For the help, in the current language.
+QString theoryExplanation(const ScenarioDocument& doc);
 
 } // namespace zermelo::model
