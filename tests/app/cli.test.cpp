@@ -553,7 +553,7 @@ TEST_CASE("CLI: the flags alone and on top of a scenario file are checked by the
         {{"--param", "h=0"}, "--param h: parameter 'h' of field 'linear-shear' must not be zero",
          "key \"parameters.h\": parameter 'h' of field 'linear-shear' must not be zero"},
         {{"--from", "0,0"}, "--from: the start A is at the target B", "key \"start\": the start A is at the target B"},
-        {{"--field", "hurricane"}, "--field: unknown wind field 'hurricane'", "--field: unknown wind field 'hurricane'"},
+        {{"--field", "hurricane"}, "--field: there is no wind field called 'hurricane'", "--field: there is no wind field called 'hurricane'"},
     };
     for (const Case& c : cases) {
         const Run alone = runApp(QStringList{"--solve", "--from", "1,1"} + c.flags);

@@ -71,6 +71,6 @@ TEST_CASE("Fuzz findings: 4001-byte operator chains (2 s to parse under ASan) ar
         REQUIRE_FALSE(r);
         CHECK(r.error->which == "u");
         CHECK(r.error->position == 1024);
-        CHECK(r.error->message == "the expression is longer than 1024 characters");
+        CHECK(r.error->message == "the expression is too long (more than 1024 characters)");
     }
 }

@@ -103,8 +103,8 @@ TEST_CASE("Messages: the window's reasons lead with a plain sentence, numbers ro
     {
         ScenarioState s = doc.state();
         s.fieldName = kExpressionFieldName;
-        s.uExpression = "1+foo";
-        s.vExpression = "0";
+        s.uExpression = std::string("1+foo"); // std::string: GCC 12 warns falsely (-Wrestrict) on a literal
+        s.vExpression = std::string("0");
         const auto problem = validateState(s);
         REQUIRE(problem);
         CHECK(problem->reason.startsWith(QLatin1String("position 3: unknown name 'foo'")));
@@ -118,10 +118,8 @@ TEST_CASE("Messages: times in the results follow one rule", "[model][messages][t
     CHECK(formatTime(0.09999999) == QLatin1String("0.1000"));
     CHECK(formatTime(0.2) == QLatin1String("0.2000"));
     CHECK(formatTime(0.26262) == QLatin1String("0.2626"));
-    CHECK(formatTime(2.58488) == QLatin1String("2.585"));
-    CHECK(formatTime(9.99996) == QLatin1String("10.00"));
-    CHECK(formatTime(15.7572) == QLatin1String("15.76"));
-    CHECK(formatTime(0.0421) == QLatin1String("0.04210"));
+    CHECK(formatTime(2.58488) == QLatin1String("2.5849"));
+    CHECK(formatTime(0.0158) == QLatin1String("0.0158"));
 
     test::IsolatedSettings settings;
     ScenarioDocument doc;
@@ -134,7 +132,7 @@ TEST_CASE("Messages: times in the results follow one rule", "[model][messages][t
     REQUIRE(all.size() >= 2);
     for (const QString& h : all) {
         INFO(h.toStdString());
-        CHECK(significantDigits(h) == kReadableDigits);
+        CHECK(h.section(QLatin1Char('.'), 1).size() == 4); // four decimals, every one
     }
 }
 

@@ -32,8 +32,8 @@ TEST_CASE("Plane geometry: the solution's curves and their labels", "[model][pla
     }
     CHECK(lines.ghost.isEmpty());
     CHECK(lines.extras.isEmpty());
-    // Times have four significant digits, as in the results: 0.1 h beside 0.2 h alike.
-    CHECK(hoursText(0.05) == QStringLiteral("0.05000 h"));
+    // Times have four decimals, as in the results: 0.1 h beside 0.2 h alike.
+    CHECK(hoursText(0.05) == QStringLiteral("0.0500 h"));
     CHECK(hoursText(0.171234) == QStringLiteral("0.1712 h"));
     CHECK(hoursText(0.0999999) == QStringLiteral("0.1000 h"));
     CHECK(hoursText(0.2) == QStringLiteral("0.2000 h"));

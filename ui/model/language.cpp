@@ -106,16 +106,6 @@ QString formatNumber(double value, int precision, char format)
 
 QString formatReadable(double value) { return formatNumber(value, kReadableDigits, 'g'); }
 
-QString formatTime(double time)
-{
-    if (!std::isfinite(time) || time == 0.0)
-        return formatNumber(time, kReadableDigits - 1);
-    // The decimals that leave kReadableDigits significant ones, after rounding (0.099996 → 0.1000).
-    const auto decimalsFor = [](double v) { return std::max(0, kReadableDigits - 1 - static_cast<int>(std::floor(std::log10(std::abs(v))))); };
-    int decimals = decimalsFor(time);
-    const double rounded = std::round(time * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
-    decimals = decimalsFor(rounded);
-    return formatNumber(time, decimals);
-}
+QString formatTime(double hours) { return formatNumber(hours, 4); }
 
 } // namespace zermelo::model

@@ -41,10 +41,9 @@ QString formatNumber(double value, int precision = 3, char format = 'f');
 /// significant digits, trailing zeros dropped ("2.585", "0.05", "-204.4").
 QString formatReadable(double value);
 
-/// A time (in hours, or minutes), the one rule for every time the interface shows (the results,
-/// the global check, the plane's and the animation's labels): kReadableDigits significant digits,
-/// trailing zeros kept, so that times side by side have as many digits ("0.1000", "0.2626",
-/// "1.424", "15.76"); a diagnostic's time has the same digits, its trailing zeros dropped.
-QString formatTime(double time);
+/// A time in hours, the one rule for every time the window shows (the results, the global check,
+/// the plane's and the animation's labels): four decimals (a third of a second), so that times
+/// side by side have as many ("0.1000" beside "0.2000", "0.0158", "2.5849").
+QString formatTime(double hours);
 
 } // namespace zermelo::model

@@ -52,7 +52,7 @@ std::vector<int> headingDecimals(const std::vector<double>& headings)
 }
 QString point(const Vec2& p) { return ResultText::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
 QString hours(double h) { return formatTime(h); }
-QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(hours(h), formatTime(h * 60.0)); }
+QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(hours(h), number(h * 60.0, 2)); }
 
 /// Whether `name` occurs in an expression as a name of its own (not inside a longer name, nor as
 /// the exponent of a number such as 2e3).

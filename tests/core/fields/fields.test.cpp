@@ -323,7 +323,7 @@ TEST_CASE("Fields: makeField refuses bad input with a message naming the key", "
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::vector<Bad> bad{
         {"tornado", {}, 10.0, "tornado"},
-        {"", {}, 10.0, "unknown"},
+        {"", {}, 10.0, "there is no wind field called"},
         {"Linear-Shear", {}, 10.0, "Linear-Shear"},
         {"calm", {{"u0", 1.0}}, 10.0, "u0"},
         {"uniform", {{"w0", 1.0}}, 10.0, "w0"},
