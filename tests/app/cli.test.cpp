@@ -274,8 +274,8 @@ TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and th
     };
     const std::vector<Case> cases = {
         {{"--u", "1+foo", "--v", "0"}, "--u \"1+foo\": unknown name 'foo'"},
-        {{"--u", "0", "--v", "sin(x"}, "--v \"sin(x\": '(' is never closed at position 3"},
-        {{"--u", "x +* y", "--v", "0"}, "at position 3"},
+        {{"--u", "0", "--v", "sin(x"}, "--v \"sin(x\": '(' is never closed at position 4"}, // counted from 1
+        {{"--u", "x +* y", "--v", "0"}, "at position 4"},
         {{"--u", "k*y", "--v", "0"}, "unknown name 'k'"},
         {{"--u", "0"}, "--field expr needs both --u EXPR and --v EXPR"},
         {{"--v", "0"}, "needs both"},
@@ -303,7 +303,7 @@ TEST_CASE("CLI --field expr: bad expressions exit 2 naming the expression and th
     {
         const Run r = runApp({"--solve", "--from", "1,1", "--field", "expr", "--u", "x + 2*bogus", "--v", "0"});
         CHECK(r.exitCode == 2);
-        CHECK(r.err.contains("at position 6\n    x + 2*bogus\n          ^\n"));
+        CHECK(r.err.contains("at position 7\n    x + 2*bogus\n          ^\n")); // the 7th character, under the caret
     }
     SECTION("--u and --v belong to --field expr only")
     {
@@ -603,7 +603,7 @@ TEST_CASE("CLI: the flags alone and on top of a scenario file are checked by the
         {{"--param", "h=0"}, "--param h: parameter 'h' of field 'linear-shear' must not be zero",
          "key \"parameters.h\": parameter 'h' of field 'linear-shear' must not be zero"},
         {{"--from", "0,0"}, "--from: the start A is at the target B", "key \"start\": the start A is at the target B"},
-        {{"--field", "hurricane"}, "--field: unknown wind field 'hurricane'", "--field: unknown wind field 'hurricane'"},
+        {{"--field", "hurricane"}, "--field: there is no wind field called 'hurricane'", "--field: there is no wind field called 'hurricane'"},
     };
     for (const Case& c : cases) {
         const Run alone = runApp(QStringList{"--solve", "--from", "1,1"} + c.flags);

@@ -1,9 +1,13 @@
 #include "language.h"
 
+#include <zermelo/base/diagnostic.hpp>
+
 #include <QCoreApplication>
 #include <QLibraryInfo>
 #include <QTranslator>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace zermelo::model {
@@ -99,5 +103,9 @@ QString formatNumber(double value, int precision, char format)
 {
     return interfaceLocale().toString(value, format, precision);
 }
+
+QString formatReadable(double value) { return formatNumber(value, kReadableDigits, 'g'); }
+
+QString formatTime(double hours) { return formatNumber(hours, 4); }
 
 } // namespace zermelo::model

@@ -37,4 +37,13 @@ QLocale interfaceLocale();
 /// decimal point ('f') or significant digits ('g'). Every number the user reads goes through here.
 QString formatNumber(double value, int precision = 3, char format = 'f');
 
+/// A measured number a person reads in a sentence (a diagnostic's argument): kReadableDigits
+/// significant digits, trailing zeros dropped ("2.585", "0.05", "-204.4").
+QString formatReadable(double value);
+
+/// A time in hours, the one rule for every time the window shows (the results, the global check,
+/// the plane's and the animation's labels): four decimals (a third of a second), so that times
+/// side by side have as many ("0.1000" beside "0.2000", "0.0158", "2.5849").
+QString formatTime(double hours);
+
 } // namespace zermelo::model
