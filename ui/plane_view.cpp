@@ -209,6 +209,14 @@ void PlaneView::createItems()
             out.push_back(messageRect());
         return out;
     });
+    // The airship's arrow labels keep clear of the paths' labels (the optimal time among them)
+    // and of the markers.
+    m_airship->setLabelObstacles([this] {
+        QVector<QRectF> out = m_markers->occupied();
+        for (const PlacedLabel& l : m_labels->placed())
+            out.push_back(l.rect);
+        return out;
+    });
     // The isochrones' labels (drawn with the map, below the paths) keep clear of the legend and
     // the wind key.
     m_isochrones->setLabelObstacles([this] {

@@ -79,6 +79,8 @@ public:
     /// The labels of the optimal path, the baselines, the other extremals and paths and the
     /// wavefronts as last drawn (pixels); no two overlap.
     QVector<PlacedLabel> pathLabels() const;
+    /// The boxes of the animated airship's arrow labels (w, V, ground) as last drawn (pixels).
+    QVector<QRectF> airshipLabels() const { return m_airship->visible() ? m_airship->drawnLabels() : QVector<QRectF>(); }
     /// The names in the legend, in its order (empty while it is hidden).
     QStringList legendNames() const { return m_drawnLegend; }
     /// The conjugate points marked (×) on the other extremals, km.

@@ -636,15 +636,41 @@ void AirshipItem::draw(QCPPainter* painter)
     const QPointF vHead = e * m_airspeed * perSpeed, vWind = we * perSpeed, vGround = vHead + vWind;
 
     painter->setFont(m_font);
+    QVector<QRectF> keepClear = m_labelObstacles ? m_labelObstacles() : QVector<QRectF>();
+    m_drawnLabels.clear();
+    const QFontMetricsF fm(m_font);
     const auto arrow = [&](const QPointF& v, const QColor& c, double width, const QString& label) {
         if (std::hypot(v.x(), v.y()) < 1.0)
             return;
         painter->setPen(QPen(c, width * s, Qt::SolidLine, Qt::RoundCap));
         drawArrow(painter, p, p + v, 11 * s);
-        const QPointF n = v / std::hypot(v.x(), v.y());
-        const QPointF at = p + v + n * 12 * s;
+        // The label beyond the arrow's tip, else round the tip (then farther out), wherever it
+        // covers no path label, marker or other arrow label (the optimal time stays readable in Play).
+        const double along = std::atan2(v.y(), v.x());
+        const QSizeF box(fm.horizontalAdvance(label) + 6 * s, fm.height() + 2 * s);
+        const double reach = 0.5 * std::max(box.width(), box.height()) + 4 * s;
+        QRectF chosen;
+        bool free = false;
+        for (const double radius : {reach, 1.8 * reach, 2.6 * reach}) {
+            for (const double turn : {0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75}) {
+                const double a = along + turn * kPi;
+                const QPointF at = p + v + QPointF(std::cos(a), std::sin(a)) * radius;
+                const QRectF r(at - QPointF(0.5 * box.width(), 0.5 * box.height()), box);
+                if (chosen.isNull())
+                    chosen = r; // the first place, when every place is taken
+                if (std::none_of(keepClear.begin(), keepClear.end(), [&r](const QRectF& o) { return o.intersects(r); })) {
+                    chosen = r;
+                    free = true;
+                    break;
+                }
+            }
+            if (free)
+                break;
+        }
+        keepClear.push_back(chosen);
+        m_drawnLabels.push_back(chosen);
         painter->setPen(c);
-        painter->drawText(QRectF(at - QPointF(30, 10) * s, QSizeF(60, 20) * s), Qt::AlignCenter, label);
+        painter->drawText(chosen, Qt::AlignCenter, label);
     };
     arrow(vWind, Palette::wind, 2.5, QObject::tr("w"));
     arrow(vHead, Palette::heading, 2.5, QObject::tr("V"));

@@ -225,12 +225,19 @@ public:
     double heading() const { return m_beta; }
     void setSizeScale(double s) { m_sizeScale = s; }
     void setLabelFont(const QFont& font) { m_font = font; }
+    /// Boxes (pixels) the arrows' labels keep clear of where they can (the paths' labels, the
+    /// markers), asked for at every drawing.
+    void setLabelObstacles(std::function<QVector<QRectF>()> obstacles) { m_labelObstacles = std::move(obstacles); }
+    /// The boxes of the arrows' labels as last drawn (pixels).
+    const QVector<QRectF>& drawnLabels() const { return m_drawnLabels; }
 
 protected:
     void draw(QCPPainter* painter) override;
     void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
 
 private:
+    std::function<QVector<QRectF>()> m_labelObstacles;
+    QVector<QRectF> m_drawnLabels;
     QPointF m_pos, m_wind;
     double m_beta = 0.0, m_airspeed = 1.0, m_sizeScale = 1.0;
     QFont m_font;

@@ -410,6 +410,40 @@ TEST_CASE("PlaneView: a long failure message wraps and keeps clear of the legend
             checkFailureMessage(doc, st, phrase, size, presentation);
 }
 
+TEST_CASE("PlaneView: in Play the airship's arrow labels keep off the paths' labels and the legend", "[ui][plane][animation]")
+{
+    for (const bool presentation : {false, true}) {
+        Window w(QSize(1024, 768));
+        INFO((presentation ? "presentation" : "normal"));
+        w.window.setPresentationMode(presentation);
+        w.load(ScenarioState::defaults());
+        PlaneView& view = w.view();
+        const double T = w.doc().solution().travelTime;
+        int drawn = 0;
+        for (int i = 1; i < 20; ++i) {
+            view.setAnimationTime(T * i / 20.0);
+            view.replot();
+            const QVector<QRectF> airship = view.airshipLabels();
+            drawn += static_cast<int>(airship.size());
+            const QRect legend = view.legend->visible() ? view.legend->outerRect() : QRect();
+            for (const QRectF& a : airship) {
+                for (const PlacedLabel& l : view.pathLabels()) {
+                    INFO("t = " << i << "/20 T: the airship's label at " << a.x() << ", " << a.y() << " on \"" << l.text.toStdString() << "\"");
+                    CHECK_FALSE(a.intersects(l.rect));
+                }
+            }
+            // The legend sits where the optimal path is not, so the airship never flies under it.
+            if (!legend.isNull()) {
+                const Solution& sol = w.doc().solution();
+                const Vec2 at = sol.best()->path[sol.best()->path.size() * static_cast<std::size_t>(i) / 20].position();
+                CHECK_FALSE(QRectF(legend).contains(QPointF(view.pixelOf(at))));
+            }
+        }
+        CHECK(drawn > 0);
+        view.setAnimationTime(std::nullopt);
+    }
+}
+
 TEST_CASE("PlaneView: the animated airship turns smoothly through heading 0", "[ui][plane][animation]")
 {
     // The paths' headings are stored in [0, 2π): where the heading crosses east, consecutive
