@@ -1168,14 +1168,26 @@ int PlaneView::optimalPathPoints() const
 }
 
 PlaneView::ExportScope::ExportScope(PlaneView& view)
-    : m_view(view), m_keep(view.m_box), m_wasFitting(view.m_fitting)
+    : m_view(view), m_keep(view.m_box), m_wasFitting(view.m_fitting), m_wasPresentation(view.m_presentation)
 {
     m_view.m_fitting = true; // the export's ranges must not become the requested box
     m_view.m_box = m_view.visibleBox();
+    // An export is drawn in the document's style whatever the window shows (presentation mode
+    // is for the projector), as the command line draws it.
+    if (m_wasPresentation) {
+        m_view.m_presentation = false;
+        m_view.applyStyle();
+    }
+    m_view.m_legendFittedFor = QSize(); // fitted for the export's size and style
 }
 
 PlaneView::ExportScope::~ExportScope()
 {
+    if (m_wasPresentation) {
+        m_view.m_presentation = true;
+        m_view.applyStyle();
+    }
+    m_view.m_legendFittedFor = QSize();
     m_view.m_box = m_keep;
     m_view.m_fitting = m_wasFitting;
     m_view.fitBox(m_view.m_box);

@@ -42,7 +42,8 @@ public:
     void panBy(double fx, double fy); ///< by fractions of the visible width and height
 
     /// While alive, the view's ranges may change (an export at another size) without becoming the
-    /// box it was asked to show; afterwards that box is fitted again.
+    /// box it was asked to show, and the view draws in the document's style (not the projector's
+    /// presentation style, which the window may be in); afterwards both are as they were.
     class ExportScope {
     public:
         explicit ExportScope(PlaneView& view);
@@ -54,6 +55,7 @@ public:
         PlaneView& m_view;
         Box m_keep;
         bool m_wasFitting;
+        bool m_wasPresentation;
     };
 
     /// Time spent by stage (nanoseconds) since resetStages(): building the curves from the

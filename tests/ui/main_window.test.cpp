@@ -356,3 +356,23 @@ TEST_CASE("MainWindow: F5 goes full screen in presentation mode and back; the re
     CHECK(scroll->widget() == static_cast<QWidget*>(w.window.resultsPanel()));
     CHECK(scroll->widgetResizable());
 }
+
+TEST_CASE("MainWindow: an export looks the same whether the window is in presentation mode or not", "[ui][window][presentation][export]")
+{
+    ui::test::WindowFixture w(QSize(1024, 768));
+    REQUIRE(w.window.waitUntilIdle(120000));
+    const QSize size(900, 640);
+    const QImage normal = w.window.renderView(size);
+    w.window.setPresentationMode(true);
+    REQUIRE(w.window.waitUntilIdle(120000));
+    const QImage shown = w.window.planeView()->grab().toImage();
+    const QImage presenting = w.window.renderView(size);
+    CHECK(presenting.size() == size);
+    CHECK(presenting == normal); // the document's style, as the command line draws it
+    // …and the window is still in presentation mode, its legend in the projector's type.
+    CHECK(w.window.planeView()->presentationMode());
+    w.window.planeView()->replot();
+    for (int k = 0; k < w.window.planeView()->legend->itemCount(); ++k)
+        CHECK(QFontInfo(w.window.planeView()->legend->item(k)->font()).pixelSize() >= 16);
+    CHECK_FALSE(shown.isNull());
+}
