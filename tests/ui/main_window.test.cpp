@@ -14,6 +14,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFontInfo>
 #include <QImage>
 #include <QScrollArea>
 #include <QTest>
