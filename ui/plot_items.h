@@ -297,7 +297,9 @@ inline const QColor fast{220, 60, 40};
 inline const QColor heading{0, 90, 200};
 inline const QColor wind{20, 150, 60};
 inline const QColor ground{20, 20, 20};
-inline const QColor unreachable{110, 110, 120, 120}; ///< where B cannot be reached from (the time-to-go map)
+/// Where B cannot be reached from (the time-to-go map's NaN cells). Opaque: the map is drawn as
+/// a premultiplied image, and the wind and the hatching are drawn over it.
+inline const QColor unreachable{196, 196, 204};
 } // namespace Palette
 
 } // namespace zermelo::ui

@@ -181,7 +181,7 @@ TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times"
     CHECK(time->axis()->label() == QStringLiteral("Time to go (h)"));
     CHECK_THAT(time->dataRange().lower, WithinRel(lo, 1e-12));
     CHECK_THAT(time->dataRange().upper, WithinRel(hi, 1e-12));
-    // The map it belongs to draws the NaN cells (B cannot be reached) in a translucent grey, and
+    // The map it belongs to draws the NaN cells (B cannot be reached) in grey, and
     // shares the range.
     const QCPColorMap* timeMap = nullptr;
     for (int k = 0; k < view.plottableCount(); ++k)
@@ -190,7 +190,7 @@ TEST_CASE("PlaneView: the time-to-go map has a colour scale of its finite times"
     REQUIRE(timeMap);
     CHECK(timeMap->visible());
     CHECK(timeMap->gradient().nanHandling() == QCPColorGradient::nhNanColor);
-    CHECK(timeMap->gradient().nanColor().alpha() < 255);
+    CHECK(timeMap->gradient().nanColor() == Palette::unreachable);
     CHECK(timeMap->dataRange() == time->dataRange());
     // Beside the plane, as tall as it.
     const QRect plane = view.axisRect()->rect();
