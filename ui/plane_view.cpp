@@ -694,6 +694,7 @@ void PlaneView::placeLegend()
         const QRectF i = a.intersected(b);
         return i.isEmpty() ? 0.0 : i.width() * i.height();
     };
+    const QVector<model::Marker> markers = model::markers(*m_doc);
     Qt::Alignment best = corners[0];
     double bestCost = std::numeric_limits<double>::infinity();
     for (const Qt::Alignment a : corners) {
@@ -703,6 +704,13 @@ void PlaneView::placeLegend()
             cost += pointsCost(set, box, 3.0);
         for (const QRectF& r : m_markers->occupied())
             cost += 5.0 * overlap(box, r);
+        // A point hidden is worse than a stretch of a curve: A, B and the other starts most, the
+        // × of a start that cannot reach B less (the legend explains it).
+        for (const model::Marker& m : markers) {
+            const QRectF near = box.adjusted(-8 * m_s, -8 * m_s, 8 * m_s, 8 * m_s);
+            if (near.contains(xAxis->coordToPixel(m.position.x()), yAxis->coordToPixel(m.position.y())))
+                cost += m.style == model::MarkerStyle::Failed ? 4000.0 : 20000.0;
+        }
         if (m_quiver->visible())
             cost += 2.0 * overlap(box, m_quiver->keyRect());
         cost += overlap(box, busyRect());
