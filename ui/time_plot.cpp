@@ -143,9 +143,10 @@ void TimePlot::updateEmptyText()
 
 void TimePlot::resizeEvent(QResizeEvent* event)
 {
-    QCustomPlot::resizeEvent(event);
+    QCustomPlot::resizeEvent(event); // replots at the new size with the old ticks and fonts…
     updateEmptyText();
     fitToSize();
+    replot(rpQueuedReplot); // …so once more with the ones fitted to it
 }
 
 void TimePlot::fitToSize()

@@ -5,9 +5,11 @@
 #include "language.h"
 #include "plane_view.h"
 #include "test_support.h"
+#include "time_plot.h"
 
 #include <QAction>
 #include <QDir>
+#include <QDockWidget>
 #include <QScreen>
 #include <QTest>
 
@@ -99,6 +101,15 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
                                        .arg(languageCode(language), QLatin1String(presentation ? "presentation" : "plain"));
             w.resetToDefaultScenario();
             save(w, prefix + QStringLiteral("default.png"));
+            // In the narrow layout the other panels are tabs of the side bar: each one shown.
+            for (const char* dock : {"resultsDock", "timePlotDock"}) {
+                auto* d = w.findChild<QDockWidget*>(QLatin1String(dock));
+                REQUIRE(d);
+                d->raise();
+                QTest::qWait(300);
+                save(w, prefix + QStringLiteral("default-%1.png").arg(QLatin1String(dock)));
+            }
+            w.findChild<QDockWidget*>(QStringLiteral("scenarioDock"))->raise();
             for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable", "experiment_vortex-caustic"}) {
                 auto* a = w.findChild<QAction*>(QLatin1String(id));
                 REQUIRE(a);
@@ -110,4 +121,19 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
         }
     }
     applyLanguage(Language::English);
+}
+
+TEST_CASE("Screenshot of the heading plot in the side bar", "[.screenshot-plot]")
+{
+    ui::test::IsolatedSettings settings;
+    MainWindow w;
+    w.setPresentationMode(true);
+    w.resize(1024, 768);
+    w.show();
+    w.resetToDefaultScenario();
+    w.findChild<QDockWidget*>(QStringLiteral("timePlotDock"))->raise();
+    QTest::qWait(300);
+    w.document()->waitForIdle(120000);
+    w.timePlot()->replot();
+    REQUIRE(w.timePlot()->grab().save(QDir(outDir()).filePath(QStringLiteral("plot.png"))));
 }

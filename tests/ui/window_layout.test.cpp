@@ -149,8 +149,13 @@ TEST_CASE("Window layout: the plane keeps its share at classroom sizes, nothing 
             w.findChild<QDockWidget*>(QStringLiteral("timePlotDock"))->raise();
             QCoreApplication::processEvents();
             TimePlot& plot = *w.timePlot();
-            plot.replot();
+            QTest::qWait(20); // the plot replots by itself once shown at its size
             if (plot.isVisible() && plot.axisRect()->width() > 0) {
+                // As many labels as the axes have room for: at least three on a tall axis.
+                if (plot.axisRect()->height() > 200) {
+                    CHECK(tickLabelSpans(plot.yAxis).size() >= 3);
+                    CHECK(tickLabelSpans(plot.yAxis2).size() >= 3);
+                }
                 checkTicksApart(plot.xAxis, "time axis");
                 checkTicksApart(plot.yAxis, "heading axis");
                 checkTicksApart(plot.yAxis2, "ground speed axis");
