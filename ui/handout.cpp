@@ -69,6 +69,18 @@ QString styleSheet(double scale)
         .arg(qRound(7 * scale));
 }
 
+/// `doc` set up for the handout's text: its font at `scale`, its style sheet, no margin, `html`.
+void setUpText(QTextDocument& doc, const QString& html, double scale, QPaintDevice* device)
+{
+    doc.documentLayout()->setPaintDevice(device);
+    QFont font = QApplication::font();
+    font.setPointSizeF(kTextPt * scale);
+    doc.setDefaultFont(font);
+    doc.setDefaultStyleSheet(styleSheet(scale));
+    doc.setDocumentMargin(0);
+    doc.setHtml(html);
+}
+
 /// A column of text: the document laid out at `width`, in pages of `firstRoom` (the room under
 /// what stands above it on the first page), so that no line is cut between the pages.
 class Column {
@@ -76,13 +88,7 @@ public:
     Column(const QString& html, double width, double firstRoom, double scale, QPaintDevice* device)
         : m_room(std::max(1.0, firstRoom))
     {
-        m_doc.documentLayout()->setPaintDevice(device);
-        QFont font = QApplication::font();
-        font.setPointSizeF(kTextPt * scale);
-        m_doc.setDefaultFont(font);
-        m_doc.setDefaultStyleSheet(styleSheet(scale));
-        m_doc.setDocumentMargin(0);
-        m_doc.setHtml(html);
+        setUpText(m_doc, html, scale, device);
         m_doc.setPageSize(QSizeF(width, m_room));
     }
     /// The document's height past the first page (0 when it fits there).
@@ -109,13 +115,7 @@ private:
 double textHeight(const QString& html, double width, double scale, QPaintDevice* device)
 {
     QTextDocument doc;
-    doc.documentLayout()->setPaintDevice(device);
-    QFont font = QApplication::font();
-    font.setPointSizeF(kTextPt * scale);
-    doc.setDefaultFont(font);
-    doc.setDefaultStyleSheet(styleSheet(scale));
-    doc.setDocumentMargin(0);
-    doc.setHtml(html);
+    setUpText(doc, html, scale, device);
     doc.setTextWidth(width);
     return doc.size().height();
 }

@@ -95,6 +95,12 @@ QPointF PlainPlottable::pixelDirection(double beta) const
     return n > 0.0 ? d / n : QPointF(1.0, 0.0);
 }
 
+void PlainPlottable::drawCross(QCPPainter* painter, const QPointF& centre, double half)
+{
+    painter->drawLine(centre + QPointF(-half, -half), centre + QPointF(half, half));
+    painter->drawLine(centre + QPointF(-half, half), centre + QPointF(half, -half));
+}
+
 void PlainPlottable::drawArrow(QCPPainter* painter, const QPointF& from, const QPointF& to, double head)
 {
     const QPointF d = to - from;
@@ -548,9 +554,7 @@ void MarkerSet::draw(QCPPainter* painter)
             break;
         case Style::Failed: {
             painter->setPen(QPen(Palette::target, 2.0 * m_sizeScale));
-            const double a = r * 0.7;
-            painter->drawLine(p + QPointF(-a, -a), p + QPointF(a, a));
-            painter->drawLine(p + QPointF(-a, a), p + QPointF(a, -a));
+            drawCross(painter, p, r * 0.7);
             break;
         }
         }
@@ -594,8 +598,7 @@ void CrossMarks::draw(QCPPainter* painter)
         // A white halo first, so the cross reads on the curve it marks and on any map below.
         for (const QPen& pen : {QPen(Qt::white, pen().widthF() + 2.0 * m_sizeScale, Qt::SolidLine, Qt::RoundCap), pen()}) {
             painter->setPen(pen);
-            painter->drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
-            painter->drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+            drawCross(painter, c, r);
         }
     }
 }
@@ -603,10 +606,8 @@ void CrossMarks::draw(QCPPainter* painter)
 void CrossMarks::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
 {
     const QPointF c = rect.center();
-    const double r = std::min(5.0, 0.4 * rect.height());
     painter->setPen(pen());
-    painter->drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
-    painter->drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+    drawCross(painter, c, std::min(5.0, 0.4 * rect.height()));
 }
 
 AirshipItem::AirshipItem(QCPAxis* keyAxis, QCPAxis* valueAxis)
@@ -714,8 +715,7 @@ void LegendKey::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
     case Symbol::Cross:
         // As MarkerSet draws a start from which B cannot be reached.
         painter->setPen(QPen(Palette::target, std::max(1.5, 0.15 * a)));
-        painter->drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
-        painter->drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
+        drawCross(painter, c, a);
         break;
     case Symbol::Region:
         painter->setPen(QPen(Palette::unreachable.darker(150), 1.0));
@@ -734,11 +734,17 @@ NoteLegendItem::NoteLegendItem(QCPLegend* legend, const PlainPlottable* plottabl
     setTextColor(QColor(110, 110, 110));
 }
 
+QFont NoteLegendItem::noteFont() const
+{
+    QFont font = mFont;
+    font.setItalic(true);
+    return font;
+}
+
 void NoteLegendItem::draw(QCPPainter* painter)
 {
     const QSize icon = mParentLegend->iconSize();
-    QFont font = mFont;
-    font.setItalic(true);
+    const QFont font = noteFont();
     painter->setFont(font);
     painter->setPen(mTextColor);
     const QFontMetrics fm(font);
@@ -756,9 +762,7 @@ void NoteLegendItem::draw(QCPPainter* painter)
 
 QSize NoteLegendItem::minimumOuterSizeHint() const
 {
-    QFont font = mFont;
-    font.setItalic(true);
-    const QFontMetrics fm(font);
+    const QFontMetrics fm(noteFont());
     const QSize icon = mParentLegend->iconSize();
     return QSize(icon.width() + mParentLegend->iconTextPadding() + fm.horizontalAdvance(text()) + 2 + mMargins.left() + mMargins.right(),
                  std::max(fm.height(), icon.height()) + mMargins.top() + mMargins.bottom());

@@ -33,6 +33,9 @@ public:
     QPointF pixelDirection(double beta) const;
     /// Draws an arrow from `from` to `to` (pixels) with a filled head of `head` pixels.
     static void drawArrow(QCPPainter* painter, const QPointF& from, const QPointF& to, double head);
+    /// Draws a × centred at `centre` (pixels), `half` pixels from the centre to each arm's end,
+    /// with the painter's pen.
+    static void drawCross(QCPPainter* painter, const QPointF& centre, double half);
     /// The legend's icon in `rect`, for legend items of our own (NoteLegendItem).
     void drawIcon(QCPPainter* painter, const QRectF& rect) const { drawLegendIcon(painter, rect); }
 };
@@ -177,6 +180,7 @@ public:
     void setLabelFont(const QFont& font) { m_font = font; }
     /// The boxes (pixels) the markers and their labels cover under the current axes.
     QVector<QRectF> occupied() const;
+    const QVector<Marker>& markers() const { return m_markers; }
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -272,6 +276,7 @@ protected:
     QSize minimumOuterSizeHint() const override;
 
 private:
+    QFont noteFont() const; ///< the legend's font, in italics
     const PlainPlottable* m_plottable;
     QString m_text, m_briefText;
     bool m_brief = false;

@@ -28,6 +28,30 @@ QVector<QPointF> toPoints(const std::vector<PathSample>& path)
 }
 
 /// A diagnostic as a sentence of its own: its first letter a capital.
+/// Each line as a polyline, the one at `labelled` (if any) carrying `label`, appended to `out`.
+void appendLines(QVector<Polyline>& out, const std::vector<std::vector<Vec2>>& lines, std::size_t labelled, const QString& label)
+{
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        Polyline line;
+        line.points.reserve(static_cast<qsizetype>(lines[k].size()));
+        for (const Vec2& p : lines[k])
+            line.points.push_back(QPointF(p.x(), p.y()));
+        if (k == labelled)
+            line.label = label;
+        out.push_back(std::move(line));
+    }
+}
+
+/// The index of the line with the most points (0 for none).
+std::size_t longestLine(const std::vector<std::vector<Vec2>>& lines)
+{
+    std::size_t longest = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k)
+        if (lines[k].size() > lines[longest].size())
+            longest = k;
+    return longest;
+}
+
 QString sentence(QString text)
 {
     if (!text.isEmpty())
@@ -143,20 +167,8 @@ QVector<Polyline> familyLines(const Family& family, std::size_t most)
 QVector<Polyline> wavefrontLines(const std::vector<Wavefront>& fronts)
 {
     QVector<Polyline> lines;
-    for (const Wavefront& w : fronts) {
-        std::size_t longest = 0;
-        for (std::size_t k = 0; k < w.segments.size(); ++k)
-            if (w.segments[k].size() > w.segments[longest].size())
-                longest = k;
-        for (std::size_t k = 0; k < w.segments.size(); ++k) {
-            Polyline line;
-            for (const Vec2& p : w.segments[k])
-                line.points.push_back(QPointF(p.x(), p.y()));
-            if (k == longest)
-                line.label = PlaneText::tr("t = %1").arg(hoursText(w.time));
-            lines.push_back(line);
-        }
-    }
+    for (const Wavefront& w : fronts)
+        appendLines(lines, w.segments, longestLine(w.segments), PlaneText::tr("t = %1").arg(hoursText(w.time)));
     return lines;
 }
 
@@ -179,15 +191,7 @@ QVector<Polyline> isochroneLines(const MapResults& mr)
                     labelAt = k;
                 }
             }
-        for (std::size_t k = 0; k < l.lines.size(); ++k) {
-            Polyline line;
-            line.points.reserve(static_cast<qsizetype>(l.lines[k].size()));
-            for (const Vec2& p : l.lines[k])
-                line.points.push_back(QPointF(p.x(), p.y()));
-            if (k == labelAt)
-                line.label = hoursText(l.level);
-            lines.push_back(line);
-        }
+        appendLines(lines, l.lines, labelAt, hoursText(l.level));
     }
     return lines;
 }
@@ -229,21 +233,8 @@ QVector<Polyline> corridorLines(const CorridorResults& results)
     QVector<Polyline> lines;
     if (!results.corridor)
         return lines;
-    for (const CorridorContour& c : results.corridor->contours) {
-        std::size_t longest = 0;
-        for (std::size_t k = 0; k < c.lines.size(); ++k)
-            if (c.lines[k].size() > c.lines[longest].size())
-                longest = k;
-        for (std::size_t k = 0; k < c.lines.size(); ++k) {
-            Polyline line;
-            line.points.reserve(static_cast<qsizetype>(c.lines[k].size()));
-            for (const Vec2& p : c.lines[k])
-                line.points.push_back(QPointF(p.x(), p.y()));
-            if (k == longest)
-                line.label = PlaneText::tr("+%1 %").arg(QString::number(100.0 * c.fraction, 'g', 3));
-            lines.push_back(std::move(line));
-        }
-    }
+    for (const CorridorContour& c : results.corridor->contours)
+        appendLines(lines, c.lines, longestLine(c.lines), PlaneText::tr("+%1 %").arg(QString::number(100.0 * c.fraction, 'g', 3)));
     return lines;
 }
 
