@@ -536,6 +536,7 @@ void PlaneView::updateTimeMap()
 {
     const model::MapResults& mr = m_doc->mapResults();
     m_isochrones->setLines(model::isochroneLines(mr));
+    m_timeMapUnreachable = false;
     if (!mr.map)
         return;
     const TimeToGoMap& map = *mr.map;
@@ -546,8 +547,11 @@ void PlaneView::updateTimeMap()
                                 QCPRange(g.box.yMin + 0.5 * dy, g.box.yMax - 0.5 * dy));
     // The colours (and the scale) span the finite times; NaN cells (no extremal) stay transparent.
     for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i)
-            m_timeMap->data()->setCell(i, j, map.at(i, j));
+        for (int i = 0; i < g.nx; ++i) {
+            const double t = map.at(i, j);
+            m_timeMap->data()->setCell(i, j, t);
+            m_timeMapUnreachable = m_timeMapUnreachable || !std::isfinite(t);
+        }
     const model::TimeRange range = model::timeRange(map);
     m_timeMapFinite = range.finite;
     m_timeMap->setDataRange(QCPRange(range.lo, range.hi));
@@ -612,7 +616,6 @@ void PlaneView::setLegendBrief(bool brief)
     for (int k = 0; k < legend->itemCount(); ++k)
         if (auto* note = dynamic_cast<NoteLegendItem*>(legend->item(k)))
             note->setBrief(brief);
-    m_legendBrief = brief;
 }
 
 void PlaneView::fitLegend()
@@ -630,20 +633,20 @@ void PlaneView::fitLegend()
         return double(need.width()) * need.height() <= room && need.width() <= 0.7 * plane.width()
             && need.height() <= 0.8 * plane.height();
     };
-    const auto apply = [&](double scale) {
+    const auto scaled = [this](double scale) {
         QFont font = m_legendFont;
         font.setPointSizeF(m_legendFont.pointSizeF() * scale);
+        return font;
+    };
+    const auto apply = [&](double scale) {
+        const QFont font = scaled(scale);
         legend->setFont(font);
         // Icons no taller than the text: the rows are as tall as the type needs.
         const int textHeight = QFontMetrics(font).height();
         legend->setIconSize(QSize(static_cast<int>(m_legendIconSize.width() * scale),
                                   std::min(static_cast<int>(m_legendIconSize.height() * scale), textHeight)));
     };
-    const auto readable = [&](double scale) {
-        QFont font = m_legendFont;
-        font.setPointSizeF(m_legendFont.pointSizeF() * scale);
-        return QFontInfo(font).pixelSize() >= leastPixels;
-    };
+    const auto readable = [&](double scale) { return QFontInfo(scaled(scale)).pixelSize() >= leastPixels; };
     bool done = false;
     for (const bool brief : {false, true}) {
         setLegendBrief(brief);
@@ -694,7 +697,7 @@ void PlaneView::placeLegend()
         const QRectF i = a.intersected(b);
         return i.isEmpty() ? 0.0 : i.width() * i.height();
     };
-    const QVector<model::Marker> markers = model::markers(*m_doc);
+    const QVector<model::Marker>& markers = m_markers->markers();
     Qt::Alignment best = corners[0];
     double bestCost = std::numeric_limits<double>::infinity();
     for (const Qt::Alignment a : corners) {
@@ -750,16 +753,10 @@ void PlaneView::updateLegend()
         notes.insert(m_others, {tr("No other extremal through A and B"), tr("No other extremal")});
     if (ov.fastRegion && m_region->visible() && !fastInView())
         notes.insert(m_region, {tr("|w| > V nowhere in view"), tr("No |w| > V in view")});
-    bool failedStart = false;
-    for (const model::Marker& m : model::markers(*m_doc))
-        failedStart = failedStart || m.style == model::MarkerStyle::Failed;
-    bool unreachableCells = false;
-    if (m_timeMap->visible() && m_doc->mapResults().map)
-        for (const double t : m_doc->mapResults().map->values)
-            if (!std::isfinite(t)) {
-                unreachableCells = true;
-                break;
-            }
+    const QVector<model::Marker>& shownMarkers = m_markers->markers();
+    const bool failedStart = std::any_of(shownMarkers.begin(), shownMarkers.end(),
+                                         [](const model::Marker& m) { return m.style == model::MarkerStyle::Failed; });
+    const bool unreachableCells = m_timeMap->visible() && m_timeMapUnreachable;
     const std::pair<PlainPlottable*, bool> entries[] = {
         {m_optimal, hasLines(m_optimal)},   {m_extras, hasLines(m_extras)},       {m_others, hasLines(m_others)},
         {m_ghost, hasLines(m_ghost)},       {m_pursuit, hasLines(m_pursuit)},     {m_straight, hasLines(m_straight)},
@@ -976,18 +973,21 @@ void PlaneView::resetView()
     refresh();
 }
 
+void PlaneView::appendPoints(std::vector<Vec2>& points, const PolylineSet& set)
+{
+    for (const Polyline& line : set.lines())
+        for (const QPointF& p : line.points)
+            points.emplace_back(p.x(), p.y());
+}
+
 void PlaneView::fitToPaths()
 {
     const model::ScenarioState& st = m_doc->state();
     std::vector<Vec2> points{st.start, st.target};
     points.insert(points.end(), st.extraStarts.begin(), st.extraStarts.end());
-    for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_backward, m_fan, m_fronts}) {
-        if (!set->visible())
-            continue;
-        for (const Polyline& line : set->lines())
-            for (const QPointF& p : line.points)
-                points.emplace_back(p.x(), p.y());
-    }
+    for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_backward, m_fan, m_fronts})
+        if (set->visible())
+            appendPoints(points, *set);
     // The baselines that arrive: a pursuit blown away would shrink the optimum to a dot.
     const model::FlightResults& fl = m_doc->flights();
     if (m_doc->state().overlays.baselines)
@@ -1011,27 +1011,18 @@ void PlaneView::keepPathsInView()
     const model::ScenarioState& st = m_doc->state();
     std::vector<Vec2> points{st.start, st.target};
     for (const PolylineSet* set : {m_optimal, m_extras})
-        for (const Polyline& line : set->lines())
-            for (const QPointF& p : line.points)
-                points.emplace_back(p.x(), p.y());
+        appendPoints(points, *set);
     const Box view = visibleBox();
     const double margin = 0.02 * std::max(view.width(), view.height());
-    Box need = view;
-    bool outside = false;
-    for (const Vec2& p : points) {
-        if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-            continue;
-        outside = outside || p.x() < view.xMin + margin || p.x() > view.xMax - margin || p.y() < view.yMin + margin
-            || p.y() > view.yMax - margin;
-        need.xMin = std::min(need.xMin, p.x());
-        need.xMax = std::max(need.xMax, p.x());
-        need.yMin = std::min(need.yMin, p.y());
-        need.yMax = std::max(need.yMax, p.y());
-    }
+    const bool outside = std::any_of(points.begin(), points.end(), [&](const Vec2& p) {
+        return std::isfinite(p.x()) && std::isfinite(p.y())
+            && (p.x() < view.xMin + margin || p.x() > view.xMax - margin || p.y() < view.yMin + margin || p.y() > view.yMax - margin);
+    });
     if (!outside)
         return;
-    const double pad = 0.08 * std::max(need.width(), need.height());
-    m_box = Box{need.xMin - pad, need.xMax + pad, need.yMin - pad, need.yMax + pad};
+    // The view and the points together, with a margin.
+    points.insert(points.end(), {Vec2(view.xMin, view.yMin), Vec2(view.xMax, view.yMax)});
+    m_box = model::framingBox(points, 0.08, 0.0);
     fitBox(m_box);
     m_box = visibleBox();
     m_viewTimer.start(); // the document's view follows

@@ -144,6 +144,8 @@ private:
     /// The legend's corner: where it covers the least of the optimal path, the markers, the key.
     void placeLegend();
     void keepPathsInView();
+    /// The points (km) of every line of `set`.
+    static void appendPoints(std::vector<Vec2>& points, const PolylineSet& set);
     void setLegendBrief(bool brief);
     /// Somewhere in view |w| > V (sampled on a 33 × 33 grid).
     bool fastInView() const;
@@ -211,7 +213,6 @@ private:
     QStringList m_drawnLegend;
     /// The legend covers at most this share of the plane.
     static constexpr double kLegendShare = 0.2;
-    bool m_legendBrief = false;
     QSize m_legendFittedFor;
     /// The user panned or zoomed since the view was last set (a file, an experiment, a fit, a
     /// reset): keepPathsInView leaves the view alone then.
@@ -220,6 +221,7 @@ private:
     QHash<const PlainPlottable*, QString> m_fullNames;
     LegendKey* m_failedKey = nullptr;
     LegendKey* m_unreachableKey = nullptr;
+    bool m_timeMapUnreachable = false; ///< the map drawn has cells from which B cannot be reached
     QFont m_legendFont;    ///< the style's, before fitLegend shrinks it
     QSize m_legendIconSize;
 };
