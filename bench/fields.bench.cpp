@@ -10,7 +10,7 @@ void velocity(benchmark::State& state, const zermelo::WindField& field)
 {
     double x = 0.0;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(field.velocity({x, 0.3}));
+        benchmark::DoNotOptimize(field.velocity({x, 0.3}, zermelo::kStationaryTime));
         x += 1e-5;
     }
 }

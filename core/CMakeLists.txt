@@ -21,9 +21,11 @@ set(ZERMELO_CORE_BASE
 # fields: the wind fields: the presets and their one registry, typed expressions, curvature by differences, the dispatch to the final classes
 set(ZERMELO_CORE_FIELDS
   include/zermelo/fields/expression_field.hpp
+  include/zermelo/fields/time_fields.hpp
   include/zermelo/fields/wind_field.hpp
   src/fields/expression_field.cpp
   src/fields/field_dispatch.hpp
+  src/fields/time_fields.cpp
   src/fields/wind_curvature.cpp
   src/fields/wind_field.cpp
 )

@@ -70,7 +70,7 @@ inline void checkExtremalPath(const WindField& field, double V, const Extremal& 
         const PathSample& s = path[k];
         const Vec2 p = s.position();
         const Vec2 eb(std::cos(s.beta), std::sin(s.beta));
-        const Vec2 w = field.velocity(p);
+        const Vec2 w = field.velocity(p, kStationaryTime);
         const double denom = V + w.dot(eb);
         REQUIRE(denom > 0.0); // the minimum principle
         const Vec2 lambda = -eb / denom;
@@ -88,7 +88,7 @@ inline void checkExtremalPath(const WindField& field, double V, const Extremal& 
             const PathSample& a = path[k - 1];
             const PathSample& b = path[k + 1];
             const double dt = b.t - a.t;
-            const Mat2 J = field.jacobian(p);
+            const Mat2 J = field.jacobian(p, kStationaryTime);
             const double sn = eb.y(), cs = eb.x();
             const double rate = J(1, 0) * sn * sn + (J(0, 0) - J(1, 1)) * sn * cs - J(0, 1) * cs * cs;
             // Central differences over ±δ, δ = dt/2: error δ²/6 · (third derivative), bounded by
@@ -111,26 +111,32 @@ public:
         : m_inner(std::move(inner)), m_flag(flag), m_raiseAt(raiseAt)
     {
     }
-    Vec2 velocity(const Vec2& p) const override
+    Vec2 velocity(const Vec2& p, double t) const override
     {
         count();
-        return m_inner->velocity(p);
+        return m_inner->velocity(p, t);
     }
-    Mat2 jacobian(const Vec2& p) const override
+    Mat2 jacobian(const Vec2& p, double t) const override
     {
         count();
-        return m_inner->jacobian(p);
+        return m_inner->jacobian(p, t);
     }
-    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override
+    void velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const override
     {
         count();
-        m_inner->velocityAndJacobian(p, w, j);
+        m_inner->velocityAndJacobian(p, t, w, j);
     }
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override
+    void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const override
     {
         count();
-        m_inner->velocityJacobianCurvature(p, w, j, c);
+        m_inner->velocityJacobianCurvature(p, t, w, j, c);
     }
+    Vec2 timeDerivative(const Vec2& p, double t) const override
+    {
+        count();
+        return m_inner->timeDerivative(p, t);
+    }
+    bool stationary() const override { return m_inner->stationary(); }
     std::string name() const override { return m_inner->name(); }
     ParameterMap parameters() const override { return m_inner->parameters(); }
     /// The evaluations so far.

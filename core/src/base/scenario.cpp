@@ -34,10 +34,21 @@ std::optional<Diagnostic> validateScenario(const Scenario& s)
         return Diagnostic(C::CoordinatesTooLarge, {static_cast<std::int64_t>(kMaxCoordinate)});
     if ((s.start - s.target).norm() <= 1e-12 * (1.0 + s.target.norm()))
         return fail(C::StartAtTarget);
-    const Vec2 wA = s.field->velocity(s.start), wB = s.field->velocity(s.target);
+    if (!std::isfinite(s.depart))
+        return fail(C::DepartNotFinite);
+    if (std::abs(s.depart) > kMaxDepart)
+        return Diagnostic(C::DepartTooLarge, {static_cast<std::int64_t>(kMaxDepart)});
+    const Vec2 wA = s.field->velocity(s.start, s.depart), wB = s.field->velocity(s.target, s.depart);
     if (!isFinite(wA) || !isFinite(wB))
         return fail(C::WindNotFiniteAtEnds);
     return std::nullopt;
+}
+
+std::optional<Diagnostic> validateStationaryScenario(const Scenario& s)
+{
+    if (auto problem = validateScenario(s))
+        return problem;
+    return requireStationary(*s.field);
 }
 
 } // namespace zermelo

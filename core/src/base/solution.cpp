@@ -2,6 +2,11 @@
 
 namespace zermelo {
 
+Diagnostic GlobalCheck::note() const
+{
+    return timeVarying ? Diagnostic(DiagnosticCode::NotCertifiedTimeVarying) : Diagnostic();
+}
+
 const char* statusName(SolveStatus status)
 {
     switch (status) {

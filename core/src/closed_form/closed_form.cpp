@@ -1,6 +1,7 @@
 // Closed-form solutions: the seed's linear shear (core/MATH.md § The linear shear) and uniform
 // wind (core/MATH.md § Uniform wind).
 #include "zermelo/closed_form/closed_form.hpp"
+#include "zermelo/fields/time_fields.hpp"
 #include "zermelo/search/solver.hpp"
 
 #include "closed_form/shear_extremal.hpp"
@@ -10,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
 
 namespace zermelo {
 
@@ -154,6 +157,8 @@ ClosedForm closedFormFor(const WindField& field, const Vec2& target)
         return ClosedForm::StraightLine;
     if (dynamic_cast<const LinearShearField*>(&field) && onShearAxis(target))
         return ClosedForm::LinearShear;
+    if (dynamic_cast<const TidalField*>(&field))
+        return ClosedForm::UniformInSpace;
     return ClosedForm::None;
 }
 
@@ -311,6 +316,86 @@ Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options
             sol.status = SolveStatus::NotFound;
             detail::setDiagnostic(sol, Diagnostic(DiagnosticCode::UniformTimeBound, {tMax}));
         }
+    }
+    return sol;
+}
+
+double uniformInSpaceTime(const Vec2& start, const Vec2& target, double airspeed, double depart,
+                          const std::function<Vec2(double)>& drift, double tMax, int steps)
+{
+    if (!(airspeed > 0.0) || !std::isfinite(airspeed) || !(tMax > 0.0) || !std::isfinite(tMax) || !std::isfinite(depart)
+        || steps < 1 || steps > 10'000'000)
+        throw std::invalid_argument("uniformInSpaceTime: V > 0, 0 < tMax finite, depart finite and 1 <= steps <= 1e7");
+    // g(T) = |D(T)| − V T with D(T) = B − A − (W(t0 + T) − W(t0)); g(0) = |B − A| ≥ 0.
+    const Vec2 d = target - start, w0 = drift(depart);
+    const auto g = [&](double T) { return (d - (drift(depart + T) - w0)).norm() - airspeed * T; };
+    double lo = 0.0;
+    if (!(d.norm() > 0.0))
+        return 0.0;
+    for (int k = 1; k <= steps; ++k) {
+        double hi = k == steps ? tMax : tMax * k / steps;
+        const double ghi = g(hi);
+        if (!std::isfinite(ghi))
+            return kNaN;
+        if (ghi <= 0.0) {
+            // The first sign change: bisect [lo, hi] (g(lo) > 0 ≥ g(hi)) to round-off.
+            for (int i = 0; i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                if (g(mid) > 0.0)
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            return hi;
+        }
+        lo = hi;
+    }
+    return kNaN;
+}
+
+Solution solveUniformInSpace(const Scenario& scenario, const SolverOptions& options)
+{
+    if (auto err = validateScenario(scenario))
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm, *err);
+    const auto* tide = dynamic_cast<const TidalField*>(scenario.field.get());
+    if (!tide)
+        return failure(SolveStatus::InvalidInput, SolveMethod::ClosedForm,
+                       Diagnostic(DiagnosticCode::NoClosedForm, {scenario.field->name()}));
+    if (cancelled(options))
+        return failure(SolveStatus::Cancelled, SolveMethod::ClosedForm, Diagnostic(DiagnosticCode::Cancelled));
+    const double V = scenario.airspeed, t0 = scenario.depart;
+    const ParameterMap p = tide->parameters();
+    const double wMax = std::hypot(std::abs(p.at("u0")) + std::abs(p.at("au")), std::abs(p.at("v0")) + std::abs(p.at("av")));
+    const double tMax = options.maxTime > 0.0 ? options.maxTime : 10.0 * automaticMaxTime(scenario);
+    const Vec2 D = scenario.target - scenario.start;
+    const double step = std::min(p.at("period") / 32.0, D.norm() / (V + wMax) / 8.0);
+    const int steps = static_cast<int>(std::clamp(std::ceil(tMax / step), 1.0, 1e6));
+    const auto drift = [tide](double t) { return tide->drift(t); };
+    const double T = uniformInSpaceTime(scenario.start, scenario.target, V, t0, drift, tMax, steps);
+    Solution sol;
+    sol.method = SolveMethod::ClosedForm;
+    if (std::isfinite(T) && T > 0.0) {
+        Extremal e;
+        e.time = T;
+        const Vec2 air = D - (tide->drift(t0 + T) - tide->drift(t0)); // = V T e_β
+        e.headingStart = e.headingEnd = wrapAngle(std::atan2(air.y(), air.x()));
+        const Vec2 eb = headingVector(e.headingStart);
+        for (int i = 0; i < options.pathSamples && options.pathSamples >= 2; ++i) {
+            const double t = i == options.pathSamples - 1 ? T : T * i / (options.pathSamples - 1);
+            const Vec2 q = i == options.pathSamples - 1 ? scenario.target
+                                                        : Vec2(scenario.start + V * t * eb + tide->drift(t0 + t) - tide->drift(t0));
+            e.path.push_back({t, q.x(), q.y(), e.headingStart});
+        }
+        sol.candidates.push_back(std::move(e));
+    }
+    finishSolution(sol);
+    sol.check.method = CheckMethod::ClosedForm;
+    sol.check.certified = static_cast<bool>(sol);
+    if (sol) {
+        sol.check.lowerBound = sol.travelTime;
+    } else {
+        sol.status = SolveStatus::NotFound;
+        detail::setDiagnostic(sol, Diagnostic(DiagnosticCode::UniformTimeBound, {tMax}));
     }
     return sol;
 }

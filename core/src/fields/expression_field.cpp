@@ -26,11 +26,12 @@ namespace {
 struct Compiled {
     double x = 0.0;
     double y = 0.0;
+    double t = 0.0;
     mu::Parser u;
     mu::Parser v;
 };
 
-void defineLanguage(mu::Parser& p, double* x, double* y, const ParameterMap& params)
+void defineLanguage(mu::Parser& p, double* x, double* y, double* t, const ParameterMap& params)
 {
     p.ClearConst(); // drops muParser's _pi and _e (its _pi is rounded to 13 digits)
     p.DefineConst("pi", std::numbers::pi);
@@ -39,6 +40,7 @@ void defineLanguage(mu::Parser& p, double* x, double* y, const ParameterMap& par
         p.DefineConst(key, value);
     p.DefineVar("x", x);
     p.DefineVar("y", y);
+    p.DefineVar("t", t);
     p.DefineFun("hypot", +[](double a, double b) { return std::hypot(a, b); });
     p.DefineFun("pow", +[](double a, double b) { return std::pow(a, b); });
     p.DefineFun("floor", +[](double a) { return std::floor(a); });
@@ -49,8 +51,8 @@ void defineLanguage(mu::Parser& p, double* x, double* y, const ParameterMap& par
 std::unique_ptr<Compiled> compile(const std::string& u, const std::string& v, const ParameterMap& params)
 {
     auto c = std::make_unique<Compiled>();
-    defineLanguage(c->u, &c->x, &c->y, params);
-    defineLanguage(c->v, &c->x, &c->y, params);
+    defineLanguage(c->u, &c->x, &c->y, &c->t, params);
+    defineLanguage(c->v, &c->x, &c->y, &c->t, params);
     c->u.SetExpr(u);
     c->v.SetExpr(v);
     // muParser builds the bytecode lazily, on the first Eval().
@@ -65,7 +67,7 @@ const std::set<std::string, std::less<>>& functionNames()
         std::set<std::string, std::less<>> s;
         double dummy = 0.0;
         mu::Parser p;
-        defineLanguage(p, &dummy, &dummy, {});
+        defineLanguage(p, &dummy, &dummy, &dummy, {});
         for (const auto& f : p.GetFunDef())
             s.insert(f.first);
         return s;
@@ -233,7 +235,7 @@ std::optional<ExpressionError> checkNames(const std::string& which, std::string_
         while (j < text.size() && isIdentChar(text[j]))
             ++j;
         const std::string_view name = text.substr(i, j - i);
-        const bool known = name == "x" || name == "y" || name == "pi" || name == "e" || params.contains(name)
+        const bool known = name == "x" || name == "y" || name == "t" || name == "pi" || name == "e" || params.contains(name)
                         || functionNames().contains(name);
         if (!known && std::find(unknown.begin(), unknown.end(), name) == unknown.end()) {
             if (unknown.empty()) {
@@ -315,7 +317,7 @@ std::optional<ExpressionError> checkParameters(const ParameterMap& params)
                              {key, static_cast<std::int64_t>(ExpressionField::kMaxNameLength)});
         else if (!isIdentifier(key))
             why = Diagnostic(C::ExpressionParameterNotName, {key});
-        else if (key == "x" || key == "y")
+        else if (key == "x" || key == "y" || key == "t")
             why = Diagnostic(C::ExpressionParameterVariable, {key});
         else if (key == "pi" || key == "e")
             why = Diagnostic(C::ExpressionParameterConstant, {key});
@@ -351,8 +353,8 @@ double defaultJacobianStep(double scale)
     return 1e-5 * std::max(1.0, std::abs(scale));
 }
 
-ExpressionField::ExpressionField(std::string u, std::string v, ParameterMap params, double step)
-    : m_u(std::move(u)), m_v(std::move(v)), m_params(std::move(params)), m_step(step),
+ExpressionField::ExpressionField(std::string u, std::string v, ParameterMap params, double step, bool usesTime)
+    : m_u(std::move(u)), m_v(std::move(v)), m_params(std::move(params)), m_step(step), m_usesTime(usesTime),
       m_id(g_nextId.fetch_add(1, std::memory_order_relaxed))
 {
 }
@@ -375,15 +377,20 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
         // u and v are compiled one by one so that an error names the right expression.
         auto compiled = std::make_unique<Compiled>();
         std::string uText(u), vText(v);
+        bool usesTime = false;
         for (auto [which, text, parser] : {std::tuple{"u", &uText, &compiled->u}, std::tuple{"v", &vText, &compiled->v}}) {
             try {
-                defineLanguage(*parser, &compiled->x, &compiled->y, params);
+                defineLanguage(*parser, &compiled->x, &compiled->y, &compiled->t, params);
                 parser->SetExpr(*text);
                 parser->Eval(); // muParser builds the bytecode lazily, on the first Eval()
                 if (parser->GetNumResults() != 1) {
                     result.error = ExpressionError{which, -1, Diagnostic(C::ExpressionOneValue)};
                     return result;
                 }
+                // GetUsedVar() parses on its own and leaves the parser to compile again: the
+                // second Eval() does that here, not in the first velocity().
+                usesTime = usesTime || parser->GetUsedVar().contains("t");
+                parser->Eval();
             } catch (const mu::Parser::exception_type& e) {
                 int pos = e.GetPos();
                 if (pos < 0 && e.GetCode() == mu::ecMISSING_ELSE_CLAUSE)
@@ -393,7 +400,7 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
                 return result;
             }
         }
-        std::shared_ptr<ExpressionField> field(new ExpressionField(std::move(uText), std::move(vText), params, jacobianStep));
+        std::shared_ptr<ExpressionField> field(new ExpressionField(std::move(uText), std::move(vText), params, jacobianStep, usesTime));
         // The creating thread keeps the copy compiled for the check.
         remember(field->m_id, std::move(compiled));
         result.field = std::move(field);
@@ -405,7 +412,7 @@ ExpressionFieldResult ExpressionField::create(std::string_view u, std::string_vi
     return result;
 }
 
-Vec2 ExpressionField::velocity(const Vec2& p) const
+Vec2 ExpressionField::velocity(const Vec2& p, double t) const
 {
     try {
         Compiled* c = cached(m_id);
@@ -413,6 +420,7 @@ Vec2 ExpressionField::velocity(const Vec2& p) const
             c = remember(m_id, compile(m_u, m_v, m_params));
         c->x = p.x();
         c->y = p.y();
+        c->t = t;
         const double u = c->u.Eval();
         const double v = c->v.Eval();
         return {u, v};
@@ -422,7 +430,7 @@ Vec2 ExpressionField::velocity(const Vec2& p) const
     }
 }
 
-Mat2 ExpressionField::jacobian(const Vec2& p) const { return numericJacobian(*this, p, m_step); }
+Mat2 ExpressionField::jacobian(const Vec2& p, double t) const { return numericJacobian(*this, p, t, m_step); }
 
 ExpressionFieldError::ExpressionFieldError(ExpressionError error)
     : DiagnosticError(error.diagnostic, error.describe()), m_error(std::move(error))
@@ -437,7 +445,7 @@ WindFieldPtr makeExpressionField(std::string_view u, std::string_view v, const P
     return r.field;
 }
 
-std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n)
+std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n, double t)
 {
     if (!box.valid())
         throw DiagnosticError(Diagnostic(C::BoxInvalid));
@@ -446,7 +454,7 @@ std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& bo
         const double y = j + 1 == n ? box.yMax : box.yMin + box.height() * j / (n - 1);
         for (int i = 0; i < n; ++i) {
             const double x = i + 1 == n ? box.xMax : box.xMin + box.width() * i / (n - 1);
-            if (!isFinite(field.velocity({x, y})))
+            if (!isFinite(field.velocity({x, y}, t)))
                 return Diagnostic(C::WindNotFiniteAt, {Vec2(x, y)});
         }
     }
@@ -467,12 +475,12 @@ constexpr double kHugeWind = 1e6; // km/h: no wind of this planet; near a pole o
 
 /// Bisects the sign change of component c between p and q (c(p)·c(q) < 0): a pole where the
 /// value at the end grows past ten times the larger of |c(p)|, |c(q)| or turns not finite.
-std::optional<Vec2> poleBetween(const WindField& field, int c, Vec2 p, Vec2 q, double fp, double fq)
+std::optional<Vec2> poleBetween(const WindField& field, double t, int c, Vec2 p, Vec2 q, double fp, double fq)
 {
     const double scale = std::max(std::abs(fp), std::abs(fq));
     for (int k = 0; k < 60; ++k) {
         const Vec2 m = 0.5 * (p + q);
-        const double fm = field.velocity(m)[c];
+        const double fm = field.velocity(m, t)[c];
         if (!std::isfinite(fm))
             return m;
         if ((fm < 0.0) == (fp < 0.0)) {
@@ -492,7 +500,7 @@ std::optional<Vec2> poleBetween(const WindField& field, int c, Vec2 p, Vec2 q, d
 
 } // namespace
 
-std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n)
+std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n, double t)
 {
     if (!box.valid())
         throw DiagnosticError(Diagnostic(C::BoxInvalid));
@@ -503,7 +511,7 @@ std::optional<WindSingularity> findSingularity(const WindField& field, const Box
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             const Vec2 p(grid.x(i), grid.y(j));
-            const Vec2 v = field.velocity(p);
+            const Vec2 v = field.velocity(p, t);
             for (int c = 0; c < 2; ++c)
                 if (!std::isfinite(v[c]) || std::abs(v[c]) > kHugeWind)
                     return WindSingularity{c, p, !std::isfinite(v[c])};
@@ -516,15 +524,15 @@ std::optional<WindSingularity> findSingularity(const WindField& field, const Box
                 const Vec2 &a = w[at(i0, j0)], &b = w[at(i1, j1)];
                 for (int c = 0; c < 2; ++c)
                     if (a[c] * b[c] < 0.0)
-                        if (auto pole = poleBetween(field, c, Vec2(grid.x(i0), grid.y(j0)), Vec2(grid.x(i1), grid.y(j1)), a[c], b[c]))
+                        if (auto pole = poleBetween(field, t, c, Vec2(grid.x(i0), grid.y(j0)), Vec2(grid.x(i1), grid.y(j1)), a[c], b[c]))
                             return WindSingularity{c, *pole, false};
             }
     return std::nullopt;
 }
 
-std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n)
+std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n, double t)
 {
-    const std::optional<WindSingularity> s = findSingularity(field, box, n);
+    const std::optional<WindSingularity> s = findSingularity(field, box, n, t);
     if (!s)
         return std::nullopt;
     const std::string which = s->component == 0 ? "u" : "v";

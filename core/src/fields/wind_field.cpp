@@ -1,5 +1,7 @@
 #include "zermelo/fields/wind_field.hpp"
 
+#include "zermelo/fields/time_fields.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +24,9 @@ constexpr const char* kLinearShear = "linear-shear";
 constexpr const char* kRotation = "rotation";
 constexpr const char* kVortex = "vortex";
 constexpr const char* kJet = "jet";
+constexpr const char* kTidal = "tidal";
+constexpr const char* kMovingVortex = "moving-vortex";
+constexpr const char* kDoubleGyre = "double-gyre";
 
 /// The value of every parameter of one preset: the given one, else its default.
 class Values {
@@ -81,6 +86,37 @@ const std::vector<Registered>& registry()
           {{"U", "peak wind speed (km/h)", 8.0, -1e4, 1e4, false},
            {"L", "half wavelength (km)", 1.0, -1e4, 1e4, true}}},
          [](const Values& get, double) -> WindFieldPtr { return std::make_shared<JetField>(get("U"), get("L")); }},
+        // The winds that change with time (core/MATH.md § Winds that change with time).
+        {{kTidal, "Tidal stream (changes with time)", "u = u0 + au·sin(2πt/P + φ), v = v0 + av·sin(2πt/P + φ)",
+          {{"u0", "mean wind towards +x (km/h)", 0.0, -1e4, 1e4, false},
+           {"v0", "mean wind towards +y (km/h)", 0.0, -1e4, 1e4, false},
+           {"au", "amplitude towards +x (km/h)", 4.0, -1e4, 1e4, false},
+           {"av", "amplitude towards +y (km/h)", 0.0, -1e4, 1e4, false},
+           {"period", "period P (h)", 12.42, 1e-3, 1e6, false},
+           {"phase", "phase φ at t = 0 (rad)", 0.0, -1e4, 1e4, false}}},
+         [](const Values& get, double) -> WindFieldPtr {
+             return std::make_shared<TidalField>(get("u0"), get("v0"), get("au"), get("av"), get("period"), get("phase"));
+         }},
+        {{kMovingVortex, "Drifting vortex (changes with time)",
+          "w = k·(-(y - cy(t)), x - cx(t))·exp(-r²/r0²), centre (cx + vx·t, cy + vy·t)",
+          {{"k", "strength (1/h)", 20.0, -1e4, 1e4, false},
+           {"r0", "core radius (km)", 1.0, 1e-6, 1e4, false},
+           {"cx", "centre x at t = 0 (km)", 0.5, -1e4, 1e4, false},
+           {"cy", "centre y at t = 0 (km)", 0.5, -1e4, 1e4, false},
+           {"vx", "drift of the centre towards +x (km/h)", -2.0, -1e4, 1e4, false},
+           {"vy", "drift of the centre towards +y (km/h)", 0.0, -1e4, 1e4, false}}},
+         [](const Values& get, double) -> WindFieldPtr {
+             return std::make_shared<MovingVortexField>(get("k"), get("r0"), get("cx"), get("cy"), get("vx"), get("vy"));
+         }},
+        {{kDoubleGyre, "Double gyre (changes with time)",
+          "u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂x̂, f = ε·sin(ωt)·x̂² + (1 - 2ε·sin(ωt))·x̂, x̂ = x/L",
+          {{"A", "speed scale: |w| up to about πA (km/h)", 1.0, -1e4, 1e4, false},
+           {"eps", "swing ε of the gyres' dividing line (fraction of L)", 0.25, -1e4, 1e4, false},
+           {"omega", "angular frequency ω of the swing (1/h)", 0.2 * kPi, -1e4, 1e4, false},
+           {"L", "length scale: the gyres fill [0, 2L] × [0, L] (km)", 1.0, 1e-6, 1e4, false}}},
+         [](const Values& get, double) -> WindFieldPtr {
+             return std::make_shared<DoubleGyreField>(get("A"), get("eps"), get("omega"), get("L"));
+         }},
     };
     return presets;
 }
@@ -114,6 +150,25 @@ std::string LinearShearField::name() const { return kLinearShear; }
 std::string RotationField::name() const { return kRotation; }
 std::string VortexField::name() const { return kVortex; }
 std::string JetField::name() const { return kJet; }
+std::string TidalField::name() const { return kTidal; }
+std::string MovingVortexField::name() const { return kMovingVortex; }
+std::string DoubleGyreField::name() const { return kDoubleGyre; }
+
+Vec2 WindField::timeDerivative(const Vec2& p, double t) const
+{
+    if (stationary())
+        return Vec2::Zero();
+    // Central difference in t: truncation O(h²·|∂³w/∂t³|), rounding O(ε·|w|/h).
+    const double h = 1e-4 * std::max(1.0, std::abs(t));
+    return (velocity(p, t + h) - velocity(p, t - h)) / (2.0 * h);
+}
+
+std::optional<Diagnostic> requireStationary(const WindField& field)
+{
+    if (field.stationary())
+        return std::nullopt;
+    return Diagnostic(C::WindNotStationary, {field.name()});
+}
 
 UniformField::UniformField(double u0, double v0) : m_w(u0, v0)
 {
@@ -231,13 +286,13 @@ WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double
     return r.build(Values(r.preset, params), airspeed);
 }
 
-Mat2 numericJacobian(const WindField& field, const Vec2& p, double step)
+Mat2 numericJacobian(const WindField& field, const Vec2& p, double t, double step)
 {
     Mat2 j;
     for (int c = 0; c < 2; ++c) {
         Vec2 d = Vec2::Zero();
         d[c] = step;
-        j.col(c) = (field.velocity(p + d) - field.velocity(p - d)) / (2.0 * step);
+        j.col(c) = (field.velocity(p + d, t) - field.velocity(p - d, t)) / (2.0 * step);
     }
     return j;
 }

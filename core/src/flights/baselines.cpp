@@ -26,7 +26,7 @@ using C = DiagnosticCode;
 // Common checks; None when the scenario and options can be flown.
 Diagnostic problem(const Scenario& scenario, const BaselineOptions& options)
 {
-    if (auto refused = validateScenario(scenario))
+    if (auto refused = validateStationaryScenario(scenario))
         return std::move(*refused);
     if (options.samples < 2 || options.samples > kMaxBaselineSamples)
         return Diagnostic(C::BaselineSamples, {std::int64_t{kMaxBaselineSamples}});
@@ -102,7 +102,7 @@ struct PursuitRhs {
         const Vec2 p(s[0], s[1]);
         const Vec2 d = b - p;
         const double r = d.norm();
-        const Vec2 w = field.velocity(p);
+        const Vec2 w = field.velocity(p, kStationaryTime);
         const Vec2 e = r > 0.0 ? Vec2(d / r) : Vec2::Zero();
         ds[0] = v * e.x() + w.x();
         ds[1] = v * e.y() + w.y();
@@ -174,14 +174,14 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
     auto stepper = odeint::make_controlled(1e-12, 1e-10, odeint::runge_kutta_dopri5<State>());
     State s{a.x(), a.y()};
     double t = 0.0;
-    double dt = std::min(maxTime, length / (v + field.velocity(a).norm())) * 1e-2;
+    double dt = std::min(maxTime, length / (v + field.velocity(a, kStationaryTime).norm())) * 1e-2;
     std::vector<Node> nodes{{0.0, a, rhs.velocity(a)}};
     for (std::size_t steps = 1;; ++steps) {
         const Vec2 p(s[0], s[1]);
         const double r = (b - p).norm();
         if (r <= radius) {
             const Vec2 e = r > 0.0 ? Vec2((b - p) / r) : Vec2::Zero();
-            const double closing = v + field.velocity(p).dot(e);
+            const double closing = v + field.velocity(p, kStationaryTime).dot(e);
             out.arrived = true;
             out.time = t + (closing > 0.0 ? r / closing : 0.0);
             nodes.push_back({out.time, b, rhs.velocity(p)});
@@ -193,7 +193,7 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
         }
         // No step may carry the airship farther than half the remaining distance: it cannot then
         // jump across B, where the heading reverses.
-        dt = std::min({dt, 0.5 * r / (v + field.velocity(p).norm()), maxTime - t});
+        dt = std::min({dt, 0.5 * r / (v + field.velocity(p, kStationaryTime).norm()), maxTime - t});
         const State before = s;
         const double tBefore = t;
         int rejected = 0;
@@ -239,7 +239,7 @@ std::vector<PathSample> trackPath(const WindField& field, const Scenario& scenar
             l = ell[seg] + std::clamp(u, 0.0, 1.0) * (ell[seg + 1] - ell[seg]);
         }
         const Vec2 p = (arrived && k == samples - 1) ? b : Vec2(a + l * e);
-        const Vec2 w = field.velocity(a + l * e);
+        const Vec2 w = field.velocity(a + l * e, kStationaryTime);
         const Vec2 air = trackAirVelocity(v, w.dot(n), e, n);
         path.push_back({t, p.x(), p.y(), wrapAngle(std::atan2(air.y(), air.x()))});
     }
@@ -288,7 +288,7 @@ TrackTimes straightTrackTimes(const WindField& field, double airspeed, const Vec
     Diagnostic& failure = out.failure;
     const auto groundSpeed = [&](double ell) {
         const Vec2 p = a + ell * e;
-        const Vec2 w = field.velocity(p);
+        const Vec2 w = field.velocity(p, kStationaryTime);
         const double along = w.dot(e), across = w.dot(n);
         if (!std::isfinite(along) || !std::isfinite(across)) {
             failure = Diagnostic(C::WindNotFiniteAt, {p});

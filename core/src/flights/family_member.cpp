@@ -29,7 +29,7 @@ double sampleTime(int k, const MemberRequest& req)
 
 void requireScenario(const Scenario& scenario)
 {
-    if (auto problem = validateScenario(scenario))
+    if (auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(std::move(*problem));
 }
 

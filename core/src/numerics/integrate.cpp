@@ -19,10 +19,10 @@ void integrate(const Field& field, double airspeed, const Vec2& p0, double beta0
     out = IntegratedPath{std::move(out.path)};
     out.path.clear();
     out.path.reserve(static_cast<std::size_t>(options.samples));
-    const HeadingVectorRhs<Field> rhs{&field, airspeed, direction};
+    const HeadingVectorRhs<Field> rhs{&field, airspeed, direction, options.clock};
     auto stepper = detail::denseDopri5(options.tolerances.absTol, options.tolerances.relTol);
     HeadingVectorState state{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
-    const double scale = std::max(1.0, airspeed + field.velocity(p0).norm());
+    const double scale = std::max(1.0, airspeed + field.velocity(p0, options.clock).norm());
     stepper.initialize(state, 0.0, std::min(options.duration / options.samples, 0.01 / scale));
 
     // β is reported continuous along the path from β0 itself: atan2 of the heading vector plus
@@ -74,6 +74,8 @@ void integrateExtremal(const WindField& field, double airspeed, const Vec2& p0, 
         throw DiagnosticError(Diagnostic(DiagnosticCode::IntegrationDuration));
     if (options.samples < 2)
         throw DiagnosticError(Diagnostic(DiagnosticCode::IntegrationSamples));
+    if (!std::isfinite(options.clock))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::DepartNotFinite));
     detail::withConcreteField(field, [&](const auto& f) { integrate(f, airspeed, p0, beta0, direction, options, out); });
 }
 

@@ -102,7 +102,7 @@ private:
         namespace odeint = boost::numeric::odeint;
         const FrontFrame& f = m_frame;
         Shot out;
-        const JacobiRhs<Field> rhs{&m_field, f.airspeed, f.direction};
+        const JacobiRhs<Field> rhs{&m_field, f.airspeed, f.direction, f.clock};
         JacobiState s{f.origin.x(), f.origin.y(), std::cos(beta), std::sin(beta), 0.0, 0.0, 1.0};
         double now = 0.0, dt = std::min(t, 0.05 * f.goalDistance / (f.airspeed + f.originWind));
         std::size_t& steps = out.steps;

@@ -24,6 +24,7 @@ struct FrontFrame {
     Vec2 origin;                  ///< where the rays start: A, or B for a backward search (km)
     Vec2 goal;                    ///< the point they must reach: B, or A (km)
     double direction = 1.0;       ///< +1: forward in time from A; −1: backward from B (t = time-to-go)
+    double clock = 0.0;           ///< the clock time at the origin (h): the departure (forward searches only for a wind that changes with time)
     double airspeed = 10.0;       ///< V (km/h)
     double goalDistance = 1.0;    ///< |goal − origin| (km), > 0
     double originWind = 0.0;      ///< |w(origin)| (km/h; 0 where not finite): the first step's scale
@@ -107,7 +108,7 @@ public:
     void trace(Ray& ray, bool allowFar) const
     {
         const FrontFrame& f = m_frame;
-        const JacobiRhs<Field> rhs{&m_field, f.airspeed, f.direction};
+        const JacobiRhs<Field> rhs{&m_field, f.airspeed, f.direction, f.clock};
         if (!ray.stepper) {
             ray.stepper = std::make_unique<RayStepper>(denseDopri5<JacobiState, JacobiErrorChecker>(
                 f.tuning.rayRelTol * 0.01 * std::max(f.goalDistance, 1e-3), f.tuning.rayRelTol));

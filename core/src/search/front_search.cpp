@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <type_traits>
 
 namespace zermelo::detail {
@@ -57,12 +58,24 @@ std::vector<double> headingsAtRest(const Mat2& j)
 
 namespace {
 
-/// |w(p)|, or 0 where the wind is not finite.
+/// |w(p, t)|, or 0 where the wind is not finite.
 template <class Field>
-double windAt(const Field& field, const Vec2& p)
+double windAt(const Field& field, const Vec2& p, double t)
 {
-    const double s = field.velocity(p).norm();
+    const double s = field.velocity(p, t).norm();
     return std::isfinite(s) ? s : 0.0;
+}
+
+/// The largest |w(p, t)| sampled at the origin's clock time and, for a wind that changes with
+/// time, at eight more times spread over the horizon.
+template <class Field>
+double windAt(const Field& field, const Vec2& p, const FrontFrame& f)
+{
+    double w = windAt(field, p, f.clock);
+    if (!field.stationary())
+        for (int k = 1; k <= 8; ++k)
+            w = std::max(w, windAt(field, p, f.clock + f.direction * f.horizon * k / 8.0));
+    return w;
 }
 
 /// W: the largest wind sampled on a lattice over the square where the airship could be within
@@ -70,14 +83,14 @@ double windAt(const Field& field, const Vec2& p)
 template <class Field>
 double windBound(const Field& field, const FrontFrame& f)
 {
-    double w = std::max(windAt(field, f.origin), windAt(field, f.goal));
+    double w = std::max(windAt(field, f.origin, f), windAt(field, f.goal, f));
     for (int pass = 0; pass < 2; ++pass) {
         const double reach = std::min(f.goalDistance + (f.airspeed + w) * f.horizon, 100.0 * f.goalDistance + 1.0);
         const Vec2 centre = 0.5 * (f.origin + f.goal);
         constexpr int kLattice = 24;
         for (int i = 0; i <= kLattice; ++i)
             for (int j = 0; j <= kLattice; ++j)
-                w = std::max(w, windAt(field, centre + reach * Vec2(2.0 * i / kLattice - 1.0, 2.0 * j / kLattice - 1.0)));
+                w = std::max(w, windAt(field, centre + reach * Vec2(2.0 * i / kLattice - 1.0, 2.0 * j / kLattice - 1.0), f));
     }
     return f.tuning.windSafety * w;
 }
@@ -92,10 +105,11 @@ FrontFrame frontFrame(const Field& field, const Scenario& scenario, const FrontR
     f.origin = request.backward ? scenario.target : scenario.start;
     f.goal = request.backward ? scenario.start : scenario.target;
     f.direction = request.backward ? -1.0 : 1.0;
+    f.clock = scenario.depart;
     f.airspeed = scenario.airspeed;
     f.goalDistance = (f.goal - f.origin).norm();
-    f.originWind = windAt(field, f.origin);
     f.horizon = request.horizon;
+    f.originWind = windAt(field, f.origin, f.clock);
     f.maxSteps = request.fine.maxSteps;
     f.fineRelTol = request.fine.relTol;
     f.tuning = request.tuning;
@@ -103,7 +117,7 @@ FrontFrame frontFrame(const Field& field, const Scenario& scenario, const FrontR
     double nearWind = 0.0;
     for (int i = -4; i <= 4; ++i)
         for (int j = -4; j <= 4; ++j)
-            nearWind = std::max(nearWind, windAt(field, f.origin + 0.25 * f.goalDistance * Vec2(i, j)));
+            nearWind = std::max(nearWind, windAt(field, f.origin + 0.25 * f.goalDistance * Vec2(i, j), f));
     const double crossing = f.goalDistance / (f.airspeed + f.tuning.windSafety * nearWind);
     f.steps = std::clamp(static_cast<int>(std::ceil(8.0 * f.horizon / crossing)), f.tuning.minTimeSteps, f.tuning.maxTimeSteps);
     f.dt = f.horizon / f.steps;
@@ -207,7 +221,7 @@ private:
         const auto place = [&](double b) { return first + wrapAngle(b - first); };
         Vec2 w;
         Mat2 j;
-        m_field.velocityAndJacobian(m_frame.origin, w, j);
+        m_field.velocityAndJacobian(m_frame.origin, m_frame.clock, w, j);
         for (const double b : headingsAtRest(j))
             if (inWindow(b))
                 h.push_back(place(b));
@@ -461,8 +475,10 @@ private:
         e.miss = r.miss;
         // Time-optimal extremals need V + w·e_β > 0 all along (the minimum principle); where it
         // fails the extremal maximises the Hamiltonian instead. Checked on the path's samples (at
-        // least 64 of them, also when no path is asked for).
+        // least 64 of them, also when no path is asked for). In a wind that changes with time the
+        // margin at arrival decides, where H = 0 (core/MATH.md § Winds that change with time).
         IntegrationOptions io;
+        io.clock = m_frame.clock;
         io.duration = r.time;
         io.tolerances = m_request.fine;
         io.tolerances.absTol *= std::max(m_frame.goalDistance, 1e-3);
@@ -470,9 +486,10 @@ private:
         IntegratedPath ip = integrateExtremal(m_field, m_frame.airspeed, m_frame.origin, r.beta, m_frame.direction, io);
         if (!ip.completed)
             return std::nullopt;
-        const bool margin = std::all_of(ip.path.begin(), ip.path.end(), [&](const PathSample& p) {
-            return headingSpeedMargin(m_field, m_frame.airspeed, p.position(), p.beta) > 0.0;
-        });
+        const auto positive = [&](const PathSample& p) {
+            return headingSpeedMargin(m_field, m_frame.airspeed, p.position(), p.beta, m_frame.clock + m_frame.direction * p.t) > 0.0;
+        };
+        const bool margin = m_field.stationary() ? std::all_of(ip.path.begin(), ip.path.end(), positive) : positive(ip.path.back());
         if (!margin) {
             rejected = 1;
             return std::nullopt;
@@ -518,6 +535,8 @@ private:
 
 FrontResult searchFront(const Scenario& scenario, const FrontRequest& request, TaskPool& pool)
 {
+    if (request.backward && !scenario.field->stationary())
+        throw std::logic_error("a backward front needs the arrival time: stationary winds only");
     return withConcreteField(*scenario.field, [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
         return FrontSearch<Field>(field, scenario, request, pool).run();

@@ -55,7 +55,9 @@ struct FrontResult {
     bool cancelled = false;
 };
 
-/// Runs the search on the pool (the result does not depend on its number of threads).
+/// Runs the search on the pool (the result does not depend on its number of threads). The rays
+/// leave the origin at the scenario's departure time; a backward search (whose clock would be the
+/// unknown arrival time) is for stationary winds only and throws std::logic_error otherwise.
 FrontResult searchFront(const Scenario& scenario, const FrontRequest& request, TaskPool& pool);
 
 /// The headings at which Zermelo's equation is at rest at p, dβ/dt = 0: the roots on [0, 2π) of

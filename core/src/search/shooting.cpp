@@ -48,7 +48,9 @@ public:
     /// heading where it beats every extremal), and then the front from B if it has not run yet.
     Solution run()
     {
-        const bool strongAtA = m_sc.field->velocity(m_sc.start).norm() > 2.0 * m_sc.airspeed;
+        if (!m_sc.field->stationary())
+            return runTimeVarying();
+        const bool strongAtA = m_sc.field->velocity(m_sc.start, kStationaryTime).norm() > 2.0 * m_sc.airspeed;
         if (!front(false, m_horizon))
             return cancelledSolution();
         if (strongAtA && !front(true, m_horizon))
@@ -62,6 +64,23 @@ public:
     }
 
 private:
+    /// A wind that changes with time: the fan from A at the departure time only (the backward fan
+    /// needs the arrival time, the grid a stationary value function), and no certificate
+    /// (core/MATH.md § Winds that change with time).
+    Solution runTimeVarying()
+    {
+        if (!front(false, m_horizon))
+            return cancelledSolution();
+        m_certifiedUpTo = 0.0;
+        Solution sol = solution();
+        sol.check.method = CheckMethod::None;
+        sol.check.certified = false;
+        sol.check.lowerBound = kNaN;
+        sol.check.certifiedUpTo = kNaN;
+        sol.check.timeVarying = true;
+        return sol;
+    }
+
     /// Each search is bounded by its work (options.budget: rays, Newton solves and steps), so that
     /// the answer is the same on every machine; the solve's deadline is only the last guard.
     detail::FrontRequest request(bool backward, double horizon) const
@@ -218,7 +237,8 @@ private:
             if (m_certifiedUpTo > 0.0) // also where no path was found: none arrives before it
                 c.lowerBound = m_certifiedUpTo;
         }
-        detail::classifyExtremals(sol, m_sc, m_options);
+        if (m_sc.field->stationary()) // the Jacobi fields and the check are for stationary winds
+            detail::classifyExtremals(sol, m_sc, m_options);
         if (!sol)
             describeFailure(sol);
         return sol;
@@ -270,7 +290,7 @@ private:
     bool windBlowsAway() const
     {
         const Vec2 d = m_sc.target - m_sc.start;
-        const Vec2 w = m_sc.field->velocity(m_sc.start);
+        const Vec2 w = m_sc.field->velocity(m_sc.start, m_sc.depart);
         return d.norm() > 0.0 && isFinite(w) && m_sc.airspeed + w.dot(d / d.norm()) < 0.0;
     }
 
@@ -285,7 +305,7 @@ private:
                       std::min(m_sc.start.y(), m_sc.target.y()) - r, std::max(m_sc.start.y(), m_sc.target.y()) + r};
         if (!box.valid())
             return std::nullopt;
-        if (const std::optional<WindSingularity> s = findSingularity(*m_sc.field, box, 65))
+        if (const std::optional<WindSingularity> s = findSingularity(*m_sc.field, box, 65, m_sc.depart))
             return Diagnostic(DiagnosticCode::LeadWindSingular, {s->point});
         return std::nullopt;
     }
@@ -316,10 +336,13 @@ double automaticMaxTime(const Scenario& scenario)
     const double V = scenario.airspeed;
     if (!scenario.field || !(d0 > 0.0) || !(V > 0.0))
         return 4.0 * d0 / V;
-    double wind = std::max(scenario.field->velocity(scenario.start).norm(), scenario.field->velocity(scenario.target).norm());
+    const double t0 = scenario.depart;
+    double wind = std::max(scenario.field->velocity(scenario.start, t0).norm(), scenario.field->velocity(scenario.target, t0).norm());
     if (!std::isfinite(wind))
         wind = 0.0;
     const double heuristic = 4.0 * d0 / V * (1.0 + wind / V);
+    if (!scenario.field->stationary()) // the straight track's times are those of a stationary wind
+        return heuristic;
     const double track = straightTrackEstimate(scenario);
     return std::isfinite(track) ? std::max(heuristic, 2.0 * track) : heuristic;
 }

@@ -57,6 +57,8 @@ Solution solve(const Scenario& scenario, const SolverOptions& options)
         return solveUniformWind(scenario, options);
     if (closed == ClosedForm::LinearShear)
         return solveLinearShear(scenario, options);
+    if (closed == ClosedForm::UniformInSpace)
+        return solveUniformInSpace(scenario, options);
     return solveShooting(scenario, options);
 }
 

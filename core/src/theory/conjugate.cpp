@@ -29,7 +29,7 @@ template <class Field>
 double focusAt(const Field& field, double airspeed, double direction, const JacobiState& s)
 {
     const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // as in JacobiRhs
-    const Vec2 w = field.velocity(Vec2(s[0], s[1]));
+    const Vec2 w = field.velocity(Vec2(s[0], s[1]), kStationaryTime);
     const double vx = direction * (airspeed * s[2] * inv + w.x()), vy = direction * (airspeed * s[3] * inv + w.y());
     return vx * s[5] - vy * s[4];
 }
@@ -59,7 +59,7 @@ public:
     {
         const JacobiRhs<Field> rhs{&m_field, m_V, m_o.direction};
         const JacobiState s0{origin.x(), origin.y(), std::cos(beta0), std::sin(beta0), 0.0, 0.0, 1.0};
-        const double scale = std::max(1.0, m_V + m_field.velocity(origin).norm());
+        const double scale = std::max(1.0, m_V + m_field.velocity(origin, kStationaryTime).norm());
         m_stepper.initialize(s0, 0.0, std::min(m_o.duration / m_o.samples, 0.01 / scale));
         m_offset = beta0 - std::atan2(s0[3], s0[2]);
         m_c = s0[2];
@@ -182,7 +182,7 @@ void integrateInto(const WindField& field, double airspeed, const Vec2& origin, 
 
 JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool backward)
 {
-    if (const auto problem = validateScenario(scenario))
+    if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     if (options.count < 3 || options.count > 100000)
         throw DiagnosticError(Diagnostic(DiagnosticCode::FanRays, {std::int64_t{3}, std::int64_t{100000}}));
@@ -226,6 +226,8 @@ JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& ori
                         const JacobiOptions& options)
 {
     requireOptions(options);
+    if (auto refused = requireStationary(field)) // conjugate points are classified for stationary winds
+        throw DiagnosticError(std::move(*refused));
     if (!std::isfinite(airspeed))
         throw DiagnosticError(Diagnostic(DiagnosticCode::AirspeedNotFinite));
     if (!(airspeed > 0.0))
@@ -250,7 +252,7 @@ JacobiField jacobiField(const Scenario& scenario, const Extremal& extremal, int 
 
 double startMargin(const Scenario& scenario, const Extremal& extremal)
 {
-    return headingSpeedMargin(*scenario.field, scenario.airspeed, scenario.start, extremal.headingStart);
+    return headingSpeedMargin(*scenario.field, scenario.airspeed, scenario.start, extremal.headingStart, scenario.depart);
 }
 
 JacobiFan forwardJacobiFan(const Scenario& scenario, const JacobiFanOptions& options) { return fan(scenario, options, false); }

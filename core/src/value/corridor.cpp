@@ -14,7 +14,7 @@ namespace {
 
 void requireInput(const Scenario& scenario, const GridSpec& grid, const CorridorOptions& options)
 {
-    if (const auto problem = validateScenario(scenario))
+    if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     if (grid.nx < 2 || grid.ny < 2 || grid.nx > kMaxMapGridSide || grid.ny > kMaxMapGridSide)
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));

@@ -117,7 +117,7 @@ double straightTime(const WindField& field, double V, const Vec2& p0, const Vec2
     double sum = 0.0;
     for (int k = 0; k <= 2 * panels; ++k) {
         const double weight = (k == 0 || k == 2 * panels) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
-        const double inv = inverseSpeed(LatticeWind(field.velocity(p0 + D * (static_cast<double>(k) / (2 * panels))), V), e, n, V);
+        const double inv = inverseSpeed(LatticeWind(field.velocity(p0 + D * (static_cast<double>(k) / (2 * panels)), kStationaryTime), V), e, n, V);
         if (!std::isfinite(inv))
             return kInf;
         sum += weight * inv;
@@ -135,7 +135,7 @@ public:
         const Vec2 origin = grid.cellCentre(0, 0);
         pool.run(m_ny, [&](int J) {
             for (int I = 0; I < m_nx; ++I) {
-                const Vec2 w = field.velocity(origin + Vec2(I * hx, J * hy));
+                const Vec2 w = field.velocity(origin + Vec2(I * hx, J * hy), kStationaryTime);
                 m_w[static_cast<std::size_t>(J) * m_nx + I] = LatticeWind(isFinite(w) ? w : Vec2(kInf, kInf), V);
             }
         });
@@ -429,7 +429,7 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
         if (!(length > 0.0))
             continue;
         const Vec2 u = d / length, mid = 0.5 * (path[k] + path[k - 1]);
-        const Vec2 w = scenario.field->velocity(mid);
+        const Vec2 w = scenario.field->velocity(mid, kStationaryTime);
         const double g = groundSpeedAlong(w, V, u);
         if (!(g > 0.0))
             continue;
@@ -445,7 +445,7 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
 ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
                             const GridSolverOptions& options)
 {
-    if (const auto problem = validateScenario(scenario))
+    if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     requireGrid(grid);
     requireOptions(options);
@@ -530,7 +530,7 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
     out.path.push_back(B);
     // The heading that holds the first stretch's ground direction against the wind at A.
     const Vec2 e = (out.path[1] - A).normalized(), n(-e.y(), e.x());
-    const Vec2 w = scenario.field->velocity(A);
+    const Vec2 w = scenario.field->velocity(A, kStationaryTime);
     const Vec2 air = trackAirVelocity(scenario.airspeed, w.dot(n), e, n);
     out.initialHeading = wrapAngle(std::atan2(air.y(), air.x()));
     return out;
@@ -540,7 +540,7 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
 
 GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
 {
-    if (const auto problem = validateScenario(scenario))
+    if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     requireOptions(options.solver);
     if (options.cells < 8 || options.cells > kMaxGridNodesPerSide)

@@ -108,7 +108,7 @@ TEST_CASE("Diagnostic: what the core returns carries its code, and its message i
     CHECK(r.error->diagnostic.code == C::ExpressionUnknownName);
     REQUIRE(r.error->diagnostic.notes.size() == 1);
     CHECK(r.error->diagnostic.notes[0].code == C::KnownNamesOneParameter);
-    CHECK(r.error->message == "unknown name 'foo' (the variables are x and y, the constants pi and e, the parameter k)");
+    CHECK(r.error->message == "unknown name 'foo' (the variables are x, y and t, the constants pi and e, the parameter k)");
 }
 
 TEST_CASE("Diagnostic: the solver's failures lead with a plain sentence", "[core][diagnostic][solver]")

@@ -67,9 +67,9 @@ TEST_CASE("ExpressionField: spelling out a preset gives the preset", "[core][exp
         CHECK(field->uExpression() == "-(V/h)*y");
         CHECK(field->vExpression() == "0");
         for (const Vec2& p : samplePoints()) {
-            CHECK_THAT(field->velocity(p).x(), WithinAbs(-(V / h) * p.y(), 1e-12 * (1.0 + std::abs(p.y()))));
-            CHECK(field->velocity(p).y() == 0.0);
-            CHECK_THAT((field->jacobian(p) - preset.jacobian(p)).norm(), WithinAbs(0.0, 1e-8 * std::abs(V / h)));
+            CHECK_THAT(field->velocity(p, kStationaryTime).x(), WithinAbs(-(V / h) * p.y(), 1e-12 * (1.0 + std::abs(p.y()))));
+            CHECK(field->velocity(p, kStationaryTime).y() == 0.0);
+            CHECK_THAT((field->jacobian(p, kStationaryTime) - preset.jacobian(p, kStationaryTime)).norm(), WithinAbs(0.0, 1e-8 * std::abs(V / h)));
         }
         // Independent answer: the closed form for the preset.
         for (const Vec2& a : {Vec2(1.5, 1.0), Vec2(-0.5, 0.4), Vec2(0.3, -0.2)}) {
@@ -113,10 +113,10 @@ TEST_CASE("ExpressionField: spelling out a preset gives the preset", "[core][exp
         const auto field = build(kVortexU, kVortexV, params);
         for (const Vec2& p : samplePoints()) {
             INFO("p = (" << p.x() << ", " << p.y() << ")");
-            const Vec2 w = preset.velocity(p);
-            CHECK_THAT((field->velocity(p) - w).norm(), WithinAbs(0.0, 1e-12 * (1.0 + w.norm())));
-            const Mat2 j = preset.jacobian(p);
-            CHECK_THAT((field->jacobian(p) - j).norm(), WithinAbs(0.0, 1e-7 * (1.0 + j.norm())));
+            const Vec2 w = preset.velocity(p, kStationaryTime);
+            CHECK_THAT((field->velocity(p, kStationaryTime) - w).norm(), WithinAbs(0.0, 1e-12 * (1.0 + w.norm())));
+            const Mat2 j = preset.jacobian(p, kStationaryTime);
+            CHECK_THAT((field->jacobian(p, kStationaryTime) - j).norm(), WithinAbs(0.0, 1e-7 * (1.0 + j.norm())));
         }
         // Independent answer: the same solver on the preset's analytic field.
         for (const Vec2& a : {Vec2(1.0, 1.0), Vec2(-0.8, 0.6)}) {
@@ -138,10 +138,10 @@ TEST_CASE("ExpressionField: spelling out a preset gives the preset", "[core][exp
         const auto jet = build("U*sin(pi*y/L)", "0", {{"U", 8.0}, {"L", 1.0}});
         const JetField preset(8.0, 1.0);
         for (const Vec2& p : samplePoints())
-            CHECK_THAT((jet->velocity(p) - preset.velocity(p)).norm(), WithinAbs(0.0, 1e-12));
+            CHECK_THAT((jet->velocity(p, kStationaryTime) - preset.velocity(p, kStationaryTime)).norm(), WithinAbs(0.0, 1e-12));
         const auto calm = build("0", " 0 ");
-        CHECK(calm->velocity({3.0, -2.0}) == Vec2::Zero());
-        CHECK(calm->jacobian({3.0, -2.0}) == Mat2::Zero());
+        CHECK(calm->velocity({3.0, -2.0}, kStationaryTime) == Vec2::Zero());
+        CHECK(calm->jacobian({3.0, -2.0}, kStationaryTime) == Mat2::Zero());
     }
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("ExpressionField: the language", "[core][expr]")
     for (const Case& c : cases) {
         INFO(c.expression);
         const auto field = build(c.expression, c.expression);
-        const Vec2 w = field->velocity({c.x, c.y});
+        const Vec2 w = field->velocity({c.x, c.y}, kStationaryTime);
         CHECK_THAT(w.x(), WithinAbs(c.expected, 1e-12 * (1.0 + std::abs(c.expected))));
         CHECK_THAT(w.y(), WithinAbs(c.expected, 1e-12 * (1.0 + std::abs(c.expected))));
     }
@@ -236,7 +236,7 @@ TEST_CASE("ExpressionField: refused expressions name the expression and the posi
     SECTION("the unknown-name message lists what is known")
     {
         const ExpressionError e = refuse("a*y", "0", {{"k", 1.0}, {"r0", 2.0}});
-        CHECK_THAT(e.message, Contains("'a'") && Contains("x and y") && Contains("pi") && Contains("k, r0"));
+        CHECK_THAT(e.message, Contains("'a'") && Contains("x, y and t") && Contains("pi") && Contains("k, r0"));
         // Positions are shown as a person counts characters, from 1.
         CHECK(e.position == 0);
         CHECK(e.shownPosition() == 1);
@@ -249,7 +249,7 @@ TEST_CASE("ExpressionField: refused expressions name the expression and the posi
             longest += "+x";
         REQUIRE(longest.size() <= ExpressionField::kMaxExpressionLength);
         const auto field = build(longest, "0");
-        CHECK_THAT(field->velocity({1.0, 0.0}).x(), WithinRel(double((longest.size() + 1) / 2), 1e-12));
+        CHECK_THAT(field->velocity({1.0, 0.0}, kStationaryTime).x(), WithinRel(double((longest.size() + 1) / 2), 1e-12));
         const ExpressionError e = refuse(longest + "+x", "0");
         CHECK(e.position == static_cast<int>(ExpressionField::kMaxExpressionLength));
         CHECK_THAT(e.message, Contains("1024"));
@@ -261,7 +261,7 @@ TEST_CASE("ExpressionField: parameters", "[core][expr]")
     SECTION("usable in both expressions, unused ones allowed")
     {
         const auto field = build("a*x + b", "b*y", {{"a", 2.0}, {"b", -1.0}, {"unused_1", 7.0}});
-        const Vec2 w = field->velocity({3.0, 4.0});
+        const Vec2 w = field->velocity({3.0, 4.0}, kStationaryTime);
         CHECK_THAT(w.x(), WithinAbs(5.0, 1e-15));
         CHECK_THAT(w.y(), WithinAbs(-4.0, 1e-15));
         CHECK(field->parameters().size() == 3);
@@ -296,7 +296,7 @@ TEST_CASE("ExpressionField: parameters", "[core][expr]")
         const auto coarse = ExpressionField::create("x^3", "0", {}, 0.1);
         REQUIRE(coarse);
         CHECK(coarse.field->jacobianStep() == 0.1);
-        CHECK_THAT(coarse.field->jacobian({1.0, 0.0})(0, 0), WithinRel(3.0 + 0.01, 1e-12));
+        CHECK_THAT(coarse.field->jacobian({1.0, 0.0}, kStationaryTime)(0, 0), WithinRel(3.0 + 0.01, 1e-12));
     }
     SECTION("makeExpressionField throws the structured error")
     {
@@ -321,7 +321,7 @@ TEST_CASE("ExpressionField: non-finite wind is found", "[core][expr]")
     SECTION("1/x on a grid through x = 0")
     {
         const auto field = build("1/x", "0");
-        CHECK(std::isinf(field->velocity({0.0, 0.3}).x()));
+        CHECK(std::isinf(field->velocity({0.0, 0.3}, kStationaryTime).x()));
         const auto found = scanForNonFinite(*field, view, 21);
         REQUIRE(found);
         CHECK(found->code == DiagnosticCode::WindNotFiniteAt);
@@ -331,11 +331,11 @@ TEST_CASE("ExpressionField: non-finite wind is found", "[core][expr]")
     SECTION("sqrt(-1) everywhere, log(y) below the x axis")
     {
         const auto nan = build("0", "sqrt(-1)");
-        CHECK(std::isnan(nan->velocity({0.2, 0.2}).y()));
+        CHECK(std::isnan(nan->velocity({0.2, 0.2}, kStationaryTime).y()));
         CHECK(scanForNonFinite(*nan, view, 2) == std::optional<Diagnostic>(Diagnostic(DiagnosticCode::WindNotFiniteAt, {Vec2(-1.0, -1.0)})));
         CHECK(describe(*scanForNonFinite(*nan, view, 2)) == "the wind has no value at (-1, -1) (it is not finite there)");
         const auto logy = build("log(y)", "0");
-        CHECK(std::isfinite(logy->velocity({0.0, 0.5}).x()));
+        CHECK(std::isfinite(logy->velocity({0.0, 0.5}, kStationaryTime).x()));
         CHECK(scanForNonFinite(*logy, view, 10));
         CHECK_FALSE(scanForNonFinite(*logy, Box{-1.0, 1.0, 0.25, 2.0}, 50));
     }
@@ -374,8 +374,8 @@ TEST_CASE("ExpressionField: garbage never crashes", "[core][expr][fuzz]")
         REQUIRE(static_cast<bool>(r.field) != r.error.has_value());
         if (r) {
             ++accepted;
-            (void)r.field->velocity({0.3, -0.7});
-            (void)r.field->jacobian({1e-3, 2.0});
+            (void)r.field->velocity({0.3, -0.7}, kStationaryTime);
+            (void)r.field->jacobian({1e-3, 2.0}, kStationaryTime);
         } else {
             CHECK_FALSE(r.error->message.empty());
             CHECK(r.error->position >= -1);
@@ -386,23 +386,23 @@ TEST_CASE("ExpressionField: garbage never crashes", "[core][expr][fuzz]")
     SECTION("pathological but well formed: deep nesting, long chains, huge numbers")
     {
         const std::string deep = std::string(500, '(') + "x" + std::string(500, ')');
-        CHECK(build(deep, "0")->velocity({2.0, 0.0}).x() == 2.0);
+        CHECK(build(deep, "0")->velocity({2.0, 0.0}, kStationaryTime).x() == 2.0);
         std::string minus;
         for (int i = 0; i < 300; ++i)
             minus += "-(";
         minus += 'x';
         minus.append(300, ')');
-        CHECK(build(minus, "0")->velocity({2.0, 0.0}).x() == 2.0);
+        CHECK(build(minus, "0")->velocity({2.0, 0.0}, kStationaryTime).x() == 2.0);
         std::string ternary = "x";
         for (int i = 0; i < 60; ++i)
             ternary = "(x > " + std::to_string(i % 7) + " ? " + ternary + " : 0)";
         REQUIRE(ternary.size() <= ExpressionField::kMaxExpressionLength);
-        CHECK(build(ternary, "0")->velocity({7.5, 0.0}).x() == 7.5);
+        CHECK(build(ternary, "0")->velocity({7.5, 0.0}, kStationaryTime).x() == 7.5);
         std::string power = "x";
         for (int i = 0; i < 500; ++i)
             power += "^x";
-        (void)build(power, "0")->velocity({1.0001, 0.0});
-        CHECK(std::isinf(build("1e308*10", "0")->velocity({0.0, 0.0}).x()));
+        (void)build(power, "0")->velocity({1.0001, 0.0}, kStationaryTime);
+        CHECK(std::isinf(build("1e308*10", "0")->velocity({0.0, 0.0}, kStationaryTime).x()));
         const ExpressionFieldResult unclosed = ExpressionField::create(std::string(4000, '('), "0");
         CHECK_FALSE(unclosed);
     }
@@ -425,12 +425,12 @@ TEST_CASE("ExpressionField: one field evaluated from several threads", "[core][e
             std::uniform_real_distribution<double> coord(-2.0, 2.0);
             for (int i = 0; i < 20000; ++i) {
                 const Vec2 p(coord(rng), coord(rng));
-                const Vec2 w = shared->velocity(p);
-                if (!((w - preset.velocity(p)).norm() <= 1e-12))
+                const Vec2 w = shared->velocity(p, kStationaryTime);
+                if (!((w - preset.velocity(p, kStationaryTime)).norm() <= 1e-12))
                     ++wrong;
                 if (i % 97 == 0) {
                     const int k = (i / 97 + t) % 12;
-                    const Vec2 o = others[static_cast<std::size_t>(k)]->velocity(p);
+                    const Vec2 o = others[static_cast<std::size_t>(k)]->velocity(p, kStationaryTime);
                     if (o.x() != p.x() * k || o.y() != p.y() + k)
                         ++wrong;
                 }
@@ -453,19 +453,19 @@ TEST_CASE("ExpressionField: evaluation reuses the compiled bytecode and allocate
     std::vector<Vec2> here(n);
     const std::size_t before = allocationsOnThisThread();
     for (int i = 0; i < n; ++i)
-        here[static_cast<std::size_t>(i)] = field->velocity({1e-5 * i, 0.3});
+        here[static_cast<std::size_t>(i)] = field->velocity({1e-5 * i, 0.3}, kStationaryTime);
     const std::size_t after = allocationsOnThisThread(); // (before a CHECK: Catch allocates)
     CHECK(after == before); // the creating thread keeps the compiled copy
     std::size_t first = 0, rest = 0;
     int differ = 0;
     std::thread([&] {
         const std::size_t start = allocationsOnThisThread();
-        const Vec2 w0 = field->velocity({0.0, 0.3});
+        const Vec2 w0 = field->velocity({0.0, 0.3}, kStationaryTime);
         first = allocationsOnThisThread() - start; // a new thread compiles, once
         differ += w0 != here.front();
         const std::size_t compiled = allocationsOnThisThread();
         for (int i = 1; i < n; ++i)
-            differ += field->velocity({1e-5 * i, 0.3}) != here[static_cast<std::size_t>(i)];
+            differ += field->velocity({1e-5 * i, 0.3}, kStationaryTime) != here[static_cast<std::size_t>(i)];
         rest = allocationsOnThisThread() - compiled;
     }).join();
     CHECK(first > 0);

@@ -54,8 +54,8 @@ Mat2 centralDifference(const WindField& f, const Vec2& p, double step)
 {
     Mat2 j;
     const Vec2 ex(step, 0.0), ey(0.0, step);
-    j.col(0) = (f.velocity(p + ex) - f.velocity(p - ex)) / (2.0 * step);
-    j.col(1) = (f.velocity(p + ey) - f.velocity(p - ey)) / (2.0 * step);
+    j.col(0) = (f.velocity(p + ex, kStationaryTime) - f.velocity(p - ex, kStationaryTime)) / (2.0 * step);
+    j.col(1) = (f.velocity(p + ey, kStationaryTime) - f.velocity(p - ey, kStationaryTime)) / (2.0 * step);
     return j;
 }
 
@@ -98,9 +98,9 @@ TEST_CASE("Fields: analytic Jacobians match central differences", "[core][fields
     const double step = 1e-4 * c.length;
     for (const Vec2& p : samplePoints(c.length)) {
         INFO("at (" << p.x() << ", " << p.y() << ")");
-        const Mat2 analytic = field->jacobian(p);
+        const Mat2 analytic = field->jacobian(p, kStationaryTime);
         const Mat2 fd = centralDifference(*field, p, step);
-        const Mat2 library = numericJacobian(*field, p, step);
+        const Mat2 library = numericJacobian(*field, p, kStationaryTime, step);
         const double scale = 1.0 + fd.cwiseAbs().maxCoeff();
         for (int r = 0; r < 2; ++r)
             for (int col = 0; col < 2; ++col) {
@@ -108,14 +108,14 @@ TEST_CASE("Fields: analytic Jacobians match central differences", "[core][fields
                 CHECK_THAT(analytic(r, col), WithinAbs(fd(r, col), 1e-6 * scale));
                 CHECK_THAT(library(r, col), WithinAbs(fd(r, col), 1e-12 * scale));
             }
-        CHECK(std::isfinite(field->velocity(p).x()));
-        CHECK(std::isfinite(field->velocity(p).y()));
+        CHECK(std::isfinite(field->velocity(p, kStationaryTime).x()));
+        CHECK(std::isfinite(field->velocity(p, kStationaryTime).y()));
         // The combined evaluation of the hot loop gives exactly the separate ones.
         Vec2 w;
         Mat2 j;
-        field->velocityAndJacobian(p, w, j);
-        CHECK_THAT(w.x(), WithinAbs(field->velocity(p).x(), 1e-14 * (1.0 + w.norm())));
-        CHECK_THAT(w.y(), WithinAbs(field->velocity(p).y(), 1e-14 * (1.0 + w.norm())));
+        field->velocityAndJacobian(p, kStationaryTime, w, j);
+        CHECK_THAT(w.x(), WithinAbs(field->velocity(p, kStationaryTime).x(), 1e-14 * (1.0 + w.norm())));
+        CHECK_THAT(w.y(), WithinAbs(field->velocity(p, kStationaryTime).y(), 1e-14 * (1.0 + w.norm())));
         CHECK((j - analytic).cwiseAbs().maxCoeff() <= 1e-14 * scale);
     }
 }
@@ -134,7 +134,7 @@ TEST_CASE("Fields: second derivatives match central differences of the Jacobian"
         Vec2 w;
         Mat2 j;
         WindCurvature k;
-        field->velocityJacobianCurvature(p, w, j, k);
+        field->velocityJacobianCurvature(p, kStationaryTime, w, j, k);
         // Differences of the velocity's own central differences, written out here.
         const Mat2 jx = (centralDifference(*field, p + Vec2(step, 0.0), step) - centralDifference(*field, p - Vec2(step, 0.0), step)) / (2.0 * step);
         const Mat2 jy = (centralDifference(*field, p + Vec2(0.0, step), step) - centralDifference(*field, p - Vec2(0.0, step), step)) / (2.0 * step);
@@ -146,13 +146,13 @@ TEST_CASE("Fields: second derivatives match central differences of the Jacobian"
         CHECK_THAT(k.vxx, WithinAbs(jx(1, 0), 1e-4 * scale));
         CHECK_THAT(k.vxy, WithinAbs(jy(1, 0), 1e-4 * scale));
         CHECK_THAT(k.vyy, WithinAbs(jy(1, 1), 1e-4 * scale));
-        CHECK((w - field->velocity(p)).norm() <= 1e-14 * (1.0 + w.norm()));
-        CHECK((j - field->jacobian(p)).cwiseAbs().maxCoeff() <= 1e-14 * scale);
+        CHECK((w - field->velocity(p, kStationaryTime)).norm() <= 1e-14 * (1.0 + w.norm()));
+        CHECK((j - field->jacobian(p, kStationaryTime)).cwiseAbs().maxCoeff() <= 1e-14 * scale);
         // The base class's differences agree with the formulas.
         Vec2 wb;
         Mat2 jb;
         WindCurvature kb;
-        field->WindField::velocityJacobianCurvature(p, wb, jb, kb);
+        field->WindField::velocityJacobianCurvature(p, kStationaryTime, wb, jb, kb);
         CHECK_THAT(kb.uyy, WithinAbs(k.uyy, 1e-5 * scale));
         CHECK_THAT(kb.vxx, WithinAbs(k.vxx, 1e-5 * scale));
         CHECK_THAT(kb.uxy, WithinAbs(k.uxy, 1e-5 * scale));
@@ -165,16 +165,16 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
     {
         const auto f = makeField("calm", {}, 10.0);
         for (const Vec2& p : samplePoints(3.0)) {
-            CHECK(f->velocity(p).norm() == 0.0);
-            CHECK(f->jacobian(p).norm() == 0.0);
+            CHECK(f->velocity(p, kStationaryTime).norm() == 0.0);
+            CHECK(f->jacobian(p, kStationaryTime).norm() == 0.0);
         }
     }
     SECTION("uniform is (u0, v0) everywhere")
     {
         const auto f = makeField("uniform", {{"u0", 2.5}, {"v0", -4.0}}, 10.0);
         for (const Vec2& p : samplePoints(3.0)) {
-            CHECK_THAT(f->velocity(p).x(), WithinAbs(2.5, 0.0));
-            CHECK_THAT(f->velocity(p).y(), WithinAbs(-4.0, 0.0));
+            CHECK_THAT(f->velocity(p, kStationaryTime).x(), WithinAbs(2.5, 0.0));
+            CHECK_THAT(f->velocity(p, kStationaryTime).y(), WithinAbs(-4.0, 0.0));
         }
     }
     SECTION("linear shear u = -(V/h)·y, v = 0, |u| = V at |y| = h")
@@ -183,19 +183,19 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
         const double h = GENERATE(0.1, 1.0, 10.0, -2.0);
         const auto f = makeField("linear-shear", {{"h", h}}, V);
         for (const Vec2& p : samplePoints(std::abs(h))) {
-            CHECK_THAT(f->velocity(p).x(), WithinAbs(-(V / h) * p.y(), 1e-12 * (1.0 + V * std::abs(p.y() / h))));
-            CHECK(f->velocity(p).y() == 0.0);
+            CHECK_THAT(f->velocity(p, kStationaryTime).x(), WithinAbs(-(V / h) * p.y(), 1e-12 * (1.0 + V * std::abs(p.y() / h))));
+            CHECK(f->velocity(p, kStationaryTime).y() == 0.0);
         }
         for (const double y : {h, -h}) {
-            CHECK_THAT(f->velocity({0.37, y}).norm(), WithinRel(V, 1e-14));
+            CHECK_THAT(f->velocity({0.37, y}, kStationaryTime).norm(), WithinRel(V, 1e-14));
         }
         // Zero-wind line y = 0; the wind exceeds V beyond |y| = |h|.
-        CHECK(f->velocity({5.0, 0.0}).norm() == 0.0);
-        CHECK(f->velocity({0.0, 1.01 * std::abs(h)}).norm() > V);
-        CHECK(f->velocity({0.0, 0.99 * std::abs(h)}).norm() < V);
+        CHECK(f->velocity({5.0, 0.0}, kStationaryTime).norm() == 0.0);
+        CHECK(f->velocity({0.0, 1.01 * std::abs(h)}, kStationaryTime).norm() > V);
+        CHECK(f->velocity({0.0, 0.99 * std::abs(h)}, kStationaryTime).norm() < V);
         // For h > 0 the wind blows towards −x above the axis (the paper's convention).
         if (h > 0.0)
-            CHECK(f->velocity({0.0, 0.5 * h}).x() < 0.0);
+            CHECK(f->velocity({0.0, 0.5 * h}, kStationaryTime).x() < 0.0);
         const auto* shear = dynamic_cast<const LinearShearField*>(f.get());
         REQUIRE(shear);
         CHECK_THAT(shear->rate(), WithinRel(V / h, 1e-15));
@@ -209,7 +209,7 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
         const auto f = makeField("rotation", {{"omega", omega}, {"cx", c.x()}, {"cy", c.y()}}, 10.0);
         for (const Vec2& p : samplePoints(2.0)) {
             const Vec2 r = p - c;
-            const Vec2 w = f->velocity(p);
+            const Vec2 w = f->velocity(p, kStationaryTime);
             CHECK_THAT(w.x(), WithinAbs(-omega * r.y(), 1e-12));
             CHECK_THAT(w.y(), WithinAbs(omega * r.x(), 1e-12));
             // Solid body: |w| = |ω|·r, w ⊥ r, and r × w has the sign of ω (counter-clockwise > 0).
@@ -218,9 +218,9 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
             if (r.norm() > 1e-6)
                 CHECK((r.x() * w.y() - r.y() * w.x() > 0.0) == (omega > 0.0));
         }
-        CHECK(f->velocity(c).norm() == 0.0);
+        CHECK(f->velocity(c, kStationaryTime).norm() == 0.0);
         // East of the centre the wind blows north for ω > 0.
-        const Vec2 east = f->velocity(c + Vec2(1.0, 0.0));
+        const Vec2 east = f->velocity(c + Vec2(1.0, 0.0), kStationaryTime);
         CHECK((east.y() > 0.0) == (omega > 0.0));
         CHECK_THAT(east.x(), WithinAbs(0.0, 1e-15));
     }
@@ -233,15 +233,15 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
         for (const Vec2& p : samplePoints(r0)) {
             const double dx = p.x() - c.x(), dy = p.y() - c.y();
             const double g = k * std::exp(-(dx * dx + dy * dy) / (r0 * r0));
-            const Vec2 w = f->velocity(p);
+            const Vec2 w = f->velocity(p, kStationaryTime);
             CHECK_THAT(w.x(), WithinAbs(-g * dy, 1e-12 * (1.0 + std::abs(k) * r0)));
             CHECK_THAT(w.y(), WithinAbs(g * dx, 1e-12 * (1.0 + std::abs(k) * r0)));
         }
         // The speed peaks at r = r0/√2 with |k|·r0·e^{-1/2}/√2.
         const Vec2 atPeak = c + Vec2(r0 / std::sqrt(2.0), 0.0);
-        CHECK_THAT(f->velocity(atPeak).norm(), WithinRel(std::abs(k) * r0 * std::exp(-0.5) / std::sqrt(2.0), 1e-13));
-        CHECK(f->velocity(c).norm() == 0.0);
-        CHECK(f->velocity(c + Vec2(0.0, 12.0 * r0)).norm() < 1e-50);
+        CHECK_THAT(f->velocity(atPeak, kStationaryTime).norm(), WithinRel(std::abs(k) * r0 * std::exp(-0.5) / std::sqrt(2.0), 1e-13));
+        CHECK(f->velocity(c, kStationaryTime).norm() == 0.0);
+        CHECK(f->velocity(c + Vec2(0.0, 12.0 * r0), kStationaryTime).norm() < 1e-50);
     }
     SECTION("jet u = U·sin(π·y/L), v = 0")
     {
@@ -249,11 +249,11 @@ TEST_CASE("Fields: documented formulas and conventions", "[core][fields][convent
         const double L = GENERATE(1.0, 0.3, -4.0);
         const auto f = makeField("jet", {{"U", U}, {"L", L}}, 10.0);
         for (const Vec2& p : samplePoints(std::abs(L))) {
-            CHECK_THAT(f->velocity(p).x(), WithinAbs(U * std::sin(std::numbers::pi * p.y() / L), 1e-12 * std::abs(U)));
-            CHECK(f->velocity(p).y() == 0.0);
+            CHECK_THAT(f->velocity(p, kStationaryTime).x(), WithinAbs(U * std::sin(std::numbers::pi * p.y() / L), 1e-12 * std::abs(U)));
+            CHECK(f->velocity(p, kStationaryTime).y() == 0.0);
         }
-        CHECK_THAT(f->velocity({3.0, 0.5 * L}).x(), WithinRel(U, 1e-15));
-        CHECK_THAT(f->velocity({-1.0, L}).x(), WithinAbs(0.0, 1e-14 * std::abs(U)));
+        CHECK_THAT(f->velocity({3.0, 0.5 * L}, kStationaryTime).x(), WithinRel(U, 1e-15));
+        CHECK_THAT(f->velocity({-1.0, L}, kStationaryTime).x(), WithinAbs(0.0, 1e-14 * std::abs(U)));
     }
 }
 
@@ -261,7 +261,8 @@ TEST_CASE("Fields: parameters round-trip and defaults", "[core][fields][factory]
 {
     SECTION("every preset is listed, in menu order, and can be built with its defaults")
     {
-        const std::vector<std::string> expected{"calm", "uniform", "linear-shear", "rotation", "vortex", "jet"};
+        const std::vector<std::string> expected{"calm",   "uniform", "linear-shear",  "rotation",   "vortex",
+                                                "jet",    "tidal",   "moving-vortex", "double-gyre"};
         REQUIRE(fieldPresets().size() == expected.size());
         for (std::size_t i = 0; i < expected.size(); ++i) {
             CHECK(fieldPresets()[i].name == expected[i]);
@@ -294,9 +295,9 @@ TEST_CASE("Fields: parameters round-trip and defaults", "[core][fields][factory]
         const double r0 = p.at("r0"), cx = p.at("cx"), cy = p.at("cy");
         const Vec2 q(1.3, -0.2);
         const double g = -4.0 * std::exp(-((q.x() - cx) * (q.x() - cx) + (q.y() - cy) * (q.y() - cy)) / (r0 * r0));
-        CHECK_THAT(f->velocity(q).x(), WithinAbs(-g * (q.y() - cy), 1e-14));
+        CHECK_THAT(f->velocity(q, kStationaryTime).x(), WithinAbs(-g * (q.y() - cy), 1e-14));
         const auto shear = makeField("linear-shear", {}, 4.0);
-        CHECK_THAT(shear->velocity({0.0, 1.0}).x(), WithinRel(-4.0 / shear->parameters().at("h"), 1e-15));
+        CHECK_THAT(shear->velocity({0.0, 1.0}, kStationaryTime).x(), WithinRel(-4.0 / shear->parameters().at("h"), 1e-15));
     }
     SECTION("parameters() rebuilds the same field")
     {
@@ -307,7 +308,7 @@ TEST_CASE("Fields: parameters round-trip and defaults", "[core][fields][factory]
             for (const auto& [key, value] : c.params)
                 CHECK(f->parameters().at(key) == value);
             for (const Vec2& p : samplePoints(c.length))
-                CHECK((f->velocity(p) - g->velocity(p)).norm() == 0.0);
+                CHECK((f->velocity(p, kStationaryTime) - g->velocity(p, kStationaryTime)).norm() == 0.0);
         }
     }
 }

@@ -209,7 +209,7 @@ TEST_CASE("Baselines: bounds and bad input", "[core][baselines]")
         CHECK_THAT(r.message, StartsWith("the wind holds it still at ("));
         REQUIRE_FALSE(r.path.empty());
         const Vec2 end = r.path.back().position();
-        const Vec2 ground = 10.0 * (s.target - end).normalized() + rot->velocity(end);
+        const Vec2 ground = 10.0 * (s.target - end).normalized() + rot->velocity(end, kStationaryTime);
         CHECK(ground.norm() < 1e-4);
     }
     SECTION("invalid scenarios are reported, not thrown")

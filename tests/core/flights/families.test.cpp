@@ -109,8 +109,11 @@ TEST_CASE("Families: linear-shear closed form matches direct integration", "[cor
     }
 }
 
-TEST_CASE("Families: H = 0 and the costate equation hold along members of every preset", "[core][families][hamiltonian]")
+TEST_CASE("Families: H = 0 and the costate equation hold along members of every stationary preset", "[core][families][hamiltonian]")
 {
+    // Stationary winds only: the families refuse a wind that changes with time, in which H is not
+    // conserved (core/MATH.md § Winds that change with time; tests/core/numerics/dynamics.test.cpp
+    // checks dH/dt = λ·∂w/∂t there).
     // H = 1 + λ·f with λ = −e_β/(V + w·e_β) vanishes by construction wherever λ exists; the real
     // content is that this λ, followed along the sampled member, obeys the costate equation
     // dλ/dt = −Jᵀλ (forward time), i.e. dλ/dτ = +Jᵀλ in the time-to-go τ of the backward family.
@@ -132,17 +135,17 @@ TEST_CASE("Families: H = 0 and the costate equation hold along members of every 
         REQUIRE(m.path.size() == 801);
         for (std::size_t k = 1; k + 1 < m.path.size(); ++k) {
             const auto& c = m.path[k];
-            if (headingSpeedMargin(*field, v, c.position(), c.beta) < 0.2 * v)
+            if (headingSpeedMargin(*field, v, c.position(), c.beta, kStationaryTime) < 0.2 * v)
                 continue; // λ is singular where V + w·e_β vanishes
             const auto& lo = m.path[k - 1];
             const auto& hi = m.path[k + 1];
-            if (headingSpeedMargin(*field, v, lo.position(), lo.beta) < 0.2 * v
-                || headingSpeedMargin(*field, v, hi.position(), hi.beta) < 0.2 * v)
+            if (headingSpeedMargin(*field, v, lo.position(), lo.beta, kStationaryTime) < 0.2 * v
+                || headingSpeedMargin(*field, v, hi.position(), hi.beta, kStationaryTime) < 0.2 * v)
                 continue;
-            CHECK_THAT(hamiltonian(*field, v, c.position(), c.beta), WithinAbs(0.0, 1e-12));
-            const Vec2 lam = costate(*field, v, c.position(), c.beta);
-            const Vec2 dLam = (costate(*field, v, hi.position(), hi.beta) - costate(*field, v, lo.position(), lo.beta)) / (2 * dt);
-            const Vec2 expected = field->jacobian(c.position()).transpose() * lam;
+            CHECK_THAT(hamiltonian(*field, v, c.position(), c.beta, kStationaryTime), WithinAbs(0.0, 1e-12));
+            const Vec2 lam = costate(*field, v, c.position(), c.beta, kStationaryTime);
+            const Vec2 dLam = (costate(*field, v, hi.position(), hi.beta, kStationaryTime) - costate(*field, v, lo.position(), lo.beta, kStationaryTime)) / (2 * dt);
+            const Vec2 expected = field->jacobian(c.position(), kStationaryTime).transpose() * lam;
             INFO(name << " heading " << m.heading << " τ = " << c.t);
             CHECK((dLam - expected).norm() <= 1e-3 * (1.0 + expected.norm()) * (1.0 + lam.norm()));
             ++checked;

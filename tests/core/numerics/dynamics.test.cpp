@@ -2,6 +2,7 @@
 // against an independent integration of the Hamiltonian system (x, λ) written in this file.
 #include "zermelo/numerics/dynamics.hpp"
 #include "zermelo/numerics/integrate.hpp"
+#include "zermelo/fields/expression_field.hpp"
 #include "zermelo/fields/wind_field.hpp"
 
 #include "test_support.hpp"
@@ -52,8 +53,8 @@ struct CostateSystem {
         const Vec2 p(s[0], s[1]);
         const Vec2 lambda(s[2], s[3]);
         const Vec2 e = -lambda / lambda.norm();
-        const Vec2 w = field.velocity(p);
-        const Mat2 J = field.jacobian(p);
+        const Vec2 w = field.velocity(p, kStationaryTime);
+        const Mat2 J = field.jacobian(p, kStationaryTime);
         const Vec2 dl = -J.transpose() * lambda;
         return {V * e.x() + w.x(), V * e.y() + w.y(), dl.x(), dl.y()};
     }
@@ -66,13 +67,13 @@ double headingOf(const std::array<double, 4>& s) { return std::atan2(-s[3], -s[2
 Vec2 myCostate(const WindField& f, double V, const Vec2& p, double beta)
 {
     const Vec2 e(std::cos(beta), std::sin(beta));
-    return -e / (V + f.velocity(p).dot(e));
+    return -e / (V + f.velocity(p, kStationaryTime).dot(e));
 }
 
 double myHamiltonian(const WindField& f, double V, const Vec2& p, const Vec2& lambda)
 {
     // With the minimising heading e = −λ/|λ|: H = 1 + λ·(V e + w) = 1 − V|λ| + λ·w.
-    return 1.0 - V * lambda.norm() + lambda.dot(f.velocity(p));
+    return 1.0 - V * lambda.norm() + lambda.dot(f.velocity(p, kStationaryTime));
 }
 
 struct DynCase {
@@ -121,7 +122,7 @@ TEST_CASE("Dynamics: the extremal system agrees with the costate system λ' = -J
         for (int i = 0; i < 16; ++i) {
             const double beta0 = 0.1 + i * kTwoPi / 16.0;
             INFO(c.name << " from (" << a.x() << ", " << a.y() << "), beta0 = " << beta0);
-            REQUIRE(headingSpeedMargin(*field, V, a, beta0) > 0.0);
+            REQUIRE(headingSpeedMargin(*field, V, a, beta0, kStationaryTime) > 0.0);
             const IntegratedPath ip = integrateExtremal(*field, V, a, beta0, 1.0, io);
             REQUIRE(ip.completed);
             REQUIRE_FALSE(ip.failed);
@@ -143,16 +144,102 @@ TEST_CASE("Dynamics: the extremal system agrees with the costate system λ' = -J
                     // H = 0 is conserved by the costate system, and λ is the closed-form costate of
                     // the extremal's state (magnitude included).
                     CHECK_THAT(myHamiltonian(*field, V, p, lambda), WithinAbs(0.0, 1e-9));
-                    const Vec2 lib = costate(*field, V, ps.position(), ps.beta);
+                    const Vec2 lib = costate(*field, V, ps.position(), ps.beta, kStationaryTime);
                     CHECK_THAT(lib.x(), WithinAbs(lambda.x(), 1e-8 * lambda.norm()));
                     CHECK_THAT(lib.y(), WithinAbs(lambda.y(), 1e-8 * lambda.norm()));
                     // H evaluated by the library along the extremal.
-                    CHECK_THAT(hamiltonian(*field, V, ps.position(), ps.beta), WithinAbs(0.0, 1e-12));
+                    CHECK_THAT(hamiltonian(*field, V, ps.position(), ps.beta, kStationaryTime), WithinAbs(0.0, 1e-12));
                 }
                 if (k < kSteps)
                     s = rk4Step(sys, s, dt);
             }
         }
+    }
+}
+
+/// The costate system of a wind that changes with time, with the clock and the integral
+/// I = ∫ λ·∂w/∂t dt carried along: state (x, y, λ_x, λ_y, t, I), e_β = −λ/|λ|, λ' = −J(x, t)ᵀλ
+/// (core/MATH.md § Winds that change with time). ∂w/∂t by central differences of velocity()
+/// here, owing nothing to timeDerivative().
+struct TimedCostateSystem {
+    const WindField& field;
+    double V;
+    std::array<double, 6> operator()(const std::array<double, 6>& s) const
+    {
+        const Vec2 p(s[0], s[1]), lambda(s[2], s[3]);
+        const double t = s[4];
+        const Vec2 e = -lambda / lambda.norm();
+        const Vec2 w = field.velocity(p, t);
+        const Mat2 J = field.jacobian(p, t);
+        const Vec2 dl = -J.transpose() * lambda;
+        const double h = 1e-5;
+        const Vec2 wt = (field.velocity(p, t + h) - field.velocity(p, t - h)) / (2.0 * h);
+        return {V * e.x() + w.x(), V * e.y() + w.y(), dl.x(), dl.y(), 1.0, lambda.dot(wt)};
+    }
+};
+
+TEST_CASE("Dynamics: in a wind that changes with time the extremal system agrees with λ' = -J(x, t)ᵀλ, and dH/dt = λ·∂w/∂t",
+          "[core][dynamics][costate][time]")
+{
+    struct TimedCase {
+        WindFieldPtr field;
+        const char* what;
+        Vec2 start;
+        double depart;
+    };
+    const double V = 4.0;
+    const auto gyre = makeField("double-gyre", {{"A", 0.5}, {"eps", 0.25}, {"omega", 2.0}, {"L", 1.0}}, V);
+    const auto drifting = makeField("moving-vortex", {{"k", 3.0}, {"r0", 0.6}, {"cx", 0.5}, {"cy", 0.2}, {"vx", -1.5}, {"vy", 1.0}}, V);
+    const auto typed = makeExpressionField("1.5*sin(2*t) - 0.4*y", "0.8*cos(t)*x", {});
+    const std::vector<TimedCase> cases{{gyre, "double gyre", {0.6, 0.3}, 0.0},
+                                       {gyre, "double gyre", {1.3, 0.7}, 2.5},
+                                       {drifting, "moving vortex", {0.2, -0.1}, -1.0},
+                                       {typed, "typed u = 1.5 sin 2t - 0.4 y, v = 0.8 cos(t) x", {0.3, 0.4}, 0.7}};
+    const double duration = 0.3;
+    constexpr int kSteps = 3000, kSamples = 31;
+    const double dt = duration / kSteps;
+    IntegrationOptions io;
+    io.duration = duration;
+    io.samples = kSamples;
+    io.tolerances.relTol = 1e-11;
+    io.tolerances.absTol = 1e-13;
+    for (const TimedCase& c : cases) {
+        REQUIRE_FALSE(c.field->stationary());
+        double largestChange = 0.0;
+        for (int i = 0; i < 8; ++i) {
+            const double beta0 = 0.3 + i * kTwoPi / 8.0;
+            INFO(c.what << " from (" << c.start.x() << ", " << c.start.y() << ") at t0 = " << c.depart << ", beta0 = " << beta0);
+            io.clock = c.depart;
+            const IntegratedPath ip = integrateExtremal(*c.field, V, c.start, beta0, 1.0, io);
+            REQUIRE(ip.completed);
+            // λ(t0) scaled to H(t0) = 0; the heading does not depend on the scale.
+            const Vec2 e0(std::cos(beta0), std::sin(beta0));
+            const Vec2 lam0 = -e0 / (V + c.field->velocity(c.start, c.depart).dot(e0));
+            std::array<double, 6> s{c.start.x(), c.start.y(), lam0.x(), lam0.y(), c.depart, 0.0};
+            const TimedCostateSystem sys{*c.field, V};
+            const auto H = [&](const std::array<double, 6>& st) {
+                const Vec2 lambda(st[2], st[3]);
+                return 1.0 - V * lambda.norm() + lambda.dot(c.field->velocity({st[0], st[1]}, st[4]));
+            };
+            const double h0 = H(s);
+            CHECK_THAT(h0, WithinAbs(0.0, 1e-14));
+            for (int k = 0; k <= kSteps; ++k) {
+                if (k % (kSteps / (kSamples - 1)) == 0) {
+                    const PathSample& ps = ip.path[static_cast<std::size_t>(k / (kSteps / (kSamples - 1)))];
+                    CHECK_THAT(ps.x, WithinAbs(s[0], 1e-8));
+                    CHECK_THAT(ps.y, WithinAbs(s[1], 1e-8));
+                    CHECK_THAT(angleDiff(ps.beta, std::atan2(-s[3], -s[2])), WithinAbs(0.0, 1e-8));
+                    // The invariant that holds: H(t) − H(t0) = ∫ λ·∂w/∂t dt.
+                    CHECK_THAT(H(s) - h0, WithinAbs(s[5], 1e-7));
+                    largestChange = std::max(largestChange, std::abs(H(s) - h0));
+                }
+                if (k < kSteps)
+                    s = rk4Step(sys, s, dt);
+            }
+        }
+        // H is not conserved here: a check that assumed it would fail.
+        INFO(c.what << ": the largest |H(t) - H(t0)| " << largestChange);
+        CHECK(largestChange > 1e-3);
     }
 }
 
@@ -195,7 +282,7 @@ TEST_CASE("Dynamics: headingRate is the derivative of the costate heading", "[co
                     const double numeric = angleDiff(headingOf(sPlus), headingOf(sMinus)) / (2.0 * delta);
                     const double beta = headingOf(s);
                     INFO(c.name << " from (" << a.x() << ", " << a.y() << "), beta0 = " << beta0);
-                    CHECK_THAT(headingRate(field->jacobian({s[0], s[1]}), beta), WithinAbs(numeric, 1e-7 * std::pow(1.0 + std::abs(numeric), 2)));
+                    CHECK_THAT(headingRate(field->jacobian({s[0], s[1]}, kStationaryTime), beta), WithinAbs(numeric, 1e-7 * std::pow(1.0 + std::abs(numeric), 2)));
                 }
         }
     }
@@ -205,7 +292,7 @@ TEST_CASE("Dynamics: headingRate is the derivative of the costate heading", "[co
             for (int i = 0; i < 24; ++i) {
                 const LinearShearField f(10.0, h);
                 const double beta = i * kTwoPi / 24.0 + 0.05;
-                CHECK_THAT(headingRate(f.jacobian({0.0, 1.0}), beta),
+                CHECK_THAT(headingRate(f.jacobian({0.0, 1.0}, kStationaryTime), beta),
                            WithinAbs(10.0 / h * std::cos(beta) * std::cos(beta), 1e-12 * 10.0 / std::abs(h)));
             }
     }
@@ -219,8 +306,8 @@ TEST_CASE("Dynamics: the right-hand side and the costate helpers", "[core][dynam
         for (int i = 0; i < 12; ++i) {
             const Vec2 p(0.3 * i - 1.5, 0.2 * i - 0.9);
             const double beta = 0.55 * i;
-            const Vec2 w = field->velocity(p);
-            const Mat2 J = field->jacobian(p);
+            const Vec2 w = field->velocity(p, kStationaryTime);
+            const Mat2 J = field->jacobian(p, kStationaryTime);
             const double s = std::sin(beta), co = std::cos(beta);
             const double rate = J(1, 0) * s * s + (J(0, 0) - J(1, 1)) * s * co - J(0, 1) * co * co;
             ExtremalState ds{};
@@ -228,10 +315,10 @@ TEST_CASE("Dynamics: the right-hand side and the costate helpers", "[core][dynam
             CHECK_THAT(ds[0], WithinAbs(direction * (V * co + w.x()), 1e-12));
             CHECK_THAT(ds[1], WithinAbs(direction * (V * s + w.y()), 1e-12));
             CHECK_THAT(ds[2], WithinAbs(direction * rate, 1e-12));
-            const Vec2 g = groundVelocity(*field, V, p, beta);
+            const Vec2 g = groundVelocity(*field, V, p, beta, kStationaryTime);
             CHECK_THAT(g.x(), WithinAbs(V * co + w.x(), 1e-12));
-            CHECK_THAT(headingSpeedMargin(*field, V, p, beta), WithinAbs(V + w.x() * co + w.y() * s, 1e-12));
-            const Vec2 l = costate(*field, V, p, beta), lm = myCostate(*field, V, p, beta);
+            CHECK_THAT(headingSpeedMargin(*field, V, p, beta, kStationaryTime), WithinAbs(V + w.x() * co + w.y() * s, 1e-12));
+            const Vec2 l = costate(*field, V, p, beta, kStationaryTime), lm = myCostate(*field, V, p, beta);
             CHECK_THAT(l.x(), WithinAbs(lm.x(), 1e-14));
             CHECK_THAT(l.y(), WithinAbs(lm.y(), 1e-14));
             // The seed's sign (λ = +e_β/(…)) would give H = 2: the library's sign gives 0.
@@ -254,15 +341,19 @@ TEST_CASE("Dynamics: the heading-vector form of the right-hand side", "[core][dy
                 const double beta = 0.41 * i - 1.0;
                 const double length = 1.0 + (i - 8) * 1.25e-7; // a heading vector off unit length
                 ExtremalState ref{};
-                ExtremalRhs{field.get(), V, direction}({p.x(), p.y(), beta}, ref, 0.0);
+                // Both at the clock time 0.7 + direction·0.3 (the presets that change with time too).
+                ExtremalRhs{field.get(), V, direction, 0.7}({p.x(), p.y(), beta}, ref, 0.3);
                 HeadingVectorState ds{};
                 const double c = length * std::cos(beta), sn = length * std::sin(beta);
-                HeadingVectorRhs{field.get(), V, direction}({p.x(), p.y(), c, sn}, ds, 0.0);
+                HeadingVectorRhs{field.get(), V, direction, 0.7}({p.x(), p.y(), c, sn}, ds, 0.3);
                 const double scale = 1.0 + std::abs(ref[0]) + std::abs(ref[1]) + std::abs(ref[2]);
+                // The normalisation leaves (c, s) off by 1.5ε² (ε = |length − 1|), the rate, quadratic in
+                // them, by 3ε² relative, and the turn rate·(c, s) by 4.5ε²: up to 4.5e-12·|dβ/dt|.
+                const double eps = std::abs(length - 1.0), tol = 2e-12 * scale + 6.0 * eps * eps * std::abs(ref[2]);
                 CHECK_THAT(ds[0], WithinAbs(ref[0], 2e-12 * scale));
                 CHECK_THAT(ds[1], WithinAbs(ref[1], 2e-12 * scale));
-                CHECK_THAT(ds[2], WithinAbs(-ref[2] * std::sin(beta), 2e-12 * scale));
-                CHECK_THAT(ds[3], WithinAbs(ref[2] * std::cos(beta), 2e-12 * scale));
+                CHECK_THAT(ds[2], WithinAbs(-ref[2] * std::sin(beta), tol));
+                CHECK_THAT(ds[3], WithinAbs(ref[2] * std::cos(beta), tol));
                 CHECK_THAT(c * ds[2] + sn * ds[3], WithinAbs(0.0, 1e-13 * scale)); // |(c, s)| is conserved
             }
     }

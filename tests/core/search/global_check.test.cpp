@@ -30,8 +30,8 @@ Vec2 flyIndependently(const WindField& field, double V, const Vec2& A, double be
     using S = std::array<double, 3>;
     const auto f = [&](const S& s) {
         const Vec2 p(s[0], s[1]);
-        const Vec2 w = field.velocity(p);
-        const Mat2 j = field.jacobian(p);
+        const Vec2 w = field.velocity(p, kStationaryTime);
+        const Mat2 j = field.jacobian(p, kStationaryTime);
         const double c = std::cos(s[2]), sn = std::sin(s[2]);
         return S{V * c + w.x(), V * sn + w.y(), j(1, 0) * sn * sn + (j(0, 0) - j(1, 1)) * sn * c - j(0, 1) * c * c};
     };

@@ -90,8 +90,8 @@ using State = std::array<double, 3>;
 State extremalRhs(const WindField& f, double V, const State& s)
 {
     const Vec2 p(s[0], s[1]);
-    const Vec2 w = f.velocity(p);
-    const Mat2 J = f.jacobian(p);
+    const Vec2 w = f.velocity(p, kStationaryTime);
+    const Mat2 J = f.jacobian(p, kStationaryTime);
     const double sn = std::sin(s[2]), cs = std::cos(s[2]);
     return {V * cs + w.x(), V * sn + w.y(), J(1, 0) * sn * sn + (J(0, 0) - J(1, 1)) * sn * cs - J(0, 1) * cs * cs};
 }
@@ -145,7 +145,7 @@ double dashBound(const WindField& f, double V, const Vec2& B, double dist)
     for (int i = 0; i < 64; ++i)
         for (const double r : {0.0, 0.5 * dist, dist}) {
             const double a = i * kTwoPi / 64.0;
-            wMax = std::max(wMax, f.velocity(B + r * Vec2(std::cos(a), std::sin(a))).norm());
+            wMax = std::max(wMax, f.velocity(B + r * Vec2(std::cos(a), std::sin(a)), kStationaryTime).norm());
         }
     // Small margin for the wind's variation between the probes (dist is tiny).
     return dist / (V - 1.01 * wMax);
@@ -197,7 +197,7 @@ double pursuitUpperBound(const WindField& f, double V, const Vec2& A, const Vec2
     const auto rhs = [&](const State& s) {
         const Vec2 p(s[0], s[1]);
         const Vec2 to = (B - p).normalized();
-        const Vec2 w = f.velocity(p);
+        const Vec2 w = f.velocity(p, kStationaryTime);
         return State{V * to.x() + w.x(), V * to.y() + w.y(), 0.0};
     };
     State s{A.x(), A.y(), 0.0};
@@ -207,7 +207,7 @@ double pursuitUpperBound(const WindField& f, double V, const Vec2& A, const Vec2
         if (r < 1e-6 * d0)
             return t + dashBound(f, V, B, r);
         // Steps shrink near B so the pursuit does not overshoot.
-        const double dt = std::min(tCap / 4000.0, 0.1 * r / (V + f.velocity({s[0], s[1]}).norm()));
+        const double dt = std::min(tCap / 4000.0, 0.1 * r / (V + f.velocity({s[0], s[1]}, kStationaryTime).norm()));
         s = rk4(rhs, s, dt);
         t += dt;
     }

@@ -50,7 +50,7 @@ std::vector<Vec2> finiteDifferenceVariation(const WindField& field, double V, co
 /// J of the differences: the velocity along the integration at the sample, crossed with them.
 double finiteDifferenceFocus(const WindField& field, double V, double direction, const PathSample& p, const Vec2& variation)
 {
-    return crossZ(direction * groundVelocity(field, V, p.position(), p.beta), variation);
+    return crossZ(direction * groundVelocity(field, V, p.position(), p.beta, kStationaryTime), variation);
 }
 
 JacobiOptions options(double duration, int samples, double direction = 1.0)
@@ -137,7 +137,7 @@ TEST_CASE("Conjugate: calm and uniform wind have none, J = V t (V + w·e_β)", "
                                        std::pair<const char*, ParameterMap>{"uniform", {{"u0", 6.0}, {"v0", -3.0}}},
                                        std::pair<const char*, ParameterMap>{"uniform", {{"u0", -14.0}, {"v0", 5.0}}}}) {
         const WindFieldPtr field = makeField(name, params, V);
-        const Vec2 w = field->velocity(Vec2::Zero());
+        const Vec2 w = field->velocity(Vec2::Zero(), kStationaryTime);
         for (const double beta : {0.0, 1.0, 2.5, 4.0, 5.9}) {
             INFO(name << " w = (" << w.x() << ", " << w.y() << "), beta " << beta);
             const JacobiField jf = jacobiField(*field, V, {0.3, -0.2}, beta, options(3.0, 61));
@@ -209,7 +209,7 @@ TEST_CASE("Conjugate: solid-body rotation against the co-rotating frame", "[core
             REQUIRE(jf.completed);
             CHECK(jf.conjugatePoints.empty());
             const Vec2 e(std::cos(beta0), std::sin(beta0)), ePerp(-std::sin(beta0), std::cos(beta0));
-            const double margin = V + field->velocity(origin).dot(e);
+            const double margin = V + field->velocity(origin, kStationaryTime).dot(e);
             for (std::size_t i = 0; i < jf.path.size(); ++i) {
                 const double t = jf.path[i].t;
                 const Vec2 expected = rotate(V * t * ePerp, omega * t);

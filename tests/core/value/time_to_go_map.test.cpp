@@ -137,7 +137,7 @@ TEST_CASE("Time-to-go map: satisfies the HJB equation V|∇T| = 1 + w·∇T", "[
                 continue;
             const Vec2 grad((map.at(i + 1, j) - map.at(i - 1, j)) / (2 * dx), (map.at(i, j + 1) - map.at(i, j - 1)) / (2 * dy));
             REQUIRE(isFinite(grad));
-            residuals.push_back(std::abs(v * grad.norm() - 1.0 - field->velocity(p).dot(grad)));
+            residuals.push_back(std::abs(v * grad.norm() - 1.0 - field->velocity(p, kStationaryTime).dot(grad)));
         }
     REQUIRE(residuals.size() > 1000);
     std::sort(residuals.begin(), residuals.end());

@@ -32,6 +32,9 @@ enum class DiagnosticCode {
     CoordinatesTooLarge,     ///< the largest coordinate (km, a count)
     StartAtTarget,           ///< —
     WindNotFiniteAtEnds,     ///< —
+    DepartNotFinite,         ///< —
+    DepartTooLarge,          ///< the largest |departure time| (h, a count)
+    WindNotStationary,       ///< the field's name
     WindNotFiniteAt,         ///< point
     ExpressionNotFiniteAt,   ///< the component ("u" or "v"), its expression, x (km), y (km); a hint may follow
     ExpressionSingularNear,  ///< the component ("u" or "v"), its expression, x (km), y (km)
@@ -94,6 +97,7 @@ enum class DiagnosticCode {
     SearchBudget,                 ///< note: the rays traced, their integration steps
     MinimumPrincipleRejected,     ///< note: the number of paths
     IntegrationFailedFor,         ///< note: the number of headings, the number traced
+    NotCertifiedTimeVarying,      ///< —: why a solution in a wind that changes with time is not certified
     LeadNoPath,                   ///< lead: —
     LeadUnreachable,              ///< lead: —
     LeadWindAway,                 ///< lead: —

@@ -1,4 +1,4 @@
-/// A navigation problem: field, airspeed, start and target. A cheap-to-copy value.
+/// A navigation problem: field, airspeed, start, target and departure time. A cheap-to-copy value.
 #pragma once
 
 #include "zermelo/base/diagnostic.hpp"
@@ -9,14 +9,20 @@
 
 namespace zermelo {
 
-/// Start A, target B (km), airspeed V (km/h) and the wind. Copies share the immutable field, so a
-/// Scenario can be handed to a worker thread by value.
+/// Start A, target B (km), airspeed V (km/h), the wind and the departure time. Copies share the
+/// immutable field, so a Scenario can be handed to a worker thread by value.
 struct Scenario {
     Vec2 start{1.0, 1.0};
     Vec2 target{0.0, 0.0};
     double airspeed = 10.0;
     WindFieldPtr field;
+    /// The clock time t0 (h) of the departure from A, at which a wind that changes with time is
+    /// first felt; the arrival is at t0 + T. Irrelevant to a stationary wind.
+    double depart = 0.0;
 };
+
+/// The largest |depart| (h) a scenario may have.
+inline constexpr double kMaxDepart = 1e6;
 
 /// The largest coordinate of A and B, in km, that a scenario may have (beyond it: absurd).
 inline constexpr double kMaxCoordinate = 1e6;
@@ -31,8 +37,13 @@ std::optional<Diagnostic> checkAirspeed(double airspeed);
 bool admissiblePoint(const Vec2& p);
 
 /// Why the scenario cannot be solved (non-finite or absurd coordinates, V ≤ 0 or above
-/// kMaxAirspeed, no field, A = B, no finite wind at A or B), or std::nullopt when it is well
-/// formed. Coordinates beyond ±kMaxCoordinate count as absurd.
+/// kMaxAirspeed, no field, A = B, a departure time not finite or beyond ±kMaxDepart, no finite
+/// wind at A or B at the departure time), or std::nullopt when it is well formed. Coordinates
+/// beyond ±kMaxCoordinate count as absurd.
 std::optional<Diagnostic> validateScenario(const Scenario& scenario);
+
+/// validateScenario, and WindNotStationary for a wind that changes with time: the check of the
+/// computations meant for stationary winds only (families, maps, grids, Jacobi fans, baselines).
+std::optional<Diagnostic> validateStationaryScenario(const Scenario& scenario);
 
 } // namespace zermelo

@@ -27,6 +27,7 @@ enum class ExtremalClass {
 
 /// An extremal of Zermelo's problem through A and B.
 /// Invariant: path.front() is A at t = 0, path.back() is (to the solver's tolerance) B at t = time.
+/// Times are from the departure; the clock time of a sample is the scenario's depart + t.
 struct Extremal {
     double time = kNaN;           ///< flight time A → B (h)
     double headingStart = kNaN;   ///< β_A in [0, 2π)
@@ -93,6 +94,11 @@ struct GlobalCheck {
     /// (travelTime − gridTime) / gridTime: at most 0 (to quadrature accuracy) since the grid path is
     /// an upper bound, and above −gridResolution / gridTime; NaN without both times.
     double gridGap = kNaN;
+    /// The wind changes with time: the extremals were shot from A at the departure time and
+    /// nothing is certified (method None, certified false; note() says why).
+    bool timeVarying = false;
+    /// NotCertifiedTimeVarying where timeVarying, else None: the plain reason a reader is told.
+    Diagnostic note() const;
 };
 
 /// The answer of a solver. On success travelTime, headingAtStart and headingAtTarget are those of

@@ -54,9 +54,10 @@ struct ExpressionFieldResult {
 /// scale of the field balances the two, leaving about 10 significant digits.
 double defaultJacobianStep(double scale = 1.0);
 
-/// w = (u(x, y), v(x, y)) in km/h from two muParser expressions in x and y (km).
+/// w = (u(x, y, t), v(x, y, t)) in km/h from two muParser expressions in x and y (km) and the
+/// clock time t (h). The field is stationary() exactly when neither expression uses t.
 ///
-/// Language: the variables x and y; the constants pi and e; the named parameters (constants fixed
+/// Language: the variables x, y and t; the constants pi and e; the named parameters (constants fixed
 /// at construction); numbers such as 2, 0.5, 1e-3; the operators + − * / ^ (power, right
 /// associative, binding tighter than unary minus: -x^2 = −(x²)), comparisons < <= > >= == !=,
 /// && ||, parentheses and the ternary c ? a : b (evaluated lazily). Functions: sin cos tan asin
@@ -72,7 +73,7 @@ double defaultJacobianStep(double scale = 1.0);
 /// infinite; scanForNonFinite finds such points in a box.
 ///
 /// Class invariant: both expressions parsed, each yields exactly one value, every name in them is
-/// x, y, pi, e, a parameter or a function. Immutable and thread-safe: muParser's evaluator writes to
+/// x, y, t, pi, e, a parameter or a function. Immutable and thread-safe: muParser's evaluator writes to
 /// its variable bindings and stack, so every thread evaluates through its own compiled copy, kept
 /// in a small thread-local cache keyed by a process-unique id of the field (at most 8 fields per
 /// thread; the least recently used copy is dropped first).
@@ -87,7 +88,7 @@ public:
 
     /// Validates and compiles. Never throws on any expression or parameter: a refused one comes
     /// back as the error. Parameter names must be identifiers ([A-Za-z_][A-Za-z0-9_]*) other than
-    /// x, y, pi, e and the function names, with finite values. Throws std::invalid_argument only
+    /// x, y, t, pi, e and the function names, with finite values. Throws std::invalid_argument only
     /// when jacobianStep is not finite and positive.
     static ExpressionFieldResult create(std::string_view u, std::string_view v, const ParameterMap& params = {},
                                         double jacobianStep = defaultJacobianStep());
@@ -96,13 +97,15 @@ public:
     ExpressionField(const ExpressionField&) = delete;
     ExpressionField& operator=(const ExpressionField&) = delete;
 
-    /// (u, v) at p; NaN components where an expression cannot be evaluated.
-    Vec2 velocity(const Vec2& p) const override;
+    /// (u, v) at p and time t; NaN components where an expression cannot be evaluated.
+    Vec2 velocity(const Vec2& p, double t) const override;
     /// Central differences with jacobianStep() (see the class comment).
-    Mat2 jacobian(const Vec2& p) const override;
+    Mat2 jacobian(const Vec2& p, double t) const override;
     /// The velocity, jacobian() and second differences from one nine-point stencil of step
     /// jacobianStep() (see core/src/fields/wind_curvature.cpp).
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    /// Neither expression uses t.
+    bool stationary() const override { return !m_usesTime; }
     std::string name() const override { return kExpressionFieldName; }
     ParameterMap parameters() const override { return m_params; }
 
@@ -112,11 +115,12 @@ public:
     double jacobianStep() const { return m_step; }
 
 private:
-    ExpressionField(std::string u, std::string v, ParameterMap params, double step);
+    ExpressionField(std::string u, std::string v, ParameterMap params, double step, bool usesTime);
 
     std::string m_u, m_v;
     ParameterMap m_params;
     double m_step;
+    bool m_usesTime;
     std::uint64_t m_id; ///< process-unique, never reused: the key of the thread-local cache
 };
 
@@ -136,12 +140,12 @@ private:
 WindFieldPtr makeExpressionField(std::string_view u, std::string_view v, const ParameterMap& params = {},
                                  double jacobianStep = defaultJacobianStep());
 
-/// Samples field.velocity on an n × n grid over box (corners included; n is clamped to [2, 2048])
+/// Samples field.velocity at clock time t on an n × n grid over box (corners included; n is clamped to [2, 2048])
 /// in row order from (xMin, yMin) and returns WindNotFiniteAt (x, y) ("the wind is not finite at
 /// (x, y)") for the first sample with a NaN or infinite component, or std::nullopt when all are
 /// finite. For live validation: it does not prove the field finite between the samples. Throws
 /// DiagnosticError (BoxInvalid) when the box is not valid().
-std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n);
+std::optional<Diagnostic> scanForNonFinite(const WindField& field, const Box& box, int n, double t = kStationaryTime);
 
 /// A place where a wind is not finite: a sample where a component is NaN or infinite, or a pole
 /// between two neighbouring samples (found by findSingularity).
@@ -159,12 +163,12 @@ struct WindSingularity {
 /// sign(x), it stays). A pole of odd order (1/x, tan) is caught wherever it crosses the box; an
 /// even one (1/x²) only where a sample lands near enough. Throws DiagnosticError (BoxInvalid)
 /// when the box is not valid().
-std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n);
+std::optional<WindSingularity> findSingularity(const WindField& field, const Box& box, int n, double t = kStationaryTime);
 
 /// For live validation of a custom wind over the view: findSingularity, in words that name the
 /// expression: ExpressionNotFiniteAt ("u = x/0 is not finite at x = -2.5 km, y = -2.5 km"), with a
 /// hint where the expression divides, takes a logarithm or a square root, for a sample that is not
 /// finite, or ExpressionSingularNear for a pole between samples.
-std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n);
+std::optional<Diagnostic> scanExpressionField(const ExpressionField& field, const Box& box, int n, double t = kStationaryTime);
 
 } // namespace zermelo

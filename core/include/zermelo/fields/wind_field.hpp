@@ -1,4 +1,4 @@
-/// Stationary 2-D wind fields w(x, y) = (u, v): the interface, the presets and a factory by name.
+/// 2-D wind fields w(x, y, t) = (u, v): the interface, the stationary presets and a factory by name.
 #pragma once
 
 #include "zermelo/base/diagnostic.hpp"
@@ -23,31 +23,42 @@ struct WindCurvature {
 /// Named numeric parameters of a field, e.g. {"h": 1.0}.
 using ParameterMap = std::map<std::string, double, std::less<>>;
 
-/// A stationary wind field. Immutable and thread-safe: every method is const and pure.
-/// Units: positions in km, velocities in km/h, Jacobian entries in 1/h.
+/// A wind field w(x, y, t), t the scenario's clock in hours
+/// (core/MATH.md § Winds that change with time). Immutable and thread-safe: every method is const and pure.
+/// Units: positions in km, velocities in km/h, Jacobian entries in 1/h, ∂w/∂t in km/h².
+/// A stationary field (stationary() true) gives the same values at every t; code that is only
+/// meaningful for stationary winds checks stationary() and refuses the others.
 class WindField {
 public:
     virtual ~WindField() = default;
 
-    /// Wind velocity w = (u, v) at p.
-    virtual Vec2 velocity(const Vec2& p) const = 0;
+    /// Wind velocity w = (u, v) at p and clock time t (h).
+    virtual Vec2 velocity(const Vec2& p, double t) const = 0;
 
-    /// Jacobian J = [[∂u/∂x, ∂u/∂y], [∂v/∂x, ∂v/∂y]] at p.
-    virtual Mat2 jacobian(const Vec2& p) const = 0;
+    /// Jacobian J = [[∂u/∂x, ∂u/∂y], [∂v/∂x, ∂v/∂y]] at p and time t.
+    virtual Mat2 jacobian(const Vec2& p, double t) const = 0;
 
     /// Both at once, for the extremal equations' hot loop; fields whose velocity and Jacobian
     /// share work (a sine and its cosine, one exponential) override it. Same values as the two
     /// calls above.
-    virtual void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+    virtual void velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const
     {
-        w = velocity(p);
-        j = jacobian(p);
+        w = velocity(p, t);
+        j = jacobian(p, t);
     }
 
-    /// The velocity, the Jacobian and the second derivatives at once, for the variational
+    /// The velocity, the Jacobian and the second derivatives in space at once, for the variational
     /// equations of the extremals (Jacobi fields). The default differentiates jacobian() by central
     /// differences with a step of curvatureStep(p); the presets override it with exact formulas.
-    virtual void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const;
+    virtual void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const;
+
+    /// ∂w/∂t at (p, t) in km/h². Zero for a stationary field; the default differentiates
+    /// velocity() in t by central differences with a step of 1e-4·max(1, |t|) h.
+    virtual Vec2 timeDerivative(const Vec2& p, double t) const;
+
+    /// True when the wind does not depend on t (the default): every preset of fieldPresets()
+    /// marked stationary, and the time-varying ones whose parameters freeze them.
+    virtual bool stationary() const { return true; }
 
     /// Preset name as used by the factory and the command line ("linear-shear", …).
     virtual std::string name() const = 0;
@@ -56,14 +67,22 @@ public:
     virtual ParameterMap parameters() const = 0;
 };
 
+/// The clock time at which code meant for stationary winds evaluates a field it has checked to be
+/// stationary (any time gives the same values).
+inline constexpr double kStationaryTime = 0.0;
+
+/// WindNotStationary ("the wind changes with time: …") when `field` is not stationary, else
+/// std::nullopt: the refusal of the computations meant for stationary winds only.
+std::optional<Diagnostic> requireStationary(const WindField& field);
+
 using WindFieldPtr = std::shared_ptr<const WindField>;
 
 /// w = 0.
 class CalmField final : public WindField {
 public:
-    Vec2 velocity(const Vec2&) const override { return Vec2::Zero(); }
-    Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
-    void velocityJacobianCurvature(const Vec2&, Vec2& w, Mat2& j, WindCurvature& c) const override
+    Vec2 velocity(const Vec2&, double) const override { return Vec2::Zero(); }
+    Mat2 jacobian(const Vec2&, double) const override { return Mat2::Zero(); }
+    void velocityJacobianCurvature(const Vec2&, double, Vec2& w, Mat2& j, WindCurvature& c) const override
     {
         w.setZero();
         j.setZero();
@@ -77,9 +96,9 @@ public:
 class UniformField final : public WindField {
 public:
     UniformField(double u0, double v0);
-    Vec2 velocity(const Vec2&) const override { return m_w; }
-    Mat2 jacobian(const Vec2&) const override { return Mat2::Zero(); }
-    void velocityJacobianCurvature(const Vec2&, Vec2& w, Mat2& j, WindCurvature& c) const override
+    Vec2 velocity(const Vec2&, double) const override { return m_w; }
+    Mat2 jacobian(const Vec2&, double) const override { return Mat2::Zero(); }
+    void velocityJacobianCurvature(const Vec2&, double, Vec2& w, Mat2& j, WindCurvature& c) const override
     {
         w = m_w;
         j.setZero();
@@ -99,10 +118,10 @@ class LinearShearField final : public WindField {
 public:
     /// Throws std::invalid_argument unless V > 0, h ≠ 0 and both are finite.
     LinearShearField(double airspeed, double h);
-    Vec2 velocity(const Vec2& p) const override { return {-m_rate * p.y(), 0.0}; }
-    Mat2 jacobian(const Vec2&) const override;
-    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    Vec2 velocity(const Vec2& p, double) const override { return {-m_rate * p.y(), 0.0}; }
+    Mat2 jacobian(const Vec2&, double) const override;
+    void velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"h", m_h}}; }
     double airspeed() const { return m_airspeed; }
@@ -118,10 +137,10 @@ private:
 class RotationField final : public WindField {
 public:
     RotationField(double omega, double cx, double cy);
-    Vec2 velocity(const Vec2& p) const override;
-    Mat2 jacobian(const Vec2& p) const override;
-    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    Vec2 velocity(const Vec2& p, double) const override;
+    Mat2 jacobian(const Vec2& p, double) const override;
+    void velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
@@ -135,10 +154,10 @@ class VortexField final : public WindField {
 public:
     /// Throws std::invalid_argument unless r0 > 0.
     VortexField(double k, double r0, double cx, double cy);
-    Vec2 velocity(const Vec2& p) const override;
-    Mat2 jacobian(const Vec2& p) const override;
-    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    Vec2 velocity(const Vec2& p, double) const override;
+    Mat2 jacobian(const Vec2& p, double) const override;
+    void velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
 
@@ -152,10 +171,10 @@ class JetField final : public WindField {
 public:
     /// Throws std::invalid_argument unless L ≠ 0.
     JetField(double U, double L);
-    Vec2 velocity(const Vec2& p) const override;
-    Mat2 jacobian(const Vec2& p) const override;
-    void velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const override;
-    void velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const override;
+    Vec2 velocity(const Vec2& p, double) const override;
+    Mat2 jacobian(const Vec2& p, double) const override;
+    void velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const override;
+    void velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const override;
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override { return {{"U", m_U}, {"L", m_L}}; }
 
@@ -182,7 +201,8 @@ struct FieldPreset {
     std::vector<ParameterSpec> parameters;
 };
 
-/// Every preset, in menu order: calm, uniform, linear-shear, rotation, vortex, jet.
+/// Every preset, in menu order: calm, uniform, linear-shear, rotation, vortex, jet, and those that
+/// change with time: tidal, moving-vortex, double-gyre.
 const std::vector<FieldPreset>& fieldPresets();
 
 /// The preset of that name, or nullptr.
@@ -201,53 +221,53 @@ std::optional<Diagnostic> checkParameters(std::string_view field, const Paramete
 /// "linear-shear" and must then be finite and > 0.
 WindFieldPtr makeField(std::string_view name, const ParameterMap& params, double airspeed);
 
-/// Central-difference Jacobian of field.velocity at p with step `step` (km); for checks and for
+/// Central-difference Jacobian of field.velocity at p and time t with step `step` (km); for checks and for
 /// fields without an analytic Jacobian.
-Mat2 numericJacobian(const WindField& field, const Vec2& p, double step);
+Mat2 numericJacobian(const WindField& field, const Vec2& p, double t, double step);
 
 // The presets' evaluations are defined here, inline: the integrators call them through the final
 // classes (see core/src/fields/field_dispatch.hpp), so they inline into the extremal equations' hot loop.
 
-inline Mat2 LinearShearField::jacobian(const Vec2&) const
+inline Mat2 LinearShearField::jacobian(const Vec2&, double) const
 {
     Mat2 j;
     j << 0.0, -m_rate, 0.0, 0.0;
     return j;
 }
 
-inline void LinearShearField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+inline void LinearShearField::velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const
 {
-    w = velocity(p);
-    j = jacobian(p);
+    w = velocity(p, kStationaryTime);
+    j = jacobian(p, kStationaryTime);
 }
 
-inline Vec2 RotationField::velocity(const Vec2& p) const
+inline Vec2 RotationField::velocity(const Vec2& p, double) const
 {
     const Vec2 r = p - m_c;
     return {-m_omega * r.y(), m_omega * r.x()};
 }
 
-inline Mat2 RotationField::jacobian(const Vec2&) const
+inline Mat2 RotationField::jacobian(const Vec2&, double) const
 {
     Mat2 j;
     j << 0.0, -m_omega, m_omega, 0.0;
     return j;
 }
 
-inline void RotationField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+inline void RotationField::velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const
 {
-    w = velocity(p);
-    j = jacobian(p);
+    w = velocity(p, kStationaryTime);
+    j = jacobian(p, kStationaryTime);
 }
 
-inline Vec2 VortexField::velocity(const Vec2& p) const
+inline Vec2 VortexField::velocity(const Vec2& p, double) const
 {
     const Vec2 r = p - m_c;
     const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
     return {-g * r.y(), g * r.x()};
 }
 
-inline void VortexField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+inline void VortexField::velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const
 {
     // w = g(r)·(−ry, rx) with g = k·exp(−|r|²/r0²), ∂g/∂r = −2g·r/r0².
     const Vec2 r = p - m_c;
@@ -259,17 +279,17 @@ inline void VortexField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) co
          gx * r.x() + g, gy * r.x();
 }
 
-inline Mat2 VortexField::jacobian(const Vec2& p) const
+inline Mat2 VortexField::jacobian(const Vec2& p, double) const
 {
     Vec2 w;
     Mat2 j;
-    velocityAndJacobian(p, w, j);
+    velocityAndJacobian(p, kStationaryTime, w, j);
     return j;
 }
 
-inline Vec2 JetField::velocity(const Vec2& p) const { return {m_U * std::sin(m_k * p.y()), 0.0}; }
+inline Vec2 JetField::velocity(const Vec2& p, double) const { return {m_U * std::sin(m_k * p.y()), 0.0}; }
 
-inline void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
+inline void JetField::velocityAndJacobian(const Vec2& p, double, Vec2& w, Mat2& j) const
 {
     const double phase = m_k * p.y();
     const double sn = std::sin(phase), cs = std::cos(phase); // one sincos
@@ -277,24 +297,24 @@ inline void JetField::velocityAndJacobian(const Vec2& p, Vec2& w, Mat2& j) const
     j << 0.0, m_shear * cs, 0.0, 0.0;
 }
 
-inline void LinearShearField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+inline void LinearShearField::velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const
 {
-    velocityAndJacobian(p, w, j);
+    velocityAndJacobian(p, kStationaryTime, w, j);
     c = {}; // linear in y
 }
 
-inline void RotationField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+inline void RotationField::velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const
 {
-    velocityAndJacobian(p, w, j);
+    velocityAndJacobian(p, kStationaryTime, w, j);
     c = {}; // linear
 }
 
-inline void VortexField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+inline void VortexField::velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const
 {
     // With a = −2/r0², g = k·exp(−|r|²/r0²), ∂g/∂x = a g rx, ∂g/∂y = a g ry, u = −g ry, v = g rx:
     //   u_xx = −a g ry (a rx² + 1),  u_xy = −a g rx (a ry² + 1),  u_yy = −a g ry (a ry² + 3),
     //   v_xx =  a g rx (a rx² + 3),  v_xy =  a g ry (a rx² + 1),  v_yy =  a g rx (a ry² + 1).
-    velocityAndJacobian(p, w, j);
+    velocityAndJacobian(p, kStationaryTime, w, j);
     const Vec2 r = p - m_c;
     const double a = -2.0 / (m_r0 * m_r0);
     const double g = m_k * std::exp(-r.squaredNorm() / (m_r0 * m_r0));
@@ -307,7 +327,7 @@ inline void VortexField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2&
     c.vyy = ag * r.x() * (ay2 + 1.0);
 }
 
-inline void JetField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j, WindCurvature& c) const
+inline void JetField::velocityJacobianCurvature(const Vec2& p, double, Vec2& w, Mat2& j, WindCurvature& c) const
 {
     const double phase = m_k * p.y();
     const double sn = std::sin(phase), cs = std::cos(phase);
@@ -317,7 +337,7 @@ inline void JetField::velocityJacobianCurvature(const Vec2& p, Vec2& w, Mat2& j,
     c.uyy = -m_shear * m_k * sn; // u = U sin(k y): u_yy = −U k² sin(k y)
 }
 
-inline Mat2 JetField::jacobian(const Vec2& p) const
+inline Mat2 JetField::jacobian(const Vec2& p, double) const
 {
     Mat2 j;
     j << 0.0, m_shear * std::cos(m_k * p.y()), 0.0, 0.0;

@@ -10,10 +10,10 @@
 
 namespace zermelo {
 
-/// Ground velocity f = V·e_β + w(p) (core/MATH.md § Dynamics).
-inline Vec2 groundVelocity(const WindField& field, double airspeed, const Vec2& p, double beta)
+/// Ground velocity f = V·e_β + w(p, t) at clock time t (core/MATH.md § Dynamics).
+inline Vec2 groundVelocity(const WindField& field, double airspeed, const Vec2& p, double beta, double t)
 {
-    return airspeed * headingVector(beta) + field.velocity(p);
+    return airspeed * headingVector(beta) + field.velocity(p, t);
 }
 
 /// √(V² − w⊥²): the part of the airspeed V left along a straight ground track once the heading
@@ -39,7 +39,8 @@ inline Vec2 trackAirVelocity(double airspeed, double crossWind, const Vec2& e, c
 }
 
 /// Zermelo's navigation equation with the heading given by its cosine and sine:
-///   dβ/dt = v_x sin²β + (u_x − v_y) sin β cos β − u_y cos²β.
+///   dβ/dt = v_x sin²β + (u_x − v_y) sin β cos β − u_y cos²β,
+/// the Jacobian taken at the point and the time (core/MATH.md § Winds that change with time).
 inline double headingRate(const Mat2& j, double cosBeta, double sinBeta)
 {
     return j(1, 0) * sinBeta * sinBeta + (j(0, 0) - j(1, 1)) * sinBeta * cosBeta - j(0, 1) * cosBeta * cosBeta;
@@ -48,28 +49,36 @@ inline double headingRate(const Mat2& j, double cosBeta, double sinBeta)
 /// Zermelo's navigation equation, dβ/dt at heading β.
 double headingRate(const Mat2& jacobian, double beta);
 
-/// Costate λ = −e_β / (V + u cos β + v sin β) of a time-optimal extremal (the seed's eq. 2.14 has
-/// the opposite sign). Undefined (infinite) where the denominator vanishes.
-Vec2 costate(const WindField& field, double airspeed, const Vec2& p, double beta);
+/// Costate λ = −e_β / (V + u cos β + v sin β) at (p, t), the costate normalised to H = 0 at that
+/// instant (the seed's eq. 2.14 has the opposite sign). In a stationary wind it is the costate of
+/// the extremal all along; in one that changes with time only at arrival, where H = 0 holds
+/// (core/MATH.md § Winds that change with time). Undefined (infinite) where the denominator vanishes.
+Vec2 costate(const WindField& field, double airspeed, const Vec2& p, double beta, double t);
 
-/// The Hamiltonian H = 1 + λ·f, zero along every time-optimal extremal (free final time).
-double hamiltonian(const WindField& field, double airspeed, const Vec2& p, double beta);
+/// H = 1 + λ·f with λ = costate(…): zero by construction (to rounding), a check of the formulas
+/// only. The Hamiltonian of an independently integrated costate is conserved only in a
+/// stationary wind (core/MATH.md § Conservation of the Hamiltonian).
+double hamiltonian(const WindField& field, double airspeed, const Vec2& p, double beta, double t);
 
-/// V + w·e_β: positive along a time-optimal (minimum-principle) extremal. Where it is ≤ 0 the
-/// extremal maximises rather than minimises the Hamiltonian.
-double headingSpeedMargin(const WindField& field, double airspeed, const Vec2& p, double beta);
+/// V + w(p, t)·e_β: positive along a time-optimal (minimum-principle) extremal of a stationary
+/// wind. Where it is ≤ 0 the extremal maximises rather than minimises the Hamiltonian. In a wind
+/// that changes with time its sign at arrival decides (core/MATH.md § Winds that change with time).
+double headingSpeedMargin(const WindField& field, double airspeed, const Vec2& p, double beta, double t);
 
 /// State (x, y, β) of the extremal ODE, as used with Boost.Odeint.
 using ExtremalState = std::array<double, 3>;
 
 /// Right-hand side of the extremal system for Boost.Odeint. direction = +1 integrates forward in
 /// time; direction = −1 integrates backward (the state then moves along the extremal towards its
-/// past, so the parameter is the time-to-go from the starting state).
+/// past, so the parameter is the time-to-go from the starting state). The integration's parameter
+/// τ starts at 0; the wind is taken at the clock time clock + direction·τ, clock being the time of
+/// the starting state (the departure forward, the arrival backward).
 struct ExtremalRhs {
     const WindField* field;
     double airspeed;
     double direction = 1.0;
-    void operator()(const ExtremalState& s, ExtremalState& ds, double /*t*/) const;
+    double clock = 0.0;
+    void operator()(const ExtremalState& s, ExtremalState& ds, double tau) const;
 };
 
 /// State (x, y, c, s) of the extremal ODE with the heading carried as the vector (c, s) ∝ e_β.
@@ -81,19 +90,21 @@ using HeadingVectorState = std::array<double, 4>;
 /// The exact flow keeps |(c, s)| = 1; the heading is normalised before use to second order in the
 /// integration's drift from there (one Newton step for 1/|(c, s)| from 1, no square root or
 /// division), so that drift, of the order of the tolerance, changes neither motion nor heading.
-/// Field is WindField or one of its final classes (whose evaluation then inlines).
+/// Field is WindField or one of its final classes (whose evaluation then inlines). The clock as in
+/// ExtremalRhs.
 template <class Field = WindField>
 struct HeadingVectorRhs {
     const Field* field;
     double airspeed;
     double direction = 1.0;
-    void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double /*t*/) const
+    double clock = 0.0;
+    void operator()(const HeadingVectorState& s, HeadingVectorState& ds, double tau) const
     {
         const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // 1/r + O((r − 1)²)
         const double c = s[2] * inv, sn = s[3] * inv;
         Vec2 w;
         Mat2 j;
-        field->velocityAndJacobian(Vec2(s[0], s[1]), w, j);
+        field->velocityAndJacobian(Vec2(s[0], s[1]), clock + direction * tau, w, j);
         const double rate = direction * headingRate(j, c, sn);
         ds[0] = direction * (airspeed * c + w.x());
         ds[1] = direction * (airspeed * sn + w.y());
@@ -115,21 +126,23 @@ using JacobiState = std::array<double, 7>;
 ///   r_β = 2 sin β cos β (v_x + u_y) + (u_x − v_y)(cos²β − sin²β),
 ///   r_x = v_xx sin²β + (u_xx − v_xy) sin β cos β − u_xy cos²β,
 ///   r_y = v_xy sin²β + (u_xy − v_yy) sin β cos β − u_yy cos²β,
-/// all multiplied by the direction. The fan of extremals from the start focuses where
-/// (δx, δy) × dx/dt changes sign: a conjugate point (core/MATH.md § Conjugate points).
+/// all multiplied by the direction, every coefficient at the clock time clock + direction·τ (as in
+/// ExtremalRhs; core/MATH.md § Winds that change with time). The fan of extremals from the start
+/// focuses where (δx, δy) × dx/dt changes sign: a conjugate point (core/MATH.md § Conjugate points).
 template <class Field = WindField>
 struct JacobiRhs {
     const Field* field;
     double airspeed;
     double direction = 1.0;
-    void operator()(const JacobiState& s, JacobiState& ds, double /*t*/) const
+    double clock = 0.0;
+    void operator()(const JacobiState& s, JacobiState& ds, double tau) const
     {
         const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // as in HeadingVectorRhs
         const double c = s[2] * inv, sn = s[3] * inv;
         Vec2 w;
         Mat2 j;
         WindCurvature k;
-        field->velocityJacobianCurvature(Vec2(s[0], s[1]), w, j, k);
+        field->velocityJacobianCurvature(Vec2(s[0], s[1]), clock + direction * tau, w, j, k);
         const double ux = j(0, 0), uy = j(0, 1), vx = j(1, 0), vy = j(1, 1);
         const double ss = sn * sn, sc = sn * c, cc = c * c;
         const double rate = direction * (vx * ss + (ux - vy) * sc - uy * cc);

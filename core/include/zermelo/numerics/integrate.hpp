@@ -18,6 +18,9 @@ struct IntegrationOptions {
     Tolerances tolerances{1e-10, 1e-12, 200000}; ///< per step (absTol in km); failed after maxSteps steps
     int samples = 200;              ///< number of uniformly spaced output samples, ≥ 2
     std::optional<Box> bounds;      ///< stop early when the path leaves this box (the last sample is the exit)
+    /// The clock time (h) of the initial state: the departure forward, the arrival backward; the
+    /// wind is felt at clock + direction·t (core/MATH.md § Winds that change with time).
+    double clock = 0.0;
 };
 
 /// A sampled extremal from an initial state, forward (direction +1) or backward (−1) in time.

@@ -83,9 +83,18 @@ Solution solveShooting(const Scenario& scenario, const SolverOptions& options = 
 /// |B − A − w·T| = V·T when the wind is faster than V; Unreachable when there is none.
 Solution solveUniformWind(const Scenario& scenario, const SolverOptions& options = {});
 
-/// Picks the method: closed form for the linear shear with B on y = 0, and for calm and uniform
-/// wind (straight line, constant heading; Unreachable when the wind leaves no way to B);
-/// shooting otherwise. Validates the scenario first (InvalidInput with a message).
+/// Closed form for a wind uniform in space that changes with time (the tidal preset): constant
+/// heading, straight ground track relative to the air's drift, the least root of
+/// |B − A − (W(t0 + T) − W(t0))| = V·T (uniformInSpaceTime) over options.maxTime, or over ten times
+/// automaticMaxTime when that is 0, scanned in steps of at most a 32nd of the period and an eighth
+/// of |B − A|/(V + max|w|) (at most 10⁶ steps). Certified: it is a proof
+/// (core/MATH.md § A wind uniform in space). InvalidInput for any other field.
+Solution solveUniformInSpace(const Scenario& scenario, const SolverOptions& options = {});
+
+/// Picks the method: closed form for the linear shear with B on y = 0, for calm and uniform
+/// wind (straight line, constant heading; Unreachable when the wind leaves no way to B) and for
+/// the tidal stream; shooting otherwise. Validates the scenario first (InvalidInput with a
+/// message).
 Solution solve(const Scenario& scenario, const SolverOptions& options = {});
 
 /// Uniform wind w0 (calm when w0 = 0): T is the positive root of |B − A − w0·T| = V·T; the

@@ -65,7 +65,8 @@ struct JacobiField {
 
 /// The Jacobi field along the extremal from `origin` with heading `heading` (the variational
 /// equations of dynamics.hpp, JacobiRhs, integrated with the extremal by Dormand–Prince 5(4)).
-/// Throws DiagnosticError (a std::invalid_argument) for a non-positive duration, fewer than 2 samples or a bad box.
+/// Throws DiagnosticError (a std::invalid_argument) for a non-positive duration, fewer than 2 samples, a bad box
+/// or a wind that changes with time (WindNotStationary).
 JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& origin, double heading,
                         const JacobiOptions& options);
 

@@ -1,0 +1,117 @@
+// The presets that change with time (core/MATH.md § Winds that change with time).
+#include "zermelo/fields/time_fields.hpp"
+
+#include <cmath>
+
+namespace zermelo {
+
+namespace {
+
+void requireFinite(double value, const char* what)
+{
+    if (!std::isfinite(value))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FieldArgumentNotFinite, {std::string(what)}));
+}
+
+} // namespace
+
+TidalField::TidalField(double u0, double v0, double au, double av, double period, double phase)
+    : m_mean(u0, v0), m_amplitude(au, av), m_period(period), m_phase(phase), m_omega(0.0)
+{
+    requireFinite(u0, "u0");
+    requireFinite(v0, "v0");
+    requireFinite(au, "au");
+    requireFinite(av, "av");
+    requireFinite(period, "period");
+    requireFinite(phase, "phase");
+    if (!(period > 0.0))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::ParameterOutOfRange, {std::string("period"), std::string("tidal"), 0.0, 1e6, period}));
+    m_omega = kTwoPi / period;
+}
+
+Vec2 TidalField::velocity(const Vec2&, double t) const { return m_mean + m_amplitude * std::sin(m_omega * t + m_phase); }
+
+Vec2 TidalField::timeDerivative(const Vec2&, double t) const { return m_amplitude * (m_omega * std::cos(m_omega * t + m_phase)); }
+
+Vec2 TidalField::drift(double t) const { return m_mean * t - m_amplitude * (std::cos(m_omega * t + m_phase) / m_omega); }
+
+ParameterMap TidalField::parameters() const
+{
+    return {{"u0", m_mean.x()}, {"v0", m_mean.y()}, {"au", m_amplitude.x()}, {"av", m_amplitude.y()},
+            {"period", m_period}, {"phase", m_phase}};
+}
+
+MovingVortexField::MovingVortexField(double k, double r0, double cx, double cy, double vx, double vy)
+    : m_vortex(k, r0, cx, cy), m_drift(vx, vy)
+{
+    requireFinite(vx, "vx");
+    requireFinite(vy, "vy");
+}
+
+ParameterMap MovingVortexField::parameters() const
+{
+    ParameterMap p = m_vortex.parameters();
+    p["vx"] = m_drift.x();
+    p["vy"] = m_drift.y();
+    return p;
+}
+
+DoubleGyreField::DoubleGyreField(double A, double eps, double omega, double L) : m_A(A), m_eps(eps), m_omega(omega), m_L(L)
+{
+    requireFinite(A, "A");
+    requireFinite(eps, "eps");
+    requireFinite(omega, "omega");
+    requireFinite(L, "L");
+    if (!(L > 0.0))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::ParameterOutOfRange, {std::string("L"), std::string("double-gyre"), 1e-6, 1e4, L}));
+}
+
+// With x̂ = x/L, ŷ = y/L, a = ε sin(ωt), f = a x̂² + (1 − 2a) x̂, f' = ∂f/∂x̂ = 2a x̂ + 1 − 2a, f'' = 2a:
+//   u = −πA sin(πf) cos(πŷ),  v = πA cos(πf) sin(πŷ) f',
+//   u_x = −π²A cos(πf) f' cos(πŷ) / L,  u_y = π²A sin(πf) sin(πŷ) / L,
+//   v_x = πA (−π sin(πf) f'² + cos(πf) f'') sin(πŷ) / L,  v_y = π²A cos(πf) f' cos(πŷ) / L = −u_x.
+
+Vec2 DoubleGyreField::velocity(const Vec2& p, double t) const
+{
+    const double xh = p.x() / m_L, yh = p.y() / m_L;
+    const double a = m_eps * std::sin(m_omega * t);
+    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a;
+    return {-kPi * m_A * std::sin(kPi * f) * std::cos(kPi * yh), kPi * m_A * std::cos(kPi * f) * std::sin(kPi * yh) * fx};
+}
+
+void DoubleGyreField::velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const
+{
+    const double xh = p.x() / m_L, yh = p.y() / m_L;
+    const double a = m_eps * std::sin(m_omega * t);
+    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a, fxx = 2.0 * a;
+    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
+    const double pa = kPi * m_A, k = pa / m_L;
+    w = Vec2(-pa * sf * cy, pa * cf * sy * fx);
+    const double ux = -kPi * k * cf * fx * cy;
+    j << ux, kPi * k * sf * sy,
+         k * (-kPi * sf * fx * fx + cf * fxx) * sy, -ux;
+}
+
+Mat2 DoubleGyreField::jacobian(const Vec2& p, double t) const
+{
+    Vec2 w;
+    Mat2 j;
+    velocityAndJacobian(p, t, w, j);
+    return j;
+}
+
+Vec2 DoubleGyreField::timeDerivative(const Vec2& p, double t) const
+{
+    // ∂a/∂t = εω cos(ωt), ∂f/∂t = ȧ (x̂² − 2x̂), ∂f'/∂t = ȧ (2x̂ − 2).
+    const double xh = p.x() / m_L, yh = p.y() / m_L;
+    const double a = m_eps * std::sin(m_omega * t), da = m_eps * m_omega * std::cos(m_omega * t);
+    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a;
+    const double ft = da * (xh * xh - 2.0 * xh), fxt = da * (2.0 * xh - 2.0);
+    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
+    const double pa = kPi * m_A;
+    return {-pa * kPi * cf * ft * cy, pa * (-kPi * sf * ft * fx + cf * fxt) * sy};
+}
+
+ParameterMap DoubleGyreField::parameters() const { return {{"A", m_A}, {"eps", m_eps}, {"omega", m_omega}, {"L", m_L}}; }
+
+} // namespace zermelo
