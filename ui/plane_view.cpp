@@ -788,7 +788,7 @@ bool PlaneView::fastInView() const
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
             const Vec2 p(view.xMin + view.width() * i / n, view.yMin + view.height() * j / n);
-            if (field->velocity(p).norm() > v)
+            if (field->velocity(p, kStationaryTime).norm() > v)
                 return true;
         }
     return false;
@@ -848,7 +848,7 @@ void PlaneView::updateSpeedMap()
         for (int j = 0; j < ny; ++j) {
             double x = 0, y = 0;
             m_speedMap->data()->cellToCoord(i, j, &x, &y);
-            const double s = m_doc->field()->velocity(Vec2(x, y)).norm();
+            const double s = m_doc->field()->velocity(Vec2(x, y), kStationaryTime).norm();
             m_speedMap->data()->setCell(i, j, s);
             if (std::isfinite(s))
                 maxSpeed = std::max(maxSpeed, s);

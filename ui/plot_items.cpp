@@ -343,7 +343,7 @@ void QuiverPlot::draw(QCPPainter* painter)
     for (double i = i0; i <= i1; ++i)
         for (double j = j0; j <= j1; ++j) {
             const Vec2 p((i + offset) * step, (j + offset) * step);
-            const Vec2 w = m_field->velocity(p);
+            const Vec2 w = m_field->velocity(p, kStationaryTime);
             if (!isFinite(w))
                 continue;
             maxSpeed = std::max(maxSpeed, w.norm());
@@ -452,7 +452,7 @@ void FastRegion::draw(QCPPainter* painter)
             for (int i = 0; i < cw; ++i) {
                 const Vec2 p(x->pixelToCoord(rect.left() + (i + 0.5) * cell),
                              y->pixelToCoord(rect.top() + (j + 0.5) * cell));
-                const Vec2 w = m_field->velocity(p);
+                const Vec2 w = m_field->velocity(p, kStationaryTime);
                 mask[static_cast<std::size_t>(j) * cw + i] = isFinite(w) && w.norm() > m_airspeed;
             }
         m_cache = QImage(rect.size(), QImage::Format_ARGB32_Premultiplied);

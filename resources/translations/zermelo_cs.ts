@@ -207,15 +207,15 @@
     </message>
     <message>
         <source>expression.known-names</source>
-        <translation> (proměnné jsou x a y, konstanty pi a e)</translation>
+        <translation> (proměnné jsou x, y a t, konstanty pi a e)</translation>
     </message>
     <message>
         <source>expression.known-names-one-parameter</source>
-        <translation> (proměnné jsou x a y, konstanty pi a e, parametr %1)</translation>
+        <translation> (proměnné jsou x, y a t, konstanty pi a e, parametr %1)</translation>
     </message>
     <message>
         <source>expression.known-names-parameters</source>
-        <translation> (proměnné jsou x a y, konstanty pi a e, parametry %1)</translation>
+        <translation> (proměnné jsou x, y a t, konstanty pi a e, parametry %1)</translation>
     </message>
     <message>
         <source>expression.needs-parentheses</source>
@@ -596,6 +596,110 @@
     <message>
         <source>preset.jet.L</source>
         <translation>poloviční vlnová délka (km)</translation>
+    </message>
+    <message>
+        <source>scenario.depart-not-finite</source>
+        <translation>čas odletu není číslo (musí být konečný)</translation>
+    </message>
+    <message>
+        <source>scenario.depart-too-large</source>
+        <translation>čas odletu je příliš daleko od 0 (nejvýše ±%1 h)</translation>
+    </message>
+    <message>
+        <source>scenario.wind-not-stationary</source>
+        <translation>vítr se mění s časem: tento výpočet je jen pro vítr, který se nemění („%1“ se s časem mění)</translation>
+    </message>
+    <message>
+        <source>solver.not-certified-time-varying</source>
+        <translation>vítr se mění s časem: optimalita této dráhy není ověřena (extremály byly vystřeleny z A v čase odletu; certifikát čela a kontrola mřížkou platí jen pro vítr, který se nemění)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.title</source>
+        <translation>Slapový proud (mění se s časem)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.formula</source>
+        <translation>u = u0 + au·sin(2πt/P + φ), v = v0 + av·sin(2πt/P + φ) (všude stejný, kmitá v čase)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.u0</source>
+        <translation>střední vítr ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.v0</source>
+        <translation>střední vítr ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.au</source>
+        <translation>amplituda ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.av</source>
+        <translation>amplituda ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.period</source>
+        <translation>perioda P (h)</translation>
+    </message>
+    <message>
+        <source>preset.tidal.phase</source>
+        <translation>fáze φ v čase t = 0 (rad)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.title</source>
+        <translation>Unášený vír (mění se s časem)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.formula</source>
+        <translation>w = k·(-(y - cy(t)), x - cx(t))·exp(-r²/r0²), střed (cx + vx·t, cy + vy·t)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.k</source>
+        <translation>síla (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.r0</source>
+        <translation>poloměr jádra (km)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.cx</source>
+        <translation>střed x v čase t = 0 (km)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.cy</source>
+        <translation>střed y v čase t = 0 (km)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.vx</source>
+        <translation>rychlost středu ve směru +x (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.moving-vortex.vy</source>
+        <translation>rychlost středu ve směru +y (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.title</source>
+        <translation>Dvojitý vír (mění se s časem)</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.formula</source>
+        <translation>u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂x̂, f = ε·sin(ωt)·x̂² + (1 - 2ε·sin(ωt))·x̂, x̂ = x/L (dva protiběžné víry v [0, 2L] × [0, L])</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.A</source>
+        <translation>měřítko rychlosti: |w| až asi πA (km/h)</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.eps</source>
+        <translation>výkyv ε dělicí čáry vírů (část L)</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.omega</source>
+        <translation>úhlová frekvence ω výkyvu (1/h)</translation>
+    </message>
+    <message>
+        <source>preset.double-gyre.L</source>
+        <translation>délkové měřítko: víry vyplňují [0, 2L] × [0, L] (km)</translation>
     </message>
     <message>
         <source>method.closed-form</source>

@@ -96,10 +96,10 @@ std::string expression(const std::uint8_t* data, std::size_t size)
     }
     const ExpressionField& field = *r.field;
     for (const Vec2& p : points) {
-        Vec2 w = field.velocity(p);
-        Mat2 j = field.jacobian(p);
+        Vec2 w = field.velocity(p, kStationaryTime);
+        Mat2 j = field.jacobian(p, kStationaryTime);
         WindCurvature c;
-        field.velocityJacobianCurvature(p, w, j, c);
+        field.velocityJacobianCurvature(p, kStationaryTime, w, j, c);
     }
     (void)scanForNonFinite(field, Box{-2.0, 2.0, -2.0, 2.0}, 4);
     return {};
@@ -122,7 +122,7 @@ std::string scenarioFile(const std::uint8_t* data, std::size_t size)
         return "an accepted state that does not validate: " + problem->text().toStdString();
     try {
         const WindFieldPtr field = model::buildField(state);
-        (void)field->velocity(state.start);
+        (void)field->velocity(state.start, kStationaryTime);
     } catch (const std::exception& e) {
         return std::string("an accepted state whose field is refused: ") + e.what();
     }
@@ -173,7 +173,7 @@ std::string commandLine(const std::uint8_t* data, std::size_t size)
     try {
         const cli::Request r = cli::parseRequest(arguments);
         if (r.action == cli::Action::Solve || r.action == cli::Action::Batch)
-            (void)cli::buildField(r)->velocity(r.state.start);
+            (void)cli::buildField(r)->velocity(r.state.start, kStationaryTime);
     } catch (const cli::BadInput& e) {
         if (std::strlen(e.what()) == 0)
             return "a refusal without a reason";

@@ -132,7 +132,7 @@ TEST_CASE("Expression UI: the linear shear typed in gives the preset's optimal t
     CHECK_THAT(custom.headingAtStart, Catch::Matchers::WithinAbs(preset.headingAtStart, 1e-5));
     // Same as the seed's closed form at V = 10, h = 1: the shear is faster than V for |y| > 1,
     // so the |w| > V region is drawn for the custom field as for the preset.
-    CHECK(w.doc().field()->velocity(Vec2(0.0, 1.5)).norm() > w.doc().state().airspeed);
+    CHECK(w.doc().field()->velocity(Vec2(0.0, 1.5), kStationaryTime).norm() > w.doc().state().airspeed);
 
     // Undo steps back through the edits, and the editors follow.
     w.doc().undoStack()->undo();
@@ -245,7 +245,7 @@ TEST_CASE("Expression UI: scenario files carry the custom wind", "[ui][expr][sta
         CHECK(*back == s);
         CHECK(back->vExpression == s.vExpression);
         const WindFieldPtr f = buildField(*back);
-        CHECK_THAT(f->velocity(Vec2(1.5, 0.0)).x(), Catch::Matchers::WithinRel(0.25, 1e-12));
+        CHECK_THAT(f->velocity(Vec2(1.5, 0.0), kStationaryTime).x(), Catch::Matchers::WithinRel(0.25, 1e-12));
     }
     SECTION("a preset saves no expressions")
     {

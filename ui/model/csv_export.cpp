@@ -69,10 +69,11 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
     const WindField& field = *doc.field();
     const double V = doc.state().airspeed;
     for (const PathSample& p : s.best()->path) {
-        const Vec2 w = field.velocity(p.position());
-        const double g = groundVelocity(field, V, p.position(), p.beta).norm();
+        const double clock = doc.state().depart + p.t; // the wind is felt at the clock time
+        const Vec2 w = field.velocity(p.position(), clock);
+        const double g = groundVelocity(field, V, p.position(), p.beta, clock).norm();
         out << num(p.t) << ',' << num(p.x) << ',' << num(p.y) << ',' << num(rad(p.beta)) << ',' << num(w.x()) << ','
-            << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta)) << ','
+            << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta, clock)) << ','
             << num(rad(p.beta) * 180.0 / kPi) << '\n';
     }
     out.flush();

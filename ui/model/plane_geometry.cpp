@@ -295,7 +295,7 @@ std::optional<AirshipPose> airshipAt(const ScenarioDocument& doc, double t)
         s.y = a.y + f * (it->y - a.y);
         s.beta = a.beta + f * wrapAngleSigned(it->beta - a.beta); // the samples' β lie in [0, 2π)
     }
-    return AirshipPose{s, doc.field()->velocity(s.position())};
+    return AirshipPose{s, doc.field()->velocity(s.position(), tt)};
 }
 
 QString failureMessage(const ScenarioDocument& doc)

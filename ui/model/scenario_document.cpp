@@ -337,7 +337,8 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     if (fieldChanged || viewMoved)
         scanField();
     const bool targetMoved = first || old.target != s.target;
-    const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts;
+    const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts
+        || old.depart != s.depart;
     const bool flightInputs = old.overlays.forwardFan != s.overlays.forwardFan
         || old.overlays.wavefronts != s.overlays.wavefronts || old.wavefrontTimes != s.wavefrontTimes;
 

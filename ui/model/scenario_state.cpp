@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace zermelo::model {
 
@@ -68,7 +69,7 @@ QString describeJson(const QJsonValue& value)
 
 bool ScenarioState::operator==(const ScenarioState& o) const
 {
-    return fieldName == o.fieldName && parameters == o.parameters && airspeed == o.airspeed && start == o.start
+    return fieldName == o.fieldName && parameters == o.parameters && airspeed == o.airspeed && depart == o.depart && start == o.start
         && target == o.target && extraStarts == o.extraStarts && overlays == o.overlays
         && wavefrontTimes == o.wavefrontTimes && view.xMin == o.view.xMin && view.xMax == o.view.xMax
         && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title
@@ -104,6 +105,8 @@ QJsonObject ScenarioState::toJson() const
                        {"view", QJsonArray{view.xMin, view.xMax, view.yMin, view.yMax}},
                        {"title", title},
                        {"description", description}};
+    if (depart != 0.0)
+        json.insert("depart", depart);
     if (isExpression())
         json.insert("expressions", QJsonObject{{"u", QString::fromStdString(uExpression)},
                                                {"v", QString::fromStdString(vExpression)}});
@@ -167,6 +170,18 @@ Fault readAirspeed(const QJsonObject& json, ScenarioState& s)
     if (!value.isDouble())
         return expected(QStringLiteral("airspeed"), ScenarioState::tr("the airspeed V in km/h"), value);
     s.airspeed = value.toDouble();
+    return std::nullopt;
+}
+
+/// "depart" is optional (0 when absent); its range is validateState's.
+Fault readDepart(const QJsonObject& json, ScenarioState& s)
+{
+    const QJsonValue value = json.value("depart");
+    if (value.isUndefined())
+        return std::nullopt;
+    if (!value.isDouble())
+        return QStringLiteral("key \"depart\": ") + diagnosticText(Diagnostic(DiagnosticCode::DepartNotFinite));
+    s.depart = value.toDouble();
     return std::nullopt;
 }
 
@@ -298,6 +313,11 @@ std::optional<StateProblem> checkAirspeedAndPoints(const ScenarioState& s)
     if (checkAirspeed(s.airspeed))
         return problem(QStringLiteral("airspeed"),
                        ScenarioState::tr("the airspeed V must be positive and at most %1 km/h, got %2").arg(kMaxAirspeed).arg(s.airspeed));
+    if (!std::isfinite(s.depart))
+        return problem(QStringLiteral("depart"), diagnosticText(Diagnostic(DiagnosticCode::DepartNotFinite)));
+    if (std::abs(s.depart) > kMaxDepart)
+        return problem(QStringLiteral("depart"),
+                       diagnosticText(Diagnostic(DiagnosticCode::DepartTooLarge, {static_cast<std::int64_t>(kMaxDepart)})));
     const auto bad = [](const Vec2& p) { return !admissiblePoint(p); };
     const auto wanted = [](const Vec2& p) {
         return ScenarioState::tr("expected %1, got %2").arg(pointWanted(), describeJson(QJsonArray{p.x(), p.y()}));
@@ -368,7 +388,7 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         return std::nullopt;
     };
     ScenarioState s;
-    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readEnds, readExtraStarts, readOverlays,
+    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readDepart, readEnds, readExtraStarts, readOverlays,
                             readWavefrontTimes, readView, readTexts, readExpressions})
         if (const Fault fault = read(json, s))
             return fail(*fault);
@@ -396,6 +416,7 @@ Scenario coreScenario(const ScenarioState& state, const WindFieldPtr& field, con
     s.target = state.target;
     s.airspeed = state.airspeed;
     s.field = field;
+    s.depart = state.depart;
     return s;
 }
 

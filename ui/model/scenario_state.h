@@ -53,6 +53,7 @@ public:
     std::string uExpression = DefaultExpressions::u;
     std::string vExpression = DefaultExpressions::v;
     double airspeed = 10.0;              ///< km/h
+    double depart = 0.0;                 ///< h: the clock time of the departure from A (for a wind that changes with time); saved only when not 0
     Vec2 start{-2.0, 0.8};               ///< km; against the wind, so the optimum dips into the favourable shear
     Vec2 target{0.0, 0.0};               ///< km
     std::vector<Vec2> extraStarts;       ///< further start points drawn with their optimal paths (experiments)
