@@ -40,7 +40,7 @@ std::optional<Vec2> parsePoint(const QString& text)
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
 QStringList forTheParser(const QStringList& arguments)
 {
-    static const QStringList valued = {"solve-batch", "field", "param", "speed", "from", "to", "u", "v", "scenario",
+    static const QStringList valued = {"solve-batch", "field", "param", "speed", "depart", "from", "to", "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size",
                                        "export-handout", "export-map", "map-box", "map-size"};
     QStringList out;
@@ -84,6 +84,9 @@ void addOptions(QCommandLineParser& p)
         {"field", "Wind field preset (default linear-shear).", "NAME"},
         {"param", "Field parameter, repeatable (e.g. h=1).", "KEY=VALUE"},
         {"speed", "Airspeed V in km/h (default 10).", "V"},
+        {"depart", "Departure time from A in hours on the wind's clock t (default 0); it matters for a wind that "
+                   "changes with time (tidal, moving-vortex, double-gyre, or --u/--v using t). The arrival is at "
+                   "T0 + the flight time.", "T0"},
         {"from", "Start point A in km.", "X,Y"},
         {"to", "Target point B in km (default 0,0).", "X,Y"},
         {"json", "With --solve: print the result as JSON."},
@@ -111,7 +114,7 @@ void addOptions(QCommandLineParser& p)
 }
 
 /// The options that set up a scenario for --solve, --solve-batch and the exports.
-constexpr const char* kScenarioFlags[] = {"field", "param", "speed", "from", "to", "json", kUOption, kVOption};
+constexpr const char* kScenarioFlags[] = {"field", "param", "speed", "depart", "from", "to", "json", kUOption, kVOption};
 
 /// The flag as the user typed it: --u and --v for the parser's names of them.
 std::string flagName(const QString& name)
@@ -288,7 +291,7 @@ void applyField(const QCommandLineParser& p, model::ScenarioState& s)
         s.vExpression = str(p.value(kVOption));
 }
 
-/// --param, --speed, --from and --to on top of the state, each parsed (not yet validated).
+/// --param, --speed, --depart, --from and --to on top of the state, each parsed (not yet validated).
 void applyValues(const QCommandLineParser& p, model::ScenarioState& s)
 {
     for (const QString& kv : p.values("param")) {
@@ -307,6 +310,12 @@ void applyValues(const QCommandLineParser& p, model::ScenarioState& s)
             throw BadInput("--speed: '" + str(p.value("speed")) + "' is not a finite number");
         s.airspeed = *v;
     }
+    if (p.isSet("depart")) {
+        const auto v = parseNumber(p.value("depart"));
+        if (!v)
+            throw BadInput("--depart: '" + str(p.value("depart")) + "' is not a finite number (the departure time in hours)");
+        s.depart = *v;
+    }
     for (const auto& [flag, point] : {std::pair{"from", &s.start}, std::pair{"to", &s.target}}) {
         if (!p.isSet(flag))
             continue;
@@ -322,6 +331,8 @@ QString flagOf(const QString& key)
 {
     if (key == QLatin1String("airspeed"))
         return QStringLiteral("--speed");
+    if (key == QLatin1String("depart"))
+        return QStringLiteral("--depart");
     if (key == QLatin1String("start"))
         return QStringLiteral("--from");
     if (key == QLatin1String("target"))

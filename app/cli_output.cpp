@@ -74,6 +74,8 @@ QJsonObject checkJson(const GlobalCheck& c)
     o["grid_agrees"] = c.gridAgrees;
     o["search_cut"] = c.searchCut;
     o["timed_out"] = c.timedOut;
+    o["time_varying"] = c.timeVarying;
+    o["note"] = c.timeVarying ? QJsonValue(QString::fromStdString(describe(c.note()))) : QJsonValue(QJsonValue::Null);
     return o;
 }
 
@@ -81,19 +83,23 @@ QJsonObject checkJson(const GlobalCheck& c)
 /// English: no translator is installed for it), empty where there is none.
 std::string checkLine(const Solution& s)
 {
+    if (s.check.timeVarying)
+        return "Global check: " + describe(s.check.note()) + '\n';
     const QString check = model::globalCheckText(s);
     return check.isEmpty() ? std::string() : "Global check: " + check.toStdString() + '\n';
 }
 
 } // namespace
 
-QByteArray solutionJson(const Solution& s)
+QByteArray solutionJson(const Scenario& sc, const Solution& s)
 {
     QJsonObject o;
     o["status"] = QString::fromLatin1(statusName(s.status));
     o["message"] = QString::fromStdString(s.message);
     o["code"] = QString::fromLatin1(diagnosticId(s.diagnostic.code)); // "none" on success
+    o["depart"] = jsonNumber(sc.depart);
     o["time"] = jsonNumber(s.travelTime);
+    o["arrival"] = jsonNumber(sc.depart + s.travelTime);
     o["heading_start"] = jsonNumber(s.headingAtStart);
     o["heading_end"] = jsonNumber(s.headingAtTarget);
     o["method"] = QString::fromLatin1(methodName(s.method));
@@ -136,6 +142,10 @@ std::string solutionText(const Scenario& sc, const Solution& s)
     std::snprintf(buf, sizeof buf, "Minimum time: %.10g h (%.4f min), by the %s method\n", s.travelTime,
                   60.0 * s.travelTime, methodName(s.method));
     out += buf;
+    if (sc.depart != 0.0 || (sc.field && !sc.field->stationary())) {
+        std::snprintf(buf, sizeof buf, "Departure at t = %.10g h, arrival at t = %.10g h\n", sc.depart, sc.depart + s.travelTime);
+        out += buf;
+    }
     std::snprintf(buf, sizeof buf, "Heading at A: %.6f° (%.10g rad); on arrival at B: %.6f° (%.10g rad)\n",
                   degrees(s.headingAtStart), s.headingAtStart, degrees(s.headingAtTarget), s.headingAtTarget);
     out += buf;
@@ -223,8 +233,9 @@ QString fieldHelp()
                         .arg(QString::fromStdString(ps.description));
     }
     text += QStringLiteral(
-        "  expr: your own wind, u = --u EXPR, v = --v EXPR (km/h), in x and y (km), the constants pi and e\n"
-        "      and the --param KEY=VALUE names, e.g. --field expr --u \"-k*y\" --v \"0\" --param k=10;\n"
+        "  expr: your own wind, u = --u EXPR, v = --v EXPR (km/h), in x and y (km) and the time t (h), the\n"
+        "      constants pi and e and the --param KEY=VALUE names, e.g. --field expr --u \"-k*y\" --v \"0\"\n"
+        "      --param k=10;\n"
         "      + - * / ^, comparisons, && ||, c ? a : b and the functions sin cos tan asin acos atan atan2\n"
         "      sinh cosh tanh asinh acosh atanh exp log (= ln) log10 log2 sqrt abs sign rint floor ceil\n"
         "      hypot pow min max sum avg\n");
@@ -234,8 +245,11 @@ QString fieldHelp()
 QString helpDescription()
 {
     return QStringLiteral(
-        "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a stationary "
-        "wind field. Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
+        "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a wind field, "
+        "stationary or changing with time (--depart T0 sets the departure on the wind's clock, in hours;\n"
+        "times printed are from the departure, \"arrival\" in the JSON is T0 + the flight time; in a wind\n"
+        "that changes with time the solver's answer is not certified optimal, except for the tidal\n"
+        "stream's closed form, and the maps and overlays that assume a stationary wind refuse it). Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
         "and no other option, it opens the window on that scenario (a file that does not validate is\n"
         "refused in the window, which stays on the last session's scenario). Qt's own options (-platform,\n"
         "-style, -qwindowgeometry, -reverse, ...) are accepted; any other unknown option is refused.\n\n")
@@ -246,7 +260,8 @@ QString helpDescription()
             "its values.\n"
             "\nExports (the window's drawing, rendered without a display): --export-png/--export-pdf/\n"
             "--export-svg FILE at --size WxH (default %2x%3, each side %4 to %5 pixels), --export-csv FILE for\n"
-            "the optimal path (t,x,y,beta,u,v,ground_speed,H,beta_deg: h, km, km, rad, km/h, km/h, km/h, 1, deg),\n"
+            "the optimal path (t,x,y,beta,u,v,ground_speed,H,beta_deg: h, km, km, rad, km/h, km/h, km/h, 1, deg;\n"
+            "t from the departure, the wind taken at the clock time T0 + t),\n"
             "--export-handout FILE.pdf for a handout for the class (one A4 page, two at most: the title and\n"
             "date, the plane view as vectors, the scenario, the results with the baselines and the global\n"
             "check, the heading plot and notes on the figure; in English). They can be combined, and wait up\n"

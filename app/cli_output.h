@@ -13,9 +13,12 @@
 
 namespace zermelo::cli {
 
-/// {"status", "message", "code", "time", "heading_start", "heading_end", "method", "extremals": [...]},
-/// angles in radians, null figures when there is no path; "code" is the diagnostic's stable name.
-QByteArray solutionJson(const Solution& solution);
+/// {"status", "message", "code", "depart", "time", "arrival", "heading_start", "heading_end", "method",
+/// "extremals": [...], "global_check": {...}}, angles in radians, times in hours ("time" the flight's
+/// length, "depart" and "arrival" = depart + time on the wind's clock), null figures when there is
+/// no path; "code" is the diagnostic's stable name. In a wind that changes with time
+/// "global_check" has "time_varying": true and "note" saying why nothing is certified.
+QByteArray solutionJson(const Scenario& scenario, const Solution& solution);
 
 /// The solution in words: the scenario, the time, the headings in degrees and radians, every extremal.
 std::string solutionText(const Scenario& scenario, const Solution& solution);

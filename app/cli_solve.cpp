@@ -33,7 +33,7 @@ int runSolve(const Request& r, std::FILE* out, std::FILE* err)
     if (s.status == SolveStatus::InvalidInput)
         std::fprintf(err, "zermelo-navigator: invalid input: %s\n", s.message.c_str());
     if (r.json) {
-        const QByteArray json = solutionJson(s);
+        const QByteArray json = solutionJson(scenario, s);
         std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), out);
     } else {
         std::fputs(solutionText(scenario, s).c_str(), out);

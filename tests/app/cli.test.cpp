@@ -915,3 +915,82 @@ TEST_CASE("CLI: the window opens the scenario file it is given, as the desktop g
         CHECK(r.err.contains("mine.zermelo.json"));
     }
 }
+
+TEST_CASE("CLI --depart: a tide solved in closed form, the departure and the arrival on the wind's clock", "[app][cli][time]")
+{
+    // The tide w(t) = (au sin(2πt/P), 0): the flight with the printed constant heading is flown
+    // here by Simpson's rule on x' = V e_β + w(t0 + t) (the right-hand side depends on t alone) and
+    // must land on B at the printed time.
+    const double V = 3.0, au = 2.0, P = 2.0, t0 = 1.25;
+    const Run r = runApp({"--solve", "--field", "tidal", "--param", "au=2", "--param", "period=2", "--speed", "3",
+                          "--depart", "1.25", "--from", "0,0", "--to", "4,1", "--json"});
+    INFO(r.err.toStdString());
+    REQUIRE(r.exitCode == 0);
+    const QJsonObject o = json(r);
+    CHECK(o["method"].toString() == "closed-form");
+    CHECK_THAT(o["depart"].toDouble(), WithinAbs(t0, 0.0));
+    const double T = o["time"].toDouble(), beta = o["heading_start"].toDouble();
+    CHECK_THAT(o["arrival"].toDouble(), WithinRel(t0 + T, 1e-15));
+    CHECK(o["global_check"].toObject()["certified"].toBool());
+    CHECK_FALSE(o["global_check"].toObject()["time_varying"].toBool());
+    const int n = 4000;
+    const double h = T / n, w = 2.0 * M_PI / P;
+    double x = 0.0, y = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const double t = t0 + k * h;
+        const auto u = [&](double s) { return V * std::cos(beta) + au * std::sin(w * s); };
+        x += h / 6.0 * (u(t) + 4.0 * u(t + 0.5 * h) + u(t + h));
+        y += h * V * std::sin(beta);
+    }
+    CHECK_THAT(x, WithinAbs(4.0, 1e-8));
+    CHECK_THAT(y, WithinAbs(1.0, 1e-8));
+    // Another departure meets another tide.
+    const QJsonObject later = json(runApp({"--solve", "--field", "tidal", "--param", "au=2", "--param", "period=2", "--speed",
+                                           "3", "--depart", "2.25", "--from", "0,0", "--to", "4,1", "--json"}));
+    CHECK(std::abs(later["time"].toDouble() - T) > 1e-3);
+}
+
+TEST_CASE("CLI --depart: a drifting vortex is solved by shooting and not certified, in JSON and in words", "[app][cli][time]")
+{
+    const QStringList args{"--solve", "--field", "moving-vortex", "--param", "vx=1", "--depart", "0.5", "--from", "-1.5,0.5", "--to", "2,0.5"};
+    const Run r = runApp(args + QStringList{"--json"});
+    INFO(r.err.toStdString());
+    REQUIRE(r.exitCode == 0);
+    const QJsonObject o = json(r);
+    CHECK(o["method"].toString() == "shooting");
+    const QJsonObject check = o["global_check"].toObject();
+    CHECK_FALSE(check["certified"].toBool());
+    CHECK(check["time_varying"].toBool());
+    CHECK(check["method"].toString() == "none");
+    CHECK(check["note"].toString().contains("the optimality of this path is not certified"));
+    CHECK_THAT(o["arrival"].toDouble(), WithinRel(0.5 + o["time"].toDouble(), 1e-15));
+    const Run words = runApp(args);
+    REQUIRE(words.exitCode == 0);
+    CHECK(words.out.contains("Departure at t = 0.5 h"));
+    CHECK(words.out.contains("the wind changes with time: the optimality of this path is not certified"));
+}
+
+TEST_CASE("CLI --depart: bad departures and unknown names in a typed wind exit 2 with the reason", "[app][cli][time]")
+{
+    struct Bad {
+        QStringList args;
+        const char* says;
+    };
+    const std::vector<Bad> cases{
+        {{"--solve", "--from", "1,1", "--depart", "nan"}, "--depart"},
+        {{"--solve", "--from", "1,1", "--depart", "inf"}, "--depart"},
+        {{"--solve", "--from", "1,1", "--depart", "soon"}, "--depart"},
+        {{"--solve", "--from", "1,1", "--depart", "2e6"}, "departure time"},
+        {{"--solve", "--field", "expr", "--u", "s*x", "--v", "0", "--from", "1,1"}, "unknown name 's'"},
+        {{"--solve", "--field", "expr", "--u", "t*x", "--v", "0", "--param", "t=2", "--from", "1,1"}, "t"},
+        {{"--export-map", "map.csv", "--field", "double-gyre", "--to", "1,0.5"}, "changes with time"},
+    };
+    for (const Bad& b : cases) {
+        const Run r = runApp(b.args);
+        INFO(b.args.join(' ').toStdString() << "\n" << r.err.toStdString());
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.contains(b.says));
+    }
+    const Run help = runApp({"--help"});
+    CHECK(help.out.contains("--depart"));
+}

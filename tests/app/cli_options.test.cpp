@@ -94,7 +94,7 @@ TEST_CASE("CLI options: the flags make the scenario", "[cli][options]")
         const WindFieldPtr built = buildField(r);
         const WindFieldPtr preset = makeField("jet", {{"U", 8.0}, {"L", 1.5}}, 12.0);
         for (const Vec2& p : {Vec2(0.0, 0.0), Vec2(1.0, 0.3), Vec2(-2.0, 1.1)})
-            CHECK((built->velocity(p) - preset->velocity(p)).norm() <= 1e-15);
+            CHECK((built->velocity(p, kStationaryTime) - preset->velocity(p, kStationaryTime)).norm() <= 1e-15);
         // The Jacobian's scale: the size of the problem, |B| + |A − B|.
         REQUIRE(r.jacobianScale);
         CHECK(*r.jacobianScale == Approx(Vec2(0.5, 0.25).norm() + Vec2(1.0, -1.25).norm()));
@@ -115,7 +115,7 @@ TEST_CASE("CLI options: the flags make the scenario", "[cli][options]")
         CHECK(r.state.uExpression == "-k*y");
         CHECK(r.state.vExpression == "0");
         const WindFieldPtr built = buildField(r);
-        CHECK((built->velocity({0.3, 0.7}) - Vec2(-7.0, 0.0)).norm() <= 1e-12);
+        CHECK((built->velocity({0.3, 0.7}, kStationaryTime) - Vec2(-7.0, 0.0)).norm() <= 1e-12);
     }
     SECTION("with a bundled scenario: the file as the model reads it, the flags on top")
     {
