@@ -59,6 +59,24 @@ TEST_CASE("ScenarioState: JSON round trip and refusals", "[model][state]")
         CHECK_FALSE(ScenarioState::fromJson(j, &error));
         CHECK(error.contains("start"));
     }
+    SECTION("the departure time: optional, saved when not 0, refused when not a finite number in range")
+    {
+        CHECK_FALSE(s.toJson().contains("depart")); // files without it read as before
+        s.depart = -2.5;
+        QJsonObject j = s.toJson();
+        CHECK(j["depart"].toDouble() == -2.5);
+        QString error;
+        const auto back = ScenarioState::fromJson(j, &error);
+        REQUIRE(back);
+        CHECK(back->depart == -2.5);
+        CHECK(coreScenario(*back, buildField(*back), back->start).depart == -2.5);
+        j["depart"] = "noon";
+        CHECK_FALSE(ScenarioState::fromJson(j, &error));
+        CHECK(error.contains("depart"));
+        j["depart"] = 2.0 * kMaxDepart;
+        CHECK_FALSE(ScenarioState::fromJson(j, &error));
+        CHECK(error.contains("depart"));
+    }
 }
 
 TEST_CASE("ScenarioState: wavefront times parse", "[model][state]")
