@@ -442,6 +442,10 @@
         <translation>hranice rodiny musí být platná oblast</translation>
     </message>
     <message>
+        <source>family.arrival</source>
+        <translation>rodina extremál do B ve větru, který se mění s časem, potřebuje čas příletu do B (konečný čas hodin v rozmezí ±%1 h)</translation>
+    </message>
+    <message>
         <source>map.grid-size</source>
         <translation>mřížka mapy času do cíle potřebuje 1 až %1 buněk na stranu</translation>
     </message>

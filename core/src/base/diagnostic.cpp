@@ -142,6 +142,8 @@ constexpr Entry kTable[] = {
     {C::FamilyTooLarge, "family.too-large", "a family of that many members × samples is absurdly large"},
     {C::FamilyDuration, "family.duration", "the duration of a family must be positive and finite"},
     {C::FamilyBounds, "family.bounds", "the bounds of a family must be a valid box"},
+    {C::FamilyArrival, "family.arrival",
+     "the family into B in a wind that changes with time needs the time of arrival at B (a finite clock time within ±%1 h)"},
     {C::MapGridSize, "map.grid-size", "a time-to-go grid needs between 1 and %1 cells a side"},
     {C::MapGridBox, "map.grid-box", "the box of a time-to-go grid must be finite with xMin < xMax and yMin < yMax"},
     {C::MapHeadings, "map.headings", "a time-to-go map needs between 3 and %1 headings"},

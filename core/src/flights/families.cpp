@@ -34,9 +34,9 @@ void requireOptions(const FamilyOptions& options)
 
 Family family(const Scenario& scenario, const FamilyOptions& options, bool backward)
 {
-    detail::requireScenario(scenario);
+    const double clock = detail::familyClock(scenario, backward, options.arrival);
     requireOptions(options);
-    const detail::MemberRequest req{options.samples, options.duration, options.bounds, options.tolerances};
+    const detail::MemberRequest req{options.samples, options.duration, options.bounds, options.tolerances, clock};
     const Vec2 origin = backward ? scenario.target : scenario.start;
     const double direction = backward ? -1.0 : 1.0;
 

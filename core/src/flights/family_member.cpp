@@ -5,6 +5,7 @@
 #include "closed_form/shear_extremal.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace zermelo::detail {
 
@@ -31,6 +32,22 @@ void requireScenario(const Scenario& scenario)
 {
     if (auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(std::move(*problem));
+}
+
+double familyClock(const Scenario& scenario, bool backward, const std::optional<double>& arrival)
+{
+    if (auto problem = validateScenario(scenario))
+        throw DiagnosticError(std::move(*problem));
+    if (!backward)
+        return scenario.depart;
+    const bool given = arrival.has_value();
+    if ((!given && !scenario.field->stationary()) || (given && !(std::abs(*arrival) <= kMaxDepart)))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::FamilyArrival, {static_cast<std::int64_t>(kMaxDepart)}));
+    if (!given)
+        return scenario.depart;
+    if (!isFinite(scenario.field->velocity(scenario.target, *arrival)))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::WindNotFiniteAtEnds));
+    return *arrival;
 }
 
 void sampleMember(const Scenario& scenario, const Vec2& p0, double beta0, double direction, const MemberRequest& req,
@@ -69,6 +86,7 @@ void sampleMember(const Scenario& scenario, const Vec2& p0, double beta0, double
     io.samples = req.samples;
     io.bounds = req.bounds;
     io.tolerances = req.tolerances;
+    io.clock = req.clock;
     IntegratedPath integrated{std::move(path)}; // its storage is reused
     integrateExtremal(field, v, p0, beta0, direction, io, integrated);
     path = std::move(integrated.path);

@@ -20,19 +20,32 @@ struct MemberRequest {
     double duration = 1.0;
     std::optional<Box> bounds;
     Tolerances tolerances{1e-8, 1e-10, 100000}; ///< where the member is integrated (absTol in km)
+    /// The clock time (h) at p0: the departure from A forward, the arrival at B backward; the wind
+    /// is felt at clock + direction·t (core/MATH.md § Winds that change with time).
+    double clock = 0.0;
 };
 
 /// The extremal from (p0, β0), forward (direction +1, t = time since p0) or backward (direction
 /// −1, t = time-to-go to p0), sampled uniformly in t. Calm and uniform wind have straight
 /// extremals with constant heading, p = p0 ± (V e_β + w) t; the linear shear has its closed form
-/// (shear_extremal.hpp); any other field is integrated with Boost.Odeint. Fills path, keeping
-/// its capacity.
+/// (shear_extremal.hpp) (the three are stationary, so req.clock does not matter to them); any
+/// other field is integrated with Boost.Odeint with the clock. Fills path, keeping its capacity.
 void sampleMember(const Scenario& scenario, const Vec2& p0, double beta0, double direction, const MemberRequest& req,
                   std::vector<PathSample>& path);
 
 inline bool cancelledFlag(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
 
-/// Throws DiagnosticError with validateScenario's diagnostic when the scenario is not well formed.
+/// Throws DiagnosticError with validateStationaryScenario's diagnostic when the scenario is not
+/// well formed or its wind changes with time (the time-to-go map's check; the families take a
+/// wind that changes with time, families.cpp).
 void requireScenario(const Scenario& scenario);
+
+/// The checks of a fan or a family (validateScenario: a wind that changes with time is taken) and
+/// the clock time of its origin: the departure scenario.depart from A forward; backward, the
+/// arrival at B, which a wind that changes with time must be given (finite, within ±kMaxDepart)
+/// and a stationary one may be (then it must be finite; otherwise it is irrelevant and taken as
+/// the departure). Throws DiagnosticError: the scenario's diagnostic, FamilyArrival, or
+/// WindNotFiniteAtEnds for a wind with no value at B at the arrival.
+double familyClock(const Scenario& scenario, bool backward, const std::optional<double>& arrival);
 
 } // namespace zermelo::detail

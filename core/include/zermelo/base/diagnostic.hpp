@@ -128,6 +128,7 @@ enum class DiagnosticCode {
     FamilyTooLarge,               ///< —
     FamilyDuration,               ///< —
     FamilyBounds,                 ///< —
+    FamilyArrival,                ///< the largest |arrival time| (h, a count)
     MapGridSize,                  ///< the most cells a side
     MapGridBox,                   ///< —
     MapHeadings,                  ///< the largest number of headings

@@ -15,6 +15,8 @@ namespace zermelo {
 /// One member of a family: its defining heading and its sampled path.
 /// For the backward family into B: heading = β_B, path[k].t = time-to-go (0 at B) and path[0] is B.
 /// For the forward fan from A: heading = β_A, path[k].t = time since A and path[0] is A.
+/// In a wind that changes with time path[k] is where the member is at the clock time
+/// depart + t (from A) or arrival − t (into B).
 struct FamilyMember {
     double heading = 0.0;
     std::vector<PathSample> path;
@@ -38,16 +40,25 @@ struct FamilyOptions {
     /// Threads the members are computed on, the caller's included (0: the hardware's count); the
     /// result is the same for every count.
     int threads = 0;
+    /// The family into B only: the clock time (h) of the arrival at B, from which its members are
+    /// traced backward (at arrival − t; core/MATH.md § Winds that change with time). A wind that
+    /// changes with time needs it (without it backwardFamily refuses with FamilyArrival); for a
+    /// stationary wind it is irrelevant. When given it must be finite and within ±kMaxDepart.
+    /// The fan from A departs at scenario.depart and ignores it.
+    std::optional<double> arrival;
 };
 
-/// The backward family of extremals into the target (the optimal synthesis), one per β_B.
-/// Calm and uniform wind use straight lines and the linear shear its closed form
-/// (core/MATH.md § A start off the zero-wind line); other fields are integrated. Throws
-/// DiagnosticError (an std::invalid_argument) for an invalid scenario (validateScenario) or
-/// options. When cancelled, returns the members finished so far in heading order (a prefix).
+/// The backward family of extremals into the target (the optimal synthesis), one per β_B,
+/// arriving at B at options.arrival. Calm and uniform wind use straight lines and the linear shear
+/// its closed form (core/MATH.md § A start off the zero-wind line); other fields are integrated,
+/// with the clock. Throws DiagnosticError (an std::invalid_argument) for an invalid scenario
+/// (validateScenario), options, or a wind that changes with time without options.arrival
+/// (FamilyArrival). When cancelled, returns the members finished so far in heading order (a prefix).
 Family backwardFamily(const Scenario& scenario, const FamilyOptions& options);
 
-/// The forward fan of extremals from the start, one per β_A.
+/// The forward fan of extremals from the start, one per β_A, departing at scenario.depart: its
+/// wavefronts (wavefronts.hpp) are the isochrones, where the airship can be at depart + τ, in a
+/// wind that changes with time too. Throws as backwardFamily (arrival aside).
 Family forwardFan(const Scenario& scenario, const FamilyOptions& options);
 
 } // namespace zermelo
