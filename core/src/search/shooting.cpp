@@ -237,8 +237,7 @@ private:
             if (m_certifiedUpTo > 0.0) // also where no path was found: none arrives before it
                 c.lowerBound = m_certifiedUpTo;
         }
-        if (m_sc.field->stationary()) // the Jacobi fields and the check are for stationary winds
-            detail::classifyExtremals(sol, m_sc, m_options);
+        detail::classifyExtremals(sol, m_sc, m_options); // with the clock in a wind that changes with time
         if (!sol)
             describeFailure(sol);
         return sol;

@@ -164,20 +164,33 @@ namespace {
 /// The fan as the cut locus reads it: rays by index, samples by time index.
 class FanView {
 public:
-    FanView(const JacobiFan& fan) : m_fan(fan), m_n(static_cast<int>(fan.rays.size())), m_wraps(wraps(fan))
+    FanView(const JacobiFan& fan) : m_fan(fan), m_n(static_cast<int>(fan.rays.size())), m_wraps(wraps(fan)), m_prefix(fan.stationary)
     {
         m_usable.resize(fan.rays.size());
+        if (!m_prefix)
+            m_positive.resize(fan.rays.size());
         for (std::size_t r = 0; r < fan.rays.size(); ++r) {
             const JacobiField& ray = fan.rays[r];
             // Samples of a minimum-principle ray before its first conjugate point: on the front's
-            // locally optimal sheets.
+            // locally optimal sheets. In a stationary wind the margin keeps the sign it has at the
+            // origin; in one that changes with time the ray is a minimum-principle extremal to its
+            // sample k where the margin there is positive (core/MATH.md § Winds that change with
+            // time), which before the first conjugate point (ρ keeps its starting sign, J = ±ρ m)
+            // is where J_k > 0.
+            const double tc = ray.conjugatePoints.empty() ? kInf : ray.conjugatePoints.front().time;
             std::size_t k = 0;
-            if (initialSign(ray) > 0) {
-                const double tc = ray.conjugatePoints.empty() ? kInf : ray.conjugatePoints.front().time;
+            if (!m_prefix || initialSign(ray) > 0)
                 while (k < ray.path.size() && ray.path[k].t < tc)
                     ++k;
-            }
             m_usable[r] = k;
+            if (!m_prefix) {
+                std::vector<char>& positive = m_positive[r];
+                positive.assign(k, 0);
+                for (std::size_t i = 1; i < k; ++i)
+                    positive[i] = ray.focus[i] > 0.0;
+                if (k > 0)
+                    positive[0] = initialSign(ray) > 0;
+            }
         }
         std::size_t samples = 0;
         for (const JacobiField& r : fan.rays)
@@ -194,7 +207,13 @@ public:
     int nextRay(int r) const { return r + 1 == m_n ? 0 : r + 1; }
     double dBeta() const { return kTwoPi / m_n; }
     bool has(int r, int k) const { return static_cast<std::size_t>(k) < ray(r).path.size(); }
-    bool usable(int r, int k) const { return static_cast<std::size_t>(k) < m_usable[static_cast<std::size_t>(r)]; }
+    bool usable(int r, int k) const
+    {
+        const auto ray = static_cast<std::size_t>(r), sample = static_cast<std::size_t>(k);
+        return sample < m_usable[ray] && (m_prefix || m_positive[ray][sample]);
+    }
+    /// The usable samples of each ray are a prefix of it (a stationary wind).
+    bool prefix() const { return m_prefix; }
     Vec2 x(int r, int k) const { return ray(r).path[static_cast<std::size_t>(k)].position(); }
     Vec2 dx(int r, int k) const { return ray(r).variation[static_cast<std::size_t>(k)]; }
     double t(int k) const { return k * m_dt; }
@@ -211,7 +230,9 @@ private:
     const JacobiFan& m_fan;
     int m_n;
     bool m_wraps;
+    bool m_prefix;
     std::vector<std::size_t> m_usable;
+    std::vector<std::vector<char>> m_positive; ///< a wind that changes with time: the margin > 0 at each sample
     int m_samples = 0;
     double m_dt = 0.0;
 };
@@ -370,7 +391,14 @@ std::vector<char> reachedEarlier(const FanView& fan, double gap, const std::vect
     buckets.fill(points);
     for (int s = 0; s < fan.segments(); ++s) {
         const int r = fan.nextRay(s);
-        for (int k = 0; k < last && fan.usable(s, k + 1) && fan.usable(r, k + 1); ++k) {
+        for (int k = 0; k < last; ++k) {
+            if (!fan.usable(s, k + 1) || !fan.usable(r, k + 1)) {
+                if (fan.prefix())
+                    break; // the usable samples are a prefix: those at k are too
+                continue;
+            }
+            if (!fan.prefix() && (!fan.usable(s, k) || !fan.usable(r, k)))
+                continue;
             const Vec2 a0 = fan.x(s, k), a1 = fan.x(s, k + 1), b0 = fan.x(r, k), b1 = fan.x(r, k + 1);
             const Vec2 lo = a0.cwiseMin(a1).cwiseMin(b0).cwiseMin(b1), hi = a0.cwiseMax(a1).cwiseMax(b0).cwiseMax(b1);
             if (hi.x() < box.xMin || lo.x() > box.xMax || hi.y() < box.yMin || lo.y() > box.yMax)

@@ -31,6 +31,12 @@
 // m0 > 0 (the margin keeps its sign along any extremal, conjugate.hpp). Other fields (rotation
 // included, whose Jacobi field tests/core/theory/conjugate.test.cpp derives in the co-rotating frame) are
 // integrated.
+//
+// A wind that changes with time (core/MATH.md § Winds that change with time) is never one of the
+// three (they are stationary): its Jacobi field is integrated with the clock from the departure,
+// and the minimum principle is judged by the margin at arrival, whose sign is that of μ all along
+// (the margin itself may change sign before B). Nothing is certified there, so no extremal is
+// classified globally optimal.
 #include "search/solver_detail.hpp"
 #include "numerics/task_pool.hpp"
 
@@ -82,7 +88,8 @@ void classifyExtremals(Solution& sol, const Scenario& scenario, const SolverOpti
             e.kind = ExtremalClass::Unclassified;
             continue;
         }
-        const bool local = startMargin(scenario, e) > 0.0 && !std::isfinite(e.conjugateTime);
+        const double margin = scenario.field->stationary() ? startMargin(scenario, e) : arrivalMargin(scenario, e);
+        const bool local = margin > 0.0 && !std::isfinite(e.conjugateTime);
         e.kind = local ? ExtremalClass::LocallyOptimal : ExtremalClass::NotLocallyOptimal;
         // The fastest (several where they tie: B on the cut locus of A), when the check certified it.
         if (local && sol.check.certified && e.time <= fastest * (1.0 + kAtArrival))

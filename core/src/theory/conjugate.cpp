@@ -3,6 +3,7 @@
 #include "zermelo/theory/conjugate.hpp"
 
 #include "fields/field_dispatch.hpp"
+#include "flights/family_member.hpp"
 #include "numerics/sampled_integration.hpp"
 #include "numerics/steppers.hpp"
 #include "numerics/task_pool.hpp"
@@ -24,12 +25,12 @@ namespace {
 
 using Stepper = detail::DenseDopri5Of<JacobiState, detail::JacobiErrorChecker>;
 
-/// J = (dx/dt) × δx at a state, the velocity taken along the integration (direction · f).
+/// J = (dx/dt) × δx at a state and clock time t, the velocity taken along the integration (direction · f).
 template <class Field>
-double focusAt(const Field& field, double airspeed, double direction, const JacobiState& s)
+double focusAt(const Field& field, double airspeed, double direction, const JacobiState& s, double t)
 {
     const double inv = 1.5 - 0.5 * (s[2] * s[2] + s[3] * s[3]); // as in JacobiRhs
-    const Vec2 w = field.velocity(Vec2(s[0], s[1]), kStationaryTime);
+    const Vec2 w = field.velocity(Vec2(s[0], s[1]), t);
     const double vx = direction * (airspeed * s[2] * inv + w.x()), vy = direction * (airspeed * s[3] * inv + w.y());
     return vx * s[5] - vy * s[4];
 }
@@ -57,9 +58,9 @@ public:
 
     void run(const Vec2& origin, double beta0)
     {
-        const JacobiRhs<Field> rhs{&m_field, m_V, m_o.direction};
+        const JacobiRhs<Field> rhs{&m_field, m_V, m_o.direction, m_o.clock};
         const JacobiState s0{origin.x(), origin.y(), std::cos(beta0), std::sin(beta0), 0.0, 0.0, 1.0};
-        const double scale = std::max(1.0, m_V + m_field.velocity(origin, kStationaryTime).norm());
+        const double scale = std::max(1.0, m_V + m_field.velocity(origin, m_o.clock).norm());
         m_stepper.initialize(s0, 0.0, std::min(m_o.duration / m_o.samples, 0.01 / scale));
         m_offset = beta0 - std::atan2(s0[3], s0[2]);
         m_c = s0[2];
@@ -92,7 +93,7 @@ private:
                                      : std::atan2(s[3], s[2]) + m_offset + kTwoPi * (m_turns + branchCrossings(m_c, m_s, s[2], s[3]));
         m_out.path.push_back({t, s[0], s[1], beta});
         m_out.variation.emplace_back(s[4], s[5]);
-        m_out.focus.push_back(t == 0.0 ? 0.0 : focusAt(m_field, m_V, m_o.direction, s));
+        m_out.focus.push_back(t == 0.0 ? 0.0 : focusAt(m_field, m_V, m_o.direction, s, m_o.clock + m_o.direction * t));
         if (t > 0.0)
             watch(t, normalVariation(s));
         return m_o.bounds && !m_o.bounds->contains(Vec2(s[0], s[1]));
@@ -156,6 +157,8 @@ void requireOptions(const JacobiOptions& o)
         throw DiagnosticError(Diagnostic(DiagnosticCode::FamilyBounds));
     if (o.direction != 1.0 && o.direction != -1.0)
         throw DiagnosticError(Diagnostic(DiagnosticCode::JacobiDirection));
+    if (!std::isfinite(o.clock))
+        throw DiagnosticError(Diagnostic(DiagnosticCode::DepartNotFinite));
 }
 
 /// Integrates into `out`, reusing the storage it has.
@@ -182,8 +185,7 @@ void integrateInto(const WindField& field, double airspeed, const Vec2& origin, 
 
 JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool backward)
 {
-    if (const auto problem = validateStationaryScenario(scenario))
-        throw DiagnosticError(*problem);
+    const double clock = detail::familyClock(scenario, backward, options.arrival);
     if (options.count < 3 || options.count > 100000)
         throw DiagnosticError(Diagnostic(DiagnosticCode::FanRays, {std::int64_t{3}, std::int64_t{100000}}));
     if (options.samples < 2 || options.samples > 100000)
@@ -196,12 +198,15 @@ JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool ba
     jo.samples = options.samples;
     jo.bounds = options.bounds;
     jo.tolerances = options.tolerances;
+    jo.clock = clock;
     requireOptions(jo);
 
     JacobiFan out;
     out.origin = backward ? scenario.target : scenario.start;
     out.backward = backward;
     out.duration = options.duration;
+    out.clock = clock;
+    out.stationary = scenario.field->stationary();
     // Reserved here, not in the workers (see families.cpp: a worker's arena gives its pages back).
     std::vector<JacobiField> rays(static_cast<std::size_t>(options.count));
     for (auto& r : rays) {
@@ -226,8 +231,6 @@ JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& ori
                         const JacobiOptions& options)
 {
     requireOptions(options);
-    if (auto refused = requireStationary(field)) // conjugate points are classified for stationary winds
-        throw DiagnosticError(std::move(*refused));
     if (!std::isfinite(airspeed))
         throw DiagnosticError(Diagnostic(DiagnosticCode::AirspeedNotFinite));
     if (!(airspeed > 0.0))
@@ -247,12 +250,19 @@ JacobiField jacobiField(const Scenario& scenario, const Extremal& extremal, int 
     o.duration = extremal.time;
     o.samples = samples;
     o.tolerances.absTol = 1e-11 * std::max(1.0, (scenario.target - scenario.start).norm());
+    o.clock = scenario.depart;
     return jacobiField(*scenario.field, scenario.airspeed, scenario.start, extremal.headingStart, o);
 }
 
 double startMargin(const Scenario& scenario, const Extremal& extremal)
 {
     return headingSpeedMargin(*scenario.field, scenario.airspeed, scenario.start, extremal.headingStart, scenario.depart);
+}
+
+double arrivalMargin(const Scenario& scenario, const Extremal& extremal)
+{
+    const Vec2 b = extremal.path.empty() ? scenario.target : extremal.path.back().position();
+    return headingSpeedMargin(*scenario.field, scenario.airspeed, b, extremal.headingEnd, scenario.depart + extremal.time);
 }
 
 JacobiFan forwardJacobiFan(const Scenario& scenario, const JacobiFanOptions& options) { return fan(scenario, options, false); }

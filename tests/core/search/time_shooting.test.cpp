@@ -158,11 +158,22 @@ TEST_CASE("Time shooting: the stationary-only computations refuse a wind that ch
         }
         return false;
     };
+    // The fans from A depart at the scenario's departure and are computed in time; the family
+    // into B needs its arrival time (tests/core/flights/time_families.test.cpp).
     FamilyOptions fo;
-    CHECK(refused([&] { backwardFamily(sc, fo); }));
-    CHECK(refused([&] { forwardFan(sc, fo); }));
+    fo.count = 8;
+    fo.samples = 5;
+    CHECK_NOTHROW(forwardFan(sc, fo));
     JacobiFanOptions jo;
-    CHECK(refused([&] { forwardJacobiFan(sc, jo); }));
+    jo.count = 8;
+    jo.samples = 5;
+    CHECK_NOTHROW(forwardJacobiFan(sc, jo));
+    try {
+        backwardFamily(sc, fo);
+        FAIL("the family into B was drawn without an arrival time");
+    } catch (const DiagnosticError& e) {
+        CHECK(e.diagnostic().code == DiagnosticCode::FamilyArrival);
+    }
     CHECK(refused([&] { gridRoute(sc); }));
     GridSpec grid;
     grid.box = {-1.0, 2.0, -1.0, 2.0};

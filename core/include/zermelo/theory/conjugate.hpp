@@ -24,6 +24,10 @@ struct JacobiOptions {
     std::optional<Box> bounds;     ///< stop where the path leaves this box (the first sample outside is kept)
     /// Of the extremal (absTol in km); its variation is held 1000× looser (see steppers.hpp).
     Tolerances tolerances{1e-9, 1e-11, 100000};
+    /// The clock time (h) at the origin: the wind and its derivatives are taken at
+    /// clock + direction·t (core/MATH.md § Winds that change with time). Finite; irrelevant to a
+    /// stationary wind.
+    double clock = 0.0;
 };
 
 /// A conjugate point: where J changes sign.
@@ -64,20 +68,29 @@ struct JacobiField {
 };
 
 /// The Jacobi field along the extremal from `origin` with heading `heading` (the variational
-/// equations of dynamics.hpp, JacobiRhs, integrated with the extremal by Dormand–Prince 5(4)).
-/// Throws DiagnosticError (a std::invalid_argument) for a non-positive duration, fewer than 2 samples, a bad box
-/// or a wind that changes with time (WindNotStationary).
+/// equations of dynamics.hpp, JacobiRhs, integrated with the extremal by Dormand–Prince 5(4)),
+/// in a wind that changes with time with its coefficients at the clock time (options.clock): the
+/// variation of β0 at a fixed time at the origin. Throws DiagnosticError (a std::invalid_argument)
+/// for a non-positive duration, fewer than 2 samples, a bad box or a clock that is not finite.
 JacobiField jacobiField(const WindField& field, double airspeed, const Vec2& origin, double heading,
                         const JacobiOptions& options);
 
-/// The Jacobi field along an extremal A → B of a solution: from A with β_A over its time.
+/// The Jacobi field along an extremal A → B of a solution: from A with β_A over its time,
+/// departing at scenario.depart.
 JacobiField jacobiField(const Scenario& scenario, const Extremal& extremal, int samples = 200);
 
 /// The margin V + w(A)·e_β of an extremal at its start. Its sign is the same all along the
 /// extremal (the costate λ = −e_β / (V + w·e_β) of a linear equation cannot blow up), positive for
 /// a minimum-principle extremal; where it is negative the extremal maximises the Hamiltonian and
-/// no neighbouring path is slower.
+/// no neighbouring path is slower. In a wind that changes with time the margin can change sign
+/// along the way, and only its sign at arrival decides (arrivalMargin).
 double startMargin(const Scenario& scenario, const Extremal& extremal);
+
+/// The margin V + w·e_β of an extremal at its arrival at B, at the clock time depart + T with the
+/// heading β_B: positive for a minimum-principle extremal in any wind, the wind that changes with
+/// time included (core/MATH.md § Winds that change with time: μ keeps its sign and H(T) = 0 gives
+/// μ(T) = 1/m(T)).
+double arrivalMargin(const Scenario& scenario, const Extremal& extremal);
 
 /// Options of the fans of Jacobi fields. count in [3, 100000], samples in [2, 100000],
 /// count × samples ≤ 5e7; otherwise DiagnosticError.
@@ -88,6 +101,10 @@ struct JacobiFanOptions {
     std::optional<Box> bounds;  ///< rays stop where they leave it
     Tolerances tolerances{1e-8, 1e-10, 100000}; ///< as in JacobiOptions
     const std::atomic<bool>* cancel = nullptr; ///< when set and true, the fan returns incomplete
+    /// The family into B only: the clock time (h) of the arrival at B, as FamilyOptions::arrival
+    /// (needed for a wind that changes with time, else FamilyArrival; irrelevant to a stationary
+    /// one). The fan from A departs at scenario.depart.
+    std::optional<double> arrival;
 };
 
 /// A fan of extremals with their Jacobi fields from one origin, in heading order.
@@ -95,16 +112,25 @@ struct JacobiFan {
     Vec2 origin;
     bool backward = false;          ///< the family into B (t = time-to-go, β0 = β_B) rather than the fan from A
     double duration = 0.0;
+    /// The clock time at the origin (the departure from A, the arrival at B): the rays' samples at
+    /// t are at the clock time clock ± t.
+    double clock = 0.0;
+    /// The wind does not change with time: the margin keeps the sign it has at the origin along
+    /// every ray (in a wind that changes with time it may not, and the cut locus reads its sign
+    /// at each sample from J).
+    bool stationary = true;
     std::vector<JacobiField> rays;  ///< rays[i].heading = 2π i / count
     bool complete = true;           ///< false when cancelled (rays then holds a prefix)
 };
 
-/// The fan from A (forward, over β_A) with Jacobi fields, on the calling thread's pool. Throws
-/// DiagnosticError (a std::invalid_argument) for an invalid scenario or options.
+/// The fan from A (forward, over β_A) with Jacobi fields, on the calling thread's pool, departing
+/// at scenario.depart. Throws DiagnosticError (a std::invalid_argument) for an invalid scenario or
+/// options.
 JacobiFan forwardJacobiFan(const Scenario& scenario, const JacobiFanOptions& options);
 
-/// The family into B (backward, over β_B) with Jacobi fields: its conjugate points are the focal
-/// points of the optimal synthesis into B.
+/// The family into B (backward, over β_B) with Jacobi fields, arriving at options.arrival: its
+/// conjugate points are the focal points of the optimal synthesis into B. Throws as
+/// forwardJacobiFan, and FamilyArrival for a wind that changes with time without an arrival.
 JacobiFan backwardJacobiFan(const Scenario& scenario, const JacobiFanOptions& options);
 
 /// The fan as a plain Family (heading and path of each ray), for wavefronts().
