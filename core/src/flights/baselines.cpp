@@ -26,7 +26,7 @@ using C = DiagnosticCode;
 // Common checks; None when the scenario and options can be flown.
 Diagnostic problem(const Scenario& scenario, const BaselineOptions& options)
 {
-    if (auto refused = validateStationaryScenario(scenario))
+    if (auto refused = validateScenario(scenario))
         return std::move(*refused);
     if (options.samples < 2 || options.samples > kMaxBaselineSamples)
         return Diagnostic(C::BaselineSamples, {std::int64_t{kMaxBaselineSamples}});
@@ -92,27 +92,30 @@ namespace {
 
 using State = std::array<double, 2>;
 
-/// Pursuit: the heading always points at B, so dx/dt = V (B − x)/|B − x| + w(x).
+/// Pursuit: the heading always points at B, so dx/dt = V (B − x)/|B − x| + w(x, t0 + t), t the
+/// time since the departure at the clock time t0.
 struct PursuitRhs {
     const WindField& field;
     double v;
     Vec2 b;
-    void operator()(const State& s, State& ds, double) const
+    double clock = 0.0;
+    void operator()(const State& s, State& ds, double t) const
     {
         const Vec2 p(s[0], s[1]);
         const Vec2 d = b - p;
         const double r = d.norm();
-        const Vec2 w = field.velocity(p, kStationaryTime);
+        const Vec2 w = field.velocity(p, clock + t);
         const Vec2 e = r > 0.0 ? Vec2(d / r) : Vec2::Zero();
         ds[0] = v * e.x() + w.x();
         ds[1] = v * e.y() + w.y();
     }
-    Vec2 velocity(const Vec2& p) const
+    Vec2 velocity(const Vec2& p, double t) const
     {
         State ds{};
-        (*this)(State{p.x(), p.y()}, ds, 0.0);
+        (*this)(State{p.x(), p.y()}, ds, t);
         return Vec2(ds[0], ds[1]);
     }
+    Vec2 wind(const Vec2& p, double t) const { return field.velocity(p, clock + t); }
 };
 
 /// Why the pursuit ends at p, time t and distance r from B without arriving (None: it goes on).
@@ -121,7 +124,7 @@ Diagnostic pursuitStops(const PursuitRhs& rhs, const Vec2& p, double t, double r
 {
     if (r > farAway)
         return Diagnostic(C::PursuitBlownAway, {t, p});
-    if (t >= maxTime && rhs.velocity(p).norm() <= 1e-6 * rhs.v)
+    if (t >= maxTime && rhs.velocity(p, t).norm() <= 1e-6 * rhs.v)
         return Diagnostic(C::PursuitStalls, {p}); // an equilibrium: the wind there is exactly opposite to the heading at B
     if (t >= maxTime)
         return Diagnostic(C::PursuitTimeout, {maxTime, p, r});
@@ -170,21 +173,21 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
     // The direction field is singular at B; the flight stops within a radius ε of B and the last
     // stretch is flown at the closing speed V + w·e there, e the unit vector towards B.
     const double radius = 1e-9 * length + 1e-12;
-    const PursuitRhs rhs{field, v, b};
+    const PursuitRhs rhs{field, v, b, scenario.depart};
     auto stepper = odeint::make_controlled(1e-12, 1e-10, odeint::runge_kutta_dopri5<State>());
     State s{a.x(), a.y()};
     double t = 0.0;
-    double dt = std::min(maxTime, length / (v + field.velocity(a, kStationaryTime).norm())) * 1e-2;
-    std::vector<Node> nodes{{0.0, a, rhs.velocity(a)}};
+    double dt = std::min(maxTime, length / (v + rhs.wind(a, 0.0).norm())) * 1e-2;
+    std::vector<Node> nodes{{0.0, a, rhs.velocity(a, 0.0)}};
     for (std::size_t steps = 1;; ++steps) {
         const Vec2 p(s[0], s[1]);
         const double r = (b - p).norm();
         if (r <= radius) {
             const Vec2 e = r > 0.0 ? Vec2((b - p) / r) : Vec2::Zero();
-            const double closing = v + field.velocity(p, kStationaryTime).dot(e);
+            const double closing = v + rhs.wind(p, t).dot(e);
             out.arrived = true;
             out.time = t + (closing > 0.0 ? r / closing : 0.0);
-            nodes.push_back({out.time, b, rhs.velocity(p)});
+            nodes.push_back({out.time, b, rhs.velocity(p, t)});
             break;
         }
         if (Diagnostic stop = pursuitStops(rhs, p, t, r, 100.0 * length, maxTime, steps)) {
@@ -193,7 +196,7 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
         }
         // No step may carry the airship farther than half the remaining distance: it cannot then
         // jump across B, where the heading reverses.
-        dt = std::min({dt, 0.5 * r / (v + field.velocity(p, kStationaryTime).norm()), maxTime - t});
+        dt = std::min({dt, 0.5 * r / (v + rhs.wind(p, t).norm()), maxTime - t});
         const State before = s;
         const double tBefore = t;
         int rejected = 0;
@@ -205,7 +208,7 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
             fail(out, Diagnostic(C::PursuitIntegrationFailed, {Vec2(before[0], before[1])}));
             break;
         }
-        nodes.push_back({t, Vec2(s[0], s[1]), rhs.velocity(Vec2(s[0], s[1]))});
+        nodes.push_back({t, Vec2(s[0], s[1]), rhs.velocity(Vec2(s[0], s[1]), t)});
     }
     out.path = pursuitPath(nodes, options.samples, a, b, out.arrived);
     return out;
@@ -239,7 +242,7 @@ std::vector<PathSample> trackPath(const WindField& field, const Scenario& scenar
             l = ell[seg] + std::clamp(u, 0.0, 1.0) * (ell[seg + 1] - ell[seg]);
         }
         const Vec2 p = (arrived && k == samples - 1) ? b : Vec2(a + l * e);
-        const Vec2 w = field.velocity(a + l * e, kStationaryTime);
+        const Vec2 w = field.velocity(a + l * e, scenario.depart + t);
         const Vec2 air = trackAirVelocity(v, w.dot(n), e, n);
         path.push_back({t, p.x(), p.y(), wrapAngle(std::atan2(air.y(), air.x()))});
     }
@@ -258,7 +261,7 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
     }
     const double v = scenario.airspeed;
     detail::TrackTimes track = detail::straightTrackTimes(*scenario.field, v, scenario.start, scenario.target,
-                                                          std::max(2 * options.samples, 512), 1e-9 * v);
+                                                          std::max(2 * options.samples, 512), 1e-9 * v, scenario.depart);
     if (track.arrived()) {
         out.arrived = true;
         out.time = track.time.back();
@@ -273,8 +276,50 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
 
 namespace zermelo::detail {
 
+namespace {
+
+/// The straight track in a wind that changes with time: the point at ℓ is reached at T(ℓ), and
+/// dT/dℓ = 1 / s(ℓ, clock + T), integrated by Dormand–Prince (tolerances 1e-13 h absolute, 1e-12
+/// relative) over each of the equal pieces in turn. Where the track cannot be flown is checked at
+/// every point the integrator evaluates and at the piece ends; groundSpeedAt(ℓ, t) returns NaN
+/// there, having set out.failure.
+template <class GroundSpeed>
+void timedTrack(double length, int pieces, double clock, const GroundSpeed& groundSpeedAt, TrackTimes& out)
+{
+    using Time = std::array<double, 1>;
+    bool bad = false;
+    const auto rhs = [&](const Time& T, Time& dT, double ell) {
+        const double s = bad ? kNaN : groundSpeedAt(ell, clock + T[0]);
+        if (std::isnan(s)) {
+            bad = true;
+            dT[0] = 0.0;
+            return;
+        }
+        dT[0] = 1.0 / s;
+    };
+    const double dl = length / pieces;
+    out.ell = {0.0};
+    out.time = {0.0};
+    out.ell.reserve(static_cast<std::size_t>(pieces) + 1);
+    out.time.reserve(static_cast<std::size_t>(pieces) + 1);
+    if (std::isnan(groundSpeedAt(0.0, clock)))
+        return;
+    auto stepper = odeint::make_controlled(1e-13, 1e-12, odeint::runge_kutta_dopri5<Time>());
+    Time T{0.0};
+    for (int k = 0; k < pieces; ++k) {
+        const double l0 = k * dl, l1 = k + 1 == pieces ? length : (k + 1) * dl;
+        odeint::integrate_adaptive(stepper, rhs, T, l0, l1, 0.25 * (l1 - l0));
+        if (bad || !std::isfinite(T[0]) || std::isnan(groundSpeedAt(l1, clock + T[0])))
+            break;
+        out.ell.push_back(l1);
+        out.time.push_back(T[0]);
+    }
+}
+
+} // namespace
+
 TrackTimes straightTrackTimes(const WindField& field, double airspeed, const Vec2& a, const Vec2& b, int pieces,
-                              double minSpeed)
+                              double minSpeed, double clock)
 {
     const double v = airspeed;
     const double length = (b - a).norm();
@@ -286,9 +331,9 @@ TrackTimes straightTrackTimes(const WindField& field, double airspeed, const Vec
     // s = w∥ + √(V² − w⊥²), which must stay positive. The flight time is T = ∫₀ᴸ dℓ / s(ℓ).
     TrackTimes out;
     Diagnostic& failure = out.failure;
-    const auto groundSpeed = [&](double ell) {
+    const auto groundSpeedAt = [&](double ell, double t) {
         const Vec2 p = a + ell * e;
-        const Vec2 w = field.velocity(p, kStationaryTime);
+        const Vec2 w = field.velocity(p, t);
         const double along = w.dot(e), across = w.dot(n);
         if (!std::isfinite(along) || !std::isfinite(across)) {
             failure = Diagnostic(C::WindNotFiniteAt, {p});
@@ -305,6 +350,11 @@ TrackTimes straightTrackTimes(const WindField& field, double airspeed, const Vec
         }
         return s;
     };
+    if (!field.stationary()) {
+        timedTrack(length, pieces, clock, groundSpeedAt, out);
+        return out;
+    }
+    const auto groundSpeed = [&](double ell) { return groundSpeedAt(ell, kStationaryTime); };
 
     // Cumulative time over the equal pieces of the segment, each by 10-point Gauss–Legendre; the
     // piece ends and the Gauss nodes also serve as the scan for points where the track is impossible.

@@ -15,6 +15,11 @@ namespace zermelo::detail {
 /// s = w∥ + √(V² − w⊥²), accumulated over `pieces` equal pieces by 10-point Gauss–Legendre each.
 /// The piece ends and the Gauss nodes are also the scan for where the track cannot be flown: the
 /// wind not finite there, |w⊥| > V, or s ≤ minSpeed (km/h).
+///
+/// In a wind that changes with time the track departs from a at the clock time `clock` and the
+/// point at ℓ is reached at T(ℓ) with dT/dℓ = 1 / s(ℓ, clock + T): an ODE, integrated by
+/// Dormand–Prince over the same pieces, whose evaluation points are then the scan. A stationary
+/// wind ignores the clock (the quadrature above).
 struct TrackTimes {
     std::vector<double> ell;   ///< arc lengths from a (km): 0, then each piece's end, up to the first piece that fails
     std::vector<double> time;  ///< the time of flight to each ell (h)
@@ -23,6 +28,6 @@ struct TrackTimes {
 };
 
 TrackTimes straightTrackTimes(const WindField& field, double airspeed, const Vec2& a, const Vec2& b, int pieces,
-                              double minSpeed);
+                              double minSpeed, double clock = kStationaryTime);
 
 } // namespace zermelo::detail
