@@ -8,6 +8,7 @@
 #include "zermelo/search/solver.hpp"
 
 #include "flights/time_test_support.hpp"
+#include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -294,10 +295,13 @@ TEST_CASE("Conjugate points in time: the shooting solver's extremals are classif
     const std::vector<Case> cases{
         {std::make_shared<PulsingJet>(7.0, 0.3, 4.0, 1.0), {-1.5, 0.3}, {2.5, 0.4}, 0.2},
         {makeField("moving-vortex", {{"vx", 1.0}, {"vy", 0.0}, {"cx", 0.0}, {"cy", 0.3}}, V), {-1.5, 0.5}, {2.0, 0.5}, 0.0},
+        // A tide of up to 1.6 V that at the departure blows against the heading harder than V:
+        // the margin is negative at A and positive at B, and only the one at B decides.
+        {makeField("tidal", {{"u0", 0.0}, {"au", -16.0}, {"av", 0.0}, {"period", 1.0}, {"phase", 1.2}}, V), {0.0, 0.0}, {3.0, 0.5}, 0.0},
     };
     SolverOptions options;
     options.threads = 1;
-    int classified = 0, notLocal = 0;
+    int classified = 0, notLocal = 0, signsDiffer = 0;
     for (const Case& c : cases) {
         sc.field = c.field;
         sc.start = c.a;
@@ -319,6 +323,8 @@ TEST_CASE("Conjugate points in time: the shooting solver's extremals are classif
             const Vec2 eB(std::cos(fd.centre.back()[2]), std::sin(fd.centre.back()[2]));
             const double margin = V + c.field->velocity(c.b, c.depart + e.time).dot(eB);
             const bool local = margin > 0.0 && roots.empty();
+            const Vec2 eA(std::cos(e.headingStart), std::sin(e.headingStart));
+            signsDiffer += (V + c.field->velocity(c.a, c.depart).dot(eA) > 0.0) != (margin > 0.0);
             CHECK(e.kind == (local ? ExtremalClass::LocallyOptimal : ExtremalClass::NotLocallyOptimal));
             if (!roots.empty()) {
                 REQUIRE(std::isfinite(e.conjugateTime));
@@ -330,6 +336,40 @@ TEST_CASE("Conjugate points in time: the shooting solver's extremals are classif
             notLocal += !local;
         }
     }
-    CHECK(classified >= 2);
-    INFO("not locally optimal: " << notLocal);
+    CHECK(classified >= 3);
+    CHECK(signsDiffer > 0); // the margin at A would have told otherwise
+    WARN("classified " << classified << ", not locally optimal " << notLocal << ", margin's sign changed " << signsDiffer);
+}
+
+TEST_CASE("Conjugate points in time: the cut locus of a drifting vortex's fan is reached by its two extremals at its time", "[core][conjugate][time]")
+{
+    const double V = 10.0;
+    Scenario sc;
+    sc.start = {1.0, 1.0};
+    sc.target = {0.0, 0.0};
+    sc.airspeed = V;
+    sc.field = makeField("moving-vortex", {}, V);
+    sc.depart = 0.3;
+    JacobiFanOptions o;
+    o.count = 360;
+    o.samples = 121;
+    o.duration = 0.6;
+    o.bounds = Box{-4.0, 5.0, -4.0, 5.0};
+    const JacobiFan fan = forwardJacobiFan(sc, o);
+    const CutLocus cut = cutLocus(fan);
+    REQUIRE_FALSE(cut.branches.empty());
+    int checked = 0;
+    for (const auto& branch : cut.branches)
+        for (std::size_t k = 0; k < branch.size(); k += 5) {
+            const CutPoint& p = branch[k];
+            INFO("cut point at t = " << p.time << " (" << p.position.x() << ", " << p.position.y() << ")");
+            REQUIRE(std::abs(angleDiff(p.headings[0], p.headings[1])) > 2.0 * kTwoPi / o.count); // two distinct extremals
+            for (const double h : p.headings) {
+                // The extremal of that heading, flown here from A at the departure, is there then.
+                const Ray r = flyRay(*sc.field, V, sc.start, h, sc.depart, p.time, 2000);
+                CHECK((Vec2(r[0], r[1]) - p.position).norm() <= 2.0 * p.error + 1e-6);
+            }
+            ++checked;
+        }
+    CHECK(checked >= 4);
 }
