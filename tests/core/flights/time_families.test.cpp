@@ -99,6 +99,10 @@ TEST_CASE("Families in time: in a shear of changing strength the fan follows its
     REQUIRE(fan.members.size() == 24);
     for (const FamilyMember& m : fan.members) {
         REQUIRE(m.path.size() == 21);
+        // The sign of Zermelo's equation: u_y = −k(t) < 0 turns every heading counter-clockwise.
+        // (The vertical headings are at rest: cos β = 0.)
+        for (std::size_t k = 1; k < m.path.size(); ++k)
+            CHECK(m.path[k].beta - m.path[k - 1].beta > (std::abs(std::cos(m.heading)) > 0.1 ? 0.0 : -1e-12));
         for (int k = 4; k < o.samples; k += 4) {
             const double tau = o.duration * k / (o.samples - 1);
             const Ray r = flyRay(*shear, V, sc.start, m.heading, sc.depart, tau, 40 * k);
