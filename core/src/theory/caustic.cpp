@@ -174,9 +174,9 @@ public:
             // Samples of a minimum-principle ray before its first conjugate point: on the front's
             // locally optimal sheets. In a stationary wind the margin keeps the sign it has at the
             // origin; in one that changes with time the ray is a minimum-principle extremal to its
-            // sample k where the margin there is positive (core/MATH.md § Winds that change with
-            // time), which before the first conjugate point (ρ keeps its starting sign, J = ±ρ m)
-            // is where J_k > 0.
+            // sample k where the margin there is positive (core/MATH.md § Fans and baselines in time),
+            // which before the first conjugate point (ρ keeps its starting sign, J = ±ρ m) is where
+            // J_k > 0.
             const double tc = ray.conjugatePoints.empty() ? kInf : ray.conjugatePoints.front().time;
             std::size_t k = 0;
             if (!m_prefix || initialSign(ray) > 0)
@@ -394,7 +394,7 @@ std::vector<char> reachedEarlier(const FanView& fan, double gap, const std::vect
         for (int k = 0; k < last; ++k) {
             if (!fan.usable(s, k + 1) || !fan.usable(r, k + 1)) {
                 if (fan.prefix())
-                    break; // the usable samples are a prefix: those at k are too
+                    break; // the usable samples are a prefix: none later is
                 continue;
             }
             if (!fan.prefix() && (!fan.usable(s, k) || !fan.usable(r, k)))

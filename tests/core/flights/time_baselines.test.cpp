@@ -1,5 +1,5 @@
-// The baselines in a wind that changes with time (core/MATH.md § Fans, conjugate points and
-// baselines in time): pursuit and the straight track in a tide against this file's own
+// The baselines in a wind that changes with time (core/MATH.md § Fans and baselines in time):
+// pursuit and the straight track in a tide against this file's own
 // integration of their equations, their dependence on the departure, and a stationary wind that
 // only claims to change against the stationary answers.
 #include "zermelo/flights/baselines.hpp"

@@ -1,5 +1,5 @@
-// The families in a wind that changes with time (core/MATH.md § Fans, conjugate points and
-// baselines in time): the fan from A and its wavefronts in a tide against the drift of the air
+// The families in a wind that changes with time (core/MATH.md § Fans and baselines in time):
+// the fan from A and its wavefronts in a tide against the drift of the air
 // computed here by quadrature, in a shear of changing strength against this file's own RK4, a
 // stationary wind that only claims to change against the stationary answers, the family into B
 // traced from its arrival time and flown forward again, and the refusals.

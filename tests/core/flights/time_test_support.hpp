@@ -1,5 +1,5 @@
 // Winds that change with time for the tests of the families, the Jacobi fields and the baselines
-// in time (core/MATH.md § Fans, conjugate points and baselines in time), and the tests' own
+// in time (core/MATH.md § Fans and baselines in time), and the tests' own
 // integrators: a fixed-step RK4 of (x, y, β) written out from Zermelo's equation, independent of
 // the library's steppers and right-hand sides.
 #pragma once

@@ -1,5 +1,5 @@
 // Jacobi fields, conjugate points, the caustic, the cut locus and the classification in a wind
-// that changes with time (core/MATH.md § Fans, conjugate points and baselines in time), against
+// that changes with time (core/MATH.md § Fans and baselines in time), against
 // what the code does not share: the closed form of a tide, finite differences of neighbouring rays
 // flown by this file's own RK4, and the stationary answers for a stationary wind that only claims
 // to change.
