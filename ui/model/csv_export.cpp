@@ -64,8 +64,9 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
         return false;
     QByteArray bytes;
     QTextStream out(&bytes, QIODevice::WriteOnly);
-    // beta in radians as the command line's JSON gives it, beta_deg in degrees as the window shows it.
-    out << "t,x,y,beta,u,v,ground_speed,H,beta_deg\n";
+    // beta in radians as the command line's JSON gives it, beta_deg in degrees as the window shows it;
+    // clock the time on the wind's clock (depart + t), last, so that readers of the older columns keep working.
+    out << "t,x,y,beta,u,v,ground_speed,H,beta_deg,clock\n";
     const WindField& field = *doc.field();
     const double V = doc.state().airspeed;
     for (const PathSample& p : s.best()->path) {
@@ -74,7 +75,7 @@ bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* err
         const double g = groundVelocity(field, V, p.position(), p.beta, clock).norm();
         out << num(p.t) << ',' << num(p.x) << ',' << num(p.y) << ',' << num(rad(p.beta)) << ',' << num(w.x()) << ','
             << num(w.y()) << ',' << num(g) << ',' << num(hamiltonian(field, V, p.position(), p.beta, clock)) << ','
-            << num(rad(p.beta) * 180.0 / kPi) << '\n';
+            << num(rad(p.beta) * 180.0 / kPi) << ',' << num(clock) << '\n';
     }
     out.flush();
     return finish(file, path, bytes, error);

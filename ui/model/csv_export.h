@@ -9,10 +9,12 @@
 
 namespace zermelo::model {
 
-/// The optimal path: t,x,y,beta,u,v,ground_speed,H with t in h, x and y in km, beta in radians
-/// (the heading, counter-clockwise from +x, in [0, 2π), as on the command line), u and v the wind
-/// (km/h), the ground speed (km/h) and H = 1 + λ·f, which is 0 along an extremal. False with
-/// *error when there is no path.
+/// The optimal path: t,x,y,beta,u,v,ground_speed,H,beta_deg,clock with t in h since the departure,
+/// x and y in km, beta in radians (the heading, counter-clockwise from +x, in [0, 2π), as on the
+/// command line), u and v the wind (km/h) felt there at the clock time, the ground speed (km/h),
+/// H = 1 + λ·f, which is 0 along an extremal, beta_deg the heading in degrees, and clock the time
+/// on the wind's clock, depart + t (h; equal to t for a departure at 0). False with *error when
+/// there is no path.
 bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 
 /// Every shown family member and wavefront: kind,member,heading,t,x,y with kind one of

@@ -171,10 +171,41 @@ Experiment vortexTheory()
     return e;
 }
 
+/// The double gyre (its swing's period 10 h) between A below the gyres' dividing line and B above
+/// it, both on it: the wind runs down the line, faster than the airship, so the optimum goes round
+/// through one gyre or the other, up its outer side. As the line swings, the two routes trade
+/// places: leaving at 4:40 the route through the left gyre is the faster (by about 4 %), leaving at
+/// 4:50 the one through the right gyre (by about 5 %), as the command line finds:
+///   zermelo-navigator --solve --field double-gyre --speed 2 --from 1,0.1 --to 1,0.9 --depart 4.6667
+Experiment doubleGyreLater()
+{
+    Experiment e;
+    e.id = QStringLiteral("double-gyre-later");
+    e.name = e.id;
+    e.title = ExperimentText::tr("The double gyre: ten minutes later, another route");
+    e.description = ExperimentText::tr("A wind that changes with time: leaving A at 4:40 the fastest way up to B goes "
+                                       "round through the left gyre; set the departure to 4:50 and it goes through "
+                                       "the right one");
+    e.group = ExperimentText::tr("More");
+    e.state.fieldName = "double-gyre";
+    e.state.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
+    e.state.airspeed = 2.0;
+    e.state.depart = 4.0 + 40.0 / 60.0;
+    e.state.start = Vec2(1.0, 0.1);
+    e.state.target = Vec2(1.0, 0.9);
+    e.state.overlays.baselines = false; // flown for steady winds only
+    e.state.overlays.otherExtremals = false; // a dozen slow loops round the gyres would hide the two routes
+    e.state.overlays.fastRegion = false; // most of the gyres are faster than the airship: the arrows say enough
+    e.state.view = Box{-0.1, 2.1, -0.3, 1.3};
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
 std::vector<Experiment> build()
 {
     std::vector<Experiment> out = seedExperiments();
-    for (Experiment e : {uniformCone(), vortex(), vortexTheory(), jet()})
+    for (Experiment e : {uniformCone(), vortex(), vortexTheory(), jet(), doubleGyreLater()})
         out.push_back(std::move(e));
     return out;
 }

@@ -46,7 +46,7 @@ bool fasterSomewhere(const ScenarioDocument& doc)
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             const Vec2 p(box.xMin + box.width() * i / (n - 1), box.yMin + box.height() * j / (n - 1));
-            const Vec2 w = field->velocity(p, kStationaryTime);
+            const Vec2 w = field->velocity(p, doc.state().depart); // the wind at the departure
             if (isFinite(w) && w.norm() > doc.state().airspeed)
                 return true;
         }

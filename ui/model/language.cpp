@@ -108,4 +108,48 @@ QString formatReadable(double value) { return formatNumber(value, kReadableDigit
 
 QString formatTime(double hours) { return formatNumber(hours, 4); }
 
+QString formatClock(double hours)
+{
+    if (!std::isfinite(hours))
+        return QString();
+    // Rounded to a hundredth of a minute first, so that 59.999 min is 1:00, not 0:60.
+    const double centiminutes = std::round(std::abs(hours) * 6000.0);
+    const double whole = std::floor(centiminutes / 6000.0);
+    const double minutes = (centiminutes - whole * 6000.0) / 100.0;
+    const bool exact = minutes == std::floor(minutes);
+    QString mm = formatNumber(minutes, exact ? 0 : 2);
+    if (minutes < 10.0)
+        mm.prepend(QLatin1Char('0'));
+    const QString sign = hours < 0.0 && centiminutes > 0.0 ? QStringLiteral("-") : QString();
+    return QStringLiteral("%1%2:%3").arg(sign, QString::number(static_cast<qint64>(whole)), mm);
+}
+
+std::optional<double> parseClock(const QString& text)
+{
+    QString t = text.trimmed();
+    t.replace(QChar(0x2212), QLatin1Char('-')); // the minus sign
+    const QLocale locale = interfaceLocale();
+    bool ok = false;
+    if (!t.contains(QLatin1Char(':'))) {
+        const double h = locale.toDouble(t, &ok);
+        return ok && std::isfinite(h) ? std::optional<double>(h) : std::nullopt;
+    }
+    const bool negative = t.startsWith(QLatin1Char('-'));
+    if (negative)
+        t.remove(0, 1);
+    const QString hoursPart = t.section(QLatin1Char(':'), 0, 0), minutesPart = t.section(QLatin1Char(':'), 1);
+    if (hoursPart.isEmpty() || minutesPart.isEmpty() || minutesPart.contains(QLatin1Char(':')) || hoursPart.startsWith(QLatin1Char('-')))
+        return std::nullopt;
+    const qint64 h = hoursPart.toLongLong(&ok);
+    if (!ok || h < 0)
+        return std::nullopt;
+    const double m = locale.toDouble(minutesPart, &ok);
+    if (!ok || !(m >= 0.0) || !(m < 60.0) || minutesPart.startsWith(QLatin1Char('-')))
+        return std::nullopt;
+    const double value = static_cast<double>(h) + m / 60.0;
+    if (!std::isfinite(value))
+        return std::nullopt;
+    return negative ? -value : value;
+}
+
 } // namespace zermelo::model

@@ -5,6 +5,8 @@
 #include <QLocale>
 #include <QString>
 
+#include <optional>
+
 namespace zermelo::model {
 
 /// What the user chose; System follows QLocale::system().
@@ -45,5 +47,13 @@ QString formatReadable(double value);
 /// the plane's and the animation's labels): four decimals (a third of a second), so that times
 /// side by side have as many ("0.1000" beside "0.2000", "0.0158", "2.5849").
 QString formatTime(double hours);
+
+/// A time on the wind's clock as hours and minutes, h:mm ("0:10", "1:30", "-0:10", "26:00"); the
+/// minutes get two decimals, in interfaceLocale(), where they are not whole ("0:07,38" in Czech).
+QString formatClock(double hours);
+/// Reads formatClock's "h:mm" (or "h:mm.mm", "-h:mm") or a plain number of hours in
+/// interfaceLocale() ("1.5", "1,5" in Czech); std::nullopt for anything else, minutes of 60 or
+/// more, or a value that is not finite.
+std::optional<double> parseClock(const QString& text);
 
 } // namespace zermelo::model

@@ -286,7 +286,8 @@ std::optional<AirshipPose> airshipAt(const ScenarioDocument& doc, double t)
         s.y = a.y + f * (it->y - a.y);
         s.beta = a.beta + f * wrapAngleSigned(it->beta - a.beta); // the samples' β lie in [0, 2π)
     }
-    return AirshipPose{s, doc.field()->velocity(s.position(), tt)};
+    s.t = tt; // the time shown, not the next sample's
+    return AirshipPose{s, doc.field()->velocity(s.position(), doc.state().depart + tt)}; // the wind at its clock time
 }
 
 QString failureMessage(const ScenarioDocument& doc)

@@ -53,6 +53,8 @@ std::vector<int> headingDecimals(const std::vector<double>& headings)
 QString point(const Vec2& p) { return ResultText::tr("(%1, %2) km").arg(number(p.x()), number(p.y())); }
 QString hours(double h) { return formatTime(h); }
 QString duration(double h) { return ResultText::tr("%1 h = %2 min").arg(hours(h), number(h * 60.0, 2)); }
+/// A time on the wind's clock: hours, and hours and minutes.
+QString clockText(double h) { return ResultText::tr("%1 h (%2)").arg(hours(h), formatClock(h)); }
 
 /// Whether `name` occurs in an expression as a name of its own (not inside a longer name, nor as
 /// the exponent of a number such as 2e3).
@@ -96,6 +98,8 @@ QString statusText(const ScenarioDocument& doc)
 
 QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineResult>& r)
 {
+    if (doc.timeVarying())
+        return ResultText::tr("not flown: the wind changes with time");
     if (!doc.flightsCurrent() && !r)
         return ResultText::tr("computing…");
     if (!r)
@@ -134,6 +138,9 @@ QString globalCheckText(const Solution& s)
     const GlobalCheck& c = s.check;
     const bool bothTimes = s && std::isfinite(c.gridTime) && s.travelTime > 0.0;
     const QString above = bothTimes ? number(std::max(0.0, 100.0 * (c.gridTime - s.travelTime) / s.travelTime), 1) : QString();
+    // The wind changes with time and nothing is certified: the core's reason, in a reader's words.
+    if (c.timeVarying && !c.certified)
+        return diagnosticText(c.note());
     if (c.method == CheckMethod::ClosedForm && c.certified)
         return ResultText::tr("Exact: every extremal is known in closed form");
     if (c.method == CheckMethod::Front && c.certified)
@@ -169,6 +176,8 @@ std::vector<std::pair<QString, QString>> scenarioRows(const ScenarioDocument& do
     std::vector<std::pair<QString, QString>> rows;
     rows.emplace_back(ResultText::tr("Field"), fieldText(st));
     rows.emplace_back(ResultText::tr("V"), ResultText::tr("%1 km/h").arg(number(st.airspeed, 3)));
+    if (doc.timeVarying() || st.depart != 0.0)
+        rows.emplace_back(ResultText::tr("Departure"), ResultText::tr("t = %1 on the wind's clock").arg(clockText(st.depart)));
     rows.emplace_back(ResultText::tr("A"), point(st.start));
     rows.emplace_back(ResultText::tr("B"), point(st.target));
     return rows;
@@ -181,6 +190,9 @@ std::vector<std::pair<QString, QString>> solutionRows(const ScenarioDocument& do
     rows.emplace_back(ResultText::tr("Status"), statusText(doc));
     if (s) {
         rows.emplace_back(ResultText::tr("T"), duration(s.travelTime));
+        if (doc.timeVarying() || doc.state().depart != 0.0)
+            rows.emplace_back(ResultText::tr("Arrival"),
+                              ResultText::tr("t = %1 on the wind's clock").arg(clockText(doc.state().depart + s.travelTime)));
         rows.emplace_back(ResultText::tr("β_A"), degrees(s.headingAtStart));
         rows.emplace_back(ResultText::tr("β_B"), degrees(s.headingAtTarget));
     } else if (!doc.solving()) {

@@ -245,6 +245,15 @@ void ScenarioDocument::setAirspeed(double v)
     push(std::move(n), tr("Change airspeed"), EditKind::Airspeed);
 }
 
+void ScenarioDocument::setDepart(double t0)
+{
+    if (!std::isfinite(t0) || std::abs(t0) > kMaxDepart)
+        return;
+    ScenarioState n = m_state;
+    n.depart = t0;
+    push(std::move(n), tr("Change departure"), EditKind::Depart);
+}
+
 void ScenarioDocument::setFieldName(const std::string& name)
 {
     const FieldPreset* preset = findPreset(name);
@@ -442,15 +451,17 @@ const Diagnostic& ScenarioDocument::overlayError() const
 {
     static const Diagnostic none;
     const Overlays& o = m_state.overlays;
-    if (o.timeToGo && m_map.error)
+    // Not computed in a wind that changes with time: the legend says so, it is no failure.
+    const auto failed = [](const Diagnostic& d) { return d && d.code != DiagnosticCode::WindNotStationary; };
+    if (o.timeToGo && failed(m_map.error))
         return m_map.error;
-    if ((o.caustic || o.cutLocus) && m_theory.error)
+    if ((o.caustic || o.cutLocus) && failed(m_theory.error))
         return m_theory.error;
-    if (o.corridor && m_corridor.error)
+    if (o.corridor && failed(m_corridor.error))
         return m_corridor.error;
-    if (o.backwardFamily && m_backward.error)
+    if (o.backwardFamily && failed(m_backward.error))
         return m_backward.error;
-    if ((o.forwardFan || o.wavefronts) && m_flights.error)
+    if ((o.forwardFan || o.wavefronts) && failed(m_flights.error))
         return m_flights.error;
     return none;
 }
@@ -479,6 +490,12 @@ void ScenarioDocument::startFlights()
         }
         updateBusy();
         return;
+    }
+    if (timeVarying()) {
+        // The baselines, the fan and the fronts assume a stationary wind: none is flown.
+        m_flightsCurrent = true;
+        if (refuseTimeVarying(m_flightJob, m_flights, m_revisions.flights))
+            return;
     }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const bool fan = m_state.overlays.forwardFan, fronts = m_state.overlays.wavefronts;
@@ -549,12 +566,31 @@ void ScenarioDocument::dropOverlay(Job& job, Results& results, bool shown, quint
     updateBusy();
 }
 
+template <class Job, class Results>
+bool ScenarioDocument::refuseTimeVarying(Job& job, Results& results, quint64& revision)
+{
+    if (!timeVarying())
+        return false;
+    job.cancel();
+    Results refused;
+    refused.error = *requireStationary(*m_field);
+    if (!(results.error == refused.error)) {
+        results = std::move(refused);
+        ++revision;
+        emit overlaysChanged();
+    }
+    updateBusy();
+    return true;
+}
+
 void ScenarioDocument::startBackward()
 {
     if (!m_state.overlays.backwardFamily || !m_field) {
         dropOverlay(m_backwardJob, m_backward, !m_backward.family.members.empty() || m_backward.error, m_revisions.backward);
         return;
     }
+    if (refuseTimeVarying(m_backwardJob, m_backward, m_revisions.backward))
+        return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const Box bounds = overlayBounds();
     const double duration = m_tuning.backwardCrossings * diagonal(bounds) / std::max(m_state.airspeed, 1e-9);
@@ -583,6 +619,8 @@ void ScenarioDocument::startMap()
         dropOverlay(m_mapJob, m_map, m_map.map || m_map.error, m_revisions.map);
         return;
     }
+    if (refuseTimeVarying(m_mapJob, m_map, m_revisions.map))
+        return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const GridSpec grid = viewGrid(m_state.view, m_tuning.mapCells);
     const int levels = m_tuning.isochroneLevels;
@@ -616,6 +654,8 @@ void ScenarioDocument::startTheory()
         dropOverlay(m_theoryJob, m_theory, m_theory.caustic || m_theory.cutLocus || m_theory.error, m_revisions.theory);
         return;
     }
+    if (refuseTimeVarying(m_theoryJob, m_theory, m_revisions.theory))
+        return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const Box bounds = overlayBounds();
     // The fan spans the time to cross the view twice: its caustic and cut locus over the whole view.
@@ -658,6 +698,8 @@ void ScenarioDocument::startCorridor()
         dropOverlay(m_corridorJob, m_corridor, m_corridor.corridor || m_corridor.error, m_revisions.corridor);
         return;
     }
+    if (refuseTimeVarying(m_corridorJob, m_corridor, m_revisions.corridor))
+        return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     m_corridorCoarse = interacting();
     const GridSpec grid = viewGrid(m_state.view, m_corridorCoarse ? m_tuning.corridorCellsDragging : m_tuning.corridorCells);

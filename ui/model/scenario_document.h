@@ -89,7 +89,7 @@ class ScenarioDocument : public QObject {
 
 public:
     /// Edit kinds; commands of the same kind within one interaction merge.
-    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole, Expression };
+    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole, Expression, Depart };
 
     explicit ScenarioDocument(QObject* parent = nullptr);
     ~ScenarioDocument() override;
@@ -100,6 +100,11 @@ public:
     /// The wind field, or null when the parameters are invalid (see fieldError()).
     const WindFieldPtr& field() const { return m_field; }
     const Diagnostic& fieldError() const { return m_fieldError; }
+    /// The wind changes with time (a field that is not stationary()): the overlays that assume a
+    /// stationary wind (the families, the wavefronts, the baselines, the time-to-go map, the
+    /// caustic, the cut locus, the corridor) are not computed; their results hold the core's
+    /// WindNotStationary as their error, which overlayError() does not report (the legend says so).
+    bool timeVarying() const { return m_field && !m_field->stationary(); }
     /// For a custom wind, where it is not finite in the view (scanExpressionField over 97 × 97
     /// samples and the poles between them, redone when the field or the view changes):
     /// ExpressionNotFiniteAt ("u = x/0 is not finite at x = -2.5 km, y = -2.5 km (division by
@@ -123,7 +128,8 @@ public:
     const MapResults& mapResults() const { return m_map; }
     const TheoryResults& theory() const { return m_theory; }
     const CorridorResults& corridor() const { return m_corridor; }
-    /// The first reason an overlay that is switched on could not be computed (None when all were).
+    /// The first reason an overlay that is switched on could not be computed (None when all were;
+    /// an overlay not computed because the wind changes with time is not a failure).
     const Diagnostic& overlayError() const;
     const Revisions& revisions() const { return m_revisions; }
     /// The numbers the overlays are computed with.
@@ -148,6 +154,8 @@ public:
     void setStart(const Vec2& p);
     void setTarget(const Vec2& p);
     void setAirspeed(double v);
+    /// The departure time (h, on the wind's clock); a value validateState refuses is ignored.
+    void setDepart(double t0);
     void setFieldName(const std::string& name);    ///< switches preset, its parameters at their defaults
     void setParameter(const std::string& key, double value);
     /// Switches to (or edits) the custom wind u(x, y), v(x, y) with these named constants, as one
@@ -190,6 +198,10 @@ private:
     void dropOverlay(Job& job, Results& results, bool shown, quint64& revision);
     void updateBusy();
     void scanField();
+    /// In a wind that changes with time: cancels `job` and leaves `results` empty with the core's
+    /// WindNotStationary as their error (raising `revision` when that changes them); false otherwise.
+    template <class Job, class Results>
+    bool refuseTimeVarying(Job& job, Results& results, quint64& revision);
     Box overlayBounds() const;
 
     ScenarioState m_state;
