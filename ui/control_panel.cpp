@@ -2,6 +2,7 @@
 
 #include "core_text.h"
 #include "expression_edit.h"
+#include "language.h"
 #include "slider_spin.h"
 
 #include <zermelo/fields/expression_field.hpp>
@@ -16,6 +17,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -58,6 +60,58 @@ SliderSpin* parameterWidget(const FieldPreset& preset, const ParameterSpec& spec
     return w;
 }
 
+/// The departure on the wind's clock: hours and minutes (h:mm), typed as h:mm or as hours, stepped
+/// by whole ten minutes (from a time between two steps, to the next one on the clock's grid).
+class ClockSpinBox final : public QDoubleSpinBox {
+public:
+    explicit ClockSpinBox(QWidget* parent)
+        : QDoubleSpinBox(parent)
+    {
+        setRange(-kMaxDepart, kMaxDepart); // as the core allows
+        setDecimals(9); // a departure from a file is kept, not rounded to the box's text
+        setSingleStep(1.0 / 6.0);
+        setKeyboardTracking(false);
+        setAccelerated(true);
+    }
+
+    QString textFromValue(double value) const override { return model::formatClock(value); }
+
+    double valueFromText(const QString& text) const override
+    {
+        const std::optional<double> v = model::parseClock(stripped(text));
+        return v ? std::clamp(*v, minimum(), maximum()) : value();
+    }
+
+    QValidator::State validate(QString& input, int&) const override
+    {
+        QString t = stripped(input);
+        t.replace(QChar(0x2212), QLatin1Char('-')); // the minus sign
+        if (const std::optional<double> v = model::parseClock(t))
+            return std::abs(*v) <= maximum() ? QValidator::Acceptable : QValidator::Invalid;
+        // What may still become a time: digits, one sign in front, one colon, a decimal point.
+        static const QRegularExpression partial(QStringLiteral("^[-+]?\\d*(:\\d{0,2})?([.,]\\d*)?$"));
+        return partial.match(t).hasMatch() ? QValidator::Intermediate : QValidator::Invalid;
+    }
+
+    void stepBy(int steps) override
+    {
+        // Whole ten minutes on the clock's grid: 0:07 steps up to 0:10, not to 0:17.
+        const double tenths = value() * 6.0;
+        const double on = steps > 0 ? std::floor(tenths + 1e-6) : std::ceil(tenths - 1e-6);
+        setValue(std::clamp((on + steps) / 6.0, minimum(), maximum()));
+    }
+
+private:
+    QString stripped(const QString& text) const
+    {
+        QString t = text.trimmed();
+        const QString unit = suffix().trimmed();
+        if (!unit.isEmpty() && t.endsWith(unit))
+            t.chop(unit.size());
+        return t.trimmed();
+    }
+};
+
 } // namespace
 
 ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
@@ -93,6 +147,8 @@ QWidget* ControlPanel::buildFieldGroup()
     m_formula->setWordWrap(true);
     m_formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_paramLayout = new QFormLayout();
+    // A long name (omega) puts its slider under it in a narrow side bar rather than widen the bar.
+    m_paramLayout->setRowWrapPolicy(QFormLayout::WrapLongRows);
     fieldLayout->addWidget(m_fieldCombo);
     fieldLayout->addWidget(m_formula);
     fieldLayout->addLayout(m_paramLayout);
@@ -182,6 +238,35 @@ QWidget* ControlPanel::buildShipGroup()
     m_airspeed->setToolTip(tr("Airspeed V: the airship's speed relative to the air (km/h)"));
     grid->addWidget(new QLabel(tr("V"), shipGroup), 0, 0);
     grid->addWidget(m_airspeed, 0, 1, 1, 3);
+    // The departure on the wind's clock: it matters for a wind that changes with time only, and
+    // stays (in effect and in the file) when the wind is switched to a steady one and back.
+    m_depart = new ClockSpinBox(shipGroup);
+    m_depart->setObjectName(QStringLiteral("depart"));
+    m_depart->setSuffix(tr(" h"));
+    m_depart->setToolTip(tr("Departure from A on the wind's clock, hours:minutes (type 1:30 or 1.5); the arrows "
+                            "step by ten minutes. It matters for a wind that changes with time."));
+    m_depart->setAccessibleName(tr("Departure time"));
+    m_depart->setAccessibleDescription(tr("The time the airship leaves A on the wind's clock, in hours and minutes"));
+    auto* departLabel = new QLabel(tr("Departure"), shipGroup);
+    departLabel->setBuddy(m_depart);
+    // In a row of its own across the grid: the label's width does not widen the column of V, A and B.
+    auto* departRow = new QHBoxLayout();
+    departRow->addWidget(departLabel);
+    departRow->addWidget(m_depart, 1);
+    grid->addLayout(departRow, 1, 0, 1, 4);
+    m_windLabel = new QLabel(shipGroup);
+    m_windLabel->setObjectName(QStringLiteral("windTimeLabel"));
+    m_windLabel->setWordWrap(true); // as narrow as a side bar asks
+    m_windSlider = new QSlider(Qt::Horizontal, shipGroup);
+    m_windSlider->setObjectName(QStringLiteral("windTime"));
+    m_windSlider->setRange(0, kWindSliderSteps);
+    m_windSlider->setToolTip(tr("The wind drawn (arrows, |w| map, |w| > V region) at a time between the departure "
+                                "and the arrival; in Fly it follows the airship's clock"));
+    m_windSlider->setAccessibleName(tr("Wind time"));
+    m_windSlider->setAccessibleDescription(tr("The time after the departure at which the wind is drawn"));
+    m_windLabel->setBuddy(m_windSlider);
+    grid->addWidget(m_windLabel, 2, 0, 1, 4);
+    grid->addWidget(m_windSlider, 3, 0, 1, 4);
     m_ax = coordinateBox(shipGroup, tr("Start A, x (km)"));
     m_ay = coordinateBox(shipGroup, tr("Start A, y (km)"));
     m_bx = coordinateBox(shipGroup, tr("Target B, x (km)"));
@@ -191,7 +276,7 @@ QWidget* ControlPanel::buildShipGroup()
     m_bx->setObjectName(QStringLiteral("targetX"));
     m_by->setObjectName(QStringLiteral("targetY"));
     m_shipGrid = grid;
-    grid->addWidget(new QLabel(tr("A"), shipGroup), 1, 0);
+    grid->addWidget(new QLabel(tr("A"), shipGroup), kPointsRow, 0);
     m_targetLabel = new QLabel(tr("B"), shipGroup);
     placeCoordinateBoxes();
     fitCoordinateBoxes();
@@ -254,6 +339,8 @@ void ControlPanel::fitCoordinateBoxes()
     // projector has room for two boxes of everyday coordinates only (longer ones scroll in the box).
     for (QDoubleSpinBox* box : {m_ax, m_ay, m_bx, m_by})
         box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-00.000") + box->suffix()) + 30);
+    // The departure likewise: room for a day's hours, not for a million.
+    m_depart->setMinimumWidth(m_depart->fontMetrics().horizontalAdvance(QStringLiteral("-000:00") + m_depart->suffix()) + 30);
 }
 
 void ControlPanel::placeCoordinateBoxes()
@@ -261,19 +348,20 @@ void ControlPanel::placeCoordinateBoxes()
     // x beside y; in a narrow side bar y under x (two boxes of a projector's font do not fit).
     for (QDoubleSpinBox* box : {m_ax, m_ay, m_bx, m_by})
         m_shipGrid->removeWidget(box);
+    const int r = kPointsRow;
     if (m_narrow) {
-        m_shipGrid->addWidget(m_ax, 1, 1, 1, 3);
-        m_shipGrid->addWidget(m_ay, 2, 1, 1, 3);
-        m_shipGrid->addWidget(m_bx, 3, 1, 1, 3);
-        m_shipGrid->addWidget(m_by, 4, 1, 1, 3);
+        m_shipGrid->addWidget(m_ax, r, 1, 1, 3);
+        m_shipGrid->addWidget(m_ay, r + 1, 1, 1, 3);
+        m_shipGrid->addWidget(m_bx, r + 2, 1, 1, 3);
+        m_shipGrid->addWidget(m_by, r + 3, 1, 1, 3);
     } else {
-        m_shipGrid->addWidget(m_ax, 1, 1);
-        m_shipGrid->addWidget(m_ay, 1, 2);
-        m_shipGrid->addWidget(m_bx, 2, 1);
-        m_shipGrid->addWidget(m_by, 2, 2);
+        m_shipGrid->addWidget(m_ax, r, 1);
+        m_shipGrid->addWidget(m_ay, r, 2);
+        m_shipGrid->addWidget(m_bx, r + 1, 1);
+        m_shipGrid->addWidget(m_by, r + 1, 2);
     }
     m_shipGrid->removeWidget(m_targetLabel);
-    m_shipGrid->addWidget(m_targetLabel, m_narrow ? 3 : 2, 0); // in the row of B's x
+    m_shipGrid->addWidget(m_targetLabel, m_narrow ? r + 2 : r + 1, 0); // in the row of B's x
 }
 
 void ControlPanel::setNarrow(bool narrow)
@@ -315,6 +403,13 @@ void ControlPanel::connectControls()
     connect(m_airspeed, &SliderSpin::valueEdited, m_doc, &model::ScenarioDocument::setAirspeed);
     connect(m_airspeed, &SliderSpin::interactionStarted, m_doc, &model::ScenarioDocument::beginInteraction);
     connect(m_airspeed, &SliderSpin::interactionFinished, m_doc, &model::ScenarioDocument::endInteraction);
+    connect(m_depart, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        // A text read back to a value a hair from the one in effect (a focus leaving the box) is no edit.
+        if (model::formatClock(v) != model::formatClock(m_doc->state().depart))
+            m_doc->setDepart(v);
+    });
+    connect(m_windSlider, &QSlider::valueChanged, this, [this] { syncWindTime(); });
+    connect(m_doc, &model::ScenarioDocument::solutionChanged, this, &ControlPanel::syncWindTime);
     connect(m_ax, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(v, m_doc->state().start.y())); });
     connect(m_ay, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setStart(Vec2(m_doc->state().start.x(), v)); });
     connect(m_bx, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_doc->setTarget(Vec2(v, m_doc->state().target.y())); });
@@ -348,7 +443,10 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
-    m_formula->setText(preset ? model::presetFormula(*preset) : QString());
+    // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂x̂) may break after its dots in a narrow side bar.
+    QString formula = preset ? model::presetFormula(*preset) : QString();
+    formula.replace(QChar(0x00B7), QStringLiteral("\u00B7\u200B"));
+    m_formula->setText(formula);
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
@@ -395,6 +493,9 @@ void ControlPanel::syncFromDocument()
         const QSignalBlocker block(b);
         b->setValue(v);
     };
+    if (!m_depart->hasFocus() || model::formatClock(m_depart->value()) != model::formatClock(st.depart))
+        setBox(m_depart, st.depart);
+    syncWindTime();
     setBox(m_ax, st.start.x());
     setBox(m_ay, st.start.y());
     setBox(m_bx, st.target.x());
@@ -412,6 +513,36 @@ void ControlPanel::syncFromDocument()
     }
     if (!m_times->hasFocus())
         m_times->setText(model::formatTimes(st.wavefrontTimes));
+}
+
+double ControlPanel::windHorizon() const { return m_windHorizon; }
+
+double ControlPanel::computeWindHorizon() const
+{
+    const Solution& s = m_doc->solution();
+    if (s && s.travelTime > 0.0 && std::isfinite(s.travelTime))
+        return s.travelTime;
+    const Box& view = m_doc->state().view;
+    return 2.0 * std::hypot(view.width(), view.height()) / std::max(m_doc->state().airspeed, 1e-9);
+}
+
+double ControlPanel::windOffset() const { return m_windOffsetSent; }
+
+void ControlPanel::syncWindTime()
+{
+    // Shown for a wind that changes with time only; a steady wind is the same at every time.
+    const bool varying = m_doc->timeVarying();
+    if (!m_doc->solving() || !(m_windHorizon > 0.0)) // while a new path is solved, the last span stays
+        m_windHorizon = computeWindHorizon();
+    m_windLabel->setVisible(varying);
+    m_windSlider->setVisible(varying);
+    const double offset = varying ? m_windHorizon * m_windSlider->value() / kWindSliderSteps : 0.0;
+    m_windLabel->setText(tr("Wind at %1 h (%2 after the departure)")
+                             .arg(model::formatTime(m_doc->state().depart + offset), model::formatClock(offset)));
+    if (offset != m_windOffsetSent) {
+        m_windOffsetSent = offset;
+        emit windOffsetChanged(offset);
+    }
 }
 
 QString ControlPanel::uErrorText() const { return m_uError->text(); }

@@ -18,6 +18,7 @@ class QGridLayout;
 class QHBoxLayout;
 class QLabel;
 class QLineEdit;
+class QSlider;
 
 namespace zermelo::ui {
 
@@ -35,6 +36,19 @@ public:
     SliderSpin* airspeedControl() const { return m_airspeed; }
     /// The control of a field parameter ("h", "u0", …), or nullptr.
     SliderSpin* parameterControl(const std::string& key) const;
+    /// The departure time (h on the wind's clock), shown as h:mm; its steps are ten minutes.
+    QDoubleSpinBox* departControl() const { return m_depart; }
+    /// The wind time slider (shown for a wind that changes with time): from the departure to the
+    /// arrival (or, without a path, the time to cross the view twice at V), kWindSliderSteps steps.
+    static constexpr int kWindSliderSteps = 1000;
+    /// The grid row of A (V, the departure and the wind time above it).
+    static constexpr int kPointsRow = 4;
+    QSlider* windTimeSlider() const { return m_windSlider; }
+    QLabel* windTimeLabel() const { return m_windLabel; }
+    /// The wind slider's time after the departure (h).
+    double windOffset() const;
+    /// The time the wind slider spans after the departure (h).
+    double windHorizon() const;
     QDoubleSpinBox* startX() const { return m_ax; }
     QDoubleSpinBox* startY() const { return m_ay; }
     QDoubleSpinBox* targetX() const { return m_bx; }
@@ -60,6 +74,10 @@ public:
     bool validationPending() const { return m_validateTimer.isActive(); }
     /// Validates the editors now instead of after the delay (tests, Enter).
     void validateNow() { validateCustom(); }
+
+signals:
+    /// The wind slider moved, or its span changed: the wind is drawn `hours` after the departure.
+    void windOffsetChanged(double hours);
 
 protected:
     /// FontChange (presentation mode): the coordinate boxes' widths follow the font.
@@ -87,6 +105,10 @@ private:
     void connectControls();
 
     void syncFromDocument();
+    /// The wind slider's visibility, span and label after an edit or a new solution.
+    void syncWindTime();
+    /// The slider's span for the document as it is: the flight's time, or twice the view's crossing.
+    double computeWindHorizon() const;
     void rebuildParameters();
     void pushOverlays();
 
@@ -97,6 +119,11 @@ private:
     std::string m_paramsFor;
     std::map<std::string, SliderSpin*> m_params;
     SliderSpin* m_airspeed;
+    QDoubleSpinBox* m_depart = nullptr;
+    QLabel* m_windLabel = nullptr;
+    QSlider* m_windSlider = nullptr;
+    double m_windOffsetSent = 0.0;
+    double m_windHorizon = 0.0;
     QDoubleSpinBox *m_ax, *m_ay, *m_bx, *m_by;
     QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines, *m_caustic, *m_cutLocus, *m_corridor;
     QLineEdit* m_times;

@@ -42,6 +42,7 @@
 #include <QMessageBox>
 #include <QScreen>
 #include <QScrollArea>
+#include <QSlider>
 #include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -173,6 +174,7 @@ void MainWindow::buildDocks()
     };
     m_controls = new ControlPanel(m_doc, this);
     m_controls->installEventFilter(this);
+    connect(m_controls, &ControlPanel::windOffsetChanged, m_plane, &PlaneView::setWindOffset);
     m_controlsScroll = new QScrollArea(this);
     m_controlsScroll->setObjectName(QStringLiteral("scenarioScroll"));
     m_controlsScroll->setWidget(m_controls);
@@ -539,7 +541,10 @@ void MainWindow::changeEvent(QEvent* event)
                         shown = title;
                 m_shownTitles.insert(old, title);
             }
+    const int windTime = m_controls->windTimeSlider()->value(); // the wind's time shown stays
     m_controls = new ControlPanel(m_doc, m_controlsScroll);
+    connect(m_controls, &ControlPanel::windOffsetChanged, m_plane, &PlaneView::setWindOffset);
+    m_controls->windTimeSlider()->setValue(windTime);
     m_controlsScroll->setWidget(m_controls); // deletes the old panel
     m_controls->installEventFilter(this);
     setPresentationMode(m_plane->presentationMode()); // the panel's fonts, and the docks' widths for its words

@@ -267,7 +267,9 @@ void PlaneView::retranslateUi()
     m_timeScale->axis()->setLabel(tr("Time to go (h)"));
     m_timeMap->setName(tr("Time-to-go map"));
     m_region->setName(tr("|w| > V: the wind is faster than the airship"));
-    m_quiver->setName(tr("Wind w"));
+    m_windName = tr("Wind w");
+    m_windBrief = tr("Wind w");
+    m_quiver->setName(m_windName);
     m_isochrones->setName(tr("Isochrones of the time to go"));
     m_backward->setName(tr("Extremals into B"));
     m_fan->setName(tr("Extremals from A"));
@@ -311,6 +313,7 @@ void PlaneView::retranslateUi()
     for (const auto& [p, brief] : m_briefNames)
         m_fullNames.insert(p, p->name());
     m_drawnLegend.clear(); // the notes' texts are words too
+    m_windTimeDrawn = std::numeric_limits<double>::quiet_NaN(); // the wind's name says its time anew
 }
 
 void PlaneView::changeEvent(QEvent* event)
@@ -438,7 +441,9 @@ void PlaneView::onScenarioChanged()
         m_quiver->setField(m_doc->field(), st.airspeed);
         m_region->setField(m_doc->field(), st.airspeed);
         m_speedDirty = true;
+        m_windTimeDrawn = std::numeric_limits<double>::quiet_NaN();
     }
+    updateWindTime();
     m_quiver->setVisible(ov.quiver && m_doc->field());
     m_region->setVisible(ov.fastRegion && m_doc->field());
     m_speedMap->setVisible(ov.windSpeed && m_doc->field());
@@ -466,6 +471,44 @@ void PlaneView::onScenarioChanged()
 
 void PlaneView::updateMarkers() { m_markers->setMarkers(model::markers(*m_doc)); }
 
+double PlaneView::windTime() const
+{
+    const double depart = m_doc->state().depart;
+    return depart + (m_airshipTime ? *m_airshipTime : m_windOffset);
+}
+
+void PlaneView::setWindOffset(double hours)
+{
+    if (!std::isfinite(hours) || hours == m_windOffset)
+        return;
+    m_windOffset = hours;
+    updateWindTime();
+    updateLegend();
+}
+
+void PlaneView::updateWindTime()
+{
+    const double t = windTime();
+    const bool varying = m_doc->timeVarying();
+    // The legend names the clock time of the wind drawn where it is not the departure's.
+    const bool away = varying && std::abs(t - m_doc->state().depart) > 1e-12;
+    const QString full = away ? tr("Wind w at %1 h").arg(model::formatTime(t)) : m_windName;
+    const QString brief = away ? tr("Wind at %1 h").arg(model::formatTime(t)) : m_windBrief;
+    m_fullNames.insert(m_quiver, full);
+    for (auto& [p, name] : m_briefNames)
+        if (p == m_quiver)
+            name = brief;
+    m_quiver->setName(full);
+    m_quiver->setTime(t);
+    m_region->setTime(t);
+    // A stationary wind is the same at every time: nothing to draw again.
+    if (varying && !(t == m_windTimeDrawn)) {
+        m_windTimeDrawn = t;
+        m_speedDirty = true;
+        refresh(true);
+    }
+}
+
 void PlaneView::onSolutionChanged()
 {
     if (m_doc->revisions().solution != m_drawn.solution) {
@@ -479,8 +522,13 @@ void PlaneView::onSolutionChanged()
         m_drawn.solution = m_doc->revisions().solution;
         keepPathsInView();
     }
-    if (!m_doc->solution())
+    if (!m_doc->solution()) {
         m_airship->setVisible(false);
+        if (m_airshipTime) {
+            m_airshipTime.reset();
+            updateWindTime();
+        }
+    }
     updateMarkers();
     updateMessage();
     updateLegend();
@@ -749,6 +797,29 @@ void PlaneView::updateLegend()
         notes.insert(m_cutLocus, {theory.error ? tr("No cut locus: %1").arg(model::diagnosticText(theory.error))
                                                : tr("No cut locus in view: one optimal path from A reaches each point"),
                                   tr("No cut locus in view")});
+    if (m_doc->timeVarying()) {
+        // What the core computes for stationary winds only says so, instead of an error or nothing.
+        const auto refused = [&notes](const PlainPlottable* p, bool on, const QString& full, const QString& brief) {
+            if (on)
+                notes.insert(p, {full, brief});
+        };
+        refused(m_caustic, ov.caustic, tr("Caustic: not drawn for a wind that changes with time"),
+                tr("Caustic: steady winds only"));
+        refused(m_cutLocus, ov.cutLocus, tr("Cut locus: not drawn for a wind that changes with time"),
+                tr("Cut locus: steady winds only"));
+        refused(m_corridor, ov.corridor, tr("Near-optimal corridor: not drawn for a wind that changes with time"),
+                tr("Corridor: steady winds only"));
+        refused(m_fan, ov.forwardFan, tr("Extremals from A: not drawn for a wind that changes with time"),
+                tr("Extremals from A: steady winds only"));
+        refused(m_fronts, ov.wavefronts, tr("Wavefronts: not drawn for a wind that changes with time"),
+                tr("Wavefronts: steady winds only"));
+        refused(m_backward, ov.backwardFamily, tr("Extremals into B: not drawn for a wind that changes with time"),
+                tr("Extremals into B: steady winds only"));
+        refused(m_isochrones, ov.timeToGo, tr("Time-to-go map: not drawn for a wind that changes with time"),
+                tr("Time-to-go map: steady winds only"));
+        refused(m_pursuit, ov.baselines, tr("Baselines: not flown in a wind that changes with time"),
+                tr("Baselines: steady winds only"));
+    }
     if (ov.otherExtremals && m_doc->solution() && m_doc->solution().best() && !hasLines(m_others))
         notes.insert(m_others, {tr("No other extremal through A and B"), tr("No other extremal")});
     if (ov.fastRegion && m_region->visible() && !fastInView())
@@ -797,11 +868,12 @@ bool PlaneView::fastInView() const
         return false;
     const Box view = visibleBox();
     const double v = m_doc->state().airspeed;
+    const double t = windTime();
     constexpr int n = 32;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
             const Vec2 p(view.xMin + view.width() * i / n, view.yMin + view.height() * j / n);
-            if (field->velocity(p, kStationaryTime).norm() > v)
+            if (field->velocity(p, t).norm() > v)
                 return true;
         }
     return false;
@@ -813,7 +885,7 @@ void PlaneView::updateColorScales()
     // time scale keeps its place while its map is being computed (it is drawn once the map is),
     // so that the plane, and the box the map is computed for, do not change when the map arrives.
     const model::Overlays& ov = m_doc->state().overlays;
-    const bool timeWanted = ov.timeToGo && m_doc->field();
+    const bool timeWanted = ov.timeToGo && m_doc->field() && !m_doc->timeVarying(); // no map in a wind that changes with time
     const bool timeShown = timeWanted && m_timeMap->visible() && m_timeMapFinite;
     QList<QCPColorScale*> wanted;
     if (m_speedMap->visible())
@@ -857,11 +929,12 @@ void PlaneView::updateSpeedMap()
     m_speedMap->data()->setRange(QCPRange(xr.lower + 0.5 * dx, xr.upper - 0.5 * dx),
                                  QCPRange(yr.lower + 0.5 * dy, yr.upper - 0.5 * dy));
     double maxSpeed = 0.0;
+    const double t = windTime();
     for (int i = 0; i < nx; ++i)
         for (int j = 0; j < ny; ++j) {
             double x = 0, y = 0;
             m_speedMap->data()->cellToCoord(i, j, &x, &y);
-            const double s = m_doc->field()->velocity(Vec2(x, y), kStationaryTime).norm();
+            const double s = m_doc->field()->velocity(Vec2(x, y), t).norm();
             m_speedMap->data()->setCell(i, j, s);
             if (std::isfinite(s))
                 maxSpeed = std::max(maxSpeed, s);
@@ -877,7 +950,11 @@ void PlaneView::setAnimationTime(std::optional<double> t)
         const PathSample& s = pose->sample;
         m_airship->setState(QPointF(s.x, s.y), s.beta, QPointF(pose->wind.x(), pose->wind.y()), m_doc->state().airspeed);
     }
-    if (pose.has_value() != m_airship->visible()) {
+    // The wind drawn is the wind the airship feels: at its clock time while it flies.
+    m_airshipTime = pose ? std::optional<double>(pose->sample.t) : std::nullopt;
+    const QString windName = m_quiver->name();
+    updateWindTime();
+    if (pose.has_value() != m_airship->visible() || m_quiver->name() != windName) {
         m_airship->setVisible(pose.has_value());
         updateLegend();
     }

@@ -13,6 +13,7 @@
 #include <QHash>
 #include <QTimer>
 
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -31,8 +32,18 @@ public:
     void setLegendShown(bool on);
     bool legendShown() const { return m_legendShown; }
 
-    /// Shows the airship at time t (h) of the optimal flight, or hides it.
+    /// Shows the airship at time t (h) of the optimal flight, or hides it. In a wind that changes
+    /// with time the wind drawn is then the wind at the airship's clock time, depart + t.
     void setAnimationTime(std::optional<double> t);
+    /// The wind (arrows, |w| map, |w| > V region) drawn at `hours` after the departure, while the
+    /// airship is not shown (the window's wind time slider); 0 draws it at the departure.
+    void setWindOffset(double hours);
+    double windOffset() const { return m_windOffset; }
+    /// The clock time (h) of the wind drawn: the departure plus the airship's time, or plus the
+    /// wind offset.
+    double windTime() const;
+    /// The arrows of the wind as last drawn (grid point in km, wind in km/h).
+    const std::vector<QuiverPlot::Arrow>& drawnArrows() const { return m_quiver->drawnArrows(); }
 
     void resetView();               ///< the scenario's default box
     /// Frames A, B, the extra starts and every curve shown (paths, extremals, baselines,
@@ -135,6 +146,9 @@ private:
     /// The legend names, axis labels and tool tip in the current language.
     void retranslateUi();
     void updateMarkers();
+    /// The wind's clock time drawn follows the departure, the airship and the offset; the wind
+    /// key's legend name says the time where it is not the departure.
+    void updateWindTime();
     void updateMessage();
     /// Places the message clear of the legend and wraps it to the room there.
     void layoutMessage();
@@ -202,6 +216,10 @@ private:
     bool m_timeMapFinite = false; ///< the time-to-go map has a finite cell (else it has no scale)
     Drag m_drag = Drag::None;
     std::optional<double> m_animationTime;
+    std::optional<double> m_airshipTime; ///< the time of the flight the airship is shown at (h), clamped to the path
+    double m_windOffset = 0.0;
+    double m_windTimeDrawn = std::numeric_limits<double>::quiet_NaN();
+    QString m_windName, m_windBrief; ///< the wind's legend names at the departure
     QTimer m_viewTimer;
     QTimer m_refreshTimer;
     bool m_fullRefresh = true;

@@ -323,6 +323,7 @@ void QuiverPlot::draw(QCPPainter* painter)
 {
     m_scale = 0.0;
     m_keyRect = QRectF();
+    m_drawn.clear();
     if (!m_field)
         return;
     const QCPAxis* x = keyAxis();
@@ -349,11 +350,12 @@ void QuiverPlot::draw(QCPPainter* painter)
     for (double i = i0; i <= i1; ++i)
         for (double j = j0; j <= j1; ++j) {
             const Vec2 p((i + offset) * step, (j + offset) * step);
-            const Vec2 w = m_field->velocity(p, kStationaryTime);
+            const Vec2 w = m_field->velocity(p, m_time);
             if (!isFinite(w))
                 continue;
             maxSpeed = std::max(maxSpeed, w.norm());
             samples.push_back({QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y())), w});
+            m_drawn.push_back({p, w});
         }
     const double spacingPx = step * pxPerKm;
     const double head = std::clamp(0.28 * spacingPx, 5.0, 11.0);
@@ -432,6 +434,14 @@ void FastRegion::setField(WindFieldPtr field, double airspeed)
     m_cacheKey.clear();
 }
 
+void FastRegion::setTime(double t)
+{
+    if (t == m_time)
+        return;
+    m_time = t;
+    m_cacheKey.clear();
+}
+
 void FastRegion::draw(QCPPainter* painter)
 {
     if (!m_field)
@@ -458,7 +468,7 @@ void FastRegion::draw(QCPPainter* painter)
             for (int i = 0; i < cw; ++i) {
                 const Vec2 p(x->pixelToCoord(rect.left() + (i + 0.5) * cell),
                              y->pixelToCoord(rect.top() + (j + 0.5) * cell));
-                const Vec2 w = m_field->velocity(p, kStationaryTime);
+                const Vec2 w = m_field->velocity(p, m_time);
                 mask[static_cast<std::size_t>(j) * cw + i] = isFinite(w) && w.norm() > m_airspeed;
             }
         m_cache = QImage(rect.size(), QImage::Format_ARGB32_Premultiplied);

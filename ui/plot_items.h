@@ -16,6 +16,7 @@
 #include <QVector>
 
 #include <functional>
+#include <vector>
 
 namespace zermelo::ui {
 
@@ -129,6 +130,15 @@ class QuiverPlot : public PlainPlottable {
 public:
     QuiverPlot(QCPAxis* keyAxis, QCPAxis* valueAxis);
     void setField(WindFieldPtr field, double airspeed);
+    /// The clock time (h) at which the wind is drawn (a wind that changes with time).
+    void setTime(double t) { m_time = t; }
+    double time() const { return m_time; }
+    /// One arrow of the last drawing: its grid point (km) and the wind drawn there (km/h).
+    struct Arrow {
+        Vec2 at;
+        Vec2 w;
+    };
+    const std::vector<Arrow>& drawnArrows() const { return m_drawn; }
     void setSpacing(double pixels) { m_spacing = pixels; }
     void setKeyFont(const QFont& font) { m_keyFont = font; }
     /// Pixels per km/h used in the last drawing (0 before the first).
@@ -146,6 +156,8 @@ private:
 
     WindFieldPtr m_field;
     double m_airspeed = 1.0;
+    double m_time = kStationaryTime;
+    std::vector<Arrow> m_drawn;
     double m_spacing = 46.0;
     double m_scale = 0.0;
     QRectF m_keyRect;
@@ -157,6 +169,8 @@ class FastRegion : public PlainPlottable {
 public:
     FastRegion(QCPAxis* keyAxis, QCPAxis* valueAxis);
     void setField(WindFieldPtr field, double airspeed);
+    /// The clock time (h) of the wind compared with V.
+    void setTime(double t);
 
 protected:
     void draw(QCPPainter* painter) override;
@@ -165,6 +179,7 @@ protected:
 private:
     WindFieldPtr m_field;
     double m_airspeed = 1.0;
+    double m_time = kStationaryTime;
     QImage m_cache;
     QString m_cacheKey;
 };

@@ -831,6 +831,14 @@
         <source>Why several extremals, and why only one wins. Every extremal obeys Zermelo&apos;s equation, so each is a candidate; but an extremal is only optimal until two things can happen to it. First, its neighbours in the fan from A may cross it: where the fan focuses (a conjugate point, marked × on the other extremals), a slightly different heading reaches the same point in the same time, and past it the extremal is not even locally optimal. The conjugate points of the whole fan form the caustic; the wavefronts fold into swallowtails with their cusps on it. Second, an extremal that is still locally optimal may be beaten by a quite different one: the cut locus is where two optimal extremals from A arrive at the same time, and past it an extremal is no longer the fastest. Where B lies beyond the caustic or the cut locus, several extremals join A to B and all but one lose. Drag A and watch the extremals change their class as the caustic and the cut locus sweep past B.</source>
         <translation>Proč je extremál několik a proč vyhraje jen jedna. Každá extremála splňuje Zermelovu rovnici, a je tedy kandidátem; optimální však zůstává jen do chvíle, než se jí stane jedna ze dvou věcí. Zaprvé ji mohou protnout její sousedky z vějíře z A: kde se vějíř soustředí (konjugovaný bod, na ostatních extremálách označený ×), dosáhne stejného bodu ve stejném čase i trochu jiný směr letu a za tímto bodem už extremála není optimální ani lokálně. Konjugované body celého vějíře tvoří kaustiku; vlnoplochy se skládají do vlaštovčích ocasů s hroty na ní. Zadruhé může extremálu, která je stále lokálně optimální, porazit úplně jiná: řezné místo je tam, kam dvě optimální extremály z A doletí ve stejném čase, a za ním už extremála není nejrychlejší. Kde leží B za kaustikou nebo za řezným místem, spojuje A a B několik extremál a všechny kromě jedné prohrají. Táhněte A a sledujte, jak extremály mění svou třídu, když kaustika a řezné místo přejdou přes B.</translation>
     </message>
+    <message>
+        <source>The double gyre: ten minutes later, another route</source>
+        <translation>Dvojitý vír: o deset minut později jiná trasa</translation>
+    </message>
+    <message>
+        <source>A wind that changes with time: leaving A at 4:40 the fastest way up to B goes round through the left gyre; set the departure to 4:50 and it goes through the right one</source>
+        <translation>Vítr, který se mění s časem: při odletu z A ve 4:40 vede nejrychlejší cesta vzhůru do B oklikou levým vírem; nastavte odlet na 4:50 a povede pravým</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::HandoutText</name>
@@ -1248,6 +1256,26 @@
         <source>%1 h, β_A = %2, %3</source>
         <translation>%1 h, β_A = %2, %3</translation>
     </message>
+    <message>
+        <source>%1 h (%2)</source>
+        <translation>%1 h (%2)</translation>
+    </message>
+    <message>
+        <source>not flown: the wind changes with time</source>
+        <translation>neletí se: vítr se mění s časem</translation>
+    </message>
+    <message>
+        <source>Departure</source>
+        <translation>Odlet</translation>
+    </message>
+    <message>
+        <source>t = %1 on the wind&apos;s clock</source>
+        <translation>t = %1 na hodinách větru</translation>
+    </message>
+    <message>
+        <source>Arrival</source>
+        <translation>Přílet</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::ScenarioDocument</name>
@@ -1286,6 +1314,10 @@
     <message>
         <source>Change wavefront times</source>
         <translation>Změnit časy vlnoploch</translation>
+    </message>
+    <message>
+        <source>Change departure</source>
+        <translation>Změnit čas odletu</translation>
     </message>
 </context>
 <context>
@@ -1748,6 +1780,42 @@
     <message>
         <source>%1; paths through there cannot be flown.</source>
         <translation>%1; tudy se letět nedá.</translation>
+    </message>
+    <message>
+        <source> h</source>
+        <translation> h</translation>
+    </message>
+    <message>
+        <source>Departure from A on the wind&apos;s clock, hours:minutes (type 1:30 or 1.5); the arrows step by ten minutes. It matters for a wind that changes with time.</source>
+        <translation>Odlet z A na hodinách větru, hodiny:minuty (zadejte 1:30 nebo 1,5); šipky krokují po deseti minutách. Záleží na něm u větru, který se mění s časem.</translation>
+    </message>
+    <message>
+        <source>Departure time</source>
+        <translation>Čas odletu</translation>
+    </message>
+    <message>
+        <source>The time the airship leaves A on the wind&apos;s clock, in hours and minutes</source>
+        <translation>Čas, kdy vzducholoď opouští A, na hodinách větru, v hodinách a minutách</translation>
+    </message>
+    <message>
+        <source>Departure</source>
+        <translation>Odlet</translation>
+    </message>
+    <message>
+        <source>The wind drawn (arrows, |w| map, |w| &gt; V region) at a time between the departure and the arrival; in Fly it follows the airship&apos;s clock</source>
+        <translation>Vítr kreslený (šipky, mapa |w|, oblast |w| &gt; V) v čase mezi odletem a příletem; při letu sleduje hodiny vzducholodi</translation>
+    </message>
+    <message>
+        <source>Wind time</source>
+        <translation>Čas větru</translation>
+    </message>
+    <message>
+        <source>The time after the departure at which the wind is drawn</source>
+        <translation>Čas od odletu, ve kterém je vítr nakreslen</translation>
+    </message>
+    <message>
+        <source>Wind at %1 h (%2 after the departure)</source>
+        <translation>Vítr v čase %1 h (%2 po odletu)</translation>
     </message>
 </context>
 <context>
@@ -2323,6 +2391,78 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>No |w| &gt; V in view</source>
         <translation>|w| &gt; V v záběru není</translation>
+    </message>
+    <message>
+        <source>Wind w at %1 h</source>
+        <translation>Vítr w v čase %1 h</translation>
+    </message>
+    <message>
+        <source>Wind at %1 h</source>
+        <translation>Vítr v %1 h</translation>
+    </message>
+    <message>
+        <source>Caustic: not drawn for a wind that changes with time</source>
+        <translation>Kaustika: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Caustic: steady winds only</source>
+        <translation>Kaustika: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Cut locus: not drawn for a wind that changes with time</source>
+        <translation>Řezné místo: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Cut locus: steady winds only</source>
+        <translation>Řezné místo: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Near-optimal corridor: not drawn for a wind that changes with time</source>
+        <translation>Téměř optimální koridor: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Corridor: steady winds only</source>
+        <translation>Koridor: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Extremals from A: not drawn for a wind that changes with time</source>
+        <translation>Extremály z A: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Extremals from A: steady winds only</source>
+        <translation>Extremály z A: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Wavefronts: not drawn for a wind that changes with time</source>
+        <translation>Vlnoplochy: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Wavefronts: steady winds only</source>
+        <translation>Vlnoplochy: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Extremals into B: not drawn for a wind that changes with time</source>
+        <translation>Extremály do B: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Extremals into B: steady winds only</source>
+        <translation>Extremály do B: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Time-to-go map: not drawn for a wind that changes with time</source>
+        <translation>Mapa zbývajícího času: pro vítr měnící se s časem se nekreslí</translation>
+    </message>
+    <message>
+        <source>Time-to-go map: steady winds only</source>
+        <translation>Mapa zbývajícího času: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Baselines: not flown in a wind that changes with time</source>
+        <translation>Srovnávací strategie: ve větru měnícím se s časem se nelétají</translation>
+    </message>
+    <message>
+        <source>Baselines: steady winds only</source>
+        <translation>Srovnávací strategie: jen pro stálý vítr</translation>
     </message>
 </context>
 <context>

@@ -259,7 +259,7 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
         REQUIRE(writePathCsv(w.doc(), path, &error));
         QStringList header;
         const auto rows = readCsv(path, &header);
-        CHECK(header.join(',') == QStringLiteral("t,x,y,beta,u,v,ground_speed,H,beta_deg"));
+        CHECK(header.join(',') == QStringLiteral("t,x,y,beta,u,v,ground_speed,H,beta_deg,clock"));
         REQUIRE(rows.size() > 50);
         const Vec2 a = w.doc().state().start, b = w.doc().state().target;
         CHECK(rows.front()[1] == Approx(a.x()).margin(1e-9));
@@ -275,6 +275,7 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
             CHECK(std::abs(r[7]) < 1e-9);
             CHECK(r[4] == Approx(-10.0 * r[2]).margin(1e-9)); // u = −(V/h)·y
             CHECK(r[8] == Approx(r[3] * 180.0 / M_PI).margin(1e-9)); // the window's degrees
+            CHECK(r[9] == r[0]); // the clock: a departure at 0
         }
     }
     SECTION("families CSV")

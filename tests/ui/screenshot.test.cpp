@@ -110,7 +110,8 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
                 save(w, prefix + QStringLiteral("default-%1.png").arg(QLatin1String(dock)));
             }
             w.findChild<QDockWidget*>(QStringLiteral("scenarioDock"))->raise();
-            for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable", "experiment_vortex-caustic"}) {
+            for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable", "experiment_vortex-caustic",
+                                   "experiment_double-gyre-later"}) {
                 auto* a = w.findChild<QAction*>(QLatin1String(id));
                 REQUIRE(a);
                 a->trigger();

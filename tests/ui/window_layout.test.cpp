@@ -93,7 +93,7 @@ TEST_CASE("Window layout: the plane keeps its share at classroom sizes, nothing 
     {
         MainWindow w;
         w.setPresentationMode(presentation);
-        for (const char* experiment : {"", "experiment_vortex-caustic", "experiment_uniform-unreachable"}) {
+        for (const char* experiment : {"", "experiment_vortex-caustic", "experiment_uniform-unreachable", "experiment_double-gyre-later"}) {
             INFO("experiment " << (*experiment ? experiment : "default"));
             if (*experiment) {
                 auto* a = w.findChild<QAction*>(QLatin1String(experiment));
