@@ -18,16 +18,20 @@ set(ZERMELO_CORE_BASE
   src/base/scenario.cpp
   src/base/solution.cpp
 )
-# fields: the wind fields: the presets and their one registry, typed expressions, curvature by differences, the dispatch to the final classes
+# fields: the wind fields: the presets and their one registry, typed expressions, winds on grids read from files, curvature by differences, the dispatch to the final classes
 set(ZERMELO_CORE_FIELDS
   include/zermelo/fields/expression_field.hpp
+  include/zermelo/fields/gridded_field.hpp
   include/zermelo/fields/time_fields.hpp
   include/zermelo/fields/wind_field.hpp
+  include/zermelo/fields/wind_file.hpp
   src/fields/expression_field.cpp
   src/fields/field_dispatch.hpp
+  src/fields/gridded_field.cpp
   src/fields/time_fields.cpp
   src/fields/wind_curvature.cpp
   src/fields/wind_field.cpp
+  src/fields/wind_file.cpp
 )
 # numerics: the extremal equations, their integration and steppers, the task pool
 set(ZERMELO_CORE_NUMERICS

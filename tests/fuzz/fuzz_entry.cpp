@@ -5,6 +5,7 @@
 #include "scenario_file.h"
 
 #include <zermelo/fields/expression_field.hpp>
+#include <zermelo/fields/wind_file.hpp>
 
 #include <QBuffer>
 #include <QJsonObject>
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -178,6 +180,37 @@ std::string commandLine(const std::uint8_t* data, std::size_t size)
         if (std::strlen(e.what()) == 0)
             return "a refusal without a reason";
     }
+    return {};
+}
+
+std::string windCsv(const std::uint8_t* data, std::size_t size)
+{
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+    WindGrid g;
+    try {
+        g = readWindCsv(in, "fuzz.csv");
+    } catch (const DiagnosticError& e) {
+        return describe(e.diagnostic()).find("fuzz.csv") == std::string::npos ? "a refusal that does not name the file: " + std::string(e.what())
+                                                                               : std::string();
+    }
+    if (validateWindGrid(g))
+        return "an accepted grid that is not valid";
+    const GriddedWindField field(g);
+    const double t = g.times.front();
+    for (int j = 0; j < g.ny; j += std::max(1, g.ny / 8))
+        for (int i = 0; i < g.nx; i += std::max(1, g.nx / 8)) {
+            const Vec2 p = g.origin + Vec2(i * g.spacing.x(), j * g.spacing.y());
+            const Vec2 w = field.velocity(p, t), given(g.u[g.index(i, j, 0)], g.v[g.index(i, j, 0)]);
+            const double scale = 1.0 + given.norm();
+            if (!isFinite(w) || (w - given).norm() > 1e-6 * scale)
+                return "the field does not give back a node's wind";
+        }
+    const Box e = field.extent();
+    const Vec2 mid(0.5 * (e.xMin + e.xMax), 0.5 * (e.yMin + e.yMax));
+    if (!isFinite(field.velocity(mid, t)))
+        return "no wind inside the extent";
+    if (isFinite(field.velocity(Vec2(e.xMax + e.width(), mid.y()), t)))
+        return "a wind outside the extent";
     return {};
 }
 

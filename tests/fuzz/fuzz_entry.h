@@ -29,4 +29,9 @@ std::string batchCsv(const std::uint8_t* data, std::size_t size);
 /// --solve or --solve-batch request must build its wind.
 std::string commandLine(const std::uint8_t* data, std::size_t size);
 
+/// A CSV wind file's bytes: readWindCsv. A refusal must be a diagnostic that names the file; an
+/// accepted grid must pass validateWindGrid, and its field must give back every node's wind, a
+/// finite wind inside the extent and none outside it.
+std::string windCsv(const std::uint8_t* data, std::size_t size);
+
 } // namespace zermelo::fuzz

@@ -52,6 +52,7 @@ TEST_CASE("Fuzz: the seed corpus and the kept findings hold every fuzzer's invar
         {"scenario", &zermelo::fuzz::scenarioFile},
         {"batch", &zermelo::fuzz::batchCsv},
         {"cli", &zermelo::fuzz::commandLine},
+        {"windcsv", &zermelo::fuzz::windCsv},
     }));
     INFO(target);
     CHECK(feedFolder(entry, kRoot + QStringLiteral("corpus/") + target) > 0);

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/../.."
 build=${1:-build/fuzz}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(expression scenario batch cli)
+((${#targets[@]})) || targets=(expression scenario batch cli windcsv)
 seconds=${FUZZ_SECONDS:-45}
 mkdir -p "$build/artifacts"
 for t in "${targets[@]}"; do

@@ -2,6 +2,7 @@
 #include "zermelo/search/solver.hpp"
 
 #include "zermelo/closed_form/closed_form.hpp"
+#include "zermelo/fields/gridded_field.hpp"
 
 #include "search/solver_detail.hpp"
 
@@ -35,8 +36,69 @@ void detail::finishSolution(Solution& sol)
     sol.headingAtTarget = sol.candidates.front().headingEnd;
 }
 
+namespace {
+
+/// The first sample of a path outside the data, or nullptr.
+const PathSample* leavesData(const Extremal& e, const GriddedWindField& data, double depart)
+{
+    for (const PathSample& p : e.path)
+        if (!data.covers(p.position(), depart + p.t))
+            return &p;
+    return nullptr;
+}
+
+/// The solution of the data's continued wind restricted to the routes that stay within the data
+/// (core/MATH.md § Winds from data): every path within the data is a path of the continued wind,
+/// so its certificate and its lower bound hold for them too; an answer that leaves the data is
+/// set aside, and the fastest route that stays within them is then uncertified.
+void restrictToData(Solution& sol, const GriddedWindField& data, double depart)
+{
+    if (!sol)
+        return;
+    std::vector<Extremal> inside;
+    const PathSample* firstOut = nullptr;
+    for (const Extremal& e : sol.candidates) {
+        const PathSample* out = leavesData(e, data, depart);
+        if (!out)
+            inside.push_back(e);
+        else if (inside.empty() && !firstOut)
+            firstOut = out;
+    }
+    if (!firstOut)
+        return;
+    sol.check.leavesDataAt = firstOut->position();
+    sol.check.leavesDataTime = depart + firstOut->t;
+    sol.check.lowerBound = sol.check.certified ? sol.travelTime : sol.check.lowerBound;
+    sol.check.certified = false;
+    const Diagnostic why(DiagnosticCode::WindRouteLeavesData, {sol.check.leavesDataAt, sol.check.leavesDataTime});
+    if (inside.empty()) {
+        const GlobalCheck check = sol.check;
+        sol = detail::failure(SolveStatus::NotFound, sol.method, why);
+        sol.check = check;
+        return;
+    }
+    for (Extremal& e : inside)
+        if (e.kind == ExtremalClass::GloballyOptimal)
+            e.kind = ExtremalClass::LocallyOptimal;
+    sol.candidates = std::move(inside);
+    sol.travelTime = sol.candidates.front().time;
+    sol.headingAtStart = sol.candidates.front().headingStart;
+    sol.headingAtTarget = sol.candidates.front().headingEnd;
+}
+
+} // namespace
+
 Solution solve(const Scenario& scenario, const SolverOptions& options)
 {
+    if (const auto* data = dynamic_cast<const GriddedWindField*>(scenario.field.get()); data && !data->isExtension()) {
+        if (auto err = validateScenario(scenario))
+            return detail::failure(SolveStatus::InvalidInput, SolveMethod::Shooting, *err);
+        Scenario continued = scenario;
+        continued.field = data->extended();
+        Solution sol = solve(continued, options);
+        restrictToData(sol, *data, scenario.depart);
+        return sol;
+    }
     if (auto err = validateScenario(scenario))
         return detail::failure(SolveStatus::InvalidInput,
                                options.method == MethodChoice::Shooting ? SolveMethod::Shooting : SolveMethod::ClosedForm,

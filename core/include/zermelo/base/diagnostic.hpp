@@ -148,6 +148,33 @@ enum class DiagnosticCode {
     CorridorFractions,            ///< the largest fraction
     CorridorOptimalTime,          ///< —
     ContourValues,                ///< —
+    // --- wind files (wind_file.hpp, gridded_field.hpp)
+    WindFileUnreadable,           ///< the file
+    WindFileUnknownFormat,        ///< the file
+    WindFileFormatNotRead,        ///< the file, the format's name
+    WindCsvNoHeader,              ///< the file
+    WindCsvBadHeader,             ///< the file, the column as written
+    WindCsvUnknownColumn,         ///< the file, the column's name
+    WindCsvRepeatedColumn,        ///< the file, the column's name
+    WindCsvMissingColumn,         ///< the file, the column's name
+    WindCsvUnknownUnit,           ///< the file, the column, the unit, the known units
+    WindCsvLineTooLong,           ///< the file, the line, the limit (characters)
+    WindCsvTooManyRows,           ///< the file, the limit
+    WindCsvFieldCount,            ///< the file, the line, the fields expected, the fields found
+    WindCsvNotNumber,             ///< the file, the line, the column, the text
+    WindCsvHole,                  ///< the file, the line, the column
+    WindCsvNoRows,                ///< the file
+    WindCsvRepeatedNode,          ///< the file, the line, the earlier line
+    WindCsvMissingNode,           ///< the file, a missing node (km), its time (h), how many are missing
+    WindCsvUneven,                ///< the file, the axis, a coordinate, where it should be
+    WindGridTooFewNodes,          ///< the source, the fewest nodes, nx, ny
+    WindGridNoLayer,              ///< the source
+    WindGridTooLarge,             ///< the source, the most nodes
+    WindGridSizes,                ///< the source
+    WindGridSpacing,              ///< the source
+    WindGridTimes,                ///< the source
+    WindGridHole,                 ///< the source, the node (km), its time (h)
+    WindRouteLeavesData,          ///< the point where the fastest route leaves the data (km), its clock time (h)
     // --- anything else an exception carried
     Unexpected,                   ///< the exception's (English) what()
 };

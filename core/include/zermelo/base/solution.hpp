@@ -94,6 +94,13 @@ struct GlobalCheck {
     /// (travelTime − gridTime) / gridTime: at most 0 (to quadrature accuracy) since the grid path is
     /// an upper bound, and above −gridResolution / gridTime; NaN without both times.
     double gridGap = kNaN;
+    /// A wind from data (GriddedWindField): the point (km) where the fastest route of the wind
+    /// continued beyond the data leaves them, and its clock time (h); NaN when no such route is
+    /// faster than the answer. The answer is then the fastest route that stays within the data,
+    /// not certified, and lowerBound is the continued wind's proven bound
+    /// (core/MATH.md § Winds from data).
+    Vec2 leavesDataAt = Vec2(kNaN, kNaN);
+    double leavesDataTime = kNaN;
     /// The wind changes with time: the extremals were shot from A at the departure time and
     /// nothing is certified (method None, certified false; note() says why).
     bool timeVarying = false;
