@@ -3,6 +3,12 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
+# The wind files' binary formats: NetCDF (libnetcdf-dev) and GRIB (libeccodes-dev), through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
+# Debian's eccodes.pc names an include folder that is not there: the library and its header by hand.
+find_library(ECCODES_LIBRARY eccodes REQUIRED)
+find_path(ECCODES_INCLUDE_DIR eccodes.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
 
 # base: the types, the scenario and its validation, the solution, diagnostics as data, the allocator, library versions
 set(ZERMELO_CORE_BASE
@@ -32,6 +38,9 @@ set(ZERMELO_CORE_FIELDS
   src/fields/wind_curvature.cpp
   src/fields/wind_field.cpp
   src/fields/wind_file.cpp
+  src/fields/wind_grib.cpp
+  src/fields/wind_netcdf.cpp
+  src/fields/wind_readers.hpp
 )
 # numerics: the extremal equations, their integration and steppers, the task pool
 set(ZERMELO_CORE_NUMERICS
@@ -111,7 +120,8 @@ add_library(zermelo::core ALIAS zermelo_core)
 # (#include "search/front_search.hpp").
 target_include_directories(zermelo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(zermelo_core SYSTEM PRIVATE ${ECCODES_INCLUDE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE muparser::muparser zermelo_warnings)
+  PRIVATE muparser::muparser PkgConfig::NETCDF ${ECCODES_LIBRARY} zermelo_warnings)
 target_compile_definitions(zermelo_core PUBLIC ZERMELO_VERSION="${PROJECT_VERSION}")

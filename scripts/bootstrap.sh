@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n libgl-dev
   libqcustomplot-dev libeigen3-dev libboost-dev libmuparser-dev catch2 libbenchmark-dev
+  # wind files: NetCDF and GRIB (ecCodes, with its sample messages the tests build GRIB files from)
+  libnetcdf-dev libeccodes-dev
   fonts-dejavu-core xvfb xauth
   # the build makes the icon's PNGs and the man page; the install test validates the installed files
   librsvg2-bin help2man desktop-file-utils appstream shared-mime-info man-db

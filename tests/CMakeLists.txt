@@ -9,7 +9,8 @@ set_source_files_properties(core_main.cpp model_main.cpp ui_main.cpp PROPERTIES 
 # tests/core mirrors core/: tests/core/<part>/<unit>.test.cpp tests core/{include/zermelo,src}/<part>/<unit>.
 file(GLOB_RECURSE ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.test.cpp)
 add_executable(core_tests core_main.cpp ${ZERMELO_CORE_TESTS})
-target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 zermelo_warnings)
+# The wind file tests write NetCDF and GRIB files with the formats' own libraries.
+target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 PkgConfig::NETCDF ${ECCODES_LIBRARY} zermelo_warnings)
 target_compile_definitions(core_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Tests of the core's internals (core/src/<part>/*.hpp, not installed) include them by part
 # ("search/front_cells.hpp"); the shared helpers are tests/core/test_support.hpp.

@@ -1,9 +1,12 @@
 // Wind files: the CSV grid reader and the format detection (core/MATH.md § Winds from data).
 #include "zermelo/fields/wind_file.hpp"
 
+#include "fields/wind_readers.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -157,6 +160,14 @@ std::size_t indexOf(const std::vector<double>& sorted, double v)
     return (*it - v) < (v - *(it - 1)) ? static_cast<std::size_t>(it - sorted.begin()) : static_cast<std::size_t>(it - sorted.begin()) - 1;
 }
 
+/// How far a coordinate may be from its place on an even axis: a ten-thousandth of the spacing, or
+/// what single precision rounds at the axis's magnitude (coordinates stored as float).
+double evenTolerance(const std::vector<double>& nodes, double spacing)
+{
+    const double magnitude = std::max(std::abs(nodes.front()), std::abs(nodes.back()));
+    return std::max(1e-4 * std::abs(spacing), 4e-7 * magnitude);
+}
+
 /// Checks that the distinct values of an axis are evenly spaced; its origin and spacing.
 void evenAxis(const std::vector<double>& nodes, const char* axis, const std::string& source, double& origin, double& spacing)
 {
@@ -164,8 +175,8 @@ void evenAxis(const std::vector<double>& nodes, const char* axis, const std::str
     spacing = nodes.size() > 1 ? (nodes.back() - nodes.front()) / static_cast<double>(nodes.size() - 1) : 1.0;
     for (std::size_t i = 1; i + 1 < nodes.size(); ++i) {
         const double expected = origin + static_cast<double>(i) * spacing;
-        if (std::abs(nodes[i] - expected) > 1e-6 * spacing)
-            refuse(C::WindCsvUneven, {source, std::string(axis), nodes[i], expected});
+        if (std::abs(nodes[i] - expected) > evenTolerance(nodes, spacing))
+            refuse(C::WindGridUneven, {source, std::string(axis), nodes[i], expected});
     }
 }
 
@@ -305,13 +316,90 @@ WindGrid readWindFile(const std::string& path)
         in.seekg(0);
         return readWindCsv(in, path);
     case WindFileFormat::NetCdf:
-        refuse(C::WindFileFormatNotRead, {path, std::string("NetCDF")});
+        in.close();
+        return detail::readWindNetCdf(path);
     case WindFileFormat::Grib:
-        refuse(C::WindFileFormatNotRead, {path, std::string("GRIB")});
+        in.close();
+        return detail::readWindGrib(path);
     case WindFileFormat::Unknown:
         break;
     }
     refuse(C::WindFileUnknownFormat, {path});
+}
+
+std::optional<double> detail::speedUnitFactor(std::string_view units)
+{
+    std::string u;
+    for (const char c : units)
+        if (c != ' ' && c != '*' && c != '^')
+            u += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    // "m s-1" and "m s**-1" become "ms-1"; "m/s" stays.
+    if (u == "ms-1" || u == "m/s" || u == "meter/second" || u == "meters/second" || u == "metre/second" || u == "metres/second" || u == "meterspersecond"
+        || u == "metersecond-1" || u == "metresecond-1")
+        return 3.6;
+    if (u == "kmh-1" || u == "km/h" || u == "kph" || u == "kilometers/hour" || u == "kilometres/hour")
+        return 1.0;
+    if (u == "knots" || u == "knot" || u == "kt" || u == "kts" || u == "kn")
+        return 1.852;
+    if (u == "cms-1" || u == "cm/s")
+        return 0.036;
+    return std::nullopt;
+}
+
+void detail::layAxes(WindGrid& g, const Axis& x, const Axis& y, bool& flipX, bool& flipY)
+{
+    const auto lay = [&](const Axis& a, const char* name, bool& flip, double& origin, double& spacing, int& n) {
+        std::vector<double> values = a.values;
+        flip = values.size() > 1 && values.back() < values.front();
+        if (flip)
+            std::reverse(values.begin(), values.end());
+        for (std::size_t i = 1; i < values.size(); ++i)
+            if (!(values[i] > values[i - 1]) || !std::isfinite(values[i]))
+                refuse(C::WindGridUneven, {g.source, std::string(name), values[i], values[i - 1]});
+        n = static_cast<int>(values.size());
+        if (n < kMinWindGridNodes)
+            return;
+        evenAxis(values, name, g.source, origin, spacing);
+    };
+    double ox = 0.0, oy = 0.0, hx = 1.0, hy = 1.0;
+    lay(x, "x", flipX, ox, hx, g.nx);
+    lay(y, "y", flipY, oy, hy, g.ny);
+    if (g.nx < kMinWindGridNodes || g.ny < kMinWindGridNodes)
+        refuse(C::WindGridTooFewNodes, {g.source, std::int64_t{kMinWindGridNodes}, std::int64_t{g.nx}, std::int64_t{g.ny}});
+    if (x.degrees != y.degrees)
+        refuse(C::WindGridMixedUnits, {g.source});
+    if (!x.degrees) {
+        g.origin = Vec2(ox, oy);
+        g.spacing = Vec2(hx, hy);
+        return;
+    }
+    // The local equirectangular plane about the grid's centre (λ0, φ0), in km.
+    const double lon0 = ox + 0.5 * (g.nx - 1) * hx, lat0 = oy + 0.5 * (g.ny - 1) * hy;
+    if (!(std::abs(oy) <= 90.0 && std::abs(oy + (g.ny - 1) * hy) <= 90.0))
+        refuse(C::WindGridLatitude, {g.source});
+    const double degree = kPi / 180.0, k = detail::kEarthRadius * degree, kx = k * std::cos(lat0 * degree);
+    g.origin = Vec2(kx * (ox - lon0), k * (oy - lat0));
+    g.spacing = Vec2(kx * hx, k * hy);
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "longitude and latitude on the local plane about (%.4g° E, %.4g° N): x = %.6g km × cos(%.4g°) × (λ − λ0)·π/180, "
+                  "y = %.6g km × (φ − φ0)·π/180 (equirectangular)",
+                  lon0, lat0, detail::kEarthRadius, lat0, detail::kEarthRadius);
+    g.projection = text;
+}
+
+void detail::storeLayer(const double* values, const WindGrid& g, std::size_t layer, bool flipX, bool flipY, std::vector<double>& out)
+{
+    const auto nx = static_cast<std::size_t>(g.nx), ny = static_cast<std::size_t>(g.ny);
+    out.resize(nx * ny * g.times.size());
+    for (std::size_t j = 0; j < ny; ++j) {
+        const double* row = values + (flipY ? ny - 1 - j : j) * nx;
+        double* to = &out[g.index(0, static_cast<int>(j), layer)];
+        if (flipX)
+            std::reverse_copy(row, row + nx, to);
+        else
+            std::copy(row, row + nx, to);
+    }
 }
 
 std::shared_ptr<const GriddedWindField> loadWindFile(const std::string& path)

@@ -144,7 +144,7 @@ TEST_CASE("Wind CSV: malformed files are refused with the file, the line and the
     cases.push_back({with(7, "1,2,1e999,0"), C::WindCsvHole, "line 8"});
     cases.push_back({without(9), C::WindCsvMissingNode, "1 nodes missing"});
     cases.push_back({join(lines) + lines[3] + "\n", C::WindCsvRepeatedNode, "line 24"});
-    cases.push_back({join(lines) + "4.5,0,0,0\n", C::WindCsvUneven, "x coordinates"});
+    cases.push_back({join(lines) + "4.5,0,0,0\n", C::WindGridUneven, "x coordinates"});
     cases.push_back({"x,y,u,v\n0,0,0,0\n1,0,0,0\n0,1,0,0\n1,1,0,0\n", C::WindGridTooFewNodes, "2 × 2 nodes"});
     cases.push_back({"x,y,u,v\n" + std::string(kMaxWindCsvLine + 1, '1') + "\n", C::WindCsvLineTooLong, "line 2"});
     for (const Case& c : cases) {

@@ -151,7 +151,6 @@ enum class DiagnosticCode {
     // --- wind files (wind_file.hpp, gridded_field.hpp)
     WindFileUnreadable,           ///< the file
     WindFileUnknownFormat,        ///< the file
-    WindFileFormatNotRead,        ///< the file, the format's name
     WindCsvNoHeader,              ///< the file
     WindCsvBadHeader,             ///< the file, the column as written
     WindCsvUnknownColumn,         ///< the file, the column's name
@@ -166,7 +165,7 @@ enum class DiagnosticCode {
     WindCsvNoRows,                ///< the file
     WindCsvRepeatedNode,          ///< the file, the line, the earlier line
     WindCsvMissingNode,           ///< the file, a missing node (km), its time (h), how many are missing
-    WindCsvUneven,                ///< the file, the axis, a coordinate, where it should be
+    WindGridUneven,                ///< the file, the axis, a coordinate, where it should be
     WindGridTooFewNodes,          ///< the source, the fewest nodes, nx, ny
     WindGridNoLayer,              ///< the source
     WindGridTooLarge,             ///< the source, the most nodes
@@ -174,6 +173,21 @@ enum class DiagnosticCode {
     WindGridSpacing,              ///< the source
     WindGridTimes,                ///< the source
     WindGridHole,                 ///< the source, the node (km), its time (h)
+    WindNcError,                  ///< the file, the library's message
+    WindNcNoWind,                 ///< the file
+    WindNcShape,                  ///< the file, u's name, v's name
+    WindNcDimensions,             ///< the file, the variable, the dimension
+    WindNcNoCoordinate,           ///< the file, the dimension
+    WindNcUnknownUnits,           ///< the file, the variable, its units, the known units
+    WindNcHole,                   ///< the file, the variable, the node (km), its time (h)
+    WindGridMixedUnits,           ///< the file
+    WindGridLatitude,             ///< the file
+    WindGribError,                ///< the file, the library's message
+    WindGribNoWind,               ///< the file
+    WindGribGrid,                 ///< the file, the grid's type
+    WindGribMismatch,             ///< the file
+    WindGribUnpaired,             ///< the file, the time (h from the first)
+    WindGribHole,                 ///< the file, the message's short name, the node (longitude, latitude), its validity (h since 1970)
     WindRouteLeavesData,          ///< the point where the fastest route leaves the data (km), its clock time (h)
     // --- anything else an exception carried
     Unexpected,                   ///< the exception's (English) what()
