@@ -85,33 +85,53 @@ bool cellOf(double x, double x0, double h, int n, bool extend, int& i, double& s
 
 void cubicSplineCoefficients(const double* f, std::size_t stride, int n, double* out, std::size_t outStride)
 {
+    cubicSplineLines(f, stride, 1, 1, n, out, outStride);
+}
+
+void cubicSplineLines(const double* f, std::size_t stride, std::size_t lineStride, std::size_t lines, int n, double* out, std::size_t outStride)
+{
     // Unknowns c_0 … c_{n−1} (out[1 … n]); rows: 4c_0 + 2c_1 = 6f_0 + 2f'_0, c_{i−1} + 4c_i + c_{i+1} = 6f_i,
     // 2c_{n−2} + 4c_{n−1} = 6f_{n−1} − 2f'_{n−1} (the ghosts c_{−1} = c_1 − 2f'_0, c_n = c_{n−2} + 2f'_{n−1}
-    // eliminated). Diagonally dominant: Thomas' algorithm without pivoting.
-    const auto s = static_cast<std::ptrdiff_t>(stride);
-    const double slope0 = endSlope(f, s, n);
-    const double slope1 = -endSlope(f + (n - 1) * s, -s, n);
-    std::vector<double> diag(static_cast<std::size_t>(n)), rhs(static_cast<std::size_t>(n));
-    const auto F = [&](int i) { return f[i * s]; };
-    for (int i = 0; i < n; ++i)
-        rhs[i] = 6.0 * F(i);
-    rhs[0] += 2.0 * slope0;
-    rhs[n - 1] -= 2.0 * slope1;
-    // Sub-diagonal a_i, super-diagonal b_i: a_{n−1} = 2, b_0 = 2, the others 1.
-    const auto sub = [&](int i) { return i == n - 1 ? 2.0 : 1.0; };
-    const auto sup = [&](int i) { return i == 0 ? 2.0 : 1.0; };
+    // eliminated). Diagonally dominant: Thomas' algorithm without pivoting, its factors shared by
+    // every line, which are swept together element by element (adjacent lines: contiguous memory).
+    const auto N = static_cast<std::size_t>(n);
+    const auto sub = [&](std::size_t i) { return i == N - 1 ? 2.0 : 1.0; };
+    const auto sup = [&](std::size_t i) { return i == 0 ? 2.0 : 1.0; };
+    std::vector<double> diag(N), mult(N, 0.0);
     diag[0] = 4.0;
-    for (int i = 1; i < n; ++i) {
-        const double m = sub(i) / diag[i - 1];
-        diag[i] = 4.0 - m * sup(i - 1);
-        rhs[i] -= m * rhs[i - 1];
+    for (std::size_t i = 1; i < N; ++i) {
+        mult[i] = sub(i) / diag[i - 1];
+        diag[i] = 4.0 - mult[i] * sup(i - 1);
     }
-    const auto o = [&](int i) -> double& { return out[static_cast<std::size_t>(i + 1) * outStride]; };
-    o(n - 1) = rhs[n - 1] / diag[n - 1];
-    for (int i = n - 2; i >= 0; --i)
-        o(i) = (rhs[i] - sup(i) * o(i + 1)) / diag[i];
-    o(-1) = o(1) - 2.0 * slope0;
-    o(n) = o(n - 2) + 2.0 * slope1;
+    const auto s = static_cast<std::ptrdiff_t>(stride);
+    std::vector<double> slope0(lines), slope1(lines);
+    for (std::size_t l = 0; l < lines; ++l) {
+        const double* fl = f + l * lineStride;
+        slope0[l] = endSlope(fl, s, n);
+        slope1[l] = -endSlope(fl + (n - 1) * s, -s, n);
+    }
+    const auto o = [&](std::size_t i, std::size_t l) -> double& { return out[(i + 1) * outStride + l * lineStride]; };
+    // Forward sweep into out[1 … n] (the right-hand sides as they are eliminated).
+    for (std::size_t i = 0; i < N; ++i) {
+        const double* fi = f + i * stride;
+        for (std::size_t l = 0; l < lines; ++l) {
+            double r = 6.0 * fi[l * lineStride];
+            if (i == 0)
+                r += 2.0 * slope0[l];
+            if (i == N - 1)
+                r -= 2.0 * slope1[l];
+            o(i, l) = i == 0 ? r : r - mult[i] * o(i - 1, l);
+        }
+    }
+    for (std::size_t l = 0; l < lines; ++l)
+        o(N - 1, l) /= diag[N - 1];
+    for (std::size_t i = N - 1; i-- > 0;)
+        for (std::size_t l = 0; l < lines; ++l)
+            o(i, l) = (o(i, l) - sup(i) * o(i + 1, l)) / diag[i];
+    for (std::size_t l = 0; l < lines; ++l) {
+        out[l * lineStride] = o(1, l) - 2.0 * slope0[l];
+        out[(N + 1) * outStride + l * lineStride] = o(N - 2, l) + 2.0 * slope1[l];
+    }
 }
 
 std::optional<Diagnostic> validateWindGrid(const WindGrid& g)
@@ -140,7 +160,11 @@ std::optional<Diagnostic> validateWindGrid(const WindGrid& g)
     return std::nullopt;
 }
 
-GriddedWindField::GriddedWindField(const WindGrid& grid)
+GriddedWindField::GriddedWindField(const WindGrid& grid) { build(grid, nullptr, nullptr); }
+
+GriddedWindField::GriddedWindField(WindGrid&& grid) { build(grid, &grid.u, &grid.v); }
+
+void GriddedWindField::build(const WindGrid& grid, std::vector<double>* releaseU, std::vector<double>* releaseV)
 {
     if (auto problem = validateWindGrid(grid))
         throw DiagnosticError(*problem);
@@ -164,14 +188,16 @@ GriddedWindField::GriddedWindField(const WindGrid& grid)
         for (std::size_t k = 0; k < m_times.size(); ++k) {
             for (int j = 0; j < m_ny; ++j)
                 cubicSplineCoefficients(&values[grid.index(0, j, k)], 1, m_nx, &rows[static_cast<std::size_t>(j) * m_stride], 1);
-            double* layer = &coeffs[k * m_layerSize];
-            for (std::size_t i = 0; i < m_stride; ++i)
-                cubicSplineCoefficients(&rows[i], m_stride, m_ny, &layer[i], m_stride);
+            cubicSplineLines(rows.data(), m_stride, 1, m_stride, m_ny, &coeffs[k * m_layerSize], m_stride);
         }
         return std::shared_ptr<const std::vector<double>>(std::move(made));
     };
     m_cu = fill(grid.u);
+    if (releaseU)
+        std::vector<double>().swap(*releaseU);
     m_cv = fill(grid.v);
+    if (releaseV)
+        std::vector<double>().swap(*releaseV);
 }
 
 std::string GriddedWindField::name() const { return "wind-file"; }

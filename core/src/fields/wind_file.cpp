@@ -404,7 +404,8 @@ void detail::storeLayer(const double* values, const WindGrid& g, std::size_t lay
 
 std::shared_ptr<const GriddedWindField> loadWindFile(const std::string& path)
 {
-    return std::make_shared<const GriddedWindField>(readWindFile(path));
+    WindGrid grid = readWindFile(path);
+    return std::make_shared<const GriddedWindField>(std::move(grid));
 }
 
 } // namespace zermelo

@@ -242,28 +242,35 @@ void readComponent(const NcFile& f, const std::string& path, int var, const std:
     std::array<std::size_t, 3> fileLength{};
     for (std::size_t k = 0; k < 3; ++k)
         fileLength[k] = order[k] == 0 ? nt : order[k] == 1 ? ny : nx;
-    for (std::size_t n = 0; n < total; ++n) {
-        double value = raw[n];
-        const bool hole = !std::isfinite(value) || (fill && value == *fill) || (missing && value == *missing) || std::abs(value) >= 9.0e36;
-        std::array<std::size_t, 3> at{}; // index along the file's dimensions
-        std::size_t rest = n;
-        for (int k = 2; k >= 0; --k) {
-            at[static_cast<std::size_t>(k)] = rest % fileLength[static_cast<std::size_t>(k)];
-            rest /= fileLength[static_cast<std::size_t>(k)];
+    const auto where = [&](std::size_t n, std::array<std::size_t, 3>& tyxAt) { // n in file order → (t, y, x) indices
+        std::array<std::size_t, 3> at{};
+        for (std::size_t k = 3; k-- > 0;) {
+            at[k] = n % fileLength[k];
+            n /= fileLength[k];
         }
-        std::array<std::size_t, 3> tyxAt{};
         for (std::size_t k = 0; k < 3; ++k)
             tyxAt[static_cast<std::size_t>(order[k])] = at[k];
-        if (hole) {
+    };
+    for (std::size_t n = 0; n < total; ++n) {
+        const double value = raw[n];
+        if (!std::isfinite(value) || (fill && value == *fill) || (missing && value == *missing) || std::abs(value) >= 9.0e36) {
+            std::array<std::size_t, 3> tyxAt{};
+            where(n, tyxAt);
             const std::size_t i = flipX ? nx - 1 - tyxAt[2] : tyxAt[2], j = flipY ? ny - 1 - tyxAt[1] : tyxAt[1];
             const Vec2 p = g.origin + Vec2(static_cast<double>(i) * g.spacing.x(), static_cast<double>(j) * g.spacing.y());
             refuse(C::WindNcHole, {path, name, p, g.times[tyxAt[0]]});
         }
-        value = (value * scale + offset) * *factor;
-        if (natural)
-            raw[n] = value;
-        else
-            tyx[(tyxAt[0] * ny + tyxAt[1]) * nx + tyxAt[2]] = value;
+        raw[n] = (value * scale + offset) * *factor;
+    }
+    if (!natural)
+        for (std::size_t n = 0; n < total; ++n) {
+            std::array<std::size_t, 3> tyxAt{};
+            where(n, tyxAt);
+            tyx[(tyxAt[0] * ny + tyxAt[1]) * nx + tyxAt[2]] = raw[n];
+        }
+    if (natural && !flipX && !flipY) { // already in the grid's order
+        out = std::move(raw);
+        return;
     }
     const std::vector<double>& source = natural ? raw : tyx;
     out.resize(total);

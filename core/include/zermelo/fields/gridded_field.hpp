@@ -53,6 +53,9 @@ class GriddedWindField final : public WindField {
 public:
     /// Throws DiagnosticError with validateWindGrid's problem.
     explicit GriddedWindField(const WindGrid& grid);
+    /// The same, releasing each component's values as soon as its coefficients are made, so that
+    /// a large grid is held about once, not twice.
+    explicit GriddedWindField(WindGrid&& grid);
 
     Vec2 velocity(const Vec2& p, double t) const override;
     Mat2 jacobian(const Vec2& p, double t) const override;
@@ -97,6 +100,7 @@ private:
         double weight = 0.0;
     };
     bool locate(const Vec2& p, double t, Locus& at) const;
+    void build(const WindGrid& grid, std::vector<double>* releaseU, std::vector<double>* releaseV);
     template <int Order>
     void evaluate(const Locus& at, Vec2& w, Mat2* j, WindCurvature* c) const;
 
@@ -118,5 +122,10 @@ private:
 /// spacing): f_i = (c_{i−1} + 4 c_i + c_{i+1})/6, with the end slopes from one-sided differences
 /// (of fourth order where n ≥ 5). `out` gets n + 2 values. Exposed for the tests.
 void cubicSplineCoefficients(const double* f, std::size_t stride, int n, double* out, std::size_t outStride);
+
+/// cubicSplineCoefficients for `lines` lines at once, line l starting at f + l·lineStride (and
+/// out + l·lineStride), its values `stride` apart (its coefficients `outStride` apart).
+void cubicSplineLines(const double* f, std::size_t stride, std::size_t lineStride, std::size_t lines, int n, double* out,
+                      std::size_t outStride);
 
 } // namespace zermelo
