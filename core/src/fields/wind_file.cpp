@@ -74,6 +74,7 @@ struct Header {
     std::array<int, kColumns> field{-1, -1, -1, -1, -1};
     std::array<double, kColumns> factor{1.0, 1.0, 1.0, 1.0, 1.0};
     int fields = 0;
+    bool xDegrees = false, yDegrees = false; ///< lon or lat columns in place of x or y
 };
 
 /// Splits a line at its commas (a CSV wind file has no quoted fields).
@@ -108,7 +109,17 @@ Header parseHeader(std::string_view line, const std::string& source)
             unit = lower(trim(name.substr(open + 1, end - open - 1)));
             name = trim(name.substr(0, open));
         }
-        const std::string key = lower(name);
+        std::string key = lower(name);
+        // Longitude and latitude (degrees) stand for x and y: laid on the local plane (layAxes).
+        const bool lonLat = key == "lon" || key == "longitude" || key == "lat" || key == "latitude";
+        if (lonLat) {
+            if (!unit.empty() && unit != "deg" && unit != "degrees" && unit != "°" && unit != "degrees_east" && unit != "degrees_north")
+                refuse(C::WindCsvUnknownUnit, {source, key, unit, std::string("degrees")});
+            unit.clear();
+            const bool longitude = key.rfind("lon", 0) == 0;
+            key.assign(1, longitude ? 'x' : 'y');
+            (longitude ? h.xDegrees : h.yDegrees) = true;
+        }
         const auto known = std::find(kColumnNames.begin(), kColumnNames.end(), key);
         if (known == kColumnNames.end())
             refuse(C::WindCsvUnknownColumn, {source, std::string(name)});
@@ -244,13 +255,13 @@ WindGrid readWindCsv(std::istream& in, const std::string& source)
     g.nx = static_cast<int>(std::min<std::size_t>(xs.size(), kMaxWindCsvRows));
     g.ny = static_cast<int>(std::min<std::size_t>(ys.size(), kMaxWindCsvRows));
     g.times = ts;
-    if (g.nx < kMinWindGridNodes || g.ny < kMinWindGridNodes)
-        refuse(C::WindGridTooFewNodes, {source, std::int64_t{kMinWindGridNodes}, std::int64_t{g.nx}, std::int64_t{g.ny}});
-    double ox = 0.0, oy = 0.0, hx = 1.0, hy = 1.0;
-    evenAxis(xs, "x", source, ox, hx);
-    evenAxis(ys, "y", source, oy, hy);
-    g.origin = Vec2(ox, oy);
-    g.spacing = Vec2(hx, hy);
+    detail::Axis ax, ay;
+    ax.values = xs;
+    ay.values = ys;
+    ax.degrees = header->xDegrees;
+    ay.degrees = header->yDegrees;
+    bool flipX = false, flipY = false; // distinct() sorted them: never flipped
+    detail::layAxes(g, ax, ay, flipX, flipY);
     // Each row's node, sorted: a node twice sits next to itself, a missing node leaves a gap. Only
     // the rows are held (a few rows may span a huge grid), the grid's values once it is complete.
     const std::size_t nodes = xs.size() * ys.size() * ts.size();

@@ -181,3 +181,27 @@ TEST_CASE("Wind files: the format comes from the content, and a missing file is 
     CHECK(f->source() == path);
     std::remove(path.c_str());
 }
+
+TEST_CASE("Wind CSV: lon and lat columns are laid on the local plane the reader states", "[core][fields][windfile]")
+{
+    // Nodes every 0.05° about (10° E, 45° N); the projection computed here: x = R cos φ0 Δλ, y = R Δφ.
+    const double lon0 = 10.0, lat0 = 45.0, d = 0.05, degree = 3.14159265358979323846 / 180.0, radius = 6371.0088;
+    std::ostringstream out;
+    out << "lat,lon,u [kn],v [kn]\n";
+    for (int j = -3; j <= 3; ++j)
+        for (int i = -4; i <= 4; ++i)
+            out << lat0 + j * d << "," << lon0 + i * d << "," << 10.0 + i << "," << 2.0 * j << "\n";
+    std::istringstream in(out.str());
+    const WindGrid g = readWindCsv(in, "lonlat.csv");
+    CHECK(g.nx == 9);
+    CHECK(g.ny == 7);
+    CHECK(g.projection.find("equirectangular") != std::string::npos);
+    CHECK_THAT(g.origin.x(), WithinAbs(-4 * d * degree * radius * std::cos(lat0 * degree), 1e-9));
+    CHECK_THAT(g.origin.y(), WithinAbs(-3 * d * degree * radius, 1e-9));
+    CHECK_THAT(g.spacing.x(), WithinAbs(d * degree * radius * std::cos(lat0 * degree), 1e-9));
+    // Knots to km/h; node (i, j) = (0, 0) is the south-west corner.
+    CHECK_THAT(g.u[g.index(0, 0, 0)], WithinAbs((10.0 - 4) * 1.852, 1e-9));
+    CHECK_THAT(g.v[g.index(8, 6, 0)], WithinAbs(6.0 * 1.852, 1e-9));
+    std::istringstream mixed("lon,y,u,v\n0,0,0,0\n");
+    CHECK_THROWS_AS(readWindCsv(mixed, "mixed.csv"), DiagnosticError);
+}

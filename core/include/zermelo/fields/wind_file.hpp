@@ -18,7 +18,8 @@ inline constexpr std::size_t kMaxWindCsvLine = 4096;
 /// Reads a CSV wind grid. The first line that is neither blank nor a comment (#) names the
 /// columns, separated by commas, in any order: x, y, u, v and optionally t, each optionally with
 /// its unit in brackets or parentheses ("x [m]", "u (m/s)"): x, y in km (default) or m; t in h
-/// (default), min or s; u, v in km/h (default), m/s or kn. Every other line is one node: numbers
+/// (default), min or s; u, v in km/h (default), m/s or kn. lon and lat (degrees) may stand for x
+/// and y: they are laid on the local plane of layAxes (core/MATH.md § Winds from data). Every other line is one node: numbers
 /// in C notation, in any row order. The nodes must form a regular grid (evenly spaced x, y, and
 /// any increasing times), each node exactly once, every value finite. Throws DiagnosticError
 /// naming `source` and the line on any problem.
