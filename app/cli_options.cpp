@@ -40,7 +40,7 @@ std::optional<Vec2> parsePoint(const QString& text)
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
 QStringList forTheParser(const QStringList& arguments)
 {
-    static const QStringList valued = {"solve-batch", "field", "param", "speed", "depart", "from", "to", "u", "v", "scenario",
+    static const QStringList valued = {"solve-batch", "field", "wind-file", "param", "speed", "depart", "from", "to", "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size",
                                        "export-handout", "export-map", "map-box", "map-size"};
     QStringList out;
@@ -82,6 +82,8 @@ void addOptions(QCommandLineParser& p)
         {"solve", "Solve one start point (--from) and print the result."},
         {"solve-batch", "Solve every start point x,y of FILE.csv; writes CSV to standard output.", "FILE.csv"},
         {"field", "Wind field preset (default linear-shear).", "NAME"},
+        {"wind-file", "The wind from a data file instead of a preset: a CSV grid (x,y[,t],u,v or lon,lat[,t],u,v), "
+                      "NetCDF (CF conventions) or GRIB (the 10 m wind); the format is read from the content.", "FILE"},
         {"param", "Field parameter, repeatable (e.g. h=1).", "KEY=VALUE"},
         {"speed", "Airspeed V in km/h (default 10).", "V"},
         {"depart", "Departure time from A in hours on the wind's clock t (default 0); it matters for a wind that "
@@ -114,7 +116,7 @@ void addOptions(QCommandLineParser& p)
 }
 
 /// The options that set up a scenario for --solve, --solve-batch and the exports.
-constexpr const char* kScenarioFlags[] = {"field", "param", "speed", "depart", "from", "to", "json", kUOption, kVOption};
+constexpr const char* kScenarioFlags[] = {"field", "wind-file", "param", "speed", "depart", "from", "to", "json", kUOption, kVOption};
 
 /// The flag as the user typed it: --u and --v for the parser's names of them.
 std::string flagName(const QString& name)
@@ -268,6 +270,17 @@ model::ScenarioState baseState(const QCommandLineParser& p, QString* source)
 void applyField(const QCommandLineParser& p, model::ScenarioState& s)
 {
     const bool hasExpressions = p.isSet(kUOption) || p.isSet(kVOption);
+    if (p.isSet("wind-file")) {
+        if (p.isSet("field") || hasExpressions)
+            throw BadInput("--wind-file gives the wind: --field, --u and --v cannot be given with it");
+        const QString file = p.value("wind-file");
+        if (file.isEmpty())
+            throw BadInput("--wind-file: expected the path of a wind file");
+        s.fieldName = model::kWindFileFieldName;
+        s.parameters.clear();
+        s.windFile = QFileInfo(file).absoluteFilePath();
+        return;
+    }
     if (!p.isSet("field") && !hasExpressions)
         return;
     const std::string field = p.isSet("field") ? str(p.value("field")) : kExpressionFieldName;
@@ -341,6 +354,8 @@ QString flagOf(const QString& key)
         return QStringLiteral("--param ") + key.mid(11);
     if (key == QLatin1String("parameters"))
         return QStringLiteral("--param");
+    if (key == QLatin1String("wind_file"))
+        return QStringLiteral("--wind-file");
     return QString();
 }
 

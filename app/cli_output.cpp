@@ -75,6 +75,8 @@ QJsonObject checkJson(const GlobalCheck& c)
     o["search_cut"] = c.searchCut;
     o["timed_out"] = c.timedOut;
     o["time_varying"] = c.timeVarying;
+    // A wind from data: where the fastest route of the wind continued beyond the data left them.
+    o["leaves_data_at"] = isFinite(c.leavesDataAt) ? QJsonValue(QJsonArray{c.leavesDataAt.x(), c.leavesDataAt.y()}) : QJsonValue(QJsonValue::Null);
     o["note"] = c.timeVarying ? QJsonValue(QString::fromStdString(describe(c.note()))) : QJsonValue(QJsonValue::Null);
     return o;
 }

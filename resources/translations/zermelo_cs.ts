@@ -498,6 +498,166 @@
         <translation>hodnot vrstevnice musí být tolik, kolik má její mřížka uzlů</translation>
     </message>
     <message>
+        <source>wind-file.unreadable</source>
+        <translation>soubor větru %1 nelze přečíst</translation>
+    </message>
+    <message>
+        <source>wind-file.unknown-format</source>
+        <translation>%1 není soubor větru, který tento program čte (mřížka CSV, NetCDF nebo GRIB)</translation>
+    </message>
+    <message>
+        <source>wind-csv.no-header</source>
+        <translation>%1 nemá hlavičku: jeho první řádek musí pojmenovat sloupce, např. x,y,u,v nebo x,y,t,u,v</translation>
+    </message>
+    <message>
+        <source>wind-csv.bad-header</source>
+        <translation>%1: sloupec „%2“ hlavičky není jméno s nepovinnou jednotkou, např. u [m/s]</translation>
+    </message>
+    <message>
+        <source>wind-csv.unknown-column</source>
+        <translation>%1: hlavička jmenuje sloupec „%2“, který není žádný z x, y, t, u, v</translation>
+    </message>
+    <message>
+        <source>wind-csv.repeated-column</source>
+        <translation>%1: hlavička jmenuje sloupec „%2“ dvakrát</translation>
+    </message>
+    <message>
+        <source>wind-csv.missing-column</source>
+        <translation>%1: hlavička nemá sloupec „%2“ (x, y, u a v jsou nutné, t je nepovinné)</translation>
+    </message>
+    <message>
+        <source>wind-csv.unknown-unit</source>
+        <translation>%1: jednotka „%3“ sloupce %2 není známá (známé: %4)</translation>
+    </message>
+    <message>
+        <source>wind-csv.line-too-long</source>
+        <translation>%1, řádek %2: řádek je delší než %3 znaků</translation>
+    </message>
+    <message>
+        <source>wind-csv.too-many-rows</source>
+        <translation>%1 má víc než %2 řádků, mez souboru větru CSV (větší mřížky patří do souboru NetCDF)</translation>
+    </message>
+    <message>
+        <source>wind-csv.field-count</source>
+        <translation>%1, řádek %2: %4 hodnot tam, kde hlavička jmenuje %3 sloupců</translation>
+    </message>
+    <message>
+        <source>wind-csv.not-number</source>
+        <translation>%1, řádek %2: hodnota %3 „%4“ není číslo</translation>
+    </message>
+    <message>
+        <source>wind-csv.hole</source>
+        <translation>%1, řádek %2: hodnota %3 chybí nebo není konečná (mřížka má v tom místě díru)</translation>
+    </message>
+    <message>
+        <source>wind-csv.no-rows</source>
+        <translation>%1 má hlavičku, ale žádné řádky dat</translation>
+    </message>
+    <message>
+        <source>wind-csv.repeated-node</source>
+        <translation>%1, řádek %2: uzel tohoto řádku už byl zadán na řádku %3</translation>
+    </message>
+    <message>
+        <source>wind-csv.missing-node</source>
+        <translation>%1 není úplná mřížka: chybí řádek pro uzel %2 v čase t = %3 h (chybí %4 uzlů)</translation>
+    </message>
+    <message>
+        <source>wind-grid.uneven</source>
+        <translation>%1: souřadnice %2 nejsou rovnoměrně rozložené (%3 tam, kde se čekalo %4): je třeba pravidelná mřížka</translation>
+    </message>
+    <message>
+        <source>wind-grid.too-few-nodes</source>
+        <translation>%1: mřížka větru má %3 × %4 uzlů; kubický splajn potřebuje aspoň %2 podél x i podél y</translation>
+    </message>
+    <message>
+        <source>wind-grid.no-layer</source>
+        <translation>%1: mřížka větru nemá žádnou časovou vrstvu</translation>
+    </message>
+    <message>
+        <source>wind-grid.too-large</source>
+        <translation>%1: mřížka větru má víc než %2 uzlů (x · y · t), mez paměti</translation>
+    </message>
+    <message>
+        <source>wind-grid.sizes</source>
+        <translation>%1: hodnoty mřížky větru neodpovídají její velikosti</translation>
+    </message>
+    <message>
+        <source>wind-grid.spacing</source>
+        <translation>%1: počátek a krok mřížky větru musí být konečné, krok kladný</translation>
+    </message>
+    <message>
+        <source>wind-grid.times</source>
+        <translation>%1: časy mřížky větru musí být konečné a rostoucí</translation>
+    </message>
+    <message>
+        <source>wind-grid.hole</source>
+        <translation>%1: vítr v bodě %2, t = %3 h chybí nebo není konečný (mřížka má v tom místě díru)</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.error</source>
+        <translation>%1: knihovna NetCDF ho nedokáže přečíst (%2)</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.no-wind</source>
+        <translation>%1 nemá vítr: žádnou dvojici proměnných se standardními jmény eastward_wind a northward_wind, x_wind a y_wind nebo rychlostmi mořské vody, ani proměnné jménem u a v, u10 a v10</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.shape</source>
+        <translation>%1: proměnné větru %2 a %3 nemají stejné dimenze</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.dimensions</source>
+        <translation>%1: proměnná %2 musí ležet na (time,) y, x; její dimenze %3 mezi ně nepatří (jiné dimenze musí mít délku 1)</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.no-coordinate</source>
+        <translation>%1: dimenze %2 nemá souřadnicovou proměnnou, takže není známo, kde leží její uzly</translation>
+    </message>
+    <message>
+        <source>wind-file.unknown-units</source>
+        <translation>%1: jednotky „%3“ proměnné %2 nejsou známé (známé: %4)</translation>
+    </message>
+    <message>
+        <source>wind-netcdf.hole</source>
+        <translation>%1: %2 nemá hodnotu v bodě %3, t = %4 h (_FillValue nebo missing_value: mřížka má v tom místě díru)</translation>
+    </message>
+    <message>
+        <source>wind-grid.mixed-units</source>
+        <translation>%1: jedna vodorovná osa je ve stupních a druhá v km nebo m</translation>
+    </message>
+    <message>
+        <source>wind-grid.latitude</source>
+        <translation>%1: zeměpisné šířky přesahují ±90°</translation>
+    </message>
+    <message>
+        <source>wind-grib.error</source>
+        <translation>%1: ecCodes ho nedokáže přečíst (%2)</translation>
+    </message>
+    <message>
+        <source>wind-grib.no-wind</source>
+        <translation>%1 nemá vítr v 10 m: žádné zprávy 10u a 10v (ani u a v 10 m nad zemí)</translation>
+    </message>
+    <message>
+        <source>wind-grib.grid</source>
+        <translation>%1: vítr je na mřížce typu %2; čtou se jen pravidelné mřížky zeměpisné délky a šířky (regular_ll)</translation>
+    </message>
+    <message>
+        <source>wind-grib.mismatch</source>
+        <translation>%1: zprávy větru neleží všechny na stejné mřížce</translation>
+    </message>
+    <message>
+        <source>wind-grib.unpaired</source>
+        <translation>%1: v čase %2 h není právě jedna zpráva u a jedna v</translation>
+    </message>
+    <message>
+        <source>wind-grib.hole</source>
+        <translation>%1: %2 nemá hodnotu v bodě %3 (chybějící hodnota: mřížka má v tom místě díru)</translation>
+    </message>
+    <message>
+        <source>wind-file.route-leaves-data</source>
+        <translation>nejrychlejší trasa opouští data větru v bodě %1 (t = %2 h): data o větru v tom místě nic neříkají</translation>
+    </message>
+    <message>
         <source>unexpected</source>
         <translation>neočekávaná chyba: %1</translation>
     </message>
@@ -1388,6 +1548,14 @@
     <message>
         <source>an object of true/false switches</source>
         <translation>objekt s přepínači true/false</translation>
+    </message>
+    <message>
+        <source>the path of the wind&apos;s data file for the field &quot;wind-file&quot;</source>
+        <translation>cestu k datovému souboru větru pro pole „wind-file“</translation>
+    </message>
+    <message>
+        <source>a wind from a data file takes no parameters</source>
+        <translation>vítr z datového souboru nemá žádné parametry</translation>
     </message>
     <message>
         <source>key &quot;overlays.%1&quot;: unknown overlay</source>

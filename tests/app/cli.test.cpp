@@ -994,3 +994,45 @@ TEST_CASE("CLI --depart: bad departures and unknown names in a typed wind exit 2
     const Run help = runApp({"--help"});
     CHECK(help.out.contains("--depart"));
 }
+
+TEST_CASE("CLI --wind-file: a jet sampled into a CSV grid answers as the jet, and bad uses exit 2 naming the flag", "[app][cli][windfile]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString path = dir.filePath("jet.csv");
+    {
+        // The jet preset u = U sin(πy/L), v = 0 with U = 6, L = 1, every 0.05 km over [−3, 3] × [−2, 2],
+        // in m/s and metres, rows from the last to the first.
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::WriteOnly));
+        f.write("# the jet, sampled\nv [m/s], u [m/s], y [m], x [m]\n");
+        for (int j = 80; j >= 0; --j)
+            for (int i = 120; i >= 0; --i) {
+                const double x = -3.0 + 0.05 * i, y = -2.0 + 0.05 * j;
+                const double u = 6.0 * std::sin(3.14159265358979323846 * y / 1.0);
+                f.write(QByteArray("0,") + QByteArray::number(u / 3.6, 'g', 17) + ',' + QByteArray::number(y * 1000.0, 'g', 17) + ','
+                        + QByteArray::number(x * 1000.0, 'g', 17) + '\n');
+            }
+    }
+    const Run analytic = runApp({"--solve", "--field", "jet", "--param", "U=6", "--param", "L=1", "--from", "1,0.5", "--json"});
+    const Run data = runApp({"--solve", "--wind-file", path, "--from", "1,0.5", "--json"});
+    REQUIRE(analytic.exitCode == 0);
+    INFO(data.err.toStdString());
+    REQUIRE(data.exitCode == 0);
+    const QJsonObject a = json(analytic), d = json(data);
+    CHECK_THAT(d["time"].toDouble(), WithinRel(a["time"].toDouble(), 1e-5));
+    CHECK_THAT(d["heading_start"].toDouble(), WithinAbs(a["heading_start"].toDouble(), 1e-3));
+    CHECK(d["global_check"].toObject()["leaves_data_at"].isNull());
+
+    const Run both = runApp({"--solve", "--wind-file", path, "--field", "jet", "--from", "1,0.5"});
+    CHECK(both.exitCode == 2);
+    CHECK(both.err.contains("--wind-file"));
+    const Run missing = runApp({"--solve", "--wind-file", dir.filePath("none.csv"), "--from", "1,0.5"});
+    CHECK(missing.exitCode == 2);
+    CHECK(missing.err.contains("--wind-file"));
+    CHECK(missing.err.contains("none.csv"));
+    // A start outside the data: the wind has no value at A.
+    const Run outside = runApp({"--solve", "--wind-file", path, "--from", "5,0.5"});
+    CHECK(outside.exitCode == 2);
+    CHECK(outside.err.contains("--from"));
+}

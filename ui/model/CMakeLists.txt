@@ -19,14 +19,16 @@ target_link_libraries(zermelo_model
   PUBLIC zermelo::core Qt6::Core Qt6::Gui Qt6::Concurrent
   PRIVATE zermelo_warnings)
 
-# The bundled scenarios, compiled in under :/scenarios. Attached to this library as an object
+# The bundled scenarios, compiled in under :/scenarios, and their wind files. Attached to this library as an object
 # library that every user links, so they are there whichever executable uses the model (no .qrc
 # per executable, no Q_INIT_RESOURCE).
 file(GLOB ZERMELO_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenarios/*.json)
+# The wind files they refer to, under :/winds.
+file(GLOB ZERMELO_WIND_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/winds/*.csv)
 qt_add_resources(zermelo_model zermelo_scenarios
   PREFIX /
   BASE ${PROJECT_SOURCE_DIR}/resources
-  FILES ${ZERMELO_SCENARIO_FILES})
+  FILES ${ZERMELO_SCENARIO_FILES} ${ZERMELO_WIND_FILES})
 
 # The Czech interface: lrelease turns the catalogue resources/translations/zermelo_cs.ts into
 # zermelo_cs.qm at build time, embedded under :/i18n and attached here like the scenarios

@@ -60,10 +60,10 @@ ScenarioFileResult readScenarioFile(const QString& path)
         r.error = ScenarioFileText::tr("%1: the file is too large to be a scenario (%2 bytes)").arg(name).arg(file.size());
         return r;
     }
-    return parseScenarioBytes(file.readAll(), name);
+    return parseScenarioBytes(file.readAll(), name, QFileInfo(path).absolutePath());
 }
 
-ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name)
+ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name, const QString& baseDir)
 {
     ScenarioFileResult r;
     QJsonParseError parseError{};
@@ -84,7 +84,7 @@ ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& na
         return r;
     }
     QString error;
-    r.state = ScenarioState::fromJson(doc.object(), &error);
+    r.state = ScenarioState::fromJson(doc.object(), &error, baseDir);
     if (!r.state)
         r.error = ScenarioFileText::tr("%1: %2").arg(name, error);
     return r;
@@ -99,7 +99,7 @@ bool writeScenarioFile(const ScenarioState& state, const QString& path, QString*
         return false;
     }
     // A short write (a full disk) is an error, never a committed half file.
-    const QByteArray bytes = QJsonDocument(state.toJson()).toJson(QJsonDocument::Indented);
+    const QByteArray bytes = QJsonDocument(state.toJson(QFileInfo(path).absolutePath())).toJson(QJsonDocument::Indented);
     if (file.write(bytes) != bytes.size() || !file.commit()) {
         file.cancelWriting();
         if (error)

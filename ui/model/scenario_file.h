@@ -24,8 +24,9 @@ struct ScenarioFileResult {
 /// the offset, line and column of the parse error.
 ScenarioFileResult readScenarioFile(const QString& path);
 
-/// The same for a file's bytes already read; `name` is the file as messages show it.
-ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name);
+/// The same for a file's bytes already read; `name` is the file as messages show it, `baseDir` the
+/// folder a relative "wind_file" is taken from.
+ScenarioFileResult parseScenarioBytes(const QByteArray& bytes, const QString& name, const QString& baseDir = QString());
 
 /// Writes the state as indented JSON; false with a message in *error.
 bool writeScenarioFile(const ScenarioState& state, const QString& path, QString* error);

@@ -1,9 +1,12 @@
 #include "scenario_state.h"
 
 #include "core_text.h"
+#include "wind_files.h"
 
 #include <zermelo/fields/expression_field.hpp>
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QRegularExpression>
 #include <QStringList>
@@ -74,12 +77,13 @@ bool ScenarioState::operator==(const ScenarioState& o) const
         && wavefrontTimes == o.wavefrontTimes && view.xMin == o.view.xMin && view.xMax == o.view.xMax
         && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title
         && description == o.description
-        && (!isExpression() || (uExpression == o.uExpression && vExpression == o.vExpression));
+        && (!isExpression() || (uExpression == o.uExpression && vExpression == o.vExpression))
+        && (!isWindFile() || windFile == o.windFile);
 }
 
 ScenarioState ScenarioState::defaults() { return ScenarioState{}; }
 
-QJsonObject ScenarioState::toJson() const
+QJsonObject ScenarioState::toJson(const QString& baseDir) const
 {
     QJsonObject params;
     for (const auto& [key, value] : parameters)
@@ -110,6 +114,10 @@ QJsonObject ScenarioState::toJson() const
     if (isExpression())
         json.insert("expressions", QJsonObject{{"u", QString::fromStdString(uExpression)},
                                                {"v", QString::fromStdString(vExpression)}});
+    if (isWindFile()) {
+        const bool relative = !baseDir.isEmpty() && !windFile.startsWith(QLatin1String(":/")) && !baseDir.startsWith(QLatin1String(":/"));
+        json.insert("wind_file", relative ? QDir(baseDir).relativeFilePath(windFile) : windFile);
+    }
     return json;
 }
 
@@ -137,11 +145,11 @@ Fault readField(const QJsonObject& json, ScenarioState& s)
     if (!value.isString())
         return expected(QStringLiteral("field"), ScenarioState::tr("the name of a wind field"), value);
     const QString field = value.toString();
-    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName)) {
+    if (!findPreset(field.toStdString()) && field != QLatin1String(kExpressionFieldName) && field != QLatin1String(kWindFileFieldName)) {
         QStringList known;
         for (const FieldPreset& preset : fieldPresets())
             known << QString::fromStdString(preset.name);
-        known << QLatin1String(kExpressionFieldName);
+        known << QLatin1String(kExpressionFieldName) << QLatin1String(kWindFileFieldName);
         return ScenarioState::tr("key \"field\": unknown field \"%1\" (known: %2)").arg(field, known.join(QStringLiteral(", ")));
     }
     s.fieldName = field.toStdString();
@@ -292,6 +300,20 @@ Fault readExpressions(const QJsonObject& json, ScenarioState& s)
     return std::nullopt;
 }
 
+/// "wind_file" of a wind from a file: a path, relative to the scenario's folder `baseDir`.
+Fault readWindFilePath(const QJsonObject& json, ScenarioState& s, const QString& baseDir)
+{
+    if (!s.isWindFile())
+        return std::nullopt;
+    const QJsonValue value = json.value("wind_file");
+    if (!value.isString() || value.toString().isEmpty())
+        return expected(QStringLiteral("wind_file"), ScenarioState::tr("the path of the wind's data file for the field \"wind-file\""), value);
+    const QString path = value.toString();
+    const bool absolute = path.startsWith(QLatin1String(":/")) || QFileInfo(path).isAbsolute();
+    s.windFile = absolute ? QDir::cleanPath(path) : QDir::cleanPath(QDir(baseDir.isEmpty() ? QDir::currentPath() : baseDir).filePath(path));
+    return std::nullopt;
+}
+
 std::optional<StateProblem> problem(const QString& key, const QString& reason)
 {
     return StateProblem{key, reason, std::nullopt};
@@ -302,6 +324,8 @@ std::optional<StateProblem> checkPresetParameters(const ScenarioState& s)
 {
     if (s.isExpression())
         return std::nullopt;
+    if (s.isWindFile()) // a wind from data has no parameters
+        return s.parameters.empty() ? std::nullopt : problem(QStringLiteral("parameters"), ScenarioState::tr("a wind from a data file takes no parameters"));
     for (const auto& [key, value] : s.parameters)
         if (const auto refused = checkParameter(s.fieldName, key, value))
             return problem(QStringLiteral("parameters.%1").arg(QString::fromStdString(key)), diagnosticText(*refused));
@@ -356,7 +380,7 @@ std::optional<StateProblem> checkSolvable(const ScenarioState& s, bool checkStar
     try {
         field = buildField(s);
     } catch (const DiagnosticError& e) {
-        return problem(QStringLiteral("parameters"), diagnosticText(e.diagnostic()));
+        return problem(s.isWindFile() ? QStringLiteral("wind_file") : QStringLiteral("parameters"), diagnosticText(e.diagnostic()));
     }
     if (!checkStarts)
         return std::nullopt;
@@ -380,7 +404,7 @@ std::optional<StateProblem> validateState(const ScenarioState& s, bool checkStar
     return checkSolvable(s, checkStarts);
 }
 
-std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QString* error)
+std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QString* error, const QString& baseDir)
 {
     const auto fail = [error](const QString& message) -> std::optional<ScenarioState> {
         if (error)
@@ -392,6 +416,8 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
                             readWavefrontTimes, readView, readTexts, readExpressions})
         if (const Fault fault = read(json, s))
             return fail(*fault);
+    if (const Fault fault = readWindFilePath(json, s, baseDir))
+        return fail(*fault);
     if (const auto p = validateState(s))
         return fail(p->text());
     return s;
@@ -406,6 +432,8 @@ WindFieldPtr buildField(const ScenarioState& state, double jacobianScale)
 {
     if (state.isExpression())
         return makeExpressionField(state.uExpression, state.vExpression, state.parameters, defaultJacobianStep(jacobianScale));
+    if (state.isWindFile())
+        return loadWindField(state.windFile);
     return makeField(state.fieldName, state.parameters, state.airspeed);
 }
 

@@ -40,18 +40,24 @@ struct DefaultExpressions {
     static ParameterMap parameters() { return {{"k", 8.0}, {"r0", 1.0}}; }
 };
 
+/// The field name of a wind read from a data file (ScenarioState::windFile).
+inline constexpr const char* kWindFileFieldName = "wind-file";
+
 /// Everything the user edits. Invariant: none (validation happens when the core Scenario is built).
 struct ScenarioState {
     Q_DECLARE_TR_FUNCTIONS(zermelo::model::ScenarioState)
 
 public:
-    std::string fieldName = "linear-shear"; ///< a preset's name, or kExpressionFieldName
+    std::string fieldName = "linear-shear"; ///< a preset's name, kExpressionFieldName or kWindFileFieldName
     /// For fieldName "expr" the named constants of the expressions, otherwise the preset's parameters.
     ParameterMap parameters{{"h", 1.0}};
     /// u(x, y) and v(x, y) in km/h of fieldName "expr" (muParser syntax, see ExpressionField);
     /// ignored, and not saved, for a preset.
     std::string uExpression = DefaultExpressions::u;
     std::string vExpression = DefaultExpressions::v;
+    /// For fieldName "wind-file": the wind's data file (an absolute path, or ":/…" for the bundled
+    /// library's); ignored, and not saved, otherwise. Files store it relative to themselves.
+    QString windFile;
     double airspeed = 10.0;              ///< km/h
     double depart = 0.0;                 ///< h: the clock time of the departure from A (for a wind that changes with time); saved only when not 0
     Vec2 start{-2.0, 0.8};               ///< km; against the wind, so the optimum dips into the favourable shear
@@ -66,19 +72,23 @@ public:
     /// Compares the expressions only when both states are "expr".
     bool operator==(const ScenarioState& other) const;
     bool isExpression() const { return fieldName == kExpressionFieldName; }
+    bool isWindFile() const { return fieldName == kWindFileFieldName; }
 
     /// The default scenario of the application: the linear shear (core/MATH.md § The linear shear),
     /// h = 1 km, V = 10 km/h.
     static ScenarioState defaults();
 
     /// Versioned JSON ({"version": 1, ...}); a custom wind adds "expressions": {"u": …, "v": …}
-    /// beside "parameters".
-    QJsonObject toJson() const;
+    /// beside "parameters", a wind from a file "wind_file": its path, relative to `baseDir` (the
+    /// folder of the file being written) when one is given.
+    QJsonObject toJson(const QString& baseDir = QString()) const;
     /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key and what is
     /// wrong with it) on any malformed, missing or out-of-range value: "field", "airspeed", "start"
     /// and "target" are required, the other keys default when absent. Each key is read by a
     /// reader of its own (the structure and the types), then the whole by validateState.
-    static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error);
+    /// A relative "wind_file" is taken relative to `baseDir` (the scenario file's folder; the
+    /// working folder when empty).
+    static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error, const QString& baseDir = QString());
 };
 
 /// What is wrong with a state: the key of its file that holds the fault, and why.
