@@ -9,7 +9,8 @@ set_source_files_properties(core_main.cpp model_main.cpp ui_main.cpp PROPERTIES 
 # tests/core mirrors core/: tests/core/<part>/<unit>.test.cpp tests core/{include/zermelo,src}/<part>/<unit>.
 file(GLOB_RECURSE ZERMELO_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.test.cpp)
 add_executable(core_tests core_main.cpp ${ZERMELO_CORE_TESTS})
-target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 zermelo_warnings)
+# The wind file tests write NetCDF and GRIB files with the formats' own libraries.
+target_link_libraries(core_tests PRIVATE zermelo::core Catch2::Catch2 PkgConfig::NETCDF ${ECCODES_LIBRARY} zermelo_warnings)
 target_compile_definitions(core_tests PRIVATE ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Tests of the core's internals (core/src/<part>/*.hpp, not installed) include them by part
 # ("search/front_cells.hpp"); the shared helpers are tests/core/test_support.hpp.
@@ -63,7 +64,7 @@ if(ZERMELO_BUILD_UI)
   target_include_directories(zermelo_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
   target_link_libraries(zermelo_fuzz_entry PUBLIC zermelo_cli PRIVATE zermelo_warnings)
   if(ZERMELO_FUZZ)
-    foreach(target expression scenario batch cli)
+    foreach(target expression scenario batch cli windcsv)
       add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp fuzz/fuzz_main.h)
       target_link_libraries(fuzz_${target} PRIVATE zermelo_fuzz_entry zermelo_warnings)
       target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
