@@ -77,6 +77,7 @@ set(ZERMELO_CORE_VALUE
   include/zermelo/value/time_to_go_map.hpp
   src/value/contour.cpp
   src/value/corridor.cpp
+  src/value/grid_in_time.hpp
   src/value/grid_solver.cpp
   src/value/time_to_go_map.cpp
 )

@@ -2,6 +2,7 @@
 #include "zermelo/value/grid_solver.hpp"
 
 #include "numerics/task_pool.hpp"
+#include "value/grid_in_time.hpp"
 
 #include "zermelo/base/diagnostic.hpp"
 #include "zermelo/numerics/dynamics.hpp"
@@ -161,6 +162,55 @@ void requireOptions(const GridSolverOptions& options)
         throw DiagnosticError(Diagnostic(DiagnosticCode::GridStencil, {std::int64_t{2}, std::int64_t{8}}));
 }
 
+/// The stencil's directions worth trying from a node with the wind w there, handed to
+/// fn(directions, begin, end) as one or two ranges of indices. Where the wind outruns the airship
+/// only ground directions within asin(V/|w|) of the wind's are possible (the window, with a margin
+/// for the wind along the segment): those of the wide stencil where the cone is narrow, of the
+/// usual one otherwise.
+template <class Fn>
+void forPossibleDirections(const Vec2& w, double V, const std::vector<Direction>& usual,
+                           const std::array<std::vector<Direction>, kWideRadii.size()>& wide, Fn&& fn)
+{
+    const double speed = w.norm();
+    if (!(speed > V)) {
+        fn(usual, 0, usual.size());
+        return;
+    }
+    const std::vector<Direction>& dirs = speed > kWideStencilWind * V ? wide[wideStencil(speed, V)] : usual;
+    const double half = std::asin(V / speed) + 0.05;
+    const double centre = std::atan2(w.y(), w.x()); // segments are flown along +d either way
+    const auto first = [&](double angle) {
+        return static_cast<std::size_t>(std::lower_bound(dirs.begin(), dirs.end(), angle,
+                                                         [](const Direction& d, double a) { return d.angle < a; })
+                                        - dirs.begin());
+    };
+    const double lo = centre - half, hi = centre + half;
+    if (lo < -kPi) {
+        fn(dirs, first(lo + kTwoPi), dirs.size());
+        fn(dirs, 0, first(hi));
+    } else if (hi > kPi) {
+        fn(dirs, first(lo), dirs.size());
+        fn(dirs, 0, first(hi - kTwoPi));
+    } else {
+        fn(dirs, first(lo), first(hi));
+    }
+}
+
+/// Calls fn(node) for every node of `grid` within r of p (node = j·nx + i).
+template <class Fn>
+void forNodesWithin(const GridSpec& grid, const Vec2& p, double r, Fn&& fn)
+{
+    const double hx = grid.box.width() / grid.nx, hy = grid.box.height() / grid.ny;
+    const int i0 = std::max(0, static_cast<int>(std::floor((p.x() - r - grid.box.xMin) / hx - 0.5)));
+    const int i1 = std::min(grid.nx - 1, static_cast<int>(std::ceil((p.x() + r - grid.box.xMin) / hx - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((p.y() - r - grid.box.yMin) / hy - 0.5)));
+    const int j1 = std::min(grid.ny - 1, static_cast<int>(std::ceil((p.y() + r - grid.box.yMin) / hy - 0.5)));
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i)
+            if ((grid.cellCentre(i, j) - p).norm() <= r)
+                fn(j * grid.nx + i);
+}
+
 /// Dijkstra over the grid graph from one end point, with a predecessor per node (the next node
 /// towards the end point; −1 for a node linked to the end point itself).
 class Dijkstra {
@@ -212,15 +262,7 @@ public:
     template <class Fn>
     void forNodesNear(const Vec2& p, Fn&& fn) const
     {
-        const double r = reach();
-        const int i0 = std::max(0, static_cast<int>(std::floor((p.x() - r - m_grid.box.xMin) / m_hx - 0.5)));
-        const int i1 = std::min(m_grid.nx - 1, static_cast<int>(std::ceil((p.x() + r - m_grid.box.xMin) / m_hx - 0.5)));
-        const int j0 = std::max(0, static_cast<int>(std::floor((p.y() - r - m_grid.box.yMin) / m_hy - 0.5)));
-        const int j1 = std::min(m_grid.ny - 1, static_cast<int>(std::ceil((p.y() + r - m_grid.box.yMin) / m_hy - 0.5)));
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i)
-                if ((m_grid.cellCentre(i, j) - p).norm() <= r)
-                    fn(index(i, j));
+        forNodesWithin(m_grid, p, reach(), fn);
     }
 
     /// The time of the straight segment between a free point and a node, flown from → to.
@@ -253,33 +295,10 @@ private:
     void relax(int node, double t)
     {
         const int i = node % m_grid.nx, j = node / m_grid.nx;
-        const Vec2& w = m_lattice.at(2 * i, 2 * j).w;
-        const double V = m_sc.airspeed, speed = w.norm();
-        if (!(speed > V)) {
-            relaxAlong(node, t, m_stencil, 0, m_stencil.size());
-            return;
-        }
-        // Where the wind outruns the airship only ground directions within asin(V/|w|) of the
-        // wind's are possible (the window, with a margin for the wind along the segment): those
-        // of the wide stencil where the cone is narrow, of the usual one otherwise.
-        const std::vector<Direction>& dirs = speed > kWideStencilWind * V ? m_wide[wideStencil(speed, V)] : m_stencil;
-        const double half = std::asin(V / speed) + 0.05;
-        const double centre = std::atan2(w.y(), w.x()); // segments are flown along +d either way
-        const auto first = [&](double angle) {
-            return static_cast<std::size_t>(std::lower_bound(dirs.begin(), dirs.end(), angle,
-                                                             [](const Direction& d, double a) { return d.angle < a; })
-                                            - dirs.begin());
-        };
-        const double lo = centre - half, hi = centre + half;
-        if (lo < -kPi) {
-            relaxAlong(node, t, dirs, first(lo + kTwoPi), dirs.size());
-            relaxAlong(node, t, dirs, 0, first(hi));
-        } else if (hi > kPi) {
-            relaxAlong(node, t, dirs, first(lo), dirs.size());
-            relaxAlong(node, t, dirs, 0, first(hi - kTwoPi));
-        } else {
-            relaxAlong(node, t, dirs, first(lo), first(hi));
-        }
+        forPossibleDirections(m_lattice.at(2 * i, 2 * j).w, m_sc.airspeed, m_stencil, m_wide,
+                              [&](const std::vector<Direction>& dirs, std::size_t begin, std::size_t end) {
+                                  relaxAlong(node, t, dirs, begin, end);
+                              });
     }
 
     void relaxAlong(int node, double t, const std::vector<Direction>& dirs, std::size_t begin, std::size_t end)
@@ -316,6 +335,138 @@ private:
     HalfLattice m_lattice;
     std::vector<double> m_time;
     std::vector<int> m_next;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_heap;
+};
+
+/// 1/g at p and clock time t along the ground direction e (n its left normal) with the heading
+/// that cancels the cross wind; infinity where the wind leaves no way along e there.
+inline double inverseGroundSpeed(const WindField& field, double V, const Vec2& p, double t, const Vec2& e, const Vec2& n)
+{
+    const Vec2 w = field.velocity(p, t);
+    const double across = w.dot(n);
+    if (!(std::abs(across) < V))
+        return kInf;
+    const double g = w.dot(e) + trackAirspeed(V, across);
+    return g > 1e-9 * V ? 1.0 / g : kInf;
+}
+
+/// Dijkstra in time over the grid graph from A departing at the scenario's clock time t0 (core/MATH.md
+/// § The grid in time): a node's label is the least time τ after t0 at which a chain of segments
+/// reaches it, a segment from a node is flown from the clock time t0 + τ of its label
+/// (detail::segmentDuration), and each node keeps its predecessor (−1 for a node linked to A).
+/// Label-setting is exact because a segment's arrival does not decrease with its departure.
+class TimeDijkstra {
+public:
+    TimeDijkstra(const Scenario& scenario, const GridSpec& grid, const GridSolverOptions& options)
+        : m_sc(scenario), m_grid(grid), m_options(options), m_hx(grid.box.width() / grid.nx), m_hy(grid.box.height() / grid.ny),
+          m_stencil(stencil(options.stencilRadius, m_hx, m_hy)),
+          m_wide{stencil(kWideRadii[0], m_hx, m_hy), stencil(kWideRadii[1], m_hx, m_hy), stencil(kWideRadii[2], m_hx, m_hy)},
+          m_time(static_cast<std::size_t>(grid.nx) * grid.ny, kInf), m_prev(m_time.size(), -2)
+    {
+        forNodesNear(m_sc.start, [&](int node) {
+            const double t = linkDuration(m_sc.start, position(node), 0.0);
+            if (t < m_time[static_cast<std::size_t>(node)]) {
+                m_time[static_cast<std::size_t>(node)] = t;
+                m_prev[static_cast<std::size_t>(node)] = -1;
+                m_heap.push({t, node});
+            }
+        });
+    }
+
+    double reach() const { return m_options.stencilRadius * std::max(m_hx, m_hy) * 1.0001; }
+
+    /// Settles nodes in the order of their labels, calling settled(node, τ) for each, until the heap
+    /// is empty or its least label reaches `stopAt` (which settled may lower). Returns false when
+    /// cancelled or past the deadline.
+    template <class Fn>
+    bool run(const double& stopAt, Fn&& settled)
+    {
+        std::size_t pops = 0;
+        while (!m_heap.empty()) {
+            const auto [t, node] = m_heap.top();
+            if (t >= stopAt)
+                return true;
+            m_heap.pop();
+            if (t > m_time[static_cast<std::size_t>(node)])
+                continue; // a stale entry
+            if ((++pops & 1023) == 0 && stopped())
+                return false;
+            settled(node, t);
+            relax(node, t);
+        }
+        return true;
+    }
+
+    double time(int node) const { return m_time[static_cast<std::size_t>(node)]; }
+    int previous(int node) const { return m_prev[static_cast<std::size_t>(node)]; }
+    Vec2 position(int node) const { return m_grid.cellCentre(node % m_grid.nx, node / m_grid.nx); }
+
+    template <class Fn>
+    void forNodesNear(const Vec2& p, Fn&& fn) const
+    {
+        forNodesWithin(m_grid, p, reach(), fn);
+    }
+
+    /// The straight link between a free point and a node (or B), flown from τ after the departure.
+    double linkDuration(const Vec2& from, const Vec2& to, double tau) const
+    {
+        return detail::segmentDuration(*m_sc.field, m_sc.airspeed, from, to, m_sc.depart + tau, 2);
+    }
+
+private:
+    using Entry = std::pair<double, int>;
+
+    bool stopped() const
+    {
+        if (m_options.cancel && m_options.cancel->load(std::memory_order_relaxed))
+            return true;
+        return m_options.deadline && std::chrono::steady_clock::now() > *m_options.deadline;
+    }
+
+    /// A node where the lattice of the stationary grid has it (HalfLattice), for the same winds.
+    Vec2 latticePoint(int i, int j) const
+    {
+        return m_origin + Vec2(2 * i * (0.5 * m_grid.box.width() / m_grid.nx), 2 * j * (0.5 * m_grid.box.height() / m_grid.ny));
+    }
+
+    void relax(int node, double tau)
+    {
+        const Vec2 p = latticePoint(node % m_grid.nx, node / m_grid.nx);
+        const double clock = m_sc.depart + tau, V = m_sc.airspeed;
+        const Vec2 w = m_sc.field->velocity(p, clock);
+        if (!isFinite(w))
+            return;
+        const int i = node % m_grid.nx, j = node / m_grid.nx;
+        forPossibleDirections(w, V, m_stencil, m_wide, [&](const std::vector<Direction>& dirs, std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) {
+                const Direction& d = dirs[k];
+                const int oi = i + d.di, oj = j + d.dj;
+                if (oi < 0 || oj < 0 || oi >= m_grid.nx || oj >= m_grid.ny)
+                    continue;
+                const std::size_t other = static_cast<std::size_t>(oj * m_grid.nx + oi);
+                if (m_time[other] <= tau)
+                    continue; // settled already (or as good): no segment takes a negative time
+                // One Runge–Kutta step, halved where the wind changes fast against it: Simpson's
+                // rule on the stationary grid's three points when the wind does not change.
+                const double candidate = tau + detail::segmentDurationAlong(*m_sc.field, V, p, latticePoint(oi, oj), d.e, d.n, d.length, clock, 1);
+                if (candidate < m_time[other]) {
+                    m_time[other] = candidate;
+                    m_prev[other] = node;
+                    m_heap.push({candidate, static_cast<int>(other)});
+                }
+            }
+        });
+    }
+
+    const Scenario& m_sc;
+    const GridSpec& m_grid;
+    GridSolverOptions m_options;
+    double m_hx, m_hy;
+    std::vector<Direction> m_stencil;
+    std::array<std::vector<Direction>, kWideRadii.size()> m_wide;
+    Vec2 m_origin = m_grid.cellCentre(0, 0);
+    std::vector<double> m_time; ///< τ of each node's label (h after the departure)
+    std::vector<int> m_prev;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_heap;
 };
 
@@ -418,6 +569,13 @@ double directionalError(const Vec2& w, double V, const Vec2& u, const std::vecto
 
 double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, double cellSize, int stencilRadius)
 {
+    return routeResolution(scenario, path, {}, cellSize, stencilRadius);
+}
+
+double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, const std::vector<double>& times, double cellSize,
+                       int stencilRadius)
+{
+    const bool inTime = times.size() == path.size();
     const std::vector<double> angles = stencilAngles(stencilRadius);
     const std::array<std::vector<double>, kWideRadii.size()> wide{stencilAngles(kWideRadii[0]), stencilAngles(kWideRadii[1]),
                                                                   stencilAngles(kWideRadii[2])};
@@ -429,7 +587,9 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
         if (!(length > 0.0))
             continue;
         const Vec2 u = d / length, mid = 0.5 * (path[k] + path[k - 1]);
-        const Vec2 w = scenario.field->velocity(mid, kStationaryTime);
+        // The wind at the segment's midpoint, at the clock time the route passes it.
+        const double clock = inTime ? scenario.depart + 0.5 * (times[k] + times[k - 1]) : kStationaryTime;
+        const Vec2 w = scenario.field->velocity(mid, clock);
         const double g = groundSpeedAlong(w, V, u);
         if (!(g > 0.0))
             continue;
@@ -442,9 +602,39 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
     return sum + 2.0 * cellSize * slowest;
 }
 
+namespace {
+
+/// The value function from A departing at t0 in a wind that changes with time (TimeDijkstra); the
+/// time to go to B would depend on the arrival time as well, and is refused.
+ValueGrid gridValueFunctionInTime(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
+                                  const GridSolverOptions& options)
+{
+    if (const auto problem = validateScenario(scenario))
+        throw DiagnosticError(*problem);
+    if (direction == GridDirection::ToTarget)
+        throw DiagnosticError(*requireStationary(*scenario.field));
+    requireGrid(grid);
+    requireOptions(options);
+    TimeDijkstra dijkstra(scenario, grid, options);
+    ValueGrid out;
+    out.grid = grid;
+    out.direction = direction;
+    out.complete = dijkstra.run(kInf, [](int, double) {});
+    out.values.resize(static_cast<std::size_t>(grid.nx) * grid.ny);
+    for (int node = 0; node < grid.nx * grid.ny; ++node) {
+        const double t = dijkstra.time(node);
+        out.values[static_cast<std::size_t>(node)] = std::isfinite(t) ? t : kNaN;
+    }
+    return out;
+}
+
+} // namespace
+
 ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
                             const GridSolverOptions& options)
 {
+    if (scenario.field && !scenario.field->stationary())
+        return gridValueFunctionInTime(scenario, grid, direction, options);
     if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     requireGrid(grid);
@@ -536,10 +726,82 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
     return out;
 }
 
+/// The best chain A → nodes → B on one grid in a wind that changes with time, from A at t0 (no
+/// resolution yet): the nodes are settled in the order of their labels, each within reach of B
+/// linked to it from its label's clock time, until no pending label can improve on the best
+/// arrival (every link takes a positive time).
+GridRoute routeOnInTime(const Scenario& scenario, const GridSpec& grid, const GridSolverOptions& options)
+{
+    const Vec2 A = scenario.start, B = scenario.target;
+    GridRoute out;
+    out.grid = grid;
+    TimeDijkstra dijkstra(scenario, grid, options);
+    std::vector<char> nearB(static_cast<std::size_t>(grid.nx) * grid.ny, 0);
+    dijkstra.forNodesNear(B, [&](int node) { nearB[static_cast<std::size_t>(node)] = 1; });
+    double best = (B - A).norm() <= dijkstra.reach() ? dijkstra.linkDuration(A, B, 0.0) : kInf;
+    int bestNode = -2;
+    out.complete = dijkstra.run(best, [&](int node, double tau) {
+        if (!nearB[static_cast<std::size_t>(node)])
+            return;
+        const double arrival = tau + dijkstra.linkDuration(dijkstra.position(node), B, tau);
+        if (arrival < best) {
+            best = arrival;
+            bestNode = node;
+        }
+    });
+    if (!std::isfinite(best))
+        return out;
+    out.found = true;
+    out.time = best;
+    std::vector<int> chain;
+    for (int node = bestNode; node >= 0; node = dijkstra.previous(node))
+        chain.push_back(node);
+    out.path.push_back(A);
+    out.times.push_back(0.0);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        out.path.push_back(dijkstra.position(*it));
+        out.times.push_back(dijkstra.time(*it));
+    }
+    out.path.push_back(B);
+    out.times.push_back(best);
+    const Vec2 e = (out.path[1] - A).normalized(), n(-e.y(), e.x());
+    const Vec2 w = scenario.field->velocity(A, scenario.depart);
+    const Vec2 air = trackAirVelocity(scenario.airspeed, w.dot(n), e, n);
+    out.initialHeading = wrapAngle(std::atan2(air.y(), air.x()));
+    return out;
+}
+
+} // namespace
+
+namespace {
+
+/// gridRoute in a wind that changes with time: the same grids, Dijkstra in time from A at t0, the
+/// resolution with the wind at the clock times the route passes.
+GridRoute gridRouteInTime(const Scenario& scenario, const GridRouteOptions& options)
+{
+    if (const auto problem = validateScenario(scenario))
+        throw DiagnosticError(*problem);
+    requireOptions(options.solver);
+    if (options.cells < 8 || options.cells > kMaxGridNodesPerSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxGridNodesPerSide}}));
+    const GridSpec grid = routeGrid(scenario, options.include, options.cells);
+    GridRoute out = routeOnInTime(scenario, grid, options.solver);
+    if (!out.found)
+        return out;
+    const double h = grid.box.width() / grid.nx;
+    out.resolution = routeResolution(scenario, out.path, out.times, h, options.solver.stencilRadius);
+    const GridRoute coarse = routeOnInTime(scenario, routeGrid(scenario, options.include, std::max(8, options.cells / 2)), options.solver);
+    out.complete = out.complete && coarse.complete;
+    out.resolution += coarse.found ? std::max(0.0, coarse.time - out.time) : out.time;
+    return out;
+}
+
 } // namespace
 
 GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
 {
+    if (scenario.field && !scenario.field->stationary())
+        return gridRouteInTime(scenario, options);
     if (const auto problem = validateStationaryScenario(scenario))
         throw DiagnosticError(*problem);
     requireOptions(options.solver);
@@ -583,15 +845,12 @@ GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>
     return grid;
 }
 
-TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
-{
-    if (view.nx < 1 || view.ny < 1 || view.nx > kMaxMapGridSide || view.ny > kMaxMapGridSide)
-        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
-    if (!view.box.valid())
-        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
-    const GridSpec grid = gridAround(view, 0.25, {scenario.target}, options.stencilRadius);
-    const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::ToTarget, options);
+namespace {
 
+/// The map of the view's cell centres from the solver's values, bilinearly (ValueGrid::sample);
+/// NaN everywhere when the solver did not finish.
+TimeToGoMap sampledMap(const ValueGrid& values, const GridSpec& view)
+{
     TimeToGoMap out;
     out.grid = view;
     out.complete = values.complete;
@@ -606,6 +865,131 @@ TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, cons
         }
     out.horizon = largest;
     return out;
+}
+
+} // namespace
+
+TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
+{
+    if (view.nx < 1 || view.ny < 1 || view.nx > kMaxMapGridSide || view.ny > kMaxMapGridSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
+    if (!view.box.valid())
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
+    const GridSpec grid = gridAround(view, 0.25, {scenario.target}, options.stencilRadius);
+    const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::ToTarget, options);
+    return sampledMap(values, view);
+}
+
+TimeToGoMap gridTimeFromStartMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
+{
+    if (view.nx < 1 || view.ny < 1 || view.nx > kMaxMapGridSide || view.ny > kMaxMapGridSide)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
+    if (!view.box.valid())
+        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
+    const GridSpec grid = gridAround(view, 0.25, {scenario.start}, options.stencilRadius);
+    const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::FromStart, options);
+    return sampledMap(values, view);
+}
+
+namespace {
+
+/// One classical Runge–Kutta step of dτ/ds = 1/g(x, θ) from x0 (clock θ, first stage k1 given) to
+/// x1: its increment of τ, infinity where a stage finds no way; `timed` when the clock changed a
+/// stage (k3 ≠ k2, one place at two clock times, or a stage with no way at its clock time that has
+/// one at the step's start).
+struct StepInTime {
+    double dtau = 0.0;
+    bool timed = false;
+};
+
+StepInTime rk4InTime(const WindField& field, double V, const Vec2& e, const Vec2& n, const Vec2& x0, const Vec2& x1, double theta,
+                     double h, double k1)
+{
+    StepInTime out;
+    const Vec2 xm = x0 + 0.5 * h * e;
+    const auto stage = [&](const Vec2& x, double clock) {
+        const double k = inverseGroundSpeed(field, V, x, clock, e, n);
+        if (!std::isfinite(k) && !out.timed && std::isfinite(inverseGroundSpeed(field, V, x, theta, e, n)))
+            out.timed = true;
+        return k;
+    };
+    const double k2 = stage(xm, theta + 0.5 * h * k1);
+    const double k3 = std::isfinite(k2) ? stage(xm, theta + 0.5 * h * k2) : kInf;
+    const double k4 = std::isfinite(k3) ? stage(x1, theta + h * k3) : kInf;
+    out.timed = out.timed || (std::isfinite(k3) && k3 != k2);
+    out.dtau = std::isfinite(k4) ? h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4) : kInf;
+    return out;
+}
+
+} // namespace
+
+double detail::segmentDuration(const WindField& field, double airspeed, const Vec2& p0, const Vec2& p1, double clock, int substeps)
+{
+    const Vec2 D = p1 - p0;
+    const double L = D.norm();
+    if (!(L > 0.0))
+        return 0.0;
+    const Vec2 e = D / L;
+    return segmentDurationAlong(field, airspeed, p0, p1, e, Vec2(-e.y(), e.x()), L, clock, substeps);
+}
+
+double detail::segmentDurationAlong(const WindField& field, double airspeed, const Vec2& p0, const Vec2& p1, const Vec2& e, const Vec2& n,
+                                    double L, double clock, int substeps)
+{
+    // dτ/ds = F(s, θ) = 1/g(p0 + s e, θ), θ = clock + τ, by the classical Runge–Kutta method; where
+    // the wind does not change, k2 = k3 and each step is Simpson's rule. Where the clock changes a
+    // step's stages, the step is checked against its two halves (step doubling) and halved, down to
+    // 1/1024 of the segment, while they differ by more than 1e-4 of its time or either finds no
+    // way; and it is halved first while h·|∂F/∂θ| > 1/4 at its start (∂F/∂θ = −(∂g/∂θ)/g² from
+    // ∂w/∂t). The steps then stay short against the time scale on which the wind changes the
+    // ground speed, and the arrival non-decreasing in the departure (core/MATH.md § The grid in time).
+    const double V = airspeed, shortest = L / 1024.0;
+    double h = L / std::max(1, substeps), s = 0.0, tau = 0.0;
+    while (s < L) {
+        const bool last = s + h >= L * (1.0 - 1e-12);
+        if (last)
+            h = L - s;
+        const Vec2 x0 = s == 0.0 ? p0 : p0 + s * e, x1 = last ? p1 : p0 + (s + h) * e;
+        const double theta = clock + tau;
+        const Vec2 w = field.velocity(x0, theta);
+        const double across = w.dot(n);
+        if (!(std::abs(across) < V))
+            return kInf;
+        const double air = trackAirspeed(V, across), g = w.dot(e) + air;
+        if (!(g > 1e-9 * V))
+            return kInf;
+        const double k1 = 1.0 / g;
+        const bool refinable = h > shortest;
+        if (refinable) {
+            // ∂g/∂θ = ∂w/∂t·e − (w·n)(∂w/∂t·n)/√(V² − (w·n)²)
+            const Vec2 dw = field.timeDerivative(x0, theta);
+            const double dg = dw.dot(e) - across * dw.dot(n) / air;
+            if (!(h * std::abs(dg) * k1 * k1 <= 0.25)) {
+                h *= 0.5;
+                continue;
+            }
+        }
+        const StepInTime one = rk4InTime(field, V, e, n, x0, x1, theta, h, k1);
+        double dtau = one.dtau;
+        if (one.timed && refinable) {
+            const Vec2 xh = x0 + 0.5 * h * e;
+            const StepInTime a = rk4InTime(field, V, e, n, x0, xh, theta, 0.5 * h, k1);
+            const double kh = std::isfinite(a.dtau) ? inverseGroundSpeed(field, V, xh, theta + a.dtau, e, n) : kInf;
+            const double two = std::isfinite(kh) ? a.dtau + rk4InTime(field, V, e, n, xh, x1, theta + a.dtau, 0.5 * h, kh).dtau : kInf;
+            if (!std::isfinite(one.dtau) || !std::isfinite(two) || !(std::abs(one.dtau - two) <= 1e-4 * two)) {
+                h *= 0.5;
+                continue;
+            }
+            dtau = two;
+        }
+        if (!std::isfinite(dtau))
+            return kInf;
+        tau += dtau;
+        if (last)
+            break;
+        s += h;
+    }
+    return tau;
 }
 
 } // namespace zermelo

@@ -29,7 +29,9 @@ struct GridSolverOptions {
 };
 
 /// Which value function: the least time to go to the target B, T(x → B), or the least time from
-/// the start A, T(A → x).
+/// the start A, T(A → x). In a wind that changes with time only FromStart is defined (the time
+/// from A departing at the scenario's clock time t0); the time to go to B would depend on the
+/// arrival time as well.
 enum class GridDirection { ToTarget, FromStart };
 
 /// A value function sampled at the nodes of a grid (its cell centres, GridSpec::cellCentre).
@@ -47,6 +49,13 @@ enum class GridDirection { ToTarget, FromStart };
 /// directions is flown as a zig-zag of the two, up to 1/cos(γ/2) − 1 = 0.75 % slower in calm
 /// air for radius 4) plus the error of following a curved path by chords of a few cells.
 /// Paths that leave the grid are not seen: the value is then too large or missing.
+///
+/// In a wind that changes with time (FromStart only) the same graph is searched by Dijkstra in
+/// time (core/MATH.md § The grid in time): a node's value is the least time after the departure
+/// t0 at which a chain of segments from A reaches it, each segment flown from the clock time its
+/// first node is reached, dτ/ds = 1/g(x(s), t0 + τ) integrated by the classical Runge–Kutta method
+/// (one step per segment, two for the links to the end points, halved where the wind changes fast
+/// against the step), infeasible where the wind leaves no way at any evaluation.
 struct ValueGrid {
     GridSpec grid;
     GridDirection direction = GridDirection::ToTarget;
@@ -60,7 +69,8 @@ struct ValueGrid {
 
 /// The value function on `grid` (nx, ny in [2, 2048], a valid box). The end point need not lie
 /// inside the grid, but only nodes within the stencil's reach of it are linked to it. Throws
-/// std::invalid_argument for an invalid scenario, grid or options.
+/// std::invalid_argument for an invalid scenario, grid or options, and (WindNotStationary) for
+/// ToTarget in a wind that changes with time.
 ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
                             const GridSolverOptions& options = {});
 
@@ -75,6 +85,9 @@ struct GridRoute {
     double resolution = kNaN;
     double initialHeading = kNaN; ///< β at A of the grid's path (the heading flown on its first stretch)
     std::vector<Vec2> path;       ///< A, the nodes passed, B
+    /// In a wind that changes with time: the time after the departure at which the route passes
+    /// each point of path (0 at A, `time` at B), h; empty for a stationary wind.
+    std::vector<double> times;
     GridSpec grid;                ///< the grid used
 };
 
@@ -87,8 +100,11 @@ struct GridRouteOptions {
     GridSolverOptions solver;
 };
 
-/// The least time A → B over the chains of segments of an automatic grid (see ValueGrid).
-/// Throws std::invalid_argument for an invalid scenario or options.
+/// The least time A → B over the chains of segments of an automatic grid (see ValueGrid), from A at
+/// the scenario's departure time t0: in a wind that changes with time by Dijkstra in time, the
+/// nodes settled in the order of their times until none pending can improve on the best arrival
+/// at B (a flyable route, so again an upper bound of the optimum). Throws std::invalid_argument
+/// for an invalid scenario or options.
 GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options = {});
 
 /// The stated accuracy of the grid time of a route (A, the nodes passed, B) on cells of size h:
@@ -100,6 +116,13 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options = 
 /// linear shear, rotation) in tests/core/value/grid_solver.test.cpp.
 double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, double cellSize, int stencilRadius);
 
+/// The same for a route in a wind that changes with time: times[k] (h after the departure) is when
+/// the route passes path[k], and each segment's wind is taken at its midpoint at the clock time
+/// depart + (times[k − 1] + times[k])/2. With times empty (or not one per point), the stationary
+/// form above.
+double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, const std::vector<double>& times, double cellSize,
+                       int stencilRadius);
+
 /// The solver's grid for a view's grid: the view grown by `margin` of its size on every side (paths
 /// that detour out of the view stay inside) and taking in `points` (A, B) with two stencil reaches
 /// around each, in whole cells of the view's spacing (so that the view's cell centres are nodes)
@@ -110,5 +133,13 @@ GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>
 /// on gridAround(grid, 0.25, {B}, radius). NaN where no way to B is found. Throws like
 /// gridValueFunction.
 TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& grid, const GridSolverOptions& options = {});
+
+/// The time from A of the view's cells from the grid solver, T(A → x) (h after the departure):
+/// `grid` is the view's grid; the solver runs FromStart on gridAround(grid, 0.25, {A}, radius). For
+/// a stationary wind by the stationary Dijkstra, for a wind that changes with time by Dijkstra in
+/// time from A departing at scenario.depart (the map a window shows as "when each point can be
+/// reached"). NaN where no way from A is found (and everywhere when cancelled: complete false).
+/// Throws like gridValueFunction.
+TimeToGoMap gridTimeFromStartMap(const Scenario& scenario, const GridSpec& grid, const GridSolverOptions& options = {});
 
 } // namespace zermelo
