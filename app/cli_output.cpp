@@ -75,7 +75,8 @@ QJsonObject checkJson(const GlobalCheck& c)
     o["search_cut"] = c.searchCut;
     o["timed_out"] = c.timedOut;
     o["time_varying"] = c.timeVarying;
-    o["note"] = c.timeVarying ? QJsonValue(QString::fromStdString(describe(c.note()))) : QJsonValue(QJsonValue::Null);
+    const Diagnostic note = c.note();
+    o["note"] = note.code != DiagnosticCode::None ? QJsonValue(QString::fromStdString(describe(note))) : QJsonValue(QJsonValue::Null);
     return o;
 }
 
@@ -83,8 +84,8 @@ QJsonObject checkJson(const GlobalCheck& c)
 /// English: no translator is installed for it), empty where there is none.
 std::string checkLine(const Solution& s)
 {
-    if (s.check.timeVarying)
-        return "Global check: " + describe(s.check.note()) + '\n';
+    if (const Diagnostic note = s.check.note(); note.code != DiagnosticCode::None)
+        return "Global check: " + describe(note) + '\n';
     const QString check = model::globalCheckText(s);
     return check.isEmpty() ? std::string() : "Global check: " + check.toStdString() + '\n';
 }

@@ -611,7 +611,7 @@
     </message>
     <message>
         <source>solver.not-certified-time-varying</source>
-        <translation>vítr se mění s časem: optimalita této dráhy není ověřena (extremály byly vystřeleny z A v čase odletu; certifikát čela a kontrola mřížkou platí jen pro vítr, který se nemění)</translation>
+        <translation>vítr se mění s časem: optimalita této dráhy není ověřena (čelo extremál z A v čase odletu nebylo rozřešeno až do jejího času; mřížka v čase je kontrola, ne důkaz)</translation>
     </message>
     <message>
         <source>preset.tidal.title</source>

@@ -105,8 +105,8 @@ constexpr Entry kTable[] = {
     {C::MinimumPrincipleRejected, "solver.minimum-principle-rejected", "; %1 path(s) through B violate the minimum principle"},
     {C::IntegrationFailedFor, "solver.integration-failed-for", "; the integration failed for %1 of %2 headings"},
     {C::NotCertifiedTimeVarying, "solver.not-certified-time-varying",
-     "the wind changes with time: the optimality of this path is not certified (the extremals were shot from A at the "
-     "departure time; the front's certificate and the grid check hold for stationary winds only)"},
+     "the wind changes with time: the optimality of this path is not certified (the front of extremals from A at the "
+     "departure time was not resolved up to its time; the grid in time is a check, not a proof)"},
     {C::LeadNoPath, "solver.lead-no-path", "no path from A to B was found", true},
     {C::LeadUnreachable, "solver.lead-unreachable", "B cannot be reached from A", true},
     {C::LeadWindAway, "solver.lead-wind-away", "the wind blows away from B faster than the airship flies", true},

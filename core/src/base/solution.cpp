@@ -4,7 +4,7 @@ namespace zermelo {
 
 Diagnostic GlobalCheck::note() const
 {
-    return timeVarying ? Diagnostic(DiagnosticCode::NotCertifiedTimeVarying) : Diagnostic();
+    return timeVarying && !certified ? Diagnostic(DiagnosticCode::NotCertifiedTimeVarying) : Diagnostic();
 }
 
 const char* statusName(SolveStatus status)

@@ -67,19 +67,29 @@ double windAt(const Field& field, const Vec2& p, double t)
 }
 
 /// The largest |w(p, t)| sampled at the origin's clock time and, for a wind that changes with
-/// time, at eight more times spread over the horizon.
+/// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it,
+/// each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first order the most the
+/// wind can grow before the time nearest another sample (core/MATH.md § Winds that change with
+/// time).
 template <class Field>
 double windAt(const Field& field, const Vec2& p, const FrontFrame& f)
 {
     double w = windAt(field, p, f.clock);
-    if (!field.stationary())
-        for (int k = 1; k <= 8; ++k)
-            w = std::max(w, windAt(field, p, f.clock + f.direction * f.horizon * k / 8.0));
+    if (field.stationary())
+        return w;
+    constexpr int kWindTimes = 16;
+    const double spacing = f.horizon / kWindTimes;
+    for (int k = 0; k <= kWindTimes; ++k) {
+        const double t = f.clock + f.direction * spacing * k;
+        const double change = 0.5 * spacing * field.timeDerivative(p, t).norm();
+        w = std::max(w, windAt(field, p, t) + (std::isfinite(change) ? change : 0.0));
+    }
     return w;
 }
 
 /// W: the largest wind sampled on a lattice over the square where the airship could be within
-/// the horizon, times windSafety; the pruning radius (V + W)(T − t) rests on it.
+/// the horizon (and over the horizon's clock times, windAt), times windSafety; the pruning radius
+/// (V + W)(T − t) rests on it.
 template <class Field>
 double windBound(const Field& field, const FrontFrame& f)
 {

@@ -1,5 +1,6 @@
 // Shooting for any field: the complete front search from A (and from B where that is better
-// conditioned), checked against the grid value function when it cannot certify itself.
+// conditioned, in a stationary wind), checked against the grid value function (in time, for a
+// wind that changes with time) when it cannot certify itself.
 #include "zermelo/search/solver.hpp"
 
 #include "flights/straight_track.hpp"
@@ -64,19 +65,21 @@ public:
     }
 
 private:
-    /// A wind that changes with time: the fan from A at the departure time only (the backward fan
-    /// needs the arrival time, the grid a stationary value function), and no certificate
-    /// (core/MATH.md § Winds that change with time).
+    /// A wind that changes with time: the fan from A departing at t0 (the backward fan would need
+    /// the arrival time), which certifies its optimum as for a stationary wind when its front is
+    /// resolved up to the optimum's time (core/MATH.md § Winds that change with time). Otherwise
+    /// the grid in time checks it, and where the grid beats every extremal the front is searched
+    /// again around the grid's heading, as for a stationary wind.
     Solution runTimeVarying()
     {
         if (!front(false, m_horizon))
             return cancelledSolution();
-        m_certifiedUpTo = 0.0;
+        if (!certified()) {
+            gridCheck();
+            if (m_cancelled)
+                return cancelledSolution();
+        }
         Solution sol = solution();
-        sol.check.method = CheckMethod::None;
-        sol.check.certified = false;
-        sol.check.lowerBound = kNaN;
-        sol.check.certifiedUpTo = kNaN;
         sol.check.timeVarying = true;
         return sol;
     }
@@ -103,8 +106,10 @@ private:
     bool front(const detail::FrontRequest& r)
     {
         detail::FrontResult f = detail::searchFront(m_sc, r, m_pool);
-        if (f.cancelled)
+        if (f.cancelled) {
+            m_cancelled = true;
             return false;
+        }
         for (auto& e : f.found)
             m_found.push_back(std::move(e));
         m_rejected += f.rejectedMargin;
@@ -319,7 +324,7 @@ private:
     int m_rejected = 0, m_rays = 0, m_failedRays = 0;
     std::int64_t m_steps = 0;
     bool m_timedOut = false;
-    bool m_cut = false, m_gridCut = false, m_gridRan = false;
+    bool m_cut = false, m_gridCut = false, m_gridRan = false, m_cancelled = false;
     double m_certifiedUpTo = 0.0, m_resolution = kNaN, m_searchedHorizon = 0.0;
     double m_gridTime = kNaN, m_gridResolution = kNaN;
 };

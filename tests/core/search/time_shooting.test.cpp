@@ -1,7 +1,7 @@
 // The shooting solver in a wind that changes with time
 // (core/MATH.md § Winds that change with time): against the closed form of a wind uniform in
-// space, against the stationary solver for a stationary wind that only claims to change, never
-// certified; and the stationary-only
+// space, against the stationary solver for a stationary wind that only claims to change, certified
+// by the front from A where it is resolved up to the optimum's time; and the stationary-only
 // computations refuse such a wind.
 #include "zermelo/search/solver.hpp"
 #include "zermelo/fields/time_fields.hpp"
@@ -41,15 +41,24 @@ private:
     WindFieldPtr m_inner;
 };
 
-void checkNotCertified(const Solution& s)
+/// Certified exactly where the front from A at the departure proves it (resolved up to the
+/// optimum's time, as in a stationary wind); otherwise not, with the lower bound it proves and the
+/// note that says why.
+void checkClaims(const Solution& s)
 {
     CHECK(s.method == SolveMethod::Shooting);
     CHECK(s.check.timeVarying);
-    CHECK_FALSE(s.check.certified);
-    CHECK(s.check.method == CheckMethod::None);
-    CHECK(std::isnan(s.check.lowerBound));
-    CHECK(s.check.note().code == DiagnosticCode::NotCertifiedTimeVarying);
-    CHECK(describe(s.check.note()).find("the optimality of this path is not certified") != std::string::npos);
+    if (s.check.certified) {
+        CHECK(s.check.method == CheckMethod::Front);
+        CHECK(s.check.certifiedUpTo >= s.travelTime);
+        CHECK(s.check.lowerBound == s.travelTime);
+        CHECK(s.check.note().code == DiagnosticCode::None);
+    } else {
+        CHECK(s.check.method != CheckMethod::Front);
+        CHECK(!(s.check.certifiedUpTo >= s.travelTime));
+        CHECK(s.check.note().code == DiagnosticCode::NotCertifiedTimeVarying);
+        CHECK(describe(s.check.note()).find("the optimality of this path is not certified") != std::string::npos);
+    }
 }
 
 } // namespace
@@ -72,7 +81,8 @@ TEST_CASE("Time shooting: in a tide the shooting solver finds the closed form's 
             REQUIRE(closed);
             const Solution shot = solveShooting(sc, options);
             REQUIRE(shot);
-            checkNotCertified(shot);
+            checkClaims(shot);
+            CHECK(shot.check.certified); // the front's proof holds in time, as the closed form confirms
             CHECK_THAT(shot.travelTime, WithinRel(closed.travelTime, 1e-8));
             CHECK_THAT(std::remainder(shot.headingAtStart - closed.headingAtStart, kTwoPi), WithinAbs(0.0, 1e-7));
             // The heading stays constant along the shot path (no gradient: dβ/dt = 0).
@@ -104,7 +114,9 @@ TEST_CASE("Time shooting: a stationary wind taken as changing gives the stationa
         sc.depart = 5.5; // any departure: the wind is the same at every time
         const Solution timed = solveShooting(sc, options);
         REQUIRE(timed);
-        checkNotCertified(timed);
+        checkClaims(timed);
+        // The same forward front: certified as the stationary solver's fan from A is.
+        CHECK(timed.check.certified == still.check.certified);
         CHECK_THAT(timed.travelTime, WithinRel(still.travelTime, 1e-9));
         // Every extremal the forward fan finds is one of the stationary solver's, the fastest
         // included (the headings of the two are compared there: from (1, 1) the jet has two
@@ -135,7 +147,8 @@ TEST_CASE("Time shooting: a drifting vortex changes the answer with the departur
     const Solution late = solveShooting(sc, options);
     REQUIRE(early);
     REQUIRE(late);
-    checkNotCertified(late);
+    checkClaims(early);
+    checkClaims(late);
     CHECK(std::abs(early.travelTime - late.travelTime) > 1e-3);
     // Each answer is a flight through B: its path, integrated with the clock, ends there.
     for (const Solution* s : {&early, &late})
@@ -163,7 +176,7 @@ TEST_CASE("Time shooting: the stationary-only computations refuse a wind that ch
     CHECK(refused([&] { forwardFan(sc, fo); }));
     JacobiFanOptions jo;
     CHECK(refused([&] { forwardJacobiFan(sc, jo); }));
-    CHECK(refused([&] { gridRoute(sc); }));
+    CHECK(refused([&] { gridTimeToGoMap(sc, {{-1.0, 2.0, -1.0, 2.0}, 16, 16}); })); // the time to go to B
     GridSpec grid;
     grid.box = {-1.0, 2.0, -1.0, 2.0};
     grid.nx = grid.ny = 16;

@@ -94,10 +94,13 @@ struct GlobalCheck {
     /// (travelTime − gridTime) / gridTime: at most 0 (to quadrature accuracy) since the grid path is
     /// an upper bound, and above −gridResolution / gridTime; NaN without both times.
     double gridGap = kNaN;
-    /// The wind changes with time: the extremals were shot from A at the departure time and
-    /// nothing is certified (method None, certified false; note() says why).
+    /// The wind changes with time: the extremals were shot from A at the departure time. The
+    /// front certifies as in a stationary wind (method Front) when it is resolved up to the
+    /// optimum's time; otherwise the grid in time checks the answer (method Grid) and note() says
+    /// why it is not certified.
     bool timeVarying = false;
-    /// NotCertifiedTimeVarying where timeVarying, else None: the plain reason a reader is told.
+    /// NotCertifiedTimeVarying where timeVarying and not certified, else None: the plain reason a
+    /// reader is told.
     Diagnostic note() const;
 };
 
