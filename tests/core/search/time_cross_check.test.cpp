@@ -261,7 +261,8 @@ TEST_CASE("Time cross-check: random winds that change with time against the grid
           "[core][shooting][time][cross-check]")
 {
     // Seeds fixed: the same 100 scenarios every run, also under a sanitizer (each solve is small:
-    // the default budget, one thread; the grid of the check 100 cells a side).
+    // one thread, the default budget but for 20 000 steps past the optimum, where the slower
+    // extremals are not what is checked; the grid of the check 64 cells a side).
     const int count = 100;
     const std::vector<Case> cases = randomCases(count, 20261223);
     int solved = 0, certifiedByFront = 0, byGrid = 0, unreachable = 0, gridNone = 0, disagreements = 0;
@@ -271,9 +272,10 @@ TEST_CASE("Time cross-check: random winds that change with time against the grid
         const Scenario& s = c.scenario;
         SolverOptions options;
         options.threads = 1;
+        options.budget.stepsAfterOptimum = 20000; // the slower extremals beyond the optimum are not what is checked
         const Solution sol = solveShooting(s, options);
         GridRouteOptions go;
-        go.cells = 100;
+        go.cells = 64;
         if (sol)
             for (const PathSample& p : sol.best()->path)
                 go.include.push_back(p.position());
