@@ -1,4 +1,5 @@
-// Solver timings: the closed form for one start point and shooting on the shear and on the jet.
+// Solver timings: the closed form for one start point, shooting on the shear and on the jet, and in
+// the double gyre, a wind that changes with time (the front's certified solve and the grid in time).
 #include "zermelo/value/grid_solver.hpp"
 #include "zermelo/search/solver.hpp"
 
@@ -79,5 +80,45 @@ void BM_GridRouteJet(benchmark::State& state)
         benchmark::DoNotOptimize(zermelo::gridRoute(s));
 }
 BENCHMARK(BM_GridRouteJet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// The double gyre (A = 1, ε = 0.25, ω = 2π/10 h⁻¹, L = 1 km: gusts up to about 4.7 km/h) with
+/// V = 5 km/h, across the two gyres, departing at t0 = 1 h.
+zermelo::Scenario gyreScenario()
+{
+    zermelo::Scenario s;
+    s.start = {0.3, 0.4};
+    s.target = {1.7, 0.6};
+    s.airspeed = 5.0;
+    s.depart = 1.0;
+    s.field = zermelo::makeField("double-gyre", {}, s.airspeed);
+    return s;
+}
+
+// The goal for a wind that changes with time (≤ 20 ms): the fan from A certifies its optimum.
+// The argument is SolverOptions::threads as for the jet.
+void BM_ShootingDoubleGyre(benchmark::State& state)
+{
+    const zermelo::Scenario s = gyreScenario();
+    zermelo::SolverOptions o;
+    o.threads = static_cast<int>(state.range(0));
+    zermelo::Solution sol;
+    for (auto _ : state) {
+        sol = zermelo::solveShooting(s, o);
+        benchmark::DoNotOptimize(sol);
+    }
+    state.counters["certified"] = sol.check.certified ? 1.0 : 0.0;
+    state.counters["by_front"] = sol.check.method == zermelo::CheckMethod::Front ? 1.0 : 0.0;
+    state.counters["rays"] = sol.check.rays;
+}
+BENCHMARK(BM_ShootingDoubleGyre)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// The grid in time on the same flight: its route from A at t0 on 200 cells and the coarse one.
+void BM_GridRouteDoubleGyre(benchmark::State& state)
+{
+    const zermelo::Scenario s = gyreScenario();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(zermelo::gridRoute(s));
+}
+BENCHMARK(BM_GridRouteDoubleGyre)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 } // namespace
