@@ -249,8 +249,9 @@ QString helpDescription()
         "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a wind field, "
         "stationary or changing with time (--depart T0 sets the departure on the wind's clock, in hours;\n"
         "times printed are from the departure, \"arrival\" in the JSON is T0 + the flight time; in a wind\n"
-        "that changes with time the solver's answer is not certified optimal, except for the tidal\n"
-        "stream's closed form, and the maps and overlays that assume a stationary wind refuse it). Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
+        "that changes with time the solver's answer is certified only where the front of extremals from A\n"
+        "at T0 proves it (or by the tidal stream's closed form), otherwise checked by a grid in time, and the\n"
+        "maps and overlays that assume a stationary wind refuse it). Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
         "and no other option, it opens the window on that scenario (a file that does not validate is\n"
         "refused in the window, which stays on the last session's scenario). Qt's own options (-platform,\n"
         "-style, -qwindowgeometry, -reverse, ...) are accepted; any other unknown option is refused.\n\n")

@@ -76,7 +76,7 @@ private:
             return cancelledSolution();
         if (!certified()) {
             gridCheck();
-            if (m_cancelled)
+            if (m_cancelled || (m_options.cancel && m_options.cancel->load(std::memory_order_relaxed)))
                 return cancelledSolution();
         }
         Solution sol = solution();
