@@ -950,8 +950,10 @@ TEST_CASE("CLI --depart: a tide solved in closed form, the departure and the arr
     CHECK(std::abs(later["time"].toDouble() - T) > 1e-3);
 }
 
-TEST_CASE("CLI --depart: a drifting vortex is solved by shooting and not certified, in JSON and in words", "[app][cli][time]")
+TEST_CASE("CLI --depart: a drifting vortex is solved by shooting and certified by the front from A, in JSON and in words", "[app][cli][time]")
 {
+    // The front from A at the departure proves the optimum in a wind that changes with time as in
+    // a stationary one (core/MATH.md § Winds that change with time): no note of an uncertified answer.
     const QStringList args{"--solve", "--field", "moving-vortex", "--param", "vx=1", "--depart", "0.5", "--from", "-1.5,0.5", "--to", "2,0.5"};
     const Run r = runApp(args + QStringList{"--json"});
     INFO(r.err.toStdString());
@@ -959,15 +961,17 @@ TEST_CASE("CLI --depart: a drifting vortex is solved by shooting and not certifi
     const QJsonObject o = json(r);
     CHECK(o["method"].toString() == "shooting");
     const QJsonObject check = o["global_check"].toObject();
-    CHECK_FALSE(check["certified"].toBool());
+    CHECK(check["certified"].toBool());
     CHECK(check["time_varying"].toBool());
-    CHECK(check["method"].toString() == "none");
-    CHECK(check["note"].toString().contains("the optimality of this path is not certified"));
+    CHECK(check["method"].toString() == "front");
+    CHECK(check["certified_up_to"].toDouble() >= o["time"].toDouble());
+    CHECK(check["note"].isNull());
     CHECK_THAT(o["arrival"].toDouble(), WithinRel(0.5 + o["time"].toDouble(), 1e-15));
     const Run words = runApp(args);
     REQUIRE(words.exitCode == 0);
     CHECK(words.out.contains("Departure at t = 0.5 h"));
-    CHECK(words.out.contains("the wind changes with time: the optimality of this path is not certified"));
+    CHECK(words.out.contains("Global check: Certified"));
+    CHECK_FALSE(words.out.contains("not certified"));
 }
 
 TEST_CASE("CLI --depart: bad departures and unknown names in a typed wind exit 2 with the reason", "[app][cli][time]")
