@@ -69,8 +69,8 @@ double windAt(const Field& field, const Vec2& p, double t)
 /// The largest |w(p, t)| sampled at the origin's clock time and, for a wind that changes with
 /// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it,
 /// each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first order the most the
-/// wind can grow before the time nearest another sample (core/MATH.md § Winds that change with
-/// time).
+/// wind can grow before the time nearest another sample
+/// (core/MATH.md § Winds that change with time).
 template <class Field>
 double windAt(const Field& field, const Vec2& p, const FrontFrame& f)
 {

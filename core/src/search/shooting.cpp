@@ -149,6 +149,8 @@ private:
     void gridCheck()
     {
         GridRouteOptions go;
+        if (!m_sc.field->stationary())
+            go.cells = 128; // each edge in time takes Runge–Kutta steps of its own: a coarser grid, a wider stated resolution
         go.solver.cancel = m_options.cancel;
         go.solver.deadline = m_deadline;
         if (const Extremal* best = bestExtremal())
@@ -161,8 +163,8 @@ private:
             return; // an invalid scenario was refused before; nothing to check against
         }
         m_gridRan = true;
-        m_gridCut = !route.complete; // the grid is bounded by its size: only the deadline (or a cancel) cuts it
-        m_timedOut = m_timedOut || m_gridCut;
+        m_gridCut = !route.complete; // the grid is bounded by its size (in time, its work): else the deadline or a cancel cut it
+        m_timedOut = m_timedOut || (m_gridCut && !route.workCut);
         if (!route.found)
             return;
         m_gridTime = route.time;

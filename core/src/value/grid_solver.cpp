@@ -350,8 +350,8 @@ inline double inverseGroundSpeed(const WindField& field, double V, const Vec2& p
     return g > 1e-9 * V ? 1.0 / g : kInf;
 }
 
-/// Dijkstra in time over the grid graph from A departing at the scenario's clock time t0 (core/MATH.md
-/// § The grid in time): a node's label is the least time τ after t0 at which a chain of segments
+/// Dijkstra in time over the grid graph from A departing at the scenario's clock time t0
+/// (core/MATH.md § The grid in time): a node's label is the least time τ after t0 at which a chain of segments
 /// reaches it, a segment from a node is flown from the clock time t0 + τ of its label
 /// (detail::segmentDuration), and each node keeps its predecessor (−1 for a node linked to A).
 /// Label-setting is exact because a segment's arrival does not decrease with its departure.
@@ -389,8 +389,12 @@ public:
             m_heap.pop();
             if (t > m_time[static_cast<std::size_t>(node)])
                 continue; // a stale entry
-            if ((++pops & 1023) == 0 && stopped())
+            if ((++pops & 15) == 0 && stopped()) // a node's edges may take many steps each: checked often
                 return false;
+            if (m_steps > m_options.timeSteps) {
+                m_workCut = true;
+                return false;
+            }
             settled(node, t);
             relax(node, t);
         }
@@ -398,6 +402,8 @@ public:
     }
 
     double time(int node) const { return m_time[static_cast<std::size_t>(node)]; }
+    /// The work bound (GridSolverOptions::timeSteps) stopped the search.
+    bool workCut() const { return m_workCut; }
     int previous(int node) const { return m_prev[static_cast<std::size_t>(node)]; }
     Vec2 position(int node) const { return m_grid.cellCentre(node % m_grid.nx, node / m_grid.nx); }
 
@@ -448,7 +454,8 @@ private:
                     continue; // settled already (or as good): no segment takes a negative time
                 // One Runge–Kutta step, halved where the wind changes fast against it: Simpson's
                 // rule on the stationary grid's three points when the wind does not change.
-                const double candidate = tau + detail::segmentDurationAlong(*m_sc.field, V, p, latticePoint(oi, oj), d.e, d.n, d.length, clock, 1);
+                const double candidate =
+                    tau + detail::segmentDurationAlong(*m_sc.field, V, p, latticePoint(oi, oj), d.e, d.n, d.length, clock, 1, &m_steps);
                 if (candidate < m_time[other]) {
                     m_time[other] = candidate;
                     m_prev[other] = node;
@@ -465,6 +472,8 @@ private:
     std::vector<Direction> m_stencil;
     std::array<std::vector<Direction>, kWideRadii.size()> m_wide;
     Vec2 m_origin = m_grid.cellCentre(0, 0);
+    std::int64_t m_steps = 0; ///< Runge–Kutta steps of the segments flown so far
+    bool m_workCut = false;
     std::vector<double> m_time; ///< τ of each node's label (h after the departure)
     std::vector<int> m_prev;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_heap;
@@ -749,6 +758,7 @@ GridRoute routeOnInTime(const Scenario& scenario, const GridSpec& grid, const Gr
             bestNode = node;
         }
     });
+    out.workCut = dijkstra.workCut();
     if (!std::isfinite(best))
         return out;
     out.found = true;
@@ -792,6 +802,7 @@ GridRoute gridRouteInTime(const Scenario& scenario, const GridRouteOptions& opti
     out.resolution = routeResolution(scenario, out.path, out.times, h, options.solver.stencilRadius);
     const GridRoute coarse = routeOnInTime(scenario, routeGrid(scenario, options.include, std::max(8, options.cells / 2)), options.solver);
     out.complete = out.complete && coarse.complete;
+    out.workCut = out.workCut || coarse.workCut;
     out.resolution += coarse.found ? std::max(0.0, coarse.time - out.time) : out.time;
     return out;
 }
@@ -934,7 +945,7 @@ double detail::segmentDuration(const WindField& field, double airspeed, const Ve
 }
 
 double detail::segmentDurationAlong(const WindField& field, double airspeed, const Vec2& p0, const Vec2& p1, const Vec2& e, const Vec2& n,
-                                    double L, double clock, int substeps)
+                                    double L, double clock, int substeps, std::int64_t* steps)
 {
     // dτ/ds = F(s, θ) = 1/g(p0 + s e, θ), θ = clock + τ, by the classical Runge–Kutta method; where
     // the wind does not change, k2 = k3 and each step is Simpson's rule. Where the clock changes a
@@ -946,6 +957,8 @@ double detail::segmentDurationAlong(const WindField& field, double airspeed, con
     const double V = airspeed, shortest = L / 1024.0;
     double h = L / std::max(1, substeps), s = 0.0, tau = 0.0;
     while (s < L) {
+        if (steps)
+            ++*steps;
         const bool last = s + h >= L * (1.0 - 1e-12);
         if (last)
             h = L - s;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct GridSolverOptions {
     /// tried, from a stencil of radius 8, 12 or 16, the wider the narrower the cone. Larger radii
     /// resolve directions better and cost more; in [2, 8].
     int stencilRadius = 4;
+    /// The work bound of the grid in time (a wind that changes with time): the most Runge–Kutta
+    /// steps its segments take in one search; past it the search stops and reports an incomplete
+    /// result (GridRoute::workCut). A grid of 200 cells a side takes about two million where the
+    /// wind changes slowly against a segment's flight; one that changes much faster takes up to
+    /// 1024 steps a segment.
+    std::int64_t timeSteps = 8'000'000;
     const std::atomic<bool>* cancel = nullptr;
     /// When set and passed, the solver stops and reports an incomplete result.
     std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -77,7 +84,8 @@ ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, Grid
 /// The grid's answer for A → B: its best chain of segments and that chain's time.
 struct GridRoute {
     bool found = false;
-    bool complete = true;         ///< false when cancelled or past the deadline
+    bool complete = true;         ///< false when cancelled, past the deadline, or past the work bound (workCut)
+    bool workCut = false;         ///< the grid in time stopped at GridSolverOptions::timeSteps
     double time = kNaN;           ///< h, an upper bound of the optimal time (to quadrature accuracy)
     /// h: stated accuracy, time − T* ≤ resolution: routeResolution of the route plus how much
     /// slower the same search is on a grid of half as many cells (all of `time` where that one
