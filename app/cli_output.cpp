@@ -77,7 +77,8 @@ QJsonObject checkJson(const GlobalCheck& c)
     o["time_varying"] = c.timeVarying;
     // A wind from data: where the fastest route of the wind continued beyond the data left them.
     o["leaves_data_at"] = isFinite(c.leavesDataAt) ? QJsonValue(QJsonArray{c.leavesDataAt.x(), c.leavesDataAt.y()}) : QJsonValue(QJsonValue::Null);
-    o["note"] = c.timeVarying ? QJsonValue(QString::fromStdString(describe(c.note()))) : QJsonValue(QJsonValue::Null);
+    const Diagnostic note = c.note();
+    o["note"] = note.code != DiagnosticCode::None ? QJsonValue(QString::fromStdString(describe(note))) : QJsonValue(QJsonValue::Null);
     return o;
 }
 
@@ -85,8 +86,8 @@ QJsonObject checkJson(const GlobalCheck& c)
 /// English: no translator is installed for it), empty where there is none.
 std::string checkLine(const Solution& s)
 {
-    if (s.check.timeVarying)
-        return "Global check: " + describe(s.check.note()) + '\n';
+    if (const Diagnostic note = s.check.note(); note.code != DiagnosticCode::None)
+        return "Global check: " + describe(note) + '\n';
     const QString check = model::globalCheckText(s);
     return check.isEmpty() ? std::string() : "Global check: " + check.toStdString() + '\n';
 }
@@ -250,8 +251,9 @@ QString helpDescription()
         "Zermelo Navigator: the time-optimal path of an airship at constant airspeed through a wind field, "
         "stationary or changing with time (--depart T0 sets the departure on the wind's clock, in hours;\n"
         "times printed are from the departure, \"arrival\" in the JSON is T0 + the flight time; in a wind\n"
-        "that changes with time the solver's answer is not certified optimal, except for the tidal\n"
-        "stream's closed form, and the maps and overlays that assume a stationary wind refuse it). Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
+        "that changes with time the solver's answer is certified only where the front of extremals from A\n"
+        "at T0 proves it (or by the tidal stream's closed form), otherwise checked by a grid in time, and the\n"
+        "maps and overlays that assume a stationary wind refuse it). Without options it opens the window; with one FILE argument, or --scenario FILE|NAME\n"
         "and no other option, it opens the window on that scenario (a file that does not validate is\n"
         "refused in the window, which stays on the last session's scenario). Qt's own options (-platform,\n"
         "-style, -qwindowgeometry, -reverse, ...) are accepted; any other unknown option is refused.\n\n")

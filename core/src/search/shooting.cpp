@@ -1,5 +1,6 @@
 // Shooting for any field: the complete front search from A (and from B where that is better
-// conditioned), checked against the grid value function when it cannot certify itself.
+// conditioned, in a stationary wind), checked against the grid value function (in time, for a
+// wind that changes with time) when it cannot certify itself.
 #include "zermelo/search/solver.hpp"
 
 #include "flights/straight_track.hpp"
@@ -64,19 +65,21 @@ public:
     }
 
 private:
-    /// A wind that changes with time: the fan from A at the departure time only (the backward fan
-    /// needs the arrival time, the grid a stationary value function), and no certificate
-    /// (core/MATH.md § Winds that change with time).
+    /// A wind that changes with time: the fan from A departing at t0 (the backward fan would need
+    /// the arrival time), which certifies its optimum as for a stationary wind when its front is
+    /// resolved up to the optimum's time (core/MATH.md § Winds that change with time). Otherwise
+    /// the grid in time checks it, and where the grid beats every extremal the front is searched
+    /// again around the grid's heading, as for a stationary wind.
     Solution runTimeVarying()
     {
         if (!front(false, m_horizon))
             return cancelledSolution();
-        m_certifiedUpTo = 0.0;
+        if (!certified()) {
+            gridCheck();
+            if (m_cancelled || (m_options.cancel && m_options.cancel->load(std::memory_order_relaxed)))
+                return cancelledSolution();
+        }
         Solution sol = solution();
-        sol.check.method = CheckMethod::None;
-        sol.check.certified = false;
-        sol.check.lowerBound = kNaN;
-        sol.check.certifiedUpTo = kNaN;
         sol.check.timeVarying = true;
         return sol;
     }
@@ -103,8 +106,10 @@ private:
     bool front(const detail::FrontRequest& r)
     {
         detail::FrontResult f = detail::searchFront(m_sc, r, m_pool);
-        if (f.cancelled)
+        if (f.cancelled) {
+            m_cancelled = true;
             return false;
+        }
         for (auto& e : f.found)
             m_found.push_back(std::move(e));
         m_rejected += f.rejectedMargin;
@@ -144,6 +149,8 @@ private:
     void gridCheck()
     {
         GridRouteOptions go;
+        if (!m_sc.field->stationary())
+            go.cells = 128; // each edge in time takes Runge–Kutta steps of its own: a coarser grid, a wider stated resolution
         go.solver.cancel = m_options.cancel;
         go.solver.deadline = m_deadline;
         if (const Extremal* best = bestExtremal())
@@ -156,8 +163,8 @@ private:
             return; // an invalid scenario was refused before; nothing to check against
         }
         m_gridRan = true;
-        m_gridCut = !route.complete; // the grid is bounded by its size: only the deadline (or a cancel) cuts it
-        m_timedOut = m_timedOut || m_gridCut;
+        m_gridCut = !route.complete; // the grid is bounded by its size (in time, its work): else the deadline or a cancel cut it
+        m_timedOut = m_timedOut || (m_gridCut && !route.workCut);
         if (!route.found)
             return;
         m_gridTime = route.time;
@@ -318,7 +325,7 @@ private:
     int m_rejected = 0, m_rays = 0, m_failedRays = 0;
     std::int64_t m_steps = 0;
     bool m_timedOut = false;
-    bool m_cut = false, m_gridCut = false, m_gridRan = false;
+    bool m_cut = false, m_gridCut = false, m_gridRan = false, m_cancelled = false;
     double m_certifiedUpTo = 0.0, m_resolution = kNaN, m_searchedHorizon = 0.0;
     double m_gridTime = kNaN, m_gridResolution = kNaN;
 };
