@@ -92,6 +92,27 @@ void DoubleGyreField::velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2
          k * (-kPi * sf * fx * fx + cf * fxx) * sy, -ux;
 }
 
+// The second derivatives, with d/dx = (1/L) d/dx̂, f'' = 2a and f''' = 0:
+//   u_xx = −π²A (cos(πf) f'' − π sin(πf) f'²) cos(πŷ) / L²,  u_xy = π³A cos(πf) f' sin(πŷ) / L²,
+//   u_yy = π³A sin(πf) cos(πŷ) / L²,
+//   v_xx = −πA (π² cos(πf) f'³ + 3π sin(πf) f' f'') sin(πŷ) / L²,
+//   v_xy = π²A (cos(πf) f'' − π sin(πf) f'²) cos(πŷ) / L²,  v_yy = −π³A cos(πf) f' sin(πŷ) / L².
+void DoubleGyreField::velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const
+{
+    velocityAndJacobian(p, t, w, j);
+    const double xh = p.x() / m_L, yh = p.y() / m_L;
+    const double a = m_eps * std::sin(m_omega * t);
+    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a, fxx = 2.0 * a;
+    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
+    const double k2 = kPi * m_A / (m_L * m_L), bend = cf * fxx - kPi * sf * fx * fx;
+    c.uxx = -kPi * k2 * bend * cy;
+    c.uxy = kPi * kPi * k2 * cf * fx * sy;
+    c.uyy = kPi * kPi * k2 * sf * cy;
+    c.vxx = -k2 * (kPi * kPi * cf * fx * fx * fx + 3.0 * kPi * sf * fx * fxx) * sy;
+    c.vxy = kPi * k2 * bend * cy;
+    c.vyy = -kPi * kPi * k2 * cf * fx * sy;
+}
+
 Mat2 DoubleGyreField::jacobian(const Vec2& p, double t) const
 {
     Vec2 w;

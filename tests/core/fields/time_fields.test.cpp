@@ -68,6 +68,10 @@ TEST_CASE("Time fields: Jacobians and ∂w/∂t agree with differences of the ve
                 CHECK_THAT(k.vyy, WithinAbs(jy(1, 1), tol));
                 CHECK_THAT(k.uxy, WithinAbs(jy(0, 0), tol));
                 CHECK_THAT(k.vxy, WithinAbs(jx(1, 1), tol));
+                CHECK_THAT(k.uyy, WithinAbs(jy(0, 1), tol));
+                CHECK_THAT(k.vxx, WithinAbs(jx(1, 0), tol));
+                CHECK_THAT(k.uxy, WithinAbs(jx(0, 1), tol));
+                CHECK_THAT(k.vxy, WithinAbs(jy(1, 0), tol));
             }
     }
 }

@@ -74,6 +74,8 @@ public:
     Vec2 velocity(const Vec2& p, double t) const override;
     Mat2 jacobian(const Vec2& p, double t) const override;
     void velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const override;
+    /// Exact second derivatives (so the front shoots it by Bulirsch–Stoer).
+    void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const override;
     Vec2 timeDerivative(const Vec2& p, double t) const override;
     bool stationary() const override { return m_eps == 0.0 || m_omega == 0.0; }
     std::string name() const override; ///< its preset's name (fieldPresets)
