@@ -22,7 +22,7 @@ version=$(field Version) arch=$(field Architecture)
 [[ -n $(field Maintainer) && -n $(field Homepage) && -n $(field Description) ]] || fail "Maintainer, Homepage or Description is empty"
 depends=$(field Depends)
 echo "Depends: $depends"
-for p in libqt6core6 libqt6gui6 libqt6widgets6 libqt6svg6 libqcustomplot2.1-qt6 libmuparser2v5; do
+for p in libqt6core6 libqt6gui6 libqt6widgets6 libqt6svg6 libqcustomplot2.1-qt6 libmuparser2v5 libnetcdf19 libeccodes0; do
   [[ ", $depends," == *", $p "* ]] || fail "Depends lacks $p (dpkg-shlibdeps)"
 done
 
