@@ -311,7 +311,12 @@ TEST_CASE("Conjugate points in time: the shooting solver's extremals are classif
         const Solution sol = solveShooting(sc, options);
         REQUIRE(sol);
         for (const Extremal& e : sol.candidates) {
-            CHECK(e.kind != ExtremalClass::GloballyOptimal); // nothing is certified in time
+            // Globally optimal only where the front from A certified the fastest (it does in time).
+            const bool fastest = e.time <= sol.candidates.front().time * (1.0 + 1e-6);
+            if (e.kind == ExtremalClass::GloballyOptimal)
+                CHECK((fastest && sol.check.certified));
+            else if (&e == &sol.candidates.front())
+                CHECK_FALSE(sol.check.certified);
             REQUIRE(e.kind != ExtremalClass::Unclassified);
             const int n = 400;
             const FiniteDifferences fd = finiteDifferences(*c.field, V, c.a, e.headingStart, c.depart, e.time, n, 4);
@@ -325,7 +330,10 @@ TEST_CASE("Conjugate points in time: the shooting solver's extremals are classif
             const bool local = margin > 0.0 && roots.empty();
             const Vec2 eA(std::cos(e.headingStart), std::sin(e.headingStart));
             signsDiffer += (V + c.field->velocity(c.a, c.depart).dot(eA) > 0.0) != (margin > 0.0);
-            CHECK(e.kind == (local ? ExtremalClass::LocallyOptimal : ExtremalClass::NotLocallyOptimal));
+            if (e.kind != ExtremalClass::GloballyOptimal)
+                CHECK(e.kind == (local ? ExtremalClass::LocallyOptimal : ExtremalClass::NotLocallyOptimal));
+            else
+                CHECK(local); // the certified optimum is a local one too
             if (!roots.empty()) {
                 REQUIRE(std::isfinite(e.conjugateTime));
                 CHECK_THAT(e.conjugateTime, WithinAbs(roots.front(), 1e-4 * e.time));
