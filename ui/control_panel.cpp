@@ -6,12 +6,15 @@
 #include "slider_spin.h"
 
 #include <zermelo/fields/expression_field.hpp>
+#include <zermelo/fields/gridded_field.hpp>
 #include <zermelo/base/scenario.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -144,6 +147,7 @@ QWidget* ControlPanel::buildFieldGroup()
         m_fieldCombo->addItem(model::presetTitle(p), QString::fromStdString(p.name));
     m_fieldCombo->addItem(tr("Custom: u(x, y), v(x, y)"), QString::fromLatin1(kExpressionFieldName));
     m_formula = new QLabel(fieldGroup);
+    m_formula->setObjectName(QStringLiteral("fieldFormula"));
     m_formula->setWordWrap(true);
     m_formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_paramLayout = new QFormLayout();
@@ -390,6 +394,8 @@ void ControlPanel::connectControls()
 {
     connect(m_fieldCombo, &QComboBox::currentIndexChanged, this, [this](int index) {
         const std::string name = m_fieldCombo->itemData(index).toString().toStdString();
+        if (name == model::kWindFileFieldName) // the file's own entry: nothing to switch to
+            return;
         if (name != kExpressionFieldName) {
             m_doc->setFieldName(name);
             return;
@@ -443,6 +449,11 @@ void ControlPanel::rebuildParameters()
         m_paramLayout->removeRow(0);
     m_params.clear();
     const FieldPreset* preset = findPreset(st.fieldName);
+    if (st.isWindFile()) { // no sliders: a line on the file and its grid
+        m_paramsFor.clear(); // the next file's line is written afresh
+        m_formula->setText(windFileText());
+        return;
+    }
     // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂x̂) may break after its dots in a narrow side bar.
     QString formula = preset ? model::presetFormula(*preset) : QString();
     formula.replace(QChar(0x00B7), QStringLiteral("\u00B7\u200B"));
@@ -463,11 +474,47 @@ void ControlPanel::rebuildParameters()
     }
 }
 
+QString ControlPanel::windFileText() const
+{
+    const model::ScenarioState& st = m_doc->state();
+    const auto* grid = dynamic_cast<const GriddedWindField*>(m_doc->field().get());
+    const QString name = QFileInfo(st.windFile).fileName();
+    if (!grid)
+        return name;
+    QString text = tr("%1: %2 × %3 nodes").arg(name).arg(grid->nx()).arg(grid->ny());
+    if (grid->layers() > 1)
+        text += QStringLiteral(", ")
+            + tr("%n layer(s) from %1 to %2", nullptr, static_cast<int>(grid->layers()))
+                  .arg(model::formatClock(grid->firstTime()), model::formatClock(grid->lastTime()));
+    else
+        text += QStringLiteral(", ") + tr("steady");
+    if (!grid->projection().empty())
+        text += QStringLiteral(". ") + tr("Longitude and latitude laid on the plane: %1").arg(QString::fromStdString(grid->projection()));
+    return text;
+}
+
+void ControlPanel::syncFieldEntries()
+{
+    const model::ScenarioState& st = m_doc->state();
+    const QString key = QString::fromLatin1(model::kWindFileFieldName);
+    const int at = m_fieldCombo->findData(key);
+    const QString text = tr("Wind from file: %1").arg(QFileInfo(st.windFile).fileName());
+    if (st.isWindFile() && at < 0)
+        m_fieldCombo->addItem(text, key);
+    else if (st.isWindFile())
+        m_fieldCombo->setItemText(at, text);
+    else if (at >= 0)
+        m_fieldCombo->removeItem(at);
+    if (st.isWindFile())
+        m_fieldCombo->setItemData(m_fieldCombo->findData(key), QDir::toNativeSeparators(st.windFile), Qt::ToolTipRole);
+}
+
 void ControlPanel::syncFromDocument()
 {
     const model::ScenarioState& st = m_doc->state();
     {
         const QSignalBlocker block(m_fieldCombo);
+        syncFieldEntries();
         m_fieldCombo->setCurrentIndex(m_fieldCombo->findData(QString::fromStdString(st.fieldName)));
     }
     rebuildParameters();

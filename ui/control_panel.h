@@ -110,6 +110,10 @@ private:
     /// The slider's span for the document as it is: the flight's time, or twice the view's crossing.
     double computeWindHorizon() const;
     void rebuildParameters();
+    /// The field list's entry "Wind from file: NAME" while the wind is a file's, and none otherwise.
+    void syncFieldEntries();
+    /// The file's line under the list: its name, its grid, its layers and time span, its projection.
+    QString windFileText() const;
     void pushOverlays();
 
     model::ScenarioDocument* m_doc;

@@ -116,6 +116,8 @@ MainWindow::MainWindow(QWidget* parent)
     buildMenus();
     new UndoShortcuts(m_doc, this); // Ctrl+Z in a box: its typing, else the scenario
     connect(m_doc, &model::ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &model::ScenarioDocument::windFileWasReread, this,
+            [this] { showStatus(tr("The wind file changed on disk and was read again"), false); });
     connect(m_doc->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     restoreSession();
     retranslateUi();
@@ -340,6 +342,11 @@ void MainWindow::buildFileMenu()
     QAction* open = file->addAction(tr("&Open…"), m_files, &ScenarioFileController::openInteractive);
     open->setShortcut(QKeySequence::Open);
     open->setObjectName(QStringLiteral("fileOpen"));
+    QAction* openWind = file->addAction(tr("Open &wind…"), this, &MainWindow::openWindFileInteractive);
+    openWind->setObjectName(QStringLiteral("fileOpenWind"));
+    openWind->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
+    openWind->setToolTip(tr("Take the wind from a data file: CSV, NetCDF or GRIB on a regular grid"));
+    openWind->setStatusTip(openWind->toolTip());
     QMenu* recent = file->addMenu(tr("Open &recent"));
     recent->setObjectName(QStringLiteral("recentMenu"));
     recent->setToolTipsVisible(true);
@@ -623,6 +630,38 @@ bool MainWindow::openScenarioFile(const QString& path) { return m_files->open(pa
 bool MainWindow::saveScenarioFile(const QString& path) { return m_files->save(path); }
 const QString& MainWindow::currentFile() const { return m_files->currentFile(); }
 QStringList MainWindow::recentFiles() { return m_files->recentFiles(); }
+
+void MainWindow::openWindFileInteractive()
+{
+    model::Settings settings;
+    QString dir = settings.scenarioDirectory();
+    if (dir.isEmpty() || !QDir(dir).exists())
+        dir = QDir::homePath();
+    // The format is read from the file's first bytes, so "All files" opens any name.
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open wind"), dir, tr("Wind files (*.csv *.nc *.nc4 *.grib *.grib2 *.grb *.grb2);;All files (*)"));
+    if (!path.isEmpty())
+        openWindFile(path);
+}
+
+bool MainWindow::openWindFile(const QString& path)
+{
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const model::WindFileOpened opened = m_doc->openWindFile(path);
+    QApplication::restoreOverrideCursor();
+    if (!opened.ok) {
+        showMessage(opened.error);
+        return false;
+    }
+    m_messageBar->hide();
+    QString status = tr("The wind from %1").arg(QFileInfo(path).fileName());
+    if (opened.movedPoints)
+        status += QStringLiteral("; ") + tr("A and B were outside the data and were moved inside it");
+    if (opened.movedDepart)
+        status += QStringLiteral("; ") + tr("the departure was moved to the start of the data's time span");
+    showStatus(status, false);
+    return true;
+}
 
 QString MainWindow::messageText() const { return m_messageBar->isHidden() ? QString() : m_messageLabel->text(); }
 

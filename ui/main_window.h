@@ -54,6 +54,11 @@ public:
     /// not validate leaves the open scenario exactly as it was and shows the message (file, key,
     /// what is wrong) in the window's message bar; returns false then.
     bool openScenarioFile(const QString& path);
+    /// File → Open wind…'s work once a file is chosen: the scenario's wind becomes the file's as
+    /// one undo step (ScenarioDocument::openWindFile), the status saying what was moved into the
+    /// data. A file that cannot be read changes nothing and shows the reader's message in the
+    /// message bar; returns false then.
+    bool openWindFile(const QString& path);
     /// Saves the scenario (with the visible view box) and makes it the current file.
     bool saveScenarioFile(const QString& path);
     /// The file the scenario was opened from or saved to; empty for a new or bundled scenario.
@@ -117,6 +122,7 @@ private:
     /// Dock titles, the animation's texts and the window title.
     void retranslateUi();
     void updateTitle();
+    void openWindFileInteractive();
     void exportViewInteractive();
     void exportPathCsvInteractive();
     void exportFamiliesCsvInteractive();

@@ -6,6 +6,8 @@
 #include "plane_geometry.h"
 #include "plane_style.h"
 
+#include <zermelo/fields/gridded_field.hpp>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 
@@ -102,7 +104,9 @@ void PlaneView::createColorMaps()
     // Bottom to top: the maps first.
     m_speedMap = new QCPColorMap(xAxis, yAxis);
     m_speedMap->setInterpolate(true);
-    const QCPColorGradient speedGradient = gradient(QColor(250, 250, 255), QColor(190, 215, 240), QColor(245, 205, 160));
+    QCPColorGradient speedGradient = gradient(QColor(250, 250, 255), QColor(190, 215, 240), QColor(245, 205, 160));
+    // A wind file's wind is NaN outside its data: nothing is painted there.
+    speedGradient.setNanHandling(QCPColorGradient::nhTransparent);
     m_speedMap->setGradient(speedGradient);
     m_speedScale = new QCPColorScale(this);
     m_speedScale->setType(QCPAxis::atRight);
@@ -136,6 +140,8 @@ void PlaneView::createCurves()
 {
     m_region = new FastRegion(xAxis, yAxis);
     m_quiver = new QuiverPlot(xAxis, yAxis);
+    m_dataExtent = new PolylineSet(xAxis, yAxis);
+    m_dataExtent->setLabelsDrawn(false);
     m_isochrones = new PolylineSet(xAxis, yAxis);
     m_backward = new PolylineSet(xAxis, yAxis);
     m_corridor = new PolylineSet(xAxis, yAxis);
@@ -271,6 +277,7 @@ void PlaneView::retranslateUi()
     m_windBrief = tr("Wind w");
     m_quiver->setName(m_windName);
     m_isochrones->setName(tr("Isochrones of the time to go"));
+    m_dataExtent->setName(tr("Wind data (extent)"));
     m_backward->setName(tr("Extremals into B"));
     m_fan->setName(tr("Extremals from A"));
     m_fronts->setName(tr("Wavefronts from A"));
@@ -305,6 +312,7 @@ void PlaneView::retranslateUi()
                     {m_backward, tr("Extremals into B")},
                     {m_isochrones, tr("Isochrones")},
                     {m_quiver, tr("Wind w")},
+                    {m_dataExtent, tr("Wind data")},
                     {m_region, tr("|w| > V")},
                     {m_airship, tr("Airship")},
                     {m_failedKey, tr("× cannot reach B")},
@@ -393,6 +401,9 @@ void PlaneView::applyStyle()
     m_quiver->setKeyFont(st.smallFont);
     m_region->setBrush(Palette::fast);
     m_isochrones->setPen(st.isochrones);
+    QPen extentPen(QColor(70, 70, 70), std::max(1.2, 1.5 * st.scale), Qt::DashLine);
+    extentPen.setCosmetic(true);
+    m_dataExtent->setPen(extentPen);
     m_isochrones->setLabelFont(st.smallFont);
     const std::pair<PolylineSet*, const CurveStyle*> curves[] = {
         {m_backward, &st.backward}, {m_fan, &st.fan},       {m_fronts, &st.fronts}, {m_pursuit, &st.pursuit},
@@ -442,6 +453,14 @@ void PlaneView::onScenarioChanged()
         m_region->setField(m_doc->field(), st.airspeed);
         m_speedDirty = true;
         m_windTimeDrawn = std::numeric_limits<double>::quiet_NaN();
+        QVector<Polyline> extent;
+        if (const auto* grid = dynamic_cast<const GriddedWindField*>(m_doc->field().get())) {
+            const Box b = grid->extent();
+            Polyline rect;
+            rect.points = {{b.xMin, b.yMin}, {b.xMax, b.yMin}, {b.xMax, b.yMax}, {b.xMin, b.yMax}, {b.xMin, b.yMin}};
+            extent.push_back(std::move(rect));
+        }
+        m_dataExtent->setLines(std::move(extent));
     }
     updateWindTime();
     m_quiver->setVisible(ov.quiver && m_doc->field());
@@ -835,7 +854,8 @@ void PlaneView::updateLegend()
         {m_caustic, hasLines(m_caustic)},   {m_cutLocus, hasLines(m_cutLocus)},   {m_corridor, hasLines(m_corridor)},
         {m_fan, hasLines(m_fan)},           {m_fronts, hasLines(m_fronts)},       {m_backward, hasLines(m_backward)},
         {m_isochrones, hasLines(m_isochrones)}, {m_unreachableKey, unreachableCells}, {m_failedKey, failedStart},
-        {m_quiver, m_quiver->visible()},    {m_region, m_region->visible()},      {m_airship, m_airship->visible()}};
+        {m_quiver, m_quiver->visible()},    {m_dataExtent, hasLines(m_dataExtent)},
+        {m_region, m_region->visible()},    {m_airship, m_airship->visible()}};
     QStringList names;
     if (m_legendShown)
         for (const auto& [p, wanted] : entries) {
@@ -859,6 +879,14 @@ void PlaneView::updateLegend()
                 p->addToLegend();
         }
     legend->setVisible(m_legendShown && legend->itemCount() > 0);
+}
+
+std::optional<Box> PlaneView::dataExtentDrawn() const
+{
+    if (!m_dataExtent->visible() || m_dataExtent->lines().isEmpty() || m_dataExtent->lines().front().points.size() < 3)
+        return std::nullopt;
+    const QVector<QPointF>& p = m_dataExtent->lines().front().points;
+    return Box{p[0].x(), p[2].x(), p[0].y(), p[2].y()};
 }
 
 bool PlaneView::fastInView() const

@@ -105,6 +105,8 @@ public:
     QPoint pixelOf(const Vec2& p) const;
     Vec2 coordOf(const QPointF& pixel) const;
     Box visibleBox() const;
+    /// The dashed rectangle of a wind file's data drawn (its corners, km), or none.
+    std::optional<Box> dataExtentDrawn() const;
     /// The colour scales of the wind-speed and the time-to-go maps (visible while their map is;
     /// the time scale keeps its place beside the plane while its map is computed).
     const QCPColorScale* speedScale() const { return m_speedScale; }
@@ -187,6 +189,7 @@ private:
     QCPColorScale* m_timeScale = nullptr;
     QCPMarginGroup* m_scaleMargins = nullptr;
     FastRegion* m_region = nullptr;
+    PolylineSet* m_dataExtent = nullptr; ///< the dashed extent of a wind file's data
     QuiverPlot* m_quiver = nullptr;
     PolylineSet* m_backward = nullptr;
     PolylineSet* m_fan = nullptr;

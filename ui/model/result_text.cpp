@@ -3,6 +3,7 @@
 #include "core_text.h"
 #include "language.h"
 
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QStringList>
 
@@ -72,8 +73,9 @@ QString fieldText(const ScenarioState& st)
     for (const auto& [key, value] : st.parameters)
         if (!st.isExpression() || usesName(st.uExpression, key) || usesName(st.vExpression, key))
             params << QStringLiteral("%1 = %2").arg(QString::fromStdString(key), formatNumber(value, 6, 'g'));
-    QString text = preset ? presetTitle(*preset)
+    QString text = preset   ? presetTitle(*preset)
         : st.isExpression() ? ResultText::tr("Custom wind")
+        : st.isWindFile()   ? ResultText::tr("Wind from file: %1").arg(QFileInfo(st.windFile).fileName())
                             : QString::fromStdString(st.fieldName);
     if (!params.isEmpty())
         text += QStringLiteral(" (%1)").arg(params.join(QStringLiteral(", ")));
@@ -201,6 +203,11 @@ std::vector<std::pair<QString, QString>> solutionRows(const ScenarioDocument& do
     if (!doc.solving()) {
         if (const QString check = globalCheckText(s); !check.isEmpty())
             rows.emplace_back(ResultText::tr("Global check"), check);
+        const Vec2 left = s.check.leavesDataAt;
+        if (s && std::isfinite(left.x()) && std::isfinite(left.y()))
+            rows.emplace_back(ResultText::tr("Wind data"), ResultText::tr("A faster route leaves the wind data at (%1, %2) km: "
+                                                                          "this one stays inside")
+                                                               .arg(number(left.x()), number(left.y())));
     }
     rows.emplace_back(ResultText::tr("Extremals"), doc.solving() ? ResultText::tr("…") : QString::number(s.candidates.size()));
     if (!doc.solving()) {

@@ -1,5 +1,8 @@
 #include "scenario_document.h"
 
+#include "core_text.h"
+#include "wind_files.h"
+
 #include <QScopeGuard>
 
 #include <zermelo/closed_form/closed_form.hpp>
@@ -8,6 +11,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QThread>
 #include <QUndoCommand>
 
@@ -287,6 +291,45 @@ bool ScenarioDocument::setExpressions(const std::string& u, const std::string& v
     return true;
 }
 
+WindFileOpened ScenarioDocument::openWindFile(const QString& path)
+{
+    WindFileOpened out;
+    const bool resource = path.startsWith(QLatin1String(":/"));
+    const QString absolute = resource ? path : QFileInfo(path).absoluteFilePath();
+    std::shared_ptr<const GriddedWindField> wind;
+    try {
+        wind = loadWindField(absolute);
+    } catch (const std::exception& e) {
+        out.error = diagnosticText(diagnosticOf(e));
+        return out;
+    }
+    ScenarioState n = m_state;
+    n.fieldName = kWindFileFieldName;
+    n.parameters.clear();
+    n.windFile = absolute;
+    const Box extent = wind->extent();
+    if (!extent.contains(n.start) || !extent.contains(n.target)) {
+        const double middle = 0.5 * (extent.yMin + extent.yMax);
+        n.start = Vec2(extent.xMin + 0.25 * extent.width(), middle);
+        n.target = Vec2(extent.xMin + 0.75 * extent.width(), middle);
+        out.movedPoints = true;
+    }
+    std::erase_if(n.extraStarts, [&extent](const Vec2& p) { return !extent.contains(p); });
+    if (!wind->stationary() && (n.depart < wind->firstTime() || n.depart >= wind->lastTime())) {
+        n.depart = wind->firstTime();
+        out.movedDepart = true;
+    }
+    n.view = framingBox({Vec2(extent.xMin, extent.yMin), Vec2(extent.xMax, extent.yMax)}, 0.04);
+    if (const auto problem = validateState(n)) {
+        out = {};
+        out.error = problem->text();
+        return out;
+    }
+    push(std::move(n), tr("Open wind file"), EditKind::Field, true);
+    out.ok = true;
+    return out;
+}
+
 void ScenarioDocument::setOverlays(const Overlays& overlays)
 {
     ScenarioState n = m_state;
@@ -330,11 +373,15 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
 
     const bool fieldChanged = first || old.fieldName != s.fieldName || old.parameters != s.parameters
         || old.airspeed != s.airspeed
-        || (s.isExpression() && (old.uExpression != s.uExpression || old.vExpression != s.vExpression));
+        || (s.isExpression() && (old.uExpression != s.uExpression || old.vExpression != s.vExpression))
+        || (s.isWindFile() && old.windFile != s.windFile);
     ++m_revisions.state;
     if (fieldChanged) {
         ++m_revisions.field;
+        m_windFileReread = false;
         try {
+            if (s.isWindFile()) // read again here when it changed on disk, so that the window can say so
+                loadWindField(s.windFile, &m_windFileReread);
             m_field = buildField(s);
             m_fieldError = {};
         } catch (const std::exception& e) {
@@ -352,6 +399,8 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
         || old.overlays.wavefronts != s.overlays.wavefronts || old.wavefrontTimes != s.wavefrontTimes;
 
     emit scenarioChanged();
+    if (fieldChanged && m_windFileReread)
+        emit windFileWasReread();
     if (viewMoved && affectsView)
         emit viewChanged();
 

@@ -25,6 +25,14 @@
 
 namespace zermelo::model {
 
+/// What ScenarioDocument::openWindFile did.
+struct WindFileOpened {
+    bool ok = false;
+    QString error;            ///< why not: the reader's message, naming the file and the line or variable
+    bool movedPoints = false; ///< A or B lay outside the data: both were moved inside it
+    bool movedDepart = false; ///< the departure lay outside the data's time span: it was moved to its start
+};
+
 /// A start point's answer: the extra start points of the experiments each get one.
 struct StartSolution {
     Vec2 start;
@@ -162,6 +170,16 @@ public:
     /// undo step. Expressions the core refuses are refused here too (false, nothing pushed), so the
     /// field in effect stays the last good one; the caller shows the error.
     bool setExpressions(const std::string& u, const std::string& v, const ParameterMap& parameters);
+    /// Makes the wind the one read from the file at `path` (a file or a ":/…" resource), as one
+    /// undo step: the view framed on the data's extent, A and B (when either is outside it) moved
+    /// to the points 25 % and 75 % across its middle line, the extra starts outside it dropped, and
+    /// the departure (when the wind changes with time and it lies outside the data's time span)
+    /// moved to the span's start. A file that cannot be read changes nothing (the undo stack
+    /// included) and says why.
+    WindFileOpened openWindFile(const QString& path);
+    /// The wind file was read again, the last time the field was rebuilt, because it had changed on
+    /// disk since it was first read (see loadWindField).
+    bool windFileReread() const { return m_windFileReread; }
     void setOverlays(const Overlays& overlays);
     void setWavefrontTimes(const std::vector<double>& times);
     /// Replaces the whole scenario (experiments, reset, loading) as one undo step, view included.
@@ -182,6 +200,7 @@ signals:
     /// An interaction began or ended (views draw its frames faster, and the last one in full).
     void interactionChanged(bool interacting);
     void fieldWarningChanged(); ///< fieldWarning() changed
+    void windFileWasReread();   ///< the field was rebuilt from a wind file that had changed on disk
 
 private:
     void push(ScenarioState next, const QString& text, EditKind kind, bool affectsView = false);
@@ -215,6 +234,7 @@ private:
     WindFieldPtr m_field;
     Diagnostic m_fieldError;
     Diagnostic m_fieldWarning;
+    bool m_windFileReread = false;
 
     Solution m_solution;
     bool m_solving = false;
