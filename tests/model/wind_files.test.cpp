@@ -1,8 +1,10 @@
 // Winds from data files in the model: a scenario file refers to its wind file by a path relative
 // to itself, the bundled sea breeze loads from the library, a changed file is read again and a
 // missing one is refused naming the key and the file.
+#include "scenario_document.h"
 #include "scenario_file.h"
 #include "scenario_state.h"
+#include "test_support.h"
 #include "wind_files.h"
 
 #include <zermelo/fields/wind_field.hpp>
@@ -15,6 +17,8 @@
 #include <QThread>
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace zermelo;
 using namespace zermelo::model;
@@ -139,4 +143,150 @@ TEST_CASE("Wind files: the bundled sea breeze loads from the library with its pr
     // Onshore (towards +x, the land) at the coast in the afternoon, offshore before dawn.
     CHECK(f->velocity(Vec2::Zero(), 15.0).x() > 15.0);
     CHECK(f->velocity(Vec2::Zero(), 3.0).x() < 0.0);
+}
+
+namespace {
+
+/// A CSV grid of the uniform wind (u0, v0) km/h on 5 × 4 nodes over [10, 14] × [−1.5, 1.5] km, away
+/// from the default scenario's A and B.
+QByteArray shiftedUniformCsv(double u0, double v0)
+{
+    QByteArray out("x,y,u,v\n");
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 5; ++i)
+            out += QByteArray::number(10.0 + i) + ',' + QByteArray::number(-1.5 + j) + ',' + QByteArray::number(u0) + ','
+                + QByteArray::number(v0) + '\n';
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("Wind files: opening one in the document is one undo step that frames the data and moves A and B inside",
+          "[model][windfile][document]")
+{
+    test::IsolatedSettings settings;
+    clearWindFieldCache();
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString wind = dir.filePath("uniform.csv");
+    write(wind, shiftedUniformCsv(3.0, -1.0));
+    ScenarioDocument doc;
+    REQUIRE(doc.waitForIdle());
+    const ScenarioState before = doc.state();
+    const int steps = doc.undoStack()->count();
+
+    const WindFileOpened opened = doc.openWindFile(wind);
+    INFO(opened.error.toStdString());
+    REQUIRE(opened.ok);
+    CHECK(opened.movedPoints);
+    CHECK_FALSE(opened.movedDepart); // a steady wind has no time span
+    CHECK(doc.undoStack()->count() == steps + 1);
+    CHECK(doc.state().isWindFile());
+    CHECK(doc.state().windFile == QFileInfo(wind).absoluteFilePath());
+    // A and B a quarter and three quarters across the middle line of [10, 14] × [−1.5, 1.5].
+    CHECK_THAT(doc.state().start.x(), WithinAbs(11.0, 1e-12));
+    CHECK_THAT(doc.state().target.x(), WithinAbs(13.0, 1e-12));
+    CHECK_THAT(doc.state().start.y(), WithinAbs(0.0, 1e-12));
+    CHECK_THAT(doc.state().target.y(), WithinAbs(0.0, 1e-12));
+    // The view frames the data: it holds the extent, and not much more.
+    const Box v = doc.state().view;
+    CHECK((v.xMin <= 10.0 && v.xMax >= 14.0 && v.yMin <= -1.5 && v.yMax >= 1.5));
+    CHECK(v.width() < 1.3 * 4.0);
+    REQUIRE(doc.field());
+    CHECK_THAT(doc.field()->velocity(Vec2(12.3, 0.4), 0.0).x(), WithinAbs(3.0, 1e-12));
+    CHECK_FALSE(isFinite(doc.field()->velocity(Vec2(0.0, 0.0), 0.0))); // no wind outside the data
+
+    // In a uniform wind w the time T solves |d − w·T| = V·T: with d = (2, 0), w = (3, −1),
+    // V = 10, 90 T² + 12 T − 4 = 0.
+    REQUIRE(doc.waitForIdle(60000));
+    REQUIRE(doc.solution());
+    const double closedForm = (-12.0 + std::sqrt(144.0 + 16.0 * 90.0)) / 180.0;
+    CHECK_THAT(doc.solution().travelTime, WithinAbs(closedForm, 1e-6 * closedForm + 1e-9));
+    CHECK_FALSE(std::isfinite(doc.solution().check.leavesDataAt.x()));
+
+    doc.undoStack()->undo();
+    CHECK(doc.state() == before);
+    CHECK(doc.state().fieldName == "linear-shear");
+    REQUIRE(doc.field());
+    CHECK(isFinite(doc.field()->velocity(Vec2(0.0, 0.0), 0.0)));
+    doc.undoStack()->redo();
+    CHECK(doc.state().isWindFile());
+
+    SECTION("a preset chosen leaves the file's wind, undoably")
+    {
+        doc.setFieldName("uniform");
+        CHECK(doc.state().fieldName == "uniform");
+        doc.undoStack()->undo();
+        CHECK(doc.state().isWindFile());
+        CHECK_THAT(doc.field()->velocity(Vec2(12.3, 0.4), 0.0).x(), WithinAbs(3.0, 1e-12));
+    }
+    SECTION("a file that changed on disk is read again when the field is next rebuilt, and the document says so")
+    {
+        int reread = 0;
+        QObject::connect(&doc, &ScenarioDocument::windFileWasReread, [&reread] { ++reread; });
+        QThread::msleep(20);
+        write(wind, shiftedUniformCsv(5.0, -1.0) + "# rewritten\n");
+        doc.setAirspeed(12.0);
+        CHECK(reread == 1);
+        CHECK(doc.windFileReread());
+        CHECK_THAT(doc.field()->velocity(Vec2(12.3, 0.4), 0.0).x(), WithinAbs(5.0, 1e-12));
+        doc.setAirspeed(13.0);
+        CHECK(reread == 1);
+        CHECK_FALSE(doc.windFileReread());
+    }
+}
+
+TEST_CASE("Wind files: a file that cannot be read changes nothing in the document and says why", "[model][windfile][document]")
+{
+    test::IsolatedSettings settings;
+    clearWindFieldCache();
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    ScenarioDocument doc;
+    const ScenarioState before = doc.state();
+    const int steps = doc.undoStack()->count();
+    const QString broken = dir.filePath("broken.csv");
+    write(broken, "x,y,u,v\n0,0,1\n");
+    WindFileOpened opened = doc.openWindFile(broken);
+    CHECK_FALSE(opened.ok);
+    CHECK(opened.error.contains(QStringLiteral("broken.csv")));
+    CHECK(opened.error.contains(QStringLiteral("line 2")));
+    CHECK(doc.state() == before);
+    CHECK(doc.undoStack()->count() == steps);
+
+    opened = doc.openWindFile(dir.filePath("missing.nc"));
+    CHECK_FALSE(opened.ok);
+    CHECK(opened.error.contains(QStringLiteral("missing.nc")));
+    CHECK(doc.state() == before);
+    CHECK(doc.undoStack()->count() == steps);
+}
+
+TEST_CASE("Wind files: the sea breeze of the library solves within its data in the afternoon", "[model][windfile][library]")
+{
+    test::IsolatedSettings settings;
+    const ScenarioFileResult r = readScenarioFile(QStringLiteral(":/scenarios/sea-breeze.json"));
+    INFO(r.error.toStdString());
+    REQUIRE(r);
+    CHECK(r.state->windFile == QStringLiteral(":/winds/sea-breeze.csv"));
+    const std::shared_ptr<const GriddedWindField> wind = loadWindField(r.state->windFile);
+    const Box extent = wind->extent();
+    CHECK(extent.contains(r.state->start));
+    CHECK(extent.contains(r.state->target));
+    // A on the land, B at sea, the departure in the afternoon, while the breeze blows onshore.
+    CHECK(r.state->start.x() > 0.0);
+    CHECK(r.state->target.x() < 0.0);
+    CHECK(r.state->depart >= 12.0);
+    CHECK(r.state->depart <= 18.0);
+    CHECK(wind->velocity(Vec2(0.0, 0.0), r.state->depart).x() > 15.0);
+    ScenarioDocument doc;
+    doc.loadState(*r.state, QStringLiteral("sea breeze"));
+    REQUIRE(doc.waitForIdle(120000));
+    INFO(doc.solution().message);
+    REQUIRE(doc.solution().status == SolveStatus::Converged);
+    const Extremal* best = doc.solution().best();
+    REQUIRE(best);
+    for (const PathSample& p : best->path)
+        CHECK(extent.contains(p.position()));
+    // Against the breeze: slower than the straight flight through calm air.
+    CHECK(doc.solution().travelTime > (r.state->target - r.state->start).norm() / r.state->airspeed);
 }

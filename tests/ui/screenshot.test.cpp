@@ -111,7 +111,7 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
             }
             w.findChild<QDockWidget*>(QStringLiteral("scenarioDock"))->raise();
             for (const char* id : {"experiment_shear-h0.1-quadrants", "experiment_uniform-unreachable", "experiment_vortex-caustic",
-                                   "experiment_double-gyre-later"}) {
+                                   "experiment_double-gyre-later", "experiment_sea-breeze"}) {
                 auto* a = w.findChild<QAction*>(QLatin1String(id));
                 REQUIRE(a);
                 a->trigger();

@@ -93,7 +93,8 @@ TEST_CASE("Window layout: the plane keeps its share at classroom sizes, nothing 
     {
         MainWindow w;
         w.setPresentationMode(presentation);
-        for (const char* experiment : {"", "experiment_vortex-caustic", "experiment_uniform-unreachable", "experiment_double-gyre-later"}) {
+        for (const char* experiment : {"", "experiment_vortex-caustic", "experiment_uniform-unreachable", "experiment_double-gyre-later",
+                                        "experiment_sea-breeze"}) {
             INFO("experiment " << (*experiment ? experiment : "default"));
             if (*experiment) {
                 auto* a = w.findChild<QAction*>(QLatin1String(experiment));

@@ -4,6 +4,7 @@
 #include "scenario_document.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 
 #include <cmath>
 
@@ -202,10 +203,43 @@ Experiment doubleGyreLater()
     return e;
 }
 
+/// The bundled wind file's sea breeze (resources/winds/sea-breeze.csv, scripts/make-sea-breeze.py):
+/// a coast along x = 0 with the sea to the west, a light south-westerly, and in the afternoon an
+/// onshore breeze of up to 6 m/s more within about 12 km of the coast. Flying from the land back
+/// out to sea at 14:00 the airship meets the breeze head on; the optimum crosses the breeze's strip
+/// more steeply than the straight line and makes its way along the coast outside it, as
+///   zermelo-navigator --scenario sea-breeze --solve
+/// finds.
+Experiment seaBreeze()
+{
+    Experiment e;
+    e.id = QStringLiteral("sea-breeze");
+    e.name = e.id;
+    e.title = ExperimentText::tr("Sea breeze: a wind from a data file");
+    e.description = ExperimentText::tr("A wind read from a data file: in the afternoon the sea breeze blows onshore "
+                                       "across the coast at x = 0; flying back out to sea against it, the fastest way "
+                                       "crosses the breeze steeply");
+    e.group = ExperimentText::tr("More");
+    e.state.fieldName = kWindFileFieldName;
+    e.state.parameters.clear();
+    e.state.windFile = QStringLiteral(":/winds/sea-breeze.csv");
+    e.state.airspeed = 40.0;
+    e.state.depart = 14.0;
+    e.state.start = Vec2(12.0, -12.0);
+    e.state.target = Vec2(-12.0, 12.0);
+    e.state.overlays.baselines = false;      // flown for steady winds only
+    e.state.overlays.otherExtremals = false;
+    e.state.overlays.fastRegion = false;     // the breeze is slower than the airship everywhere
+    e.state.view = Box{-21.0, 21.0, -23.5, 23.5};
+    e.state.title = e.title;
+    e.state.description = e.description;
+    return e;
+}
+
 std::vector<Experiment> build()
 {
     std::vector<Experiment> out = seedExperiments();
-    for (Experiment e : {uniformCone(), vortex(), vortexTheory(), jet(), doubleGyreLater()})
+    for (Experiment e : {uniformCone(), vortex(), vortexTheory(), jet(), doubleGyreLater(), seaBreeze()})
         out.push_back(std::move(e));
     return out;
 }
@@ -221,7 +255,9 @@ QString openScenarioText(const ScenarioDocument& doc)
 {
     const ScenarioState& st = doc.state();
     const FieldPreset* preset = findPreset(st.fieldName);
-    const QString field = preset ? presetTitle(*preset) : ExperimentText::tr("the custom wind");
+    const QString field = preset ? presetTitle(*preset)
+        : st.isWindFile()        ? ExperimentText::tr("the wind from %1").arg(QFileInfo(st.windFile).fileName())
+                                 : ExperimentText::tr("the custom wind");
     if (doc.solving())
         return ExperimentText::tr("The open scenario (%1) is still being solved.").arg(field);
     const Solution& s = doc.solution();
