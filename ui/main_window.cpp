@@ -342,7 +342,7 @@ void MainWindow::buildFileMenu()
     QAction* open = file->addAction(tr("&Open…"), m_files, &ScenarioFileController::openInteractive);
     open->setShortcut(QKeySequence::Open);
     open->setObjectName(QStringLiteral("fileOpen"));
-    QAction* openWind = file->addAction(tr("Open &wind…"), this, &MainWindow::openWindFileInteractive);
+    QAction* openWind = file->addAction(tr("Open wi&nd…"), this, &MainWindow::openWindFileInteractive);
     openWind->setObjectName(QStringLiteral("fileOpenWind"));
     openWind->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     openWind->setToolTip(tr("Take the wind from a data file: CSV, NetCDF or GRIB on a regular grid"));

@@ -1003,6 +1003,18 @@
         <source>A wind that changes with time: leaving A at 4:40 the fastest way up to B goes round through the left gyre; set the departure to 4:50 and it goes through the right one</source>
         <translation>Vítr, který se mění s časem: při odletu z A ve 4:40 vede nejrychlejší cesta vzhůru do B oklikou levým vírem; nastavte odlet na 4:50 a povede pravým</translation>
     </message>
+    <message>
+        <source>Sea breeze: a wind from a data file</source>
+        <translation>Mořský vánek: vítr ze souboru s daty</translation>
+    </message>
+    <message>
+        <source>A wind read from a data file: in the afternoon the sea breeze blows onshore across the coast at x = 0; flying back out to sea against it, the fastest way crosses the breeze steeply</source>
+        <translation>Vítr načtený ze souboru s daty: odpoledne vane mořský vánek přes pobřeží u x = 0 na pevninu; při letu proti němu zpět na moře jím nejrychlejší cesta prochází strmě</translation>
+    </message>
+    <message>
+        <source>the wind from %1</source>
+        <translation>vítr ze souboru %1</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::HandoutText</name>
@@ -1440,6 +1452,18 @@
         <source>Arrival</source>
         <translation>Přílet</translation>
     </message>
+    <message>
+        <source>Wind from file: %1</source>
+        <translation>Vítr ze souboru: %1</translation>
+    </message>
+    <message>
+        <source>Wind data</source>
+        <translation>Data větru</translation>
+    </message>
+    <message>
+        <source>A faster route leaves the wind data at (%1, %2) km: this one stays inside</source>
+        <translation>Rychlejší trasa opouští data větru v bodě (%1; %2) km: tato zůstává uvnitř</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::ScenarioDocument</name>
@@ -1482,6 +1506,10 @@
     <message>
         <source>Change departure</source>
         <translation>Změnit čas odletu</translation>
+    </message>
+    <message>
+        <source>Open wind file</source>
+        <translation>Otevřít soubor s větrem</translation>
     </message>
 </context>
 <context>
@@ -1989,6 +2017,30 @@
         <source>Wind at %1 h (%2 after the departure)</source>
         <translation>Vítr v čase %1 h (%2 po odletu)</translation>
     </message>
+    <message>
+        <source>%1: %2 × %3 nodes</source>
+        <translation>%1: %2 × %3 uzlů</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n layer(s) from %1 to %2</source>
+        <translation>
+            <numerusform>%n vrstva od %1 do %2</numerusform>
+            <numerusform>%n vrstvy od %1 do %2</numerusform>
+            <numerusform>%n vrstev od %1 do %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>ustálený</translation>
+    </message>
+    <message>
+        <source>Longitude and latitude laid on the plane: %1</source>
+        <translation>Zeměpisná délka a šířka převedeny do roviny: %1</translation>
+    </message>
+    <message>
+        <source>Wind from file: %1</source>
+        <translation>Vítr ze souboru: %1</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::Handout</name>
@@ -2298,6 +2350,42 @@
     <message>
         <source>One A4 page of PDF for the class: the figure, the scenario, the results and the heading plot</source>
         <translation>Jedna stránka A4 v PDF pro výuku: obrázek, scénář, výsledky a graf směru letu</translation>
+    </message>
+    <message>
+        <source>The wind file changed on disk and was read again</source>
+        <translation>Soubor s větrem se na disku změnil a byl načten znovu</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Take the wind from a data file: CSV, NetCDF or GRIB on a regular grid</source>
+        <translation>Vzít vítr ze souboru s daty: CSV, NetCDF nebo GRIB na pravidelné mřížce</translation>
+    </message>
+    <message>
+        <source>Open wind</source>
+        <translation>Otevřít vítr</translation>
+    </message>
+    <message>
+        <source>Wind files (*.csv *.nc *.nc4 *.grib *.grib2 *.grb *.grb2);;All files (*)</source>
+        <translation>Soubory větru (*.csv *.nc *.nc4 *.grib *.grib2 *.grb *.grb2);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>The wind from %1</source>
+        <translation>Vítr ze souboru %1</translation>
+    </message>
+    <message>
+        <source>A and B were outside the data and were moved inside it</source>
+        <translation>A a B ležely mimo data, proto byly přesunuty dovnitř</translation>
+    </message>
+    <message>
+        <source>the departure was moved to the start of the data&apos;s time span</source>
+        <translation>odlet byl posunut na začátek časového rozsahu dat</translation>
+    </message>
+    <message>
+        <source>Open wi&amp;nd…</source>
+        <translation>Otevřít vít&amp;r…</translation>
     </message>
 </context>
 <context>
@@ -2635,6 +2723,14 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Baselines: steady winds only</source>
         <translation>Srovnávací strategie: jen pro stálý vítr</translation>
+    </message>
+    <message>
+        <source>Wind data (extent)</source>
+        <translation>Data větru (rozsah)</translation>
+    </message>
+    <message>
+        <source>Wind data</source>
+        <translation>Data větru</translation>
     </message>
 </context>
 <context>
