@@ -452,12 +452,15 @@ void ControlPanel::rebuildParameters()
     if (st.isWindFile()) { // no sliders: a line on the file and its grid
         m_paramsFor.clear(); // the next file's line is written afresh
         m_formula->setText(windFileText());
+        const auto* grid = dynamic_cast<const GriddedWindField*>(m_doc->field().get());
+        m_formula->setToolTip(grid ? QString::fromStdString(grid->projection()) : QString());
         return;
     }
     // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂x̂) may break after its dots in a narrow side bar.
     QString formula = preset ? model::presetFormula(*preset) : QString();
     formula.replace(QChar(0x00B7), QStringLiteral("\u00B7\u200B"));
     m_formula->setText(formula);
+    m_formula->setToolTip(QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {
@@ -484,12 +487,19 @@ QString ControlPanel::windFileText() const
     QString text = tr("%1: %2 × %3 nodes").arg(name).arg(grid->nx()).arg(grid->ny());
     if (grid->layers() > 1)
         text += QStringLiteral(", ")
-            + tr("%n layer(s) from %1 to %2", nullptr, static_cast<int>(grid->layers()))
+            + tr("layers: %1, from %2 to %3")
+                  .arg(grid->layers())
                   .arg(model::formatClock(grid->firstTime()), model::formatClock(grid->lastTime()));
     else
         text += QStringLiteral(", ") + tr("steady");
-    if (!grid->projection().empty())
-        text += QStringLiteral(". ") + tr("Longitude and latitude laid on the plane: %1").arg(QString::fromStdString(grid->projection()));
+    if (!grid->projection().empty()) {
+        // The centre of the plane the core laid longitude and latitude on; its formula in the tooltip.
+        const QString projection = QString::fromStdString(grid->projection());
+        const QRegularExpressionMatch centre = QRegularExpression(QStringLiteral("\\([^()]*°[^()]*\\)")).match(projection);
+        text += QStringLiteral(". ")
+            + (centre.hasMatch() ? tr("Longitude and latitude on a local plane about %1").arg(centre.captured(0))
+                                 : tr("Longitude and latitude on a local plane"));
+    }
     return text;
 }
 

@@ -105,7 +105,9 @@ void TimePlot::rebuild()
         for (std::size_t k = 0; k < path.size(); ++k) {
             t.push_back(path[k].t);
             beta.push_back(degrees[k]);
-            speed.push_back(groundVelocity(*m_doc->field(), m_doc->state().airspeed, path[k].position(), path[k].beta, path[k].t).norm());
+            speed.push_back(groundVelocity(*m_doc->field(), m_doc->state().airspeed, path[k].position(), path[k].beta,
+                                            m_doc->state().depart + path[k].t) // the wind at the clock time
+                                .norm());
         }
     }
     m_heading->setData(t, beta, true);

@@ -2021,25 +2021,25 @@
         <source>%1: %2 × %3 nodes</source>
         <translation>%1: %2 × %3 uzlů</translation>
     </message>
-    <message numerus="yes">
-        <source>%n layer(s) from %1 to %2</source>
-        <translation>
-            <numerusform>%n vrstva od %1 do %2</numerusform>
-            <numerusform>%n vrstvy od %1 do %2</numerusform>
-            <numerusform>%n vrstev od %1 do %2</numerusform>
-        </translation>
-    </message>
     <message>
         <source>steady</source>
         <translation>ustálený</translation>
     </message>
     <message>
-        <source>Longitude and latitude laid on the plane: %1</source>
-        <translation>Zeměpisná délka a šířka převedeny do roviny: %1</translation>
-    </message>
-    <message>
         <source>Wind from file: %1</source>
         <translation>Vítr ze souboru: %1</translation>
+    </message>
+    <message>
+        <source>layers: %1, from %2 to %3</source>
+        <translation>vrstvy: %1, od %2 do %3</translation>
+    </message>
+    <message>
+        <source>Longitude and latitude on a local plane about %1</source>
+        <translation>Zeměpisná délka a šířka na místní rovině kolem %1</translation>
+    </message>
+    <message>
+        <source>Longitude and latitude on a local plane</source>
+        <translation>Zeměpisná délka a šířka na místní rovině</translation>
     </message>
 </context>
 <context>

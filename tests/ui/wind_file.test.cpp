@@ -7,6 +7,7 @@
 #include "results_panel.h"
 #include "result_text.h"
 #include "test_support.h"
+#include "time_plot.h"
 #include "wind_files.h"
 
 #include <zermelo/fields/gridded_field.hpp>
@@ -192,4 +193,23 @@ TEST_CASE("Wind file window: the sea breeze of the library opens framed on its d
     REQUIRE(formula);
     CHECK(formula->text().contains(QStringLiteral("25 × 17")));
     CHECK(formula->text().contains(QStringLiteral("54.2")));
+
+    // The heading plot's ground speed is the one of the wind at the clock time depart + t:
+    // |V·(cos β, sin β) + w(x, y, depart + t)|, against the onshore breeze slower than V.
+    TimePlot* plot = w.window.timePlot();
+    QCPGraph* speed = nullptr;
+    for (int k = 0; k < plot->graphCount(); ++k)
+        if (plot->graph(k)->valueAxis() == plot->yAxis2)
+            speed = plot->graph(k);
+    REQUIRE(speed);
+    const std::vector<PathSample>& path = w.doc().solution().best()->path;
+    REQUIRE(speed->data()->size() == static_cast<int>(path.size()));
+    const double V = w.doc().state().airspeed, depart = w.doc().state().depart;
+    for (std::size_t k = 0; k < path.size(); k += path.size() / 8 + 1) {
+        const PathSample& p = path[k];
+        const Vec2 wind = grid->velocity(p.position(), depart + p.t);
+        const double expected = std::hypot(V * std::cos(p.beta) + wind.x(), V * std::sin(p.beta) + wind.y());
+        CHECK(speed->data()->at(static_cast<int>(k))->value == Approx(expected).epsilon(1e-9));
+        CHECK(speed->data()->at(static_cast<int>(k))->value < V);
+    }
 }
