@@ -454,6 +454,8 @@ void ControlPanel::rebuildParameters()
         m_formula->setText(windFileText());
         const auto* grid = dynamic_cast<const GriddedWindField*>(m_doc->field().get());
         m_formula->setToolTip(grid ? QString::fromStdString(grid->projection()) : QString());
+        m_formula->setAccessibleName(tr("Wind data file"));
+        m_formula->setAccessibleDescription(m_formula->text());
         return;
     }
     // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂x̂) may break after its dots in a narrow side bar.
@@ -461,6 +463,8 @@ void ControlPanel::rebuildParameters()
     formula.replace(QChar(0x00B7), QStringLiteral("\u00B7\u200B"));
     m_formula->setText(formula);
     m_formula->setToolTip(QString());
+    m_formula->setAccessibleName(tr("Formula of the wind"));
+    m_formula->setAccessibleDescription(QString());
     if (!preset)
         return;
     for (const ParameterSpec& spec : preset->parameters) {

@@ -347,6 +347,8 @@ void MainWindow::buildFileMenu()
     openWind->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     openWind->setToolTip(tr("Take the wind from a data file: CSV, NetCDF or GRIB on a regular grid"));
     openWind->setStatusTip(openWind->toolTip());
+    openWind->setWhatsThis(tr("Opens a wind data file (CSV, NetCDF or GRIB, the format read from its content) as the "
+                              "scenario's wind; Ctrl+Z goes back to the wind before it"));
     QMenu* recent = file->addMenu(tr("Open &recent"));
     recent->setObjectName(QStringLiteral("recentMenu"));
     recent->setToolTipsVisible(true);

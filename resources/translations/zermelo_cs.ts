@@ -2041,6 +2041,14 @@
         <source>Longitude and latitude on a local plane</source>
         <translation>Zeměpisná délka a šířka na místní rovině</translation>
     </message>
+    <message>
+        <source>Wind data file</source>
+        <translation>Soubor s daty větru</translation>
+    </message>
+    <message>
+        <source>Formula of the wind</source>
+        <translation>Vzorec větru</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::Handout</name>
@@ -2386,6 +2394,10 @@
     <message>
         <source>Open wi&amp;nd…</source>
         <translation>Otevřít vít&amp;r…</translation>
+    </message>
+    <message>
+        <source>Opens a wind data file (CSV, NetCDF or GRIB, the format read from its content) as the scenario&apos;s wind; Ctrl+Z goes back to the wind before it</source>
+        <translation>Otevře soubor s daty větru (CSV, NetCDF nebo GRIB, formát se pozná z obsahu) jako vítr scénáře; Ctrl+Z vrátí vítr předtím</translation>
     </message>
 </context>
 <context>
