@@ -1008,8 +1008,8 @@
         <translation>Mořský vánek: vítr ze souboru s daty</translation>
     </message>
     <message>
-        <source>A wind read from a data file: in the afternoon the sea breeze blows onshore across the coast at x = 0; flying back out to sea against it, the fastest way crosses the breeze steeply</source>
-        <translation>Vítr načtený ze souboru s daty: odpoledne vane mořský vánek přes pobřeží u x = 0 na pevninu; při letu proti němu zpět na moře jím nejrychlejší cesta prochází strmě</translation>
+        <source>A wind read from a data file: in the afternoon the sea breeze blows onshore across the coast at x = 0, and flying back out to sea against it takes almost twice as long as in calm air</source>
+        <translation>Vítr načtený ze souboru s daty: odpoledne vane mořský vánek přes pobřeží u x = 0 na pevninu a let proti němu zpět na moře trvá skoro dvakrát déle než v bezvětří</translation>
     </message>
     <message>
         <source>the wind from %1</source>

@@ -287,6 +287,9 @@ TEST_CASE("Wind files: the sea breeze of the library solves within its data in t
     REQUIRE(best);
     for (const PathSample& p : best->path)
         CHECK(extent.contains(p.position()));
-    // Against the breeze: slower than the straight flight through calm air.
-    CHECK(doc.solution().travelTime > (r.state->target - r.state->start).norm() / r.state->airspeed);
+    // Against the breeze: much slower than the straight flight through calm air (the description says
+    // almost twice as long).
+    const double calm = (r.state->target - r.state->start).norm() / r.state->airspeed;
+    CHECK(doc.solution().travelTime > 1.6 * calm);
+    CHECK(doc.solution().travelTime < 2.0 * calm);
 }

@@ -206,8 +206,8 @@ Experiment doubleGyreLater()
 /// The bundled wind file's sea breeze (resources/winds/sea-breeze.csv, scripts/make-sea-breeze.py):
 /// a coast along x = 0 with the sea to the west, a light south-westerly, and in the afternoon an
 /// onshore breeze of up to 6 m/s more within about 12 km of the coast. Flying from the land back
-/// out to sea at 14:00 the airship meets the breeze head on; the optimum crosses the breeze's strip
-/// more steeply than the straight line and makes its way along the coast outside it, as
+/// out to sea at 14:00 the airship meets the breeze head on: the optimum takes 1.599 h where calm
+/// air would take 0.849 h, its ground speed down to about 16 km/h at the coast, as
 ///   zermelo-navigator --scenario sea-breeze --solve
 /// finds.
 Experiment seaBreeze()
@@ -217,8 +217,8 @@ Experiment seaBreeze()
     e.name = e.id;
     e.title = ExperimentText::tr("Sea breeze: a wind from a data file");
     e.description = ExperimentText::tr("A wind read from a data file: in the afternoon the sea breeze blows onshore "
-                                       "across the coast at x = 0; flying back out to sea against it, the fastest way "
-                                       "crosses the breeze steeply");
+                                       "across the coast at x = 0, and flying back out to sea against it takes almost "
+                                       "twice as long as in calm air");
     e.group = ExperimentText::tr("More");
     e.state.fieldName = kWindFileFieldName;
     e.state.parameters.clear();
