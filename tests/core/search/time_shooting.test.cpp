@@ -10,6 +10,8 @@
 #include "zermelo/value/grid_solver.hpp"
 #include "zermelo/value/time_to_go_map.hpp"
 
+#include "flights/time_test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -21,25 +23,7 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-/// A stationary wind that says it changes with time: every value is the inner field's, and
-/// stationary() is false, so the solver takes its time-varying road.
-class ClaimsToChange final : public WindField {
-public:
-    explicit ClaimsToChange(WindFieldPtr inner) : m_inner(std::move(inner)) {}
-    Vec2 velocity(const Vec2& p, double t) const override { return m_inner->velocity(p, t); }
-    Mat2 jacobian(const Vec2& p, double t) const override { return m_inner->jacobian(p, t); }
-    void velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const override { m_inner->velocityAndJacobian(p, t, w, j); }
-    void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const override
-    {
-        m_inner->velocityJacobianCurvature(p, t, w, j, c);
-    }
-    bool stationary() const override { return false; }
-    std::string name() const override { return m_inner->name(); }
-    ParameterMap parameters() const override { return m_inner->parameters(); }
-
-private:
-    WindFieldPtr m_inner;
-};
+using test::ClaimsToChange; // a stationary wind that says it changes: the time-varying road
 
 /// Certified exactly where the front from A at the departure proves it (resolved up to the
 /// optimum's time, as in a stationary wind); otherwise not, with the lower bound it proves and the

@@ -9,6 +9,8 @@
 #include "zermelo/fields/time_fields.hpp"
 #include "zermelo/value/grid_solver.hpp"
 
+#include "flights/time_test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -23,19 +25,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// A stationary wind that says it changes with time: the grid takes its time-dependent road.
-class ClaimsToChange final : public WindField {
-public:
-    explicit ClaimsToChange(WindFieldPtr inner) : m_inner(std::move(inner)) {}
-    Vec2 velocity(const Vec2& p, double t) const override { return m_inner->velocity(p, t); }
-    Mat2 jacobian(const Vec2& p, double t) const override { return m_inner->jacobian(p, t); }
-    bool stationary() const override { return false; }
-    std::string name() const override { return m_inner->name(); }
-    ParameterMap parameters() const override { return m_inner->parameters(); }
-
-private:
-    WindFieldPtr m_inner;
-};
+using test::ClaimsToChange; // a stationary wind that says it changes: the time-varying road
 
 Scenario scenario(WindFieldPtr field, const Vec2& a, const Vec2& b, double V, double depart = 0.0)
 {
