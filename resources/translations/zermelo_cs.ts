@@ -598,6 +598,10 @@
         <translation>%1: vítr v bodě %2, t = %3 h chybí nebo není konečný (mřížka má v tom místě díru)</translation>
     </message>
     <message>
+        <source>wind-grid.too-strong</source>
+        <translation>%1: vítr v bodě %2, t = %3 h má složku %4 km/h, víc než %5 km/h, které mřížka větru smí mít</translation>
+    </message>
+    <message>
         <source>wind-netcdf.error</source>
         <translation>%1: knihovna NetCDF ho nedokáže přečíst (%2)</translation>
     </message>

@@ -157,6 +157,7 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-grid.spacing"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-grid.times"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-grid.hole"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-grid.too-strong"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-netcdf.error"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-netcdf.no-wind"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "wind-netcdf.shape"),

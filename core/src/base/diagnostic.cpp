@@ -185,6 +185,7 @@ constexpr Entry kTable[] = {
     {C::WindGridSpacing, "wind-grid.spacing", "%1: the wind grid's origin and spacing must be finite, the spacing positive"},
     {C::WindGridTimes, "wind-grid.times", "%1: the wind grid's times must be finite and increasing"},
     {C::WindGridHole, "wind-grid.hole", "%1: the wind at %2, t = %3 h is missing or not finite (the grid has a hole there)"},
+    {C::WindGridTooStrong, "wind-grid.too-strong", "%1: the wind at %2, t = %3 h has a component of %4 km/h, beyond the %5 km/h a wind grid may hold"},
     {C::WindNcError, "wind-netcdf.error", "%1: the NetCDF library cannot read it (%2)"},
     {C::WindNcNoWind, "wind-netcdf.no-wind", "%1 has no wind: no pair of variables with the standard names eastward_wind and northward_wind, x_wind and y_wind or the sea water velocities, nor named u and v, u10 and v10"},
     {C::WindNcShape, "wind-netcdf.shape", "%1: the wind's variables %2 and %3 do not have the same dimensions"},

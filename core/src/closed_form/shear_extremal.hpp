@@ -26,7 +26,7 @@ namespace zermelo::detail {
 class ShearExtremal {
 public:
     ShearExtremal(const Vec2& p0, double beta0, double rate, double airspeed)
-        : m_p0(p0), m_beta0(beta0), m_rate(rate), m_h(airspeed / rate)
+        : m_p0(p0), m_beta0(beta0), m_h(airspeed / rate)
     {
         double c = std::cos(beta0);
         const double s = std::sin(beta0);
@@ -42,7 +42,7 @@ public:
     /// The same from tan β0 and the branch σ = sign(cos β0) directly, exact where β0 is close to
     /// ±π/2 and tan β0 huge (the angle itself would lose those digits).
     ShearExtremal(const Vec2& p0, double tanBeta0, double sigma, double rate, double airspeed)
-        : m_p0(p0), m_beta0(wrapAngle(std::atan(tanBeta0) + (sigma < 0.0 ? kPi : 0.0))), m_rate(rate),
+        : m_p0(p0), m_beta0(wrapAngle(std::atan(tanBeta0) + (sigma < 0.0 ? kPi : 0.0))),
           m_h(airspeed / rate), m_sigma(sigma < 0.0 ? -1.0 : 1.0), m_a(tanBeta0),
           m_sa(m_sigma * std::sqrt(1.0 + tanBeta0 * tanBeta0)), m_asinhA(std::asinh(tanBeta0)),
           m_atanA(std::atan(tanBeta0))
@@ -86,7 +86,7 @@ public:
 
 private:
     Vec2 m_p0;
-    double m_beta0, m_rate, m_h;
+    double m_beta0, m_h;
     double m_sigma = 1.0, m_a = 0.0, m_sa = 1.0, m_asinhA = 0.0, m_atanA = 0.0;
 };
 

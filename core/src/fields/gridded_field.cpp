@@ -157,6 +157,13 @@ std::optional<Diagnostic> validateWindGrid(const WindGrid& g)
             const Vec2 p = g.origin + Vec2(static_cast<double>(i) * g.spacing.x(), static_cast<double>(j) * g.spacing.y());
             return Diagnostic(C::WindGridHole, {g.source, p, g.times[k]});
         }
+    for (std::size_t n = 0; n < nodes; ++n)
+        if (std::abs(g.u[n]) > kMaxWindGridSpeed || std::abs(g.v[n]) > kMaxWindGridSpeed) {
+            const std::size_t i = n % static_cast<std::size_t>(g.nx), j = n / static_cast<std::size_t>(g.nx) % static_cast<std::size_t>(g.ny);
+            const std::size_t k = n / (static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny));
+            const Vec2 p = g.origin + Vec2(static_cast<double>(i) * g.spacing.x(), static_cast<double>(j) * g.spacing.y());
+            return Diagnostic(C::WindGridTooStrong, {g.source, p, g.times[k], std::max(std::abs(g.u[n]), std::abs(g.v[n])), kMaxWindGridSpeed});
+        }
     return std::nullopt;
 }
 

@@ -257,6 +257,9 @@ TEST_CASE("Gridded wind: a grid that is not one is refused, naming its source", 
     WindGrid g = sample(calm, box, 5, 5);
     g.u[7] = kNaN;
     refused(g, DiagnosticCode::WindGridHole);
+    g = sample(calm, box, 5, 5);
+    g.v[12] = -1.5 * kMaxWindGridSpeed;
+    refused(g, DiagnosticCode::WindGridTooStrong);
     g = sample(calm, box, 5, 5, {0.0, 1.0});
     g.times = {1.0, 1.0};
     refused(g, DiagnosticCode::WindGridTimes);

@@ -174,6 +174,7 @@ enum class DiagnosticCode {
     WindGridSpacing,              ///< the source
     WindGridTimes,                ///< the source
     WindGridHole,                 ///< the source, the node (km), its time (h)
+    WindGridTooStrong,            ///< the source, the node (km), its time (h), the component (km/h), the limit (km/h)
     WindNcError,                  ///< the file, the library's message
     WindNcNoWind,                 ///< the file
     WindNcShape,                  ///< the file, u's name, v's name

@@ -15,6 +15,11 @@ namespace zermelo {
 /// brings (each node then costs about 16 bytes of spline coefficients).
 inline constexpr std::size_t kMaxWindGridNodes = std::size_t{1} << 24;
 
+/// The strongest wind component (km/h) a wind grid may hold, like the airspeed's kMaxAirspeed:
+/// beyond it a file is absurd, and the splines' rounding (about 1e-16 of the largest value) would
+/// no longer give back the calm nodes beside it.
+inline constexpr double kMaxWindGridSpeed = 1e6;
+
 /// The fewest nodes along x and along y: a cubic spline needs four.
 inline constexpr int kMinWindGridNodes = 4;
 
@@ -40,7 +45,7 @@ struct WindGrid {
 
 /// A WindGrid's problem, or std::nullopt: too few nodes along x or y, no time layer, times not
 /// increasing, sizes that do not match, more than kMaxWindGridNodes, spacing not positive, a value
-/// not finite. The messages name grid.source.
+/// not finite or a component beyond ±kMaxWindGridSpeed. The messages name grid.source.
 std::optional<Diagnostic> validateWindGrid(const WindGrid& grid);
 
 /// The wind of a WindGrid. In space, each layer is the tensor product of cubic splines through
