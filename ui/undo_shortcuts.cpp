@@ -104,6 +104,12 @@ void UndoShortcuts::runOnScenario(QWidget* box, Key key)
 bool UndoShortcuts::eventFilter(QObject* watched, QEvent* event)
 {
     const QEvent::Type type = event->type();
+    if (type == QEvent::LanguageChange && watched == m_window) {
+        // The window builds its controls anew in the new language (other boxes, other texts: 1,250
+        // for 1.250): what they show then is the scenario's, nothing typed.
+        QTimer::singleShot(0, this, &UndoShortcuts::rememberTexts);
+        return false;
+    }
     if (type != QEvent::ShortcutOverride && type != QEvent::KeyPress)
         return false;
     auto* key = static_cast<QKeyEvent*>(event);

@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include "expression_edit.h"
+#include "language.h"
 #include "scenario_document.h"
 
 #include <QApplication>
@@ -90,4 +91,31 @@ TEST_CASE("Undo keys: a box with nothing uncommitted undoes the scenario", "[ui]
         CHECK(times->hasFocus());
         CHECK(w.doc().state().start.x() == Approx(1.25)); // one step, not two
     }
+}
+
+TEST_CASE("Undo keys: after a switch of language the boxes' new texts are nothing typed", "[ui][undo][language]")
+{
+    // Czech writes 1,250 where English writes 1.250: the boxes' texts change with no typing, and
+    // Ctrl+Z must still undo the scenario, not a box's typing that never was.
+    test::WindowFixture w;
+    QApplication::setActiveWindow(&w.window);
+    QDoubleSpinBox* ax = w.panel().startX();
+    const double x0 = w.doc().state().start.x();
+    typeInto(ax, QStringLiteral("1.25"));
+    QTest::keyClick(ax, Qt::Key_Return);
+    REQUIRE(w.doc().state().start.x() == Approx(1.25));
+    QCoreApplication::processEvents();
+    const QString english = ax->text();
+    REQUIRE(model::applyLanguage(model::Language::Czech));
+    QCoreApplication::processEvents();
+    QCoreApplication::processEvents();
+    ax = w.panel().startX(); // the window built its controls anew
+    INFO("English " << english.toStdString() << ", Czech " << ax->text().toStdString());
+    CHECK(ax->text() != english); // else the case tests nothing
+    ax->setFocus();
+    QTRY_VERIFY(ax->hasFocus());
+    undoKey(ax);
+    CHECK(w.doc().state().start.x() == Approx(x0));
+    CHECK(ax->value() == Approx(x0));
+    model::applyLanguage(model::Language::English);
 }
