@@ -458,7 +458,7 @@ void ControlPanel::rebuildParameters()
         m_formula->setAccessibleDescription(m_formula->text());
         return;
     }
-    // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂x̂) may break after its dots in a narrow side bar.
+    // A long product (πA·cos(πf)·sin(πy/L)·∂f/∂ξ) may break after its dots in a narrow side bar.
     QString formula = preset ? model::presetFormula(*preset) : QString();
     formula.replace(QChar(0x00B7), QStringLiteral("\u00B7\u200B"));
     m_formula->setText(formula);
@@ -599,7 +599,7 @@ void ControlPanel::syncWindTime()
     m_windSlider->setVisible(varying);
     const double offset = varying ? m_windHorizon * m_windSlider->value() / kWindSliderSteps : 0.0;
     m_windLabel->setText(tr("Wind at %1 h (%2 after the departure)")
-                             .arg(model::formatTime(m_doc->state().depart + offset), model::formatClock(offset)));
+                             .arg(model::formatClock(m_doc->state().depart + offset), model::formatClock(offset)));
     if (offset != m_windOffsetSent) {
         m_windOffsetSent = offset;
         emit windOffsetChanged(offset);

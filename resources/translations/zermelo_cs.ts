@@ -851,7 +851,7 @@
     </message>
     <message>
         <source>preset.double-gyre.formula</source>
-        <translation>u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂x̂, f = ε·sin(ωt)·x̂² + (1 - 2ε·sin(ωt))·x̂, x̂ = x/L (dva protiběžné víry v [0, 2L] × [0, L])</translation>
+        <translation>u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂ξ, f = ε·sin(ωt)·ξ² + (1 - 2ε·sin(ωt))·ξ, ξ = x/L (dva protiběžné víry v [0, 2L] × [0, L])</translation>
     </message>
     <message>
         <source>preset.double-gyre.A</source>

@@ -144,7 +144,7 @@ TEST_CASE("Clock: the wind slider draws the wind at its time; a steady wind has 
     CHECK(w.panel().windHorizon() == Approx(span));
     const double t = t0 + 0.5 * span;
     CHECK(w.view().windTime() == Approx(t).epsilon(1e-12));
-    CHECK(w.panel().windTimeLabel()->text().contains(formatTime(t)));
+    CHECK(w.panel().windTimeLabel()->text().contains(formatClock(t)));
     w.view().replot();
     checkArrowsAt(w.view(), field, w.view().windTime(), t0, 0.05);
     // The legend names the time of the wind drawn.

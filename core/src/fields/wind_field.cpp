@@ -109,7 +109,7 @@ const std::vector<Registered>& registry()
              return std::make_shared<MovingVortexField>(get("k"), get("r0"), get("cx"), get("cy"), get("vx"), get("vy"));
          }},
         {{kDoubleGyre, "Double gyre (changes with time)",
-          "u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂x̂, f = ε·sin(ωt)·x̂² + (1 - 2ε·sin(ωt))·x̂, x̂ = x/L",
+          "u = -πA·sin(πf)·cos(πy/L), v = πA·cos(πf)·sin(πy/L)·∂f/∂ξ, f = ε·sin(ωt)·ξ² + (1 - 2ε·sin(ωt))·ξ, ξ = x/L",
           {{"A", "speed scale: |w| up to about πA (km/h)", 1.0, -1e4, 1e4, false},
            {"eps", "swing ε of the gyres' dividing line (fraction of L)", 0.25, -1e4, 1e4, false},
            {"omega", "angular frequency ω of the swing (1/h)", 0.2 * kPi, -1e4, 1e4, false},
