@@ -284,13 +284,13 @@ Vec2 fanOrigin(const Scenario& scenario, const MapOptions& options)
 /// One fan from the origin over `horizon`, rasterised: the least time at every cell centre (+∞
 /// where no triangle covers it); false when cancelled.
 bool fanValues(const Scenario& scenario, const GridSpec& grid, const MapOptions& options, int headings, int samples,
-               double horizon, std::vector<double>& values)
+               double horizon, double coarseness, std::vector<double>& values)
 {
     const Box& box = grid.box;
     const Vec2 origin = fanOrigin(scenario, options);
     const bool forward = options.direction == MapDirection::FromStart;
     const double diagonal = std::hypot(box.width(), box.height());
-    const double maxCross = 0.05 * diagonal, maxAlong = 0.25 * diagonal;
+    const double maxCross = 0.05 * coarseness * diagonal, maxAlong = 0.25 * diagonal;
     const detail::MemberRequest req = rayRequest(box, origin, samples, horizon);
     detail::TaskPool& pool = detail::TaskPool::ofThisThread();
     const RayCaster caster(scenario, origin, forward ? 1.0 : -1.0, req, pool, options.cancel);
@@ -304,7 +304,9 @@ bool fanValues(const Scenario& scenario, const GridSpec& grid, const MapOptions&
     return complete && rasterise(rays, grid, pool, maxCross, maxAlong, options.cancel, values);
 }
 
-/// Each cell's error, estimated from the fan sampled half as finely: twice the largest difference
+/// Each cell's error, estimated from the fan sampled half as finely (half the headings and samples,
+/// its refinement stopping where neighbours part by twice as much, so that where the fan was
+/// refined the two differ too): twice the largest difference
 /// between the two in the cell and its eight neighbours (two second-order interpolations can agree
 /// by chance at one cell, hardly over nine; for a second-order scheme the difference is three
 /// times the finer one's error), and never below 1e-5 of the time (the rays' integration and the
@@ -339,14 +341,14 @@ std::vector<double> estimatedError(const GridSpec& grid, const std::vector<doubl
 /// spans more than a few cells' crossing: each finer pass gives the cells it reaches in less than
 /// 90 % of its horizon (away from its far edge, where its triangles end). False when cancelled.
 bool layeredValues(const Scenario& scenario, const GridSpec& grid, const MapOptions& options, int headings, int samples,
-                   double horizon, std::vector<double>& values)
+                   double horizon, double coarseness, std::vector<double>& values)
 {
-    if (!fanValues(scenario, grid, options, headings, samples, horizon, values))
+    if (!fanValues(scenario, grid, options, headings, samples, horizon, coarseness, values))
         return false;
     const double cell = std::max(grid.box.width() / grid.nx, grid.box.height() / grid.ny);
     std::vector<double> finer;
     for (double h = horizon / 8.0; h * scenario.airspeed > 4.0 * cell; h /= 8.0) {
-        if (!fanValues(scenario, grid, options, headings, samples, h, finer))
+        if (!fanValues(scenario, grid, options, headings, samples, h, coarseness, finer))
             return false;
         for (std::size_t c = 0; c < values.size(); ++c)
             if (finer[c] < 0.9 * h)
@@ -372,10 +374,10 @@ TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const Ma
         return out;
 
     std::vector<double> values, coarse;
-    bool complete = layeredValues(scenario, grid, options, options.headings, options.samples, out.horizon, values);
+    bool complete = layeredValues(scenario, grid, options, options.headings, options.samples, out.horizon, 1.0, values);
     if (complete && options.estimateError)
         complete = layeredValues(scenario, grid, options, std::max(3, options.headings / 2), std::max(2, options.samples / 2),
-                                 out.horizon, coarse);
+                                 out.horizon, 2.0, coarse);
     if (!complete) {
         out.complete = false;
         return out;

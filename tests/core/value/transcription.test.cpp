@@ -135,7 +135,7 @@ TEST_CASE("Time-to-go map: random winds, strong ones included, against a direct 
     //     reaching it from one of its starts (the grid's route among them).
     //   - Against Richardson's extrapolation of 48 and 96 legs, an estimate of the optimum: the map
     //     within 0.1 % everywhere, and within its stated error (MapOptions::estimateError, the
-    //     export's error column, an estimate) in at least four cells of five.
+    //     export's error column, an estimate) in at least nine cells of ten.
     std::mt19937_64 rng(20261224);
     const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     const int fields = std::getenv("ZERMELO_CROSS_CHECK_CASES") ? 4 : 12;
@@ -207,7 +207,7 @@ TEST_CASE("Time-to-go map: random winds, strong ones included, against a direct 
     }
     CHECK(compared >= 4 * fields);
     CHECK(worstOff <= 1e-3);
-    CHECK(covered >= 0.8 * withError);
+    CHECK(covered >= 0.9 * withError);
     WARN("map vs transcription: " << compared << " cells of " << fields << " maps compared (" << mapAndGridOnly
                                   << " more reached by the map and the grid only, " << unreachable
                                   << " unreachable by all three); the map above the best flown path (96 legs) by at most "

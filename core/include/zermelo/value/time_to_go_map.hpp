@@ -36,7 +36,8 @@ struct TimeToGoMap {
     double horizon = 0.0;
     std::vector<double> values;
     /// The estimated error of each value (h), same indexing: the difference from the same fan
-    /// sampled half as finely in time and in heading, which bounds the error of a second-order
+    /// sampled half as finely in time and in heading (and refined where its neighbours part by
+    /// twice the distance), which bounds the error of a second-order
     /// interpolation about three times over where T is smooth; NaN where the value is NaN, or
     /// where the coarser fan has none (a cell at the edge of what the fan covers). Empty unless
     /// MapOptions::estimateError.
