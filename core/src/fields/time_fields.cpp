@@ -71,25 +71,48 @@ DoubleGyreField::DoubleGyreField(double A, double eps, double omega, double L) :
 //   u_x = −π²A cos(πf) f' cos(πŷ) / L,  u_y = π²A sin(πf) sin(πŷ) / L,
 //   v_x = πA (−π sin(πf) f'² + cos(πf) f'') sin(πŷ) / L,  v_y = π²A cos(πf) f' cos(πŷ) / L = −u_x.
 
+namespace {
+
+/// What the double gyre's derivatives at (x̂, ŷ) and a = a(t) are made of: f and its x̂-derivatives,
+/// and the sines and cosines of πf and πŷ, each computed once.
+struct GyreTerms {
+    double f, fx, fxx, sf, cf, sy, cy;
+};
+
+GyreTerms gyreTerms(double xh, double yh, double a)
+{
+    GyreTerms g;
+    g.f = a * xh * xh + (1.0 - 2.0 * a) * xh;
+    g.fx = 2.0 * a * xh + 1.0 - 2.0 * a;
+    g.fxx = 2.0 * a;
+    g.sf = std::sin(kPi * g.f);
+    g.cf = std::cos(kPi * g.f);
+    g.sy = std::sin(kPi * yh);
+    g.cy = std::cos(kPi * yh);
+    return g;
+}
+
+Vec2 gyreVelocity(const GyreTerms& g, double A) { return {-kPi * A * g.sf * g.cy, kPi * A * g.cf * g.sy * g.fx}; }
+
+void gyreVelocityAndJacobian(const GyreTerms& g, double A, double L, Vec2& w, Mat2& j)
+{
+    const double k = kPi * A / L;
+    w = gyreVelocity(g, A);
+    const double ux = -kPi * k * g.cf * g.fx * g.cy;
+    j << ux, kPi * k * g.sf * g.sy,
+         k * (-kPi * g.sf * g.fx * g.fx + g.cf * g.fxx) * g.sy, -ux;
+}
+
+} // namespace
+
 Vec2 DoubleGyreField::velocity(const Vec2& p, double t) const
 {
-    const double xh = p.x() / m_L, yh = p.y() / m_L;
-    const double a = m_eps * std::sin(m_omega * t);
-    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a;
-    return {-kPi * m_A * std::sin(kPi * f) * std::cos(kPi * yh), kPi * m_A * std::cos(kPi * f) * std::sin(kPi * yh) * fx};
+    return gyreVelocity(gyreTerms(p.x() / m_L, p.y() / m_L, m_eps * std::sin(m_omega * t)), m_A);
 }
 
 void DoubleGyreField::velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2& j) const
 {
-    const double xh = p.x() / m_L, yh = p.y() / m_L;
-    const double a = m_eps * std::sin(m_omega * t);
-    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a, fxx = 2.0 * a;
-    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
-    const double pa = kPi * m_A, k = pa / m_L;
-    w = Vec2(-pa * sf * cy, pa * cf * sy * fx);
-    const double ux = -kPi * k * cf * fx * cy;
-    j << ux, kPi * k * sf * sy,
-         k * (-kPi * sf * fx * fx + cf * fxx) * sy, -ux;
+    gyreVelocityAndJacobian(gyreTerms(p.x() / m_L, p.y() / m_L, m_eps * std::sin(m_omega * t)), m_A, m_L, w, j);
 }
 
 // The second derivatives, with d/dx = (1/L) d/dx̂, f'' = 2a and f''' = 0:
@@ -99,18 +122,15 @@ void DoubleGyreField::velocityAndJacobian(const Vec2& p, double t, Vec2& w, Mat2
 //   v_xy = π²A (cos(πf) f'' − π sin(πf) f'²) cos(πŷ) / L²,  v_yy = −π³A cos(πf) f' sin(πŷ) / L².
 void DoubleGyreField::velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const
 {
-    velocityAndJacobian(p, t, w, j);
-    const double xh = p.x() / m_L, yh = p.y() / m_L;
-    const double a = m_eps * std::sin(m_omega * t);
-    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a, fxx = 2.0 * a;
-    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
-    const double k2 = kPi * m_A / (m_L * m_L), bend = cf * fxx - kPi * sf * fx * fx;
-    c.uxx = -kPi * k2 * bend * cy;
-    c.uxy = kPi * kPi * k2 * cf * fx * sy;
-    c.uyy = kPi * kPi * k2 * sf * cy;
-    c.vxx = -k2 * (kPi * kPi * cf * fx * fx * fx + 3.0 * kPi * sf * fx * fxx) * sy;
-    c.vxy = kPi * k2 * bend * cy;
-    c.vyy = -kPi * kPi * k2 * cf * fx * sy;
+    const GyreTerms g = gyreTerms(p.x() / m_L, p.y() / m_L, m_eps * std::sin(m_omega * t));
+    gyreVelocityAndJacobian(g, m_A, m_L, w, j);
+    const double k2 = kPi * m_A / (m_L * m_L), bend = g.cf * g.fxx - kPi * g.sf * g.fx * g.fx;
+    c.uxx = -kPi * k2 * bend * g.cy;
+    c.uxy = kPi * kPi * k2 * g.cf * g.fx * g.sy;
+    c.uyy = kPi * kPi * k2 * g.sf * g.cy;
+    c.vxx = -k2 * (kPi * kPi * g.cf * g.fx * g.fx * g.fx + 3.0 * kPi * g.sf * g.fx * g.fxx) * g.sy;
+    c.vxy = kPi * k2 * bend * g.cy;
+    c.vyy = -kPi * kPi * k2 * g.cf * g.fx * g.sy;
 }
 
 Mat2 DoubleGyreField::jacobian(const Vec2& p, double t) const
@@ -121,16 +141,23 @@ Mat2 DoubleGyreField::jacobian(const Vec2& p, double t) const
     return j;
 }
 
+// ∂a/∂t = εω cos(ωt), ∂f/∂t = ȧ (x̂² − 2x̂), ∂f'/∂t = ȧ (2x̂ − 2):
+//   ∂u/∂t = −π²A cos(πf) ∂f/∂t cos(πŷ),  ∂v/∂t = πA (−π sin(πf) ∂f/∂t f' + cos(πf) ∂f'/∂t) sin(πŷ).
+void DoubleGyreField::velocityAndTimeDerivative(const Vec2& p, double t, Vec2& w, Vec2& wt) const
+{
+    const double xh = p.x() / m_L, phase = m_omega * t;
+    const GyreTerms g = gyreTerms(xh, p.y() / m_L, m_eps * std::sin(phase));
+    const double da = m_eps * m_omega * std::cos(phase), ft = da * (xh * xh - 2.0 * xh), fxt = da * (2.0 * xh - 2.0);
+    const double pa = kPi * m_A;
+    w = gyreVelocity(g, m_A);
+    wt = Vec2(-pa * kPi * g.cf * ft * g.cy, pa * (-kPi * g.sf * ft * g.fx + g.cf * fxt) * g.sy);
+}
+
 Vec2 DoubleGyreField::timeDerivative(const Vec2& p, double t) const
 {
-    // ∂a/∂t = εω cos(ωt), ∂f/∂t = ȧ (x̂² − 2x̂), ∂f'/∂t = ȧ (2x̂ − 2).
-    const double xh = p.x() / m_L, yh = p.y() / m_L;
-    const double a = m_eps * std::sin(m_omega * t), da = m_eps * m_omega * std::cos(m_omega * t);
-    const double f = a * xh * xh + (1.0 - 2.0 * a) * xh, fx = 2.0 * a * xh + 1.0 - 2.0 * a;
-    const double ft = da * (xh * xh - 2.0 * xh), fxt = da * (2.0 * xh - 2.0);
-    const double sf = std::sin(kPi * f), cf = std::cos(kPi * f), sy = std::sin(kPi * yh), cy = std::cos(kPi * yh);
-    const double pa = kPi * m_A;
-    return {-pa * kPi * cf * ft * cy, pa * (-kPi * sf * ft * fx + cf * fxt) * sy};
+    Vec2 w, wt;
+    velocityAndTimeDerivative(p, t, w, wt);
+    return wt;
 }
 
 ParameterMap DoubleGyreField::parameters() const { return {{"A", m_A}, {"eps", m_eps}, {"omega", m_omega}, {"L", m_L}}; }

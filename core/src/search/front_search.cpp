@@ -66,23 +66,37 @@ double windAt(const Field& field, const Vec2& p, double t)
     return std::isfinite(s) ? s : 0.0;
 }
 
+/// w(p, t) and ∂w/∂t(p, t), at once where the field computes both from the same terms.
+template <class Field>
+void velocityAndRate(const Field& field, const Vec2& p, double t, Vec2& w, Vec2& wt)
+{
+    if constexpr (requires { field.velocityAndTimeDerivative(p, t, w, wt); }) {
+        field.velocityAndTimeDerivative(p, t, w, wt);
+    } else {
+        w = field.velocity(p, t);
+        wt = field.timeDerivative(p, t);
+    }
+}
+
 /// The largest |w(p, t)| sampled at the origin's clock time and, for a wind that changes with
-/// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it,
-/// each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first order the most the
-/// wind can grow before the time nearest another sample
+/// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it
+/// (t_0 the origin's), each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first
+/// order the most the wind can grow before the time nearest another sample
 /// (core/MATH.md § Winds that change with time).
 template <class Field>
 double windAt(const Field& field, const Vec2& p, const FrontFrame& f)
 {
-    double w = windAt(field, p, f.clock);
     if (field.stationary())
-        return w;
+        return windAt(field, p, f.clock);
     constexpr int kWindTimes = 16;
     const double spacing = f.horizon / kWindTimes;
+    double w = 0.0;
     for (int k = 0; k <= kWindTimes; ++k) {
         const double t = f.clock + f.direction * spacing * k;
-        const double change = 0.5 * spacing * field.timeDerivative(p, t).norm();
-        w = std::max(w, windAt(field, p, t) + (std::isfinite(change) ? change : 0.0));
+        Vec2 v, vt;
+        velocityAndRate(field, p, t, v, vt);
+        const double speed = v.norm(), change = 0.5 * spacing * vt.norm();
+        w = std::max(w, (std::isfinite(speed) ? speed : 0.0) + (std::isfinite(change) ? change : 0.0));
     }
     return w;
 }

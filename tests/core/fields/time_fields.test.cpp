@@ -74,6 +74,36 @@ TEST_CASE("Time fields: Jacobians and ∂w/∂t agree with differences of the ve
                 CHECK_THAT(k.vxy, WithinAbs(jy(1, 0), tol));
             }
     }
+    // The double gyre's and the drifting vortex's w and ∂w/∂t at once (the front's wind bound):
+    // the velocity of velocity() and the rate of the differences in time; and the double gyre's
+    // curvature's w and Jacobian those of velocityAndJacobian (all of the same sines and cosines).
+    const DoubleGyreField gyre(1.0, 0.25, 0.7, 2.0);
+    const MovingVortexField vortex(8.0, 1.0, 0.5, -0.2, -2.0, 0.7);
+    const auto both = [&](const auto& field, const char* name) {
+        for (const Vec2& p : points)
+            for (const double t : times) {
+                INFO(name << " at (" << p.x() << ", " << p.y() << "), t = " << t);
+                Vec2 w, wt;
+                field.velocityAndTimeDerivative(p, t, w, wt);
+                const Vec2 ref = field.velocity(p, t), rateRef = timeDifference(field, p, t);
+                CHECK((w - ref).norm() <= 1e-14 * (1.0 + ref.norm()));
+                CHECK((wt - rateRef).norm() <= 1e-5 * (1.0 + ref.norm() + rateRef.norm()));
+            }
+    };
+    both(gyre, "double gyre");
+    both(vortex, "drifting vortex");
+    for (const Vec2& p : points)
+        for (const double t : times) {
+            Vec2 w1, w2;
+            Mat2 j1, j2;
+            WindCurvature k;
+            gyre.velocityAndJacobian(p, t, w1, j1);
+            gyre.velocityJacobianCurvature(p, t, w2, j2, k);
+            const Vec2 ref = gyre.velocity(p, t);
+            CHECK((w1 - ref).norm() <= 1e-14 * (1.0 + ref.norm()));
+            CHECK((w2 - w1).norm() <= 1e-14 * (1.0 + ref.norm()));
+            CHECK((j2 - j1).cwiseAbs().maxCoeff() <= 1e-14 * (1.0 + j1.norm()));
+        }
 }
 
 TEST_CASE("Time fields: the double gyre lets no air through the walls of its box, at every time", "[core][fields][time][gyre]")

@@ -50,6 +50,13 @@ public:
         m_vortex.velocityJacobianCurvature(p - m_drift * t, 0.0, w, j, c);
     }
     Vec2 timeDerivative(const Vec2& p, double t) const override { return -jacobian(p, t) * m_drift; }
+    /// w and ∂w/∂t at once, on one evaluation of the vortex (the front search's wind bound samples both).
+    void velocityAndTimeDerivative(const Vec2& p, double t, Vec2& w, Vec2& wt) const
+    {
+        Mat2 j;
+        velocityAndJacobian(p, t, w, j);
+        wt = -j * m_drift;
+    }
     bool stationary() const override { return m_drift.isZero(0.0); }
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
@@ -77,6 +84,8 @@ public:
     /// Exact second derivatives (so the front shoots it by Bulirsch–Stoer).
     void velocityJacobianCurvature(const Vec2& p, double t, Vec2& w, Mat2& j, WindCurvature& c) const override;
     Vec2 timeDerivative(const Vec2& p, double t) const override;
+    /// w and ∂w/∂t at once, on the same sines and cosines (the front search's wind bound samples both).
+    void velocityAndTimeDerivative(const Vec2& p, double t, Vec2& w, Vec2& wt) const;
     bool stationary() const override { return m_eps == 0.0 || m_omega == 0.0; }
     std::string name() const override; ///< its preset's name (fieldPresets)
     ParameterMap parameters() const override;
