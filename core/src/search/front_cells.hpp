@@ -40,6 +40,13 @@ struct FrontTuning {
     /// The search's work: rays, Newton solves and integration steps (the deadline of a request
     /// is only the last guard).
     SearchBudget budget;
+    /// In a wind that changes with time, the slower extremals get at most this many steps once the
+    /// optimum is resolved (budget.stepsAfterOptimum where that is smaller). Such a fan can fold
+    /// more and more with the time flown (the double gyre's, like its material lines), and the
+    /// stationary budget was then spent whole, at sixty times the work of the certificate, on
+    /// flights two to four times slower than the optimum. The optimum's certificate does not
+    /// depend on it (core/MATH.md § Winds that change with time).
+    std::int64_t stepsAfterOptimumInTime = 5'000;
     /// Newton iterations of one solve, and its targets: stop below tightMiss·d0, accept a root
     /// below acceptMiss·d0 (d0 = |B − A|).
     int newtonIterations = 12;

@@ -205,9 +205,9 @@ public:
                 // The earliest arrival is found and nothing before it was missed: the slower
                 // extremals beyond get a smaller budget of their own.
                 m_optimumResolved = true;
-                m_stepBudget = std::min(m_stepBudget, steps() + m_frame.tuning.budget.stepsAfterOptimum);
+                m_stepBudget = std::min(m_stepBudget, steps() + stepsAfterOptimum());
             }
-            if (overBudget() || !deepen()) {
+            if (overBudget() || !deepeningFits() || !deepen()) {
                 m_unresolvedFrom = std::min(m_unresolvedFrom, reached);
                 if (m_cancelled) {
                     out.cancelled = true;
@@ -314,6 +314,20 @@ private:
             n += static_cast<std::int64_t>(r.steps);
         return n;
     }
+
+    /// The steps the slower extremals get once the optimum is resolved: the budget's, and in a wind
+    /// that changes with time at most FrontTuning::stepsAfterOptimumInTime.
+    std::int64_t stepsAfterOptimum() const
+    {
+        const std::int64_t b = m_frame.tuning.budget.stepsAfterOptimum;
+        return m_field.stationary() ? b : std::min(b, m_frame.tuning.stepsAfterOptimumInTime);
+    }
+
+    /// Past the optimum, the next horizon is taken only when the budget left covers tracing the
+    /// rays on to it, estimated as the steps they took so far (the horizon doubles): a deepening
+    /// the budget would cut right after is work dropped, as no cell past the current horizon is
+    /// resolved by it.
+    bool deepeningFits() const { return !m_optimumResolved || steps() + raySteps() <= m_stepBudget; }
 
     /// The work budget of the integration steps is spent: the search stops where it is, the same
     /// on every machine (the budgets of rays and Newton solves are kept where the work is taken,

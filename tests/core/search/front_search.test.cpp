@@ -1,6 +1,6 @@
 // The rounds of the front search (core/src/search/front_search.hpp, .cpp): the headings at rest
 // against a brute-force sign scan; whole searches against closed forms, and a search cut short by
-// its budget against a complete one.
+// its budget against a complete one; in a wind that changes with time, the work past the optimum capped.
 #include "search/front_search.hpp"
 
 #include "numerics/task_pool.hpp"
@@ -194,4 +194,48 @@ TEST_CASE("Front search: a window of headings finds the extremals that start in 
         return std::abs(e.time - target.time) < 1e-9;
     }));
     CHECK(part.rays < full.rays);
+}
+
+TEST_CASE("Front search: in a wind that changes with time the work past the optimum is capped, the optimum unchanged",
+          "[core][front][rounds][time]")
+{
+    // The double gyre of the solver's benchmark, whose fan folds more and more with the time flown.
+    // With FrontTuning::stepsAfterOptimumInTime at its default and at twelve times that, the same
+    // optimum, certified by both; the capped search within a few times the cap in all (the optimum
+    // is resolved after about 1,600 steps, and a round taken is finished), the longer one more than
+    // twice its work; and every extremal the longer search finds before the capped one's
+    // certifiedUpTo among the capped one's (the certificate's meaning).
+    Scenario sc;
+    sc.field = makeField("double-gyre", {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}}, 5.0);
+    sc.airspeed = 5.0;
+    sc.start = {0.3, 0.4};
+    sc.target = {1.7, 0.6};
+    sc.depart = 1.0;
+    FrontRequest r = wholeRequest(sc);
+    const FrontResult capped = searchFront(sc, r, TaskPool::ofThisThread());
+    r.tuning.stepsAfterOptimumInTime *= 12;
+    const FrontResult longer = searchFront(sc, r, TaskPool::ofThisThread());
+    const auto fastest = [](const FrontResult& f) {
+        return *std::min_element(f.found.begin(), f.found.end(), [](const Extremal& a, const Extremal& b) { return a.time < b.time; });
+    };
+    REQUIRE(!capped.found.empty());
+    REQUIRE(!longer.found.empty());
+    const Extremal a = fastest(capped), b = fastest(longer);
+    CHECK_THAT(a.time, WithinRel(b.time, 1e-10));
+    CHECK(std::abs(std::remainder(a.headingStart - b.headingStart, kTwoPi)) < 1e-8);
+    CHECK(capped.certifiedUpTo >= a.time);
+    CHECK(longer.certifiedUpTo >= capped.certifiedUpTo);
+    CHECK(longer.steps > 2 * capped.steps);
+    CHECK(capped.steps <= 4 * FrontTuning{}.stepsAfterOptimumInTime);
+    int compared = 0;
+    for (const Extremal& e : longer.found) {
+        if (!(e.time < capped.certifiedUpTo))
+            continue;
+        ++compared;
+        const bool present = std::any_of(capped.found.begin(), capped.found.end(), [&](const Extremal& c) {
+            return std::abs(c.time - e.time) < 1e-9 && std::abs(std::remainder(c.headingStart - e.headingStart, kTwoPi)) < 1e-7;
+        });
+        CHECK(present);
+    }
+    CHECK(compared >= 1);
 }
