@@ -1018,6 +1018,18 @@ bool PlaneView::enforceAspect()
     const double sx = xAxis->range().size() / r.width(), sy = yAxis->range().size() / r.height();
     if (std::abs(sx - sy) <= 1e-4 * std::max(sx, sy))
         return false;
+    // The ranges fitted to one rectangle can give labels (the axes', the colour scales') of
+    // another width, and so another rectangle, to which the next fit is made, whose labels give
+    // the first again: the fits alternate and every frame is a full redraw (the drag benchmark's
+    // double gyre: 782 and 770 px wide). In a plane of the same size, a box already fitted to this rectangle the fit before
+    // last is left as it is: its scales then differ by no more than the labels' change of width.
+    const bool sameFit = m_fittedFor == size() && m_box.xMin == m_fittedBox.xMin && m_box.xMax == m_fittedBox.xMax
+                      && m_box.yMin == m_fittedBox.yMin && m_box.yMax == m_fittedBox.yMax;
+    if (sameFit && r.size() == m_fittedRects[1])
+        return false;
+    m_fittedRects = {r.size(), sameFit ? m_fittedRects[0] : QSize()};
+    m_fittedBox = m_box;
+    m_fittedFor = size();
     fitBox(m_box);
     return true;
 }

@@ -13,6 +13,7 @@
 #include <QHash>
 #include <QTimer>
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -215,6 +216,12 @@ private:
 
     Box m_box;               ///< the requested box; the visible one contains it with equal scales
     bool m_fitting = false;
+    /// The axis rectangles m_box was last fitted to (the latest first), in a plane of size
+    /// m_fittedFor: a fit whose labels give the rectangle another width is made for that one next,
+    /// and the two can alternate (enforceAspect).
+    std::array<QSize, 2> m_fittedRects{};
+    Box m_fittedBox{0.0, 0.0, 0.0, 0.0};
+    QSize m_fittedFor;
     bool m_speedDirty = true;
     bool m_timeMapFinite = false; ///< the time-to-go map has a finite cell (else it has no scale)
     Drag m_drag = Drag::None;

@@ -2,6 +2,7 @@
 
 #include "control_panel.h"
 #include "csv_export.h"
+#include "experiments.h"
 #include "plane_view.h"
 #include "results_panel.h"
 #include "slider_spin.h"
@@ -11,6 +12,7 @@
 #include <zermelo/search/solver.hpp>
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -22,6 +24,8 @@
 #include <QXmlStreamReader>
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 using namespace zermelo;
 using namespace zermelo::model;
@@ -104,6 +108,52 @@ TEST_CASE("MainWindow: dragging A with the mouse moves A, re-solves, and is one 
     QTest::mouseMove(&w.view(), empty + QPoint(40, 0));
     QTest::mouseRelease(&w.view(), Qt::LeftButton, Qt::NoModifier, empty + QPoint(40, 0));
     CHECK(w.doc().state().start.x() == Approx(a1.x()));
+}
+
+TEST_CASE("MainWindow: a drag in the double gyre's view redraws only the moving layer, at equal scales", "[ui][window][drag]")
+{
+    // The library's double gyre with the drag benchmark's flight and overlays: the fitted ranges
+    // gave labels whose width changed the plane's rectangle, to which the next frame fitted the
+    // ranges again, and back: every frame of a drag was a full redraw. The frames of the drag are
+    // the moving layer's again (the first may be full: the previous path appears), and x and y
+    // keep their scales within the labels' width.
+    Window w;
+    const auto all = experiments();
+    const auto gyre = std::find_if(all.begin(), all.end(), [](const Experiment& e) { return e.state.fieldName == "double-gyre"; });
+    REQUIRE(gyre != all.end());
+    ScenarioState state = gyre->state;
+    state.airspeed = 5.0; // the flight of the drag benchmark (and of the solver's)
+    state.depart = 1.0;
+    state.start = {0.3, 0.4};
+    state.target = {1.7, 0.6};
+    Overlays& o = state.overlays; // every overlay but the map, as the drag benchmark has them
+    o.quiver = o.windSpeed = o.fastRegion = o.otherExtremals = o.backwardFamily = o.forwardFan = o.wavefronts = true;
+    o.baselines = o.caustic = o.cutLocus = o.corridor = true;
+    w.doc().loadState(state, gyre->title);
+    REQUIRE(w.doc().waitForIdle(60000));
+    PlaneView& view = w.view();
+    view.setPlottingHint(QCP::phImmediateRefresh, true); // as the benchmark draws
+    view.replot();
+    QApplication::processEvents();
+    const QPoint from = view.pixelOf(w.doc().state().start);
+    REQUIRE(view.rect().contains(from));
+    view.resetStages();
+    int full = 0, layer = 0;
+    QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 8; ++k) {
+        QTest::mouseMove(&view, from + QPoint(6 * k, -3 * k));
+        QApplication::processEvents();
+        full += view.stages().fullRedraws;
+        layer += view.stages().layerRedraws;
+        view.resetStages();
+    }
+    QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, from + QPoint(48, -24));
+    CHECK(full + layer >= 8);
+    CHECK(full <= 1);
+    const QRect r = view.axisRect()->rect();
+    const double sx = view.xAxis->range().size() / r.width(), sy = view.yAxis->range().size() / r.height();
+    CHECK(std::abs(sx - sy) <= 0.03 * std::max(sx, sy));
+    REQUIRE(w.doc().waitForIdle(60000));
 }
 
 TEST_CASE("MainWindow: dragging B moves the target", "[ui][window][drag]")
