@@ -1,8 +1,11 @@
 // ui_drag_bench: replays 200 mouse moves dragging A across a 1280 × 800 window on the offscreen
 // platform with every overlay but the time-to-go map on, and prints the per-event time and where
 // it is spent: the synchronous solve, the plane's overlay geometry, its label layout, its redraw,
-// and the rest (the panels, the event itself). Background jobs (fan, wavefronts, baselines) keep
-// running meanwhile, as they would for a user.
+// and the rest (the panels, the event itself). Background jobs (the solve where the wind has no
+// closed form, fan, wavefronts, baselines) keep running meanwhile, as they would for a user.
+// Besides the default scenario (the linear shear's closed form), --wind double-gyre, --wind
+// moving-vortex (winds that change with time) and --wind jet --map (the time-to-go map on) drag A
+// in other winds, and --all runs the four one after the other.
 #include "zermelo/base/allocator.hpp"
 #include "main_window.h"
 #include "plane_view.h"
@@ -11,82 +14,132 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numeric>
 #include <vector>
 
 namespace {
 
+using namespace zermelo;
+using namespace zermelo::model;
+using namespace zermelo::ui;
+
 struct Stats {
-    double median = 0, p95 = 0, max = 0;
+    double mean = 0, median = 0, p95 = 0, max = 0;
 };
 
 Stats stats(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     const auto at = [&v](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
-    return {at(0.5), at(0.95), v.back()};
+    return {std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()), at(0.5), at(0.95), v.back()};
 }
 
-} // namespace
+/// One scenario to drag A in: its wind and flight, and whether the time-to-go map is on.
+struct DragScenario {
+    const char* name;
+    const char* description;
+    ScenarioState state;
+};
 
-int main(int argc, char* argv[])
+DragScenario dragScenario(const QString& wind, bool map)
 {
-    zermelo::retainFreedMemory(); // as the app does
-    if (!std::getenv("QT_QPA_PLATFORM"))
-        setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("ZermeloNavigatorBench"));
-    QTemporaryDir dir;
-    zermelo::model::Settings::useStorageFile(dir.filePath(QStringLiteral("settings.ini")));
+    ScenarioState s = ScenarioState::defaults();
+    DragScenario d{"default", "linear shear h = 1, V = 10 (closed form, solved on the GUI thread)", s};
+    if (wind == QStringLiteral("double-gyre")) {
+        // The flight of the solver benchmark's BM_ShootingDoubleGyre.
+        s.fieldName = "double-gyre";
+        s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
+        s.airspeed = 5.0;
+        s.depart = 1.0;
+        s.start = {0.3, 0.4};
+        s.target = {1.7, 0.6};
+        s.view = {-0.1, 2.1, -0.3, 1.3}; // the library's double gyre's
+        d = {"double-gyre", "double gyre A = 1, eps = 0.25, omega = 0.2 pi, V = 5, departing at 1 h (in time: solved in the background)", s};
+    } else if (wind == QStringLiteral("moving-vortex")) {
+        s.fieldName = "moving-vortex";
+        s.parameters = {{"k", 20.0}, {"r0", 1.0}, {"cx", 0.5}, {"cy", 0.5}, {"vx", -2.0}, {"vy", 0.0}};
+        s.airspeed = 10.0;
+        s.start = {1.8, 1.2};
+        s.target = {0.0, 0.0};
+        d = {"moving-vortex", "drifting vortex k = 20, r0 = 1, drift (-2, 0), V = 10 (in time: solved in the background)", s};
+    } else if (wind == QStringLiteral("jet")) {
+        s.fieldName = "jet";
+        s.parameters = {{"U", 8.0}, {"L", 1.0}};
+        s.airspeed = 10.0;
+        s.start = {-2.0, 1.2};
+        s.target = {0.0, 0.0};
+        d = {"jet", "jet U = 8, L = 1, V = 10 (stationary: solved in the background)", s};
+    }
+    if (map) {
+        d.name = wind == QStringLiteral("jet") ? "jet-map" : "map";
+        d.description = wind == QStringLiteral("jet") ? "jet U = 8, L = 1, V = 10 with the time-to-go map on" : "with the time-to-go map on";
+    }
+    return d;
+}
 
-    using namespace zermelo;
-    using namespace zermelo::model;
-    using namespace zermelo::ui;
-    MainWindow w;
-    w.resize(1280, 800);
-    w.show();
-    w.resetToDefaultScenario();
+/// The solutions that arrived (not the "solving" ones) while it lives.
+class AnswerCounter {
+public:
+    explicit AnswerCounter(ScenarioDocument& doc)
+    {
+        m_connection = QObject::connect(&doc, &ScenarioDocument::solutionChanged, [this, &doc] { m_answers += !doc.solving(); });
+    }
+    ~AnswerCounter() { QObject::disconnect(m_connection); }
+    int answers() const { return m_answers; }
+
+private:
+    QMetaObject::Connection m_connection;
+    int m_answers = 0;
+};
+
+/// Waits (without spinning) until the document has its solution; the milliseconds waited.
+double waitForSolution(ScenarioDocument& doc)
+{
+    QElapsedTimer clock;
+    clock.start();
+    if (doc.solving()) {
+        QEventLoop loop;
+        QObject::connect(&doc, &ScenarioDocument::solutionChanged, &loop, [&] {
+            if (!doc.solving())
+                loop.quit();
+        });
+        QTimer::singleShot(120000, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+    return clock.nsecsElapsed() * 1e-6;
+}
+
+/// Drags A once round its loop in the scenario and prints what it measured; true when the goal
+/// (median ≤ 16 ms per event) is met and the drag is one undo step.
+bool runDrag(MainWindow& w, const DragScenario& sc, Overlays o, int events, const char* overlaysText)
+{
     ScenarioDocument& doc = *w.document();
-    Overlays o;
-    o.quiver = o.windSpeed = o.fastRegion = o.otherExtremals = true;
-    o.backwardFamily = o.forwardFan = o.wavefronts = o.baselines = true;
-    o.caustic = o.cutLocus = o.corridor = true; // their jobs run in the background while A moves
-    o.timeToGo = false;
-    // --light: only the optimal path, to tell the overlays' share.
-    if (QCoreApplication::arguments().contains(QStringLiteral("--light")))
-        o = Overlays{};
-    doc.setOverlays(o);
+    o.timeToGo = sc.state.overlays.timeToGo;
+    ScenarioState state = sc.state;
+    state.overlays = o;
+    doc.loadState(state, QStringLiteral("benchmark"));
     doc.waitForIdle(120000);
     PlaneView& view = *w.planeView();
-    // --plane-only hides the docks, to tell the plane view's share from the panels'.
-    if (QCoreApplication::arguments().contains(QStringLiteral("--plane-only")))
-        for (QDockWidget* dock : w.findChildren<QDockWidget*>())
-            dock->hide();
-    // --hide NAME hides one dock (scenarioDock, resultsDock, timePlotDock), to tell its share.
-    const QStringList args = QCoreApplication::arguments();
-    for (qsizetype i = args.indexOf(QStringLiteral("--hide")); i > 0 && i + 1 < args.size();
-         i = args.indexOf(QStringLiteral("--hide"), i + 1))
-        if (auto* dock = w.findChild<QDockWidget*>(args[i + 1]))
-            dock->hide();
     view.setPlottingHint(QCP::phImmediateRefresh, true);
     view.replot();
     QApplication::processEvents();
 
-    int events = 200;
-    if (const int at = static_cast<int>(QCoreApplication::arguments().indexOf(QStringLiteral("--events"))); at > 0)
-        events = std::max(10, QCoreApplication::arguments().value(at + 1).toInt());
     const QPoint a = view.pixelOf(doc.state().start);
     std::vector<double> total, solveOnly, geometry, labels, redraw, rest, redrawOnly;
     QElapsedTimer clock;
     const int undoBefore = doc.undoStack()->count();
     view.resetStages();
     PlaneView::Stages stagesDuring;
+    AnswerCounter counter(doc);
     QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, a);
     for (int k = 1; k <= events; ++k) {
         // A loop of radius 150 px through A and back, 200 events.
@@ -110,7 +163,9 @@ int main(int argc, char* argv[])
         stagesDuring.fullRedraws += st.fullRedraws;
         stagesDuring.layerRedraws += st.layerRedraws;
     }
+    const int answersDuring = counter.answers();
     QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, a);
+    const double answerAfter = waitForSolution(doc);
     const int undoSteps = doc.undoStack()->count() - undoBefore;
     for (int k = 0; k < 50; ++k) {
         clock.start();
@@ -120,25 +175,93 @@ int main(int argc, char* argv[])
     doc.waitForIdle(120000);
 
     const Stats t = stats(total), r = stats(redrawOnly);
-    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: %s%s\n", events,
-                QCoreApplication::arguments().contains(QStringLiteral("--light")) ? "the optimal path only" : "all but the map",
+    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: %s%s\n", events, overlaysText,
                 QCoreApplication::arguments().contains(QStringLiteral("--plane-only")) ? ", docks hidden" : "");
-    std::printf("  per event: median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.median, t.p95, t.max);
-    const std::pair<const char*, std::vector<double>*> stages[] = {{"solve (closed form, on the GUI thread)", &solveOnly},
+    std::printf("  scenario %s: %s\n", sc.name, sc.description);
+    std::printf("  per event: mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.mean, t.median, t.p95, t.max);
+    const std::pair<const char*, std::vector<double>*> stages[] = {{"solve on the GUI thread (closed forms)", &solveOnly},
                                                                    {"overlay geometry", &geometry},
                                                                    {"label layout (within the redraw)", &labels},
                                                                    {"redraw of the plane", &redraw},
                                                                    {"the rest (panels, heading plot, event)", &rest}};
     for (const auto& [name, values] : stages) {
         const Stats s = stats(*values);
-        std::printf("    %-40s median %6.3f ms, p95 %6.3f ms\n", name, s.median, s.p95);
+        std::printf("    %-40s mean %6.3f ms, median %6.3f ms, p95 %6.3f ms\n", name, s.mean, s.median, s.p95);
     }
     std::printf("  a full redraw alone: median %.2f ms, p95 %.2f ms\n", r.median, r.p95);
     std::printf("  redraws during the drag: %d of the moving layer only, %d full\n", stagesDuring.layerRedraws,
                 stagesDuring.fullRedraws);
+    std::printf("  solutions that arrived during the drag: %d of %d moves; after the release the solution took %.1f ms more\n",
+                answersDuring, events, answerAfter);
     std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
     // The goal of a drag with the caustic, the cut locus and the corridor on (README, Benchmarks).
     constexpr double kGoalMs = 16.0;
     std::printf("  goal: median <= %.0f ms: %s\n", kGoalMs, t.median <= kGoalMs ? "met" : "NOT met");
-    return t.median <= kGoalMs && undoSteps == 1 ? 0 : 1;
+    return t.median <= kGoalMs && undoSteps == 1;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    zermelo::retainFreedMemory(); // as the app does
+    if (!std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("ZermeloNavigatorBench"));
+    QTemporaryDir dir;
+    zermelo::model::Settings::useStorageFile(dir.filePath(QStringLiteral("settings.ini")));
+
+    MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    w.resetToDefaultScenario();
+    ScenarioDocument& doc = *w.document();
+    const QStringList args = QCoreApplication::arguments();
+    Overlays o;
+    o.quiver = o.windSpeed = o.fastRegion = o.otherExtremals = true;
+    o.backwardFamily = o.forwardFan = o.wavefronts = o.baselines = true;
+    o.caustic = o.cutLocus = o.corridor = true; // their jobs run in the background while A moves
+    o.timeToGo = false;
+    // --light: only the optimal path, to tell the overlays' share.
+    const bool light = args.contains(QStringLiteral("--light"));
+    if (light)
+        o = Overlays{};
+    doc.setOverlays(o);
+    doc.waitForIdle(120000);
+    // --plane-only hides the docks, to tell the plane view's share from the panels'.
+    if (args.contains(QStringLiteral("--plane-only")))
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+            dock->hide();
+    // --hide NAME hides one dock (scenarioDock, resultsDock, timePlotDock), to tell its share.
+    for (qsizetype i = args.indexOf(QStringLiteral("--hide")); i > 0 && i + 1 < args.size(); i = args.indexOf(QStringLiteral("--hide"), i + 1))
+        if (auto* dock = w.findChild<QDockWidget*>(args[i + 1]))
+            dock->hide();
+
+    int events = 200;
+    if (const int at = static_cast<int>(args.indexOf(QStringLiteral("--events"))); at > 0)
+        events = std::max(10, args.value(at + 1).toInt());
+    // --wind NAME (double-gyre, moving-vortex, jet) drags in that wind; --map turns the time-to-go
+    // map on; --all runs the default, the double gyre, the drifting vortex and the jet with the map.
+    std::vector<DragScenario> scenarios;
+    if (args.contains(QStringLiteral("--all"))) {
+        scenarios = {dragScenario(QString(), false), dragScenario(QStringLiteral("double-gyre"), false),
+                     dragScenario(QStringLiteral("moving-vortex"), false), dragScenario(QStringLiteral("jet"), true)};
+    } else {
+        const qsizetype at = args.indexOf(QStringLiteral("--wind"));
+        const QString wind = at > 0 ? args.value(at + 1) : QString();
+        if (!wind.isEmpty() && wind != QStringLiteral("double-gyre") && wind != QStringLiteral("moving-vortex") && wind != QStringLiteral("jet")) {
+            std::fprintf(stderr, "ui_drag_bench: --wind takes double-gyre, moving-vortex or jet, not \"%s\"\n", qPrintable(wind));
+            return 2;
+        }
+        scenarios = {dragScenario(wind, args.contains(QStringLiteral("--map")))};
+    }
+    for (DragScenario& sc : scenarios)
+        sc.state.overlays.timeToGo = args.contains(QStringLiteral("--map")) || QByteArray(sc.name).endsWith("map");
+    bool ok = true;
+    for (const DragScenario& sc : scenarios) {
+        const char* text = light ? "the optimal path only" : sc.state.overlays.timeToGo ? "all, the map included" : "all but the map";
+        ok = runDrag(w, sc, o, events, text) && ok;
+    }
+    return ok ? 0 : 1;
 }
