@@ -66,23 +66,37 @@ double windAt(const Field& field, const Vec2& p, double t)
     return std::isfinite(s) ? s : 0.0;
 }
 
+/// w(p, t) and ∂w/∂t(p, t), at once where the field computes both from the same terms.
+template <class Field>
+void velocityAndRate(const Field& field, const Vec2& p, double t, Vec2& w, Vec2& wt)
+{
+    if constexpr (requires { field.velocityAndTimeDerivative(p, t, w, wt); }) {
+        field.velocityAndTimeDerivative(p, t, w, wt);
+    } else {
+        w = field.velocity(p, t);
+        wt = field.timeDerivative(p, t);
+    }
+}
+
 /// The largest |w(p, t)| sampled at the origin's clock time and, for a wind that changes with
-/// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it,
-/// each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first order the most the
-/// wind can grow before the time nearest another sample
+/// time, over the clock times of the horizon: at kWindTimes + 1 times t_k evenly spread over it
+/// (t_0 the origin's), each |w(p, t_k)| grown by |∂w/∂t(p, t_k)|·Δ/2 (Δ the spacing), to first
+/// order the most the wind can grow before the time nearest another sample
 /// (core/MATH.md § Winds that change with time).
 template <class Field>
 double windAt(const Field& field, const Vec2& p, const FrontFrame& f)
 {
-    double w = windAt(field, p, f.clock);
     if (field.stationary())
-        return w;
+        return windAt(field, p, f.clock);
     constexpr int kWindTimes = 16;
     const double spacing = f.horizon / kWindTimes;
+    double w = 0.0;
     for (int k = 0; k <= kWindTimes; ++k) {
         const double t = f.clock + f.direction * spacing * k;
-        const double change = 0.5 * spacing * field.timeDerivative(p, t).norm();
-        w = std::max(w, windAt(field, p, t) + (std::isfinite(change) ? change : 0.0));
+        Vec2 v, vt;
+        velocityAndRate(field, p, t, v, vt);
+        const double speed = v.norm(), change = 0.5 * spacing * vt.norm();
+        w = std::max(w, (std::isfinite(speed) ? speed : 0.0) + (std::isfinite(change) ? change : 0.0));
     }
     return w;
 }
@@ -191,9 +205,9 @@ public:
                 // The earliest arrival is found and nothing before it was missed: the slower
                 // extremals beyond get a smaller budget of their own.
                 m_optimumResolved = true;
-                m_stepBudget = std::min(m_stepBudget, steps() + m_frame.tuning.budget.stepsAfterOptimum);
+                m_stepBudget = std::min(m_stepBudget, steps() + stepsAfterOptimum());
             }
-            if (overBudget() || !deepen()) {
+            if (overBudget() || !deepeningFits() || !deepen()) {
                 m_unresolvedFrom = std::min(m_unresolvedFrom, reached);
                 if (m_cancelled) {
                     out.cancelled = true;
@@ -300,6 +314,20 @@ private:
             n += static_cast<std::int64_t>(r.steps);
         return n;
     }
+
+    /// The steps the slower extremals get once the optimum is resolved: the budget's, and in a wind
+    /// that changes with time at most FrontTuning::stepsAfterOptimumInTime.
+    std::int64_t stepsAfterOptimum() const
+    {
+        const std::int64_t b = m_frame.tuning.budget.stepsAfterOptimum;
+        return m_field.stationary() ? b : std::min(b, m_frame.tuning.stepsAfterOptimumInTime);
+    }
+
+    /// Past the optimum, the next horizon is taken only when the budget left covers tracing the
+    /// rays on to it, estimated as the steps they took so far (the horizon doubles): a deepening
+    /// the budget would cut right after is work dropped, as no cell past the current horizon is
+    /// resolved by it.
+    bool deepeningFits() const { return !m_optimumResolved || steps() + raySteps() <= m_stepBudget; }
 
     /// The work budget of the integration steps is spent: the search stops where it is, the same
     /// on every machine (the budgets of rays and Newton solves are kept where the work is taken,
