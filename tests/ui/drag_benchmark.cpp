@@ -5,8 +5,11 @@
 // closed form, fan, wavefronts, baselines) keep running meanwhile, as they would for a user.
 // Besides the default scenario (the linear shear's closed form), --wind double-gyre, --wind
 // moving-vortex (winds that change with time) and --wind jet --map (the time-to-go map on) drag A
-// in other winds, and --all runs the four one after the other.
+// in other winds, and --all runs the four one after the other. --drag-b drags B instead (the
+// time-to-go map, when on, is then computed again in the background for every move: a coarser fan
+// during the drag, the full one on release); it also counts the maps that arrived during the drag.
 #include "zermelo/base/allocator.hpp"
+#include <sys/resource.h>
 #include "main_window.h"
 #include "plane_view.h"
 #include "settings.h"
@@ -133,13 +136,32 @@ bool runDrag(MainWindow& w, const DragScenario& sc, Overlays o, int events, cons
     view.replot();
     QApplication::processEvents();
 
-    const QPoint a = view.pixelOf(doc.state().start);
+    const bool dragB = QCoreApplication::arguments().contains(QStringLiteral("--drag-b"));
+    const QPoint a = view.pixelOf(dragB ? doc.state().target : doc.state().start);
+    // The maps that arrived while the drag went on (a drag of B computes one per move, cancelled
+    // by the next unless it is done first).
+    int mapsDuring = 0;
+    bool counting = true;
+    quint64 lastMap = doc.revisions().map;
+    const QMetaObject::Connection mapCount = QObject::connect(&doc, &ScenarioDocument::overlaysChanged, [&] {
+        if (counting && doc.revisions().map != lastMap && doc.mapResults().map)
+            ++mapsDuring;
+        lastMap = doc.revisions().map;
+    });
     std::vector<double> total, solveOnly, geometry, labels, redraw, rest, redrawOnly;
     QElapsedTimer clock;
     const int undoBefore = doc.undoStack()->count();
     view.resetStages();
     PlaneView::Stages stagesDuring;
     AnswerCounter counter(doc);
+    const auto threadCpuMs = [] {
+        rusage u{};
+        getrusage(RUSAGE_THREAD, &u);
+        return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+    };
+    const double cpu0 = threadCpuMs();
+    QElapsedTimer wall;
+    wall.start();
     QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, a);
     for (int k = 1; k <= events; ++k) {
         // A loop of radius 150 px through A and back, 200 events.
@@ -163,9 +185,16 @@ bool runDrag(MainWindow& w, const DragScenario& sc, Overlays o, int events, cons
         stagesDuring.fullRedraws += st.fullRedraws;
         stagesDuring.layerRedraws += st.layerRedraws;
     }
+    const double guiCpu = threadCpuMs() - cpu0, guiWall = wall.nsecsElapsed() * 1e-6;
     const int answersDuring = counter.answers();
+    counting = false;
+    QObject::disconnect(mapCount);
     QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, a);
     const double answerAfter = waitForSolution(doc);
+    QElapsedTimer idle;
+    idle.start();
+    doc.waitForIdle(120000);
+    const double idleAfter = idle.nsecsElapsed() * 1e-6;
     const int undoSteps = doc.undoStack()->count() - undoBefore;
     for (int k = 0; k < 50; ++k) {
         clock.start();
@@ -175,10 +204,12 @@ bool runDrag(MainWindow& w, const DragScenario& sc, Overlays o, int events, cons
     doc.waitForIdle(120000);
 
     const Stats t = stats(total), r = stats(redrawOnly);
-    std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: %s%s\n", events, overlaysText,
+    std::printf("ui_drag_bench: %d mouse moves dragging %s, window 1280x800, offscreen, overlays: %s%s\n", events, dragB ? "B" : "A", overlaysText,
                 QCoreApplication::arguments().contains(QStringLiteral("--plane-only")) ? ", docks hidden" : "");
     std::printf("  scenario %s: %s\n", sc.name, sc.description);
     std::printf("  per event: mean %.2f ms, median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.mean, t.median, t.p95, t.max);
+    std::printf("  the GUI thread's own processor time: %.2f ms per event (%.0f %% of the drag's wall time)\n", guiCpu / events,
+                100.0 * guiCpu / guiWall);
     const std::pair<const char*, std::vector<double>*> stages[] = {{"solve on the GUI thread (closed forms)", &solveOnly},
                                                                    {"overlay geometry", &geometry},
                                                                    {"label layout (within the redraw)", &labels},
@@ -193,6 +224,9 @@ bool runDrag(MainWindow& w, const DragScenario& sc, Overlays o, int events, cons
                 stagesDuring.fullRedraws);
     std::printf("  solutions that arrived during the drag: %d of %d moves; after the release the solution took %.1f ms more\n",
                 answersDuring, events, answerAfter);
+    if (o.timeToGo)
+        std::printf("  time-to-go maps that arrived during the drag: %d; after the release every overlay was done %.1f ms later\n",
+                    mapsDuring, answerAfter + idleAfter);
     std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
     // The goal of a drag with the caustic, the cut locus and the corridor on (README, Benchmarks).
     constexpr double kGoalMs = 16.0;

@@ -6,6 +6,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <atomic>
@@ -15,6 +16,17 @@
 #include <utility>
 
 namespace zermelo::model {
+
+/// The thread pool the background computations run on: their own, not Qt's global one, which
+/// Qt's raster painting uses to draw large images in parallel. Were the fans and maps of a drag
+/// queued on the global pool, each repaint of the window would wait for them (tens of
+/// milliseconds per mouse move). As many threads as the machine's cores; each lowers its own
+/// scheduling priority (nice 10 on Linux, which the core's task pool threads it starts inherit), so
+/// that the window keeps the processor when the mouse moves.
+QThreadPool* backgroundPool();
+
+/// What backgroundPool()'s threads call first: their priority lowered, once per thread.
+void lowerThisThreadsPriority();
 
 template <class Result>
 class AsyncJob {
@@ -71,7 +83,10 @@ private:
         m_runningGeneration = m_generation;
         m_cancel = std::make_shared<std::atomic<bool>>(false);
         auto flag = m_cancel;
-        m_watcher.setFuture(QtConcurrent::run([work = std::move(work), flag] { return work(*flag); }));
+        m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [work = std::move(work), flag] {
+            lowerThisThreadsPriority();
+            return work(*flag);
+        }));
     }
 
     void onFinished()
