@@ -28,7 +28,15 @@ void requireInput(const Scenario& scenario, const GridSpec& grid, const MapOptio
         refuse(Diagnostic(C::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
     if (!grid.box.valid())
         refuse(Diagnostic(C::MapGridBox));
-    detail::requireScenario(scenario);
+    // The time from A departing at scenario.depart is a function of the place in a wind that
+    // changes with time too (its fan's first arrivals); the time to go to B is not (it depends on
+    // when the airship is at the place: core/MATH.md § The grid in time).
+    if (options.direction == MapDirection::FromStart) {
+        if (auto problem = validateScenario(scenario))
+            refuse(std::move(*problem));
+    } else {
+        detail::requireScenario(scenario);
+    }
     if (options.headings < 3 || options.headings > kMaxHeadings)
         refuse(Diagnostic(C::MapHeadings, {std::int64_t{kMaxHeadings}}));
     if (options.samples < 2 || options.samples > kMaxSamples)
@@ -291,7 +299,9 @@ bool fanValues(const Scenario& scenario, const GridSpec& grid, const MapOptions&
     const bool forward = options.direction == MapDirection::FromStart;
     const double diagonal = std::hypot(box.width(), box.height());
     const double maxCross = 0.05 * diagonal, maxAlong = 0.25 * diagonal;
-    const detail::MemberRequest req = rayRequest(box, origin, samples, horizon);
+    detail::MemberRequest req = rayRequest(box, origin, samples, horizon);
+    if (forward)
+        req.clock = scenario.depart; // the rays leave A at the departure (ToTarget: a stationary wind)
     detail::TaskPool& pool = detail::TaskPool::ofThisThread();
     const RayCaster caster(scenario, origin, forward ? 1.0 : -1.0, req, pool, options.cancel);
 

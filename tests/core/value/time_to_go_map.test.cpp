@@ -1,10 +1,12 @@
 // The time-to-go map: analytic fields, the HJB equation, bad grids, agreement with the solver.
 #include "zermelo/fields/expression_field.hpp"
+#include "zermelo/fields/time_fields.hpp"
 #include "zermelo/flights/families.hpp"
 #include "zermelo/closed_form/closed_form.hpp"
 #include "zermelo/search/solver.hpp"
 #include "zermelo/value/time_to_go_map.hpp"
 
+#include "flights/time_test_support.hpp"
 #include "numerics/task_pool.hpp"
 #include "test_support.hpp"
 
@@ -438,4 +440,64 @@ TEST_CASE("Time-to-go map: random jets, vortices and typed winds against certifi
         }
     }
     CHECK(compared >= 6 * fields);
+}
+
+TEST_CASE("Time-to-go map: the time from A in a tide, leaving at t0, against its closed form", "[core][map][time]")
+{
+    // A wind uniform in space, w(t) = w0 + a sin(ωt): the extremals are straight with constant
+    // heading, x(t0 + T) = A + V e_β T + D(T), D(T) = ∫ w over [t0, t0 + T] (core/MATH.md § A wind
+    // uniform in space), so the earliest arrival at x is the root of |x − A − D(T)| = V T, unique
+    // while |w| < V (the left side grows slower than V T). The drift is the test's own quadrature.
+    const double V = 10.0, t0 = 1.7;
+    const auto tide = std::make_shared<TidalField>(2.0, -1.0, 5.0, 3.0, 2.0, 0.3);
+    REQUIRE_FALSE(tide->stationary());
+    Scenario s;
+    s.field = tide;
+    s.start = Vec2(-0.4, 0.3);
+    s.target = Vec2(1.0, 0.0);
+    s.airspeed = V;
+    s.depart = t0;
+    GridSpec grid;
+    grid.box = Box{-2.0, 2.0, -1.5, 1.5};
+    grid.nx = 40;
+    grid.ny = 30;
+    MapOptions o;
+    o.direction = MapDirection::FromStart;
+    o.headings = 360;
+    o.samples = 200;
+    const TimeToGoMap map = timeToGoMap(s, grid, o);
+    REQUIRE(map.complete);
+    const auto exact = [&](const Vec2& x) {
+        double lo = 0.0, hi = 1.0;
+        const auto gap = [&](double T) { return (x - s.start - drift(*tide, t0, t0 + T, 400)).norm() - V * T; };
+        REQUIRE(gap(hi) < 0.0);
+        for (int k = 0; k < 60; ++k)
+            (gap(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+        return 0.5 * (lo + hi);
+    };
+    double worst = 0.0;
+    for (int j = 0; j < grid.ny; j += 3)
+        for (int i = 0; i < grid.nx; i += 3) {
+            const double T = exact(grid.cellCentre(i, j));
+            REQUIRE(std::isfinite(map.at(i, j)));
+            worst = std::max(worst, std::abs(map.at(i, j) - T) / T);
+        }
+    INFO("largest relative error " << worst);
+    CHECK(worst < 1e-3);
+    // Leaving at another time gives another map: the clock is taken.
+    Scenario later = s;
+    later.depart = t0 + 0.5;
+    const TimeToGoMap other = timeToGoMap(later, grid, o);
+    double apart = 0.0;
+    for (std::size_t c = 0; c < map.values.size(); ++c)
+        apart = std::max(apart, std::abs(other.values[c] - map.values[c]));
+    CHECK(apart > 0.01);
+    // The time to go to B depends on when the airship is at a place: refused.
+    o.direction = MapDirection::ToTarget;
+    try {
+        timeToGoMap(s, grid, o);
+        FAIL("the time to go to B was mapped in a wind that changes with time");
+    } catch (const DiagnosticError& e) {
+        CHECK(e.diagnostic().code == DiagnosticCode::WindNotStationary);
+    }
 }

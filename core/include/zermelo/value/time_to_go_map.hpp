@@ -71,7 +71,9 @@ struct MapOptions {
 
 /// The time-to-go map on a grid (throws DiagnosticError, an std::invalid_argument, for a bad grid:
 /// non-positive or more than kMaxMapGridSide cells a side, or an invalid box; also for an invalid scenario or
-/// options).
+/// options). MapDirection::FromStart takes a wind that changes with time: the rays leave A at
+/// scenario.depart, each value is the time after it (T(A → x), the earliest arrival at x); the
+/// time to go to B depends on when the airship is at x there and is refused (WindNotStationary).
 /// Between neighbouring extremals and samples T is interpolated linearly over triangles and the
 /// least value kept over every sheet of the fan (so the map is right past its caustics); accurate
 /// to O(spacing²) where T is smooth. The samples are uniform in time, so near the fan's origin,
