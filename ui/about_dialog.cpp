@@ -38,7 +38,7 @@ QString aboutText()
 {
     return QStringLiteral("<h3>Zermelo Navigator</h3><p>%1</p><p>%2</p><p>%3</p><p>%4</p><p>%5</p>%6<p>%7</p>")
         .arg(AboutDialog::tr("Version %1").arg(QLatin1String(ZERMELO_VERSION)),
-             AboutDialog::tr("Time-optimal navigation of an airship in a stationary wind field (Zermelo's problem)."),
+             AboutDialog::tr("Time-optimal navigation of an airship in a wind field, steady or changing with time (Zermelo's problem)."),
              AboutDialog::tr("Drag A and B, change the wind and the airspeed, and compare the optimal path with the "
                              "naive strategies."),
              AboutDialog::tr("It grew out of the student paper %1 by O.&nbsp;Kureš, M.&nbsp;Mikloš and "

@@ -139,7 +139,7 @@ QWidget* ControlPanel::buildFieldGroup()
     auto* fieldLayout = new QVBoxLayout(fieldGroup);
     m_fieldCombo = new QComboBox(fieldGroup);
     m_fieldCombo->setObjectName(QStringLiteral("fieldCombo"));
-    m_fieldCombo->setToolTip(tr("The stationary wind w(x, y) = (u, v)"));
+    m_fieldCombo->setToolTip(tr("The wind w(x, y, t) = (u, v): steady, or changing with time (the tidal stream, the drifting vortex, the double gyre, a custom wind that uses t)"));
     // As narrow as a side bar asks; the list opens as wide as its entries.
     m_fieldCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_fieldCombo->setMinimumContentsLength(12);

@@ -513,11 +513,7 @@ void PlaneView::updateWindTime()
     const bool away = varying && std::abs(t - m_doc->state().depart) > 1e-12;
     const QString full = away ? tr("Wind w at %1 h").arg(model::formatTime(t)) : m_windName;
     const QString brief = away ? tr("Wind at %1 h").arg(model::formatTime(t)) : m_windBrief;
-    m_fullNames.insert(m_quiver, full);
-    for (auto& [p, name] : m_briefNames)
-        if (p == m_quiver)
-            name = brief;
-    m_quiver->setName(full);
+    setNames(m_quiver, full, brief);
     m_quiver->setTime(t);
     m_region->setTime(t);
     // A stationary wind is the same at every time: nothing to draw again.
@@ -678,6 +674,7 @@ void PlaneView::layoutMessage()
 
 void PlaneView::setLegendBrief(bool brief)
 {
+    m_legendBrief = brief;
     for (const auto& [p, name] : m_briefNames)
         p->setName(brief ? name : m_fullNames.value(p, p->name()));
     for (int k = 0; k < legend->itemCount(); ++k)
@@ -792,8 +789,65 @@ void PlaneView::placeLegend()
     axisRect()->insetLayout()->setInsetAlignment(0, best);
 }
 
+void PlaneView::setNames(PlainPlottable* p, const QString& full, const QString& brief)
+{
+    m_fullNames.insert(p, full);
+    for (auto& [q, name] : m_briefNames)
+        if (q == p)
+            name = brief;
+    p->setName(m_legendBrief ? brief : full); // as fitLegend chose
+}
+
+void PlaneView::updateClockNames()
+{
+    const bool varying = m_doc->timeVarying();
+    const model::FlightResults& fl = m_doc->flights();
+    const model::MapResults& mr = m_doc->mapResults();
+    const std::optional<double> arrival = m_doc->backwardResults().arrival;
+    const QString leaving = model::formatClock(fl.depart), theoryLeaving = model::formatClock(m_doc->theory().depart);
+    if (varying) {
+        setNames(m_fan, tr("Extremals from A (leaving at %1)").arg(leaving), tr("Extremals from A (%1)").arg(leaving));
+        setNames(m_fronts, tr("Wavefronts from A (leaving at %1)").arg(leaving), tr("Wavefronts (%1)").arg(leaving));
+        setNames(m_pursuit, tr("Pursuit (always point at B), leaving at %1").arg(leaving), tr("Pursuit (%1)").arg(leaving));
+        setNames(m_straight, tr("Straight ground track, leaving at %1").arg(leaving), tr("Straight track (%1)").arg(leaving));
+        setNames(m_caustic, tr("Caustic: where the extremals from A leaving at %1 focus").arg(theoryLeaving),
+                 tr("Caustic (%1)").arg(theoryLeaving));
+        setNames(m_cutLocus, tr("Cut locus: two optimal paths from A leaving at %1 meet").arg(theoryLeaving),
+                 tr("Cut locus (%1)").arg(theoryLeaving));
+    } else {
+        setNames(m_fan, tr("Extremals from A"), tr("Extremals from A"));
+        setNames(m_fronts, tr("Wavefronts from A"), tr("Wavefronts"));
+        setNames(m_pursuit, tr("Pursuit (always point at B)"), tr("Pursuit"));
+        setNames(m_straight, tr("Straight ground track"), tr("Straight track"));
+        setNames(m_caustic, tr("Caustic: where the extremals from A focus"), tr("Caustic"));
+        setNames(m_cutLocus, tr("Cut locus: two optimal paths from A meet"), tr("Cut locus"));
+    }
+    if (varying && arrival) {
+        const QString at = model::formatClock(*arrival);
+        setNames(m_backward, tr("Extremals into B (arriving at %1)").arg(at), tr("Extremals into B (%1)").arg(at));
+    } else {
+        setNames(m_backward, tr("Extremals into B"), tr("Extremals into B"));
+    }
+    QString scaleTitle;
+    if (mr.fromStart) {
+        const QString at = model::formatClock(mr.depart);
+        setNames(m_isochrones, tr("Isochrones of the time from A (leaving at %1)").arg(at), tr("Isochrones from A (%1)").arg(at));
+        m_timeMap->setName(tr("Time from A (leaving at %1)").arg(at));
+        scaleTitle = tr("Time from A (h), leaving at %1").arg(at);
+    } else {
+        setNames(m_isochrones, tr("Isochrones of the time to go"), tr("Isochrones"));
+        m_timeMap->setName(tr("Time-to-go map"));
+        scaleTitle = tr("Time to go (h)");
+    }
+    if (m_timeScale->axis()->label() != scaleTitle) {
+        m_timeScale->axis()->setLabel(scaleTitle);
+        m_fullRefresh = true;
+    }
+}
+
 void PlaneView::updateLegend()
 {
+    updateClockNames();
     const auto hasLines = [](const PolylineSet* s) { return s->visible() && !s->lines().isEmpty(); };
     const model::ScenarioState& st = m_doc->state();
     const model::Overlays& ov = st.overlays;
@@ -817,27 +871,16 @@ void PlaneView::updateLegend()
                                                : tr("No cut locus in view: one optimal path from A reaches each point"),
                                   tr("No cut locus in view")});
     if (m_doc->timeVarying()) {
-        // What the core computes for stationary winds only says so, instead of an error or nothing.
-        const auto refused = [&notes](const PlainPlottable* p, bool on, const QString& full, const QString& brief) {
-            if (on)
-                notes.insert(p, {full, brief});
-        };
-        refused(m_caustic, ov.caustic, tr("Caustic: not drawn for a wind that changes with time"),
-                tr("Caustic: steady winds only"));
-        refused(m_cutLocus, ov.cutLocus, tr("Cut locus: not drawn for a wind that changes with time"),
-                tr("Cut locus: steady winds only"));
-        refused(m_corridor, ov.corridor, tr("Near-optimal corridor: not drawn for a wind that changes with time"),
-                tr("Corridor: steady winds only"));
-        refused(m_fan, ov.forwardFan, tr("Extremals from A: not drawn for a wind that changes with time"),
-                tr("Extremals from A: steady winds only"));
-        refused(m_fronts, ov.wavefronts, tr("Wavefronts: not drawn for a wind that changes with time"),
-                tr("Wavefronts: steady winds only"));
-        refused(m_backward, ov.backwardFamily, tr("Extremals into B: not drawn for a wind that changes with time"),
-                tr("Extremals into B: steady winds only"));
-        refused(m_isochrones, ov.timeToGo, tr("Time-to-go map: not drawn for a wind that changes with time"),
-                tr("Time-to-go map: steady winds only"));
-        refused(m_pursuit, ov.baselines, tr("Baselines: not flown in a wind that changes with time"),
-                tr("Baselines: steady winds only"));
+        // The corridor needs the time to go to B of every place, which has no meaning without a
+        // fixed arrival in a wind that changes with time: it says so, instead of an error or nothing.
+        if (ov.corridor)
+            notes.insert(m_corridor, {tr("Near-optimal corridor: not drawn for a wind that changes with time "
+                                         "(the time to go to B depends on when the airship is there)"),
+                                      tr("Corridor: steady winds only")});
+        // The family into B arrives when the optimal path does: without one it has no arrival time.
+        if (ov.backwardFamily && m_doc->backwardResults().noArrival)
+            notes.insert(m_backward, {tr("Extremals into B: not drawn without an optimal path, whose arrival they share"),
+                                      tr("Extremals into B: no arrival time")});
     }
     if (ov.otherExtremals && m_doc->solution() && m_doc->solution().best() && !hasLines(m_others))
         notes.insert(m_others, {tr("No other extremal through A and B"), tr("No other extremal")});
@@ -913,7 +956,7 @@ void PlaneView::updateColorScales()
     // time scale keeps its place while its map is being computed (it is drawn once the map is),
     // so that the plane, and the box the map is computed for, do not change when the map arrives.
     const model::Overlays& ov = m_doc->state().overlays;
-    const bool timeWanted = ov.timeToGo && m_doc->field() && !m_doc->timeVarying(); // no map in a wind that changes with time
+    const bool timeWanted = ov.timeToGo && m_doc->field(); // in a wind that changes with time, the time from A
     const bool timeShown = timeWanted && m_timeMap->visible() && m_timeMapFinite;
     QList<QCPColorScale*> wanted;
     if (m_speedMap->visible())

@@ -155,6 +155,12 @@ private:
     /// Places the message clear of the legend and wraps it to the room there.
     void layoutMessage();
     void updateLegend();
+    /// In a wind that changes with time the overlays' legend names (and the time scale's title)
+    /// say their clock: the departure the fan, its fronts, caustic and cut locus, the baselines
+    /// and the map from A left at, the arrival of the family into B; the steady names otherwise.
+    void updateClockNames();
+    /// The full and the brief legend name of `p`.
+    void setNames(PlainPlottable* p, const QString& full, const QString& brief);
     /// Shrinks the legend's font where the legend would cover most of the plane.
     void fitLegend();
     /// The legend's corner: where it covers the least of the optimal path, the markers, the key.
@@ -240,6 +246,7 @@ private:
     bool m_userFramed = false; ///< the plane's size fitLegend last ran for
     std::vector<std::pair<PlainPlottable*, QString>> m_briefNames;
     QHash<const PlainPlottable*, QString> m_fullNames;
+    bool m_legendBrief = false; ///< the legend shows the brief names (fitLegend's choice)
     LegendKey* m_failedKey = nullptr;
     LegendKey* m_unreachableKey = nullptr;
     bool m_timeMapUnreachable = false; ///< the map drawn has cells from which B cannot be reached

@@ -1166,6 +1166,22 @@
         <source>Heading β and ground speed along the optimal path</source>
         <translation>Směr letu β a rychlost vůči zemi na optimální trase</translation>
     </message>
+    <message>
+        <source>The colours show the least time from A in h, leaving A at %1, on the scale beside the plane; the isochrones join the points the airship can reach at the same time.</source>
+        <translation>Barvy ukazují nejkratší čas od A v h při odletu z A v %1 podle stupnice vedle roviny; izochrony spojují body, kam vzducholoď může doletět ve stejný čas.</translation>
+    </message>
+    <message>
+        <source>The thin lines into B are the extremals that arrive at B from every direction at %1, when the optimal path does.</source>
+        <translation>Tenké čáry do B jsou extremály, které přilétají do B ze všech směrů v %1, současně s optimální cestou.</translation>
+    </message>
+    <message>
+        <source>The thin lines from A are the fan of extremals leaving A in every direction at %1.</source>
+        <translation>Tenké čáry z A jsou vějíř extremál, které vylétají z A všemi směry v %1.</translation>
+    </message>
+    <message>
+        <source>The wavefronts show how far the airship gets from A in %1 h, leaving at %2.</source>
+        <translation>Vlnoplochy ukazují, kam až se vzducholoď z A dostane za %1 h při odletu v %2.</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::model::PlaneGeometry</name>
@@ -1441,10 +1457,6 @@
         <translation>%1 h (%2)</translation>
     </message>
     <message>
-        <source>not flown: the wind changes with time</source>
-        <translation>neletí se: vítr se mění s časem</translation>
-    </message>
-    <message>
         <source>Departure</source>
         <translation>Odlet</translation>
     </message>
@@ -1692,10 +1704,6 @@
         <translation>Verze %1</translation>
     </message>
     <message>
-        <source>Time-optimal navigation of an airship in a stationary wind field (Zermelo&apos;s problem).</source>
-        <translation>Časově optimální navigace vzducholodi ve stacionárním větrném poli (Zermelova úloha).</translation>
-    </message>
-    <message>
         <source>Drag A and B, change the wind and the airspeed, and compare the optimal path with the naive strategies.</source>
         <translation>Přetahujte body A a B, měňte vítr a vlastní rychlost a porovnejte optimální trasu s naivními strategiemi.</translation>
     </message>
@@ -1714,6 +1722,10 @@
     <message>
         <source>About Zermelo Navigator</source>
         <translation>O programu Zermelo Navigator</translation>
+    </message>
+    <message>
+        <source>Time-optimal navigation of an airship in a wind field, steady or changing with time (Zermelo&apos;s problem).</source>
+        <translation>Časově optimální navigace vzducholodi ve větrném poli, stálém nebo měnícím se s časem (Zermelova úloha).</translation>
     </message>
 </context>
 <context>
@@ -1760,10 +1772,6 @@
     <message>
         <source>Wind field</source>
         <translation>Větrné pole</translation>
-    </message>
-    <message>
-        <source>The stationary wind w(x, y) = (u, v)</source>
-        <translation>Stacionární vítr w(x, y) = (u, v)</translation>
     </message>
     <message>
         <source>Custom: u(x, y), v(x, y)</source>
@@ -2052,6 +2060,10 @@
     <message>
         <source>Formula of the wind</source>
         <translation>Vzorec větru</translation>
+    </message>
+    <message>
+        <source>The wind w(x, y, t) = (u, v): steady, or changing with time (the tidal stream, the drifting vortex, the double gyre, a custom wind that uses t)</source>
+        <translation>Vítr w(x, y, t) = (u, v): stálý, nebo měnící se s časem (slapový proud, unášený vír, dvojitý vír, vlastní vítr s proměnnou t)</translation>
     </message>
 </context>
 <context>
@@ -2677,68 +2689,8 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <translation>Vítr v %1 h</translation>
     </message>
     <message>
-        <source>Caustic: not drawn for a wind that changes with time</source>
-        <translation>Kaustika: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Caustic: steady winds only</source>
-        <translation>Kaustika: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Cut locus: not drawn for a wind that changes with time</source>
-        <translation>Řezné místo: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Cut locus: steady winds only</source>
-        <translation>Řezné místo: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Near-optimal corridor: not drawn for a wind that changes with time</source>
-        <translation>Téměř optimální koridor: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
         <source>Corridor: steady winds only</source>
         <translation>Koridor: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Extremals from A: not drawn for a wind that changes with time</source>
-        <translation>Extremály z A: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Extremals from A: steady winds only</source>
-        <translation>Extremály z A: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Wavefronts: not drawn for a wind that changes with time</source>
-        <translation>Vlnoplochy: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Wavefronts: steady winds only</source>
-        <translation>Vlnoplochy: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Extremals into B: not drawn for a wind that changes with time</source>
-        <translation>Extremály do B: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Extremals into B: steady winds only</source>
-        <translation>Extremály do B: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Time-to-go map: not drawn for a wind that changes with time</source>
-        <translation>Mapa zbývajícího času: pro vítr měnící se s časem se nekreslí</translation>
-    </message>
-    <message>
-        <source>Time-to-go map: steady winds only</source>
-        <translation>Mapa zbývajícího času: jen pro stálý vítr</translation>
-    </message>
-    <message>
-        <source>Baselines: not flown in a wind that changes with time</source>
-        <translation>Srovnávací strategie: ve větru měnícím se s časem se nelétají</translation>
-    </message>
-    <message>
-        <source>Baselines: steady winds only</source>
-        <translation>Srovnávací strategie: jen pro stálý vítr</translation>
     </message>
     <message>
         <source>Wind data (extent)</source>
@@ -2747,6 +2699,90 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Wind data</source>
         <translation>Data větru</translation>
+    </message>
+    <message>
+        <source>Extremals from A (leaving at %1)</source>
+        <translation>Extremály z A (odlet v %1)</translation>
+    </message>
+    <message>
+        <source>Extremals from A (%1)</source>
+        <translation>Extremály z A (%1)</translation>
+    </message>
+    <message>
+        <source>Wavefronts from A (leaving at %1)</source>
+        <translation>Vlnoplochy z A (odlet v %1)</translation>
+    </message>
+    <message>
+        <source>Wavefronts (%1)</source>
+        <translation>Vlnoplochy (%1)</translation>
+    </message>
+    <message>
+        <source>Pursuit (always point at B), leaving at %1</source>
+        <translation>Stíhací křivka (míří stále na B), odlet v %1</translation>
+    </message>
+    <message>
+        <source>Pursuit (%1)</source>
+        <translation>Stíhací křivka (%1)</translation>
+    </message>
+    <message>
+        <source>Straight ground track, leaving at %1</source>
+        <translation>Přímá trať, odlet v %1</translation>
+    </message>
+    <message>
+        <source>Straight track (%1)</source>
+        <translation>Přímá trať (%1)</translation>
+    </message>
+    <message>
+        <source>Caustic: where the extremals from A leaving at %1 focus</source>
+        <translation>Kaustika: kde se soustředí extremály z A s odletem v %1</translation>
+    </message>
+    <message>
+        <source>Caustic (%1)</source>
+        <translation>Kaustika (%1)</translation>
+    </message>
+    <message>
+        <source>Cut locus: two optimal paths from A leaving at %1 meet</source>
+        <translation>Řezné místo: potkávají se dvě optimální cesty z A s odletem v %1</translation>
+    </message>
+    <message>
+        <source>Cut locus (%1)</source>
+        <translation>Řezné místo (%1)</translation>
+    </message>
+    <message>
+        <source>Extremals into B (arriving at %1)</source>
+        <translation>Extremály do B (přílet v %1)</translation>
+    </message>
+    <message>
+        <source>Extremals into B (%1)</source>
+        <translation>Extremály do B (%1)</translation>
+    </message>
+    <message>
+        <source>Isochrones of the time from A (leaving at %1)</source>
+        <translation>Izochrony času od A (odlet v %1)</translation>
+    </message>
+    <message>
+        <source>Isochrones from A (%1)</source>
+        <translation>Izochrony od A (%1)</translation>
+    </message>
+    <message>
+        <source>Time from A (leaving at %1)</source>
+        <translation>Čas od A (odlet v %1)</translation>
+    </message>
+    <message>
+        <source>Time from A (h), leaving at %1</source>
+        <translation>Čas od A (h), odlet v %1</translation>
+    </message>
+    <message>
+        <source>Near-optimal corridor: not drawn for a wind that changes with time (the time to go to B depends on when the airship is there)</source>
+        <translation>Téměř optimální koridor: pro vítr měnící se s časem se nekreslí (zbývající čas do B závisí na tom, kdy tam vzducholoď je)</translation>
+    </message>
+    <message>
+        <source>Extremals into B: not drawn without an optimal path, whose arrival they share</source>
+        <translation>Extremály do B: bez optimální cesty, s jejímž příletem přilétají, se nekreslí</translation>
+    </message>
+    <message>
+        <source>Extremals into B: no arrival time</source>
+        <translation>Extremály do B: chybí čas příletu</translation>
     </message>
 </context>
 <context>

@@ -235,3 +235,55 @@ TEST_CASE("ScenarioDocument: a view that answers an undo with an edit cannot cut
     CHECK(undo.index() == steps);
     CHECK(doc.state().airspeed == 13.0);
 }
+
+TEST_CASE("ScenarioDocument: in a wind that changes with time the family into B arrives with the optimal path",
+          "[model][document][time]")
+{
+    ScenarioDocument doc;
+    ScenarioState s = ScenarioState::defaults();
+    s.fieldName = "tidal"; // uniform in space: solved in closed form, on the calling thread
+    s.parameters.clear();
+    s.depart = 2.5;
+    s.overlays.backwardFamily = s.overlays.timeToGo = true;
+    s.start = s.target; // nothing to fly: no optimal path, so no arrival time
+    doc.loadState(s, QStringLiteral("tide"));
+    REQUIRE(doc.waitForIdle(120000));
+    REQUIRE(doc.timeVarying());
+    REQUIRE_FALSE(doc.solution());
+    CHECK(doc.backwardResults().noArrival);
+    CHECK(doc.backwardFamily().members.empty());
+    CHECK(doc.backwardError().code == DiagnosticCode::None); // the legend says why, it is no failure
+    CHECK(doc.overlayError().code != DiagnosticCode::FamilyArrival);
+
+    doc.setStart(s.target + Vec2(-3.0, 1.0));
+    REQUIRE(doc.waitForIdle(120000));
+    REQUIRE(doc.solution());
+    const double arrival = s.depart + doc.solution().travelTime;
+    CHECK_FALSE(doc.backwardResults().noArrival);
+    REQUIRE(doc.backwardResults().arrival);
+    CHECK(*doc.backwardResults().arrival == Approx(arrival).epsilon(1e-12));
+    REQUIRE_FALSE(doc.backwardFamily().members.empty());
+    // In a tide the extremals are straight at a constant heading: the member traced back for τ
+    // from B is at B − V e_β τ − (W(arrival) − W(arrival − τ)), the drift by the test's own Simpson rule.
+    const WindField& tide = *doc.field();
+    const double V = s.airspeed;
+    double worst = 0.0;
+    for (std::size_t m = 0; m < doc.backwardFamily().members.size(); m += 17) {
+        const FamilyMember& member = doc.backwardFamily().members[m];
+        const PathSample& p = member.path[member.path.size() / 2];
+        const int n = 400;
+        const double h = p.t / n;
+        Vec2 drift = tide.velocity(Vec2::Zero(), arrival - p.t) + tide.velocity(Vec2::Zero(), arrival);
+        for (int i = 1; i < n; ++i)
+            drift += (i % 2 == 1 ? 4.0 : 2.0) * tide.velocity(Vec2::Zero(), arrival - p.t + i * h);
+        drift *= h / 3.0;
+        const Vec2 expected = s.target - V * p.t * Vec2(std::cos(member.heading), std::sin(member.heading)) - drift;
+        worst = std::max(worst, (p.position() - expected).norm());
+    }
+    INFO("farthest from the closed form " << worst << " km");
+    CHECK(worst < 1e-6);
+    // The map is the time from A leaving at the departure, and it follows A.
+    REQUIRE(doc.mapResults().map);
+    CHECK(doc.mapResults().fromStart);
+    CHECK(doc.mapResults().depart == s.depart);
+}

@@ -1,6 +1,6 @@
 // The window's clock for winds that change with time: the departure control (an undoable edit,
-// kept in the file), the wind time slider and Play drawing the wind at their clock time, and the
-// overlays that assume a steady wind saying so instead of failing.
+// kept in the file), the wind time slider and Play drawing the wind at their clock time, the
+// overlays naming their clock, and the corridor, which assumes a steady wind, saying so.
 #include "animation_controller.h"
 #include "control_panel.h"
 #include "core_text.h"
@@ -189,40 +189,54 @@ TEST_CASE("Clock: in Fly the wind drawn is the wind at the airship's clock time"
     CHECK(w.view().legendNames().contains(QStringLiteral("Wind w")));
 }
 
-TEST_CASE("Clock: the overlays of a steady wind say they are not drawn, with no error and no busy tag", "[ui][clock][overlays]")
+TEST_CASE("Clock: the overlays are drawn with their clock, the corridor says it needs a steady wind", "[ui][clock][overlays]")
 {
     ui::test::WindowFixture w;
     ScenarioState s = gyreState();
     Overlays& o = s.overlays;
     o.backwardFamily = o.forwardFan = o.wavefronts = o.timeToGo = o.caustic = o.cutLocus = o.corridor = o.baselines = true;
     w.doc().loadState(s, QStringLiteral("gyre"));
-    REQUIRE(w.doc().waitForIdle(120000));
+    REQUIRE(w.doc().waitForIdle(300000));
     QCoreApplication::processEvents();
     w.view().replot();
     CHECK_FALSE(w.doc().busy());
     CHECK_FALSE(w.doc().overlayError());
     CHECK_FALSE(w.view().messageShown());
+    const Solution& sol = w.doc().solution();
+    REQUIRE(sol);
     const QStringList legend = w.view().legendNames();
     INFO(legend.join(QStringLiteral(" | ")).toStdString());
-    for (const char* note : {"Caustic: not drawn for a wind that changes with time",
-                             "Cut locus: not drawn for a wind that changes with time",
-                             "Near-optimal corridor: not drawn for a wind that changes with time",
-                             "Extremals from A: not drawn for a wind that changes with time",
-                             "Wavefronts: not drawn for a wind that changes with time",
-                             "Extremals into B: not drawn for a wind that changes with time",
-                             "Time-to-go map: not drawn for a wind that changes with time",
-                             "Baselines: not flown in a wind that changes with time"})
-        CHECK(legend.contains(QString::fromUtf8(note)));
-    // Nothing stale is drawn: no family, map or baseline.
-    CHECK(w.doc().flights().fan.members.empty());
-    CHECK_FALSE(w.doc().flights().pursuit);
-    CHECK(w.doc().backwardFamily().members.empty());
-    CHECK_FALSE(w.doc().mapResults().map);
-    CHECK_FALSE(w.doc().theory().caustic);
+    const QString leaving = formatClock(s.depart), arriving = formatClock(s.depart + sol.travelTime);
+    CHECK(leaving == QStringLiteral("1:00"));
+    CHECK(legend.contains(QStringLiteral("Extremals from A (leaving at %1)").arg(leaving)));
+    CHECK(legend.contains(QStringLiteral("Wavefronts from A (leaving at %1)").arg(leaving)));
+    CHECK(legend.contains(QStringLiteral("Extremals into B (arriving at %1)").arg(arriving)));
+    CHECK(legend.contains(QStringLiteral("Isochrones of the time from A (leaving at %1)").arg(leaving)));
+    CHECK(legend.contains(QStringLiteral("Pursuit (always point at B), leaving at %1").arg(leaving)));
+    CHECK(legend.contains(
+        QStringLiteral("Near-optimal corridor: not drawn for a wind that changes with time (the time to go to B depends on "
+                       "when the airship is there)")));
+    CHECK(w.view().timeScale()->visible());
+    CHECK(w.view().timeScale()->axis()->label() == QStringLiteral("Time from A (h), leaving at %1").arg(leaving));
+    // Computed, with the clock they are named for.
+    CHECK_FALSE(w.doc().flights().fan.members.empty());
+    CHECK_FALSE(w.doc().flights().fronts.empty());
+    CHECK(w.doc().flights().depart == s.depart);
+    REQUIRE(w.doc().flights().pursuit);
+    CHECK(w.doc().flights().pursuit->path.size() > 1);
+    CHECK_FALSE(w.doc().backwardFamily().members.empty());
+    REQUIRE(w.doc().backwardResults().arrival);
+    CHECK(*w.doc().backwardResults().arrival == Approx(s.depart + sol.travelTime).epsilon(1e-12));
+    REQUIRE(w.doc().mapResults().map);
+    CHECK(w.doc().mapResults().fromStart);
+    CHECK_FALSE(w.doc().mapResults().isochrones.empty());
+    CHECK(w.doc().theory().caustic);
+    CHECK(w.doc().theory().cutLocus);
+    CHECK(w.doc().theory().depart == s.depart);
     CHECK_FALSE(w.doc().corridor().corridor);
-    CHECK_FALSE(w.view().timeScale()->visible());
 
-    // The results give the departure and the arrival on the wind's clock, and the core's note.
+    // The results give the departure and the arrival on the wind's clock, the core's note, and
+    // the baselines' times.
     const auto rows = resultRows(w.doc());
     const auto value = [&rows](const QString& name) {
         for (const auto& [n, v] : rows)
@@ -230,21 +244,32 @@ TEST_CASE("Clock: the overlays of a steady wind say they are not drawn, with no 
                 return v;
         return QString();
     };
-    const Solution& sol = w.doc().solution();
-    REQUIRE(sol);
     CHECK(value(QStringLiteral("Departure")).contains(formatTime(s.depart)));
     CHECK(value(QStringLiteral("Departure")).contains(QStringLiteral("1:00")));
     CHECK(value(QStringLiteral("Arrival")).contains(formatTime(s.depart + sol.travelTime)));
     if (!sol.check.certified)
         CHECK(value(QStringLiteral("Global check")) == diagnosticText(sol.check.note()));
-    CHECK(value(QStringLiteral("Pursuit")).contains(QStringLiteral("changes with time")));
+    CHECK_FALSE(value(QStringLiteral("Pursuit")).contains(QStringLiteral("changes with time")));
+    CHECK_FALSE(value(QStringLiteral("Pursuit")).isEmpty());
 
-    // Back to a steady wind, the overlays are computed again.
+    // A later departure: the overlays follow it.
+    w.panel().departControl()->setValue(s.depart + 0.5);
+    REQUIRE(w.doc().waitForIdle(300000));
+    w.view().replot();
+    CHECK(w.doc().flights().depart == Approx(s.depart + 0.5));
+    CHECK(w.doc().mapResults().depart == Approx(s.depart + 0.5));
+    CHECK(w.view().legendNames().contains(QStringLiteral("Wavefronts from A (leaving at %1)").arg(formatClock(s.depart + 0.5))));
+
+    // Back to a steady wind: the steady names and the time to go to B.
     w.doc().setFieldName("vortex");
-    REQUIRE(w.doc().waitForIdle(120000));
+    REQUIRE(w.doc().waitForIdle(300000));
+    w.view().replot();
     CHECK_FALSE(w.doc().timeVarying());
     CHECK(w.doc().flights().pursuit);
-    CHECK_FALSE(w.view().legendNames().contains(QStringLiteral("Baselines: not flown in a wind that changes with time")));
+    CHECK_FALSE(w.doc().mapResults().fromStart);
+    CHECK(w.view().legendNames().contains(QStringLiteral("Wavefronts from A")));
+    CHECK(w.view().timeScale()->axis()->label() == QStringLiteral("Time to go (h)"));
+    CHECK_FALSE(w.doc().backwardResults().arrival);
 }
 
 TEST_CASE("Clock: the clock's text, h:mm, and its reading", "[ui][clock][text]")

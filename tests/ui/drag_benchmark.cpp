@@ -61,7 +61,29 @@ int main(int argc, char* argv[])
     // --light: only the optimal path, to tell the overlays' share.
     if (QCoreApplication::arguments().contains(QStringLiteral("--light")))
         o = Overlays{};
+    // --gyre: the double gyre, a wind that changes with time, leaving at 1:40, with the map (the
+    // time from A) on too: every overlay computed with the clock (with --light, none; with
+    // --no-map, all but the map, as for the steady winds).
+    const bool gyre = QCoreApplication::arguments().contains(QStringLiteral("--gyre"));
+    if (gyre) {
+        ScenarioState s = ScenarioState::defaults();
+        s.fieldName = "double-gyre";
+        s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
+        s.airspeed = 4.0;
+        s.depart = 5.0 / 3.0;
+        s.start = Vec2(0.3, 0.5);
+        s.target = Vec2(1.7, 0.5);
+        s.view = Box{-0.2, 2.2, -0.5, 1.5};
+        o.timeToGo = !QCoreApplication::arguments().contains(QStringLiteral("--light"))
+                   && !QCoreApplication::arguments().contains(QStringLiteral("--no-map"));
+        s.overlays = o;
+        doc.loadState(s, QStringLiteral("gyre"));
+    }
     doc.setOverlays(o);
+    // --field NAME: another preset (its parameters at their defaults), e.g. a steady wind whose
+    // extremals are integrated, to compare with the double gyre.
+    if (const qsizetype at = QCoreApplication::arguments().indexOf(QStringLiteral("--field")); at > 0)
+        doc.setFieldName(QCoreApplication::arguments().value(at + 1).toStdString());
     doc.waitForIdle(120000);
     PlaneView& view = *w.planeView();
     // --plane-only hides the docks, to tell the plane view's share from the panels'.
@@ -111,17 +133,22 @@ int main(int argc, char* argv[])
         stagesDuring.layerRedraws += st.layerRedraws;
     }
     QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, a);
+    QElapsedTimer idle;
+    idle.start();
     const int undoSteps = doc.undoStack()->count() - undoBefore;
     for (int k = 0; k < 50; ++k) {
         clock.start();
         view.replot(QCustomPlot::rpImmediateRefresh);
         redrawOnly.push_back(clock.nsecsElapsed() * 1e-6);
     }
-    doc.waitForIdle(120000);
+    const bool settled = doc.waitForIdle(120000);
+    const double idleMs = idle.nsecsElapsed() * 1e-6;
 
     const Stats t = stats(total), r = stats(redrawOnly);
     std::printf("ui_drag_bench: %d mouse moves dragging A, window 1280x800, offscreen, overlays: %s%s\n", events,
-                QCoreApplication::arguments().contains(QStringLiteral("--light")) ? "the optimal path only" : "all but the map",
+                QCoreApplication::arguments().contains(QStringLiteral("--light")) ? "the optimal path only"
+                : gyre                                                            ? "all, in the double gyre (a wind in time)"
+                                                                                  : "all but the map",
                 QCoreApplication::arguments().contains(QStringLiteral("--plane-only")) ? ", docks hidden" : "");
     std::printf("  per event: median %.2f ms, p95 %.2f ms, max %.2f ms\n", t.median, t.p95, t.max);
     const std::pair<const char*, std::vector<double>*> stages[] = {{"solve (closed form, on the GUI thread)", &solveOnly},
@@ -137,6 +164,8 @@ int main(int argc, char* argv[])
     std::printf("  redraws during the drag: %d of the moving layer only, %d full\n", stagesDuring.layerRedraws,
                 stagesDuring.fullRedraws);
     std::printf("  undo steps after the drag: %d (expected 1)\n", undoSteps);
+    std::printf("  from the release to the background jobs' end (the 50 redraws above included): %.0f ms%s\n", idleMs,
+                settled ? "" : " (not idle after 120 s)");
     // The goal of a drag with the caustic, the cut locus and the corridor on (README, Benchmarks).
     constexpr double kGoalMs = 16.0;
     std::printf("  goal: median <= %.0f ms: %s\n", kGoalMs, t.median <= kGoalMs ? "met" : "NOT met");

@@ -286,16 +286,22 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
         QFile f(path);
         REQUIRE(f.open(QIODevice::ReadOnly | QIODevice::Text));
         QTextStream in(&f);
-        CHECK(in.readLine() == QStringLiteral("kind,member,heading,t,x,y"));
+        CHECK(in.readLine() == QStringLiteral("kind,member,heading,t,x,y,clock"));
         QSet<QString> kinds;
         int lines = 0;
+        const double depart = w.doc().state().depart;
         while (!in.atEnd()) {
             const QStringList cells = in.readLine().split(',');
-            REQUIRE(cells.size() == 6);
+            REQUIRE(cells.size() == 7);
             kinds.insert(cells[0]);
             bool ok = false;
             cells[4].toDouble(&ok);
             CHECK(ok);
+            // The clock: the departure plus t from A; none for a steady wind's family into B.
+            if (cells[0] == QStringLiteral("backward"))
+                CHECK(cells[6].isEmpty());
+            else
+                CHECK(cells[6].toDouble() == Approx(depart + cells[3].toDouble()).margin(1e-9));
             ++lines;
         }
         CHECK(lines > 1000);

@@ -88,30 +88,38 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
         return false;
     QByteArray bytes;
     QTextStream out(&bytes, QIODevice::WriteOnly);
-    out << "kind,member,heading,t,x,y\n";
-    const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p) {
+    // clock, last: the time on the wind's clock of each row, the departure plus t from A, the
+    // arrival minus t into B (empty for the family into B of a steady wind, which has no arrival).
+    out << "kind,member,heading,t,x,y,clock\n";
+    const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p,
+                                  double origin, double sense) {
         for (const PathSample& s : p)
             out << kind << ',' << member << ',' << (std::isfinite(heading) ? num(rad(heading)) : QString()) << ','
-                << num(s.t) << ',' << num(s.x) << ',' << num(s.y) << '\n';
+                << num(s.t) << ',' << num(s.x) << ',' << num(s.y) << ',' << (std::isfinite(origin) ? num(origin + sense * s.t) : QString())
+                << '\n';
     };
     const Overlays& ov = doc.state().overlays;
     const Solution& s = doc.solution();
+    const double depart = doc.state().depart;
     for (std::size_t k = 0; k < s.candidates.size(); ++k)
         if (k == 0 || ov.otherExtremals)
-            writePath(k == 0 ? "optimal" : "other", k, s.candidates[k].headingStart, s.candidates[k].path);
-    if (ov.backwardFamily)
+            writePath(k == 0 ? "optimal" : "other", k, s.candidates[k].headingStart, s.candidates[k].path, depart, 1.0);
+    if (ov.backwardFamily) {
+        const double arrival = doc.backwardResults().arrival.value_or(kNaN);
         for (std::size_t k = 0; k < doc.backwardFamily().members.size(); ++k)
-            writePath("backward", k, doc.backwardFamily().members[k].heading, doc.backwardFamily().members[k].path);
+            writePath("backward", k, doc.backwardFamily().members[k].heading, doc.backwardFamily().members[k].path, arrival, -1.0);
+    }
     const FlightResults& fl = doc.flights();
     if (ov.forwardFan)
         for (std::size_t k = 0; k < fl.fan.members.size(); ++k)
-            writePath("forward", k, fl.fan.members[k].heading, fl.fan.members[k].path);
+            writePath("forward", k, fl.fan.members[k].heading, fl.fan.members[k].path, fl.depart, 1.0);
     if (ov.wavefronts) {
         std::size_t member = 0;
         for (const Wavefront& w : fl.fronts)
             for (const auto& segment : w.segments) {
                 for (const Vec2& p : segment)
-                    out << "wavefront," << member << ",," << num(w.time) << ',' << num(p.x()) << ',' << num(p.y()) << '\n';
+                    out << "wavefront," << member << ",," << num(w.time) << ',' << num(p.x()) << ',' << num(p.y()) << ','
+                        << num(fl.depart + w.time) << '\n';
                 ++member;
             }
     }
@@ -122,17 +130,17 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
         for (std::size_t k = 0; k < th.caustic->branches.size(); ++k)
             for (const CausticPoint& p : th.caustic->branches[k])
                 out << "caustic," << k << ',' << num(rad(p.heading)) << ',' << num(p.time) << ',' << num(p.position.x())
-                    << ',' << num(p.position.y()) << '\n';
+                    << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << '\n';
     if (ov.cutLocus && th.cutLocus)
         for (std::size_t k = 0; k < th.cutLocus->branches.size(); ++k)
             for (const CutPoint& p : th.cutLocus->branches[k])
                 out << "cut-locus," << k << ',' << num(rad(p.headings[0])) << ',' << num(p.time) << ','
-                    << num(p.position.x()) << ',' << num(p.position.y()) << '\n';
+                    << num(p.position.x()) << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << '\n';
     if (ov.baselines) {
         if (fl.pursuit)
-            writePath("pursuit", 0, kNaN, fl.pursuit->path);
+            writePath("pursuit", 0, kNaN, fl.pursuit->path, fl.depart, 1.0);
         if (fl.straightTrack)
-            writePath("straight", 0, kNaN, fl.straightTrack->path);
+            writePath("straight", 0, kNaN, fl.straightTrack->path, fl.depart, 1.0);
     }
     out.flush();
     return finish(file, path, bytes, error);

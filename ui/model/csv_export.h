@@ -17,13 +17,16 @@ namespace zermelo::model {
 /// there is no path.
 bool writePathCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 
-/// Every shown family member and wavefront: kind,member,heading,t,x,y with kind one of
+/// Every shown family member and wavefront: kind,member,heading,t,x,y,clock with kind one of
 /// optimal, other, backward, forward, wavefront, caustic, cut-locus, pursuit, straight; heading in
 /// radians in [0, 2π) (the member's defining heading; empty for wavefronts and baselines), t in h
 /// (for wavefronts the front's time), x and y in km. The caustic's rows are its branches' points
 /// (member = branch): t the conjugate point's time along its ray from A, heading that ray's β_A;
 /// the cut locus's likewise, t the time at which two optimal extremals reach the point, heading
-/// the first one's β_A.
+/// the first one's β_A. clock, last, is the row's time on the wind's clock (h): the departure plus t
+/// from A (the fan, its fronts, caustic and cut locus and the baselines: the departure they left
+/// at), the arrival minus t into B (the optimal path's arrival, in a wind that changes with time;
+/// empty for a steady wind's family into B, which has no arrival time).
 bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString* error);
 
 /// A time-to-go map: x,y,time per cell centre (km, km, h), row by row from the bottom; time is

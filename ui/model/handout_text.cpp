@@ -111,18 +111,42 @@ void overlayNotes(const ScenarioDocument& doc, QStringList& notes)
                                  "cannot hold its place.");
     if (ov.windSpeed && doc.field())
         notes << HandoutText::tr("The colours show the wind speed |w| in km/h, on the scale beside the plane.");
-    if (ov.timeToGo && doc.mapResults().map)
-        notes << HandoutText::tr("The colours show the least time to go to B in h, on the scale beside the plane; the "
-                                 "isochrones join the points of equal time to go.");
-    if (ov.backwardFamily && !doc.backwardFamily().members.empty())
-        notes << HandoutText::tr("The thin lines into B are the extremals that arrive at B from every direction.");
-    if (ov.forwardFan && !doc.flights().fan.members.empty())
-        notes << HandoutText::tr("The thin lines from A are the fan of extremals leaving A in every direction.");
+    // In a wind that changes with time each overlay says its clock: the departure from A, the arrival at B.
+    const bool varying = doc.timeVarying();
+    const QString leaving = formatClock(doc.flights().depart);
+    if (ov.timeToGo && doc.mapResults().map) {
+        if (doc.mapResults().fromStart)
+            notes << HandoutText::tr("The colours show the least time from A in h, leaving A at %1, on the scale beside the "
+                                     "plane; the isochrones join the points the airship can reach at the same time.")
+                         .arg(formatClock(doc.mapResults().depart));
+        else
+            notes << HandoutText::tr("The colours show the least time to go to B in h, on the scale beside the plane; the "
+                                     "isochrones join the points of equal time to go.");
+    }
+    if (ov.backwardFamily && !doc.backwardFamily().members.empty()) {
+        if (varying && doc.backwardResults().arrival)
+            notes << HandoutText::tr("The thin lines into B are the extremals that arrive at B from every direction at %1, "
+                                     "when the optimal path does.")
+                         .arg(formatClock(*doc.backwardResults().arrival));
+        else
+            notes << HandoutText::tr("The thin lines into B are the extremals that arrive at B from every direction.");
+    }
+    if (ov.forwardFan && !doc.flights().fan.members.empty()) {
+        if (varying)
+            notes << HandoutText::tr("The thin lines from A are the fan of extremals leaving A in every direction at %1.")
+                         .arg(leaving);
+        else
+            notes << HandoutText::tr("The thin lines from A are the fan of extremals leaving A in every direction.");
+    }
     if (ov.wavefronts && !doc.flights().fronts.empty()) {
         std::vector<double> times;
         for (const Wavefront& f : doc.flights().fronts)
             times.push_back(f.time);
-        notes << HandoutText::tr("The wavefronts show how far the airship gets from A in %1 h.").arg(timeList(times));
+        if (varying)
+            notes << HandoutText::tr("The wavefronts show how far the airship gets from A in %1 h, leaving at %2.")
+                         .arg(timeList(times), leaving);
+        else
+            notes << HandoutText::tr("The wavefronts show how far the airship gets from A in %1 h.").arg(timeList(times));
     }
     if (ov.caustic && doc.theory().caustic && !doc.theory().caustic->branches.empty())
         notes << HandoutText::tr("The caustic is where neighbouring extremals from A focus (their conjugate points).");

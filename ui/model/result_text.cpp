@@ -100,8 +100,6 @@ QString statusText(const ScenarioDocument& doc)
 
 QString baselineText(const ScenarioDocument& doc, const std::optional<BaselineResult>& r)
 {
-    if (doc.timeVarying())
-        return ResultText::tr("not flown: the wind changes with time");
     if (!doc.flightsCurrent() && !r)
         return ResultText::tr("computing…");
     if (!r)

@@ -408,10 +408,23 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
         resolve();
     else if (flightInputs || (viewMoved && (s.overlays.forwardFan || s.overlays.wavefronts)))
         startFlights();
+    // In a wind that changes with time the family into B arrives when the optimal path does (it is
+    // started again with each solution, acceptSolutions), and the map is the time from A leaving at
+    // the departure: both follow A and the departure too.
     if (fieldChanged || targetMoved || viewMoved || old.overlays.backwardFamily != s.overlays.backwardFamily)
         startBackward();
     if (fieldChanged || targetMoved || viewMoved || old.overlays.timeToGo != s.overlays.timeToGo)
         startMap();
+    else if (timeVarying() && solveInputs && s.overlays.timeToGo) {
+        // The map from A of a drag of A (or of the departure) is computed on release: redrawn
+        // at every move its colours and isochrones cost the window more than a frame.
+        if (interacting()) {
+            m_mapJob.cancel();
+            m_mapCoarse = true; // endInteraction starts it
+        } else {
+            startMap();
+        }
+    }
     if (solveInputs || viewMoved || old.overlays.caustic != s.overlays.caustic || old.overlays.cutLocus != s.overlays.cutLocus)
         startTheory();
     if (solveInputs || viewMoved || old.overlays.corridor != s.overlays.corridor)
@@ -486,6 +499,8 @@ void ScenarioDocument::acceptSolutions(Solution main, std::vector<StartSolution>
     ++m_revisions.solution;
     emit solutionChanged();
     startFlights();
+    if (timeVarying())
+        startBackward(); // arriving when the new optimal path does
     updateBusy();
 }
 
@@ -540,12 +555,8 @@ void ScenarioDocument::startFlights()
         updateBusy();
         return;
     }
-    if (timeVarying()) {
-        // The baselines, the fan and the fronts assume a stationary wind: none is flown.
-        m_flightsCurrent = true;
-        if (refuseTimeVarying(m_flightJob, m_flights, m_revisions.flights))
-            return;
-    }
+    // In a wind that changes with time the baselines and the fan leave A at scenario.depart, the
+    // fronts are the isochrones of that departure (core/MATH.md § Fans and baselines in time).
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const bool fan = m_state.overlays.forwardFan, fronts = m_state.overlays.wavefronts;
     const std::vector<double> times = fronts ? wavefrontTimesInUse() : std::vector<double>{};
@@ -566,6 +577,7 @@ void ScenarioDocument::startFlights()
     m_flightJob.start([scenario, fan, fronts, times, bounds, duration, maxGap, count, samples,
                        threads](const std::atomic<bool>& cancel) {
         FlightResults r;
+        r.depart = scenario.depart;
         if (validateScenario(scenario))
             return r;
         try {
@@ -635,23 +647,47 @@ bool ScenarioDocument::refuseTimeVarying(Job& job, Results& results, quint64& re
 void ScenarioDocument::startBackward()
 {
     if (!m_state.overlays.backwardFamily || !m_field) {
-        dropOverlay(m_backwardJob, m_backward, !m_backward.family.members.empty() || m_backward.error, m_revisions.backward);
+        dropOverlay(m_backwardJob, m_backward, !m_backward.family.members.empty() || m_backward.error || m_backward.noArrival,
+                    m_revisions.backward);
         return;
     }
-    if (refuseTimeVarying(m_backwardJob, m_backward, m_revisions.backward))
-        return;
+    // In a wind that changes with time the family into B needs its arrival time
+    // (core/MATH.md § Fans and baselines in time): the optimal path's, t0 + T. While it is being
+    // solved the family waits for it (acceptSolutions starts it); without one there is none.
+    std::optional<double> arrival;
+    if (timeVarying()) {
+        if (m_solving) {
+            m_backwardJob.cancel();
+            updateBusy();
+            return;
+        }
+        if (!m_solution || !std::isfinite(m_solution.travelTime)) {
+            m_backwardJob.cancel();
+            if (!m_backward.noArrival) {
+                m_backward = {};
+                m_backward.noArrival = true;
+                ++m_revisions.backward;
+                emit overlaysChanged();
+            }
+            updateBusy();
+            return;
+        }
+        arrival = m_state.depart + m_solution.travelTime;
+    }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const Box bounds = overlayBounds();
     const double duration = m_tuning.backwardCrossings * diagonal(bounds) / std::max(m_state.airspeed, 1e-9);
     const int count = m_tuning.backwardMembers, samples = m_tuning.backwardSamples;
-    m_backwardJob.start([scenario, bounds, duration, count, samples](const std::atomic<bool>& cancel) {
+    m_backwardJob.start([scenario, bounds, duration, count, samples, arrival](const std::atomic<bool>& cancel) {
         FamilyOptions o;
         o.count = count;
         o.samples = samples;
         o.duration = duration;
         o.bounds = bounds;
         o.cancel = &cancel;
+        o.arrival = arrival;
         BackwardResults r;
+        r.arrival = arrival;
         try {
             r.family = zermelo::backwardFamily(scenario, o);
         } catch (const std::exception& e) {
@@ -668,21 +704,26 @@ void ScenarioDocument::startMap()
         dropOverlay(m_mapJob, m_map, m_map.map || m_map.error, m_revisions.map);
         return;
     }
-    if (refuseTimeVarying(m_mapJob, m_map, m_revisions.map))
-        return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
+    // In a wind that changes with time the time to go to B depends on when the airship is at a
+    // place: the map is the time from A leaving at the departure, T(A → x) (core/MATH.md
+    // § Fans and baselines in time), from the fan from A.
+    const bool fromStart = timeVarying();
     const GridSpec grid = viewGrid(m_state.view, m_tuning.mapCells);
     const int levels = m_tuning.isochroneLevels;
     // During a drag a fan of half the rays and samples keeps up (refined on release, see endInteraction).
     m_mapCoarse = interacting();
     const int coarsening = m_mapCoarse ? m_tuning.mapCoarsening : 1;
-    m_mapJob.start([scenario, grid, levels, coarsening](const std::atomic<bool>& cancel) {
+    m_mapJob.start([scenario, grid, levels, coarsening, fromStart](const std::atomic<bool>& cancel) {
         MapResults r;
+        r.fromStart = fromStart;
+        r.depart = scenario.depart;
         try {
-            // The value function from the fan into B, second order, right past its caustics
-            // (the grid solver's first-order map stays the independent check of the tests).
+            // The value function from the fan into B (or from A), second order, right past its
+            // caustics (the grid solver's first-order map stays the independent check of the tests).
             MapOptions o;
             o.cancel = &cancel;
+            o.direction = fromStart ? MapDirection::FromStart : MapDirection::ToTarget;
             o.headings /= coarsening;
             o.samples /= coarsening;
             TimeToGoMap map = zermelo::timeToGoMap(scenario, grid, o);
@@ -703,8 +744,8 @@ void ScenarioDocument::startTheory()
         dropOverlay(m_theoryJob, m_theory, m_theory.caustic || m_theory.cutLocus || m_theory.error, m_revisions.theory);
         return;
     }
-    if (refuseTimeVarying(m_theoryJob, m_theory, m_revisions.theory))
-        return;
+    // In a wind that changes with time the fan leaves A at the departure (JacobiFanOptions; its
+    // conjugate points at their own clock times: core/MATH.md § Fans and baselines in time).
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     const Box bounds = overlayBounds();
     // The fan spans the time to cross the view twice: its caustic and cut locus over the whole view.
@@ -717,6 +758,7 @@ void ScenarioDocument::startTheory()
     const bool wantCaustic = o.caustic, wantCut = o.cutLocus;
     m_theoryJob.start([scenario, bounds, duration, rays, samples, wantCaustic, wantCut](const std::atomic<bool>& cancel) {
         TheoryResults r;
+        r.depart = scenario.depart;
         if (validateScenario(scenario))
             return r;
         try {
@@ -747,6 +789,8 @@ void ScenarioDocument::startCorridor()
         dropOverlay(m_corridorJob, m_corridor, m_corridor.corridor || m_corridor.error, m_revisions.corridor);
         return;
     }
+    // The corridor adds the time from A and the time to go to B of each place: the second has no
+    // meaning without a fixed arrival in a wind that changes with time, so there is none.
     if (refuseTimeVarying(m_corridorJob, m_corridor, m_revisions.corridor))
         return;
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);

@@ -45,12 +45,21 @@ struct FlightResults {
     std::optional<BaselineResult> straightTrack;
     Family fan;
     std::vector<Wavefront> fronts;
+    /// The clock time (h) the fan, its fronts and the baselines left A at: the departure they were
+    /// computed for (in a wind that changes with time the fronts are the isochrones of leaving then).
+    double depart = 0.0;
     Diagnostic error; ///< why the fan or the fronts could not be computed (None when they were)
 };
 
 /// The backward family into B.
 struct BackwardResults {
     Family family;
+    /// In a wind that changes with time, the clock time (h) of the members' arrival at B: that of
+    /// the optimal path, depart + T (the family into B of another arrival is another family).
+    std::optional<double> arrival;
+    /// In a wind that changes with time, not computed because there is no optimal path to take
+    /// the arrival time from (not a failure: the legend says so).
+    bool noArrival = false;
     Diagnostic error; ///< why it could not be computed (None when it was)
 };
 
@@ -58,6 +67,11 @@ struct BackwardResults {
 struct MapResults {
     std::optional<TimeToGoMap> map;
     std::vector<Isoline> isochrones;
+    /// The map holds the time from A departing at `depart` (h after it), T(A → x), not the time to
+    /// go to B: in a wind that changes with time the time to go depends on when the airship is at
+    /// a place (core/MATH.md § The grid in time), the time from A does not.
+    bool fromStart = false;
+    double depart = 0.0; ///< the departure the time from A is counted from (fromStart)
     Diagnostic error; ///< why the map could not be computed (None when it was, or was not asked for)
 };
 
@@ -65,6 +79,7 @@ struct MapResults {
 struct TheoryResults {
     std::optional<Caustic> caustic;
     std::optional<CutLocus> cutLocus;
+    double depart = 0.0; ///< the clock time (h) the fan left A at
     Diagnostic error; ///< why they could not be computed (None when they were, or were not asked for)
 };
 
@@ -108,10 +123,12 @@ public:
     /// The wind field, or null when the parameters are invalid (see fieldError()).
     const WindFieldPtr& field() const { return m_field; }
     const Diagnostic& fieldError() const { return m_fieldError; }
-    /// The wind changes with time (a field that is not stationary()): the overlays that assume a
-    /// stationary wind (the families, the wavefronts, the baselines, the time-to-go map, the
-    /// caustic, the cut locus, the corridor) are not computed; their results hold the core's
-    /// WindNotStationary as their error, which overlayError() does not report (the legend says so).
+    /// The wind changes with time (a field that is not stationary()): the fan from A, its fronts,
+    /// caustic and cut locus and the baselines leave A at the departure; the family into B arrives
+    /// when the optimal path does (none without one: BackwardResults::noArrival); the map is the
+    /// time from A departing then (MapResults::fromStart). The corridor, which needs the time to go
+    /// to B of every place, is not computed: its results hold the core's WindNotStationary as
+    /// their error, which overlayError() does not report (the legend says so).
     bool timeVarying() const { return m_field && !m_field->stationary(); }
     /// For a custom wind, where it is not finite in the view (scanExpressionField over 97 × 97
     /// samples and the poles between them, redone when the field or the view changes):
@@ -131,8 +148,9 @@ public:
     bool flightsCurrent() const { return m_flightsCurrent; }
     const Family& backwardFamily() const { return m_backward.family; }
     const Diagnostic& backwardError() const { return m_backward.error; }
-    /// The time-to-go map of the view from the grid solution of the value function (so it exists
-    /// wherever B can be reached, whether or not an extremal of a family gets there).
+    const BackwardResults& backwardResults() const { return m_backward; }
+    /// The time-to-go map of the view from the fan into B (in a wind that changes with time the
+    /// time from A, from the fan from A: MapResults::fromStart).
     const MapResults& mapResults() const { return m_map; }
     const TheoryResults& theory() const { return m_theory; }
     const CorridorResults& corridor() const { return m_corridor; }
