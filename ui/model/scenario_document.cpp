@@ -706,8 +706,8 @@ void ScenarioDocument::startMap()
     }
     const Scenario scenario = coreScenario(m_state, m_field, m_state.start);
     // In a wind that changes with time the time to go to B depends on when the airship is at a
-    // place: the map is the time from A leaving at the departure, T(A → x) (core/MATH.md
-    // § Fans and baselines in time), from the fan from A.
+    // place: the map is the time from A leaving at the departure, T(A → x), from the fan from A
+    // (core/MATH.md § Fans and baselines in time).
     const bool fromStart = timeVarying();
     const GridSpec grid = viewGrid(m_state.view, m_tuning.mapCells);
     const int levels = m_tuning.isochroneLevels;

@@ -445,9 +445,10 @@ TEST_CASE("Time-to-go map: random jets, vortices and typed winds against certifi
 TEST_CASE("Time-to-go map: the time from A in a tide, leaving at t0, against its closed form", "[core][map][time]")
 {
     // A wind uniform in space, w(t) = w0 + a sin(ωt): the extremals are straight with constant
-    // heading, x(t0 + T) = A + V e_β T + D(T), D(T) = ∫ w over [t0, t0 + T] (core/MATH.md § A wind
-    // uniform in space), so the earliest arrival at x is the root of |x − A − D(T)| = V T, unique
-    // while |w| < V (the left side grows slower than V T). The drift is the test's own quadrature.
+    // heading, x(t0 + T) = A + V e_β T + D(T), D(T) = ∫ w over [t0, t0 + T]
+    // (core/MATH.md § A wind uniform in space), so the earliest arrival at x is the root of
+    // |x − A − D(T)| = V T, unique while |w| < V (the left side grows slower than V T). The drift
+    // is the test's own quadrature.
     const double V = 10.0, t0 = 1.7;
     const auto tide = std::make_shared<TidalField>(2.0, -1.0, 5.0, 3.0, 2.0, 0.3);
     REQUIRE_FALSE(tide->stationary());
