@@ -20,13 +20,10 @@ namespace zermelo::model {
 /// The thread pool the background computations run on: their own, not Qt's global one, which
 /// Qt's raster painting uses to draw large images in parallel. Were the fans and maps of a drag
 /// queued on the global pool, each repaint of the window would wait for them (tens of
-/// milliseconds per mouse move). As many threads as the machine's cores; each lowers its own
-/// scheduling priority (nice 10 on Linux, which the core's task pool threads it starts inherit), so
-/// that the window keeps the processor when the mouse moves.
+/// milliseconds per mouse move). As many threads as the machine's cores. (Their priority is left
+/// alone: lowering it on the global pool changed nothing, and lowered they would starve whenever
+/// another program runs.)
 QThreadPool* backgroundPool();
-
-/// What backgroundPool()'s threads call first: their priority lowered, once per thread.
-void lowerThisThreadsPriority();
 
 template <class Result>
 class AsyncJob {
@@ -84,7 +81,6 @@ private:
         m_cancel = std::make_shared<std::atomic<bool>>(false);
         auto flag = m_cancel;
         m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [work = std::move(work), flag] {
-            lowerThisThreadsPriority();
             return work(*flag);
         }));
     }
