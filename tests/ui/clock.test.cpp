@@ -27,19 +27,8 @@ using namespace zermelo::ui;
 
 namespace {
 
-/// The double gyre (period 10 h), A and B inside its gyres, leaving at 1 h.
-ScenarioState gyreState()
-{
-    ScenarioState s = ScenarioState::defaults();
-    s.fieldName = "double-gyre";
-    s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
-    s.airspeed = 4.0;
-    s.depart = 1.0;
-    s.start = Vec2(0.3, 0.5);
-    s.target = Vec2(1.7, 0.5);
-    s.view = Box{-0.2, 2.2, -0.5, 1.5};
-    return s;
-}
+/// The double gyre, A and B inside its gyres, leaving at 1 h.
+ScenarioState gyreState() { return ui::test::doubleGyreState(1.0); }
 
 /// The arrows drawn are the field at `t` (checked against the field itself) and not the field at
 /// `other` (somewhere by more than `apart` km/h).

@@ -146,14 +146,7 @@ TEST_CASE("Screenshots of the overlays in a wind that changes with time", "[.scr
     w.resize(1024, 768);
     w.show();
     w.resetToDefaultScenario();
-    ScenarioState s = ScenarioState::defaults();
-    s.fieldName = "double-gyre";
-    s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
-    s.airspeed = 4.0;
-    s.depart = 5.0 / 3.0;
-    s.start = Vec2(0.3, 0.5);
-    s.target = Vec2(1.7, 0.5);
-    s.view = Box{-0.2, 2.2, -0.5, 1.5};
+    ScenarioState s = ui::test::doubleGyreState(5.0 / 3.0);
     s.overlays.forwardFan = s.overlays.wavefronts = s.overlays.baselines = true;
     w.document()->loadState(s, QStringLiteral("gyre"));
     save(w, QStringLiteral("zermelo-time-fan.png"));

@@ -6,6 +6,9 @@
 #include "main_window.h"
 #include "plane_view.h"
 #include "../model/test_support.h"
+#include "scenario_state.h"
+
+#include "zermelo/base/types.hpp"
 
 #include <QSize>
 
@@ -31,5 +34,20 @@ struct WindowFixture {
     PlaneView& view() { return *window.planeView(); }
     ControlPanel& panel() { return *window.controlPanel(); }
 };
+
+/// The double gyre (A = 1, ε = 0.25, ω = 0.2π, L = 1: period 10 h) with A and B inside its two
+/// gyres, V = 4, leaving at `depart` (h): the tests' wind that changes with time.
+inline model::ScenarioState doubleGyreState(double depart)
+{
+    model::ScenarioState s = model::ScenarioState::defaults();
+    s.fieldName = "double-gyre";
+    s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
+    s.airspeed = 4.0;
+    s.depart = depart;
+    s.start = Vec2(0.3, 0.5);
+    s.target = Vec2(1.7, 0.5);
+    s.view = Box{-0.2, 2.2, -0.5, 1.5};
+    return s;
+}
 
 } // namespace zermelo::ui::test

@@ -21,17 +21,10 @@ using namespace zermelo::model;
 
 namespace {
 
-/// The double gyre (period 10 h), A and B inside its gyres, leaving at 1:40, every overlay on.
+/// The double gyre, A and B inside its gyres, leaving at 1:40, every overlay on.
 ScenarioState gyreWithOverlays()
 {
-    ScenarioState s = ScenarioState::defaults();
-    s.fieldName = "double-gyre";
-    s.parameters = {{"A", 1.0}, {"eps", 0.25}, {"omega", 0.2 * kPi}, {"L", 1.0}};
-    s.airspeed = 4.0;
-    s.depart = 5.0 / 3.0;
-    s.start = Vec2(0.3, 0.5);
-    s.target = Vec2(1.7, 0.5);
-    s.view = Box{-0.2, 2.2, -0.5, 1.5};
+    ScenarioState s = ui::test::doubleGyreState(5.0 / 3.0);
     Overlays& o = s.overlays;
     o.backwardFamily = o.forwardFan = o.wavefronts = o.timeToGo = o.caustic = o.cutLocus = o.baselines = true;
     return s;

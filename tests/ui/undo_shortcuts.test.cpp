@@ -29,6 +29,16 @@ void typeInto(QDoubleSpinBox* box, const QString& text)
     QTest::keyClicks(box, text);
 }
 
+/// Types x = 1.25 into A's box and commits it with Enter: one undo step of the scenario; then
+/// lets the boxes show the scenario's texts.
+void commitStartX(test::WindowFixture& w, QDoubleSpinBox* ax)
+{
+    typeInto(ax, QStringLiteral("1.25"));
+    QTest::keyClick(ax, Qt::Key_Return);
+    REQUIRE(w.doc().state().start.x() == Approx(1.25));
+    QCoreApplication::processEvents();
+}
+
 } // namespace
 
 TEST_CASE("Undo keys: a box with nothing uncommitted undoes the scenario", "[ui][undo]")
@@ -39,10 +49,7 @@ TEST_CASE("Undo keys: a box with nothing uncommitted undoes the scenario", "[ui]
     const double x0 = w.doc().state().start.x();
 
     // Typed and committed with Enter: one undo step of the scenario.
-    typeInto(ax, QStringLiteral("1.25"));
-    QTest::keyClick(ax, Qt::Key_Return);
-    REQUIRE(w.doc().state().start.x() == Approx(1.25));
-    QCoreApplication::processEvents(); // the texts the boxes show now are the scenario's
+    commitStartX(w, ax);
     const int steps = w.doc().undoStack()->index();
 
     SECTION("Ctrl+Z undoes the scenario, and the box shows it, keeping the focus")
@@ -101,10 +108,7 @@ TEST_CASE("Undo keys: after a switch of language the boxes' new texts are nothin
     QApplication::setActiveWindow(&w.window);
     QDoubleSpinBox* ax = w.panel().startX();
     const double x0 = w.doc().state().start.x();
-    typeInto(ax, QStringLiteral("1.25"));
-    QTest::keyClick(ax, Qt::Key_Return);
-    REQUIRE(w.doc().state().start.x() == Approx(1.25));
-    QCoreApplication::processEvents();
+    commitStartX(w, ax);
     const QString english = ax->text();
     REQUIRE(model::applyLanguage(model::Language::Czech));
     QCoreApplication::processEvents();
