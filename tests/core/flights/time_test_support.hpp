@@ -4,6 +4,8 @@
 // the library's steppers and right-hand sides.
 #pragma once
 
+#include "zermelo/base/diagnostic.hpp"
+#include "zermelo/base/scenario.hpp"
 #include "zermelo/fields/wind_field.hpp"
 
 #include <array>
@@ -14,6 +16,31 @@
 #include <vector>
 
 namespace zermelo::test {
+
+/// A scenario from A to B at airspeed V in `field`, leaving at `depart` (h).
+inline Scenario timeScenario(WindFieldPtr field, const Vec2& a, const Vec2& b, double V, double depart = 0.0)
+{
+    Scenario s;
+    s.start = a;
+    s.target = b;
+    s.airspeed = V;
+    s.depart = depart;
+    s.field = std::move(field);
+    return s;
+}
+
+/// Whether `call` throws the refusal of a computation meant for stationary winds only
+/// (DiagnosticCode::WindNotStationary).
+template <class Call>
+bool refusedAsNotStationary(const Call& call)
+{
+    try {
+        call();
+    } catch (const DiagnosticError& e) {
+        return e.diagnostic().code == DiagnosticCode::WindNotStationary;
+    }
+    return false;
+}
 
 /// A stationary wind that says it changes with time: every value is the inner field's, and
 /// stationary() is false, so every computation takes its time-varying road.

@@ -9,6 +9,8 @@
 #include "zermelo/search/solver.hpp"
 #include "zermelo/value/grid_solver.hpp"
 
+#include "flights/time_test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -114,17 +116,6 @@ void checkClaims(const Solution& sol)
     CHECK_FALSE(c.timedOut);
 }
 
-Scenario scenario(WindFieldPtr field, const Vec2& a, const Vec2& b, double V, double depart)
-{
-    Scenario s;
-    s.start = a;
-    s.target = b;
-    s.airspeed = V;
-    s.depart = depart;
-    s.field = std::move(field);
-    return s;
-}
-
 struct Case {
     std::string label;
     Scenario scenario;
@@ -224,7 +215,7 @@ TEST_CASE("Time cross-check: a shear whose strength pulses turns the heading by 
     };
     for (const Flight& f : {Flight{{0.0, 0.3}, {1.5, -0.2}, 0.4}, Flight{{0.0, 0.3}, {1.5, -0.2}, 1.1},
                             Flight{{1.0, -0.5}, {-0.8, 0.6}, 0.0}, Flight{{-0.5, 1.0}, {0.7, 1.2}, 2.5}}) {
-        const Scenario s = scenario(shear, f.a, f.b, V, f.depart);
+        const Scenario s = test::timeScenario(shear, f.a, f.b, V, f.depart);
         INFO("A = " << f.a.transpose() << ", B = " << f.b.transpose() << ", depart " << f.depart);
         SolverOptions options;
         options.threads = 1;

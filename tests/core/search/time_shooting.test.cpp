@@ -147,14 +147,6 @@ TEST_CASE("Time shooting: the stationary-only computations refuse a wind that ch
     sc.target = {0.0, 0.0};
     sc.airspeed = V;
     sc.field = makeField("double-gyre", {}, V);
-    const auto refused = [](const auto& call) {
-        try {
-            call();
-        } catch (const DiagnosticError& e) {
-            return e.diagnostic().code == DiagnosticCode::WindNotStationary;
-        }
-        return false;
-    };
     // The fans from A depart at the scenario's departure and are computed in time; the family
     // into B needs its arrival time (tests/core/flights/time_families.test.cpp).
     FamilyOptions fo;
@@ -171,11 +163,11 @@ TEST_CASE("Time shooting: the stationary-only computations refuse a wind that ch
     } catch (const DiagnosticError& e) {
         CHECK(e.diagnostic().code == DiagnosticCode::FamilyArrival);
     }
-    CHECK(refused([&] { gridTimeToGoMap(sc, {{-1.0, 2.0, -1.0, 2.0}, 16, 16}); })); // the time to go to B
+    CHECK(test::refusedAsNotStationary([&] { gridTimeToGoMap(sc, {{-1.0, 2.0, -1.0, 2.0}, 16, 16}); })); // the time to go to B
     GridSpec grid;
     grid.box = {-1.0, 2.0, -1.0, 2.0};
     grid.nx = grid.ny = 16;
-    CHECK(refused([&] { timeToGoMap(sc, grid); }));
+    CHECK(test::refusedAsNotStationary([&] { timeToGoMap(sc, grid); }));
     // validateScenario takes the departure time; validateStationaryScenario names the wind.
     CHECK_FALSE(validateScenario(sc));
     REQUIRE(validateStationaryScenario(sc));

@@ -27,17 +27,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using test::ClaimsToChange; // a stationary wind that says it changes: the time-varying road
 
-Scenario scenario(WindFieldPtr field, const Vec2& a, const Vec2& b, double V, double depart = 0.0)
-{
-    Scenario s;
-    s.start = a;
-    s.target = b;
-    s.airspeed = V;
-    s.depart = depart;
-    s.field = std::move(field);
-    return s;
-}
-
 /// The tide's least time A → p from the closed form's scan (uniformInSpaceTime), with its own
 /// antiderivative W(t) = u0·t − a·P/(2π)·cos(2πt/P + φ) written here.
 double tideTime(const Vec2& a, const Vec2& p, double V, double depart, const Vec2& mean, const Vec2& amplitude, double period,
@@ -142,7 +131,7 @@ TEST_CASE("Grid in time: the route in a tide against the closed form at several 
     const auto tide = std::make_shared<TidalField>(mean.x(), mean.y(), amplitude.x(), amplitude.y(), period, phase);
     for (const Vec2& b : {Vec2(4.0, 2.0), Vec2(-3.0, 1.0)})
         for (const double t0 : {0.0, 0.8, 1.55, -3.1}) {
-            const Scenario s = scenario(tide, {0.0, 0.0}, b, V, t0);
+            const Scenario s = test::timeScenario(tide, {0.0, 0.0}, b, V, t0);
             const double T = tideTime(s.start, b, V, t0, mean, amplitude, period, phase);
             const GridRoute r = gridRoute(s);
             INFO("B = " << b.transpose() << ", depart " << t0 << ": exact " << T << ", grid " << r.time << " ± " << r.resolution);
@@ -165,7 +154,7 @@ TEST_CASE("Grid in time: the map of the time from A in a tide against the closed
     const double V = 3.0, t0 = 0.6;
     const Vec2 mean(0.3, 0.2), amplitude(1.5, 0.5);
     const double period = 1.5, phase = 0.0;
-    const Scenario s = scenario(std::make_shared<TidalField>(mean.x(), mean.y(), amplitude.x(), amplitude.y(), period, phase),
+    const Scenario s = test::timeScenario(std::make_shared<TidalField>(mean.x(), mean.y(), amplitude.x(), amplitude.y(), period, phase),
                                 {0.0, 0.0}, {2.0, 1.0}, V, t0);
     GridSpec view;
     view.box = {-2.0, 2.0, -2.0, 2.0};
@@ -201,8 +190,8 @@ TEST_CASE("Grid in time: a stationary wind taken as changing gives the stationar
                           Case{"jet", {1.0, 1.0}, {0.0, 0.0}}}) {
         INFO(c.name);
         const WindFieldPtr still = makeField(c.name, {}, V);
-        const Scenario s = scenario(still, c.a, c.b, V);
-        const Scenario timed = scenario(std::make_shared<ClaimsToChange>(still), c.a, c.b, V, 4.25);
+        const Scenario s = test::timeScenario(still, c.a, c.b, V);
+        const Scenario timed = test::timeScenario(std::make_shared<ClaimsToChange>(still), c.a, c.b, V, 4.25);
         GridSpec grid;
         grid.box = {-2.0, 3.0, -1.5, 2.5};
         grid.nx = 90;
@@ -232,20 +221,12 @@ TEST_CASE("Grid in time: a stationary wind taken as changing gives the stationar
 TEST_CASE("Grid in time: the time to go to B is refused, the time from A is not", "[core][grid][time][refuse]")
 {
     const double V = 10.0;
-    const Scenario s = scenario(makeField("double-gyre", {}, V), {1.0, 1.0}, {0.0, 0.0}, V, 0.5);
+    const Scenario s = test::timeScenario(makeField("double-gyre", {}, V), {1.0, 1.0}, {0.0, 0.0}, V, 0.5);
     GridSpec grid;
     grid.box = {-1.0, 2.0, -1.0, 2.0};
     grid.nx = grid.ny = 16;
-    const auto refused = [](const auto& call) {
-        try {
-            call();
-        } catch (const DiagnosticError& e) {
-            return e.diagnostic().code == DiagnosticCode::WindNotStationary;
-        }
-        return false;
-    };
-    CHECK(refused([&] { gridValueFunction(s, grid, GridDirection::ToTarget); }));
-    CHECK(refused([&] { gridTimeToGoMap(s, grid); }));
+    CHECK(test::refusedAsNotStationary([&] { gridValueFunction(s, grid, GridDirection::ToTarget); }));
+    CHECK(test::refusedAsNotStationary([&] { gridTimeToGoMap(s, grid); }));
     const ValueGrid from = gridValueFunction(s, grid, GridDirection::FromStart);
     CHECK(from.complete);
     const GridRoute r = gridRoute(s);
