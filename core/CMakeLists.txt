@@ -10,17 +10,19 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 find_library(ECCODES_LIBRARY eccodes REQUIRED)
 find_path(ECCODES_INCLUDE_DIR eccodes.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
 
-# base: the types, the scenario and its validation, the solution, diagnostics as data, the allocator, library versions
+# base: the types, the scenario and its validation, the no-fly zones, the solution, diagnostics as data, the allocator, library versions
 set(ZERMELO_CORE_BASE
   include/zermelo/base/allocator.hpp
   include/zermelo/base/diagnostic.hpp
   include/zermelo/base/library_versions.hpp
+  include/zermelo/base/obstacles.hpp
   include/zermelo/base/scenario.hpp
   include/zermelo/base/solution.hpp
   include/zermelo/base/types.hpp
   src/base/allocator.cpp
   src/base/diagnostic.cpp
   src/base/library_versions.cpp
+  src/base/obstacles.cpp
   src/base/scenario.cpp
   src/base/solution.cpp
 )

@@ -110,6 +110,70 @@
         <translation>oblast není platná (musí být konečná a mít min &lt; max)</translation>
     </message>
     <message>
+        <source>scenario.start-in-obstacle</source>
+        <translation>start A leží uvnitř bezletové zóny %1: vzducholoď tam nesmí být</translation>
+    </message>
+    <message>
+        <source>scenario.target-in-obstacle</source>
+        <translation>cíl B leží uvnitř bezletové zóny %1: vzducholoď tam nesmí letět</translation>
+    </message>
+    <message>
+        <source>obstacle.syntax</source>
+        <translation>'%1' není bezletová zóna (pište circle:CX,CY,R nebo polygon:X1,Y1;X2,Y2;X3,Y3…, v km)</translation>
+    </message>
+    <message>
+        <source>obstacle.too-many</source>
+        <translation>bezletových zón je příliš mnoho (nejvýše %1)</translation>
+    </message>
+    <message>
+        <source>obstacle.circle-not-finite</source>
+        <translation>bezletová zóna %1 (kruh) má střed nebo poloměr, který není číslo</translation>
+    </message>
+    <message>
+        <source>obstacle.circle-radius</source>
+        <translation>bezletová zóna %1 (kruh) potřebuje poloměr větší než nula (má %2 km)</translation>
+    </message>
+    <message>
+        <source>obstacle.too-far</source>
+        <translation>bezletová zóna %1 je příliš daleko (souřadnice za ±%2 km nejsou podporovány)</translation>
+    </message>
+    <message>
+        <source>obstacle.polygon-too-few</source>
+        <translation>bezletová zóna %1 (mnohoúhelník) potřebuje aspoň 3 vrcholy (má %2)</translation>
+    </message>
+    <message>
+        <source>obstacle.polygon-too-many</source>
+        <translation>bezletová zóna %1 (mnohoúhelník) má příliš mnoho vrcholů (nejvýše %2)</translation>
+    </message>
+    <message>
+        <source>obstacle.polygon-not-finite</source>
+        <translation>bezletová zóna %1 (mnohoúhelník) má vrchol, který není bod (jeho souřadnice musí být konečné)</translation>
+    </message>
+    <message>
+        <source>obstacle.polygon-zero-area</source>
+        <translation>bezletová zóna %1 (mnohoúhelník) neohraničuje žádnou plochu (jeho vrcholy leží na přímce)</translation>
+    </message>
+    <message>
+        <source>obstacle.polygon-self-intersecting</source>
+        <translation>bezletová zóna %1 (mnohoúhelník) protíná sama sebe (setkávají se její hrany %2 a %3; hrana k spojuje vrcholy k a k + 1)</translation>
+    </message>
+    <message>
+        <source>obstacle.target-enclosed</source>
+        <translation>B je uzavřen bezletovými zónami: žádná cesta z A k němu nevede</translation>
+    </message>
+    <message>
+        <source>obstacle.start-enclosed</source>
+        <translation>A je uzavřen bezletovými zónami: žádná cesta z něj nevede ven</translation>
+    </message>
+    <message>
+        <source>obstacle.track-enters</source>
+        <translation>vede do bezletové zóny %1 (v %2)</translation>
+    </message>
+    <message>
+        <source>obstacle.unsupported</source>
+        <translation>toto se s bezletovými zónami zatím nepočítá</translation>
+    </message>
+    <message>
         <source>field.unknown</source>
         <translation>větrné pole „%1“ neexistuje (známá: %2)</translation>
     </message>

@@ -73,7 +73,7 @@ QString describeJson(const QJsonValue& value)
 bool ScenarioState::operator==(const ScenarioState& o) const
 {
     return fieldName == o.fieldName && parameters == o.parameters && airspeed == o.airspeed && depart == o.depart && start == o.start
-        && target == o.target && extraStarts == o.extraStarts && overlays == o.overlays
+        && target == o.target && extraStarts == o.extraStarts && obstacles == o.obstacles && overlays == o.overlays
         && wavefrontTimes == o.wavefrontTimes && view.xMin == o.view.xMin && view.xMax == o.view.xMax
         && view.yMin == o.view.yMin && view.yMax == o.view.yMax && title == o.title
         && description == o.description
@@ -445,6 +445,7 @@ Scenario coreScenario(const ScenarioState& state, const WindFieldPtr& field, con
     s.airspeed = state.airspeed;
     s.field = field;
     s.depart = state.depart;
+    s.obstacles = state.obstacles;
     return s;
 }
 

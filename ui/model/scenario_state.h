@@ -63,6 +63,7 @@ public:
     Vec2 start{-2.0, 0.8};               ///< km; against the wind, so the optimum dips into the favourable shear
     Vec2 target{0.0, 0.0};               ///< km
     std::vector<Vec2> extraStarts;       ///< further start points drawn with their optimal paths (experiments)
+    Obstacles obstacles;                 ///< the no-fly zones (core/MATH.md § No-fly zones)
     Overlays overlays;
     std::vector<double> wavefrontTimes;  ///< h; empty → quarters of the optimal time
     Box view{-2.5, 2.5, -2.5, 2.5};      ///< km

@@ -41,6 +41,13 @@ std::optional<Diagnostic> validateScenario(const Scenario& s)
     const Vec2 wA = s.field->velocity(s.start, s.depart), wB = s.field->velocity(s.target, s.depart);
     if (!isFinite(wA) || !isFinite(wB))
         return fail(C::WindNotFiniteAtEnds);
+    if (auto zones = validateObstacles(s.obstacles))
+        return zones;
+    const double tol = obstacleTolerance(s.obstacles, s.start, s.target);
+    if (const int zone = s.obstacles.zoneAt(s.start, tol); zone >= 0)
+        return Diagnostic(C::StartInObstacle, {static_cast<std::int64_t>(zone + 1)});
+    if (const int zone = s.obstacles.zoneAt(s.target, tol); zone >= 0)
+        return Diagnostic(C::TargetInObstacle, {static_cast<std::int64_t>(zone + 1)});
     return std::nullopt;
 }
 

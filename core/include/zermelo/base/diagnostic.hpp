@@ -42,6 +42,23 @@ enum class DiagnosticCode {
     HintLogarithm,           ///< note: —
     HintSquareRoot,          ///< note: —
     BoxInvalid,              ///< —
+    StartInObstacle,         ///< the zone's number (from 1)
+    TargetInObstacle,        ///< the zone's number (from 1)
+    // --- no-fly zones (obstacles.hpp)
+    ObstacleSyntax,          ///< the text as written
+    TooManyObstacles,        ///< the most zones (a count)
+    CircleNotFinite,         ///< the zone's number
+    CircleRadiusNotPositive, ///< the zone's number, the radius (km)
+    ObstacleTooFar,          ///< the zone's number, the largest coordinate (km, a count)
+    PolygonTooFewVertices,   ///< the zone's number, its vertices (a count)
+    PolygonTooManyVertices,  ///< the zone's number, the most vertices (a count)
+    PolygonNotFinite,        ///< the zone's number
+    PolygonZeroArea,         ///< the zone's number
+    PolygonSelfIntersecting, ///< the zone's number, one edge, another edge (edge k joins vertices k and k + 1)
+    TargetEnclosed,          ///< —
+    StartEnclosed,           ///< —
+    TrackEntersObstacle,     ///< the zone's number, the point where the track enters it
+    ObstaclesUnsupported,    ///< —
     // --- wind fields (makeField, the presets' constructors)
     UnknownField,            ///< name, the known names separated by spaces
     UnknownParameterNone,    ///< key, field

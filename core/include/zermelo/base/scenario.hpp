@@ -2,6 +2,7 @@
 #pragma once
 
 #include "zermelo/base/diagnostic.hpp"
+#include "zermelo/base/obstacles.hpp"
 #include "zermelo/base/types.hpp"
 #include "zermelo/fields/wind_field.hpp"
 
@@ -19,6 +20,8 @@ struct Scenario {
     /// The clock time t0 (h) of the departure from A, at which a wind that changes with time is
     /// first felt; the arrival is at t0 + T. Irrelevant to a stationary wind.
     double depart = 0.0;
+    /// The no-fly zones: the path may run along their boundaries but never through them.
+    Obstacles obstacles;
 };
 
 /// The largest |depart| (h) a scenario may have.
@@ -38,8 +41,9 @@ bool admissiblePoint(const Vec2& p);
 
 /// Why the scenario cannot be solved (non-finite or absurd coordinates, V ≤ 0 or above
 /// kMaxAirspeed, no field, A = B, a departure time not finite or beyond ±kMaxDepart, no finite
-/// wind at A or B at the departure time), or std::nullopt when it is well formed. Coordinates
-/// beyond ±kMaxCoordinate count as absurd.
+/// wind at A or B at the departure time, a no-fly zone that validateObstacles refuses, A or B
+/// inside a zone), or std::nullopt when it is well formed. Coordinates beyond ±kMaxCoordinate
+/// count as absurd.
 std::optional<Diagnostic> validateScenario(const Scenario& scenario);
 
 /// validateScenario, and WindNotStationary for a wind that changes with time: the check of the
