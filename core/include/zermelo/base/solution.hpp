@@ -25,6 +25,17 @@ enum class ExtremalClass {
     NotLocallyOptimal  ///< a conjugate point before B (conjugateTime), or V + w·e_β < 0 (it maximises the Hamiltonian)
 };
 
+/// One piece of a path round no-fly zones (core/MATH.md § No-fly zones): a free extremal, an arc
+/// flown along a zone's boundary (the heading keeping the ground track on it), or the turn at a
+/// polygon's corner (zero duration).
+struct PathLeg {
+    enum class Kind { Free, Boundary, Corner };
+    Kind kind = Kind::Free;
+    int zone = -1;            ///< Boundary, Corner: the zone's index in Scenario::obstacles
+    double t0 = 0.0, t1 = 0.0; ///< its times (h from A)
+    bool operator==(const PathLeg&) const = default;
+};
+
 /// An extremal of Zermelo's problem through A and B.
 /// Invariant: path.front() is A at t = 0, path.back() is (to the solver's tolerance) B at t = time.
 /// Times are from the departure; the clock time of a sample is the scenario's depart + t.
@@ -39,6 +50,8 @@ struct Extremal {
     /// on this one before it reaches B; NaN when there is none.
     double conjugateTime = kNaN;
     ExtremalClass kind = ExtremalClass::Unclassified;
+    /// With no-fly zones: the pieces of the path, in order (empty when it is one free extremal).
+    std::vector<PathLeg> legs;
 };
 
 enum class SolveStatus { Converged, Unreachable, NotFound, IntegrationFailed, InvalidInput, Cancelled };
