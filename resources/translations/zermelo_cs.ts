@@ -394,6 +394,14 @@
         <translation>; integrace selhala pro %1 z %2 směrů letu</translation>
     </message>
     <message>
+        <source>solver.not-certified-obstacles</source>
+        <translation>dráha obchází bezletové zóny: její optimalita není ověřena (hledání kolem zón kontroluje mřížka, která je respektuje, nedokazuje ho; nejrychlejší dráha bez ohledu na zóny je dokázaná dolní mez)</translation>
+    </message>
+    <message>
+        <source>solver.zone-search-no-path</source>
+        <translation>žádná dráha kolem bezletových zón nedosáhne B do %1 h</translation>
+    </message>
+    <message>
         <source>solver.lead-no-path</source>
         <translation>trasa z A do B nebyla nalezena</translation>
     </message>

@@ -106,6 +106,8 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "grid.route-cells"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.integration-failed-for"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.not-certified-time-varying"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.not-certified-obstacles"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.zone-search-no-path"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-no-path"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-unreachable"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "solver.lead-wind-away"),

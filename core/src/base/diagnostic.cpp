@@ -124,6 +124,10 @@ constexpr Entry kTable[] = {
     {C::NotCertifiedTimeVarying, "solver.not-certified-time-varying",
      "the wind changes with time: the optimality of this path is not certified (the front of extremals from A at the "
      "departure time was not resolved up to its time; the grid in time is a check, not a proof)"},
+    {C::NotCertifiedObstacles, "solver.not-certified-obstacles",
+     "the path goes round no-fly zones: its optimality is not certified (the search round the zones is checked by "
+     "the grid, which respects them, not proved; the fastest path ignoring the zones is a proven lower bound)"},
+    {C::ZoneSearchNoPath, "solver.zone-search-no-path", "no path round the no-fly zones reaches B within %1 h"},
     {C::LeadNoPath, "solver.lead-no-path", "no path from A to B was found", true},
     {C::LeadUnreachable, "solver.lead-unreachable", "B cannot be reached from A", true},
     {C::LeadWindAway, "solver.lead-wind-away", "the wind blows away from B faster than the airship flies", true},

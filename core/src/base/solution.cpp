@@ -4,6 +4,8 @@ namespace zermelo {
 
 Diagnostic GlobalCheck::note() const
 {
+    if (aroundZones && !certified)
+        return Diagnostic(DiagnosticCode::NotCertifiedObstacles);
     return timeVarying && !certified ? Diagnostic(DiagnosticCode::NotCertifiedTimeVarying) : Diagnostic();
 }
 

@@ -5,6 +5,8 @@
 #include "zermelo/fields/gridded_field.hpp"
 
 #include "search/solver_detail.hpp"
+#include "search/zone_search.hpp"
+#include "zermelo/value/grid_solver.hpp"
 
 #include <algorithm>
 
@@ -86,6 +88,96 @@ void restrictToData(Solution& sol, const GriddedWindField& data, double depart)
     sol.headingAtTarget = sol.candidates.front().headingEnd;
 }
 
+/// The answer with no-fly zones (core/MATH.md § No-fly zones). The zones only take paths away, so
+/// the optimum of the wind without them is a proven lower bound, and where its path stays clear of
+/// every zone it is the optimum with them too, certified as it was. Otherwise the search round the
+/// zones finds the fastest path made of free extremals, boundary arcs and corners, and the grid,
+/// which respects the zones, checks it.
+Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
+{
+    Scenario open = scenario;
+    open.obstacles = {};
+    SolverOptions openOptions = options;
+    openOptions.pathSamples = std::max(options.pathSamples, 400);
+    Solution free = solve(open, openOptions);
+    if (!free)
+        return free; // no path without the zones: none with them (or cancelled, or invalid)
+    const Obstacles& zones = scenario.obstacles;
+    const double tol = obstacleTolerance(zones, scenario.start, scenario.target);
+    std::vector<Extremal> clear;
+    bool bestClear = false;
+    for (std::size_t i = 0; i < free.candidates.size(); ++i)
+        if (detail::pathClearance(zones, free.candidates[i].path) >= -10.0 * tol) {
+            clear.push_back(free.candidates[i]);
+            bestClear = bestClear || i == 0;
+        }
+    const auto trimPaths = [&](Solution& s) {
+        if (options.pathSamples == 0)
+            for (Extremal& e : s.candidates)
+                e.path.clear();
+    };
+    if (free && bestClear) {
+        free.candidates = std::move(clear);
+        trimPaths(free);
+        return free;
+    }
+    const double proven = free && free.check.certified ? free.travelTime : free.check.lowerBound;
+    const double horizon = options.maxTime > 0.0 ? options.maxTime : 3.0 * automaticMaxTime(scenario);
+    const detail::ZoneSearchResult found = detail::searchAroundZones(scenario, horizon, std::max(options.pathSamples, 1), {}, options.cancel);
+    if (found.cancelled || detail::cancelled(options))
+        return detail::failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
+    Solution sol;
+    sol.method = SolveMethod::Shooting;
+    sol.candidates = found.paths;
+    for (Extremal& e : clear)
+        sol.candidates.push_back(std::move(e));
+    detail::finishSolution(sol);
+    GlobalCheck& c = sol.check;
+    c.aroundZones = true;
+    c.method = CheckMethod::Grid;
+    c.certified = false;
+    c.lowerBound = proven;
+    c.rays = found.rays;
+    c.steps = found.steps;
+    c.searchCut = found.budgetCut;
+    c.timeVarying = !scenario.field->stationary();
+    // The grid's check, with the zones.
+    GridRouteOptions go;
+    if (!scenario.field->stationary())
+        go.cells = 128;
+    go.solver.cancel = options.cancel;
+    if (const Extremal* best = sol.best())
+        for (const PathSample& p : best->path)
+            go.include.push_back(p.position());
+    try {
+        const GridRoute route = gridRoute(scenario, go);
+        c.gridRan = true;
+        if (route.found) {
+            c.gridTime = route.time;
+            c.gridResolution = route.resolution;
+            if (sol) {
+                c.gridGap = (sol.travelTime - route.time) / route.time;
+                c.gridAgrees = route.complete && sol.travelTime <= route.time * (1.0 + 1e-9)
+                    && route.time - sol.travelTime <= route.resolution;
+            }
+        }
+    } catch (const std::exception&) {
+    }
+    if (!sol) {
+        Diagnostic why(DiagnosticCode::ZoneSearchNoPath, {horizon});
+        why.note(Diagnostic(DiagnosticCode::LeadNoPath));
+        const GlobalCheck check = sol.check;
+        sol = detail::failure(SolveStatus::NotFound, SolveMethod::Shooting, why);
+        sol.check = check;
+        return sol;
+    }
+    for (Extremal& e : sol.candidates)
+        if (!e.legs.empty())
+            e.kind = ExtremalClass::Unclassified;
+    trimPaths(sol);
+    return sol;
+}
+
 } // namespace
 
 Solution solve(const Scenario& scenario, const SolverOptions& options)
@@ -103,6 +195,8 @@ Solution solve(const Scenario& scenario, const SolverOptions& options)
         return detail::failure(SolveStatus::InvalidInput,
                                options.method == MethodChoice::Shooting ? SolveMethod::Shooting : SolveMethod::ClosedForm,
                                *err);
+    if (!scenario.obstacles.empty())
+        return solveWithZones(scenario, options);
     const ClosedForm closed = closedFormFor(*scenario.field, scenario.target);
     switch (options.method) {
     case MethodChoice::Shooting:

@@ -115,6 +115,8 @@ enum class DiagnosticCode {
     MinimumPrincipleRejected,     ///< note: the number of paths
     IntegrationFailedFor,         ///< note: the number of headings, the number traced
     NotCertifiedTimeVarying,      ///< —: why a solution in a wind that changes with time is not certified
+    NotCertifiedObstacles,        ///< —: why a path round no-fly zones is not certified
+    ZoneSearchNoPath,             ///< T_max (h)
     LeadNoPath,                   ///< lead: —
     LeadUnreachable,              ///< lead: —
     LeadWindAway,                 ///< lead: —

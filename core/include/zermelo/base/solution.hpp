@@ -119,8 +119,12 @@ struct GlobalCheck {
     /// optimum's time; otherwise the grid in time checks the answer (method Grid) and note() says
     /// why it is not certified.
     bool timeVarying = false;
-    /// NotCertifiedTimeVarying where timeVarying and not certified, else None: the plain reason a
-    /// reader is told.
+    /// The scenario has no-fly zones and the fastest path found touches one: it was found by the
+    /// search round the zones (core/MATH.md § No-fly zones), checked by the grid, which respects
+    /// them, and not certified; lowerBound is then the proven optimum of the wind without zones.
+    bool aroundZones = false;
+    /// NotCertifiedObstacles where aroundZones and not certified, NotCertifiedTimeVarying where
+    /// timeVarying and not certified, else None: the plain reason a reader is told.
     Diagnostic note() const;
 };
 
