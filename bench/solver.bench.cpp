@@ -1,5 +1,6 @@
-// Solver timings: the closed form for one start point, shooting on the shear and on the jet, and in
-// the double gyre, a wind that changes with time (the front's certified solve and the grid in time).
+// Solver timings: the closed form for one start point, shooting on the shear and on the jet, in
+// the double gyre, a wind that changes with time (the front's certified solve and the grid in
+// time), and round ten no-fly zones.
 #include "zermelo/value/grid_solver.hpp"
 #include "zermelo/search/solver.hpp"
 
@@ -120,5 +121,45 @@ void BM_GridRouteDoubleGyre(benchmark::State& state)
         benchmark::DoNotOptimize(zermelo::gridRoute(s));
 }
 BENCHMARK(BM_GridRouteDoubleGyre)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// Ten no-fly zones between A = (−2.5, 0.3) and B = (2.5, −0.2): six circles and four polygons
+/// (one not convex), so that the fastest path goes round several of them.
+zermelo::Scenario tenZones(const char* field)
+{
+    zermelo::Scenario s;
+    s.start = {-2.5, 0.3};
+    s.target = {2.5, -0.2};
+    s.airspeed = 10.0;
+    s.field = zermelo::makeField(field, {}, s.airspeed);
+    using zermelo::CircleZone;
+    using zermelo::PolygonZone;
+    s.obstacles.shapes = {CircleZone{{-1.5, 0.2}, 0.4},
+                          CircleZone{{-0.6, -0.7}, 0.35},
+                          CircleZone{{0.3, 0.5}, 0.45},
+                          CircleZone{{1.4, -0.3}, 0.3},
+                          CircleZone{{-0.2, 1.5}, 0.3},
+                          CircleZone{{1.0, 1.2}, 0.25},
+                          PolygonZone{{{-0.9, 0.0}, {-0.5, -0.1}, {-0.4, 0.3}, {-0.8, 0.4}}},
+                          PolygonZone{{{0.6, -0.6}, {1.0, -0.9}, {0.9, -0.2}}},
+                          PolygonZone{{{1.8, 0.1}, {2.1, 0.1}, {2.1, 0.5}, {1.9, 0.5}, {1.9, 0.3}, {1.8, 0.3}}},
+                          PolygonZone{{{-2.0, -1.0}, {-1.4, -1.1}, {-1.6, -0.6}}}};
+    return s;
+}
+
+// The goal round zones (≤ 50 ms): the whole solve, the grid's check included, in calm air (Arg 0)
+// and in the jet (Arg 1).
+void BM_SolveTenZones(benchmark::State& state)
+{
+    const zermelo::Scenario s = tenZones(state.range(0) == 0 ? "calm" : "jet");
+    zermelo::Solution sol;
+    for (auto _ : state) {
+        sol = zermelo::solve(s);
+        benchmark::DoNotOptimize(sol);
+    }
+    state.counters["rays"] = sol.check.rays;
+    state.counters["grid_agrees"] = sol.check.gridAgrees ? 1.0 : 0.0;
+    state.counters["legs"] = sol.best() ? static_cast<double>(sol.best()->legs.size()) : 0.0;
+}
+BENCHMARK(BM_SolveTenZones)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 } // namespace

@@ -121,9 +121,39 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
         trimPaths(free);
         return free;
     }
-    const double proven = free && free.check.certified ? free.travelTime : free.check.lowerBound;
-    const double horizon = options.maxTime > 0.0 ? options.maxTime : 3.0 * automaticMaxTime(scenario);
-    const detail::ZoneSearchResult found = detail::searchAroundZones(scenario, horizon, std::max(options.pathSamples, 1), {}, options.cancel);
+    const double proven = free.check.certified ? free.travelTime : free.check.lowerBound;
+    // The grid first: its route is a flyable path round the zones, so its time bounds the
+    // optimum from above and is the search's horizon (with a margin for its quadrature); where
+    // the search finds nothing within it, it searches again up to the automatic bound.
+    GridRouteOptions go;
+    if (!scenario.field->stationary())
+        go.cells = 128;
+    go.solver.cancel = options.cancel;
+    for (const PathSample& p : free.candidates.front().path)
+        go.include.push_back(p.position());
+    GridRoute route;
+    bool gridRan = false;
+    try {
+        route = gridRoute(scenario, go);
+        gridRan = true;
+    } catch (const std::exception&) {
+    }
+    if (detail::cancelled(options))
+        return detail::failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
+    const double bound = options.maxTime > 0.0 ? options.maxTime : 3.0 * automaticMaxTime(scenario);
+    const int samples = std::max(options.pathSamples, 1);
+    double horizon = bound;
+    if (gridRan && route.found && route.time * (1.0 + 1e-6) < bound)
+        horizon = route.time * (1.0 + 1e-6);
+    detail::ZoneSearchResult found = detail::searchAroundZones(scenario, horizon, samples, {}, options.cancel);
+    if (found.paths.empty() && !found.cancelled && horizon < bound) {
+        const int rays = found.rays;
+        const std::int64_t steps = found.steps;
+        horizon = bound;
+        found = detail::searchAroundZones(scenario, horizon, samples, {}, options.cancel);
+        found.rays += rays;
+        found.steps += steps;
+    }
     if (found.cancelled || detail::cancelled(options))
         return detail::failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
     Solution sol;
@@ -141,27 +171,15 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
     c.steps = found.steps;
     c.searchCut = found.budgetCut;
     c.timeVarying = !scenario.field->stationary();
-    // The grid's check, with the zones.
-    GridRouteOptions go;
-    if (!scenario.field->stationary())
-        go.cells = 128;
-    go.solver.cancel = options.cancel;
-    if (const Extremal* best = sol.best())
-        for (const PathSample& p : best->path)
-            go.include.push_back(p.position());
-    try {
-        const GridRoute route = gridRoute(scenario, go);
-        c.gridRan = true;
-        if (route.found) {
-            c.gridTime = route.time;
-            c.gridResolution = route.resolution;
-            if (sol) {
-                c.gridGap = (sol.travelTime - route.time) / route.time;
-                c.gridAgrees = route.complete && sol.travelTime <= route.time * (1.0 + 1e-9)
-                    && route.time - sol.travelTime <= route.resolution;
-            }
+    c.gridRan = gridRan;
+    if (gridRan && route.found) {
+        c.gridTime = route.time;
+        c.gridResolution = route.resolution;
+        if (sol) {
+            c.gridGap = (sol.travelTime - route.time) / route.time;
+            c.gridAgrees = route.complete && sol.travelTime <= route.time * (1.0 + 1e-9)
+                && route.time - sol.travelTime <= route.resolution;
         }
-    } catch (const std::exception&) {
     }
     if (!sol) {
         Diagnostic why(DiagnosticCode::ZoneSearchNoPath, {horizon});

@@ -47,6 +47,7 @@ struct Ray {
     int entered = -1;        ///< the zone it entered first (where it stops), or −1
     bool failed = false;
     double tEnd = 0.0;       ///< time flown
+    Vec2 pEnd{kNaN, kNaN};   ///< where it ended (the entry into a zone, or the last point flown)
     std::vector<Touch> zone; ///< per zone: its least clearance before the stop
     Touch target;            ///< its closest approach to B
     double side = 0.0;       ///< which side of it B lies on there: cross(velocity, B − point)
@@ -165,9 +166,9 @@ public:
         start.point = m_sc.start;
         push(std::move(start));
         while (!m_queue.empty() && !m_cut) {
-            const auto [time, id] = m_queue.top();
+            const auto [bound, id] = m_queue.top();
             m_queue.pop();
-            if (time >= m_best.time)
+            if (bound >= m_best.time)
                 break;
             if (++m_sourcesScanned > m_budget.sources) {
                 m_cut = true;
@@ -204,7 +205,11 @@ private:
     {
         m_sources.push_back(std::move(s));
         const int id = static_cast<int>(m_sources.size()) - 1;
-        m_queue.emplace(m_sources.back().time, id);
+        // A*: ordered by the time at the source plus a lower bound of the time from it to B
+        // (its distance at the fastest ground speed), a consistent bound, so that a corner's
+        // label is still its earliest arrival when it is taken.
+        const Source& added = m_sources.back();
+        m_queue.emplace(added.time + lowerBoundToTarget(added), id);
         return id;
     }
 
@@ -233,7 +238,7 @@ private:
             return;
         switch (s.kind) {
         case SourceKind::Start:
-            scanFan(id, 0.0, kTwoPi, 96, true);
+            scanFan(id, 0.0, kTwoPi, 64, true);
             break;
         case SourceKind::Corner: {
             if (s.time > m_cornerLabel[static_cast<std::size_t>(s.zone)][static_cast<std::size_t>(s.index)] + 1e-14 * (1.0 + s.time))
@@ -244,7 +249,7 @@ private:
             const double lengthPrev = (v[static_cast<std::size_t>(s.index)] - v[static_cast<std::size_t>((s.index + n - 1) % n)]).norm();
             startEdge(id, s.zone, s.index, +1, 0.0);
             startEdge(id, s.zone, (s.index + n - 1) % n, -1, lengthPrev);
-            scanFan(id, 0.0, kTwoPi, 96, true);
+            scanFan(id, 0.0, kTwoPi, 64, true);
             break;
         }
         case SourceKind::Arc:
@@ -263,7 +268,7 @@ private:
             }
             if (U > 0.0) {
                 const int rays = s.kind == SourceKind::Arc
-                    ? std::max(12, static_cast<int>(std::ceil(96.0 * std::abs(f.q.back() - f.q.front()) / kTwoPi)))
+                    ? std::max(8, static_cast<int>(std::ceil(64.0 * std::abs(f.q.back() - f.q.front()) / kTwoPi)))
                     : 12;
                 scanFan(id, 0.0, U, rays, false);
             }
@@ -504,13 +509,13 @@ private:
             fan.push_back({hi, fan.front().ray});
         const double range = hi - lo;
         // Refinement: halve an interval while its neighbours differ in what they hit (down to
-        // 2^-12 of the range), or come closer to a zone or to B than they are apart (down to 2^-20).
+        // 2^-10 of the range), or come closer to a zone or to B than they are apart (down to 2^-20).
         for (std::size_t i = 0; i + 1 < fan.size() && !m_cut;) {
             const FanRay& a = fan[i];
             const FanRay& b = fan[i + 1];
             const double width = b.sigma - a.sigma;
             bool split = false;
-            if (a.ray.entered != b.ray.entered && width > range * 0x1p-12)
+            if (a.ray.entered != b.ray.entered && width > range * 0x1p-10)
                 split = true;
             if (!split && width > range * 0x1p-20) {
                 for (std::size_t z = 0; z < m_zones.size() && !split; ++z) {
@@ -544,8 +549,22 @@ private:
                 continue;
             for (std::size_t z = 0; z < m_zones.size(); ++z) {
                 const bool inA = a.ray.entered == static_cast<int>(z), inB = b.ray.entered == static_cast<int>(z);
-                if (inA != inB)
-                    graze(id, s, own, static_cast<int>(z), inA ? a : b, inA ? b : a);
+                if (inA == inB)
+                    continue;
+                // A graze that cannot lead to B before the best arrival (or the horizon) is not
+                // worth finding: between the entering ray's stop and the passing ray's touch, the
+                // graze is no earlier, and no nearer B, than they are less the distance between them.
+                const FanRay& rin = inA ? a : b;
+                const FanRay& rout = inA ? b : a;
+                const Touch& near = rout.ray.zone[z];
+                if (isFinite(near.p) && isFinite(rin.ray.pEnd)) {
+                    const double gap = (near.p - rin.ray.pEnd).norm();
+                    const double start = s.time + (s.kind == SourceKind::Arc || s.kind == SourceKind::Edge ? std::min(a.sigma, b.sigma) : 0.0);
+                    const double reach = std::max(0.0, std::min((near.p - m_B).norm(), (rin.ray.pEnd - m_B).norm()) - gap);
+                    if (start + std::min(near.t, rin.ray.tEnd) - gap / m_speedBound + reach / m_speedBound >= std::min(m_best.time, m_horizon))
+                        continue;
+                }
+                graze(id, s, own, static_cast<int>(z), inA ? a : b, inA ? b : a);
             }
             const Touch& ta = a.ray.target;
             const Touch& tb = b.ray.target;
@@ -558,17 +577,33 @@ private:
     /// Between a ray that enters zone z and one that does not: the ray that touches z.
     void graze(int id, const Source& s, int own, int z, FanRay in, FanRay out)
     {
+        // The clearance of the rays that pass z falls about linearly to 0 at the grazing ray: a
+        // secant step through the last two of them, kept inside the bracket, alternating with
+        // halving, until the passing ray is within 1e-11 |AB| of z.
+        const std::size_t zi = static_cast<std::size_t>(z);
+        double prevSigma = kNaN, prevClear = kNaN;
         for (int k = 0; k < 60 && !m_cut; ++k) {
-            if (std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
+            const double clear = out.ray.zone[zi].clear;
+            if (clear <= 1e-11 * m_scale || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
                 break;
-            const double mid = 0.5 * (in.sigma + out.sigma);
-            FanRay m{mid, traceAt(s, mid, own)};
+            double next = 0.5 * (in.sigma + out.sigma);
+            if (k % 2 == 0 && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
+                const double secant = out.sigma - clear * (out.sigma - prevSigma) / (clear - prevClear);
+                const double lo = std::min(in.sigma, out.sigma), hi = std::max(in.sigma, out.sigma);
+                const double margin = 1e-3 * (hi - lo);
+                if (secant > lo + margin && secant < hi - margin)
+                    next = secant;
+            }
+            FanRay m{next, traceAt(s, next, own)};
             if (m.ray.failed)
                 return;
-            if (m.ray.entered == z)
+            if (m.ray.entered == z) {
                 in = std::move(m);
-            else
+            } else {
+                prevSigma = out.sigma;
+                prevClear = clear;
                 out = std::move(m);
+            }
         }
         const Touch& touch = out.ray.zone[static_cast<std::size_t>(z)];
         if (!std::isfinite(touch.clear) || std::abs(touch.clear) > 1e-6 * m_scale || !isFinite(touch.p))
@@ -645,20 +680,34 @@ private:
     /// Between two rays passing B on opposite sides: the ray through B.
     void arrival(int id, const Source& s, int own, FanRay a, FanRay b)
     {
-        for (int k = 0; k < 70 && !m_cut; ++k) {
-            if (a.ray.target.clear <= 1e-11 * m_scale || std::abs(a.sigma - b.sigma) <= 1e-16 * (1.0 + std::abs(a.sigma)))
+        // The signed miss (the distance, signed by the side B lies on) is smooth and changes sign
+        // at the ray through B: the Illinois variant of regula falsi, with halving where a step
+        // lands far from both ends (the closest approach jumped elsewhere on the ray).
+        const auto signedMiss = [](const FanRay& r) { return r.ray.side > 0.0 ? r.ray.target.clear : -r.ray.target.clear; };
+        double fa = signedMiss(a), fb = signedMiss(b);
+        for (int k = 0; k < 60 && !m_cut; ++k) {
+            if (std::min(a.ray.target.clear, b.ray.target.clear) <= 1e-11 * m_scale
+                || std::abs(a.sigma - b.sigma) <= 1e-16 * (1.0 + std::abs(a.sigma)))
                 break;
-            const double mid = 0.5 * (a.sigma + b.sigma);
-            FanRay m{mid, traceAt(s, mid, own)};
+            double next = b.sigma - fb * (b.sigma - a.sigma) / (fb - fa);
+            const double lo = std::min(a.sigma, b.sigma), hi = std::max(a.sigma, b.sigma);
+            if (!(next > lo && next < hi) || k % 4 == 3)
+                next = 0.5 * (a.sigma + b.sigma);
+            FanRay m{next, traceAt(s, next, own)};
             if (m.ray.failed || !std::isfinite(m.ray.target.clear))
                 return;
-            if ((m.ray.side > 0.0) == (a.ray.side > 0.0))
-                a = std::move(m);
-            else
-                b = std::move(m);
-            if (b.ray.target.clear < a.ray.target.clear)
-                std::swap(a, b);
+            const double fm = signedMiss(m);
+            if ((fm > 0.0) == (fb > 0.0)) {
+                fa *= 0.5; // Illinois: the end kept is weighted down
+            } else {
+                a = std::move(b);
+                fa = fb;
+            }
+            b = std::move(m);
+            fb = fm;
         }
+        if (b.ray.target.clear < a.ray.target.clear)
+            std::swap(a, b);
         const Touch& t = a.ray.target;
         if (!(t.clear <= 1e-8 * m_scale))
             return;
@@ -718,6 +767,10 @@ private:
         double dPrev = (p0 - m_B).norm();
         std::int64_t steps = 0;
         while (tPrev < duration) {
+            // Too far from B to reach it before the horizon by any path, through a zone's
+            // boundary or not: nothing after this can matter.
+            if (dPrev > m_speedBound * (duration - tPrev))
+                break;
             if (++steps > 200000 || ++m_steps > m_budget.steps) {
                 if (m_steps > m_budget.steps)
                     m_cut = true;
@@ -739,7 +792,13 @@ private:
             const double tEnd = std::min(t1, duration);
             Vec2 pEnd, vEnd;
             at(tEnd, pEnd, vEnd);
-            const int m = std::clamp(static_cast<int>(std::ceil((pEnd - pPrev).norm() / m_delta)), 1, 256);
+            // Pieces of at most m_delta, or of half the distance to the nearest zone or to B
+            // where that is more (clearance is 1-Lipschitz: nothing is missed in between).
+            double nearest = dPrev;
+            for (double c : cPrev)
+                nearest = std::min(nearest, std::abs(c));
+            const double piece = std::max(m_delta, 0.5 * nearest);
+            const int m = std::clamp(static_cast<int>(std::ceil((pEnd - pPrev).norm() / piece)), 1, 256);
             bool stopped = false;
             for (int i = 1; i <= m && !stopped; ++i) {
                 const double ta = tPrev + (tEnd - tPrev) * (i - 1) / m, tb = tPrev + (tEnd - tPrev) * i / m;
@@ -871,6 +930,13 @@ private:
                 }
                 pPrev = pb;
                 r.tEnd = pieceEnd;
+                if (stopped) {
+                    Vec2 pe, ve;
+                    at(pieceEnd, pe, ve);
+                    r.pEnd = pe;
+                } else {
+                    r.pEnd = pb;
+                }
             }
             if (stopped)
                 break;

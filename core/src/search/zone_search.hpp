@@ -1,4 +1,4 @@
-// The search for the fastest path round no-fly zones (core/MATH.md § No-fly zones): a label-setting
+// The search for the fastest path round no-fly zones (core/MATH.md § No-fly zones): a label-setting (A*)
 // search over the sources a path can leave from (A, the zones' corners, the points of their
 // boundaries), each scanned by a fan of free extremals. Not part of the public API.
 #pragma once
