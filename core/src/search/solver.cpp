@@ -184,6 +184,8 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
     if (!sol) {
         Diagnostic why(DiagnosticCode::ZoneSearchNoPath, {horizon});
         why.note(Diagnostic(DiagnosticCode::LeadNoPath));
+        if (gridRan && !route.found && route.reason)
+            why = *route.reason; // the zones wall B (or A) in
         const GlobalCheck check = sol.check;
         sol = detail::failure(SolveStatus::NotFound, SolveMethod::Shooting, why);
         sol.check = check;
