@@ -137,6 +137,22 @@ public:
                 m_corners.emplace_back();
             }
         }
+        for (const auto& shape : m_zones.shapes) {
+            Bounding b;
+            if (const auto* c = std::get_if<CircleZone>(&shape)) {
+                b.centre = c->center;
+                b.radius = c->radius;
+            } else {
+                const auto& v = std::get<PolygonZone>(shape).vertices;
+                b.polygon = true;
+                b.centre = Vec2::Zero();
+                for (const Vec2& q : v)
+                    b.centre += q / static_cast<double>(v.size());
+                for (const Vec2& q : v)
+                    b.radius = std::max(b.radius, (q - b.centre).norm());
+            }
+            m_bounding.push_back(b);
+        }
         m_cornerLabel.resize(m_zones.size());
         for (std::size_t z = 0; z < m_zones.size(); ++z)
             m_cornerLabel[z].assign(m_polygons[z].size(), kInf);
@@ -724,6 +740,17 @@ private:
 
     // --- rays --------------------------------------------------------------------------------
 
+    /// The clearance from zone z, exact within 4 m_delta of it; farther from a polygon, the
+    /// distance from its bounding circle, a lower bound (cheaper than every edge's distance).
+    double clearance(std::size_t z, const Vec2& p) const
+    {
+        const Bounding& b = m_bounding[z];
+        const double far = (p - b.centre).norm() - b.radius;
+        if (b.polygon && far > 4.0 * m_delta)
+            return far;
+        return b.polygon ? shapeClearance(m_zones.shapes[z], p) : far;
+    }
+
     /// Traces the free extremal from p0 at heading beta0, leaving at t0 (h after the departure),
     /// for `duration`, stopping where it enters a zone. Along it the least clearance from each zone
     /// and the closest approach to B are refined by golden section on the dense output wherever
@@ -750,20 +777,20 @@ private:
         double tPrev = 0.0;
         Vec2 pPrev = p0;
         HeadingVectorState y{};
-        const auto at = [&](double t, Vec2& p, Vec2& v) {
+        // The position at t, and (for a touch) the ground velocity there.
+        const auto place = [&](double t) {
             stepper.calc_state(t, y);
-            p = Vec2(y[0], y[1]);
-            const double inv = 1.0 / std::hypot(y[2], y[3]);
+            return Vec2(y[0], y[1]);
+        };
+        const auto at = [&](double t, Vec2& p, Vec2& v) {
+            p = place(t);
+            const double inv = 1.0 / std::sqrt(y[2] * y[2] + y[3] * y[3]);
             v = m_V * Vec2(y[2] * inv, y[3] * inv) + m_field.velocity(p, m_sc.depart + t0 + t);
         };
-        const auto clearanceAt = [&](std::size_t z, double t) {
-            Vec2 p, v;
-            at(t, p, v);
-            return shapeClearance(m_zones.shapes[z], p);
-        };
+        const auto clearanceAt = [&](std::size_t z, double t) { return clearance(z, place(t)); };
         std::vector<double> cPrev(m_zones.size());
         for (std::size_t z = 0; z < m_zones.size(); ++z)
-            cPrev[z] = shapeClearance(m_zones.shapes[z], p0);
+            cPrev[z] = clearance(z, p0);
         double dPrev = (p0 - m_B).norm();
         std::int64_t steps = 0;
         while (tPrev < duration) {
@@ -790,8 +817,7 @@ private:
                 break;
             }
             const double tEnd = std::min(t1, duration);
-            Vec2 pEnd, vEnd;
-            at(tEnd, pEnd, vEnd);
+            const Vec2 pEnd = place(tEnd);
             // Pieces of at most m_delta, or of half the distance to the nearest zone or to B
             // where that is more (clearance is 1-Lipschitz: nothing is missed in between).
             double nearest = dPrev;
@@ -802,14 +828,13 @@ private:
             bool stopped = false;
             for (int i = 1; i <= m && !stopped; ++i) {
                 const double ta = tPrev + (tEnd - tPrev) * (i - 1) / m, tb = tPrev + (tEnd - tPrev) * i / m;
-                Vec2 pb, vb;
-                at(tb, pb, vb);
+                const Vec2 pb = place(tb);
                 const double len = 1.01 * (pb - pPrev).norm() + 1e-15;
                 // Zones: the earliest entry in this piece, and the least clearances.
                 double entry = kInf;
                 int entryZone = -1;
                 for (std::size_t z = 0; z < m_zones.size(); ++z) {
-                    const double cb = shapeClearance(m_zones.shapes[z], pb);
+                    const double cb = clearance(z, pb);
                     const bool mine = static_cast<int>(z) == own;
                     double lowest = std::min(cPrev[z], cb);
                     double tLow = cPrev[z] < cb ? ta : tb;
@@ -882,8 +907,7 @@ private:
                 }
                 // B: the closest approach in this piece (up to the stop).
                 {
-                    Vec2 pe, ve;
-                    at(pieceEnd, pe, ve);
+                    const Vec2 pe = place(pieceEnd);
                     const double de = (pe - m_B).norm();
                     const double bound = 0.5 * (dPrev + de - 1.01 * (pe - pPrev).norm());
                     double best = std::min(dPrev, de);
@@ -891,11 +915,7 @@ private:
                     if (bound < 2.0 * m_delta && bound < r.target.clear) {
                         double lo = ta, hi = pieceEnd;
                         constexpr double g = 0.6180339887498949;
-                        const auto dist = [&](double t) {
-                            Vec2 p, v;
-                            at(t, p, v);
-                            return (p - m_B).norm();
-                        };
+                        const auto dist = [&](double t) { return (place(t) - m_B).norm(); };
                         double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
                         double f1 = dist(x1), f2 = dist(x2);
                         for (int k = 0; k < 50; ++k) {
@@ -931,9 +951,7 @@ private:
                 pPrev = pb;
                 r.tEnd = pieceEnd;
                 if (stopped) {
-                    Vec2 pe, ve;
-                    at(pieceEnd, pe, ve);
-                    r.pEnd = pe;
+                    r.pEnd = place(pieceEnd);
                 } else {
                     r.pEnd = pb;
                 }
@@ -1045,6 +1063,12 @@ private:
     ZoneBudget m_budget;
     const std::atomic<bool>* m_cancel;
     double m_scale = 1.0, m_tol = 0.0, m_delta = 0.01, m_absTol = 1e-11, m_speedBound = 1.0;
+    struct Bounding {
+        Vec2 centre{0.0, 0.0};
+        double radius = 0.0;
+        bool polygon = false;
+    };
+    std::vector<Bounding> m_bounding; ///< each zone's circle: itself, or the one round the polygon
     std::vector<std::vector<Vec2>> m_polygons;
     std::vector<std::vector<char>> m_corners;
     std::vector<std::vector<double>> m_cornerLabel;
