@@ -265,7 +265,7 @@ private:
             const double lengthPrev = (v[static_cast<std::size_t>(s.index)] - v[static_cast<std::size_t>((s.index + n - 1) % n)]).norm();
             startEdge(id, s.zone, s.index, +1, 0.0);
             startEdge(id, s.zone, (s.index + n - 1) % n, -1, lengthPrev);
-            scanFan(id, 0.0, kTwoPi, 64, true);
+            scanFan(id, 0.0, kTwoPi, 40, true);
             break;
         }
         case SourceKind::Arc:
@@ -284,7 +284,7 @@ private:
             }
             if (U > 0.0) {
                 const int rays = s.kind == SourceKind::Arc
-                    ? std::max(8, static_cast<int>(std::ceil(64.0 * std::abs(f.q.back() - f.q.front()) / kTwoPi)))
+                    ? std::max(6, static_cast<int>(std::ceil(40.0 * std::abs(f.q.back() - f.q.front()) / kTwoPi)))
                     : 12;
                 scanFan(id, 0.0, U, rays, false);
             }
