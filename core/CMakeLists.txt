@@ -88,10 +88,12 @@ set(ZERMELO_CORE_THEORY
 set(ZERMELO_CORE_VALUE
   include/zermelo/value/contour.hpp
   include/zermelo/value/corridor.hpp
+  include/zermelo/value/enclosure.hpp
   include/zermelo/value/grid_solver.hpp
   include/zermelo/value/time_to_go_map.hpp
   src/value/contour.cpp
   src/value/corridor.cpp
+  src/value/enclosure.cpp
   src/value/grid_in_time.hpp
   src/value/grid_solver.cpp
   src/value/time_to_go_map.cpp

@@ -6,6 +6,7 @@
 
 #include "zermelo/base/diagnostic.hpp"
 #include "zermelo/numerics/dynamics.hpp"
+#include "zermelo/value/enclosure.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <variant>
 
 namespace zermelo {
 
@@ -211,6 +213,80 @@ void forNodesWithin(const GridSpec& grid, const Vec2& p, double r, Fn&& fn)
                 fn(j * grid.nx + i);
 }
 
+/// The box of one zone (its vertices', or the circle's square).
+Box shapeBox(const ObstacleShape& shape)
+{
+    if (const auto* c = std::get_if<CircleZone>(&shape))
+        return {c->center.x() - c->radius, c->center.x() + c->radius, c->center.y() - c->radius, c->center.y() + c->radius};
+    Box box{kInf, -kInf, kInf, -kInf};
+    for (const Vec2& p : std::get<PolygonZone>(shape).vertices)
+        box = {std::min(box.xMin, p.x()), std::max(box.xMax, p.x()), std::min(box.yMin, p.y()), std::max(box.yMax, p.y())};
+    return box;
+}
+
+/// The no-fly zones seen from the nodes of a grid (core/MATH.md § No-fly zones on the grid): each
+/// node's clearance, the least signed distance to a zone's boundary over the zones within `reach`
+/// of it (+∞ farther), so that a node is removed where it lies deeper than the tolerance in a zone
+/// and an edge is tested against the zones only where it may reach one: an edge of length L from a
+/// node of clearance c > L lies in the disk of radius c round it, which no zone enters.
+class ZoneGuard {
+public:
+    /// `reach` (km): the longest edge or link the grid tests.
+    ZoneGuard(const Scenario& scenario, const GridSpec& grid, double reach)
+        : m_obstacles(&scenario.obstacles), m_active(!scenario.obstacles.empty()),
+          m_tolerance(obstacleTolerance(scenario.obstacles, scenario.start, scenario.target))
+    {
+        if (!m_active)
+            return;
+        m_clearance.assign(static_cast<std::size_t>(grid.nx) * grid.ny, kInf);
+        const double hx = grid.box.width() / grid.nx, hy = grid.box.height() / grid.ny;
+        for (const ObstacleShape& shape : scenario.obstacles.shapes) {
+            const Box b = shapeBox(shape);
+            const int i0 = std::max(0, static_cast<int>(std::floor((b.xMin - reach - grid.box.xMin) / hx - 0.5)));
+            const int i1 = std::min(grid.nx - 1, static_cast<int>(std::ceil((b.xMax + reach - grid.box.xMin) / hx - 0.5)));
+            const int j0 = std::max(0, static_cast<int>(std::floor((b.yMin - reach - grid.box.yMin) / hy - 0.5)));
+            const int j1 = std::min(grid.ny - 1, static_cast<int>(std::ceil((b.yMax + reach - grid.box.yMin) / hy - 0.5)));
+            if (i0 > i1 || j0 > j1)
+                continue;
+            detail::TaskPool::ofThisThread().run(j1 - j0 + 1, [&](int row) {
+                const int j = j0 + row;
+                for (int i = i0; i <= i1; ++i) {
+                    double& c = m_clearance[static_cast<std::size_t>(j) * grid.nx + i];
+                    c = std::min(c, shapeClearance(shape, grid.cellCentre(i, j)));
+                }
+            });
+        }
+    }
+
+    /// There are zones at all.
+    bool active() const { return m_active; }
+    /// The node lies in a zone deeper than the tolerance (it gets no value).
+    bool blocked(std::size_t node) const { return m_active && m_clearance[node] < -m_tolerance; }
+    /// The edge a → b (nodes, at pa and pb, of length L) leaves every zone's interior.
+    bool edgeClear(std::size_t a, std::size_t b, const Vec2& pa, const Vec2& pb, double length) const
+    {
+        if (!m_active || m_clearance[a] > length || m_clearance[b] > length)
+            return true;
+        return m_obstacles->segmentClear(pa, pb, m_tolerance);
+    }
+    /// The link between a free point p (A or B) and the node at q.
+    bool linkClear(const Vec2& p, std::size_t node, const Vec2& q) const
+    {
+        return !m_active || (!blocked(node) && (m_clearance[node] > (q - p).norm() || m_obstacles->segmentClear(p, q, m_tolerance)));
+    }
+    /// The straight link between two free points.
+    bool pointsClear(const Vec2& p, const Vec2& q) const { return !m_active || m_obstacles->segmentClear(p, q, m_tolerance); }
+
+private:
+    const Obstacles* m_obstacles;
+    bool m_active;
+    double m_tolerance;
+    std::vector<double> m_clearance; ///< per node (km), empty without zones
+};
+
+/// The longest edge of any stencil on a grid of spacing hx, hy, with a margin (km).
+double longestEdge(double hx, double hy) { return kWideRadii.back() * std::hypot(hx, hy) * 1.0001; }
+
 /// Dijkstra over the grid graph from one end point, with a predecessor per node (the next node
 /// towards the end point; −1 for a node linked to the end point itself).
 class Dijkstra {
@@ -221,6 +297,7 @@ public:
           m_stencil(stencil(options.stencilRadius, m_hx, m_hy)),
           m_wide{stencil(kWideRadii[0], m_hx, m_hy), stencil(kWideRadii[1], m_hx, m_hy), stencil(kWideRadii[2], m_hx, m_hy)},
           m_lattice(*scenario.field, scenario.airspeed, grid, detail::TaskPool::ofThisThread()),
+          m_zones(scenario, grid, longestEdge(m_hx, m_hy)),
           m_time(static_cast<std::size_t>(grid.nx) * grid.ny, kInf),
           m_next(m_time.size(), -2)
     {
@@ -268,6 +345,9 @@ public:
     /// The time of the straight segment between a free point and a node, flown from → to.
     double linkTime(const Vec2& from, const Vec2& to) const { return straightTime(*m_sc.field, m_sc.airspeed, from, to, 2); }
 
+    /// The no-fly zones on this grid.
+    const ZoneGuard& zones() const { return m_zones; }
+
 private:
     using Entry = std::pair<double, int>;
 
@@ -283,6 +363,8 @@ private:
         const Vec2 end = endPoint();
         forNodesNear(end, [&](int node) {
             const Vec2 p = position(node);
+            if (!m_zones.linkClear(end, static_cast<std::size_t>(node), p))
+                return;
             const double t = m_direction == GridDirection::ToTarget ? linkTime(p, end) : linkTime(end, p);
             if (t < m_time[static_cast<std::size_t>(node)]) {
                 m_time[static_cast<std::size_t>(node)] = t;
@@ -312,12 +394,13 @@ private:
             if (oi < 0 || oj < 0 || oi >= m_grid.nx || oj >= m_grid.ny)
                 continue;
             const std::size_t other = static_cast<std::size_t>(index(oi, oj));
-            if (m_time[other] <= t)
+            if (m_time[other] <= t || m_zones.blocked(other))
                 continue; // settled already (or as good): no segment takes a negative time
             const int ai = sign > 0 ? i : oi, aj = sign > 0 ? j : oj; // the segment's first node along +d
             const double candidate = t + segmentTime(m_lattice.at(2 * ai, 2 * aj), m_lattice.at(2 * ai + d.di, 2 * aj + d.dj),
                                                      m_lattice.at(2 * (ai + d.di), 2 * (aj + d.dj)), d, V);
-            if (candidate < m_time[other]) {
+            if (candidate < m_time[other]
+                && m_zones.edgeClear(static_cast<std::size_t>(node), other, position(node), position(static_cast<int>(other)), d.length)) {
                 m_time[other] = candidate;
                 m_next[other] = node;
                 m_heap.push({candidate, static_cast<int>(other)});
@@ -333,6 +416,7 @@ private:
     std::vector<Direction> m_stencil;
     std::array<std::vector<Direction>, kWideRadii.size()> m_wide; ///< where the wind is much faster than V
     HalfLattice m_lattice;
+    ZoneGuard m_zones;
     std::vector<double> m_time;
     std::vector<int> m_next;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_heap;
@@ -361,9 +445,12 @@ public:
         : m_sc(scenario), m_grid(grid), m_options(options), m_hx(grid.box.width() / grid.nx), m_hy(grid.box.height() / grid.ny),
           m_stencil(stencil(options.stencilRadius, m_hx, m_hy)),
           m_wide{stencil(kWideRadii[0], m_hx, m_hy), stencil(kWideRadii[1], m_hx, m_hy), stencil(kWideRadii[2], m_hx, m_hy)},
-          m_time(static_cast<std::size_t>(grid.nx) * grid.ny, kInf), m_prev(m_time.size(), -2)
+          m_zones(scenario, grid, longestEdge(m_hx, m_hy)), m_time(static_cast<std::size_t>(grid.nx) * grid.ny, kInf),
+          m_prev(m_time.size(), -2)
     {
         forNodesNear(m_sc.start, [&](int node) {
+            if (!m_zones.linkClear(m_sc.start, static_cast<std::size_t>(node), position(node)))
+                return;
             const double t = linkDuration(m_sc.start, position(node), 0.0);
             if (t < m_time[static_cast<std::size_t>(node)]) {
                 m_time[static_cast<std::size_t>(node)] = t;
@@ -413,6 +500,9 @@ public:
         forNodesWithin(m_grid, p, reach(), fn);
     }
 
+    /// The no-fly zones on this grid.
+    const ZoneGuard& zones() const { return m_zones; }
+
     /// The straight link between a free point and a node (or B), flown from τ after the departure.
     double linkDuration(const Vec2& from, const Vec2& to, double tau) const
     {
@@ -450,13 +540,13 @@ private:
                 if (oi < 0 || oj < 0 || oi >= m_grid.nx || oj >= m_grid.ny)
                     continue;
                 const std::size_t other = static_cast<std::size_t>(oj * m_grid.nx + oi);
-                if (m_time[other] <= tau)
+                if (m_time[other] <= tau || m_zones.blocked(other))
                     continue; // settled already (or as good): no segment takes a negative time
                 // One Runge–Kutta step, halved where the wind changes fast against it: Simpson's
                 // rule on the stationary grid's three points when the wind does not change.
                 const double candidate =
                     tau + detail::segmentDurationAlong(*m_sc.field, V, p, latticePoint(oi, oj), d.e, d.n, d.length, clock, 1, &m_steps);
-                if (candidate < m_time[other]) {
+                if (candidate < m_time[other] && m_zones.edgeClear(static_cast<std::size_t>(node), other, p, latticePoint(oi, oj), d.length)) {
                     m_time[other] = candidate;
                     m_prev[other] = node;
                     m_heap.push({candidate, static_cast<int>(other)});
@@ -472,6 +562,7 @@ private:
     std::vector<Direction> m_stencil;
     std::array<std::vector<Direction>, kWideRadii.size()> m_wide;
     Vec2 m_origin = m_grid.cellCentre(0, 0);
+    ZoneGuard m_zones;
     std::int64_t m_steps = 0; ///< Runge–Kutta steps of the segments flown so far
     bool m_workCut = false;
     std::vector<double> m_time; ///< τ of each node's label (h after the departure)
@@ -613,10 +704,90 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
 
 namespace {
 
+/// The value function on a grid and, when asked, each node's stated resolution: routeResolution of
+/// the node's chain of segments to the end point (its directional error and two cells at its
+/// slowest ground speed), NaN where the node has no value.
+struct SolvedGrid {
+    ValueGrid values;
+    std::vector<double> resolution;
+};
+
+/// Each node's routeResolution along its chain: nodes in the order of their values (a node's
+/// successor on its chain, `link(node)`, −1 for the end point, has the smaller value), each adding
+/// its own segment's directional error and ground speed to its successor's. `forward`: the chain
+/// is flown from the end point to the node (FromStart), else from the node to it; `inTime`: the
+/// wind of a segment at the clock time its midpoint is passed (values are times after t0).
+template <class Link, class Position>
+std::vector<double> chainResolution(const Scenario& scenario, const GridSpec& grid, const std::vector<double>& values, const Vec2& end,
+                                    bool forward, bool inTime, int stencilRadius, Link&& link, Position&& position)
+{
+    const std::size_t n = values.size();
+    const std::vector<double> angles = stencilAngles(stencilRadius);
+    const std::array<std::vector<double>, kWideRadii.size()> wide{stencilAngles(kWideRadii[0]), stencilAngles(kWideRadii[1]),
+                                                                  stencilAngles(kWideRadii[2])};
+    const double V = scenario.airspeed;
+    // The segment of each node's own: its directional error times its time, and 1/g.
+    std::vector<double> own(n, 0.0), slow(n, 0.0);
+    detail::TaskPool::ofThisThread().run(grid.ny, [&](int j) {
+        for (int i = 0; i < grid.nx; ++i) {
+            const std::size_t node = static_cast<std::size_t>(j) * grid.nx + i;
+            if (!std::isfinite(values[node]))
+                continue;
+            const int next = link(static_cast<int>(node));
+            const Vec2 p = position(static_cast<int>(node)), q = next >= 0 ? position(next) : end;
+            const double tq = next >= 0 ? values[static_cast<std::size_t>(next)] : 0.0;
+            const Vec2 d = forward ? p - q : q - p;
+            const double length = d.norm();
+            if (!(length > 0.0))
+                continue;
+            const double clock = inTime ? scenario.depart + 0.5 * (values[node] + tq) : kStationaryTime;
+            const Vec2 u = d / length, w = scenario.field->velocity(0.5 * (p + q), clock);
+            const double g = groundSpeedAlong(w, V, u);
+            if (!(g > 0.0))
+                continue;
+            const double speed = w.norm();
+            own[node] = directionalError(w, V, u, speed > kWideStencilWind * V ? wide[wideStencil(speed, V)] : angles) * length / g;
+            slow[node] = 1.0 / g;
+        }
+    });
+    std::vector<std::size_t> order;
+    for (std::size_t node = 0; node < n; ++node)
+        if (std::isfinite(values[node]))
+            order.push_back(node);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    std::vector<double> sum(n, 0.0);
+    for (const std::size_t node : order) {
+        const int next = link(static_cast<int>(node));
+        if (next >= 0) {
+            sum[node] = sum[static_cast<std::size_t>(next)] + own[node];
+            slow[node] = std::max(slow[node], slow[static_cast<std::size_t>(next)]);
+        } else {
+            sum[node] = own[node];
+        }
+    }
+    const double cell = std::max(grid.box.width() / grid.nx, grid.box.height() / grid.ny);
+    std::vector<double> out(n, kNaN);
+    for (const std::size_t node : order)
+        out[node] = sum[node] + 2.0 * cell * slow[node];
+    return out;
+}
+
+/// The node values of a finished search, NaN where none.
+template <class Search>
+std::vector<double> nodeValues(const Search& search, const GridSpec& grid)
+{
+    std::vector<double> values(static_cast<std::size_t>(grid.nx) * grid.ny);
+    for (int node = 0; node < grid.nx * grid.ny; ++node) {
+        const double t = search.time(node);
+        values[static_cast<std::size_t>(node)] = std::isfinite(t) ? t : kNaN;
+    }
+    return values;
+}
+
 /// The value function from A departing at t0 in a wind that changes with time (TimeDijkstra); the
 /// time to go to B would depend on the arrival time as well, and is refused.
-ValueGrid gridValueFunctionInTime(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
-                                  const GridSolverOptions& options)
+SolvedGrid solveGridInTime(const Scenario& scenario, const GridSpec& grid, GridDirection direction, const GridSolverOptions& options,
+                           bool withResolution)
 {
     if (const auto problem = validateScenario(scenario))
         throw DiagnosticError(*problem);
@@ -625,15 +796,37 @@ ValueGrid gridValueFunctionInTime(const Scenario& scenario, const GridSpec& grid
     requireGrid(grid);
     requireOptions(options);
     TimeDijkstra dijkstra(scenario, grid, options);
-    ValueGrid out;
-    out.grid = grid;
-    out.direction = direction;
-    out.complete = dijkstra.run(kInf, [](int, double) {});
-    out.values.resize(static_cast<std::size_t>(grid.nx) * grid.ny);
-    for (int node = 0; node < grid.nx * grid.ny; ++node) {
-        const double t = dijkstra.time(node);
-        out.values[static_cast<std::size_t>(node)] = std::isfinite(t) ? t : kNaN;
-    }
+    SolvedGrid out;
+    out.values.grid = grid;
+    out.values.direction = direction;
+    out.values.complete = dijkstra.run(kInf, [](int, double) {});
+    out.values.values = nodeValues(dijkstra, grid);
+    if (withResolution && out.values.complete)
+        out.resolution = chainResolution(
+            scenario, grid, out.values.values, scenario.start, true, true, options.stencilRadius,
+            [&](int node) { return dijkstra.previous(node); }, [&](int node) { return dijkstra.position(node); });
+    return out;
+}
+
+SolvedGrid solveGrid(const Scenario& scenario, const GridSpec& grid, GridDirection direction, const GridSolverOptions& options,
+                     bool withResolution)
+{
+    if (scenario.field && !scenario.field->stationary())
+        return solveGridInTime(scenario, grid, direction, options, withResolution);
+    if (const auto problem = validateStationaryScenario(scenario))
+        throw DiagnosticError(*problem);
+    requireGrid(grid);
+    requireOptions(options);
+    Dijkstra dijkstra(scenario, grid, direction, options);
+    SolvedGrid out;
+    out.values.grid = grid;
+    out.values.direction = direction;
+    out.values.complete = dijkstra.run();
+    out.values.values = nodeValues(dijkstra, grid);
+    if (withResolution && out.values.complete)
+        out.resolution = chainResolution(
+            scenario, grid, out.values.values, dijkstra.endPoint(), direction == GridDirection::FromStart, false,
+            options.stencilRadius, [&](int node) { return dijkstra.next(node); }, [&](int node) { return dijkstra.position(node); });
     return out;
 }
 
@@ -642,23 +835,7 @@ ValueGrid gridValueFunctionInTime(const Scenario& scenario, const GridSpec& grid
 ValueGrid gridValueFunction(const Scenario& scenario, const GridSpec& grid, GridDirection direction,
                             const GridSolverOptions& options)
 {
-    if (scenario.field && !scenario.field->stationary())
-        return gridValueFunctionInTime(scenario, grid, direction, options);
-    if (const auto problem = validateStationaryScenario(scenario))
-        throw DiagnosticError(*problem);
-    requireGrid(grid);
-    requireOptions(options);
-    Dijkstra dijkstra(scenario, grid, direction, options);
-    ValueGrid out;
-    out.grid = grid;
-    out.direction = direction;
-    out.complete = dijkstra.run();
-    out.values.resize(static_cast<std::size_t>(grid.nx) * grid.ny);
-    for (int node = 0; node < grid.nx * grid.ny; ++node) {
-        const double t = dijkstra.time(node);
-        out.values[static_cast<std::size_t>(node)] = std::isfinite(t) ? t : kNaN;
-    }
-    return out;
+    return solveGrid(scenario, grid, direction, options, false).values;
 }
 
 namespace {
@@ -676,9 +853,27 @@ GridSpec routeGrid(const Scenario& scenario, const std::vector<Vec2>& include, i
             box.yMin = std::min(box.yMin, p.y());
             box.yMax = std::max(box.yMax, p.y());
         }
-    const double extent = std::max({box.width(), box.height(), 1e-9 * (1.0 + A.norm() + B.norm())});
-    const double margin = 0.5 * extent;
-    box = {box.xMin - margin, box.xMax + margin, box.yMin - margin, box.yMax + margin};
+    const auto grown = [&](const Box& b) {
+        const double extent = std::max({b.width(), b.height(), 1e-9 * (1.0 + A.norm() + B.norm())});
+        const double margin = 0.5 * extent;
+        return Box{b.xMin - margin, b.xMax + margin, b.yMin - margin, b.yMax + margin};
+    };
+    // A zone that reaches into the grid is taken in whole, with the margin, so that the ways round
+    // it lie on the grid; taking one in may bring others in (at most once each).
+    std::vector<char> taken(scenario.obstacles.size(), 0);
+    for (bool more = true; more;) {
+        more = false;
+        const Box outer = grown(box);
+        for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
+            const Box z = shapeBox(scenario.obstacles.shapes[k]);
+            if (taken[k] || z.xMin > outer.xMax || z.xMax < outer.xMin || z.yMin > outer.yMax || z.yMax < outer.yMin)
+                continue;
+            taken[k] = 1;
+            more = true;
+            box = {std::min(box.xMin, z.xMin), std::max(box.xMax, z.xMax), std::min(box.yMin, z.yMin), std::max(box.yMax, z.yMax)};
+        }
+    }
+    box = grown(box);
     const double h = std::max(box.width(), box.height()) / cells;
     GridSpec grid;
     grid.nx = std::max(2, static_cast<int>(std::ceil(box.width() / h)));
@@ -699,7 +894,10 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
     // A is linked to the nodes within reach; the route is found once no pending node can improve
     // on the best link from A (every link takes a positive time).
     std::vector<std::pair<int, double>> links; // node, time A → node
-    dijkstra.forNodesNear(A, [&](int node) { links.push_back({node, dijkstra.linkTime(A, dijkstra.position(node))}); });
+    dijkstra.forNodesNear(A, [&](int node) {
+        if (dijkstra.zones().linkClear(A, static_cast<std::size_t>(node), dijkstra.position(node)))
+            links.push_back({node, dijkstra.linkTime(A, dijkstra.position(node))});
+    });
     double best = kInf;
     int bestNode = -1;
     for (;;) {
@@ -715,7 +913,8 @@ GridRoute routeOn(const Scenario& scenario, const GridSpec& grid, const GridSolv
         if (!(dijkstra.leastPending() < best))
             break;
     }
-    if (const double direct = (B - A).norm() <= dijkstra.reach() ? dijkstra.linkTime(A, B) : kInf; direct < best) {
+    if (const double direct = (B - A).norm() <= dijkstra.reach() && dijkstra.zones().pointsClear(A, B) ? dijkstra.linkTime(A, B) : kInf;
+        direct < best) {
         best = direct;
         bestNode = -2;
     }
@@ -746,8 +945,10 @@ GridRoute routeOnInTime(const Scenario& scenario, const GridSpec& grid, const Gr
     out.grid = grid;
     TimeDijkstra dijkstra(scenario, grid, options);
     std::vector<char> nearB(static_cast<std::size_t>(grid.nx) * grid.ny, 0);
-    dijkstra.forNodesNear(B, [&](int node) { nearB[static_cast<std::size_t>(node)] = 1; });
-    double best = (B - A).norm() <= dijkstra.reach() ? dijkstra.linkDuration(A, B, 0.0) : kInf;
+    dijkstra.forNodesNear(B, [&](int node) {
+        nearB[static_cast<std::size_t>(node)] = dijkstra.zones().linkClear(B, static_cast<std::size_t>(node), dijkstra.position(node)) ? 1 : 0;
+    });
+    double best = (B - A).norm() <= dijkstra.reach() && dijkstra.zones().pointsClear(A, B) ? dijkstra.linkDuration(A, B, 0.0) : kInf;
     int bestNode = -2;
     out.complete = dijkstra.run(best, [&](int node, double tau) {
         if (!nearB[static_cast<std::size_t>(node)])
@@ -796,8 +997,11 @@ GridRoute gridRouteInTime(const Scenario& scenario, const GridRouteOptions& opti
         throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxGridNodesPerSide}}));
     const GridSpec grid = routeGrid(scenario, options.include, options.cells);
     GridRoute out = routeOnInTime(scenario, grid, options.solver);
-    if (!out.found)
+    if (!out.found) {
+        if (out.complete && !scenario.obstacles.empty())
+            out.reason = enclosedByObstacles(scenario);
         return out;
+    }
     const double h = grid.box.width() / grid.nx;
     out.resolution = routeResolution(scenario, out.path, out.times, h, options.solver.stencilRadius);
     const GridRoute coarse = routeOnInTime(scenario, routeGrid(scenario, options.include, std::max(8, options.cells / 2)), options.solver);
@@ -820,8 +1024,11 @@ GridRoute gridRoute(const Scenario& scenario, const GridRouteOptions& options)
         throw DiagnosticError(Diagnostic(DiagnosticCode::GridRouteCells, {std::int64_t{8}, std::int64_t{kMaxGridNodesPerSide}}));
     const GridSpec grid = routeGrid(scenario, options.include, options.cells);
     GridRoute out = routeOn(scenario, grid, options.solver);
-    if (!out.found)
+    if (!out.found) {
+        if (out.complete && !scenario.obstacles.empty())
+            out.reason = enclosedByObstacles(scenario);
         return out;
+    }
     // The resolution: the directional error along the route, plus how much the time changed from
     // the grid of half as many cells (the spatial error shrinks at least linearly with the cells,
     // so the difference bounds what is left of it).
@@ -858,48 +1065,115 @@ GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>
 
 namespace {
 
-/// The map of the view's cell centres from the solver's values, bilinearly (ValueGrid::sample);
-/// NaN everywhere when the solver did not finish.
-TimeToGoMap sampledMap(const ValueGrid& values, const GridSpec& view)
+/// Bilinear interpolation of node values at p over the surrounding nodes that have one, their
+/// weights renormalised (the nodes inside a zone have none); NaN where none has a value.
+double sampleOverFinite(const GridSpec& grid, const std::vector<double>& values, const Vec2& p)
+{
+    const double fx = std::clamp((p.x() - grid.box.xMin) / (grid.box.width() / grid.nx) - 0.5, 0.0, grid.nx - 1.0);
+    const double fy = std::clamp((p.y() - grid.box.yMin) / (grid.box.height() / grid.ny) - 0.5, 0.0, grid.ny - 1.0);
+    const int i = std::min(static_cast<int>(fx), grid.nx - 2), j = std::min(static_cast<int>(fy), grid.ny - 2);
+    const double u = fx - i, v = fy - j;
+    double sum = 0.0, weights = 0.0;
+    for (const auto& [di, dj, weight] : {std::tuple{0, 0, (1 - u) * (1 - v)}, std::tuple{1, 0, u * (1 - v)},
+                                         std::tuple{0, 1, (1 - u) * v}, std::tuple{1, 1, u * v}}) {
+        const double value = values[static_cast<std::size_t>(j + dj) * grid.nx + i + di];
+        if (weight < 1e-9 || !std::isfinite(value))
+            continue;
+        sum += weight * value;
+        weights += weight;
+    }
+    return weights > 0.0 ? sum / weights : kNaN;
+}
+
+/// A solver's node values at the view's cell centres: bilinearly (ValueGrid::sample) without
+/// zones; with zones NaN inside one, and elsewhere over the surrounding nodes that have a value.
+std::vector<double> sampledValues(const Scenario& scenario, const GridSpec& grid, const std::vector<double>& values, const GridSpec& view)
+{
+    std::vector<double> out(static_cast<std::size_t>(view.nx) * view.ny, kNaN);
+    const bool zones = !scenario.obstacles.empty();
+    const double tolerance = obstacleTolerance(scenario.obstacles, scenario.start, scenario.target);
+    ValueGrid plain;
+    plain.grid = grid;
+    if (!zones)
+        plain.values = values;
+    detail::TaskPool::ofThisThread().run(view.ny, [&](int j) {
+        for (int i = 0; i < view.nx; ++i) {
+            const Vec2 p = view.cellCentre(i, j);
+            double& cell = out[static_cast<std::size_t>(j) * view.nx + i];
+            if (!zones)
+                cell = plain.sample(p);
+            else if (!scenario.obstacles.inside(p, tolerance))
+                cell = sampleOverFinite(grid, values, p);
+        }
+    });
+    return out;
+}
+
+/// The map of the view's cell centres from the solver's values (sampledValues); NaN everywhere when
+/// the solver did not finish.
+TimeToGoMap sampledMap(const Scenario& scenario, const SolvedGrid& solved, const GridSpec& view)
 {
     TimeToGoMap out;
     out.grid = view;
-    out.complete = values.complete;
-    out.values.resize(static_cast<std::size_t>(view.nx) * view.ny);
+    out.complete = solved.values.complete;
+    out.values.assign(static_cast<std::size_t>(view.nx) * view.ny, kNaN);
+    if (!out.complete)
+        return out;
+    out.values = sampledValues(scenario, solved.values.grid, solved.values.values, view);
     double largest = 0.0;
-    for (int j = 0; j < view.ny; ++j)
-        for (int i = 0; i < view.nx; ++i) {
-            const double t = values.complete ? values.sample(view.cellCentre(i, j)) : kNaN;
-            out.values[static_cast<std::size_t>(j) * view.nx + i] = t;
-            if (std::isfinite(t))
-                largest = std::max(largest, t);
-        }
+    for (const double t : out.values)
+        if (std::isfinite(t))
+            largest = std::max(largest, t);
     out.horizon = largest;
     return out;
 }
 
 } // namespace
 
-TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
+TimeToGoMap gridMap(const Scenario& scenario, const GridSpec& view, GridDirection direction, const GridSolverOptions& options,
+                    bool withError)
 {
     if (view.nx < 1 || view.ny < 1 || view.nx > kMaxMapGridSide || view.ny > kMaxMapGridSide)
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
     if (!view.box.valid())
         throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
-    const GridSpec grid = gridAround(view, 0.25, {scenario.target}, options.stencilRadius);
-    const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::ToTarget, options);
-    return sampledMap(values, view);
+    const Vec2 end = direction == GridDirection::ToTarget ? scenario.target : scenario.start;
+    const GridSpec grid = gridAround(view, 0.25, {end}, options.stencilRadius);
+    const SolvedGrid fine = solveGrid(scenario, grid, direction, options, withError);
+    TimeToGoMap out = sampledMap(scenario, fine, view);
+    if (!withError || !out.complete)
+        return out;
+    // The error column: each cell's stated resolution, as gridRoute states it for a route (the
+    // chain's directional error, two cells at its slowest ground speed, and the change on the grid
+    // of half as many cells: all of the value where that one has none).
+    GridSpec half = grid;
+    half.nx = std::max(2, grid.nx / 2);
+    half.ny = std::max(2, grid.ny / 2);
+    const SolvedGrid coarse = solveGrid(scenario, half, direction, options, false);
+    if (!coarse.values.complete) {
+        out.complete = false;
+        out.values.assign(out.values.size(), kNaN);
+        return out;
+    }
+    const std::vector<double> resolution = sampledValues(scenario, grid, fine.resolution, view);
+    const std::vector<double> coarser = sampledValues(scenario, half, coarse.values.values, view);
+    out.error.assign(out.values.size(), kNaN);
+    for (std::size_t c = 0; c < out.values.size(); ++c) {
+        const double t = out.values[c];
+        if (std::isfinite(t))
+            out.error[c] = (std::isfinite(resolution[c]) ? resolution[c] : 0.0) + (std::isfinite(coarser[c]) ? std::abs(coarser[c] - t) : t);
+    }
+    return out;
+}
+
+TimeToGoMap gridTimeToGoMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
+{
+    return gridMap(scenario, view, GridDirection::ToTarget, options, false);
 }
 
 TimeToGoMap gridTimeFromStartMap(const Scenario& scenario, const GridSpec& view, const GridSolverOptions& options)
 {
-    if (view.nx < 1 || view.ny < 1 || view.nx > kMaxMapGridSide || view.ny > kMaxMapGridSide)
-        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridSize, {std::int64_t{kMaxMapGridSide}}));
-    if (!view.box.valid())
-        throw DiagnosticError(Diagnostic(DiagnosticCode::MapGridBox));
-    const GridSpec grid = gridAround(view, 0.25, {scenario.start}, options.stencilRadius);
-    const ValueGrid values = gridValueFunction(scenario, grid, GridDirection::FromStart, options);
-    return sampledMap(values, view);
+    return gridMap(scenario, view, GridDirection::FromStart, options, false);
 }
 
 namespace {

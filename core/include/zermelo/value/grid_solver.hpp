@@ -97,6 +97,10 @@ struct GridRoute {
     /// each point of path (0 at A, `time` at B), h; empty for a stationary wind.
     std::vector<double> times;
     GridSpec grid;                ///< the grid used
+    /// When no way is found (found false, complete true) in a scenario with no-fly zones: why, where
+    /// the zones wall B or A in (TargetEnclosed, StartEnclosed: enclosedByObstacles); nullopt
+    /// otherwise (the wind leaves no way, or the way leaves the grid).
+    std::optional<Diagnostic> reason;
 };
 
 /// Options of gridRoute: the grid is laid automatically over A, B and `include` (e.g. the best
@@ -136,6 +140,20 @@ double routeResolution(const Scenario& scenario, const std::vector<Vec2>& path, 
 /// around each, in whole cells of the view's spacing (so that the view's cell centres are nodes)
 /// where that fits in the solver's 1024 nodes a side, coarser otherwise.
 GridSpec gridAround(const GridSpec& view, double margin, const std::vector<Vec2>& points, int stencilRadius);
+
+/// The map of the view's cells from the grid solver in either direction: `view` is the view's
+/// grid; the solver runs on gridAround(view, 0.25, {B} or {A}, radius) (ToTarget in a stationary
+/// wind only, FromStart by Dijkstra in time where the wind changes with time). Each cell's value
+/// is the node values interpolated bilinearly; with no-fly zones NaN in a zone, and elsewhere
+/// interpolated over the surrounding nodes that have a value (those in a zone have none). NaN
+/// where no way is found (and everywhere when cancelled: complete false). With `withError`,
+/// TimeToGoMap::error holds each cell's stated resolution, as gridRoute states it for a route:
+/// routeResolution of the chain of segments from the cell's nodes (interpolated like the values)
+/// plus |T_h − T_2h|, the change of the value on the solver's grid of half as many cells (all of
+/// the value where that grid has none) — a bound on the value's excess over the optimum under the
+/// resolution's caveat (core/MATH.md § Accuracy and resolution). Throws like gridValueFunction.
+TimeToGoMap gridMap(const Scenario& scenario, const GridSpec& view, GridDirection direction, const GridSolverOptions& options = {},
+                    bool withError = false);
 
 /// The time-to-go map of the view from the grid solver: `grid` is the view's grid; the solver runs
 /// on gridAround(grid, 0.25, {B}, radius). NaN where no way to B is found. Throws like
