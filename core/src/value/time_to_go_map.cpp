@@ -5,6 +5,7 @@
 
 #include "flights/family_member.hpp"
 #include "numerics/task_pool.hpp"
+#include "zermelo/value/grid_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -369,9 +370,38 @@ bool layeredValues(const Scenario& scenario, const GridSpec& grid, const MapOpti
 
 } // namespace
 
+namespace {
+
+/// The map among no-fly zones: the free extremals of the fan do not know the zones, so the map is
+/// the grid solver's (gridMap), whose segments avoid them; its error column is the grid's stated
+/// resolution per cell. Values past the horizon are dropped as the fan's are.
+TimeToGoMap zonedMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options, double horizon)
+{
+    GridSolverOptions solver;
+    solver.cancel = options.cancel;
+    const GridDirection direction = options.direction == MapDirection::FromStart ? GridDirection::FromStart : GridDirection::ToTarget;
+    TimeToGoMap out = gridMap(scenario, grid, direction, solver, options.estimateError);
+    out.horizon = horizon;
+    for (std::size_t c = 0; c < out.values.size(); ++c)
+        if (!(out.values[c] <= horizon)) {
+            out.values[c] = kNaN;
+            if (!out.error.empty())
+                out.error[c] = kNaN;
+        }
+    if (options.estimateError && out.error.empty())
+        out.error.assign(out.values.size(), kNaN);
+    return out;
+}
+
+} // namespace
+
 TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options)
 {
     requireInput(scenario, grid, options);
+    if (!scenario.obstacles.empty())
+        return zonedMap(scenario, grid, options,
+                        options.horizon == 0.0 ? automaticHorizon(grid.box, fanOrigin(scenario, options), scenario.airspeed)
+                                               : options.horizon);
     TimeToGoMap out;
     out.grid = grid;
     out.horizon = options.horizon == 0.0 ? automaticHorizon(grid.box, fanOrigin(scenario, options), scenario.airspeed)

@@ -37,6 +37,10 @@ struct CorridorContour {
 /// least time over every sheet of its fan; where extra(x) ≤ p·T* a pilot may stray to x and lose at
 /// most the fraction p.
 ///
+/// With no-fly zones both maps are the grid solver's (timeToGoMap among zones), whose paths avoid
+/// the zones: a cell inside a zone has no value in either, so it is never in the corridor, and the
+/// corridor bends round the zones as the paths do; its accuracy is then the grid's (first order).
+///
 /// Accuracy: each map is second order in its fan's spacing (about 1e-4 of the time, see
 /// timeToGoMap), so extra is within that of the exact one at every cell centre, and about zero
 /// along the optimal path. `resolution` is the maps' best over T*: how far the nearest cell
