@@ -85,13 +85,14 @@ struct MapOptions {
 ///
 /// With no-fly zones (scenario.obstacles) the free extremals of the fan would cross them, so the
 /// map is the grid solver's instead (gridMap in grid_solver.hpp: Dijkstra over straight segments
-/// that avoid the zones, on the view grown by a quarter on every side; core/MATH.md § No-fly zones
-/// on the grid): NaN inside a zone and wherever no way round the zones is found (a region they
-/// wall in), larger values in the shadows behind them; values past the horizon NaN as above; the
-/// headings and samples are not used. Its error (MapOptions::estimateError) is the grid's stated
-/// resolution at each cell: the directional error of the cell's chain of segments, two cells at its
-/// slowest ground speed, and the change on the grid of half as many cells — first order in the
-/// cell size where the fan's map is second order, so it is wider.
+/// that avoid the zones, on the view grown by a quarter on every side:
+/// core/MATH.md § No-fly zones on the grid): NaN inside a zone and wherever no way round the
+/// zones is found (a region they wall in), larger values in the shadows behind them; values past
+/// the horizon NaN as above; the headings and samples are not used. Its error
+/// (MapOptions::estimateError) is the grid's stated resolution at each cell: the directional error
+/// of the cell's chain of segments, two cells at its slowest ground speed, and the change on the
+/// grid of half as many cells; first order in the cell size where the fan's map is second order,
+/// so it is wider.
 TimeToGoMap timeToGoMap(const Scenario& scenario, const GridSpec& grid, const MapOptions& options = {});
 
 /// The isochrones of a map: about `count` round levels (niceLevels) below its largest finite
