@@ -114,3 +114,50 @@ static void BM_StraightTrack(benchmark::State& state)
         benchmark::DoNotOptimize(zermelo::flyStraightTrack(s));
 }
 BENCHMARK(BM_StraightTrack)->Unit(benchmark::kMicrosecond);
+
+namespace {
+
+/// The jet's scenario with ten no-fly zones over [−2, 2]² (six circles, four polygons, one of them
+/// non-convex), clear of A and B.
+zermelo::Scenario jetWithZones()
+{
+    zermelo::Scenario s = scenario("jet");
+    using zermelo::CircleZone;
+    using zermelo::PolygonZone;
+    s.obstacles.shapes = {CircleZone{{-1.2, 0.8}, 0.3},
+                          CircleZone{{-0.5, -1.3}, 0.25},
+                          CircleZone{{1.5, -0.6}, 0.3},
+                          CircleZone{{0.6, -0.2}, 0.15},
+                          CircleZone{{-1.6, -0.4}, 0.2},
+                          CircleZone{{0.2, 1.6}, 0.25},
+                          PolygonZone{{{-0.75, 0.15}, {-0.45, 0.15}, {-0.45, 0.45}, {-0.75, 0.45}}},
+                          PolygonZone{{{1.2, 0.3}, {1.7, 0.2}, {1.5, 0.6}}},
+                          PolygonZone{{{0.9, -1.6}, {1.3, -1.5}, {1.1, -1.1}}},
+                          PolygonZone{{{0.1, 0.5}, {0.6, 0.5}, {0.6, 0.6}, {0.2, 0.6}, {0.2, 0.9}, {0.1, 0.9}}}};
+    return s;
+}
+
+void zonedMap(benchmark::State& state, bool withError)
+{
+    const zermelo::Scenario s = jetWithZones();
+    zermelo::GridSpec grid;
+    grid.box = zermelo::Box{-2.0, 2.0, -2.0, 2.0};
+    grid.nx = grid.ny = 256;
+    zermelo::MapOptions o;
+    o.estimateError = withError;
+    zermelo::TimeToGoMap previous;
+    for (auto _ : state) {
+        previous = zermelo::timeToGoMap(s, grid, o);
+        benchmark::DoNotOptimize(previous);
+    }
+}
+
+} // namespace
+
+// The 256 × 256 map of the jet among ten no-fly zones, the grid's map as
+// core/MATH.md § No-fly zones on the grid says, to pair with BM_FanMapJet and BM_GridMapJet (the same map without zones), and with
+// its error column (the grid on half as many cells again) as --export-map writes it.
+static void BM_ZonedMapJet(benchmark::State& state) { zonedMap(state, false); }
+BENCHMARK(BM_ZonedMapJet)->Unit(benchmark::kMillisecond);
+static void BM_ZonedMapWithErrorJet(benchmark::State& state) { zonedMap(state, true); }
+BENCHMARK(BM_ZonedMapWithErrorJet)->Unit(benchmark::kMillisecond);
