@@ -161,3 +161,19 @@ static void BM_ZonedMapJet(benchmark::State& state) { zonedMap(state, false); }
 BENCHMARK(BM_ZonedMapJet)->Unit(benchmark::kMillisecond);
 static void BM_ZonedMapWithErrorJet(benchmark::State& state) { zonedMap(state, true); }
 BENCHMARK(BM_ZonedMapWithErrorJet)->Unit(benchmark::kMillisecond);
+
+// The grid's route A → B (200 cells and the coarse grid for its resolution) in the same jet with
+// the ten zones (Arg 1) and without them (Arg 0).
+static void BM_GridRouteJetZones(benchmark::State& state)
+{
+    zermelo::Scenario s = jetWithZones();
+    if (state.range(0) == 0)
+        s.obstacles.shapes.clear();
+    zermelo::GridRoute route;
+    for (auto _ : state) {
+        route = zermelo::gridRoute(s);
+        benchmark::DoNotOptimize(route);
+    }
+    state.counters["found"] = route.found ? 1.0 : 0.0;
+}
+BENCHMARK(BM_GridRouteJetZones)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

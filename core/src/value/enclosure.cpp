@@ -143,7 +143,14 @@ std::optional<Diagnostic> enclosedByObstacles(const Scenario& scenario, int cell
         return std::nullopt; // refused by validateScenario with its own reason
     if (scenario.obstacles.segmentClear(scenario.start, scenario.target, tolerance))
         return std::nullopt;
-    const FreeRegions regions(scenario, std::clamp(cells, 32, 4096));
+    // Each cell's clearance costs a distance to every edge of the zones near it: past kWork in all,
+    // the cells are fewer.
+    double edges = 0.0;
+    for (const ObstacleShape& shape : scenario.obstacles.shapes)
+        edges += std::holds_alternative<CircleZone>(shape) ? 1.0 : static_cast<double>(std::get<PolygonZone>(shape).vertices.size());
+    constexpr double kWork = 4e8;
+    const int affordable = static_cast<int>(std::sqrt(kWork / edges));
+    const FreeRegions regions(scenario, std::clamp(std::min(cells, affordable), 32, 4096));
     const std::vector<int> a = regions.regionsOf(scenario.start), b = regions.regionsOf(scenario.target);
     if (a.empty() || b.empty())
         return std::nullopt;

@@ -18,7 +18,8 @@ inline constexpr int kEnclosureCells = 512;
 /// invalid one gives std::nullopt).
 ///
 /// How (core/MATH.md § No-fly zones on the grid): the zones' box, grown by four cells on every
-/// side, is cut into square cells, `cells` along its longer side; a cell is free where its centre
+/// side, is cut into square cells, `cells` along its longer side (in [32, 4096]; fewer where the
+/// zones have so many edges that cells² × edges would pass 4e8). A cell is free where its centre
 /// lies outside every zone (deeper than obstacleTolerance counts as inside), and two of the eight
 /// neighbours are joined where the segment between their centres is clear. The free cells joined
 /// to the box's rim form the unbounded region; A and B join the free cells within two cells whose
