@@ -311,3 +311,43 @@ TEST_CASE("Grid among zones: zones far from everything change nothing", "[core][
         CHECK(compared > 1000);
     }
 }
+
+TEST_CASE("Grid among zones: the map from A in time round a disk", "[core][map][obstacles]")
+{
+    // A calm wind that says it changes with time takes Dijkstra in time; the time from A round the
+    // disk is the closed form's, from any departure.
+    const Vec2 a(-3.0, 0.2), c(0.0, 0.0);
+    const double R = 1.0;
+    Scenario s = calm(a, {3.0, 0.0}, {CircleZone{c, R}});
+    s.field = std::make_shared<test::ClaimsToChange>(s.field);
+    s.depart = 2.5;
+    GridSpec view;
+    view.box = Box{-4.0, 4.0, -3.0, 3.0};
+    view.nx = 80;
+    view.ny = 60;
+    MapOptions o;
+    o.direction = MapDirection::FromStart;
+    o.estimateError = true;
+    const TimeToGoMap map = timeToGoMap(s, view, o);
+    REQUIRE(map.complete);
+    int checked = 0, covered = 0;
+    for (int j = 0; j < view.ny; ++j)
+        for (int i = 0; i < view.nx; ++i) {
+            const Vec2 p = view.cellCentre(i, j);
+            const double t = map.at(i, j);
+            if (s.obstacles.inside(p)) {
+                CHECK(std::isnan(t));
+                continue;
+            }
+            if ((p - a).norm() < 0.5)
+                continue;
+            REQUIRE(std::isfinite(t));
+            const double exact = roundDisk(a, p, c, R) / kV;
+            ++checked;
+            CHECK(t >= exact - 1e-9);
+            CHECK(t <= 1.02 * exact);
+            covered += t - exact <= map.errorAt(i, j) ? 1 : 0;
+        }
+    INFO(covered << " of " << checked << " cells within the error column");
+    CHECK(covered >= 0.9 * checked);
+}
