@@ -39,7 +39,8 @@ struct TimeToGoMap {
     /// sampled half as finely in time and in heading (and refined where its neighbours part by
     /// twice the distance), which bounds the error of a second-order
     /// interpolation about three times over where T is smooth; NaN where the value is NaN, or
-    /// where the coarser fan has none (a cell at the edge of what the fan covers). Empty unless
+    /// where the coarser fan has none (a cell at the edge of what the fan covers). Among no-fly
+    /// zones the grid's stated resolution at the cell instead (timeToGoMap). Empty unless
     /// MapOptions::estimateError.
     std::vector<double> error;
     double at(int i, int j) const { return values[static_cast<std::size_t>(j) * grid.nx + i]; }
