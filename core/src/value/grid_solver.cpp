@@ -242,10 +242,13 @@ public:
         const double hx = grid.box.width() / grid.nx, hy = grid.box.height() / grid.ny;
         for (const ObstacleShape& shape : scenario.obstacles.shapes) {
             const Box b = shapeBox(shape);
-            const int i0 = std::max(0, static_cast<int>(std::floor((b.xMin - reach - grid.box.xMin) / hx - 0.5)));
-            const int i1 = std::min(grid.nx - 1, static_cast<int>(std::ceil((b.xMax + reach - grid.box.xMin) / hx - 0.5)));
-            const int j0 = std::max(0, static_cast<int>(std::floor((b.yMin - reach - grid.box.yMin) / hy - 0.5)));
-            const int j1 = std::min(grid.ny - 1, static_cast<int>(std::ceil((b.yMax + reach - grid.box.yMin) / hy - 0.5)));
+            // The nodes within reach of the zone's box (clamped before the conversion: a zone may lie
+            // very far away in cells).
+            const auto index = [](double f, int n) { return static_cast<int>(std::clamp(f, -1.0, static_cast<double>(n))); };
+            const int i0 = std::max(0, index(std::floor((b.xMin - reach - grid.box.xMin) / hx - 0.5), grid.nx));
+            const int i1 = std::min(grid.nx - 1, index(std::ceil((b.xMax + reach - grid.box.xMin) / hx - 0.5), grid.nx));
+            const int j0 = std::max(0, index(std::floor((b.yMin - reach - grid.box.yMin) / hy - 0.5), grid.ny));
+            const int j1 = std::min(grid.ny - 1, index(std::ceil((b.yMax + reach - grid.box.yMin) / hy - 0.5), grid.ny));
             if (i0 > i1 || j0 > j1)
                 continue;
             detail::TaskPool::ofThisThread().run(j1 - j0 + 1, [&](int row) {
@@ -395,7 +398,7 @@ private:
                 continue;
             const std::size_t other = static_cast<std::size_t>(index(oi, oj));
             if (m_time[other] <= t || m_zones.blocked(other))
-                continue; // settled already (or as good): no segment takes a negative time
+                continue; // settled already (or as good: no segment takes a negative time), or in a zone
             const int ai = sign > 0 ? i : oi, aj = sign > 0 ? j : oj; // the segment's first node along +d
             const double candidate = t + segmentTime(m_lattice.at(2 * ai, 2 * aj), m_lattice.at(2 * ai + d.di, 2 * aj + d.dj),
                                                      m_lattice.at(2 * (ai + d.di), 2 * (aj + d.dj)), d, V);
@@ -541,7 +544,7 @@ private:
                     continue;
                 const std::size_t other = static_cast<std::size_t>(oj * m_grid.nx + oi);
                 if (m_time[other] <= tau || m_zones.blocked(other))
-                    continue; // settled already (or as good): no segment takes a negative time
+                    continue; // settled already (or as good: no segment takes a negative time), or in a zone
                 // One Runge–Kutta step, halved where the wind changes fast against it: Simpson's
                 // rule on the stationary grid's three points when the wind does not change.
                 const double candidate =
