@@ -254,6 +254,7 @@ private:
             return;
         switch (s.kind) {
         case SourceKind::Start:
+            leaveRim(id);
             scanFan(id, 0.0, kTwoPi, 64, true);
             break;
         case SourceKind::Corner: {
@@ -277,6 +278,7 @@ private:
                 m_processedArcs[static_cast<std::size_t>(s.zone)].push_back(id);
             const BoundaryFlight f = m_sources[static_cast<std::size_t>(id)].flight;
             const double U = f.duration();
+            arriveAlongBoundary(id, s, f);
             if (f.reachesCorner) {
                 const int n = static_cast<int>(m_polygons[static_cast<std::size_t>(s.zone)].size());
                 const int vertex = s.orientation > 0 ? (s.index + 1) % n : s.index;
@@ -291,6 +293,87 @@ private:
             break;
         }
         }
+    }
+
+    /// A on a zone's rim: the flights along it both ways start at A (a ray from A cannot graze
+    /// the zone it starts on), and A's fan treats the zone as its own.
+    void leaveRim(int id)
+    {
+        const Vec2 A = m_sc.start;
+        for (std::size_t z = 0; z < m_zones.size(); ++z) {
+            if (std::abs(shapeClearance(m_zones.shapes[z], A)) > 1e-9 * m_scale)
+                continue;
+            m_startZone = static_cast<int>(z);
+            if (const auto* c = std::get_if<CircleZone>(&m_zones.shapes[z])) {
+                const Vec2 n = A - c->center;
+                for (int orientation : {1, -1}) {
+                    Source arc;
+                    arc.kind = SourceKind::Arc;
+                    arc.zone = static_cast<int>(z);
+                    arc.orientation = orientation;
+                    arc.q0 = std::atan2(n.y(), n.x());
+                    arc.point = A;
+                    arc.parent = id;
+                    push(std::move(arc));
+                }
+                return;
+            }
+            const auto& v = m_polygons[z];
+            const int count = static_cast<int>(v.size());
+            for (int i = 0; i < count; ++i) {
+                const Vec2 a = v[static_cast<std::size_t>(i)], b = v[static_cast<std::size_t>((i + 1) % count)];
+                const double len = (b - a).norm();
+                const double q = (A - a).dot(b - a) / len;
+                if (std::abs(cross2((b - a) / len, A - a)) > 1e-9 * m_scale || q < -1e-9 * m_scale || q > len + 1e-9 * m_scale)
+                    continue;
+                const double at = std::clamp(q, 0.0, len);
+                if (at < len)
+                    startEdge(id, static_cast<int>(z), i, +1, at);
+                if (at > 0.0)
+                    startEdge(id, static_cast<int>(z), i, -1, at);
+            }
+            return;
+        }
+    }
+
+    /// B on the boundary a flight runs along (a target on a zone's rim): the flight reaches it.
+    void arriveAlongBoundary(int id, const Source& s, const BoundaryFlight& f)
+    {
+        if (f.q.size() < 2)
+            return;
+        const auto& shape = m_zones.shapes[static_cast<std::size_t>(s.zone)];
+        if (std::abs(shapeClearance(shape, m_B)) > 1e-9 * m_scale)
+            return;
+        double ahead = 0.0, swept = std::abs(f.q.back() - f.q.front());
+        if (const auto* c = std::get_if<CircleZone>(&shape)) {
+            const Vec2 n = m_B - c->center;
+            ahead = wrapAngle(s.orientation * (std::atan2(n.y(), n.x()) - s.q0));
+        } else {
+            const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
+            const Vec2 a = v[static_cast<std::size_t>(s.index)], b = v[(static_cast<std::size_t>(s.index) + 1) % v.size()];
+            const Vec2 e = (b - a).normalized();
+            if (std::abs(cross2(e, m_B - a)) > 1e-9 * m_scale)
+                return; // on another edge of the polygon
+            ahead = s.orientation * ((m_B - a).dot(e) - s.q0);
+            if (ahead < 0.0)
+                return;
+        }
+        if (ahead > swept)
+            return;
+        double lo = 0.0, hi = f.duration();
+        for (int k = 0; k < 100; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            (std::abs(f.along(mid) - s.q0) < ahead ? lo : hi) = mid;
+        }
+        Candidate c;
+        c.source = id;
+        c.sigma = hi;
+        c.t = 0.0;
+        c.miss = 0.0;
+        c.time = s.time + hi;
+        m_found.push_back(c);
+        if (c.time < m_best.time)
+            m_best = c;
     }
 
     /// An arc or edge entry already covered, no later, by a boundary flight settled before (a
@@ -512,7 +595,7 @@ private:
     void scanFan(int id, double lo, double hi, int count, bool periodic)
     {
         const Source s = m_sources[static_cast<std::size_t>(id)]; // a copy: push() may reallocate
-        const int own = s.kind == SourceKind::Start ? -1 : s.zone;
+        const int own = s.kind == SourceKind::Start ? m_startZone : s.zone;
         std::vector<FanRay> fan;
         const int n = periodic ? count : count + 1;
         for (int k = 0; k < n; ++k) {
@@ -1080,6 +1163,7 @@ private:
     int m_rays = 0;
     std::int64_t m_steps = 0;
     int m_sourcesScanned = 0;
+    int m_startZone = -1; ///< the zone whose rim A lies on, or −1
     bool m_cut = false, m_cancelled = false;
 };
 
