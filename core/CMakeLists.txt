@@ -75,6 +75,8 @@ set(ZERMELO_CORE_SEARCH
   src/search/shooting.cpp
   src/search/solver.cpp
   src/search/solver_detail.hpp
+  src/search/zone_search.cpp
+  src/search/zone_search.hpp
 )
 # theory: conjugate points, the classification of extremals, the caustic and the cut locus
 set(ZERMELO_CORE_THEORY
@@ -88,10 +90,12 @@ set(ZERMELO_CORE_THEORY
 set(ZERMELO_CORE_VALUE
   include/zermelo/value/contour.hpp
   include/zermelo/value/corridor.hpp
+  include/zermelo/value/enclosure.hpp
   include/zermelo/value/grid_solver.hpp
   include/zermelo/value/time_to_go_map.hpp
   src/value/contour.cpp
   src/value/corridor.cpp
+  src/value/enclosure.cpp
   src/value/grid_in_time.hpp
   src/value/grid_solver.cpp
   src/value/time_to_go_map.cpp
