@@ -562,6 +562,64 @@ inline WindDiskPath uniformWindRoundDisk(const Vec2& A, const Vec2& B, double V,
     return out;
 }
 
+/// A path's own time, integrated from its samples alone: along every interval between two
+/// samples, flown straight, ∫ ds/g by Simpson's rule with the wind at its ends and its middle,
+/// g = w·e + √(V² − (w×e)²). `at[k]` is the time so found at sample k. Where the path bends, θ
+/// the turn at an interval's ends, a chord is shorter than the arc it stands for by about θ²/24
+/// of it, and its direction is off the path's by up to θ/2, which changes the ground speed to
+/// second order, by about the second difference of g over ±θ/2: `allowed[k]` is the two summed
+/// up to sample k (four and two times over), with 1e-7 of the whole time besides. `flyable` is
+/// false where the cross wind on an interval is V or more, or the ground speed not positive.
+struct OwnTime {
+    std::vector<double> at, allowed;
+    bool flyable = true;
+};
+
+template <class Wind>
+OwnTime ownTime(const std::vector<Vec2>& points, double V, Wind wind, double total)
+{
+    OwnTime out;
+    std::vector<double> turn(points.size(), 0.0);
+    for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+        const Vec2 d0 = points[k] - points[k - 1], d1 = points[k + 1] - points[k];
+        if (d0.norm() > 0.0 && d1.norm() > 0.0)
+            turn[k] = std::abs(std::atan2(cross2(d0, d1), d0.dot(d1)));
+    }
+    double tau = 0.0, allowed = 1e-7 * total;
+    out.at.push_back(0.0);
+    out.allowed.push_back(allowed);
+    for (std::size_t k = 1; k < points.size(); ++k) {
+        const Vec2 a = points[k - 1], b = points[k];
+        const double len = (b - a).norm();
+        if (len > 0.0) {
+            const Vec2 e = (b - a) / len;
+            const auto speed = [&](const Vec2& w, const Vec2& dir) {
+                const double across = cross2(w, dir);
+                return across * across < V * V ? w.dot(dir) + std::sqrt(V * V - across * across) : kNaN;
+            };
+            double sum = 0.0;
+            for (const auto& [f, weight] : {std::pair{0.0, 1.0}, std::pair{0.5, 4.0}, std::pair{1.0, 1.0}}) {
+                const double g = speed(wind(a + f * (b - a)), e);
+                if (!(g > 0.0))
+                    out.flyable = false;
+                sum += weight / g;
+            }
+            const double dt = len * sum / 6.0;
+            tau += dt;
+            const double theta = std::max(turn[k - 1], turn[k]);
+            const Vec2 wm = wind(0.5 * (a + b));
+            const double h = 0.5 * theta, c = std::cos(h), sn = std::sin(h);
+            const double g0 = speed(wm, e), gp = speed(wm, Vec2(c * e.x() - sn * e.y(), sn * e.x() + c * e.y())),
+                         gm = speed(wm, Vec2(c * e.x() + sn * e.y(), -sn * e.x() + c * e.y()));
+            const double bend = std::isfinite(gp + gm) ? std::abs(gp + gm - 2.0 * g0) / g0 : 0.0;
+            allowed += dt * (4.0 * theta * theta / 24.0 + 2.0 * bend);
+        }
+        out.at.push_back(tau);
+        out.allowed.push_back(allowed);
+    }
+    return out;
+}
+
 /// The calm-air shortest path round one disk when the segment A–B crosses it: the tangents from
 /// A and B and the shorter arc between their tangent points, √(d_A² − R²) + √(d_B² − R²)
 /// + R(ψ − arccos(R/d_A) − arccos(R/d_B)), ψ the angle A–c–B.
