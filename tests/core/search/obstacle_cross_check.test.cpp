@@ -49,11 +49,28 @@ double boundaryDistance(const ObstacleShape& a, const ObstacleShape& b)
     return d;
 }
 
-/// The random scenarios. Zones across or near AB: centres along it (a fraction 0.15–0.85 of the way,
-/// up to 0.3|AB| aside), sizes 0.06–0.25|AB|, disks, and star-shaped polygons of 3–7 vertices
-/// (not convex where their radii differ). Two zones either overlap by at least 0.03|AB| or keep
-/// 0.06|AB| apart, and A and B keep 0.08|AB| from every zone: no passage narrower than a few of
-/// the grid's cells (|AB|/100 or so), which it could not see. Every twelfth scenario walls B (or A)
+/// A disk, or a polygon whose corners all turn the same way.
+bool convex(const ObstacleShape& shape)
+{
+    const auto* poly = std::get_if<PolygonZone>(&shape);
+    if (!poly)
+        return true;
+    const auto& v = poly->vertices;
+    int left = 0, right = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        const double turn = cross2(v[(k + 1) % v.size()] - v[k], v[(k + 2) % v.size()] - v[(k + 1) % v.size()]);
+        left += turn > 0.0;
+        right += turn < 0.0;
+    }
+    return left == 0 || right == 0;
+}
+
+/// The random scenarios. Zones across or near AB: centres along it (a fraction 0.15–0.85 of the
+/// way, up to 0.3|AB| aside), sizes 0.06–0.25|AB|, disks, and star-shaped polygons: 3–7 vertices
+/// at random radii (not convex where they differ enough), or stars of 3–5 points. Two zones
+/// either overlap by at least 0.03|AB| (both convex) or keep 0.06|AB| apart, and A and B keep
+/// 0.08|AB| from every zone: no passage narrower than a few of the grid's cells (|AB|/100 or
+/// so), which it could not see. Every twelfth scenario walls B (or A)
 /// in by a ring of five overlapping disks. Winds: jets with U up to 1.2 V, vortices whose largest
 /// speed is up to 1.2 V, linear shears with |u| = V at |y| = h, h from 1.5 to 6 km.
 std::vector<Case> randomCases(int count, std::uint64_t seed)
@@ -103,12 +120,15 @@ std::vector<Case> randomCases(int count, std::uint64_t seed)
                 if (uniform(0, 1) < 0.5) {
                     shape = CircleZone{centre, size};
                 } else {
-                    const int n = 3 + static_cast<int>(uniform(0.0, 5.0));
+                    // Random radii, or a star whose points alternate with notches (not convex).
+                    const bool star = uniform(0, 1) < 0.5;
+                    const int n = star ? 2 * (3 + static_cast<int>(uniform(0.0, 3.0))) : 3 + static_cast<int>(uniform(0.0, 5.0));
                     std::vector<Vec2> v;
                     const double turn = uniform(0.0, kTwoPi);
                     for (int m = 0; m < n; ++m) {
                         const double t = turn + (m + uniform(0.2, 0.8)) * kTwoPi / n;
-                        v.push_back(centre + size * uniform(0.45, 1.0) * Vec2(std::cos(t), std::sin(t)));
+                        const double radius = star ? (m % 2 ? uniform(0.35, 0.6) : 1.0) : uniform(0.45, 1.0);
+                        v.push_back(centre + size * radius * Vec2(std::cos(t), std::sin(t)));
                     }
                     if (uniform(0, 1) < 0.5)
                         std::reverse(v.begin(), v.end());
@@ -118,7 +138,10 @@ std::vector<Case> randomCases(int count, std::uint64_t seed)
                 bool fits = leastDistance(alone, A) >= 0.08 * d && leastDistance(alone, B) >= 0.08 * d;
                 for (const ObstacleShape& other : s.obstacles.shapes) {
                     const double gap = std::min(boundaryDistance(shape, other), boundaryDistance(other, shape));
-                    fits = fits && (gap <= -0.03 * d || gap >= 0.06 * d);
+                    // Overlaps only of convex zones: two convex zones overlapping leave wedges
+                    // between them, never a passage; a notch half closed by another zone could be one.
+                    const bool overlapAllowed = convex(shape) && convex(other);
+                    fits = fits && ((overlapAllowed && gap <= -0.03 * d) || gap >= 0.06 * d);
                 }
                 if (fits) {
                     s.obstacles.shapes.push_back(shape);
@@ -160,11 +183,16 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
     const char* limit = std::getenv("ZERMELO_CROSS_CHECK_CASES");
     const int count = limit ? std::clamp(std::atoi(limit), 1, 120) : 120;
     const std::vector<Case> cases = randomCases(count, 20261224);
-    int solved = 0, byFront = 0, byGrid = 0, noPath = 0, enclosed = 0, zonesTotal = 0;
+    int solved = 0, byFront = 0, byGrid = 0, noPath = 0, enclosed = 0, zonesTotal = 0, nonConvex = 0, overlaps = 0;
     std::vector<std::string> disagreements;
     for (const Case& c : cases) {
         const Scenario& s = c.scenario;
         zonesTotal += static_cast<int>(s.obstacles.size());
+        for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+            nonConvex += !convex(s.obstacles.shapes[i]);
+            for (std::size_t j = i + 1; j < s.obstacles.size(); ++j)
+                overlaps += boundaryDistance(s.obstacles.shapes[i], s.obstacles.shapes[j]) < 0.0;
+        }
         const double scale = layoutScale(s.obstacles, s.start, s.target);
         const Solution sol = solve(s);
         GridRouteOptions go;
@@ -223,7 +251,8 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
     }
     for (std::size_t k = 0; k < std::min<std::size_t>(disagreements.size(), 12); ++k)
         UNSCOPED_INFO(disagreements[k]);
-    WARN("obstacles cross-check: " << cases.size() << " scenarios (" << zonesTotal << " zones, " << enclosed << " walled in), " << solved
+    WARN("obstacles cross-check: " << cases.size() << " scenarios (" << zonesTotal << " zones, " << nonConvex << " polygons not convex, "
+                                   << overlaps << " overlapping pairs, " << enclosed << " walled in), " << solved
                                    << " solved, " << byFront << " certified by the front, " << byGrid << " checked by the grid, " << noPath
                                    << " without a path, " << disagreements.size() << " disagreements");
     REQUIRE(disagreements.empty());

@@ -162,7 +162,7 @@ TEST_CASE("oracle: calm air round polygons and overlapping disks", "[obstacles][
         const Box box = boxAround(zones, A, B);
         const double lattice = latticeTime(zones, A, B, box, 160, 5, kCalmLength, 1e-12);
         CHECK(path.length <= lattice * (1.0 + 1e-12));
-        CHECK(lattice <= path.length * 1.01 + 4.0 * (box.yMax - box.yMin) / 160);
+        CHECK(lattice <= path.length * 1.006 + std::max(box.xMax - box.xMin, box.yMax - box.yMin) / 160);
         CHECK(path.arcs == 2);
     }
     SECTION("B walled in by a ring of five overlapping disks: no path")
@@ -220,9 +220,9 @@ TEST_CASE("oracle: the visibility graph against the brute-force lattice on rando
         checkPathClear(zones, path, A, B, 1e-9);
         // The lattice's path can be flown: the shortest is never longer; and the lattice is within
         // its directional error (1/cos of half the widest gap of the radius-5 stencil, under 0.6 %)
-        // and a few cells of it.
+        // and a cell of it.
         CHECK(path.length <= lattice * (1.0 + 1e-12));
-        CHECK(lattice <= path.length * 1.006 + 4.0 * h);
+        CHECK(lattice <= path.length * 1.006 + h);
     }
     CHECK(checked >= 6);
 }
@@ -278,10 +278,21 @@ TEST_CASE("oracle: a uniform wind round a disk, minimised over the junction angl
         const double lattice = latticeTime(zones, k.A, k.B, box, n, 5, windTime, 1e-12);
         INFO("minimised " << best.time << " h, lattice " << lattice << " h");
         CHECK(best.time <= lattice * (1.0 + 1e-12));
-        // The directional error grows with the wind, up to (V + |w|)/(V − |w|) of calm air's.
-        const double amplify = (k.V + k.w.norm()) / (k.V - k.w.norm());
-        CHECK(lattice <= best.time * (1.0 + 0.006 * amplify) + 4.0 * h / (k.V - k.w.norm()));
+        // The lattice's directional error, under 0.6 % in calm air, grows in a strong wind: 1.5 %
+        // and a cell allowed (it stays below 0.8 % here).
+        CHECK(lattice <= best.time * 1.015 + h / k.V);
     }
+}
+
+TEST_CASE("oracle: a uniform wind past a disk the segment misses is the straight flight", "[obstacles][oracle]")
+{
+    const Vec2 A(-3.0, 0.0), B(3.0, 0.5), w(3.0, -4.0);
+    const WindDiskPath path = uniformWindRoundDisk(A, B, 10.0, w, {0.0, 2.0}, 1.0);
+    CHECK(path.orientation == 0);
+    // The straight flight: the positive root of |d − w T| = V T, (|w|² − V²) T² − 2 (d·w) T + |d|² = 0.
+    const Vec2 d = B - A;
+    const double qa = w.squaredNorm() - 100.0, qb = -2.0 * d.dot(w), qc = d.squaredNorm();
+    CHECK_THAT(path.time, Catch::Matchers::WithinRel((-qb - std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa), 1e-13));
 }
 
 TEST_CASE("oracle: the arc's time is the quadrature of ds/g", "[obstacles][oracle]")
