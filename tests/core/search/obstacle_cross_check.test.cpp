@@ -184,6 +184,8 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
     const int count = limit ? std::clamp(std::atoi(limit), 1, 120) : 120;
     const std::vector<Case> cases = randomCases(count, 20261224);
     int solved = 0, byFront = 0, byGrid = 0, noPath = 0, enclosed = 0, zonesTotal = 0, nonConvex = 0, overlaps = 0;
+    int aboveGrid = 0;
+    double mostAbove = 0.0, mostBelow = 0.0;
     std::vector<std::string> disagreements;
     for (const Case& c : cases) {
         const Scenario& s = c.scenario;
@@ -230,8 +232,15 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
         if (grid.found && polylineEnters(s.obstacles, grid.path, 1e-6 * scale))
             why.push_back("the grid's path enters a zone");
         if (sol && grid.found) {
-            if (sol.travelTime - grid.time > grid.resolution)
-                why.push_back("the grid is faster than the solver by more than its resolution");
+            // The grid's time is that of a flyable path: an upper bound of the optimum.
+            const double excess = (sol.travelTime - grid.time) / grid.time;
+            aboveGrid += excess > 1e-9;
+            mostAbove = std::max(mostAbove, excess);
+            mostBelow = std::max(mostBelow, -excess);
+            // Faster than the solver at all (beyond its quadrature's error), the grid would have
+            // found a path the solver missed.
+            if (excess > 1e-6)
+                why.push_back("the grid is faster than the solver");
             if (grid.time - sol.travelTime > grid.resolution)
                 why.push_back("the solver is faster than the grid's resolution allows");
         } else if (sol && !grid.found) {
@@ -254,6 +263,7 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
     WARN("obstacles cross-check: " << cases.size() << " scenarios (" << zonesTotal << " zones, " << nonConvex << " polygons not convex, "
                                    << overlaps << " overlapping pairs, " << enclosed << " walled in), " << solved
                                    << " solved, " << byFront << " certified by the front, " << byGrid << " checked by the grid, " << noPath
-                                   << " without a path, " << disagreements.size() << " disagreements");
+                                   << " without a path, " << disagreements.size() << " disagreements; the solver above the grid in "
+                                   << aboveGrid << " (at most " << 100.0 * mostAbove << " %), below it by at most " << 100.0 * mostBelow << " %");
     REQUIRE(disagreements.empty());
 }
