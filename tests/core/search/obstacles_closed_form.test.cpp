@@ -240,7 +240,9 @@ TEST_CASE("Obstacles: a uniform wind round a disk against the minimisation over 
         double V, R;
     };
     const Case cases[] = {
-        {{-3.0, 0.0}, {3.0, 0.0}, {0.0, 6.0}, {0.0, 0.0}, 10.0, 1.0},
+        // Not w = (0, 6) here: mirrored in x and flown backwards, A → B over the disk is A → B
+        // under it, so both ways take the same time and the side is a tie.
+        {{-3.0, 0.0}, {3.0, 0.0}, {1.5, 6.0}, {0.0, 0.0}, 10.0, 1.0},
         {{-3.0, 0.4}, {2.5, -0.9}, {-4.0, 5.0}, {0.1, 0.2}, 10.0, 1.1},
         {{-2.0, -2.0}, {2.5, 1.5}, {8.0, -3.0}, {0.0, 0.0}, 9.0, 1.3},
         {{0.0, -5.0}, {0.3, 4.0}, {0.0, -7.0}, {0.0, 0.0}, 10.0, 2.0},
