@@ -1658,6 +1658,26 @@
         <translation>klíč „%1“: očekává se %2, zadáno %3</translation>
     </message>
     <message>
+        <source>{&quot;circle&quot;: {&quot;center&quot;: [x, y], &quot;radius&quot;: r}} or {&quot;polygon&quot;: [[x, y], …]}</source>
+        <translation>{&quot;circle&quot;: {&quot;center&quot;: [x, y], &quot;radius&quot;: r}} nebo {&quot;polygon&quot;: [[x, y], …]}</translation>
+    </message>
+    <message>
+        <source>{&quot;center&quot;: [x, y], &quot;radius&quot;: r} in km</source>
+        <translation>{&quot;center&quot;: [x, y], &quot;radius&quot;: r} v km</translation>
+    </message>
+    <message>
+        <source>the radius r in km</source>
+        <translation>poloměr r v km</translation>
+    </message>
+    <message>
+        <source>a list of at least 3 corners [x, y] in km</source>
+        <translation>seznam nejméně 3 vrcholů [x, y] v km</translation>
+    </message>
+    <message>
+        <source>a list of no-fly zones</source>
+        <translation>seznam bezletových zón</translation>
+    </message>
+    <message>
         <source>the name of a wind field</source>
         <translation>název větrného pole</translation>
     </message>

@@ -111,6 +111,8 @@ QJsonObject ScenarioState::toJson(const QString& baseDir) const
                        {"description", description}};
     if (depart != 0.0)
         json.insert("depart", depart);
+    if (!obstacles.empty())
+        json.insert("obstacles", obstaclesJson(obstacles));
     if (isExpression())
         json.insert("expressions", QJsonObject{{"u", QString::fromStdString(uExpression)},
                                                {"v", QString::fromStdString(vExpression)}});
@@ -119,6 +121,22 @@ QJsonObject ScenarioState::toJson(const QString& baseDir) const
         json.insert("wind_file", relative ? QDir(baseDir).relativeFilePath(windFile) : windFile);
     }
     return json;
+}
+
+QJsonArray obstaclesJson(const Obstacles& obstacles)
+{
+    QJsonArray list;
+    for (const ObstacleShape& shape : obstacles.shapes) {
+        if (const auto* c = std::get_if<CircleZone>(&shape)) {
+            list.append(QJsonObject{{"circle", QJsonObject{{"center", pointJson(c->center)}, {"radius", c->radius}}}});
+        } else {
+            QJsonArray corners;
+            for (const Vec2& p : std::get<PolygonZone>(shape).vertices)
+                corners.append(pointJson(p));
+            list.append(QJsonObject{{"polygon", corners}});
+        }
+    }
+    return list;
 }
 
 namespace {
@@ -130,6 +148,70 @@ QString expected(const QString& key, const QString& what, const QJsonValue& got)
 {
     return ScenarioState::tr("key \"%1\": expected %2, got %3").arg(key, what, describeJson(got));
 }
+
+bool readPoint(const QJsonValue& v, Vec2* out);
+QString pointWanted();
+
+/// One zone of "obstacles": {"circle": {"center": [x, y], "radius": r}} or {"polygon": [[x, y], …]}.
+Fault readObstacle(const QJsonValue& value, const QString& key, ObstacleShape* out)
+{
+    const QJsonObject o = value.toObject();
+    if (!value.isObject() || o.size() != 1 || !(o.contains("circle") || o.contains("polygon")))
+        return expected(key, ScenarioState::tr("{\"circle\": {\"center\": [x, y], \"radius\": r}} or {\"polygon\": [[x, y], …]}"), value);
+    if (o.contains("circle")) {
+        const QString circleKey = key + QStringLiteral(".circle");
+        const QJsonValue c = o.value("circle");
+        const QJsonObject circle = c.toObject();
+        if (!c.isObject() || circle.size() != 2 || !circle.contains("center") || !circle.contains("radius"))
+            return expected(circleKey, ScenarioState::tr("{\"center\": [x, y], \"radius\": r} in km"), c);
+        CircleZone zone;
+        if (!readPoint(circle.value("center"), &zone.center))
+            return expected(circleKey + QStringLiteral(".center"), pointWanted(), circle.value("center"));
+        if (!circle.value("radius").isDouble())
+            return expected(circleKey + QStringLiteral(".radius"), ScenarioState::tr("the radius r in km"), circle.value("radius"));
+        zone.radius = circle.value("radius").toDouble();
+        *out = zone;
+        return std::nullopt;
+    }
+    const QString polygonKey = key + QStringLiteral(".polygon");
+    const QJsonValue p = o.value("polygon");
+    if (!p.isArray())
+        return expected(polygonKey, ScenarioState::tr("a list of at least 3 corners [x, y] in km"), p);
+    PolygonZone zone;
+    const QJsonArray corners = p.toArray();
+    for (qsizetype k = 0; k < corners.size(); ++k) {
+        Vec2 corner;
+        if (!readPoint(corners[k], &corner))
+            return expected(QStringLiteral("%1[%2]").arg(polygonKey).arg(k), pointWanted(), corners[k]);
+        zone.vertices.push_back(corner);
+    }
+    *out = std::move(zone);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<QString> readObstaclesJson(const QJsonValue& value, Obstacles* out)
+{
+    out->shapes.clear();
+    if (value.isUndefined())
+        return std::nullopt;
+    if (!value.isArray())
+        return expected(QStringLiteral("obstacles"), ScenarioState::tr("a list of no-fly zones"), value);
+    const QJsonArray list = value.toArray();
+    if (list.size() > kMaxObstacles)
+        return QStringLiteral("key \"obstacles\": ")
+            + diagnosticText(Diagnostic(DiagnosticCode::TooManyObstacles, {static_cast<std::int64_t>(kMaxObstacles)}));
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        ObstacleShape shape;
+        if (const Fault fault = readObstacle(list[i], QStringLiteral("obstacles[%1]").arg(i), &shape))
+            return fault;
+        out->shapes.push_back(std::move(shape));
+    }
+    return std::nullopt;
+}
+
+namespace {
 
 Fault readVersion(const QJsonObject& json, ScenarioState&)
 {
@@ -225,6 +307,8 @@ Fault readExtraStarts(const QJsonObject& json, ScenarioState& s)
     }
     return std::nullopt;
 }
+
+Fault readObstacles(const QJsonObject& json, ScenarioState& s) { return readObstaclesJson(json.value("obstacles"), &s.obstacles); }
 
 Fault readOverlays(const QJsonObject& json, ScenarioState& s)
 {
@@ -373,6 +457,45 @@ std::optional<StateProblem> checkExpressions(const ScenarioState& s)
     return StateProblem{key, e.position < 0 ? message : ScenarioState::tr("position %1: %2").arg(e.shownPosition()).arg(message), e};
 }
 
+/// The zones one by one (validateObstacle's reason under the zone's key), then B, A and the extra
+/// starts inside one; the index of the key counts from 0, the zone's number in the reason from 1.
+std::optional<StateProblem> checkObstacles(const ScenarioState& s, bool checkStarts)
+{
+    const Obstacles& zones = s.obstacles;
+    if (zones.empty())
+        return std::nullopt;
+    if (zones.size() > static_cast<std::size_t>(kMaxObstacles))
+        return problem(QStringLiteral("obstacles"),
+                       diagnosticText(Diagnostic(DiagnosticCode::TooManyObstacles, {static_cast<std::int64_t>(kMaxObstacles)})));
+    for (std::size_t i = 0; i < zones.size(); ++i)
+        if (const auto why = validateObstacle(zones.shapes[i], static_cast<int>(i) + 1)) {
+            QString key = QStringLiteral("obstacles[%1]").arg(i);
+            if (why->code == DiagnosticCode::CircleRadiusNotPositive)
+                key += QStringLiteral(".circle.radius");
+            return problem(key, diagnosticText(*why));
+        }
+    const auto inside = [&](const Vec2& start, const Vec2& p) {
+        return zones.zoneAt(p, obstacleTolerance(zones, start, s.target));
+    };
+    if (const int zone = inside(s.start, s.target); zone >= 0)
+        return problem(QStringLiteral("target"),
+                       diagnosticText(Diagnostic(DiagnosticCode::TargetInObstacle, {static_cast<std::int64_t>(zone + 1)})));
+    if (!checkStarts)
+        return std::nullopt;
+    const auto startInside = [&](const Vec2& a) -> std::optional<QString> {
+        const int zone = inside(a, a);
+        if (zone < 0)
+            return std::nullopt;
+        return diagnosticText(Diagnostic(DiagnosticCode::StartInObstacle, {static_cast<std::int64_t>(zone + 1)}));
+    };
+    if (const auto why = startInside(s.start))
+        return problem(QStringLiteral("start"), *why);
+    for (std::size_t i = 0; i < s.extraStarts.size(); ++i)
+        if (const auto why = startInside(s.extraStarts[i]))
+            return problem(QStringLiteral("extraStarts[%1]").arg(i), *why);
+    return std::nullopt;
+}
+
 /// What the core refuses to solve (A = B, no finite wind at A or B) is refused here too.
 std::optional<StateProblem> checkSolvable(const ScenarioState& s, bool checkStarts)
 {
@@ -401,6 +524,8 @@ std::optional<StateProblem> validateState(const ScenarioState& s, bool checkStar
     for (const auto check : {checkPresetParameters, checkAirspeedAndPoints, checkExpressions})
         if (auto p = check(s))
             return p;
+    if (auto p = checkObstacles(s, checkStarts))
+        return p;
     return checkSolvable(s, checkStarts);
 }
 
@@ -412,7 +537,7 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         return std::nullopt;
     };
     ScenarioState s;
-    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readDepart, readEnds, readExtraStarts, readOverlays,
+    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readDepart, readEnds, readExtraStarts, readObstacles, readOverlays,
                             readWavefrontTimes, readView, readTexts, readExpressions})
         if (const Fault fault = read(json, s))
             return fail(*fault);

@@ -7,6 +7,7 @@
 #include <zermelo/fields/wind_field.hpp>
 
 #include <QCoreApplication>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QString>
 
@@ -81,7 +82,8 @@ public:
 
     /// Versioned JSON ({"version": 1, ...}); a custom wind adds "expressions": {"u": …, "v": …}
     /// beside "parameters", a wind from a file "wind_file": its path, relative to `baseDir` (the
-    /// folder of the file being written) when one is given.
+    /// folder of the file being written) when one is given; no-fly zones add "obstacles"
+    /// (obstaclesJson), written only when there are some.
     QJsonObject toJson(const QString& baseDir = QString()) const;
     /// Parses toJson()'s output. Returns std::nullopt and sets *error (naming the key and what is
     /// wrong with it) on any malformed, missing or out-of-range value: "field", "airspeed", "start"
@@ -92,9 +94,21 @@ public:
     static std::optional<ScenarioState> fromJson(const QJsonObject& json, QString* error, const QString& baseDir = QString());
 };
 
+/// The no-fly zones as a scenario file writes them (the key "obstacles"): a list of objects of one
+/// key each, {"circle": {"center": [x, y], "radius": r}} or {"polygon": [[x1, y1], [x2, y2], …]}
+/// (km; a polygon's corners in order, either orientation, the closing edge implied). The JSON of
+/// --solve --json uses the same spelling.
+QJsonArray obstaclesJson(const Obstacles& obstacles);
+
+/// Reads obstaclesJson's spelling into *out; the structural fault as a message naming its key
+/// ("obstacles[2]", "obstacles[2].circle.radius", "obstacles[0].polygon[3]", … the index counted
+/// from 0 as in the list), or std::nullopt. The shapes are not validated here (validateState does
+/// that, with validateObstacle's reason); more than kMaxObstacles zones are refused.
+std::optional<QString> readObstaclesJson(const QJsonValue& value, Obstacles* out);
+
 /// What is wrong with a state: the key of its file that holds the fault, and why.
 struct StateProblem {
-    QString key;    ///< "airspeed", "parameters.h", "parameters", "expressions.u", "start", "extraStarts[2]", …
+    QString key;    ///< "airspeed", "parameters.h", "parameters", "expressions.u", "start", "extraStarts[2]", "obstacles[1]", …
     QString reason; ///< what is wrong with it, in the current language
     std::optional<ExpressionError> expression; ///< the core's error, when an expression or its parameters were refused
     QString text() const; ///< key "…": reason
@@ -104,8 +118,10 @@ struct StateProblem {
 /// against their ParameterSpec ranges, the airspeed (0 < V ≤ kMaxAirspeed) and the coordinates
 /// (|x|, |y| ≤ kMaxCoordinate), the expressions, and the scenario as the core would refuse it
 /// (validateScenario: A ≠ B, finite wind at A and B) for the start and, with checkStarts, each
-/// extra start; the first fault found, or std::nullopt. With checkStarts false the starts are not
-/// checked against the field (a batch brings its own).
+/// extra start; the no-fly zones (validateObstacle's reason under "obstacles[i]", too many under
+/// "obstacles") and B inside one ("target"), A inside one ("start") and each extra start
+/// ("extraStarts[i]") with checkStarts; the first fault found, or std::nullopt. With checkStarts
+/// false the starts are not checked against the field or the zones (a batch brings its own).
 std::optional<StateProblem> validateState(const ScenarioState& state, bool checkStarts = true);
 
 /// A JSON value as an error message shows it: 2.5, true, null, the string "abc", a list of 3 value(s)…
