@@ -40,7 +40,7 @@ std::optional<Vec2> parsePoint(const QString& text)
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
 QStringList forTheParser(const QStringList& arguments)
 {
-    static const QStringList valued = {"solve-batch", "field", "wind-file", "param", "speed", "depart", "from", "to", "u", "v", "scenario",
+    static const QStringList valued = {"solve-batch", "field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle", "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size",
                                        "export-handout", "export-map", "map-box", "map-size"};
     QStringList out;
@@ -91,6 +91,10 @@ void addOptions(QCommandLineParser& p)
                    "T0 + the flight time.", "T0"},
         {"from", "Start point A in km.", "X,Y"},
         {"to", "Target point B in km (default 0,0).", "X,Y"},
+        {"obstacle", "A no-fly zone, repeatable: circle:CX,CY,R or polygon:X1,Y1;X2,Y2;X3,Y3... (km; quote it, ';' "
+                     "is the shell's), added to a scenario file's zones. The text output lists the zones, the JSON "
+                     "output has them under \"obstacles\" as a scenario file does: {\"circle\": {\"center\": [x, y], "
+                     "\"radius\": r}} or {\"polygon\": [[x, y], ...]}.", "SPEC"},
         {"json", "With --solve: print the result as JSON."},
         {"scenario", "A scenario file, or a bundled scenario by name, for --solve, --solve-batch and the exports, or alone to open it in the window.",
          "FILE|NAME"},
@@ -116,7 +120,7 @@ void addOptions(QCommandLineParser& p)
 }
 
 /// The options that set up a scenario for --solve, --solve-batch and the exports.
-constexpr const char* kScenarioFlags[] = {"field", "wind-file", "param", "speed", "depart", "from", "to", "json", kUOption, kVOption};
+constexpr const char* kScenarioFlags[] = {"field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle", "json", kUOption, kVOption};
 
 /// The flag as the user typed it: --u and --v for the parser's names of them.
 std::string flagName(const QString& name)
@@ -304,7 +308,8 @@ void applyField(const QCommandLineParser& p, model::ScenarioState& s)
         s.vExpression = str(p.value(kVOption));
 }
 
-/// --param, --speed, --depart, --from and --to on top of the state, each parsed (not yet validated).
+/// --param, --speed, --depart, --from, --to and --obstacle on top of the state, each parsed (not
+/// yet validated); the zones of --obstacle follow a scenario file's, in their order.
 void applyValues(const QCommandLineParser& p, model::ScenarioState& s)
 {
     for (const QString& kv : p.values("param")) {
@@ -336,6 +341,13 @@ void applyValues(const QCommandLineParser& p, model::ScenarioState& s)
         if (!v)
             throw BadInput(std::string("--") + flag + ": expected X,Y with finite numbers, got '" + str(p.value(flag)) + "'");
         *point = *v;
+    }
+    for (const QString& spec : p.values("obstacle")) {
+        try {
+            s.obstacles.shapes.push_back(parseObstacle(str(spec)));
+        } catch (const DiagnosticError& e) {
+            throw BadInput("--obstacle: " + describe(e.diagnostic()));
+        }
     }
 }
 
@@ -369,7 +381,16 @@ void validate(const Request& r, bool checkStarts)
         throw BadInput(str(QStringLiteral("%1 with the options given: %2").arg(r.source, problem->text())));
     if (problem->expression)
         throw BadInput(expressionMessage(*problem->expression, r.state.uExpression, r.state.vExpression));
-    const QString flag = flagOf(problem->key);
+    QString flag = flagOf(problem->key);
+    if (problem->key.startsWith(QLatin1String("obstacles"))) {
+        // Without a file every zone is an --obstacle, in order: name the one refused as it was read.
+        static const QRegularExpression index(QStringLiteral("^obstacles\\[(\\d+)\\]"));
+        const QRegularExpressionMatch m = index.match(problem->key);
+        const std::size_t i = m.hasMatch() ? m.captured(1).toULongLong() : r.state.obstacles.size();
+        flag = QStringLiteral("--obstacle");
+        if (i < r.state.obstacles.size())
+            flag += QLatin1Char(' ') + QString::fromStdString(formatObstacle(r.state.obstacles.shapes[i]));
+    }
     throw BadInput(str(flag.isEmpty() ? problem->text() : flag + QStringLiteral(": ") + problem->reason));
 }
 

@@ -106,6 +106,7 @@ QByteArray solutionJson(const Scenario& sc, const Solution& s)
     o["heading_start"] = jsonNumber(s.headingAtStart);
     o["heading_end"] = jsonNumber(s.headingAtTarget);
     o["method"] = QString::fromLatin1(methodName(s.method));
+    o["obstacles"] = model::obstaclesJson(sc.obstacles);
     QJsonArray list;
     for (const auto& e : s.candidates)
         list.append(QJsonObject{{"time", jsonNumber(e.time)},
@@ -135,6 +136,8 @@ std::string solutionText(const Scenario& sc, const Solution& s)
         }
         out += '\n';
     }
+    for (std::size_t i = 0; i < sc.obstacles.size(); ++i)
+        out += "No-fly zone " + std::to_string(i + 1) + ": " + formatObstacle(sc.obstacles.shapes[i]) + '\n';
     if (!s) {
         // The plain reason first; the status and the method, for a script, after it.
         out += "No path: " + s.message + " [" + statusName(s.status) + ", " + methodName(s.method) + "]\n";

@@ -14,13 +14,15 @@
 namespace zermelo::cli {
 
 /// {"status", "message", "code", "depart", "time", "arrival", "heading_start", "heading_end", "method",
-/// "extremals": [...], "global_check": {...}}, angles in radians, times in hours ("time" the flight's
+/// "obstacles": [...], "extremals": [...], "global_check": {...}}, angles in radians, times in hours ("time" the flight's
 /// length, "depart" and "arrival" = depart + time on the wind's clock), null figures when there is
 /// no path; "code" is the diagnostic's stable name. In a wind that changes with time
-/// "global_check" has "time_varying": true and "note" saying why nothing is certified.
+/// "global_check" has "time_varying": true and "note" saying why nothing is certified. "obstacles"
+/// lists the no-fly zones as a scenario file does (model::obstaclesJson; [] without zones).
 QByteArray solutionJson(const Scenario& scenario, const Solution& solution);
 
-/// The solution in words: the scenario, the time, the headings in degrees and radians, every extremal.
+/// The solution in words: the scenario (each no-fly zone on a line of its own, "No-fly zone 1:
+/// circle:1,0,0.3", as --obstacle spells it), the time, the headings in degrees and radians, every extremal.
 std::string solutionText(const Scenario& scenario, const Solution& solution);
 
 /// The header of --solve-batch's table.

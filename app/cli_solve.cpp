@@ -78,7 +78,10 @@ int runBatch(const Request& r, QIODevice& input, const QString& name, std::FILE*
             continue;
         }
         scenario.start = Vec2(*x, *y);
-        buffer += batchRow(*x, *y, solve(scenario, options));
+        const Solution solution = solve(scenario, options);
+        buffer += batchRow(*x, *y, solution);
+        if (solution.status == SolveStatus::InvalidInput) // e.g. a start inside a no-fly zone: the row says invalid-input, here why
+            std::fprintf(err, "zermelo-navigator: %s line %d: %s\n", qPrintable(name), lineNo, solution.message.c_str());
         if (buffer.size() > (1u << 16)) {
             std::fwrite(buffer.data(), 1, buffer.size(), out);
             buffer.clear();

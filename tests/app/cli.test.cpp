@@ -1040,3 +1040,71 @@ TEST_CASE("CLI --wind-file: a jet sampled into a CSV grid answers as the jet, an
     CHECK(outside.exitCode == 2);
     CHECK(outside.err.contains("--from"));
 }
+
+TEST_CASE("CLI --obstacle: the zones in the text and the JSON, read back from a scenario file the same", "[app][cli][obstacles]")
+{
+    const QStringList zones{"--obstacle", "circle:0,3,0.5", "--obstacle", "polygon:1,-1;2,-1;1.5,-0.25"};
+    const Run text = runApp(QStringList{"--solve", "--field", "calm", "--from", "-2,0"} + zones);
+    REQUIRE(text.exitCode == 0);
+    CHECK(text.out.contains("No-fly zone 1: circle:0,3,0.5\n"));
+    CHECK(text.out.contains("No-fly zone 2: polygon:1,-1;2,-1;1.5,-0.25\n"));
+
+    const Run r = runApp(QStringList{"--solve", "--field", "calm", "--from", "-2,0", "--json"} + zones);
+    REQUIRE(r.exitCode == 0);
+    const QJsonArray list = json(r)["obstacles"].toArray();
+    REQUIRE(list.size() == 2);
+    const QJsonObject circle = list[0].toObject()["circle"].toObject();
+    CHECK(circle["center"].toArray() == QJsonArray{0.0, 3.0});
+    CHECK(circle["radius"].toDouble() == 0.5);
+    CHECK(list[1].toObject()["polygon"].toArray() == (QJsonArray{QJsonArray{1.0, -1.0}, QJsonArray{2.0, -1.0}, QJsonArray{1.5, -0.25}}));
+
+    // The JSON's spelling is the scenario file's: a file made of it gives the same zones back.
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    const QString path = dir.filePath("zoned.json");
+    QFile f(path);
+    REQUIRE(f.open(QIODevice::WriteOnly));
+    f.write(QJsonDocument(QJsonObject{{"version", 1}, {"field", "calm"}, {"airspeed", 10.0}, {"start", QJsonArray{-2.0, 0.0}},
+                                      {"target", QJsonArray{0.0, 0.0}}, {"obstacles", list}})
+                .toJson());
+    f.close();
+    const Run back = runApp({"--solve", "--scenario", path, "--json"});
+    INFO(back.err.toStdString());
+    REQUIRE(back.exitCode == 0);
+    CHECK(json(back)["obstacles"].toArray() == list);
+    // Without zones the list is there, empty.
+    CHECK(json(runApp({"--solve", "--field", "calm", "--from", "-2,0", "--json"}))["obstacles"].toArray().isEmpty());
+}
+
+TEST_CASE("CLI --obstacle: bad specs and a start inside a zone exit 2 with the reason", "[app][cli][obstacles]")
+{
+    const Run bad = runApp({"--solve", "--from", "1,1", "--obstacle", "circle:1;2;3"});
+    CHECK(bad.exitCode == 2);
+    CHECK(bad.out.isEmpty());
+    CHECK(bad.err.contains("--obstacle: 'circle:1;2;3' is not a no-fly zone (write circle:CX,CY,R or polygon:"));
+    const Run radius = runApp({"--solve", "--from", "1,1", "--obstacle", "circle:3,3,0"});
+    CHECK(radius.exitCode == 2);
+    CHECK(radius.err.contains("--obstacle circle:3,3,0: no-fly zone 1 (a circle) needs a radius of more than zero"));
+    const Run inside = runApp({"--solve", "--field", "calm", "--from", "1,1", "--obstacle", "circle:1.2,1,0.5", "--json"});
+    CHECK(inside.exitCode == 2);
+    CHECK(inside.out.isEmpty());
+    CHECK(inside.err.contains("--from: the start A lies inside no-fly zone 1"));
+    const Run help = runApp({"--help"});
+    CHECK(help.out.contains("--obstacle <SPEC>"));
+    CHECK(help.out.contains("\"obstacles\""));
+}
+
+TEST_CASE("CLI --solve-batch with --obstacle: a start inside a zone is refused on its row with the reason", "[app][cli][obstacles]")
+{
+    const Run r = runBatch("x,y\n-2,0\n0,3.1\n1,1\n", {"--field", "calm", "--obstacle", "circle:0,3,0.5", "--obstacle", "circle:5,5,1"});
+    INFO(r.err.toStdString());
+    REQUIRE(r.exitCode == 0);
+    const QStringList rows = csvRows(r.out);
+    REQUIRE(rows.size() == 4);
+    CHECK(rows[1].split(',')[2] == "ok");
+    CHECK(rows[2].split(',')[2] == "invalid-input");
+    CHECK(rows[3].split(',')[2] == "ok");
+    CHECK(r.err.contains("line 3: the start A lies inside no-fly zone 1"));
+    CHECK_FALSE(r.err.contains("line 2"));
+    CHECK_FALSE(r.err.contains("line 4"));
+}

@@ -203,3 +203,51 @@ TEST_CASE("CLI options: numbers are read strictly", "[cli][options]")
         CHECK(!parseNumber(QString::fromUtf8(bad)));
     }
 }
+
+TEST_CASE("CLI options: --obstacle is repeatable, adds to a scenario file's zones and refuses bad specs", "[cli][options][obstacles]")
+{
+    // Repeatable, in order, as parseObstacle reads each spec.
+    const Request r = parseRequest(args({"--solve", "--field", "calm", "--from", "-2,0", "--obstacle", "circle:0,1,0.5",
+                                         "--obstacle", "polygon: 1,-1; 2,-1; 1.5,-0.5", "--obstacle=circle:-1,-1,0.25"}));
+    REQUIRE(r.state.obstacles.size() == 3);
+    CHECK(std::get<CircleZone>(r.state.obstacles.shapes[0]) == CircleZone{{0.0, 1.0}, 0.5});
+    CHECK(std::get<PolygonZone>(r.state.obstacles.shapes[1]).vertices == std::vector<Vec2>{{1.0, -1.0}, {2.0, -1.0}, {1.5, -0.5}});
+    CHECK(std::get<CircleZone>(r.state.obstacles.shapes[2]) == CircleZone{{-1.0, -1.0}, 0.25});
+    CHECK(model::coreScenario(r.state, buildField(r), r.state.start).obstacles == r.state.obstacles);
+
+    // On top of a file's zones: the file's first, then the flags'.
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    model::ScenarioState s = model::ScenarioState::defaults();
+    s.obstacles.shapes = {CircleZone{{-1.0, 2.0}, 0.3}};
+    const QString path = dir.filePath(QStringLiteral("zoned.json"));
+    QString error;
+    REQUIRE(model::writeScenarioFile(s, path, &error));
+    const Request onTop = parseRequest(QStringList{"zermelo-navigator", "--solve", "--scenario", path, "--obstacle", "circle:1,2,0.2"});
+    REQUIRE(onTop.state.obstacles.size() == 2);
+    CHECK(onTop.state.obstacles.shapes[0] == s.obstacles.shapes[0]);
+    CHECK(std::get<CircleZone>(onTop.state.obstacles.shapes[1]) == CircleZone{{1.0, 2.0}, 0.2});
+
+    // Bad specs: the diagnostic's message, named by the flag.
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "square:1,1,1"}))
+          == "--obstacle: 'square:1,1,1' is not a no-fly zone (write circle:CX,CY,R or polygon:X1,Y1;X2,Y2;X3,Y3…, in km)");
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "circle:1,2"})).rfind("--obstacle: 'circle:1,2' is not a no-fly zone", 0) == 0);
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "circle:3,3,1", "--obstacle", "circle:0,2,-1"}))
+          == "--obstacle circle:0,2,-1: no-fly zone 2 (a circle) needs a radius of more than zero (it has -1 km)");
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "polygon:0,2;1,2;2,2"}))
+          == "--obstacle polygon:0,2;1,2;2,2: no-fly zone 1 (a polygon) encloses no area (its corners lie on one line)");
+    // A start or a target inside a zone, named by its flag.
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "circle:1,1.2,0.5"}))
+          == "--from: the start A lies inside no-fly zone 1: the airship may not be there");
+    CHECK(refusal(args({"--solve", "--from", "1,1", "--obstacle", "circle:4,4,1", "--obstacle", "circle:0,0,0.5"}))
+          == "--to: the target B lies inside no-fly zone 2: the airship may not go there");
+    // With a file, its name and the key.
+    const std::string inFile = refusal(QStringList{"zermelo-navigator", "--solve", "--scenario", path, "--obstacle", "circle:-2,0.8,0.1"});
+    CHECK(inFile.find("with the options given: key \"start\": the start A lies inside no-fly zone 2") != std::string::npos);
+    // The window takes no zones from the command line.
+    CHECK(refusal(args({"--obstacle", "circle:0,1,0.5"})).rfind("--obstacle needs --solve", 0) == 0);
+    // A batch without a file checks B against the zones, not the starts it brings.
+    const QString batch = dir.filePath(QStringLiteral("starts.csv"));
+    CHECK(refusal(QStringList{"zermelo-navigator", "--solve-batch", batch, "--obstacle", "circle:0,0,1"}).rfind("--to: the target B lies inside", 0) == 0);
+    CHECK(refusal(QStringList{"zermelo-navigator", "--solve-batch", batch, "--obstacle", "circle:-2,0.8,1"}).empty());
+}
