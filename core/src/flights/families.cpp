@@ -42,6 +42,8 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
 
     Family out;
     out.duration = options.duration;
+    out.obstacles = scenario.obstacles;
+    out.obstacleTolerance = obstacleTolerance(scenario.obstacles, scenario.start, scenario.target);
     // The storage is reserved here rather than in the workers: memory taken from a worker thread's
     // malloc arena is returned to the system when the family is freed and faulted in again next time.
     std::vector<FamilyMember> members(static_cast<std::size_t>(options.count));
@@ -52,6 +54,7 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
         auto& m = members[static_cast<std::size_t>(i)];
         m.heading = kTwoPi * i / options.count;
         detail::sampleMember(scenario, origin, m.heading, direction, req, m.path);
+        m.stoppedByZone = detail::cutAtZones(out.obstacles, out.obstacleTolerance, m.path);
     }, options.cancel);
     // On cancellation keep the members finished in heading order, up to the first one missing, so
     // that neighbours in the result are neighbours in heading.

@@ -28,6 +28,55 @@ double sampleTime(int k, const MemberRequest& req)
 
 } // namespace
 
+int enteredZone(const Obstacles& zones, const Vec2& a, const Vec2& b, double tolerance, double* at)
+{
+    int zone = -1;
+    double first = 2.0;
+    if (!zones.firstEntry(a, b, tolerance)) {
+        *at = first;
+        return zone;
+    }
+    for (std::size_t i = 0; i < zones.size(); ++i) {
+        const Obstacles one{{zones.shapes[i]}};
+        if (const auto e = one.firstEntry(a, b, tolerance); e && *e < first) {
+            first = *e;
+            zone = static_cast<int>(i);
+        }
+    }
+    *at = first;
+    return zone;
+}
+
+int cutAtZones(const Obstacles& zones, double tolerance, std::vector<PathSample>& path)
+{
+    if (zones.empty())
+        return 0;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+        const PathSample a = path[k - 1], b = path[k];
+        double u = 0.0;
+        const int zone = enteredZone(zones, a.position(), b.position(), tolerance, &u);
+        if (zone < 0)
+            continue;
+        // firstEntry's u is where the chord reaches the depth `tolerance`: the entry is moved back
+        // to where it crosses the boundary itself, by bisection on the zone's clearance.
+        const ObstacleShape& shape = zones.shapes[static_cast<std::size_t>(zone)];
+        const Vec2 pa = a.position(), d = b.position() - a.position();
+        double lo = 0.0, hi = u;
+        if (shapeClearance(shape, pa) > 0.0)
+            for (int i = 0; i < 60; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (shapeClearance(shape, pa + mid * d) > 0.0 ? lo : hi) = mid;
+            }
+        path.resize(k);
+        if (lo > 0.0) {
+            const Vec2 p = pa + lo * d;
+            path.push_back({a.t + lo * (b.t - a.t), p.x(), p.y(), a.beta});
+        }
+        return zone + 1;
+    }
+    return 0;
+}
+
 void requireScenario(const Scenario& scenario)
 {
     if (auto problem = validateStationaryScenario(scenario))

@@ -33,6 +33,17 @@ struct MemberRequest {
 void sampleMember(const Scenario& scenario, const Vec2& p0, double beta0, double direction, const MemberRequest& req,
                   std::vector<PathSample>& path);
 
+/// The zone (from 0) that the segment a → b enters first deeper than `tolerance`, −1 when it
+/// enters none; *at the fraction of the segment where it does (Obstacles::firstEntry per zone).
+int enteredZone(const Obstacles& zones, const Vec2& a, const Vec2& b, double tolerance, double* at);
+
+/// Cuts a sampled path where the polyline of its samples first enters a zone deeper than
+/// `tolerance`: the samples after the entry are dropped and the entry appended (where that chord
+/// crosses the zone's boundary, on the outside to rounding; its time interpolated along the
+/// chord, the heading the sample's before it). Returns the
+/// zone's number from 1, or 0 when the path enters none (it is then left as it is).
+int cutAtZones(const Obstacles& zones, double tolerance, std::vector<PathSample>& path);
+
 inline bool cancelledFlag(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
 
 /// Throws DiagnosticError with validateStationaryScenario's diagnostic when the scenario is not

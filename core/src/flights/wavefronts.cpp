@@ -48,13 +48,15 @@ void positionsAt(const Family& family, double tau, Points& points)
     }
 }
 
-/// The points joined into polylines: neighbours are linked when both exist and (with the gap
-/// test) lie within maxGap; a front that closes and is linked all round is one closed ring.
-std::vector<std::vector<Vec2>> link(const Points& points, bool closes, bool gapTest, double maxGap)
+/// The points joined into polylines: neighbours are linked when both exist, (with the gap test)
+/// lie within maxGap and the segment between them enters no zone of the family's; a front that
+/// closes and is linked all round is one closed ring.
+std::vector<std::vector<Vec2>> link(const Points& points, bool closes, bool gapTest, double maxGap, const Family& family)
 {
     const std::size_t n = points.size();
     const auto linked = [&](std::size_t i, std::size_t j) {
-        return points[i] && points[j] && (!gapTest || (*points[i] - *points[j]).norm() <= maxGap);
+        return points[i] && points[j] && (!gapTest || (*points[i] - *points[j]).norm() <= maxGap)
+            && (family.obstacles.empty() || family.obstacles.segmentClear(*points[i], *points[j], family.obstacleTolerance));
     };
     std::vector<std::vector<Vec2>> segments;
     std::size_t start = 0;
@@ -103,7 +105,7 @@ std::vector<Wavefront> wavefronts(const Family& family, const std::vector<double
     Points points(family.members.size());
     for (const double tau : times) {
         positionsAt(family, tau, points);
-        out.push_back(Wavefront{tau, link(points, closes, gapTest, maxGap)});
+        out.push_back(Wavefront{tau, link(points, closes, gapTest, maxGap, family)});
     }
     return out;
 }

@@ -17,15 +17,24 @@ namespace zermelo {
 /// For the forward fan from A: heading = β_A, path[k].t = time since A and path[0] is A.
 /// In a wind that changes with time path[k] is where the member is at the clock time
 /// depart + t (from A) or arrival − t (into B).
+/// With no-fly zones a member is a free extremal cut where it first enters a zone: its path ends
+/// at the entry (its last sample there, at the time interpolated along the chord of the samples
+/// that straddle it; the remaining samples dropped) and stoppedByZone names the zone.
 struct FamilyMember {
     double heading = 0.0;
     std::vector<PathSample> path;
+    /// The no-fly zone (numbered from 1) whose boundary the path stops at; 0 when it enters none.
+    int stoppedByZone = 0;
 };
 
 /// A family of extremals ordered by heading over [0, 2π), so neighbours are adjacent members.
 struct Family {
     double duration = 0.0; ///< time span of the members (h)
     std::vector<FamilyMember> members;
+    /// The scenario's no-fly zones, at which the members stop, and the depth (km) that counts as
+    /// entering one (obstacleTolerance): wavefronts() joins no two members across a zone.
+    Obstacles obstacles;
+    double obstacleTolerance = 0.0;
 };
 
 /// Options of backwardFamily / forwardFan. count in [1, 100000], samples in [2, 100000] and
@@ -54,6 +63,7 @@ struct FamilyOptions {
 /// with the clock. Throws DiagnosticError (an std::invalid_argument) for an invalid scenario
 /// (validateScenario), options, or a wind that changes with time without options.arrival
 /// (FamilyArrival). When cancelled, returns the members finished so far in heading order (a prefix).
+/// With no-fly zones each member stops where it first enters one (FamilyMember::stoppedByZone).
 Family backwardFamily(const Scenario& scenario, const FamilyOptions& options);
 
 /// The forward fan of extremals from the start, one per β_A, departing at scenario.depart: its

@@ -8,7 +8,9 @@
 namespace zermelo {
 
 /// The points of a family at one time, in heading order. The front is broken into several
-/// polylines where members stop early or neighbours separate by more than maxGap (km).
+/// polylines where members stop early (at the end of their duration, the family's bounds or a
+/// no-fly zone they run into: FamilyMember::stoppedByZone), where neighbours separate by more than
+/// maxGap (km), and where the segment between two neighbours would enter one of Family::obstacles.
 struct Wavefront {
     double time = 0.0;
     std::vector<std::vector<Vec2>> segments;
