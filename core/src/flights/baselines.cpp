@@ -1,5 +1,6 @@
 #include "zermelo/flights/baselines.hpp"
 
+#include "flights/family_member.hpp"
 #include "flights/straight_track.hpp"
 
 #include "zermelo/numerics/dynamics.hpp"
@@ -79,6 +80,8 @@ std::vector<Vec2> resample(const std::vector<Node>& nodes, int samples, std::vec
     }
     return out;
 }
+
+Diagnostic entersZone(int zone, const Vec2& p) { return Diagnostic(C::TrackEntersObstacle, {static_cast<std::int64_t>(zone + 1), p}); }
 
 double headingTowards(const Vec2& from, const Vec2& to, double fallback)
 {
@@ -174,6 +177,8 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
     // stretch is flown at the closing speed V + w·e there, e the unit vector towards B.
     const double radius = 1e-9 * length + 1e-12;
     const PursuitRhs rhs{field, v, b, scenario.depart};
+    const Obstacles& zones = scenario.obstacles;
+    const double tol = obstacleTolerance(zones, a, b);
     auto stepper = odeint::make_controlled(1e-12, 1e-10, odeint::runge_kutta_dopri5<State>());
     State s{a.x(), a.y()};
     double t = 0.0;
@@ -206,6 +211,33 @@ BaselineResult flyPursuit(const Scenario& scenario, const BaselineOptions& optio
         if (rejected > 500 || !std::isfinite(s[0]) || !std::isfinite(s[1]) || !(t > tBefore)) {
             s = before;
             fail(out, Diagnostic(C::PursuitIntegrationFailed, {Vec2(before[0], before[1])}));
+            break;
+        }
+        const Vec2 p0(before[0], before[1]);
+        if (!zones.empty() && zones.firstEntry(p0, Vec2(s[0], s[1]), tol)) {
+            // The step's chord enters a zone: the entry located by bisection on the length h of
+            // one Dormand–Prince step from the step's start, the chord to x(h) clear below it.
+            double lo = 0.0, hi = t - tBefore;
+            State atLo = before, atHi = s;
+            for (int k = 0; k < 80 && hi - lo > 1e-15 * std::max(1.0, t); ++k) {
+                const double mid = 0.5 * (lo + hi);
+                State x = before;
+                odeint::runge_kutta_dopri5<State> single; // afresh: it keeps the last step's derivative (FSAL)
+                single.do_step(rhs, x, tBefore, mid);
+                if (zones.firstEntry(p0, Vec2(x[0], x[1]), tol)) {
+                    hi = mid;
+                    atHi = x;
+                } else {
+                    lo = mid;
+                    atLo = x;
+                }
+            }
+            double at = 0.0;
+            const int zone = detail::enteredZone(zones, p0, Vec2(atHi[0], atHi[1]), tol, &at);
+            const Vec2 entry(atLo[0], atLo[1]);
+            if (lo > 0.0)
+                nodes.push_back({tBefore + lo, entry, rhs.velocity(entry, tBefore + lo)});
+            fail(out, entersZone(std::max(zone, 0), entry));
             break;
         }
         nodes.push_back({t, Vec2(s[0], s[1]), rhs.velocity(Vec2(s[0], s[1]), t)});
@@ -260,13 +292,24 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
         return out;
     }
     const double v = scenario.airspeed;
-    detail::TrackTimes track = detail::straightTrackTimes(*scenario.field, v, scenario.start, scenario.target,
-                                                          std::max(2 * options.samples, 512), 1e-9 * v, scenario.depart);
-    if (track.arrived()) {
+    const Vec2 a = scenario.start, b = scenario.target;
+    // The track is the segment A → B: where it enters a zone it is flown up to the entry only.
+    double at = 1.0;
+    const int zone = scenario.obstacles.empty() ? -1 : detail::enteredZone(scenario.obstacles, a, b, obstacleTolerance(scenario.obstacles, a, b), &at);
+    const Vec2 end = zone >= 0 ? Vec2(a + at * (b - a)) : b;
+    const int pieces = std::max(2 * options.samples, 512);
+    detail::TrackTimes track;
+    if (zone >= 0 && !((end - a).norm() > 0.0))
+        track = detail::TrackTimes{{0.0}, {0.0}, Diagnostic()}; // A on the zone's boundary, the track pointing in
+    else
+        track = detail::straightTrackTimes(*scenario.field, v, a, end, pieces, 1e-9 * v, scenario.depart);
+    if (!track.arrived())
+        fail(out, std::move(track.failure));
+    else if (zone >= 0)
+        fail(out, entersZone(zone, end));
+    else {
         out.arrived = true;
         out.time = track.time.back();
-    } else {
-        fail(out, std::move(track.failure));
     }
     out.path = trackPath(*scenario.field, scenario, track.ell, track.time, options.samples, out.arrived);
     return out;
