@@ -114,6 +114,8 @@ std::vector<int> match(std::vector<Link>& links, std::size_t points)
 
 Caustic caustic(const JacobiFan& fan, const CausticOptions& options)
 {
+    if (fan.obstacles)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::ObstaclesUnsupported));
     if (options.maxOrder < 1)
         throw DiagnosticError(Diagnostic(DiagnosticCode::CausticOrder));
     const double gap = gapOrAutomatic(options.maxGap, fan);
@@ -514,6 +516,8 @@ std::vector<TimedCut> cutPoints(const FanView& fan, double gap)
 
 CutLocus cutLocus(const JacobiFan& fan, const CutLocusOptions& options)
 {
+    if (fan.obstacles)
+        throw DiagnosticError(Diagnostic(DiagnosticCode::ObstaclesUnsupported));
     CutLocus out;
     if (fan.rays.size() < 3)
         return out;

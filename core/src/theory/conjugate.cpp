@@ -207,6 +207,7 @@ JacobiFan fan(const Scenario& scenario, const JacobiFanOptions& options, bool ba
     out.duration = options.duration;
     out.clock = clock;
     out.stationary = scenario.field->stationary();
+    out.obstacles = !scenario.obstacles.empty();
     // Reserved here, not in the workers (see families.cpp: a worker's arena gives its pages back).
     std::vector<JacobiField> rays(static_cast<std::size_t>(options.count));
     for (auto& r : rays) {

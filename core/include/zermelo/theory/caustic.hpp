@@ -40,7 +40,8 @@ struct Caustic {
 };
 
 /// The caustic of the fan (the forward one from A, or the family into B). Throws
-/// DiagnosticError (a std::invalid_argument) for maxOrder < 1.
+/// DiagnosticError (a std::invalid_argument) for maxOrder < 1, and ObstaclesUnsupported for the
+/// fan of a scenario with no-fly zones (JacobiFan::obstacles: not computed round zones yet).
 Caustic caustic(const JacobiFan& fan, const CausticOptions& options = {});
 
 /// A point of the cut locus: reached by two distinct extremals of the fan at the same time, and
@@ -88,7 +89,8 @@ struct CutLocus {
     double resolution = 0.0; ///< km
 };
 
-/// The cut locus of the fan (of A for the forward fan, of B for the family into B).
+/// The cut locus of the fan (of A for the forward fan, of B for the family into B). Throws
+/// DiagnosticError (ObstaclesUnsupported) for the fan of a scenario with no-fly zones.
 CutLocus cutLocus(const JacobiFan& fan, const CutLocusOptions& options = {});
 
 } // namespace zermelo

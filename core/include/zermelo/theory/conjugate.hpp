@@ -119,6 +119,9 @@ struct JacobiFan {
     /// every ray (in a wind that changes with time it may not, and the cut locus reads its sign
     /// at each sample from J).
     bool stationary = true;
+    /// The scenario has no-fly zones, which the rays ignore (they are free extremals): caustic()
+    /// and cutLocus() refuse such a fan (ObstaclesUnsupported).
+    bool obstacles = false;
     std::vector<JacobiField> rays;  ///< rays[i].heading = 2π i / count
     bool complete = true;           ///< false when cancelled (rays then holds a prefix)
 };
