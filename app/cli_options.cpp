@@ -40,7 +40,8 @@ std::optional<Vec2> parsePoint(const QString& text)
 /// --version): "--v EXPR" and "--v=EXPR" become "--v-expression …". Option values are skipped.
 QStringList forTheParser(const QStringList& arguments)
 {
-    static const QStringList valued = {"solve-batch", "field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle", "u", "v", "scenario",
+    static const QStringList valued = {"solve-batch", "field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle",
+                                       "u", "v", "scenario",
                                        "export-png", "export-pdf", "export-svg", "export-csv", "size",
                                        "export-handout", "export-map", "map-box", "map-size"};
     QStringList out;
@@ -120,7 +121,8 @@ void addOptions(QCommandLineParser& p)
 }
 
 /// The options that set up a scenario for --solve, --solve-batch and the exports.
-constexpr const char* kScenarioFlags[] = {"field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle", "json", kUOption, kVOption};
+constexpr const char* kScenarioFlags[] = {"field", "wind-file", "param", "speed", "depart", "from", "to", "obstacle", "json",
+                                          kUOption, kVOption};
 
 /// The flag as the user typed it: --u and --v for the parser's names of them.
 std::string flagName(const QString& name)

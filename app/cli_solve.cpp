@@ -80,7 +80,8 @@ int runBatch(const Request& r, QIODevice& input, const QString& name, std::FILE*
         scenario.start = Vec2(*x, *y);
         const Solution solution = solve(scenario, options);
         buffer += batchRow(*x, *y, solution);
-        if (solution.status == SolveStatus::InvalidInput) // e.g. a start inside a no-fly zone: the row says invalid-input, here why
+        // The row says invalid-input (e.g. a start inside a no-fly zone); standard error says why.
+        if (solution.status == SolveStatus::InvalidInput)
             std::fprintf(err, "zermelo-navigator: %s line %d: %s\n", qPrintable(name), lineNo, solution.message.c_str());
         if (buffer.size() > (1u << 16)) {
             std::fwrite(buffer.data(), 1, buffer.size(), out);

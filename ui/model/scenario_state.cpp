@@ -149,8 +149,16 @@ QString expected(const QString& key, const QString& what, const QJsonValue& got)
     return ScenarioState::tr("key \"%1\": expected %2, got %3").arg(key, what, describeJson(got));
 }
 
-bool readPoint(const QJsonValue& v, Vec2* out);
-QString pointWanted();
+bool readPoint(const QJsonValue& v, Vec2* out)
+{
+    const QJsonArray a = v.toArray();
+    if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+        return false;
+    *out = Vec2(a[0].toDouble(), a[1].toDouble());
+    return true;
+}
+
+QString pointWanted() { return ScenarioState::tr("[x, y] in km with |x|, |y| ≤ %1").arg(kMaxCoordinate); }
 
 /// One zone of "obstacles": {"circle": {"center": [x, y], "radius": r}} or {"polygon": [[x, y], …]}.
 Fault readObstacle(const QJsonValue& value, const QString& key, ObstacleShape* out)
@@ -275,17 +283,6 @@ Fault readDepart(const QJsonObject& json, ScenarioState& s)
     return std::nullopt;
 }
 
-bool readPoint(const QJsonValue& v, Vec2* out)
-{
-    const QJsonArray a = v.toArray();
-    if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
-        return false;
-    *out = Vec2(a[0].toDouble(), a[1].toDouble());
-    return true;
-}
-
-QString pointWanted() { return ScenarioState::tr("[x, y] in km with |x|, |y| ≤ %1").arg(kMaxCoordinate); }
-
 Fault readEnds(const QJsonObject& json, ScenarioState& s)
 {
     for (const auto& [key, point] : {std::pair{"start", &s.start}, std::pair{"target", &s.target}})
@@ -308,7 +305,10 @@ Fault readExtraStarts(const QJsonObject& json, ScenarioState& s)
     return std::nullopt;
 }
 
-Fault readObstacles(const QJsonObject& json, ScenarioState& s) { return readObstaclesJson(json.value("obstacles"), &s.obstacles); }
+Fault readObstacles(const QJsonObject& json, ScenarioState& s)
+{
+    return readObstaclesJson(json.value("obstacles"), &s.obstacles);
+}
 
 Fault readOverlays(const QJsonObject& json, ScenarioState& s)
 {
@@ -537,8 +537,8 @@ std::optional<ScenarioState> ScenarioState::fromJson(const QJsonObject& json, QS
         return std::nullopt;
     };
     ScenarioState s;
-    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readDepart, readEnds, readExtraStarts, readObstacles, readOverlays,
-                            readWavefrontTimes, readView, readTexts, readExpressions})
+    for (const auto read : {readVersion, readField, readParameters, readAirspeed, readDepart, readEnds, readExtraStarts,
+                            readObstacles, readOverlays, readWavefrontTimes, readView, readTexts, readExpressions})
         if (const Fault fault = read(json, s))
             return fail(*fault);
     if (const Fault fault = readWindFilePath(json, s, baseDir))

@@ -81,7 +81,10 @@ std::vector<Vec2> resample(const std::vector<Node>& nodes, int samples, std::vec
     return out;
 }
 
-Diagnostic entersZone(int zone, const Vec2& p) { return Diagnostic(C::TrackEntersObstacle, {static_cast<std::int64_t>(zone + 1), p}); }
+Diagnostic entersZone(int zone, const Vec2& p)
+{
+    return Diagnostic(C::TrackEntersObstacle, {static_cast<std::int64_t>(zone + 1), p});
+}
 
 double headingTowards(const Vec2& from, const Vec2& to, double fallback)
 {
@@ -295,7 +298,8 @@ BaselineResult flyStraightTrack(const Scenario& scenario, const BaselineOptions&
     const Vec2 a = scenario.start, b = scenario.target;
     // The track is the segment A → B: where it enters a zone it is flown up to the entry only.
     double at = 1.0;
-    const int zone = scenario.obstacles.empty() ? -1 : detail::enteredZone(scenario.obstacles, a, b, obstacleTolerance(scenario.obstacles, a, b), &at);
+    const Obstacles& zones = scenario.obstacles;
+    const int zone = zones.empty() ? -1 : detail::enteredZone(zones, a, b, obstacleTolerance(zones, a, b), &at);
     const Vec2 end = zone >= 0 ? Vec2(a + at * (b - a)) : b;
     const int pieces = std::max(2 * options.samples, 512);
     detail::TrackTimes track;
