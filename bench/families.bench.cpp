@@ -154,9 +154,10 @@ void zonedMap(benchmark::State& state, bool withError)
 
 } // namespace
 
-// The 256 × 256 map of the jet among ten no-fly zones, the grid's map as
-// core/MATH.md § No-fly zones on the grid says, to pair with BM_FanMapJet and BM_GridMapJet (the same map without zones), and with
-// its error column (the grid on half as many cells again) as --export-map writes it.
+// The 256 × 256 map of the jet among ten no-fly zones, the grid's map (see
+// core/MATH.md § No-fly zones on the grid), to pair with BM_FanMapJet and BM_GridMapJet (the
+// same map without zones), and with its error column (the grid on half as many cells again) as
+// --export-map writes it.
 static void BM_ZonedMapJet(benchmark::State& state) { zonedMap(state, false); }
 BENCHMARK(BM_ZonedMapJet)->Unit(benchmark::kMillisecond);
 static void BM_ZonedMapWithErrorJet(benchmark::State& state) { zonedMap(state, true); }
