@@ -337,6 +337,16 @@ void ScenarioDocument::setOverlays(const Overlays& overlays)
     push(std::move(n), tr("Change overlays"), EditKind::Overlays);
 }
 
+std::optional<Diagnostic> ScenarioDocument::setObstacles(const Obstacles& obstacles, const QString& undoText)
+{
+    if (auto refused = validateObstacles(obstacles))
+        return refused;
+    ScenarioState n = m_state;
+    n.obstacles = obstacles;
+    push(std::move(n), undoText, EditKind::Obstacles);
+    return std::nullopt;
+}
+
 void ScenarioDocument::setWavefrontTimes(const std::vector<double>& times)
 {
     ScenarioState n = m_state;
@@ -392,7 +402,8 @@ void ScenarioDocument::applyState(const ScenarioState& next, bool affectsView)
     const bool viewMoved = first || !sameBox(old.view, s.view);
     if (fieldChanged || viewMoved)
         scanField();
-    const bool targetMoved = first || old.target != s.target;
+    // The no-fly zones change every path, family and map, as a move of B does.
+    const bool targetMoved = first || old.target != s.target || old.obstacles != s.obstacles;
     const bool solveInputs = fieldChanged || targetMoved || old.start != s.start || old.extraStarts != s.extraStarts
         || old.depart != s.depart;
     const bool flightInputs = old.overlays.forwardFan != s.overlays.forwardFan

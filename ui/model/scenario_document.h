@@ -112,7 +112,7 @@ class ScenarioDocument : public QObject {
 
 public:
     /// Edit kinds; commands of the same kind within one interaction merge.
-    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole, Expression, Depart };
+    enum class EditKind { Start = 1, Target, Airspeed, Parameter, Field, Overlays, Wavefronts, Whole, Expression, Depart, Obstacles };
 
     explicit ScenarioDocument(QObject* parent = nullptr);
     ~ScenarioDocument() override;
@@ -199,6 +199,13 @@ public:
     /// disk since it was first read (see loadWindField).
     bool windFileReread() const { return m_windFileReread; }
     void setOverlays(const Overlays& overlays);
+    /// Replaces the no-fly zones (an added, moved, resized, reshaped, deleted zone, or none) as
+    /// one undo step, `undoText` naming it; within an interaction the edits merge into one. Zones
+    /// the core refuses (validateObstacles: a radius ≤ 0, a polygon crossing itself, too many
+    /// zones) are refused here too: nothing is pushed and the refusal is returned. A or B inside
+    /// a zone is not refused: the scenario is then invalid and the plane says why, as for any
+    /// scenario validateScenario refuses.
+    std::optional<Diagnostic> setObstacles(const Obstacles& obstacles, const QString& undoText);
     void setWavefrontTimes(const std::vector<double>& times);
     /// Replaces the whole scenario (experiments, reset, loading) as one undo step, view included.
     void loadState(const ScenarioState& state, const QString& undoText);
