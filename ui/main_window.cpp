@@ -103,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_animation = new AnimationController(m_doc, m_plane, m_timePlot, this);
     addToolBar(Qt::BottomToolBarArea, m_animation->toolBar());
     connect(m_animation, &AnimationController::status, this, &MainWindow::showStatus);
+    connect(m_plane, &PlaneView::status, this, &MainWindow::showStatus);
     m_files = new ScenarioFileController(m_doc, [this] { return m_plane->visibleBox(); }, this);
     connect(m_files, &ScenarioFileController::refused, this, &MainWindow::showMessage);
     connect(m_files, &ScenarioFileController::succeeded, this, [this](const QString& status) {
@@ -410,6 +411,12 @@ void MainWindow::buildEditMenu()
     redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
     edit->addAction(undo);
     edit->addAction(redo);
+    // The no-fly zones (the plane's context menu has them too).
+    edit->addSeparator();
+    edit->addAction(m_plane->addCircleZoneAction());
+    edit->addAction(m_plane->addPolygonZoneAction());
+    edit->addAction(m_plane->deleteZoneAction());
+    edit->addAction(m_plane->clearZonesAction());
 }
 
 void MainWindow::buildViewMenu()

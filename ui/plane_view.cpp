@@ -5,10 +5,13 @@
 #include "language.h"
 #include "plane_geometry.h"
 #include "plane_style.h"
+#include "zone_edit.h"
 
 #include <zermelo/fields/gridded_field.hpp>
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 
 #include <algorithm>
@@ -84,6 +87,7 @@ PlaneView::PlaneView(model::ScenarioDocument* document, QWidget* parent)
     createColorMaps();
     createCurves();
     createItems();
+    createZoneActions();
     legend->setVisible(true);
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     legend->setBrush(QColor(255, 255, 255, 215));
@@ -143,6 +147,8 @@ void PlaneView::createCurves()
     m_dataExtent = new PolylineSet(xAxis, yAxis);
     m_dataExtent->setLabelsDrawn(false);
     m_isochrones = new PolylineSet(xAxis, yAxis);
+    // The no-fly zones over the maps and the wind, under the paths.
+    m_zones = new NoFlyZones(xAxis, yAxis);
     m_backward = new PolylineSet(xAxis, yAxis);
     m_corridor = new PolylineSet(xAxis, yAxis);
     m_fan = new PolylineSet(xAxis, yAxis);
@@ -156,6 +162,8 @@ void PlaneView::createCurves()
     m_ghost = new PolylineSet(xAxis, yAxis);
     m_conjugate = new CrossMarks(xAxis, yAxis);
     m_optimal = new PolylineSet(xAxis, yAxis);
+    m_draftLine = new PolylineSet(xAxis, yAxis);
+    m_draftLine->setLabelsDrawn(false);
     m_labels = new PathLabels(xAxis, yAxis);
     // The optimal path's time first, then the baselines': they get the best places.
     m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_cutLocus, m_caustic, m_fronts, m_corridor});
@@ -172,7 +180,7 @@ void PlaneView::createCurves()
     m_dynamicLayer->setMode(QCPLayer::lmBuffered);
     for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_corridor, m_fan, m_fronts, m_caustic, m_cutLocus, m_pursuit,
                                                                m_straight, m_others, m_extras, m_ghost, m_conjugate,
-                                                               m_optimal, m_labels, m_markers, m_airship})
+                                                               m_optimal, m_draftLine, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
 }
 
@@ -265,7 +273,10 @@ void PlaneView::retranslateUi()
 {
     setLocale(model::interfaceLocale()); // the axes' numbers: QCustomPlot fixes its locale when built
     setToolTip(tr("Drag A (green) or B (red) to move them. Drag the background to pan, turn the wheel to zoom.\n"
-                  "Keys: arrows pan, + and − zoom, Home resets the view."));
+                  "Keys: arrows pan, + and − zoom, Home resets the view.")
+               + QLatin1Char('\n')
+               + tr("No-fly zones: drag one to move it, its white handles to resize or reshape it; right-click for its menu."));
+    setAccessibleName(tr("Plane"));
     xAxis->setLabel(tr("x (km)"));
     yAxis->setLabel(tr("y (km)"));
     m_speedMap->setName(tr("Wind speed |w| (km/h)"));
@@ -278,6 +289,10 @@ void PlaneView::retranslateUi()
     m_quiver->setName(m_windName);
     m_isochrones->setName(tr("Isochrones of the time to go"));
     m_dataExtent->setName(tr("Wind data (extent)"));
+    m_zones->setName(tr("No-fly zones"));
+    m_draftLine->setName(tr("No-fly zone being drawn"));
+    retranslateZoneActions();
+    updateAccessibleDescription();
     m_backward->setName(tr("Extremals into B"));
     m_fan->setName(tr("Extremals from A"));
     m_fronts->setName(tr("Wavefronts from A"));
@@ -313,6 +328,7 @@ void PlaneView::retranslateUi()
                     {m_isochrones, tr("Isochrones")},
                     {m_quiver, tr("Wind w")},
                     {m_dataExtent, tr("Wind data")},
+                    {m_zones, tr("No-fly zones")},
                     {m_region, tr("|w| > V")},
                     {m_airship, tr("Airship")},
                     {m_failedKey, tr("× cannot reach B")},
@@ -404,6 +420,9 @@ void PlaneView::applyStyle()
     QPen extentPen(QColor(70, 70, 70), std::max(1.2, 1.5 * st.scale), Qt::DashLine);
     extentPen.setCosmetic(true);
     m_dataExtent->setPen(extentPen);
+    m_zones->setSizeScale(st.scale);
+    QPen draftPen(NoFlyZones::outlineColor(), 2.0 * st.scale, Qt::DashLine);
+    m_draftLine->setPen(draftPen);
     m_isochrones->setLabelFont(st.smallFont);
     const std::pair<PolylineSet*, const CurveStyle*> curves[] = {
         {m_backward, &st.backward}, {m_fan, &st.fan},       {m_fronts, &st.fronts}, {m_pursuit, &st.pursuit},
@@ -463,6 +482,18 @@ void PlaneView::onScenarioChanged()
         m_dataExtent->setLines(std::move(extent));
     }
     updateWindTime();
+    const bool zonesChanged = !(st.obstacles == m_zones->zones());
+    if (zonesChanged) {
+        m_zones->setZones(st.obstacles);
+        if (m_zones->selected() >= static_cast<int>(st.obstacles.size()))
+            m_zones->setSelected(-1); // an undo took it away
+        if (m_drag == Drag::Zone || m_drag == Drag::ZoneRim || m_drag == Drag::ZoneCorner) {
+            if (m_dragZone >= static_cast<int>(st.obstacles.size()))
+                m_drag = Drag::None;
+        }
+        updateZoneActions();
+        updateAccessibleDescription();
+    }
     m_quiver->setVisible(ov.quiver && m_doc->field());
     m_region->setVisible(ov.fastRegion && m_doc->field());
     m_speedMap->setVisible(ov.windSpeed && m_doc->field());
@@ -482,7 +513,7 @@ void PlaneView::onScenarioChanged()
     updateMarkers();
     updateMessage();
     updateLegend();
-    const bool staticChanged = fieldChanged || !(ov == m_drawnOverlays);
+    const bool staticChanged = fieldChanged || zonesChanged || !(ov == m_drawnOverlays);
     m_drawn.field = m_doc->revisions().field;
     m_drawnOverlays = ov;
     refresh(staticChanged);
@@ -897,6 +928,7 @@ void PlaneView::updateLegend()
         {m_caustic, hasLines(m_caustic)},   {m_cutLocus, hasLines(m_cutLocus)},   {m_corridor, hasLines(m_corridor)},
         {m_fan, hasLines(m_fan)},           {m_fronts, hasLines(m_fronts)},       {m_backward, hasLines(m_backward)},
         {m_isochrones, hasLines(m_isochrones)}, {m_unreachableKey, unreachableCells}, {m_failedKey, failedStart},
+        {m_zones, !m_zones->zones().empty()},
         {m_quiver, m_quiver->visible()},    {m_dataExtent, hasLines(m_dataExtent)},
         {m_region, m_region->visible()},    {m_airship, m_airship->visible()}};
     QStringList names;
@@ -1145,6 +1177,8 @@ void PlaneView::fitToPaths()
     const model::ScenarioState& st = m_doc->state();
     std::vector<Vec2> points{st.start, st.target};
     points.insert(points.end(), st.extraStarts.begin(), st.extraStarts.end());
+    if (const Box zones = st.obstacles.bounds(); zones.valid())
+        points.insert(points.end(), {Vec2(zones.xMin, zones.yMin), Vec2(zones.xMax, zones.yMax)});
     for (const PolylineSet* set : {m_optimal, m_others, m_extras, m_backward, m_fan, m_fronts})
         if (set->visible())
             appendPoints(points, *set);
@@ -1215,7 +1249,7 @@ Vec2 PlaneView::coordOf(const QPointF& pixel) const
     return Vec2(xAxis->pixelToCoord(pixel.x()), yAxis->pixelToCoord(pixel.y()));
 }
 
-PlaneView::Drag PlaneView::hit(const QPointF& pixel) const
+PlaneView::Hit PlaneView::hit(const QPointF& pixel) const
 {
     const double radius = 14.0 * m_s;
     const auto near = [&](const Vec2& p) {
@@ -1223,16 +1257,80 @@ PlaneView::Drag PlaneView::hit(const QPointF& pixel) const
         return std::hypot(d.x(), d.y()) <= radius;
     };
     if (near(m_doc->state().start))
-        return Drag::Start;
+        return {Drag::Start};
     if (near(m_doc->state().target))
-        return Drag::Target;
-    return Drag::None;
+        return {Drag::Target};
+    // The selected zone first, then the others from the top of the drawing down.
+    const Obstacles& zones = m_zones->zones();
+    const int count = static_cast<int>(zones.size());
+    std::vector<int> order;
+    if (m_zones->selected() >= 0 && m_zones->selected() < count)
+        order.push_back(m_zones->selected());
+    for (int k = count - 1; k >= 0; --k)
+        if (k != m_zones->selected())
+            order.push_back(k);
+    const double grab = m_zones->handleRadius() + 3.0 * m_s;
+    const Vec2 km = coordOf(pixel);
+    for (const int k : order) {
+        const ObstacleShape& shape = zones.shapes[static_cast<std::size_t>(k)];
+        const QVector<QPointF> handles = m_zones->handles(k);
+        if (const auto* c = std::get_if<CircleZone>(&shape)) {
+            // The rim's handle, or anywhere near the rim (a band no wider than a third of the radius).
+            const QPointF centre(xAxis->coordToPixel(c->center.x()), yAxis->coordToPixel(c->center.y()));
+            const double r = std::abs(xAxis->coordToPixel(c->center.x() + c->radius) - centre.x());
+            const double fromCentre = std::hypot(pixel.x() - centre.x(), pixel.y() - centre.y());
+            const QPointF toHandle = pixel - handles.front();
+            if (std::hypot(toHandle.x(), toHandle.y()) <= grab || std::abs(fromCentre - r) <= std::min(grab, r / 3.0))
+                return {Drag::ZoneRim, k};
+        } else {
+            int best = -1;
+            double bestDistance = grab;
+            for (int v = 0; v < handles.size(); ++v) {
+                const QPointF d = pixel - handles[v];
+                if (const double dist = std::hypot(d.x(), d.y()); dist <= bestDistance) {
+                    bestDistance = dist;
+                    best = v;
+                }
+            }
+            if (best >= 0)
+                return {Drag::ZoneCorner, k, best};
+        }
+        if (shapeClearance(shape, km) < 0.0)
+            return {Drag::Zone, k};
+    }
+    return {};
 }
 
 void PlaneView::mousePressEvent(QMouseEvent* event)
 {
+    if (m_drawingPolygon) {
+        if (event->button() == Qt::LeftButton) {
+            // A corner at each click; one within a few pixels of the last adds nothing.
+            const Vec2 p = coordOf(event->position());
+            const bool repeated = !m_draft.empty() && [&] {
+                const QPointF d = event->position() - QPointF(pixelOf(m_draft.back()));
+                return std::hypot(d.x(), d.y()) < 4.0;
+            }();
+            if (!repeated)
+                m_draft.push_back(p);
+            updateDraft();
+        }
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
-        m_drag = hit(event->position());
+        const Hit h = hit(event->position());
+        m_drag = h.drag;
+        if (h.zone >= 0) {
+            selectZone(h.zone);
+            m_dragZone = h.zone;
+            m_dragCorner = h.corner;
+            m_dragFrom = coordOf(event->position());
+            m_dragShape = m_doc->state().obstacles.shapes[static_cast<std::size_t>(h.zone)];
+            m_dragNote.clear();
+        } else if (m_drag == Drag::None) {
+            selectZone(-1); // a press beside every zone lets the selection go, and pans
+        }
         if (m_drag != Drag::None) {
             m_doc->beginInteraction();
             setCursor(Qt::ClosedHandCursor);
@@ -1243,33 +1341,101 @@ void PlaneView::mousePressEvent(QMouseEvent* event)
     QCustomPlot::mousePressEvent(event);
 }
 
+void PlaneView::dragZone(const Vec2& p)
+{
+    Obstacles zones = m_doc->state().obstacles;
+    if (m_dragZone < 0 || m_dragZone >= static_cast<int>(zones.size()))
+        return;
+    ObstacleShape shape = m_dragShape;
+    QString text, note;
+    if (m_drag == Drag::Zone) {
+        shape = model::translatedShape(m_dragShape, p - m_dragFrom);
+        text = tr("Move no-fly zone");
+    } else if (m_drag == Drag::ZoneRim) {
+        const auto* grabbed = std::get_if<CircleZone>(&m_dragShape);
+        if (!grabbed)
+            return;
+        CircleZone c = *grabbed;
+        // No smaller than 4 pixels: a radius of zero (or less) is no zone.
+        const double least = 4.0 * m_s * xAxis->range().size() / std::max(1, axisRect()->width());
+        c.radius = (p - c.center).norm();
+        if (!(c.radius >= least)) {
+            c.radius = least;
+            note = tr("A no-fly zone's radius must be more than zero: kept at %1 km").arg(model::formatReadable(least));
+        }
+        shape = c;
+        text = tr("Resize no-fly zone");
+    } else {
+        const auto* grabbed = std::get_if<PolygonZone>(&m_dragShape);
+        if (!grabbed)
+            return;
+        PolygonZone poly = *grabbed;
+        if (m_dragCorner < 0 || m_dragCorner >= static_cast<int>(poly.vertices.size()))
+            return;
+        poly.vertices[static_cast<std::size_t>(m_dragCorner)] = p;
+        shape = poly;
+        text = tr("Move a corner of a no-fly zone");
+    }
+    zones.shapes[static_cast<std::size_t>(m_dragZone)] = shape;
+    if (const auto refused = m_doc->setObstacles(zones, text))
+        note = tr("Not changed: %1").arg(model::diagnosticText(*refused));
+    // Said once while it holds, not at every move.
+    if (note != m_dragNote) {
+        m_dragNote = note;
+        if (!note.isEmpty())
+            emit status(note, true);
+    }
+}
+
 void PlaneView::mouseMoveEvent(QMouseEvent* event)
 {
     const Vec2 p = coordOf(event->position());
     emit cursorMoved(QPointF(p.x(), p.y()));
-    if (m_drag != Drag::None) {
-        if (m_drag == Drag::Start)
-            m_doc->setStart(p);
-        else
-            m_doc->setTarget(p);
+    if (m_drawingPolygon) {
+        m_draftCursor = p;
+        updateDraft();
+        setCursor(Qt::CrossCursor);
         event->accept();
         return;
     }
-    if (!(event->buttons() & Qt::LeftButton))
-        setCursor(hit(event->position()) != Drag::None ? Qt::OpenHandCursor : Qt::CrossCursor);
+    if (m_drag != Drag::None) {
+        if (m_drag == Drag::Start)
+            m_doc->setStart(p);
+        else if (m_drag == Drag::Target)
+            m_doc->setTarget(p);
+        else
+            dragZone(p);
+        event->accept();
+        return;
+    }
+    if (!(event->buttons() & Qt::LeftButton)) {
+        switch (hit(event->position()).drag) {
+        case Drag::None: setCursor(Qt::CrossCursor); break;
+        case Drag::ZoneRim:
+        case Drag::ZoneCorner: setCursor(Qt::SizeAllCursor); break;
+        default: setCursor(Qt::OpenHandCursor); break;
+        }
+    }
     QCustomPlot::mouseMoveEvent(event);
 }
 
 void PlaneView::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_drawingPolygon) {
+        event->accept();
+        return;
+    }
     if (m_drag != Drag::None && event->button() == Qt::LeftButton) {
         const Vec2 p = coordOf(event->position());
         if (m_drag == Drag::Start)
             m_doc->setStart(p);
-        else
+        else if (m_drag == Drag::Target)
             m_doc->setTarget(p);
+        else
+            dragZone(p);
         m_doc->endInteraction();
         m_drag = Drag::None;
+        m_dragZone = -1;
         refresh(false); // once more with antialiasing
         setCursor(Qt::OpenHandCursor);
         event->accept();
@@ -1278,14 +1444,64 @@ void PlaneView::mouseReleaseEvent(QMouseEvent* event)
     QCustomPlot::mouseReleaseEvent(event);
 }
 
+void PlaneView::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    // The double-click's first click has added its corner already.
+    if (m_drawingPolygon && event->button() == Qt::LeftButton) {
+        finishPolygonZone();
+        event->accept();
+        return;
+    }
+    QCustomPlot::mouseDoubleClickEvent(event);
+}
+
+void PlaneView::contextMenuEvent(QContextMenuEvent* event)
+{
+    if (m_drawingPolygon || m_drag != Drag::None) {
+        event->accept();
+        return;
+    }
+    const Hit h = hit(event->pos());
+    if (h.zone >= 0)
+        selectZone(h.zone);
+    QMenu menu(this);
+    if (h.zone >= 0) {
+        menu.addAction(m_deleteZone);
+    } else {
+        menu.addAction(m_addCircle);
+        menu.addAction(m_addPolygon);
+    }
+    menu.addAction(m_clearZones);
+    menu.exec(event->globalPos());
+    event->accept();
+}
+
 void PlaneView::leaveEvent(QEvent* event)
 {
     emit cursorMoved(QPointF(qQNaN(), qQNaN()));
+    if (m_drawingPolygon && m_draftCursor) {
+        m_draftCursor.reset();
+        updateDraft();
+    }
     QCustomPlot::leaveEvent(event);
 }
 
 void PlaneView::keyPressEvent(QKeyEvent* event)
 {
+    if (m_drawingPolygon) {
+        switch (event->key()) {
+        case Qt::Key_Return:
+        case Qt::Key_Enter: finishPolygonZone(); event->accept(); return;
+        case Qt::Key_Escape: cancelPolygonZone(); event->accept(); return;
+        case Qt::Key_Backspace:
+            if (!m_draft.empty())
+                m_draft.pop_back();
+            updateDraft();
+            event->accept();
+            return;
+        default: break;
+        }
+    }
     switch (event->key()) {
     case Qt::Key_Left: panBy(-0.1, 0); break;
     case Qt::Key_Right: panBy(0.1, 0); break;
@@ -1295,9 +1511,211 @@ void PlaneView::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Equal: zoomBy(0.8); break;
     case Qt::Key_Minus: zoomBy(1.25); break;
     case Qt::Key_Home: resetView(); break;
+    case Qt::Key_Delete:
+        // The delete action's shortcut, where no shortcut took the key.
+        if (m_zones->selected() < 0) {
+            QCustomPlot::keyPressEvent(event);
+            return;
+        }
+        deleteSelectedZone();
+        break;
+    case Qt::Key_Escape:
+        if (m_zones->selected() < 0) {
+            QCustomPlot::keyPressEvent(event);
+            return;
+        }
+        selectZone(-1);
+        break;
     default: QCustomPlot::keyPressEvent(event); return;
     }
     event->accept();
+}
+
+// --- no-fly zones ---------------------------------------------------------------------------
+
+void PlaneView::createZoneActions()
+{
+    m_addCircle = new QAction(this);
+    m_addCircle->setObjectName(QStringLiteral("addCircleZone"));
+    connect(m_addCircle, &QAction::triggered, this, &PlaneView::addCircleZone);
+    m_addPolygon = new QAction(this);
+    m_addPolygon->setObjectName(QStringLiteral("addPolygonZone"));
+    connect(m_addPolygon, &QAction::triggered, this, &PlaneView::beginPolygonZone);
+    m_deleteZone = new QAction(this);
+    m_deleteZone->setObjectName(QStringLiteral("deleteZone"));
+    m_deleteZone->setShortcut(QKeySequence::Delete);
+    // Delete deletes a zone only while the plane has the focus: in a box it deletes text.
+    m_deleteZone->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    addAction(m_deleteZone);
+    connect(m_deleteZone, &QAction::triggered, this, &PlaneView::deleteSelectedZone);
+    m_clearZones = new QAction(this);
+    m_clearZones->setObjectName(QStringLiteral("clearZones"));
+    connect(m_clearZones, &QAction::triggered, this, &PlaneView::clearZones);
+    retranslateZoneActions();
+    updateZoneActions();
+}
+
+void PlaneView::retranslateZoneActions()
+{
+    if (!m_addCircle)
+        return;
+    const auto describe = [](QAction* a, const QString& text, const QString& tip) {
+        a->setText(text);
+        a->setToolTip(tip);
+        a->setStatusTip(tip);
+        a->setWhatsThis(tip);
+    };
+    describe(m_addCircle, tr("Add &circular no-fly zone"),
+             tr("Adds a circular no-fly zone in the middle of the view, or the free spot nearest to it; drag its rim to resize it"));
+    describe(m_addPolygon, tr("Add &polygon no-fly zone"),
+             tr("Draws a polygon no-fly zone: click its corners, double-click or press Enter to finish, Esc to cancel"));
+    describe(m_deleteZone, tr("&Delete no-fly zone"), tr("Deletes the selected no-fly zone (click a zone to select it)"));
+    describe(m_clearZones, tr("Clea&r no-fly zones"), tr("Deletes every no-fly zone"));
+}
+
+void PlaneView::updateZoneActions()
+{
+    const int count = static_cast<int>(m_doc->state().obstacles.size());
+    m_deleteZone->setEnabled(m_zones->selected() >= 0 && m_zones->selected() < count);
+    m_clearZones->setEnabled(count > 0);
+    m_addCircle->setEnabled(count < kMaxObstacles);
+    m_addPolygon->setEnabled(count < kMaxObstacles);
+}
+
+void PlaneView::selectZone(int index)
+{
+    if (index >= static_cast<int>(m_doc->state().obstacles.size()))
+        index = -1;
+    if (index < 0)
+        index = -1;
+    if (index == m_zones->selected())
+        return;
+    m_zones->setSelected(index);
+    updateZoneActions();
+    updateAccessibleDescription();
+    if (index >= 0)
+        emit status(model::zoneDescription(m_doc->state().obstacles.shapes[static_cast<std::size_t>(index)], index), false);
+    refresh(true);
+}
+
+void PlaneView::addCircleZone()
+{
+    cancelPolygonZone();
+    Obstacles zones = m_doc->state().obstacles;
+    zones.shapes.push_back(model::newCircleZone(m_doc->state(), visibleBox()));
+    if (const auto refused = m_doc->setObstacles(zones, tr("Add circular no-fly zone"))) {
+        emit status(tr("No zone added: %1").arg(model::diagnosticText(*refused)), true);
+        return;
+    }
+    selectZone(static_cast<int>(zones.size()) - 1);
+}
+
+void PlaneView::beginPolygonZone()
+{
+    if (static_cast<int>(m_doc->state().obstacles.size()) >= kMaxObstacles) {
+        emit status(tr("No zone added: %1").arg(model::diagnosticText(Diagnostic(DiagnosticCode::TooManyObstacles,
+                                                                                  {static_cast<std::int64_t>(kMaxObstacles)}))),
+                    true);
+        return;
+    }
+    selectZone(-1);
+    m_drawingPolygon = true;
+    m_draft.clear();
+    m_draftCursor.reset();
+    setFocus();
+    updateDraft();
+    emit status(tr("Click the corners of the no-fly zone; double-click or press Enter to finish, Esc to cancel"), false);
+}
+
+bool PlaneView::finishPolygonZone()
+{
+    if (!m_drawingPolygon)
+        return false;
+    Obstacles zones = m_doc->state().obstacles;
+    zones.shapes.push_back(PolygonZone{m_draft});
+    if (const auto refused = m_doc->setObstacles(zones, tr("Add polygon no-fly zone"))) {
+        emit status(tr("No zone added: %1").arg(model::diagnosticText(*refused)), true);
+        return false;
+    }
+    m_drawingPolygon = false;
+    m_draft.clear();
+    m_draftCursor.reset();
+    updateDraft();
+    selectZone(static_cast<int>(zones.size()) - 1);
+    return true;
+}
+
+void PlaneView::cancelPolygonZone()
+{
+    if (!m_drawingPolygon)
+        return;
+    m_drawingPolygon = false;
+    m_draft.clear();
+    m_draftCursor.reset();
+    updateDraft();
+}
+
+void PlaneView::deleteSelectedZone()
+{
+    const int index = m_zones->selected();
+    Obstacles zones = m_doc->state().obstacles;
+    if (index < 0 || index >= static_cast<int>(zones.size()))
+        return;
+    zones.shapes.erase(zones.shapes.begin() + index);
+    selectZone(-1);
+    m_doc->setObstacles(zones, tr("Delete no-fly zone"));
+}
+
+void PlaneView::clearZones()
+{
+    cancelPolygonZone();
+    if (m_doc->state().obstacles.empty())
+        return;
+    selectZone(-1);
+    m_doc->setObstacles(Obstacles{}, tr("Clear no-fly zones"));
+}
+
+void PlaneView::updateDraft()
+{
+    QVector<Polyline> lines;
+    if (m_drawingPolygon && !m_draft.empty()) {
+        Polyline line;
+        for (const Vec2& p : m_draft)
+            line.points.push_back(QPointF(p.x(), p.y()));
+        if (m_draftCursor)
+            line.points.push_back(QPointF(m_draftCursor->x(), m_draftCursor->y()));
+        if (line.points.size() >= 3)
+            line.points.push_back(line.points.front()); // the closing edge the zone will have
+        lines.push_back(std::move(line));
+    }
+    m_draftLine->setLines(std::move(lines));
+    updateAccessibleDescription();
+    refresh(false);
+}
+
+void PlaneView::updateAccessibleDescription()
+{
+    if (!m_zones || !m_addCircle)
+        return;
+    QString text;
+    const int index = m_zones->selected();
+    const Obstacles& zones = m_doc->state().obstacles;
+    if (m_drawingPolygon) {
+        text = tr("Drawing a polygon no-fly zone, corners so far: %1. Click to add a corner, double-click or press Enter "
+                  "to finish, Backspace to take the last corner back, Esc to cancel.")
+                   .arg(m_draft.size());
+    } else if (index >= 0 && index < static_cast<int>(zones.size())) {
+        const ObstacleShape& shape = zones.shapes[static_cast<std::size_t>(index)];
+        text = std::holds_alternative<CircleZone>(shape)
+                   ? tr("%1 selected. Drag inside it to move it, drag the white handle on its rim to resize it; "
+                        "Delete deletes it.")
+                   : tr("%1 selected. Drag inside it to move it, drag the white handle at a corner to move that "
+                        "corner; Delete deletes it.");
+        text = text.arg(model::zoneDescription(shape, index));
+    } else {
+        text = tr("The plane: the wind, the start A, the target B and the paths; no-fly zones: %1.").arg(zones.size());
+    }
+    setAccessibleDescription(text);
 }
 
 // --- queries -------------------------------------------------------------------------------
@@ -1328,7 +1746,10 @@ int PlaneView::optimalPathPoints() const
 
 PlaneView::ExportScope::ExportScope(PlaneView& view)
     : m_view(view), m_keep(view.m_box), m_wasFitting(view.m_fitting), m_wasPresentation(view.m_presentation)
+    , m_selectedZone(view.m_zones->selected())
 {
+    m_view.m_zones->setSelected(-1); // an export shows the zones, not the editing's handles
+    m_view.m_draftLine->setVisible(false);
     m_view.m_fitting = true; // the export's ranges must not become the requested box
     m_view.m_box = m_view.visibleBox();
     // An export is drawn in the document's style whatever the window shows (presentation mode
@@ -1347,6 +1768,8 @@ PlaneView::ExportScope::~ExportScope()
         m_view.applyStyle();
     }
     m_view.m_legendFittedFor = QSize();
+    m_view.m_zones->setSelected(m_selectedZone);
+    m_view.m_draftLine->setVisible(true);
     m_view.m_box = m_keep;
     m_view.m_fitting = m_wasFitting;
     m_view.fitBox(m_view.m_box);

@@ -9,6 +9,7 @@
 
 #include <qcustomplot.h>
 
+#include <QAction>
 #include <QElapsedTimer>
 #include <QHash>
 #include <QTimer>
@@ -47,8 +48,8 @@ public:
     const std::vector<QuiverPlot::Arrow>& drawnArrows() const { return m_quiver->drawnArrows(); }
 
     void resetView();               ///< the scenario's default box
-    /// Frames A, B, the extra starts and every curve shown (paths, extremals, baselines,
-    /// families, wavefronts; not the isochrones, which fill the view), with a margin.
+    /// Frames A, B, the extra starts, the no-fly zones and every curve shown (paths, extremals,
+    /// baselines, families, wavefronts; not the isochrones, which fill the view), with a margin.
     void fitToPaths();
     void zoomBy(double factor);     ///< < 1 zooms in, about the centre
     void panBy(double fx, double fy); ///< by fractions of the visible width and height
@@ -68,6 +69,7 @@ public:
         Box m_keep;
         bool m_wasFitting;
         bool m_wasPresentation;
+        int m_selectedZone;
     };
 
     /// Time spent by stage (nanoseconds) since resetStages(): building the curves from the
@@ -79,6 +81,35 @@ public:
     };
     const Stages& stages() const { return m_stages; }
     void resetStages() { m_stages = {}; }
+
+    // No-fly zones (core/MATH.md § No-fly zones), every edit one step of the document's undo stack.
+    /// The actions of the Edit menu and of the plane's context menu: add a circular zone, add a
+    /// polygon zone, delete the selected zone (Delete while the plane has the focus), clear all.
+    QAction* addCircleZoneAction() const { return m_addCircle; }
+    QAction* addPolygonZoneAction() const { return m_addPolygon; }
+    QAction* deleteZoneAction() const { return m_deleteZone; }
+    QAction* clearZonesAction() const { return m_clearZones; }
+    /// Adds a circle a tenth of the view's shorter side across at the view's centre, or at the
+    /// free spot nearest to it (model::newCircleZone), and selects it.
+    void addCircleZone();
+    /// Starts drawing a polygon: each click adds a corner, a double-click or Enter finishes it,
+    /// Backspace takes the last corner back, Esc cancels.
+    void beginPolygonZone();
+    /// Adds the polygon drawn so far and selects it; a polygon the core refuses (fewer than 3
+    /// corners, crossing itself) is not added, the status says why and the drawing goes on.
+    bool finishPolygonZone();
+    void cancelPolygonZone();
+    bool drawingPolygon() const { return m_drawingPolygon; }
+    const std::vector<Vec2>& polygonDraft() const { return m_draft; }
+    void deleteSelectedZone();
+    void clearZones();
+    /// The zone drawn with its handles (−1: none); a press inside a zone selects it.
+    void selectZone(int index);
+    int selectedZone() const { return m_zones->selected(); }
+    /// The handles of the selected zone in pixels: a circle's on its rim, a polygon's corners.
+    QVector<QPointF> zoneHandles() const { return m_zones->handles(m_zones->selected()); }
+    /// The zones as last given to the drawing (the document's).
+    const Obstacles& drawnZones() const { return m_zones->zones(); }
 
     // For tests and the status bar.
     /// The message of a failed solve as written, before it is wrapped to the view.
@@ -118,18 +149,28 @@ public:
 
 signals:
     void cursorMoved(const QPointF& km);
+    /// A line for the status bar: what an edit of a zone did, or why it was refused (`error`).
+    void status(const QString& text, bool error);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
     void changeEvent(QEvent* event) override;
     void updateLayout() override;
 
 private:
-    enum class Drag { None, Start, Target };
+    enum class Drag { None, Start, Target, Zone, ZoneRim, ZoneCorner };
+    /// What a press at a pixel grabs: A, B, a zone's interior, a circle's rim, a polygon's corner.
+    struct Hit {
+        Drag drag = Drag::None;
+        int zone = -1;
+        int corner = -1;
+    };
 
     // Building the plot (the constructor's parts).
     void createColorMaps();
@@ -179,7 +220,18 @@ private:
     void fitBox(const Box& box);
     /// Restores 1 km = 1 km on both axes; true when it had to change the ranges.
     bool enforceAspect();
-    Drag hit(const QPointF& pixel) const;
+    Hit hit(const QPointF& pixel) const;
+    /// The zone being dragged follows the mouse at `p` (km): moved, resized or reshaped from the
+    /// shape it had at the press, refused or clamped with a status line when it would be invalid.
+    void dragZone(const Vec2& p);
+    /// The zones' actions in the current language, enabled as the selection and the zones allow.
+    void createZoneActions();
+    void retranslateZoneActions();
+    void updateZoneActions();
+    /// The polygon being drawn, with the segment to the mouse, on the moving layer.
+    void updateDraft();
+    /// The plane's accessible description: the selected zone and how to edit it, or the drawing.
+    void updateAccessibleDescription();
     /// Schedules a redraw: of the dynamic layer only (paths, markers: what moves during a drag of
     /// A) unless something static (wind, region, maps, backward family, axes) changed too.
     void refresh(bool full = true);
@@ -197,6 +249,8 @@ private:
     QCPMarginGroup* m_scaleMargins = nullptr;
     FastRegion* m_region = nullptr;
     PolylineSet* m_dataExtent = nullptr; ///< the dashed extent of a wind file's data
+    NoFlyZones* m_zones = nullptr;
+    PolylineSet* m_draftLine = nullptr; ///< the polygon zone being drawn
     QuiverPlot* m_quiver = nullptr;
     PolylineSet* m_backward = nullptr;
     PolylineSet* m_fan = nullptr;
@@ -231,6 +285,17 @@ private:
     bool m_speedDirty = true;
     bool m_timeMapFinite = false; ///< the time-to-go map has a finite cell (else it has no scale)
     Drag m_drag = Drag::None;
+    int m_dragZone = -1, m_dragCorner = -1;
+    Vec2 m_dragFrom{0.0, 0.0};       ///< km, where the zone's drag began
+    ObstacleShape m_dragShape;       ///< the zone as it was then
+    QString m_dragNote;              ///< the last refusal or clamp said during the drag
+    bool m_drawingPolygon = false;
+    std::vector<Vec2> m_draft;       ///< the corners of the polygon being drawn (km)
+    std::optional<Vec2> m_draftCursor;
+    QAction* m_addCircle = nullptr;
+    QAction* m_addPolygon = nullptr;
+    QAction* m_deleteZone = nullptr;
+    QAction* m_clearZones = nullptr;
     std::optional<double> m_animationTime;
     std::optional<double> m_airshipTime; ///< the time of the flight the airship is shown at (h), clamped to the path
     double m_windOffset = 0.0;

@@ -2,6 +2,7 @@
 
 #include "label_layout.h"
 #include "language.h"
+#include "zone_edit.h"
 
 #include <QElapsedTimer>
 #include <QPainterPath>
@@ -707,6 +708,153 @@ void AirshipItem::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
     painter->setPen(QPen(QColor(60, 60, 60), 1.2));
     painter->setBrush(QColor(235, 235, 240));
     painter->drawEllipse(rect.center(), rect.width() * 0.4, rect.height() * 0.3);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+NoFlyZones::NoFlyZones(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+QPolygonF NoFlyZones::outline(int index) const
+{
+    QPolygonF out;
+    if (index < 0 || index >= static_cast<int>(m_zones.size()))
+        return out;
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const auto pixel = [x, y](const Vec2& p) { return QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y())); };
+    const ObstacleShape& shape = m_zones.shapes[static_cast<std::size_t>(index)];
+    if (const auto* c = std::get_if<CircleZone>(&shape)) {
+        const double radiusPixels = std::abs(x->coordToPixel(c->center.x() + c->radius) - x->coordToPixel(c->center.x()));
+        for (const Vec2& p : model::circleOutline(*c, model::circleSegments(radiusPixels)))
+            out << pixel(p);
+    } else {
+        for (const Vec2& p : std::get<PolygonZone>(shape).vertices)
+            out << pixel(p);
+    }
+    return out;
+}
+
+QVector<QPointF> NoFlyZones::handles(int index) const
+{
+    QVector<QPointF> out;
+    if (index < 0 || index >= static_cast<int>(m_zones.size()))
+        return out;
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    const ObstacleShape& shape = m_zones.shapes[static_cast<std::size_t>(index)];
+    if (const auto* c = std::get_if<CircleZone>(&shape)) {
+        out << QPointF(x->coordToPixel(c->center.x() + c->radius), y->coordToPixel(c->center.y()));
+    } else {
+        for (const Vec2& p : std::get<PolygonZone>(shape).vertices)
+            out << QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y()));
+    }
+    return out;
+}
+
+QVector<QLineF> hatchInside(const QVector<QPolygonF>& polygons, const QRectF& box, double spacing)
+{
+    QVector<QLineF> out;
+    if (polygons.isEmpty() || !(spacing > 0.0) || box.isEmpty())
+        return out;
+    // Lines x − y = c, pointing along d = (1, 1); a point p of one is p = (c, 0) + s d.
+    const double cMin = std::floor((box.left() - box.bottom()) / spacing) * spacing;
+    const double cMax = box.right() - box.top();
+    struct Crossing {
+        double s;
+        int sign;
+    };
+    std::vector<Crossing> crossings;
+    for (double c = cMin; c <= cMax; c += spacing) {
+        crossings.clear();
+        for (const QPolygonF& poly : polygons)
+            for (qsizetype k = 0; k < poly.size(); ++k) {
+                const QPointF a = poly[k], b = poly[(k + 1) % poly.size()];
+                const double fa = a.x() - a.y() - c, fb = b.x() - b.y() - c;
+                // Half-open, so that a corner on the line counts once.
+                if ((fa < 0.0) == (fb < 0.0))
+                    continue;
+                const double t = fa / (fa - fb);
+                const QPointF q = a + t * (b - a);
+                crossings.push_back({q.y(), fa < 0.0 ? 1 : -1}); // along d, s is the point's y
+            }
+        std::sort(crossings.begin(), crossings.end(), [](const Crossing& l, const Crossing& r) { return l.s < r.s; });
+        int winding = 0;
+        for (std::size_t k = 0; k + 1 < crossings.size(); ++k) {
+            winding += crossings[k].sign;
+            if (winding != 0) {
+                const double s0 = std::max({crossings[k].s, box.top(), box.left() - c});
+                const double s1 = std::min({crossings[k + 1].s, box.bottom(), box.right() - c});
+                if (s1 > s0)
+                    out.push_back(QLineF(c + s0, s0, c + s1, s1));
+            }
+        }
+    }
+    return out;
+}
+
+void NoFlyZones::draw(QCPPainter* painter)
+{
+    if (m_zones.empty())
+        return;
+    const int count = static_cast<int>(m_zones.size());
+    QVector<QPolygonF> outlines;
+    QPainterPath area;
+    area.setFillRule(Qt::WindingFill);
+    for (int k = 0; k < count; ++k) {
+        QPolygonF poly = outline(k);
+        // One orientation for all: the non-zero rule then fills their union.
+        double twiceArea = 0.0;
+        for (qsizetype i = 0; i < poly.size(); ++i) {
+            const QPointF a = poly[i], b = poly[(i + 1) % poly.size()];
+            twiceArea += a.x() * b.y() - b.x() * a.y();
+        }
+        if (twiceArea < 0.0)
+            std::reverse(poly.begin(), poly.end());
+        area.addPolygon(poly);
+        area.closeSubpath();
+        outlines << poly;
+    }
+    const double s = m_sizeScale;
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(fillColor());
+    painter->drawPath(area);
+    const QRectF box = QRectF(clipRect()).intersected(area.boundingRect());
+    painter->setPen(QPen(hatchColor(), 1.1 * s));
+    const QVector<QLineF> hatch = hatchInside(outlines, box, 9.0 * s);
+    if (!hatch.isEmpty())
+        painter->drawLines(hatch);
+    painter->setBrush(Qt::NoBrush);
+    for (int k = 0; k < count; ++k) {
+        const bool selected = k == m_selected;
+        painter->setPen(QPen(outlineColor(), (selected ? 3.2 : 1.8) * s, selected ? Qt::DashLine : Qt::SolidLine,
+                             Qt::SquareCap, Qt::RoundJoin));
+        painter->drawPolygon(outlines[k]);
+    }
+    if (m_selected >= 0 && m_selected < count) {
+        painter->setPen(QPen(outlineColor(), 1.5 * s));
+        painter->setBrush(Qt::white);
+        const double h = handleRadius();
+        for (const QPointF& p : handles(m_selected))
+            painter->drawRect(QRectF(p.x() - h, p.y() - h, 2 * h, 2 * h));
+    }
+}
+
+void NoFlyZones::drawLegendIcon(QCPPainter* painter, const QRectF& rect) const
+{
+    const QRectF r = rect.adjusted(1, 1, -1, -1);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(fillColor());
+    painter->drawRect(r);
+    painter->setPen(QPen(hatchColor(), 1.0));
+    const QVector<QLineF> hatch = hatchInside({QPolygonF(r)}, r, std::max(4.0, r.height() / 2.5));
+    if (!hatch.isEmpty())
+        painter->drawLines(hatch);
+    painter->setPen(QPen(outlineColor(), 1.5));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawRect(r);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 
 #include "plane_shapes.h"
 
+#include <zermelo/base/obstacles.hpp>
 #include <zermelo/fields/wind_field.hpp>
 
 #include <qcustomplot.h>
@@ -261,6 +262,47 @@ private:
     double m_beta = 0.0, m_airspeed = 1.0, m_sizeScale = 1.0;
     QFont m_font;
 };
+
+/// The no-fly zones: their union filled with a translucent dark grey and hatched, each zone's
+/// boundary a solid dark line; circles as polygons whose chords stray at most a quarter of a pixel
+/// (model::circleSegments). The selected zone is outlined more heavily, with its handles: the
+/// rim's (a circle's radius) and each corner's (a polygon's). The hatching is drawn as lines
+/// cut to the union, not as a brush pattern or a clip, so that every export draws it alike.
+class NoFlyZones : public PlainPlottable {
+public:
+    NoFlyZones(QCPAxis* keyAxis, QCPAxis* valueAxis);
+    void setZones(Obstacles zones) { m_zones = std::move(zones); }
+    const Obstacles& zones() const { return m_zones; }
+    /// The zone drawn with its handles (−1: none).
+    void setSelected(int index) { m_selected = index; }
+    int selected() const { return m_selected; }
+    void setSizeScale(double s) { m_sizeScale = s; }
+    /// The boundary of zone `index` in pixels under the current axes (not closed).
+    QPolygonF outline(int index) const;
+    /// The handles of zone `index` in pixels: a circle's one on its rim, due east of the centre;
+    /// a polygon's at its corners, in their order.
+    QVector<QPointF> handles(int index) const;
+    /// Half the side of a handle's square (pixels); a press within about this of a handle grabs it.
+    double handleRadius() const { return 5.0 * m_sizeScale; }
+    /// Colours of the fill, the hatching and the boundary.
+    static QColor fillColor() { return QColor(40, 40, 50, 80); }
+    static QColor hatchColor() { return QColor(35, 35, 45, 170); }
+    static QColor outlineColor() { return QColor(25, 25, 30); }
+
+protected:
+    void draw(QCPPainter* painter) override;
+    void drawLegendIcon(QCPPainter* painter, const QRectF& rect) const override;
+
+private:
+    Obstacles m_zones;
+    int m_selected = -1;
+    double m_sizeScale = 1.0;
+};
+
+/// The pieces of the lines x − y = c (pixels; spacing `spacing`, over `box`) that lie inside the
+/// union of `polygons` (each of one orientation): the hatching of NoFlyZones, by the non-zero
+/// winding rule along each line.
+QVector<QLineF> hatchInside(const QVector<QPolygonF>& polygons, const QRectF& box, double spacing);
 
 /// A legend entry that draws nothing on the plane: a symbol (the unreachable starts' ×, the grey
 /// of the unreachable region) explained in the legend.

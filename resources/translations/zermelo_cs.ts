@@ -1762,6 +1762,17 @@
     </message>
 </context>
 <context>
+    <name>zermelo::model::ZoneText</name>
+    <message>
+        <source>No-fly zone %1 (circle, centre (%2, %3) km, radius %4 km)</source>
+        <translation>Bezletová zóna %1 (kruh, střed (%2; %3) km, poloměr %4 km)</translation>
+    </message>
+    <message>
+        <source>No-fly zone %1 (polygon, %2 corners)</source>
+        <translation>Bezletová zóna %1 (mnohoúhelník, počet vrcholů: %2)</translation>
+    </message>
+</context>
+<context>
     <name>zermelo::ui::AboutDialog</name>
     <message>
         <source>Version %1</source>
@@ -2847,6 +2858,114 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>Extremals into B: no arrival time</source>
         <translation>Extremály do B: chybí čas příletu</translation>
+    </message>
+    <message>
+        <source>No-fly zones: drag one to move it, its white handles to resize or reshape it; right-click for its menu.</source>
+        <translation>Bezletové zóny: tažením zónu posunete, tažením jejích bílých úchytů změníte její velikost nebo tvar; pravé tlačítko otevře její nabídku.</translation>
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation>Rovina</translation>
+    </message>
+    <message>
+        <source>No-fly zones</source>
+        <translation>Bezletové zóny</translation>
+    </message>
+    <message>
+        <source>No-fly zone being drawn</source>
+        <translation>Kreslená bezletová zóna</translation>
+    </message>
+    <message>
+        <source>Move no-fly zone</source>
+        <translation>Posunout bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>A no-fly zone&apos;s radius must be more than zero: kept at %1 km</source>
+        <translation>Poloměr bezletové zóny musí být větší než nula: ponechán na %1 km</translation>
+    </message>
+    <message>
+        <source>Resize no-fly zone</source>
+        <translation>Změnit velikost bezletové zóny</translation>
+    </message>
+    <message>
+        <source>Move a corner of a no-fly zone</source>
+        <translation>Posunout vrchol bezletové zóny</translation>
+    </message>
+    <message>
+        <source>Not changed: %1</source>
+        <translation>Nezměněno: %1</translation>
+    </message>
+    <message>
+        <source>Add &amp;circular no-fly zone</source>
+        <translation>Přidat &amp;kruhovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Adds a circular no-fly zone in the middle of the view, or the free spot nearest to it; drag its rim to resize it</source>
+        <translation>Přidá kruhovou bezletovou zónu doprostřed pohledu nebo na nejbližší volné místo; tažením jejího okraje změníte její velikost</translation>
+    </message>
+    <message>
+        <source>Add &amp;polygon no-fly zone</source>
+        <translation>Přidat &amp;mnohoúhelníkovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Draws a polygon no-fly zone: click its corners, double-click or press Enter to finish, Esc to cancel</source>
+        <translation>Nakreslí mnohoúhelníkovou bezletovou zónu: klikejte na její vrcholy, dvojklik nebo Enter ji dokončí, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>&amp;Delete no-fly zone</source>
+        <translation>&amp;Smazat bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Deletes the selected no-fly zone (click a zone to select it)</source>
+        <translation>Smaže vybranou bezletovou zónu (zónu vyberete kliknutím)</translation>
+    </message>
+    <message>
+        <source>Clea&amp;r no-fly zones</source>
+        <translation>Smazat &amp;všechny bezletové zóny</translation>
+    </message>
+    <message>
+        <source>Deletes every no-fly zone</source>
+        <translation>Smaže všechny bezletové zóny</translation>
+    </message>
+    <message>
+        <source>Add circular no-fly zone</source>
+        <translation>Přidat kruhovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>No zone added: %1</source>
+        <translation>Zóna nepřidána: %1</translation>
+    </message>
+    <message>
+        <source>Click the corners of the no-fly zone; double-click or press Enter to finish, Esc to cancel</source>
+        <translation>Klikejte na vrcholy bezletové zóny; dvojklik nebo Enter ji dokončí, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>Add polygon no-fly zone</source>
+        <translation>Přidat mnohoúhelníkovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Delete no-fly zone</source>
+        <translation>Smazat bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Clear no-fly zones</source>
+        <translation>Smazat všechny bezletové zóny</translation>
+    </message>
+    <message>
+        <source>Drawing a polygon no-fly zone, corners so far: %1. Click to add a corner, double-click or press Enter to finish, Backspace to take the last corner back, Esc to cancel.</source>
+        <translation>Kreslí se mnohoúhelníková bezletová zóna, zatím vrcholů: %1. Kliknutím přidáte vrchol, dvojklik nebo Enter ji dokončí, Backspace vezme poslední vrchol zpět, Esc kreslení zruší.</translation>
+    </message>
+    <message>
+        <source>%1 selected. Drag inside it to move it, drag the white handle on its rim to resize it; Delete deletes it.</source>
+        <translation>Vybrána: %1. Tažením uvnitř ji posunete, tažením bílého úchytu na okraji změníte její velikost; Delete ji smaže.</translation>
+    </message>
+    <message>
+        <source>%1 selected. Drag inside it to move it, drag the white handle at a corner to move that corner; Delete deletes it.</source>
+        <translation>Vybrána: %1. Tažením uvnitř ji posunete, tažením bílého úchytu ve vrcholu posunete ten vrchol; Delete ji smaže.</translation>
+    </message>
+    <message>
+        <source>The plane: the wind, the start A, the target B and the paths; no-fly zones: %1.</source>
+        <translation>Rovina: vítr, start A, cíl B a dráhy; bezletových zón: %1.</translation>
     </message>
 </context>
 <context>
