@@ -162,8 +162,7 @@ void PlaneView::createCurves()
     m_ghost = new PolylineSet(xAxis, yAxis);
     m_conjugate = new CrossMarks(xAxis, yAxis);
     m_optimal = new PolylineSet(xAxis, yAxis);
-    m_draftLine = new PolylineSet(xAxis, yAxis);
-    m_draftLine->setLabelsDrawn(false);
+    m_draftItem = new ZoneDraft(xAxis, yAxis);
     m_labels = new PathLabels(xAxis, yAxis);
     // The optimal path's time first, then the baselines': they get the best places.
     m_labels->setSources({m_optimal, m_pursuit, m_straight, m_extras, m_others, m_cutLocus, m_caustic, m_fronts, m_corridor});
@@ -180,7 +179,7 @@ void PlaneView::createCurves()
     m_dynamicLayer->setMode(QCPLayer::lmBuffered);
     for (QCPLayerable* l : std::initializer_list<QCPLayerable*>{m_corridor, m_fan, m_fronts, m_caustic, m_cutLocus, m_pursuit,
                                                                m_straight, m_others, m_extras, m_ghost, m_conjugate,
-                                                               m_optimal, m_draftLine, m_labels, m_markers, m_airship})
+                                                               m_optimal, m_draftItem, m_labels, m_markers, m_airship})
         l->setLayer(m_dynamicLayer);
 }
 
@@ -290,7 +289,6 @@ void PlaneView::retranslateUi()
     m_isochrones->setName(tr("Isochrones of the time to go"));
     m_dataExtent->setName(tr("Wind data (extent)"));
     m_zones->setName(tr("No-fly zones"));
-    m_draftLine->setName(tr("No-fly zone being drawn"));
     retranslateZoneActions();
     updateAccessibleDescription();
     m_backward->setName(tr("Extremals into B"));
@@ -421,8 +419,7 @@ void PlaneView::applyStyle()
     extentPen.setCosmetic(true);
     m_dataExtent->setPen(extentPen);
     m_zones->setSizeScale(st.scale);
-    QPen draftPen(NoFlyZones::outlineColor(), 2.0 * st.scale, Qt::DashLine);
-    m_draftLine->setPen(draftPen);
+    m_draftItem->setSizeScale(st.scale);
     m_isochrones->setLabelFont(st.smallFont);
     const std::pair<PolylineSet*, const CurveStyle*> curves[] = {
         {m_backward, &st.backward}, {m_fan, &st.fan},       {m_fronts, &st.fronts}, {m_pursuit, &st.pursuit},
@@ -1653,6 +1650,7 @@ void PlaneView::cancelPolygonZone()
     m_draft.clear();
     m_draftCursor.reset();
     updateDraft();
+    emit status(QString(), false); // the drawing's hint goes
 }
 
 void PlaneView::deleteSelectedZone()
@@ -1677,18 +1675,10 @@ void PlaneView::clearZones()
 
 void PlaneView::updateDraft()
 {
-    QVector<Polyline> lines;
-    if (m_drawingPolygon && !m_draft.empty()) {
-        Polyline line;
-        for (const Vec2& p : m_draft)
-            line.points.push_back(QPointF(p.x(), p.y()));
-        if (m_draftCursor)
-            line.points.push_back(QPointF(m_draftCursor->x(), m_draftCursor->y()));
-        if (line.points.size() >= 3)
-            line.points.push_back(line.points.front()); // the closing edge the zone will have
-        lines.push_back(std::move(line));
-    }
-    m_draftLine->setLines(std::move(lines));
+    if (m_drawingPolygon)
+        m_draftItem->setCorners(m_draft, m_draftCursor);
+    else
+        m_draftItem->setCorners({}, std::nullopt);
     updateAccessibleDescription();
     refresh(false);
 }
@@ -1749,7 +1739,7 @@ PlaneView::ExportScope::ExportScope(PlaneView& view)
     , m_selectedZone(view.m_zones->selected())
 {
     m_view.m_zones->setSelected(-1); // an export shows the zones, not the editing's handles
-    m_view.m_draftLine->setVisible(false);
+    m_view.m_draftItem->setVisible(false);
     m_view.m_fitting = true; // the export's ranges must not become the requested box
     m_view.m_box = m_view.visibleBox();
     // An export is drawn in the document's style whatever the window shows (presentation mode
@@ -1769,7 +1759,7 @@ PlaneView::ExportScope::~ExportScope()
     }
     m_view.m_legendFittedFor = QSize();
     m_view.m_zones->setSelected(m_selectedZone);
-    m_view.m_draftLine->setVisible(true);
+    m_view.m_draftItem->setVisible(true);
     m_view.m_box = m_keep;
     m_view.m_fitting = m_wasFitting;
     m_view.fitBox(m_view.m_box);

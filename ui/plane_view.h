@@ -250,7 +250,7 @@ private:
     FastRegion* m_region = nullptr;
     PolylineSet* m_dataExtent = nullptr; ///< the dashed extent of a wind file's data
     NoFlyZones* m_zones = nullptr;
-    PolylineSet* m_draftLine = nullptr; ///< the polygon zone being drawn
+    ZoneDraft* m_draftItem = nullptr; ///< the polygon zone being drawn
     QuiverPlot* m_quiver = nullptr;
     PolylineSet* m_backward = nullptr;
     PolylineSet* m_fan = nullptr;

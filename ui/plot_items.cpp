@@ -754,6 +754,42 @@ QVector<QPointF> NoFlyZones::handles(int index) const
     return out;
 }
 
+ZoneDraft::ZoneDraft(QCPAxis* keyAxis, QCPAxis* valueAxis)
+    : PlainPlottable(keyAxis, valueAxis)
+{
+}
+
+void ZoneDraft::draw(QCPPainter* painter)
+{
+    if (m_corners.empty())
+        return;
+    const QCPAxis* x = keyAxis();
+    const QCPAxis* y = valueAxis();
+    QPolygonF line;
+    for (const Vec2& p : m_corners)
+        line << QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y()));
+    const qsizetype corners = line.size();
+    if (m_cursor)
+        line << QPointF(x->coordToPixel(m_cursor->x()), y->coordToPixel(m_cursor->y()));
+    const double s = m_sizeScale;
+    if (line.size() >= 3) {
+        QColor tint = NoFlyZones::fillColor();
+        tint.setAlpha(tint.alpha() / 2);
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(tint);
+        painter->drawPolygon(line);
+        line << line.front(); // the closing edge the zone will have
+    }
+    painter->setBrush(Qt::NoBrush);
+    painter->setPen(QPen(NoFlyZones::outlineColor(), 2.0 * s, Qt::DashLine));
+    painter->drawPolyline(line);
+    painter->setPen(QPen(NoFlyZones::outlineColor(), 1.5 * s));
+    painter->setBrush(Qt::white);
+    const double h = 4.0 * s;
+    for (qsizetype k = 0; k < corners; ++k)
+        painter->drawRect(QRectF(line[k].x() - h, line[k].y() - h, 2 * h, 2 * h));
+}
+
 QVector<QLineF> hatchInside(const QVector<QPolygonF>& polygons, const QRectF& box, double spacing)
 {
     QVector<QLineF> out;

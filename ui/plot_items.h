@@ -17,6 +17,7 @@
 #include <QVector>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace zermelo::ui {
@@ -296,6 +297,28 @@ protected:
 private:
     Obstacles m_zones;
     int m_selected = -1;
+    double m_sizeScale = 1.0;
+};
+
+/// The polygon zone being drawn: its corners (km) joined by a dashed line, on to the mouse and
+/// back to the first corner, the area it will have tinted, each corner a small square.
+class ZoneDraft : public PlainPlottable {
+public:
+    ZoneDraft(QCPAxis* keyAxis, QCPAxis* valueAxis);
+    void setCorners(std::vector<Vec2> corners, std::optional<Vec2> cursor)
+    {
+        m_corners = std::move(corners);
+        m_cursor = cursor;
+    }
+    void setSizeScale(double s) { m_sizeScale = s; }
+
+protected:
+    void draw(QCPPainter* painter) override;
+    void drawLegendIcon(QCPPainter*, const QRectF&) const override {}
+
+private:
+    std::vector<Vec2> m_corners;
+    std::optional<Vec2> m_cursor;
     double m_sizeScale = 1.0;
 };
 

@@ -2872,10 +2872,6 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <translation>Bezletové zóny</translation>
     </message>
     <message>
-        <source>No-fly zone being drawn</source>
-        <translation>Kreslená bezletová zóna</translation>
-    </message>
-    <message>
         <source>Move no-fly zone</source>
         <translation>Posunout bezletovou zónu</translation>
     </message>

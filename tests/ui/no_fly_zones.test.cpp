@@ -6,6 +6,8 @@
 #include <zermelo/base/obstacles.hpp>
 
 #include <QAction>
+#include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTest>
@@ -381,6 +383,19 @@ TEST_CASE("No-fly zones: the export draws them", "[ui][zones][export]")
     CHECK(same > samples / 2);
     // The selection's handles stay on the screen: the window shows them still.
     CHECK(view.selectedZone() == 0);
+
+    // The vector formats draw the boundaries in their colour, and the hatching.
+    QString error;
+    const QString svg = w.settings.path("zones.svg");
+    REQUIRE(w.window.exportView(svg, size, &error));
+    QFile file(svg);
+    REQUIRE(file.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(file.readAll());
+    CHECK(text.contains(NoFlyZones::outlineColor().name()));
+    CHECK(text.contains(QColor(NoFlyZones::hatchColor().rgb()).name()));
+    const QString pdf = w.settings.path("zones.pdf");
+    REQUIRE(w.window.exportView(pdf, size, &error));
+    CHECK(QFileInfo(pdf).size() > 2000);
 }
 
 TEST_CASE("No-fly zones: the hatching lies inside the union of the zones, overlaps counted once", "[ui][zones]")

@@ -124,6 +124,53 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
     applyLanguage(Language::English);
 }
 
+// Two no-fly zones (a disk and a non-convex polygon) on the default shear scenario, the polygon
+// selected with its handles, in both themes; run like the projector's screenshots with
+// "[.screenshot-zones]": writes zones-<width>x<height>-<presentation|plain>.png and, from the
+// plain theme, its exports zones-<width>x<height>-export.{png,svg,pdf}.
+TEST_CASE("Screenshots of no-fly zones", "[.screenshot-zones]")
+{
+    ui::test::IsolatedSettings settings;
+    MainWindow w;
+    w.show();
+    Obstacles zones;
+    zones.shapes.push_back(CircleZone{Vec2(-1.0, -0.1), 0.45});
+    zones.shapes.push_back(PolygonZone{{Vec2(0.5, 0.6), Vec2(1.9, 0.5), Vec2(2.0, 1.9), Vec2(1.4, 1.0), Vec2(0.6, 1.7)}});
+    for (const bool presentation : {true, false}) {
+        auto* f5 = w.findChild<QAction*>(QStringLiteral("presentationMode"));
+        REQUIRE(f5);
+        if (f5->isChecked() != presentation)
+            f5->trigger();
+        w.setGeometry(w.screen()->geometry());
+        QTest::qWait(300);
+        const QSize screen = w.size();
+        const QString prefix = QStringLiteral("zones-%1x%2-").arg(screen.width()).arg(screen.height());
+        w.resetToDefaultScenario();
+        REQUIRE_FALSE(w.document()->setObstacles(zones, QStringLiteral("zones")));
+        w.planeView()->selectZone(1);
+        save(w, prefix + QLatin1String(presentation ? "presentation.png" : "plain.png"));
+        if (!presentation) {
+            QString error;
+            for (const char* format : {"png", "svg", "pdf"})
+                REQUIRE(w.exportView(QDir(outDir()).filePath(prefix + QStringLiteral("export.") + QLatin1String(format)),
+                                     QSize(900, 700), &error));
+            // A polygon being drawn, the mouse at its next corner.
+            PlaneView& view = *w.planeView();
+            view.addPolygonZoneAction()->trigger();
+            for (const Vec2& c : {Vec2(-2.2, -1.2), Vec2(-1.2, -1.9), Vec2(-0.6, -1.3)})
+                QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.pixelOf(c));
+            QTest::mouseMove(&view, view.pixelOf(Vec2(-1.3, -0.8)));
+            save(w, prefix + QStringLiteral("drawing.png"));
+            view.cancelPolygonZone();
+            // The disk over A: the scenario is refused as the core refuses it.
+            Obstacles over = zones;
+            over.shapes[0] = CircleZone{Vec2(-1.8, 0.7), 0.45};
+            REQUIRE_FALSE(w.document()->setObstacles(over, QStringLiteral("zones")));
+            save(w, prefix + QStringLiteral("start-inside.png"));
+        }
+    }
+}
+
 TEST_CASE("Screenshot of the heading plot in the side bar", "[.screenshot-plot]")
 {
     ui::test::IsolatedSettings settings;

@@ -465,7 +465,9 @@ void ScenarioDocument::resolve()
         acceptSolutions(failure(SolveStatus::InvalidInput, m_fieldError), {});
         return;
     }
-    if (closedFormFor(*m_field, m_state.target) != ClosedForm::None) {
+    // With no-fly zones the closed forms of the free wind do not apply: the solve, whose search
+    // goes round the zones, runs in the background as any other.
+    if (m_state.obstacles.empty() && closedFormFor(*m_field, m_state.target) != ClosedForm::None) {
         m_solveJob.cancel();
         QElapsedTimer clock;
         clock.start();

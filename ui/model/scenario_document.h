@@ -105,8 +105,8 @@ struct Revisions {
 /// Owns the ScenarioState and the QUndoStack. Every edit is a command; edits of the same kind
 /// between beginInteraction() and endInteraction() (a mouse drag, a slider drag) merge into one
 /// undo step. The optimal path is solved on every change: synchronously where a closed form
-/// applies (linear shear with B on y = 0, calm, uniform wind: microseconds), otherwise in the
-/// background. Families, wavefronts, baselines and the map always run in the background.
+/// applies (linear shear with B on y = 0, calm, uniform wind: microseconds; none with no-fly
+/// zones), otherwise in the background. Families, wavefronts, baselines and the map always run in the background.
 class ScenarioDocument : public QObject {
     Q_OBJECT
 
