@@ -6,6 +6,7 @@
 #include <zermelo/base/obstacles.hpp>
 
 #include <QAction>
+#include <QApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -434,4 +435,27 @@ TEST_CASE("No-fly zones: the hatching lies inside the union of the zones, overla
     const QPolygonF u(QVector<QPointF>{{0, 0}, {90, 0}, {90, 90}, {60, 90}, {60, 30}, {30, 30}, {30, 90}, {0, 90}});
     for (const QLineF& l : hatchInside({u}, box, 3.0))
         CHECK_FALSE(QRectF(30.5, 30.5, 29, 59).contains(l.center()));
+}
+
+TEST_CASE("No-fly zones: Ctrl+Z and Ctrl+Shift+Z on the plane undo and redo a zone's edit", "[ui][zones][undo]")
+{
+    Window w;
+    QApplication::setActiveWindow(&w.window);
+    PlaneView& view = w.view();
+    view.setFocus();
+    QTRY_VERIFY(view.hasFocus());
+    view.addCircleZoneAction()->trigger();
+    const Obstacles added = w.doc().state().obstacles;
+    REQUIRE(added.size() == 1);
+    // The Delete key, then undo it and the add, then redo both.
+    QTest::keyClick(&view, Qt::Key_Delete);
+    REQUIRE(w.doc().state().obstacles.empty());
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier);
+    CHECK(w.doc().state().obstacles == added);
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier);
+    CHECK(w.doc().state().obstacles.empty());
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    CHECK(w.doc().state().obstacles == added);
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    CHECK(w.doc().state().obstacles.empty());
 }
