@@ -483,11 +483,7 @@ void PlaneView::onScenarioChanged()
     if (zonesChanged) {
         m_zones->setZones(st.obstacles);
         if (m_zones->selected() >= static_cast<int>(st.obstacles.size()))
-            m_zones->setSelected(-1); // an undo took it away
-        if (m_drag == Drag::Zone || m_drag == Drag::ZoneRim || m_drag == Drag::ZoneCorner) {
-            if (m_dragZone >= static_cast<int>(st.obstacles.size()))
-                m_drag = Drag::None;
-        }
+            m_zones->setSelected(-1); // an undo took it away (a drag of it then changes nothing: dragZone)
         updateZoneActions();
         updateAccessibleDescription();
     }

@@ -82,7 +82,7 @@ public:
     const Stages& stages() const { return m_stages; }
     void resetStages() { m_stages = {}; }
 
-    // No-fly zones (core/MATH.md § No-fly zones), every edit one step of the document's undo stack.
+    // No-fly zones, every edit one step of the document's undo stack.
     /// The actions of the Edit menu and of the plane's context menu: add a circular zone, add a
     /// polygon zone, delete the selected zone (Delete while the plane has the focus), clear all.
     QAction* addCircleZoneAction() const { return m_addCircle; }
