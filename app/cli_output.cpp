@@ -75,6 +75,7 @@ QJsonObject checkJson(const GlobalCheck& c)
     o["search_cut"] = c.searchCut;
     o["timed_out"] = c.timedOut;
     o["time_varying"] = c.timeVarying;
+    o["around_zones"] = c.aroundZones;
     // A wind from data: where the fastest route of the wind continued beyond the data left them.
     o["leaves_data_at"] = isFinite(c.leavesDataAt) ? QJsonValue(QJsonArray{c.leavesDataAt.x(), c.leavesDataAt.y()}) : QJsonValue(QJsonValue::Null);
     const Diagnostic note = c.note();
@@ -108,13 +109,23 @@ QByteArray solutionJson(const Scenario& sc, const Solution& s)
     o["method"] = QString::fromLatin1(methodName(s.method));
     o["obstacles"] = model::obstaclesJson(sc.obstacles);
     QJsonArray list;
-    for (const auto& e : s.candidates)
+    for (const auto& e : s.candidates) {
+        // Round no-fly zones: the pieces of the path (free extremal, arc along a zone, corner).
+        QJsonArray legs;
+        for (const PathLeg& leg : e.legs) {
+            const char* kind = leg.kind == PathLeg::Kind::Free ? "free" : leg.kind == PathLeg::Kind::Boundary ? "boundary" : "corner";
+            QJsonObject l{{"kind", QString::fromLatin1(kind)}, {"from", jsonNumber(leg.t0)}, {"to", jsonNumber(leg.t1)}};
+            l["zone"] = leg.zone >= 0 ? QJsonValue(leg.zone + 1) : QJsonValue(QJsonValue::Null);
+            legs.append(l);
+        }
         list.append(QJsonObject{{"time", jsonNumber(e.time)},
                                 {"heading_start", jsonNumber(e.headingStart)},
                                 {"heading_end", jsonNumber(e.headingEnd)},
                                 {"class", QString::fromLatin1(extremalClassName(e.kind))},
                                 {"conjugate_time", jsonNumber(e.conjugateTime)},
-                                {"locally_optimal", locallyOptimalJson(e.kind)}});
+                                {"locally_optimal", locallyOptimalJson(e.kind)},
+                                {"legs", legs}});
+    }
     o["extremals"] = list;
     o["global_check"] = checkJson(s.check);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
