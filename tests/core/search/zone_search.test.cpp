@@ -78,3 +78,56 @@ TEST_CASE("Zone search: a walled-in target is not found, with the reason", "[obs
     s.obstacles.shapes.push_back(PolygonZone{{{1.0, 0.2}, {1.2, 0.2}, {1.2, 1.0}, {1.0, 1.0}}});
     CHECK(solve(s));
 }
+
+TEST_CASE("Zone search: in a wind that changes with time the clock runs on round the zones", "[obstacles][solve][time]")
+{
+    // A tidal stream across the disk's way and the double gyre, each departing at two clock
+    // times: the path round the disk is checked against the grid in time, which respects the
+    // zones and whose time is that of a flyable route, an upper bound of the optimum.
+    struct Case {
+        const char* field;
+        ParameterMap params;
+        Vec2 A, B, c;
+        double R, V;
+    };
+    const Case cases[] = {
+        {"tidal", {{"u0", 1.0}, {"av", 5.0}, {"period", 1.0}}, {-3.0, 0.1}, {3.0, -0.1}, {0.0, 0.0}, 1.0, 10.0},
+        {"double-gyre", {}, {0.3, 0.4}, {1.7, 0.6}, {1.0, 0.5}, 0.2, 5.0},
+    };
+    int round = 0;
+    for (const Case& k : cases)
+        for (double depart : {0.0, 1.0, 1.3}) {
+            INFO(k.field << " departing at " << depart << " h");
+            Scenario s;
+            s.field = makeField(k.field, k.params, k.V);
+            s.airspeed = k.V;
+            s.start = k.A;
+            s.target = k.B;
+            s.depart = depart;
+            s.obstacles.shapes = {CircleZone{k.c, k.R}};
+            REQUIRE_FALSE(s.field->stationary());
+            const Solution sol = solve(s);
+            REQUIRE(sol);
+            CHECK(sol.check.timeVarying);
+            for (const PathSample& p : sol.best()->path)
+                CHECK((p.position() - k.c).norm() >= k.R * (1.0 - 1e-7));
+            if (!sol.check.aroundZones) {
+                // The optimum without the zone misses it: that answer, as certified as it was.
+                CHECK(sol.best()->legs.empty());
+                continue;
+            }
+            ++round;
+            CHECK_FALSE(sol.check.certified);
+            CHECK(sol.check.note().code == DiagnosticCode::NotCertifiedObstacles);
+            bool arc = false;
+            for (const PathLeg& leg : sol.best()->legs)
+                arc = arc || leg.kind == PathLeg::Kind::Boundary;
+            CHECK(arc);
+            REQUIRE(std::isfinite(sol.check.gridTime));
+            CHECK(sol.travelTime <= sol.check.gridTime * (1.0 + 1e-6));
+            CHECK(sol.check.gridTime - sol.travelTime <= sol.check.gridResolution);
+            // The optimum without the zone, from the same departure, is a proven lower bound.
+            CHECK(sol.check.lowerBound <= sol.travelTime * (1.0 + 1e-9));
+        }
+    CHECK(round >= 3);
+}
