@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <utility>
 
 namespace zermelo::detail {
 
@@ -33,6 +34,32 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vec2 turnLeft(const Vec2& v) { return {-v.y(), v.x()}; }
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Golden-section search for the least value of f on [lo, hi] (`iterations` steps, each shrinking
+/// the bracket by 0.618): its place and value, f taken unimodal there.
+template <class F>
+std::pair<double, double> goldenMinimum(const F& f, double lo, double hi, int iterations)
+{
+    constexpr double g = 0.6180339887498949;
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+    double f1 = f(x1), f2 = f(x2);
+    for (int k = 0; k < iterations; ++k) {
+        if (f1 < f2) {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - g * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + g * (hi - lo);
+            f2 = f(x2);
+        }
+    }
+    return f1 < f2 ? std::pair{x1, f1} : std::pair{x2, f2};
+}
 
 /// The least value of a touch: clearance from a zone (or distance from B), where and when.
 struct Touch {
@@ -924,28 +951,7 @@ private:
                     const double bound = 0.5 * (cPrev[z] + cb - len);
                     const Touch& known = r.zone[z];
                     if (bound < 2.0 * m_delta && (bound < known.clear || bound < m_tol)) {
-                        // Golden section for the least clearance in [ta, tb].
-                        double lo = ta, hi = tb;
-                        constexpr double g = 0.6180339887498949;
-                        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-                        double f1 = clearanceAt(z, x1), f2 = clearanceAt(z, x2);
-                        for (int k = 0; k < 40; ++k) {
-                            if (f1 < f2) {
-                                hi = x2;
-                                x2 = x1;
-                                f2 = f1;
-                                x1 = hi - g * (hi - lo);
-                                f1 = clearanceAt(z, x1);
-                            } else {
-                                lo = x1;
-                                x1 = x2;
-                                f1 = f2;
-                                x2 = lo + g * (hi - lo);
-                                f2 = clearanceAt(z, x2);
-                            }
-                        }
-                        const double tm = f1 < f2 ? x1 : x2;
-                        const double fm = std::min(f1, f2);
+                        const auto [tm, fm] = goldenMinimum([&](double t) { return clearanceAt(z, t); }, ta, tb, 40);
                         if (fm < lowest) {
                             lowest = fm;
                             tLow = tm;
@@ -996,29 +1002,10 @@ private:
                     double best = std::min(dPrev, de);
                     double tBest = dPrev < de ? ta : pieceEnd;
                     if (bound < 2.0 * m_delta && bound < r.target.clear) {
-                        double lo = ta, hi = pieceEnd;
-                        constexpr double g = 0.6180339887498949;
-                        const auto dist = [&](double t) { return (place(t) - m_B).norm(); };
-                        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-                        double f1 = dist(x1), f2 = dist(x2);
-                        for (int k = 0; k < 50; ++k) {
-                            if (f1 < f2) {
-                                hi = x2;
-                                x2 = x1;
-                                f2 = f1;
-                                x1 = hi - g * (hi - lo);
-                                f1 = dist(x1);
-                            } else {
-                                lo = x1;
-                                x1 = x2;
-                                f1 = f2;
-                                x2 = lo + g * (hi - lo);
-                                f2 = dist(x2);
-                            }
-                        }
-                        if (std::min(f1, f2) < best) {
-                            best = std::min(f1, f2);
-                            tBest = f1 < f2 ? x1 : x2;
+                        const auto [tm, fm] = goldenMinimum([&](double t) { return (place(t) - m_B).norm(); }, ta, pieceEnd, 50);
+                        if (fm < best) {
+                            best = fm;
+                            tBest = tm;
                         }
                     }
                     if (best < r.target.clear) {
