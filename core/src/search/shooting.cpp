@@ -193,9 +193,7 @@ private:
     /// resolution of it: the independent check agrees (a discretisation's estimate, not a proof).
     bool gridAgrees() const
     {
-        const double best = bestTime();
-        return m_gridRan && !m_gridCut && std::isfinite(best) && std::isfinite(m_gridTime)
-            && best <= m_gridTime * (1.0 + 1e-9) && m_gridTime - best <= m_gridResolution;
+        return m_gridRan && !m_gridCut && detail::gridConfirms(bestTime(), m_gridTime, m_gridResolution);
     }
 
     const Extremal* bestExtremal() const

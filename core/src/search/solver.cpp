@@ -177,8 +177,7 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
         c.gridResolution = route.resolution;
         if (sol) {
             c.gridGap = (sol.travelTime - route.time) / route.time;
-            c.gridAgrees = route.complete && sol.travelTime <= route.time * (1.0 + 1e-9)
-                && route.time - sol.travelTime <= route.resolution;
+            c.gridAgrees = route.complete && detail::gridConfirms(sol.travelTime, route.time, route.resolution);
         }
     }
     if (!sol) {

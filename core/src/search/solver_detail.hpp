@@ -3,6 +3,7 @@
 
 #include "zermelo/search/solver.hpp"
 
+#include <cmath>
 
 namespace zermelo::detail {
 
@@ -22,6 +23,15 @@ inline Solution failure(SolveStatus status, SolveMethod method, Diagnostic why)
     s.method = method;
     setDiagnostic(s, std::move(why));
     return s;
+}
+
+/// The grid's confirmation of a best time (core/MATH.md § Around the front search): the grid's
+/// route is no faster than it and within the grid's stated resolution of it. The caller adds that
+/// the grid ran to its end.
+inline bool gridConfirms(double best, double gridTime, double gridResolution)
+{
+    return std::isfinite(best) && std::isfinite(gridTime) && best <= gridTime * (1.0 + 1e-9)
+        && gridTime - best <= gridResolution;
 }
 
 /// Sorts the candidates fastest first, merges duplicates (same time and start heading) and, when
