@@ -85,21 +85,7 @@ struct Ray {
 struct BoundaryFlight {
     std::vector<double> u, q, dq; ///< times, positions, d(position)/du
     bool reachesCorner = false;   ///< an edge flown to its far corner
-    double along(double uu) const
-    {
-        if (u.size() < 2)
-            return q.empty() ? kNaN : q.front();
-        const auto it = std::upper_bound(u.begin(), u.end(), uu);
-        const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - u.begin()), 1, u.size() - 1) - 1;
-        const double h = u[i + 1] - u[i];
-        if (h <= 0.0)
-            return q[i];
-        const double s = std::clamp((uu - u[i]) / h, 0.0, 1.0);
-        // Cubic Hermite on the values and rates of the Runge–Kutta nodes.
-        const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-        const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-        return h00 * q[i] + h10 * h * dq[i] + h01 * q[i + 1] + h11 * h * dq[i + 1];
-    }
+    double along(double uu) const { return hermiteAlong(u, q, dq, uu); }
     double duration() const { return u.empty() ? 0.0 : u.back(); }
 };
 
@@ -128,9 +114,10 @@ struct Candidate {
 template <class Field>
 class ZoneSearch {
 public:
-    ZoneSearch(const Scenario& sc, const Field& field, double horizon, const ZoneBudget& budget, const std::atomic<bool>* cancel)
+    ZoneSearch(const Scenario& sc, const Field& field, double horizon, const ZoneBudget& budget, const std::atomic<bool>* cancel,
+               const std::vector<ZoneSeed>& seeds)
         : m_sc(sc), m_field(field), m_zones(sc.obstacles), m_V(sc.airspeed), m_B(sc.target), m_horizon(horizon),
-          m_budget(budget), m_cancel(cancel)
+          m_budget(budget), m_cancel(cancel), m_seeds(seeds)
     {
         const Vec2 A = sc.start;
         m_scale = std::max((m_B - A).norm(), 1e-9);
@@ -184,22 +171,7 @@ public:
         for (std::size_t z = 0; z < m_zones.size(); ++z)
             m_cornerLabel[z].assign(m_polygons[z].size(), kInf);
         m_processedArcs.resize(m_zones.size());
-        // The fastest ground speed, for pruning sources that cannot beat the best arrival: the
-        // wind sampled over the zones, A and B with a margin, times 1.5.
-        Box box{std::min(A.x(), m_B.x()), std::max(A.x(), m_B.x()), std::min(A.y(), m_B.y()), std::max(A.y(), m_B.y())};
-        if (zb.valid())
-            box = Box{std::min(box.xMin, zb.xMin), std::max(box.xMax, zb.xMax), std::min(box.yMin, zb.yMin), std::max(box.yMax, zb.yMax)};
-        const double margin = 0.5 * std::max(box.width(), box.height()) + m_scale;
-        double wMax = 0.0;
-        for (int i = 0; i <= 20; ++i)
-            for (int j = 0; j <= 20; ++j) {
-                const Vec2 p(box.xMin - margin + (box.width() + 2 * margin) * i / 20.0,
-                             box.yMin - margin + (box.height() + 2 * margin) * j / 20.0);
-                const double w = m_field.velocity(p, sc.depart).norm();
-                if (std::isfinite(w))
-                    wMax = std::max(wMax, w);
-            }
-        m_speedBound = m_V + 1.5 * wMax;
+        m_speedBound = zoneSpeedBound(sc);
     }
 
     ZoneSearchResult run(int pathSamples)
@@ -218,8 +190,27 @@ public:
                 break;
             }
             scan(id);
+            takeSeeds(id);
         }
         ZoneSearchResult out;
+        out.complete = !m_cut && !m_cancelled;
+        for (int id : m_scanned) {
+            const Source& src = m_sources[static_cast<std::size_t>(id)];
+            ZoneSource z;
+            z.id = id;
+            z.kind = static_cast<ZoneSource::Kind>(static_cast<int>(src.kind));
+            z.time = src.time;
+            z.zone = src.zone;
+            z.index = src.index;
+            z.orientation = src.orientation;
+            z.q0 = src.q0;
+            z.point = src.point;
+            z.u = std::vector<double>(src.flight.u);
+            z.q = std::vector<double>(src.flight.q);
+            z.dq = std::vector<double>(src.flight.dq);
+            z.reachesCorner = src.flight.reachesCorner;
+            out.scanned.push_back(std::move(z));
+        }
         out.rays = m_rays;
         out.steps = m_steps;
         out.sources = m_sourcesScanned;
@@ -282,6 +273,7 @@ private:
         switch (s.kind) {
         case SourceKind::Start:
             leaveRim(id);
+            m_scanned.push_back(id);
             scanFan(id, 0.0, kTwoPi, 64, true);
             break;
         case SourceKind::Corner: {
@@ -293,6 +285,7 @@ private:
             const double lengthPrev = (v[static_cast<std::size_t>(s.index)] - v[static_cast<std::size_t>((s.index + n - 1) % n)]).norm();
             startEdge(id, s.zone, s.index, +1, 0.0);
             startEdge(id, s.zone, (s.index + n - 1) % n, -1, lengthPrev);
+            m_scanned.push_back(id);
             scanFan(id, 0.0, kTwoPi, 40, true);
             break;
         }
@@ -301,6 +294,7 @@ private:
             if (dominated(s))
                 return;
             flyBoundary(m_sources[static_cast<std::size_t>(id)]);
+            m_scanned.push_back(id);
             if (s.kind == SourceKind::Arc)
                 m_processedArcs[static_cast<std::size_t>(s.zone)].push_back(id);
             const BoundaryFlight f = m_sources[static_cast<std::size_t>(id)].flight;
@@ -319,6 +313,31 @@ private:
             }
             break;
         }
+        }
+    }
+
+    /// The seeds whose parent is source id, taken up as the bisections take up what they find.
+    void takeSeeds(int id)
+    {
+        for (const ZoneSeed& seed : m_seeds) {
+            if (seed.parent != id || !(seed.time < m_best.time))
+                continue;
+            if (seed.kind == ZoneSource::Kind::Corner) {
+                arriveAtCorner(seed.zone, seed.index, seed.time, id, seed.sigma, seed.t);
+                continue;
+            }
+            Source s;
+            s.kind = seed.kind == ZoneSource::Kind::Arc ? SourceKind::Arc : SourceKind::Edge;
+            s.time = seed.time;
+            s.zone = seed.zone;
+            s.index = seed.index;
+            s.orientation = seed.orientation;
+            s.q0 = seed.q;
+            s.point = seed.point;
+            s.parent = id;
+            s.parentSigma = seed.sigma;
+            s.parentT = seed.t;
+            push(std::move(s));
         }
     }
 
@@ -1146,6 +1165,8 @@ private:
     std::vector<Source> m_sources;
     std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> m_queue;
     std::vector<Candidate> m_found;
+    std::vector<int> m_scanned; ///< the sources whose fans were scanned, in order
+    std::vector<ZoneSeed> m_seeds;
     Candidate m_best;
     int m_rays = 0;
     std::int64_t m_steps = 0;
@@ -1156,12 +1177,49 @@ private:
 
 } // namespace
 
+double zoneSpeedBound(const Scenario& sc)
+{
+    // The wind sampled over the zones, A and B with a margin, times 1.5.
+    const Vec2 A = sc.start, B = sc.target;
+    const Box zb = sc.obstacles.bounds();
+    Box box{std::min(A.x(), B.x()), std::max(A.x(), B.x()), std::min(A.y(), B.y()), std::max(A.y(), B.y())};
+    if (zb.valid())
+        box = Box{std::min(box.xMin, zb.xMin), std::max(box.xMax, zb.xMax), std::min(box.yMin, zb.yMin), std::max(box.yMax, zb.yMax)};
+    const double margin = 0.5 * std::max(box.width(), box.height()) + std::max((B - A).norm(), 1e-9);
+    double wMax = 0.0;
+    for (int i = 0; i <= 20; ++i)
+        for (int j = 0; j <= 20; ++j) {
+            const Vec2 p(box.xMin - margin + (box.width() + 2 * margin) * i / 20.0,
+                         box.yMin - margin + (box.height() + 2 * margin) * j / 20.0);
+            const double w = sc.field->velocity(p, sc.depart).norm();
+            if (std::isfinite(w))
+                wMax = std::max(wMax, w);
+        }
+    return sc.airspeed + 1.5 * wMax;
+}
+
+double hermiteAlong(const std::vector<double>& u, const std::vector<double>& q, const std::vector<double>& dq, double uu)
+{
+    if (u.size() < 2)
+        return q.empty() ? kNaN : q.front();
+    const auto it = std::upper_bound(u.begin(), u.end(), uu);
+    const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - u.begin()), 1, u.size() - 1) - 1;
+    const double h = u[i + 1] - u[i];
+    if (h <= 0.0)
+        return q[i];
+    const double s = std::clamp((uu - u[i]) / h, 0.0, 1.0);
+    // Cubic Hermite on the values and rates of the Runge–Kutta nodes.
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    return h00 * q[i] + h10 * h * dq[i] + h01 * q[i + 1] + h11 * h * dq[i + 1];
+}
+
 ZoneSearchResult searchAroundZones(const Scenario& scenario, double horizon, int pathSamples, const ZoneBudget& budget,
-                                   const std::atomic<bool>* cancel)
+                                   const std::atomic<bool>* cancel, const std::vector<ZoneSeed>& seeds)
 {
     return withConcreteField(*scenario.field, [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
-        ZoneSearch<Field> search(scenario, field, horizon, budget, cancel);
+        ZoneSearch<Field> search(scenario, field, horizon, budget, cancel, seeds);
         return search.run(pathSamples);
     });
 }
