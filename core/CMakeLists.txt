@@ -75,6 +75,8 @@ set(ZERMELO_CORE_SEARCH
   src/search/shooting.cpp
   src/search/solver.cpp
   src/search/solver_detail.hpp
+  src/search/zone_certificate.cpp
+  src/search/zone_certificate.hpp
   src/search/zone_search.cpp
   src/search/zone_search.hpp
 )
