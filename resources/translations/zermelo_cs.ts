@@ -395,7 +395,7 @@
     </message>
     <message>
         <source>solver.not-certified-obstacles</source>
-        <translation>dráha obchází bezletové zóny: její optimalita není ověřena (hledání kolem zón kontroluje mřížka, která je respektuje, nedokazuje ho; nejrychlejší dráha bez ohledu na zóny je dokázaná dolní mez)</translation>
+        <translation>dráha obchází bezletové zóny: její optimalita není ověřena (důkaz kolem zón zde neplatí: vítr se mění s časem, B leží na okraji zóny nebo některá buňka zůstala otevřená; kontroluje ji mřížka, která zóny respektuje, a nejrychlejší dráha bez ohledu na zóny je dokázaná dolní mez)</translation>
     </message>
     <message>
         <source>solver.zone-search-no-path</source>

@@ -125,8 +125,9 @@ constexpr Entry kTable[] = {
      "the wind changes with time: the optimality of this path is not certified (the front of extremals from A at the "
      "departure time was not resolved up to its time; the grid in time is a check, not a proof)"},
     {C::NotCertifiedObstacles, "solver.not-certified-obstacles",
-     "the path goes round no-fly zones: its optimality is not certified (the search round the zones is checked by "
-     "the grid, which respects them, not proved; the fastest path ignoring the zones is a proven lower bound)"},
+     "the path goes round no-fly zones: its optimality is not certified (the certificate round the zones does not "
+     "hold here: the wind changes with time, B lies on a zone's rim, or a cell stayed open; the grid, which respects "
+     "the zones, checks it, and the fastest path ignoring them is a proven lower bound)"},
     {C::ZoneSearchNoPath, "solver.zone-search-no-path", "no path round the no-fly zones reaches B within %1 h"},
     {C::LeadNoPath, "solver.lead-no-path", "no path from A to B was found", true},
     {C::LeadUnreachable, "solver.lead-unreachable", "B cannot be reached from A", true},

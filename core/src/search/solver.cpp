@@ -5,10 +5,13 @@
 #include "zermelo/fields/gridded_field.hpp"
 
 #include "search/solver_detail.hpp"
+#include "search/zone_certificate.hpp"
 #include "search/zone_search.hpp"
 #include "zermelo/value/grid_solver.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 
 namespace zermelo {
 
@@ -154,6 +157,27 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
         found.rays += rays;
         found.steps += steps;
     }
+    // The certificate: the front's cell argument over every fan the search scanned
+    // (core/MATH.md § The certificate round the zones). An event it finds that the search did not
+    // have is handed back to the search, which runs again with it (at most three times).
+    std::optional<detail::ZoneCertificate> proof;
+    double clearBest = std::numeric_limits<double>::infinity();
+    for (const Extremal& e : clear)
+        clearBest = std::min(clearBest, e.time);
+    std::vector<detail::ZoneSeed> seeds;
+    while (!found.cancelled && !detail::cancelled(options)) {
+        const double best = std::min(found.paths.empty() ? clearBest : found.paths.front().time, clearBest);
+        if (!std::isfinite(best))
+            break;
+        proof = detail::certifyAroundZones(scenario, found, best);
+        if (proof->certified || !proof->seed || seeds.size() >= 3)
+            break;
+        seeds.push_back(*proof->seed);
+        detail::ZoneSearchResult again = detail::searchAroundZones(scenario, horizon, samples, {}, options.cancel, seeds);
+        again.rays += found.rays + proof->rays;
+        again.steps += found.steps + proof->steps;
+        found = std::move(again);
+    }
     if (found.cancelled || detail::cancelled(options))
         return detail::failure(SolveStatus::Cancelled, SolveMethod::Shooting, Diagnostic(DiagnosticCode::Cancelled));
     Solution sol;
@@ -172,6 +196,16 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
     c.searchCut = found.budgetCut;
     c.timeVarying = !scenario.field->stationary();
     c.gridRan = gridRan;
+    if (proof) {
+        c.rays += proof->rays;
+        c.steps += proof->steps;
+        if (proof->certified && sol && sol.travelTime <= proof->best * (1.0 + 1e-9)) {
+            c.certified = true;
+            c.method = CheckMethod::Front;
+            c.lowerBound = proof->best - proof->slack;
+            c.certifiedUpTo = proof->best;
+        }
+    }
     if (gridRan && route.found) {
         c.gridTime = route.time;
         c.gridResolution = route.resolution;

@@ -3,7 +3,8 @@
 // and two overlapping disks against the tangent visibility graph and the hand closed forms; a
 // uniform wind round a disk against the minimisation over the two junction angles; a zone far
 // from the path changing nothing; and every returned path outside the zones, from A to B, its
-// legs in order and its own time, integrated here from its samples, the solver's.
+// legs in order and its own time, integrated here from its samples, the solver's; each answer
+// certified, its proven lower bound no higher than the closed form.
 #include "zermelo/search/solver.hpp"
 #include "zermelo/fields/wind_field.hpp"
 
@@ -155,6 +156,12 @@ Solution solveRoundZones(const Scenario& s, double expected, double relTol)
     REQUIRE(sol.best() != nullptr);
     INFO("T = " << sol.travelTime << " h, expected " << expected << " h, legs " << legKinds(*sol.best()));
     CHECK_THAT(sol.travelTime, WithinRel(expected, relTol));
+    // Certified by the cells of every fan the search scanned (core/MATH.md § The certificate round
+    // the zones), with a proven lower bound no higher than the exact optimum.
+    CHECK(sol.check.certified);
+    CHECK(sol.check.method == CheckMethod::Front);
+    CHECK(sol.check.lowerBound <= expected * (1.0 + 1e-9));
+    CHECK(sol.check.lowerBound <= sol.travelTime);
     checkPathRoundZones(s, *sol.best());
     checkOwnTime(s, *sol.best());
     checkLegs(s, *sol.best());

@@ -120,8 +120,10 @@ struct GlobalCheck {
     /// why it is not certified.
     bool timeVarying = false;
     /// The scenario has no-fly zones and the fastest path found touches one: it was found by the
-    /// search round the zones (core/MATH.md § No-fly zones), checked by the grid, which respects
-    /// them, and not certified; lowerBound is then the proven optimum of the wind without zones.
+    /// search round the zones (core/MATH.md § No-fly zones). Certified (method Front) where the
+    /// certificate round the zones holds, lowerBound then the best time less the search's summed
+    /// lateness; otherwise checked by the grid, which respects them, and lowerBound the proven
+    /// optimum of the wind without zones.
     bool aroundZones = false;
     /// NotCertifiedObstacles where aroundZones and not certified, NotCertifiedTimeVarying where
     /// timeVarying and not certified, else None: the plain reason a reader is told.
