@@ -1,6 +1,6 @@
-// The certificate of the search round no-fly zones (core/MATH.md § The certificate round the
-// zones): the front's cell argument carried over to every fan the search scanned, so that no path
-// round the zones beats the search's best arrival. Not part of the public API.
+// The certificate of the search round no-fly zones: the front's cell argument carried over to
+// every fan the search scanned, so that no path round the zones beats the search's best arrival
+// (core/MATH.md § The certificate round the zones). Not part of the public API.
 #pragma once
 
 #include "search/zone_search.hpp"

@@ -156,8 +156,8 @@ Solution solveRoundZones(const Scenario& s, double expected, double relTol)
     REQUIRE(sol.best() != nullptr);
     INFO("T = " << sol.travelTime << " h, expected " << expected << " h, legs " << legKinds(*sol.best()));
     CHECK_THAT(sol.travelTime, WithinRel(expected, relTol));
-    // Certified by the cells of every fan the search scanned (core/MATH.md § The certificate round
-    // the zones), with a proven lower bound no higher than the exact optimum.
+    // Certified by the cells of every fan the search scanned, with a proven lower bound no higher
+    // than the exact optimum (core/MATH.md § The certificate round the zones).
     CHECK(sol.check.certified);
     CHECK(sol.check.method == CheckMethod::Front);
     CHECK(sol.check.lowerBound <= expected * (1.0 + 1e-9));

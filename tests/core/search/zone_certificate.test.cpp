@@ -1,8 +1,8 @@
-// The certificate of the search round no-fly zones (core/MATH.md § The certificate round the
-// zones): it must catch a search that lost what it needed (a boundary flight, a corner) with the
-// event it lost, where and when the closed form puts it; refuse a best time that is not the
-// fastest; decline what it does not cover; and certify the closed-form cases with a lower bound no
-// higher than the exact optimum.
+// The certificate of the search round no-fly zones (core/MATH.md § The certificate round the zones).
+// It must catch a search that lost what it needed (a boundary flight, a corner) with the event it
+// lost, where and when the closed form puts it; refuse a best time that is not the fastest; decline
+// what it does not cover; and certify the closed-form cases with a lower bound no higher than the
+// exact optimum.
 #include "search/zone_certificate.hpp"
 #include "search/zone_search.hpp"
 
