@@ -158,6 +158,7 @@ void BM_SolveTenZones(benchmark::State& state)
     }
     state.counters["rays"] = sol.check.rays;
     state.counters["grid_agrees"] = sol.check.gridAgrees ? 1.0 : 0.0;
+    state.counters["certified"] = sol.check.certified ? 1.0 : 0.0;
     state.counters["legs"] = sol.best() ? static_cast<double>(sol.best()->legs.size()) : 0.0;
 }
 BENCHMARK(BM_SolveTenZones)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);

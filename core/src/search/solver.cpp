@@ -159,20 +159,27 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
     }
     // The certificate: the front's cell argument over every fan the search scanned
     // (core/MATH.md § The certificate round the zones). An event it finds that the search did not
-    // have is handed back to the search, which runs again with it (at most three times).
+    // have is handed back to the search, which runs again with them all (at most three times).
     std::optional<detail::ZoneCertificate> proof;
     double clearBest = std::numeric_limits<double>::infinity();
     for (const Extremal& e : clear)
         clearBest = std::min(clearBest, e.time);
     std::vector<detail::ZoneSeed> seeds;
+    int rounds = 0;
+    double slack = 0.0;
     while (!found.cancelled && !detail::cancelled(options)) {
         const double best = std::min(found.paths.empty() ? clearBest : found.paths.front().time, clearBest);
         if (!std::isfinite(best))
             break;
-        proof = detail::certifyAroundZones(scenario, found, best);
-        if (proof->certified || !proof->seed || seeds.size() >= 3)
+        std::vector<detail::ZoneSource> checked;
+        if (proof) {
+            checked = std::move(proof->checked);
+            slack += proof->slack; // the lateness in the fans not checked again
+        }
+        proof = detail::certifyAroundZones(scenario, found, best, {}, checked);
+        if (proof->certified || proof->seeds.empty() || ++rounds > 3)
             break;
-        seeds.push_back(*proof->seed);
+        seeds.insert(seeds.end(), proof->seeds.begin(), proof->seeds.end());
         detail::ZoneSearchResult again = detail::searchAroundZones(scenario, horizon, samples, {}, options.cancel, seeds);
         again.rays += found.rays + proof->rays;
         again.steps += found.steps + proof->steps;
@@ -202,7 +209,7 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
         if (proof->certified && sol && sol.travelTime <= proof->best * (1.0 + 1e-9)) {
             c.certified = true;
             c.method = CheckMethod::Front;
-            c.lowerBound = proof->best - proof->slack;
+            c.lowerBound = proof->best - slack - proof->slack;
             c.certifiedUpTo = proof->best;
         }
     }

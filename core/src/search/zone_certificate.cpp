@@ -42,6 +42,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// The most an event the search had may be later than the certificate's, relative to the best time.
 constexpr double kLate = 1e-5;
+/// Events the search lacked that one certificate collects before it stops.
+constexpr int kMaxSeeds = 32;
 
 Vec2 leftOf(const Vec2& v) { return {-v.y(), v.x()}; }
 
@@ -93,8 +95,9 @@ struct Fan {
 template <class Field>
 class Certifier {
 public:
-    Certifier(const Scenario& sc, const Field& field, const ZoneSearchResult& found, double best, const ZoneCertificateBudget& budget)
-        : m_sc(sc), m_field(field), m_found(found), m_budget(budget), m_V(sc.airspeed), m_B(sc.target)
+    Certifier(const Scenario& sc, const Field& field, const ZoneSearchResult& found, double best, const ZoneCertificateBudget& budget,
+              const std::vector<ZoneSource>& skip)
+        : m_sc(sc), m_field(field), m_found(found), m_skip(skip), m_budget(budget), m_V(sc.airspeed), m_B(sc.target)
     {
         m_scale = std::max((sc.target - sc.start).norm(), 1e-9);
         m_speed = zoneSpeedBound(sc);
@@ -165,12 +168,22 @@ public:
         if (!m_found.complete || !std::isfinite(m_best))
             return fail(out, ZoneCertificateGap::SearchIncomplete);
         for (const ZoneSource& src : m_found.scanned) {
-            Fan fan;
-            if (!buildFan(src, fan))
+            // A fan an earlier certificate of this scenario checked whole, with a best time no
+            // better than this one's, needs no second look: its events are still the search's.
+            const bool seen = std::any_of(m_skip.begin(), m_skip.end(), [&](const ZoneSource& o) { return sameFan(o, src); });
+            if (seen) {
+                out.checked.push_back(src);
                 continue;
+            }
+            Fan fan;
+            if (!buildFan(src, fan)) {
+                out.checked.push_back(src);
+                continue;
+            }
             ++m_fans;
             if (!checkFan(fan))
                 break;
+            out.checked.push_back(src);
         }
         out.fans = m_fans;
         out.rays = m_rays;
@@ -180,11 +193,11 @@ public:
         out.cells = m_cells;
         out.steps = m_steps;
         out.slack = m_slack;
-        out.seed = m_seed;
+        out.seeds = m_seeds;
         out.where = m_where;
         out.when = m_when;
-        if (m_gap == ZoneCertificateGap::None && m_slack > kLate * m_best)
-            m_gap = ZoneCertificateGap::Missed; // late too often, all told
+        if (m_gap == ZoneCertificateGap::None && (!m_seeds.empty() || m_slack > kLate * m_best))
+            m_gap = ZoneCertificateGap::Missed; // events the search lacked, or late too often, all told
         if (m_gap != ZoneCertificateGap::None)
             return fail(out, m_gap);
         out.certified = true;
@@ -198,6 +211,16 @@ private:
         double radius;
     };
 
+    /// The same source, its flight (if any) no longer: the fan of b lies within a's.
+    static bool sameFan(const ZoneSource& a, const ZoneSource& b)
+    {
+        const double tol = 1e-14 * (1.0 + std::abs(a.time));
+        return a.kind == b.kind && a.zone == b.zone && a.index == b.index && a.orientation == b.orientation
+            && a.q0 == b.q0 && std::abs(a.time - b.time) <= tol && (a.point - b.point).norm() <= 1e-14 * (1.0 + a.point.norm())
+            && b.duration() <= a.duration() + tol && a.u.size() >= b.u.size()
+            && std::equal(b.u.begin(), b.u.end(), a.u.begin()) && std::equal(b.q.begin(), b.q.end(), a.q.begin());
+    }
+
     static ZoneCertificate fail(ZoneCertificate out, ZoneCertificateGap gap)
     {
         out.certified = false;
@@ -209,8 +232,10 @@ private:
     {
         if (m_gap == ZoneCertificateGap::None) {
             m_gap = gap;
-            m_where = where;
-            m_when = when;
+            if (gap != ZoneCertificateGap::Missed || std::isnan(m_where.x())) {
+                m_where = where;
+                m_when = when;
+            }
         }
         return false;
     }
@@ -644,26 +669,30 @@ private:
         return missed(fan, root, when, ev.p + along * ev.e, ZoneSource::Kind::Edge, ev.zone, ev.index, sense, along);
     }
 
-    /// A flyable event the search did not have: the certificate fails, and says what to seed the
-    /// search with.
+    /// A flyable event the search did not have: the certificate fails, and the event is kept to
+    /// seed the search with (all of them, up to kMaxSeeds, before it stops).
     bool missed(const Fan& fan, const EventRoot& root, double when, const Vec2& point, ZoneSource::Kind kind, int zone,
                 int index, int orientation, double q)
     {
-        if (m_gap == ZoneCertificateGap::None) {
-            ZoneSeed seed;
-            seed.kind = kind;
-            seed.parent = fan.source->id;
-            seed.sigma = root.sigma;
-            seed.t = root.s;
-            seed.time = when;
-            seed.zone = zone;
-            seed.index = index;
-            seed.orientation = orientation;
-            seed.q = q;
-            seed.point = point;
-            m_seed = seed;
+        ZoneSeed seed;
+        seed.kind = kind;
+        seed.parent = fan.source->id;
+        seed.sigma = root.sigma;
+        seed.t = root.s;
+        seed.time = when;
+        seed.zone = zone;
+        seed.index = index;
+        seed.orientation = orientation;
+        seed.q = q;
+        seed.point = point;
+        m_seeds.push_back(seed);
+        if (std::isnan(m_where.x())) {
+            m_where = point;
+            m_when = when;
         }
-        return stop(ZoneCertificateGap::Missed, point, when);
+        if (static_cast<int>(m_seeds.size()) >= kMaxSeeds)
+            return stop(ZoneCertificateGap::Missed, m_where, m_when);
+        return true;
     }
 
     /// A flyable event the search had, `lateness` (h) later than the certificate's.
@@ -758,7 +787,9 @@ private:
                 lo += *std::min_element(std::begin(products), std::end(products));
                 hi += *std::max_element(std::begin(products), std::end(products));
             }
-            return lo > 0.0 || hi < 0.0 ? Verdict::Excluded : Verdict::Open;
+            if (lo > 0.0 || hi < 0.0)
+                return Verdict::Excluded;
+            return speedKeepsSign(cell, ev) ? Verdict::Excluded : Verdict::Open;
         }
         case EventSpec::Kind::Edge: {
             if (segmentDistance(cell.centre, ev.p, ev.q) > reach)
@@ -774,10 +805,39 @@ private:
                 return Verdict::Excluded;
             if (vl - cell.velocityError > 0.0 || vh + cell.velocityError < 0.0)
                 return Verdict::Excluded;
-            return Verdict::Open;
+            return speedKeepsSign(cell, ev) ? Verdict::Excluded : Verdict::Open;
         }
         }
         return Verdict::Open;
+    }
+
+    /// The normal speed of a graze (the second residual) keeps one sign over the cell: its corner
+    /// values, each with its exact derivatives along the fan and in time, bound it as the positions
+    /// bound x (§ The cell test: the bilinear interpolant within `safety` times the cubic-Hermite
+    /// second differences along the cell's edges). Tighter than the boxes near a tangency, where
+    /// the ray's motion is along the boundary.
+    bool speedKeepsSign(const Cell& cell, const EventSpec& ev) const
+    {
+        std::array<double, 4> g{};
+        std::array<double, 4> dSigma{}, dS{};
+        for (std::size_t i = 0; i < 4; ++i) {
+            Vec2 r;
+            Mat2 d;
+            residual(ev, cell.c[i], r, d);
+            g[i] = r.y();
+            dSigma[i] = d(1, 0) * cell.dSigma;
+            dS[i] = d(1, 1) * cell.dS;
+        }
+        const auto hermite = [](double f0, double d0, double f1, double d1) {
+            const double df = f1 - f0;
+            return std::max(std::abs(6.0 * df - 4.0 * d0 - 2.0 * d1), std::abs(-6.0 * df + 2.0 * d0 + 4.0 * d1));
+        };
+        // Corners: 0 = (a, s0), 1 = (a, s1), 2 = (b, s0), 3 = (b, s1).
+        const double across = std::max(hermite(g[0], dSigma[0], g[2], dSigma[2]), hermite(g[1], dSigma[1], g[3], dSigma[3]));
+        const double along = std::max(hermite(g[0], dS[0], g[1], dS[1]), hermite(g[2], dS[2], g[3], dS[3]));
+        const double error = FrontTuning{}.safety / 8.0 * (across + along) + 1e-8 * m_speed;
+        const double lo = *std::min_element(g.begin(), g.end()), hi = *std::max_element(g.begin(), g.end());
+        return lo > error || hi < -error;
     }
 
     /// Kantorovich: the root is the only one in the cell when ‖D(r)⁻¹(D(c) − D(r))‖ ≤ 1/2 (in the
@@ -864,7 +924,7 @@ private:
         if (m_gap != ZoneCertificateGap::None || !refine)
             return false;
         // Finer in time: the cell's two rays sampled m times across the slab.
-        for (int m : {8, 64}) {
+        for (int m : {8, 64, 512}) {
             std::vector<JacobiState> sa, sb;
             const CertRay& a = fan.rays[i];
             const CertRay& b = fan.rays[i + 1];
@@ -1022,6 +1082,7 @@ private:
     const Scenario& m_sc;
     const Field& m_field;
     const ZoneSearchResult& m_found;
+    const std::vector<ZoneSource>& m_skip;
     ZoneCertificateBudget m_budget;
     double m_V, m_scale = 1.0, m_speed = 1.0, m_best = kInfinity, m_clock = 0.0;
     Vec2 m_B;
@@ -1035,17 +1096,17 @@ private:
     long long m_cells = 0;
     std::int64_t m_steps = 0;
     double m_slack = 0.0;
-    std::optional<ZoneSeed> m_seed;
+    std::vector<ZoneSeed> m_seeds;
 };
 
 } // namespace
 
 ZoneCertificate certifyAroundZones(const Scenario& scenario, const ZoneSearchResult& found, double best,
-                                   const ZoneCertificateBudget& budget)
+                                   const ZoneCertificateBudget& budget, const std::vector<ZoneSource>& checked)
 {
     return withConcreteField(*scenario.field, [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
-        Certifier<Field> c(scenario, field, found, best, budget);
+        Certifier<Field> c(scenario, field, found, best, budget, checked);
         return c.run();
     });
 }

@@ -8,7 +8,7 @@
 #include "zermelo/base/scenario.hpp"
 
 #include <cstdint>
-#include <optional>
+#include <vector>
 
 namespace zermelo::detail {
 
@@ -47,9 +47,12 @@ struct ZoneCertificate {
     /// certified, no path is faster than best − slack.
     double slack = 0.0;
     std::int64_t steps = 0;
-    /// Missed: the event the search did not have, to run it again with (a corner, a circle or an
-    /// edge reached; not an arrival at B).
-    std::optional<ZoneSeed> seed;
+    /// Missed: the events the search did not have, to run it again with (corners, circles and
+    /// edges reached; never an arrival at B), up to 32.
+    std::vector<ZoneSeed> seeds;
+    /// The sources whose fans were checked whole (or needed no check): a certificate of the same
+    /// scenario after the search ran again with the seeds may skip them.
+    std::vector<ZoneSource> checked;
     Vec2 where{kNaN, kNaN}; ///< Unresolved, Missed: where (km), for the note
     double when = kNaN;     ///< and when (h)
 };
@@ -57,7 +60,9 @@ struct ZoneCertificate {
 /// Certifies the best arrival `best` (h) of a valid scenario with zones, a path's time, the fastest
 /// of the search's (`found`) or of another flyable path: proves that no path round the zones
 /// reaches B faster, under the assumptions of core/MATH.md § The certificate round the zones.
+/// `checked`: the fans an earlier certificate of the same scenario checked whole, with a best time
+/// no better (ZoneCertificate::checked), skipped.
 ZoneCertificate certifyAroundZones(const Scenario& scenario, const ZoneSearchResult& found, double best,
-                                   const ZoneCertificateBudget& budget = {});
+                                   const ZoneCertificateBudget& budget = {}, const std::vector<ZoneSource>& checked = {});
 
 } // namespace zermelo::detail

@@ -73,16 +73,19 @@ TEST_CASE("Zone certificate: a search that lost its flights round the disk is ca
     const ZoneCertificate proof = certifyAroundZones(s, found, found.paths.front().time);
     CHECK_FALSE(proof.certified);
     CHECK(proof.gap == ZoneCertificateGap::Missed);
-    REQUIRE(proof.seed.has_value());
-    CHECK(proof.seed->kind == ZoneSource::Kind::Arc);
-    CHECK(proof.seed->zone == 0);
-    // The tangent from A = (−d, 0) touches the circle at R(−R/d, ±√(1 − R²/d²)) after √(d² − R²)/V.
-    const Vec2 p = proof.seed->point;
-    CHECK_THAT(p.x(), WithinAbs(-R * R / d, 1e-7));
-    CHECK_THAT(std::abs(p.y()), WithinAbs(R * std::sqrt(1.0 - R * R / (d * d)), 1e-7));
-    CHECK_THAT(proof.seed->time, WithinRel(std::sqrt(d * d - R * R) / 10.0, 1e-8));
-    // Over the top the flight turns clockwise, under the bottom counter-clockwise.
-    CHECK(proof.seed->orientation == (p.y() > 0.0 ? -1 : 1));
+    // Each event it hands back is a tangent from A = (−d, 0), touching the circle at
+    // R(−R/d, ±√(1 − R²/d²)) after √(d² − R²)/V; over the top the flight turns clockwise, under
+    // the bottom counter-clockwise.
+    REQUIRE_FALSE(proof.seeds.empty());
+    for (const ZoneSeed& seed : proof.seeds) {
+        CHECK(seed.kind == ZoneSource::Kind::Arc);
+        CHECK(seed.zone == 0);
+        const Vec2 p = seed.point;
+        CHECK_THAT(p.x(), WithinAbs(-R * R / d, 1e-7));
+        CHECK_THAT(std::abs(p.y()), WithinAbs(R * std::sqrt(1.0 - R * R / (d * d)), 1e-7));
+        CHECK_THAT(seed.time, WithinRel(std::sqrt(d * d - R * R) / 10.0, 1e-8));
+        CHECK(seed.orientation == (p.y() > 0.0 ? -1 : 1));
+    }
 }
 
 TEST_CASE("Zone certificate: a search that lost a corner of the square is caught at the corner", "[obstacles][certificate]")
@@ -113,10 +116,11 @@ TEST_CASE("Zone certificate: a search that lost a corner of the square is caught
         }
         CHECK_FALSE(proof.certified);
         CHECK(proof.gap == ZoneCertificateGap::Missed);
-        REQUIRE(proof.seed.has_value());
-        CHECK(proof.seed->kind == ZoneSource::Kind::Corner);
-        CHECK((proof.seed->point - c.corner).norm() < 1e-12);
-        CHECK_THAT(proof.seed->time, WithinRel(c.time, 1e-9));
+        const auto seed = std::find_if(proof.seeds.begin(), proof.seeds.end(), [&](const ZoneSeed& z) {
+            return z.kind == ZoneSource::Kind::Corner && (z.point - c.corner).norm() < 1e-12;
+        });
+        REQUIRE(seed != proof.seeds.end());
+        CHECK_THAT(seed->time, WithinRel(c.time, 1e-9));
     }
 }
 
@@ -129,7 +133,7 @@ TEST_CASE("Zone certificate: refuses a best time slower than the fastest path", 
     const ZoneCertificate proof = certifyAroundZones(s, found, 1.01 * best);
     CHECK_FALSE(proof.certified);
     CHECK(proof.gap == ZoneCertificateGap::Missed);
-    CHECK_FALSE(proof.seed.has_value()); // an arrival at B: nothing to seed
+    CHECK(proof.seeds.empty()); // an arrival at B: nothing to seed
     CHECK((proof.where - B).norm() < 1e-6);
     CHECK_THAT(proof.when, WithinRel(best, 1e-7));
 }
@@ -169,11 +173,12 @@ TEST_CASE("Zone certificate: a corner the search passes by is handed back to it,
     REQUIRE_FALSE(found.paths.empty());
     const ZoneCertificate first = certifyAroundZones(s, found, found.paths.front().time);
     REQUIRE_FALSE(first.certified);
-    REQUIRE(first.seed.has_value());
-    CHECK(first.seed->kind == ZoneSource::Kind::Corner);
-    CHECK((first.seed->point - Vec2(-1.0, 1.0)).norm() < 1e-12);
-    // No sooner than the calm-air time to the corner at the fastest ground speed.
-    CHECK(first.seed->time >= (Vec2(-1.0, 1.0) - s.start).norm() / zoneSpeedBound(s));
+    const auto corner = std::find_if(first.seeds.begin(), first.seeds.end(), [](const ZoneSeed& z) {
+        return z.kind == ZoneSource::Kind::Corner && (z.point - Vec2(-1.0, 1.0)).norm() < 1e-12;
+    });
+    REQUIRE(corner != first.seeds.end());
+    // No sooner than the straight distance to the corner at the fastest ground speed.
+    CHECK(corner->time >= (Vec2(-1.0, 1.0) - s.start).norm() / zoneSpeedBound(s));
 
     const Solution sol = solve(s);
     REQUIRE(sol);
