@@ -183,7 +183,7 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
     const char* limit = std::getenv("ZERMELO_CROSS_CHECK_CASES");
     const int count = limit ? std::clamp(std::atoi(limit), 1, 120) : 120;
     const std::vector<Case> cases = randomCases(count, 20261224);
-    int solved = 0, byFront = 0, byGrid = 0, noPath = 0, enclosed = 0, zonesTotal = 0, nonConvex = 0, overlaps = 0;
+    int solved = 0, byFront = 0, byGrid = 0, certified = 0, roundZones = 0, roundCertified = 0, noPath = 0, enclosed = 0, zonesTotal = 0, nonConvex = 0, overlaps = 0;
     int aboveGrid = 0;
     double mostAbove = 0.0, mostBelow = 0.0;
     std::vector<std::string> disagreements;
@@ -209,6 +209,12 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
             ++solved;
             byFront += sol.check.method == CheckMethod::Front && sol.check.certified;
             byGrid += sol.check.method == CheckMethod::Grid;
+            certified += sol.check.certified;
+            roundZones += sol.check.aroundZones;
+            roundCertified += sol.check.aroundZones && sol.check.certified;
+            // A certified answer's proven lower bound is no higher than the grid's flyable route.
+            if (sol.check.certified && grid.found)
+                CHECK(sol.check.lowerBound <= grid.time * (1.0 + 1e-9));
             std::vector<Vec2> path;
             for (const PathSample& p : sol.best()->path)
                 path.push_back(p.position());
@@ -262,8 +268,12 @@ TEST_CASE("Obstacles: random scenarios against the grid value function", "[cross
         UNSCOPED_INFO(disagreements[k]);
     WARN("obstacles cross-check: " << cases.size() << " scenarios (" << zonesTotal << " zones, " << nonConvex << " polygons not convex, "
                                    << overlaps << " overlapping pairs, " << enclosed << " walled in), " << solved
-                                   << " solved, " << byFront << " certified by the front, " << byGrid << " checked by the grid, " << noPath
+                                   << " solved, " << certified << " certified (" << byFront << " by the front; " << roundCertified << " of the "
+                                   << roundZones << " round zones), " << byGrid << " checked by the grid, " << noPath
                                    << " without a path, " << disagreements.size() << " disagreements; the solver above the grid in "
                                    << aboveGrid << " (at most " << 100.0 * mostAbove << " %), below it by at most " << 100.0 * mostBelow << " %");
     REQUIRE(disagreements.empty());
+    // The certificate round the zones holds for nearly every answer that goes round one (in a
+    // stationary wind, as here): a certificate that failed wholesale would show here.
+    CHECK(roundCertified * 10 >= roundZones * 9);
 }
