@@ -106,6 +106,9 @@ set(ZERMELO_CORE_FLIGHTS
   include/zermelo/flights/families.hpp
   include/zermelo/flights/wavefronts.hpp
   src/flights/baselines.cpp
+  src/flights/boundary_flight.hpp
+  src/flights/diffraction.cpp
+  src/flights/diffraction.hpp
   src/flights/families.cpp
   src/flights/family_member.cpp
   src/flights/family_member.hpp

@@ -165,6 +165,8 @@ constexpr Entry kTable[] = {
     {C::FamilyBounds, "family.bounds", "the bounds of a family must be a valid box"},
     {C::FamilyArrival, "family.arrival",
      "the family into B in a wind that changes with time needs the time of arrival at B (a finite clock time within ±%1 h)"},
+    {C::FamilyDiffractedRays, "family.diffracted-rays",
+     "a fan round a no-fly zone needs between 0 and %1 rays, and at most a million samples in all"},
     {C::MapGridSize, "map.grid-size", "a time-to-go grid needs between 1 and %1 cells a side"},
     {C::MapGridBox, "map.grid-box", "the box of a time-to-go grid must be finite with xMin < xMax and yMin < yMax"},
     {C::MapHeadings, "map.headings", "a time-to-go map needs between 3 and %1 headings"},

@@ -1,6 +1,7 @@
 // The families of extremals into B and from A, one member per heading.
 #include "zermelo/flights/families.hpp"
 
+#include "flights/diffraction.hpp"
 #include "flights/family_member.hpp"
 #include "numerics/task_pool.hpp"
 
@@ -16,6 +17,8 @@ using C = DiagnosticCode;
 constexpr int kMaxMembers = 100000;
 constexpr int kMaxSamples = 100000;
 constexpr double kMaxFamilyPoints = 5e7; // members × samples
+constexpr int kMaxDiffractedRays = 1000;
+constexpr double kMaxDiffractedPoints = 1e6; // rays of one fan round a zone × samples
 
 void requireOptions(const FamilyOptions& options)
 {
@@ -30,6 +33,9 @@ void requireOptions(const FamilyOptions& options)
         refuse(Diagnostic(C::FamilyDuration));
     if (options.bounds && !options.bounds->valid())
         refuse(Diagnostic(C::FamilyBounds));
+    if (options.diffractedRays < 0 || options.diffractedRays > kMaxDiffractedRays
+        || static_cast<double>(options.diffractedRays) * options.samples > kMaxDiffractedPoints)
+        refuse(Diagnostic(C::FamilyDiffractedRays, {std::int64_t{kMaxDiffractedRays}}));
 }
 
 Family family(const Scenario& scenario, const FamilyOptions& options, bool backward)
@@ -61,6 +67,9 @@ Family family(const Scenario& scenario, const FamilyOptions& options, bool backw
     const auto firstMissing = std::find(done.begin(), done.end(), 0) - done.begin();
     members.resize(static_cast<std::size_t>(firstMissing));
     out.members = std::move(members);
+    // The fans round the zones need every member, neighbours being what the grazes lie between.
+    if (out.members.size() == static_cast<std::size_t>(options.count))
+        detail::diffract(scenario, origin, direction, req, options.diffractedRays, options.cancel, out);
     return out;
 }
 

@@ -24,28 +24,55 @@ bool goesAllTheWayRound(const Family& family)
     return wrap > 0.0 && wrap <= 1.5 * largest;
 }
 
-/// Each member's position at τ, linearly interpolated in time between the samples that bracket
-/// it; none where the member does not reach τ.
-void positionsAt(const Family& family, double tau, Points& points)
+/// A path's position at τ, linearly interpolated in time between the samples that bracket it;
+/// none where it does not reach τ.
+std::optional<Vec2> positionAt(const std::vector<PathSample>& path, double tau, double slack)
 {
-    const double slack = 1e-12 * std::max(1.0, std::abs(family.duration));
-    for (std::size_t i = 0; i < family.members.size(); ++i) {
-        const auto& path = family.members[i].path;
-        points[i].reset();
-        if (path.empty() || !std::isfinite(tau) || tau < path.front().t - slack || tau > path.back().t + slack)
-            continue;
-        const auto hi = std::upper_bound(path.begin(), path.end(), tau, [](double t, const PathSample& s) { return t < s.t; });
-        if (hi == path.begin()) {
-            points[i] = path.front().position();
-        } else if (hi == path.end()) {
-            points[i] = path.back().position();
-        } else {
-            const PathSample& a = *(hi - 1);
-            const PathSample& b = *hi;
-            const double u = b.t > a.t ? (tau - a.t) / (b.t - a.t) : 0.0;
-            points[i] = (1.0 - u) * a.position() + u * b.position();
-        }
-    }
+    if (path.empty() || !std::isfinite(tau) || tau < path.front().t - slack || tau > path.back().t + slack)
+        return std::nullopt;
+    const auto hi = std::upper_bound(path.begin(), path.end(), tau, [](double t, const PathSample& s) { return t < s.t; });
+    if (hi == path.begin())
+        return path.front().position();
+    if (hi == path.end())
+        return path.back().position();
+    const PathSample& a = *(hi - 1);
+    const PathSample& b = *hi;
+    const double u = b.t > a.t ? (tau - a.t) / (b.t - a.t) : 0.0;
+    return (1.0 - u) * a.position() + u * b.position();
+}
+
+/// Each member's position at τ.
+void positionsAt(const std::vector<FamilyMember>& members, double tau, double slack, Points& points)
+{
+    points.resize(members.size());
+    for (std::size_t i = 0; i < members.size(); ++i)
+        points[i] = positionAt(members[i].path, tau, slack);
+}
+
+/// A fan round a zone at τ: its members' positions in the order of their departures and, along a
+/// circle, the point the flight along the boundary has reached. Round a circle the points inside
+/// it are put back on it: the chords of the boundary's samples cut it, and so does a member's
+/// first chord where the member curves towards the circle (less than the circle does, or it
+/// would have stopped: cutAtZones).
+void fanPositionsAt(const DiffractedFan& fan, const Family& family, double tau, double slack, Points& points)
+{
+    positionsAt(fan.members, tau, slack, points);
+    if (fan.corner || fan.zone < 1 || static_cast<std::size_t>(fan.zone) > family.obstacles.size())
+        return;
+    const auto* circle = std::get_if<CircleZone>(&family.obstacles.shapes[static_cast<std::size_t>(fan.zone - 1)]);
+    if (!circle)
+        return;
+    const auto onCircle = [circle](std::optional<Vec2>& p) {
+        if (p && (*p - circle->center).norm() < circle->radius && (*p - circle->center).norm() > 0.0)
+            *p = circle->center + circle->radius * (*p - circle->center).normalized();
+    };
+    for (auto& p : points)
+        onCircle(p);
+    if (fan.boundary.empty())
+        return;
+    auto p = positionAt(fan.boundary, tau, slack);
+    onCircle(p);
+    points.push_back(p);
 }
 
 /// The points joined into polylines: neighbours are linked when both exist, (with the gap test)
@@ -102,10 +129,20 @@ std::vector<Wavefront> wavefronts(const Family& family, const std::vector<double
     const bool closes = goesAllTheWayRound(family);
     std::vector<Wavefront> out;
     out.reserve(times.size());
-    Points points(family.members.size());
+    const double slack = 1e-12 * std::max(1.0, std::abs(family.duration));
+    Points points;
     for (const double tau : times) {
-        positionsAt(family, tau, points);
-        out.push_back(Wavefront{tau, link(points, closes, gapTest, maxGap, family)});
+        positionsAt(family.members, tau, slack, points);
+        Wavefront w{tau, link(points, closes, gapTest, maxGap, family), {}, {}};
+        for (const DiffractedFan& fan : family.diffracted) {
+            fanPositionsAt(fan, family, tau, slack, points);
+            for (auto& segment : link(points, false, gapTest, maxGap, family))
+                if (segment.size() >= 2) {
+                    w.diffracted.push_back(std::move(segment));
+                    w.diffractedZones.push_back(fan.zone);
+                }
+        }
+        out.push_back(std::move(w));
     }
     return out;
 }

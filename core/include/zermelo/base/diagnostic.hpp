@@ -148,6 +148,7 @@ enum class DiagnosticCode {
     FamilyDuration,               ///< —
     FamilyBounds,                 ///< —
     FamilyArrival,                ///< the largest |arrival time| (h, a count)
+    FamilyDiffractedRays,         ///< the largest number of rays of a fan round a zone
     MapGridSize,                  ///< the most cells a side
     MapGridBox,                   ///< —
     MapHeadings,                  ///< the largest number of headings

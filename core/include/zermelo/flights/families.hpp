@@ -25,6 +25,28 @@ struct FamilyMember {
     std::vector<PathSample> path;
     /// The no-fly zone (numbered from 1) whose boundary the path stops at; 0 when it enters none.
     int stoppedByZone = 0;
+    /// A diffracted member (Family::diffracted): the no-fly zone (from 1) whose boundary it
+    /// leaves, its heading the one it leaves with and path[0] the point it leaves from, at the
+    /// family's time path[0].t. 0 for the family's own members, which leave the origin.
+    int diffractedAt = 0;
+};
+
+/// Where a member of the family grazes a no-fly zone, the fan of extremals that go on round it
+/// (core/MATH.md § Fronts round the zones). Round a circle: the flight along the boundary from
+/// the graze in the sense of the grazing member's motion (`boundary`, in the family's time, with
+/// the heading that holds the track on the boundary) and the free extremals that leave it
+/// tangentially, one per departure time uniform along it. At a polygon's convex corner: the
+/// extremals that leave the corner, one per direction of motion from the grazing member's,
+/// turning towards the zone, to the next edge's (`boundary` then runs along that edge to the
+/// next corner, which is the next fan's origin when it is convex). Every member stops at the
+/// zones as the family's do.
+struct DiffractedFan {
+    int zone = 0;         ///< the zone, from 1
+    bool corner = false;  ///< from a polygon's corner (otherwise along a circle)
+    double time = 0.0;    ///< the family's time at the origin (h)
+    Vec2 origin{0.0, 0.0};
+    std::vector<PathSample> boundary;
+    std::vector<FamilyMember> members; ///< in the order of their departures
 };
 
 /// A family of extremals ordered by heading over [0, 2π), so neighbours are adjacent members.
@@ -35,10 +57,14 @@ struct Family {
     /// entering one (obstacleTolerance): wavefronts() joins no two members across a zone.
     Obstacles obstacles;
     double obstacleTolerance = 0.0;
+    /// The fans round the zones (FamilyOptions::diffractedRays), in the order they were found:
+    /// their members are not among `members`, whose order is by heading.
+    std::vector<DiffractedFan> diffracted;
 };
 
 /// Options of backwardFamily / forwardFan. count in [1, 100000], samples in [2, 100000] and
-/// count × samples ≤ 5e7; otherwise std::invalid_argument.
+/// count × samples ≤ 5e7, diffractedRays in [0, 1000] and diffractedRays × samples ≤ 1e6;
+/// otherwise std::invalid_argument.
 struct FamilyOptions {
     int count = 360;         ///< members, uniformly spaced headings
     int samples = 200;       ///< samples per member, uniform in time over [0, duration]
@@ -55,7 +81,13 @@ struct FamilyOptions {
     /// stationary wind it is irrelevant. When given it must be finite and within ±kMaxDepart.
     /// The fan from A departs at scenario.depart and ignores it.
     std::optional<double> arrival;
+    /// Round no-fly zones: the members of each fan round a zone (DiffractedFan), 0 for none. At
+    /// most kMaxDiffractedFans fans are traced, each bisection of a graze at most 60 members.
+    int diffractedRays = 48;
 };
+
+/// The most fans round the zones (DiffractedFan) one family traces.
+inline constexpr int kMaxDiffractedFans = 32;
 
 /// The backward family of extremals into the target (the optimal synthesis), one per β_B,
 /// arriving at B at options.arrival. Calm and uniform wind use straight lines and the linear shear
@@ -63,7 +95,8 @@ struct FamilyOptions {
 /// with the clock. Throws DiagnosticError (an std::invalid_argument) for an invalid scenario
 /// (validateScenario), options, or a wind that changes with time without options.arrival
 /// (FamilyArrival). When cancelled, returns the members finished so far in heading order (a prefix).
-/// With no-fly zones each member stops where it first enters one (FamilyMember::stoppedByZone).
+/// With no-fly zones each member stops where it first enters one (FamilyMember::stoppedByZone),
+/// and the fans that go round the zones the members graze are traced too (Family::diffracted).
 Family backwardFamily(const Scenario& scenario, const FamilyOptions& options);
 
 /// The forward fan of extremals from the start, one per β_A, departing at scenario.depart: its

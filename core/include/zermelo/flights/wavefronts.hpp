@@ -11,9 +11,15 @@ namespace zermelo {
 /// polylines where members stop early (at the end of their duration, the family's bounds or a
 /// no-fly zone they run into: FamilyMember::stoppedByZone), where neighbours separate by more than
 /// maxGap (km), and where the segment between two neighbours would enter one of Family::obstacles.
+/// `diffracted` are the fronts of the family's fans round the zones (Family::diffracted), each
+/// broken in the same way and kept apart from `segments`: a point of one is where its fan's
+/// members are at that time, not necessarily the earliest arrival there (which parts are:
+/// core/MATH.md § Fronts round the zones).
 struct Wavefront {
     double time = 0.0;
     std::vector<std::vector<Vec2>> segments;
+    std::vector<std::vector<Vec2>> diffracted;
+    std::vector<int> diffractedZones; ///< the zone (from 1) each of `diffracted` goes round
 };
 
 /// Wavefronts of a family at the given times (each 0 ≤ τ ≤ family.duration), one per time, in order.
