@@ -162,6 +162,8 @@ void PolylineSet::draw(QCPPainter* painter)
             c.setAlpha(mPen.color().alpha());
             pen.setColor(c);
         }
+        if (line.diffracted)
+            pen.setStyle(Qt::DotLine);
         painter->setPen(pen);
         painter->setBrush(Qt::NoBrush);
         if (m_sparse) {

@@ -518,6 +518,10 @@
         <translation>rodina extremál do B ve větru, který se mění s časem, potřebuje čas příletu do B (konečný čas hodin v rozmezí ±%1 h)</translation>
     </message>
     <message>
+        <source>family.diffracted-rays</source>
+        <translation>vějíř kolem bezletové zóny potřebuje 0 až %1 paprsků a nejvýše milion vzorků celkem</translation>
+    </message>
+    <message>
         <source>map.grid-size</source>
         <translation>mřížka mapy času do cíle potřebuje 1 až %1 buněk na stranu</translation>
     </message>
@@ -1161,6 +1165,10 @@
     <message>
         <source>The wavefronts show how far the airship gets from A in %1 h.</source>
         <translation>Vlnoplochy ukazují, kam až se vzducholoď z A dostane za %1 h.</translation>
+    </message>
+    <message>
+        <source>The dotted extremals and fronts go round the no-fly zones: they leave a zone&apos;s boundary where an extremal grazes it, flying along it first.</source>
+        <translation>Tečkované extremály a vlnoplochy obtékají bezletové zóny: opouštějí hranici zóny tam, kde se jí extremála dotkne, a nejprve letí podél ní.</translation>
     </message>
     <message>
         <source>The caustic is where neighbouring extremals from A focus (their conjugate points).</source>

@@ -64,6 +64,20 @@ TEST_CASE("Plane geometry: families, fronts and isochrones", "[model][plane][geo
     CHECK(some[1].points[1].x() == 2.0);
     family.members.resize(50);
     CHECK(familyLines(family).size() == 50);
+    // A fan round a zone of 30 members: about 72/6 = 12 of them (every second), after the
+    // family's own and dotted.
+    DiffractedFan fan;
+    fan.zone = 1;
+    fan.members.resize(30);
+    for (std::size_t k = 0; k < fan.members.size(); ++k)
+        fan.members[k].path = {{0.5, 3.0, 0.0, 0.0}, {1.0, 3.0, static_cast<double>(k), 0.0}};
+    family.diffracted.push_back(fan);
+    const QVector<Polyline> withFan = familyLines(family);
+    REQUIRE(withFan.size() == 50 + 15);
+    CHECK_FALSE(withFan[49].diffracted);
+    for (qsizetype k = 50; k < withFan.size(); ++k)
+        CHECK(withFan[k].diffracted);
+    CHECK(withFan[51].points[1].y() == 2.0);
 
     Wavefront front;
     front.time = 0.25;
@@ -73,6 +87,15 @@ TEST_CASE("Plane geometry: families, fronts and isochrones", "[model][plane][geo
     CHECK(fronts[0].label.isEmpty());
     CHECK(fronts[1].label == QStringLiteral("t = %1").arg(hoursText(0.25)));
     CHECK(fronts[2].label.isEmpty());
+    for (const Polyline& l : fronts)
+        CHECK_FALSE(l.diffracted);
+    front.diffracted = {{Vec2(3, 0), Vec2(3, 1)}};
+    front.diffractedZones = {1};
+    const QVector<Polyline> round = wavefrontLines({front});
+    REQUIRE(round.size() == 4);
+    CHECK(round[3].diffracted);
+    CHECK(round[3].label.isEmpty());
+    CHECK(round[1].label == QStringLiteral("t = %1").arg(hoursText(0.25)));
 
     MapResults mr;
     mr.map = TimeToGoMap{};

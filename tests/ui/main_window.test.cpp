@@ -336,14 +336,18 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
         QFile f(path);
         REQUIRE(f.open(QIODevice::ReadOnly | QIODevice::Text));
         QTextStream in(&f);
-        CHECK(in.readLine() == QStringLiteral("kind,member,heading,t,x,y,clock"));
+        CHECK(in.readLine() == QStringLiteral("kind,member,heading,t,x,y,clock,stopped_by_zone,diffracted_at_zone"));
         QSet<QString> kinds;
         int lines = 0;
         const double depart = w.doc().state().depart;
         while (!in.atEnd()) {
             const QStringList cells = in.readLine().split(',');
-            REQUIRE(cells.size() == 7);
+            REQUIRE(cells.size() == 9);
             kinds.insert(cells[0]);
+            // No zones here: a family's members stop at none and leave none; other rows leave both empty.
+            const bool member = cells[0] == QStringLiteral("backward") || cells[0] == QStringLiteral("forward");
+            CHECK(cells[7] == (member ? QStringLiteral("0") : QString()));
+            CHECK(cells[8] == (member || cells[0] == QStringLiteral("wavefront") ? QStringLiteral("0") : QString()));
             bool ok = false;
             cells[4].toDouble(&ok);
             CHECK(ok);
@@ -359,6 +363,49 @@ TEST_CASE("MainWindow: exports", "[ui][window][export]")
         CHECK(kinds.contains(QStringLiteral("backward")));
         CHECK(kinds.contains(QStringLiteral("forward")));
         CHECK(kinds.contains(QStringLiteral("wavefront")));
+    }
+    SECTION("families CSV with a disk: the zone each member stops at and leaves")
+    {
+        const CircleZone disk{Vec2(-1.0, -0.1), 0.45};
+        REQUIRE_FALSE(w.doc().setObstacles(Obstacles{{disk}}, QStringLiteral("zone")));
+        REQUIRE(w.doc().waitForIdle(120000));
+        const QString path = w.settings.path("families-zone.csv");
+        QString error;
+        REQUIRE(writeFamiliesCsv(w.doc(), path, &error));
+        QFile f(path);
+        REQUIRE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+        QTextStream in(&f);
+        in.readLine();
+        // kind → rows: stopped at the disk (the last row of a member on its boundary), leaving it
+        // (the first row of a member on its boundary), a front round it.
+        int stopped = 0, leaving = 0, fronts = 0;
+        QString last;
+        QStringList previous;
+        const auto radius = [&](const QStringList& c) { return std::hypot(c[4].toDouble() + 1.0, c[5].toDouble() + 0.1); };
+        while (!in.atEnd()) {
+            const QStringList cells = in.readLine().split(',');
+            REQUIRE(cells.size() == 9);
+            const QString key = cells[0] + QLatin1Char(',') + cells[1];
+            const bool member = cells[0] == QStringLiteral("forward") || cells[0] == QStringLiteral("backward");
+            if (member) {
+                CHECK(radius(cells) >= disk.radius - 1e-9); // outside the disk
+                if (key != last && cells[8] == QStringLiteral("1")) {
+                    CHECK(radius(cells) == Approx(disk.radius).margin(1e-9));
+                    ++leaving;
+                }
+            }
+            if (cells[0] == QStringLiteral("wavefront") && cells[8] == QStringLiteral("1"))
+                ++fronts;
+            if (key != last && !previous.isEmpty() && previous[7] == QStringLiteral("1")) {
+                CHECK(radius(previous) == Approx(disk.radius).margin(1e-6));
+                ++stopped;
+            }
+            last = key;
+            previous = cells;
+        }
+        CHECK(stopped > 10);
+        CHECK(leaving > 10);
+        CHECK(fronts > 10);
     }
 }
 

@@ -126,7 +126,8 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
 
 // Two no-fly zones (a disk and a non-convex polygon) on the default shear scenario, the polygon
 // selected with its handles, in both themes; run like the projector's screenshots with
-// "[.screenshot-zones]": writes zones-<width>x<height>-<presentation|plain>.png and, from the
+// "[.screenshot-zones]": writes zones-<width>x<height>-<presentation|plain>.png, the same with the
+// fan from A and its wavefronts zones-<width>x<height>-fronts-<presentation|plain>.png and, from the
 // plain theme, its exports zones-<width>x<height>-export.{png,svg,pdf}.
 TEST_CASE("Screenshots of no-fly zones", "[.screenshot-zones]")
 {
@@ -149,6 +150,15 @@ TEST_CASE("Screenshots of no-fly zones", "[.screenshot-zones]")
         REQUIRE_FALSE(w.document()->setObstacles(zones, QStringLiteral("zones")));
         w.planeView()->selectZone(1);
         save(w, prefix + QLatin1String(presentation ? "presentation.png" : "plain.png"));
+        {
+            // The fan from A and its wavefronts, with the fans that go round the zones dotted.
+            Overlays ov = w.document()->state().overlays;
+            ov.forwardFan = ov.wavefronts = true;
+            w.document()->setOverlays(ov);
+            save(w, prefix + QLatin1String(presentation ? "fronts-presentation.png" : "fronts-plain.png"));
+            ov.forwardFan = ov.wavefronts = false;
+            w.document()->setOverlays(ov);
+        }
         if (!presentation) {
             QString error;
             for (const char* format : {"png", "svg", "pdf"})

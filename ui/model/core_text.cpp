@@ -137,6 +137,7 @@ constexpr const char* kDiagnosticKeys[] = {
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "family.duration"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "family.bounds"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "family.arrival"),
+    QT_TRANSLATE_NOOP("zermelo::model::CoreText", "family.diffracted-rays"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "map.grid-size"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "map.grid-box"),
     QT_TRANSLATE_NOOP("zermelo::model::CoreText", "map.headings"),

@@ -90,13 +90,27 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     QTextStream out(&bytes, QIODevice::WriteOnly);
     // clock, last: the time on the wind's clock of each row, the departure plus t from A, the
     // arrival minus t into B (empty for the family into B of a steady wind, which has no arrival).
-    out << "kind,member,heading,t,x,y,clock\n";
-    const auto writePath = [&out](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p,
-                                  double origin, double sense) {
+    // stopped_by_zone and diffracted_at_zone, after clock: a family member's no-fly zone (from 1,
+    // 0 for none) where it stops and whose boundary it leaves (a member of a fan round a zone);
+    // on a wavefront's rows the zone its fan goes round (0: the family's own front); empty on
+    // the other rows.
+    out << "kind,member,heading,t,x,y,clock,stopped_by_zone,diffracted_at_zone\n";
+    const auto zoneCell = [](int zone) { return zone >= 0 ? QString::number(zone) : QString(); };
+    const auto writePath = [&](const char* kind, std::size_t member, double heading, const std::vector<PathSample>& p,
+                               double origin, double sense, int stopped = -1, int diffracted = -1) {
         for (const PathSample& s : p)
             out << kind << ',' << member << ',' << (std::isfinite(heading) ? num(rad(heading)) : QString()) << ','
                 << num(s.t) << ',' << num(s.x) << ',' << num(s.y) << ',' << (std::isfinite(origin) ? num(origin + sense * s.t) : QString())
-                << '\n';
+                << ',' << zoneCell(stopped) << ',' << zoneCell(diffracted) << '\n';
+    };
+    // A family's own members, numbered from 0, then the members of its fans round the zones.
+    const auto writeFamily = [&](const char* kind, const Family& family, double origin, double sense) {
+        std::size_t k = 0;
+        for (const FamilyMember& m : family.members)
+            writePath(kind, k++, m.heading, m.path, origin, sense, m.stoppedByZone, m.diffractedAt);
+        for (const DiffractedFan& fan : family.diffracted)
+            for (const FamilyMember& m : fan.members)
+                writePath(kind, k++, m.heading, m.path, origin, sense, m.stoppedByZone, m.diffractedAt);
     };
     const Overlays& ov = doc.state().overlays;
     const Solution& s = doc.solution();
@@ -104,24 +118,25 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
     for (std::size_t k = 0; k < s.candidates.size(); ++k)
         if (k == 0 || ov.otherExtremals)
             writePath(k == 0 ? "optimal" : "other", k, s.candidates[k].headingStart, s.candidates[k].path, depart, 1.0);
-    if (ov.backwardFamily) {
-        const double arrival = doc.backwardResults().arrival.value_or(kNaN);
-        for (std::size_t k = 0; k < doc.backwardFamily().members.size(); ++k)
-            writePath("backward", k, doc.backwardFamily().members[k].heading, doc.backwardFamily().members[k].path, arrival, -1.0);
-    }
+    if (ov.backwardFamily)
+        writeFamily("backward", doc.backwardFamily(), doc.backwardResults().arrival.value_or(kNaN), -1.0);
     const FlightResults& fl = doc.flights();
     if (ov.forwardFan)
-        for (std::size_t k = 0; k < fl.fan.members.size(); ++k)
-            writePath("forward", k, fl.fan.members[k].heading, fl.fan.members[k].path, fl.depart, 1.0);
+        writeFamily("forward", fl.fan, fl.depart, 1.0);
     if (ov.wavefronts) {
         std::size_t member = 0;
-        for (const Wavefront& w : fl.fronts)
-            for (const auto& segment : w.segments) {
-                for (const Vec2& p : segment)
-                    out << "wavefront," << member << ",," << num(w.time) << ',' << num(p.x()) << ',' << num(p.y()) << ','
-                        << num(fl.depart + w.time) << '\n';
-                ++member;
-            }
+        const auto writeFront = [&](double time, const std::vector<Vec2>& segment, int zone) {
+            for (const Vec2& p : segment)
+                out << "wavefront," << member << ",," << num(time) << ',' << num(p.x()) << ',' << num(p.y()) << ','
+                    << num(fl.depart + time) << ",," << zone << '\n';
+            ++member;
+        };
+        for (const Wavefront& w : fl.fronts) {
+            for (const auto& segment : w.segments)
+                writeFront(w.time, segment, 0);
+            for (std::size_t k = 0; k < w.diffracted.size(); ++k)
+                writeFront(w.time, w.diffracted[k], k < w.diffractedZones.size() ? w.diffractedZones[k] : 0);
+        }
     }
     // The caustic: t is the time along the ray from A of each conjugate point, heading that ray's
     // β_A. The cut locus: t the time both extremals reach the point, heading the first one's β_A.
@@ -130,12 +145,12 @@ bool writeFamiliesCsv(const ScenarioDocument& doc, const QString& path, QString*
         for (std::size_t k = 0; k < th.caustic->branches.size(); ++k)
             for (const CausticPoint& p : th.caustic->branches[k])
                 out << "caustic," << k << ',' << num(rad(p.heading)) << ',' << num(p.time) << ',' << num(p.position.x())
-                    << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << '\n';
+                    << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << ",,\n";
     if (ov.cutLocus && th.cutLocus)
         for (std::size_t k = 0; k < th.cutLocus->branches.size(); ++k)
             for (const CutPoint& p : th.cutLocus->branches[k])
                 out << "cut-locus," << k << ',' << num(rad(p.headings[0])) << ',' << num(p.time) << ','
-                    << num(p.position.x()) << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << '\n';
+                    << num(p.position.x()) << ',' << num(p.position.y()) << ',' << num(th.depart + p.time) << ",,\n";
     if (ov.baselines) {
         if (fl.pursuit)
             writePath("pursuit", 0, kNaN, fl.pursuit->path, fl.depart, 1.0);

@@ -148,6 +148,13 @@ void overlayNotes(const ScenarioDocument& doc, QStringList& notes)
         else
             notes << HandoutText::tr("The wavefronts show how far the airship gets from A in %1 h.").arg(timeList(times));
     }
+    const auto& fronts = doc.flights().fronts;
+    const bool fans = (ov.backwardFamily && !doc.backwardFamily().diffracted.empty())
+        || (ov.forwardFan && !doc.flights().fan.diffracted.empty())
+        || (ov.wavefronts && std::any_of(fronts.begin(), fronts.end(), [](const Wavefront& f) { return !f.diffracted.empty(); }));
+    if (fans)
+        notes << HandoutText::tr("The dotted extremals and fronts go round the no-fly zones: they leave a zone's boundary "
+                                 "where an extremal grazes it, flying along it first.");
     if (ov.caustic && doc.theory().caustic && !doc.theory().caustic->branches.empty())
         notes << HandoutText::tr("The caustic is where neighbouring extremals from A focus (their conjugate points).");
     if (ov.cutLocus && doc.theory().cutLocus && !doc.theory().cutLocus->branches.empty())

@@ -161,14 +161,27 @@ QVector<Polyline> familyLines(const Family& family, std::size_t most)
     const std::size_t step = std::max<std::size_t>(1, members.size() / most);
     for (std::size_t k = 0; k < members.size(); k += step)
         lines.push_back(pathLine(members[k].path, QString(), false));
+    // The fans round the zones, each thinned to about a sixth as many, dotted.
+    for (const DiffractedFan& fan : family.diffracted) {
+        const std::size_t every = std::max<std::size_t>(1, fan.members.size() / std::max<std::size_t>(1, most / 6));
+        for (std::size_t k = 0; k < fan.members.size(); k += every) {
+            lines.push_back(pathLine(fan.members[k].path, QString(), false));
+            lines.back().diffracted = true;
+        }
+    }
     return lines;
 }
 
 QVector<Polyline> wavefrontLines(const std::vector<Wavefront>& fronts)
 {
     QVector<Polyline> lines;
-    for (const Wavefront& w : fronts)
+    for (const Wavefront& w : fronts) {
         appendLines(lines, w.segments, longestLine(w.segments), PlaneText::tr("t = %1").arg(hoursText(w.time)));
+        const qsizetype first = lines.size();
+        appendLines(lines, w.diffracted, w.diffracted.size(), QString());
+        for (qsizetype k = first; k < lines.size(); ++k)
+            lines[k].diffracted = true;
+    }
     return lines;
 }
 

@@ -35,10 +35,12 @@ SolutionLines solutionLines(const ScenarioDocument& doc);
 /// A baseline flight labelled "name: 0.259 h" or "name: never arrives"; none without a path.
 QVector<Polyline> baselineLines(const std::optional<BaselineResult>& result, const QString& name);
 
-/// The members of a family, at most about `most` of them (every k-th), unlabelled.
+/// The members of a family, at most about `most` of them (every k-th), unlabelled; then the
+/// members of its fans round the no-fly zones, about most/6 a fan, marked diffracted (dotted).
 QVector<Polyline> familyLines(const Family& family, std::size_t most = OverlayTuning{}.drawnMembers);
 
-/// The wavefronts' segments; the longest segment of each front is labelled "t = … h".
+/// The wavefronts' segments; the longest segment of each front is labelled "t = … h". The fronts
+/// of the fans round the zones follow each front's own, unlabelled and marked diffracted.
 QVector<Polyline> wavefrontLines(const std::vector<Wavefront>& fronts);
 
 /// The isochrones' segments; one label per level, on the segment nearest the view's centre right.

@@ -16,6 +16,7 @@ struct Polyline {
     QVector<double> headings; ///< empty, or one per point
     QString label;
     QColor color;             ///< invalid → the set's pen colour
+    bool diffracted = false;  ///< a member or front of a fan round a no-fly zone: drawn dotted
 };
 
 /// What a point marker marks: the start A, the target B, an extra start of an experiment, or an

@@ -617,6 +617,7 @@ void ScenarioDocument::startFlights()
                 if (!fan) {
                     // Only the fronts were asked for: the members themselves are not drawn.
                     r.fan.members.clear();
+                    r.fan.diffracted.clear();
                 }
             }
         } catch (const std::exception& e) {
