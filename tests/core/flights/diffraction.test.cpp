@@ -5,6 +5,7 @@
 #include "zermelo/flights/families.hpp"
 #include "zermelo/flights/wavefronts.hpp"
 
+#include "flights/time_test_support.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -278,4 +279,36 @@ TEST_CASE("Fans round a disk in the jet: integrated members, outside the zones, 
         for (const auto& line : f.diffracted)
             for (const Vec2& p : line)
                 REQUIRE(family.obstacles.clearance(p) >= -1e-9);
+}
+
+TEST_CASE("Fans round a disk on the road of a wind that changes with time: integrated, at the clock's times",
+          "[core][families][obstacles][diffraction][time]")
+{
+    // A uniform wind that says it changes with time: the members are integrated and the flights
+    // along the circle read the wind at the clock time, departing at 2 h or arriving at 3 h; the
+    // fronts are still the times of tangent, arc and tangent.
+    const CircleZone disk{{0.2, 0.1}, 1.0};
+    const Vec2 w(2.0, -2.2);
+    Scenario sc = diskScenario(w, disk);
+    sc.field = std::make_shared<ClaimsToChange>(sc.field);
+    sc.depart = 2.0;
+    const bool backward = GENERATE(false, true);
+    FamilyOptions o = options(0.9);
+    o.arrival = 3.0;
+    const Family family = backward ? backwardFamily(sc, o) : forwardFan(sc, o);
+    REQUIRE(family.diffracted.size() == 2);
+    const Vec2 origin = backward ? sc.target : sc.start;
+    std::size_t checked = 0;
+    for (const Wavefront& f : wavefronts(family, {0.5, 0.7, 0.9}, 0.0))
+        for (const auto& line : f.diffracted)
+            for (const Vec2& p : line) {
+                REQUIRE(family.obstacles.clearance(p) >= -1e-9);
+                const auto time = [&](int s) {
+                    return backward ? roundTime(p, origin, disk.center, disk.radius, s, w, sc.airspeed)
+                                    : roundTime(origin, p, disk.center, disk.radius, s, w, sc.airspeed);
+                };
+                CHECK(std::min(std::abs(time(1) - f.time), std::abs(time(-1) - f.time)) <= 1e-6);
+                ++checked;
+            }
+    CHECK(checked > 100);
 }
