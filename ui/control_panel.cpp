@@ -4,6 +4,7 @@
 #include "expression_edit.h"
 #include "language.h"
 #include "slider_spin.h"
+#include "text_fit.h"
 
 #include <zermelo/fields/expression_field.hpp>
 #include <zermelo/fields/gridded_field.hpp>
@@ -126,6 +127,7 @@ ControlPanel::ControlPanel(model::ScenarioDocument* document, QWidget* parent)
     layout->addWidget(buildFieldGroup());
     layout->addWidget(buildShipGroup());
     layout->addWidget(buildOverlayGroup());
+    fitBoxes();
     layout->addStretch(1);
     connectCustomWind();
     connectControls();
@@ -283,7 +285,6 @@ QWidget* ControlPanel::buildShipGroup()
     grid->addWidget(new QLabel(tr("A"), shipGroup), kPointsRow, 0);
     m_targetLabel = new QLabel(tr("B"), shipGroup);
     placeCoordinateBoxes();
-    fitCoordinateBoxes();
     return shipGroup;
 }
 
@@ -313,16 +314,17 @@ QWidget* ControlPanel::buildOverlayGroup()
     m_caustic = check("showCaustic", tr("Caustic"), tr("Where neighbouring extremals from A focus (their conjugate points): past it an extremal is no longer even locally optimal"), 4, 1);
     m_cutLocus = check("showCutLocus", tr("Cut locus"), tr("Where two optimal paths from A meet in the same time: past it an extremal is no longer the fastest"), 5, 0);
     m_corridor = check("showCorridor", tr("Near-optimal corridor"), tr("The extra time of the best path from A to B through each point, with contours at 1 %, 5 % and 10 % of the optimal time (computed in the background)"), 5, 1);
-    auto* timesRow = new QHBoxLayout();
-    timesRow->addWidget(new QLabel(tr("Wavefront times"), overlayGroup));
+    m_timesRow = new QGridLayout();
+    m_timesRow->setContentsMargins(0, 0, 0, 0);
+    m_timesLabel = new QLabel(tr("Wavefront times"), overlayGroup);
     m_times = new QLineEdit(overlayGroup);
     m_times->setObjectName(QStringLiteral("wavefrontTimes"));
     m_times->setPlaceholderText(tr("auto: T/4, T/2, 3T/4, T"));
     m_times->setToolTip(tr("Times in hours, separated by commas; empty for quarters of the optimal time"));
-    timesRow->addWidget(m_times, 1);
-    timesRow->addWidget(new QLabel(tr("h"), overlayGroup));
-    m_timesRow = timesRow;
-    ov->addLayout(timesRow, 6, 0, 1, 2);
+    m_timesLabel->setBuddy(m_times);
+    m_timesUnit = new QLabel(tr("h"), overlayGroup);
+    placeTimesRow();
+    ov->addLayout(m_timesRow, 6, 0, 1, 2);
     m_timesError = new QLabel(overlayGroup);
     m_timesError->setStyleSheet(QStringLiteral("color: #a00000"));
     m_timesError->setVisible(false);
@@ -334,17 +336,41 @@ void ControlPanel::changeEvent(QEvent* event)
 {
     QWidget::changeEvent(event);
     if (event->type() == QEvent::FontChange)
-        fitCoordinateBoxes();
+        fitBoxes();
 }
 
-void ControlPanel::fitCoordinateBoxes()
+void ControlPanel::placeTimesRow()
 {
+    // The label beside the times; in a narrow side bar above them, so that the box has the bar's
+    // width for its hint (fitBoxes).
+    for (QWidget* w : {static_cast<QWidget*>(m_timesLabel), static_cast<QWidget*>(m_times), static_cast<QWidget*>(m_timesUnit)})
+        m_timesRow->removeWidget(w);
+    if (m_narrow) {
+        m_timesRow->addWidget(m_timesLabel, 0, 0, 1, 2);
+        m_timesRow->addWidget(m_times, 1, 0);
+        m_timesRow->addWidget(m_timesUnit, 1, 1);
+    } else {
+        m_timesRow->addWidget(m_timesLabel, 0, 0);
+        m_timesRow->addWidget(m_times, 0, 1);
+        m_timesRow->addWidget(m_timesUnit, 0, 2);
+    }
+    m_timesRow->setColumnStretch(0, m_narrow ? 1 : 0);
+    m_timesRow->setColumnStretch(1, m_narrow ? 0 : 1);
+    m_timesRow->setColumnStretch(2, 0);
+}
+
+void ControlPanel::fitBoxes()
+{
+    if (!m_times) // a font set while the panel is being built
+        return;
     // The range's extreme (a million km) would make a box as wide as its text: a side bar on a
     // projector has room for two boxes of everyday coordinates only (longer ones scroll in the box).
     for (QDoubleSpinBox* box : {m_ax, m_ay, m_bx, m_by})
-        box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-00.000") + box->suffix()) + 30);
-    // The departure likewise: room for a day's hours, not for a million.
-    m_depart->setMinimumWidth(m_depart->fontMetrics().horizontalAdvance(QStringLiteral("-000:00") + m_depart->suffix()) + 30);
+        fitSpinBoxTo(*box, box->textFromValue(-88.888) + box->suffix());
+    // The departure likewise: room for a hundred hours either way, not for a million.
+    fitSpinBoxTo(*m_depart, m_depart->textFromValue(-100.0) + m_depart->suffix());
+    // The wavefront times show their hint whole (what an empty box means).
+    m_times->setMinimumWidth(lineEditWidthFor(*m_times, m_times->placeholderText()));
 }
 
 void ControlPanel::placeCoordinateBoxes()
@@ -387,6 +413,7 @@ void ControlPanel::setNarrow(bool narrow)
     const int rows = (k + columns - 1) / columns;
     m_overlayGrid->addLayout(m_timesRow, rows, 0, 1, columns);
     m_overlayGrid->addWidget(m_timesError, rows + 1, 0, 1, columns);
+    placeTimesRow();
     placeCoordinateBoxes();
 }
 

@@ -80,12 +80,14 @@ signals:
     void windOffsetChanged(double hours);
 
 protected:
-    /// FontChange (presentation mode): the coordinate boxes' widths follow the font.
+    /// FontChange (presentation mode): the boxes' widths follow the font.
     void changeEvent(QEvent* event) override;
 
 private:
-    void fitCoordinateBoxes();
+    /// The coordinate, departure and wavefront times boxes as wide as their texts need in their font.
+    void fitBoxes();
     void placeCoordinateBoxes();
+    void placeTimesRow();
     struct CustomWind {
         QString u, v;
         ParameterMap parameters;
@@ -130,12 +132,14 @@ private:
     double m_windHorizon = 0.0;
     QDoubleSpinBox *m_ax, *m_ay, *m_bx, *m_by;
     QCheckBox *m_quiver, *m_speed, *m_fast, *m_others, *m_backward, *m_fan, *m_fronts, *m_map, *m_baselines, *m_caustic, *m_cutLocus, *m_corridor;
-    QLineEdit* m_times;
+    QLineEdit* m_times = nullptr;
     QLabel* m_timesError;
     QGridLayout* m_overlayGrid = nullptr;
     QGridLayout* m_shipGrid = nullptr;
     QLabel* m_targetLabel = nullptr;
-    QHBoxLayout* m_timesRow = nullptr;
+    QGridLayout* m_timesRow = nullptr;
+    QLabel* m_timesLabel = nullptr;
+    QLabel* m_timesUnit = nullptr;
     std::vector<QCheckBox*> m_overlayBoxes; ///< in the order they are laid out
     bool m_narrow = false;
 

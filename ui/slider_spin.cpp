@@ -1,6 +1,9 @@
 #include "slider_spin.h"
 
+#include "text_fit.h"
+
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -26,14 +29,16 @@ SliderSpin::SliderSpin(double softMin, double softMax, bool logarithmic, double 
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     m_slider->setRange(0, kSteps);
-    m_slider->setMinimumWidth(90);
+    // Short enough that the spin box, as wide as its values in a projector's font (fitSpinBox),
+    // and the slider share a side bar of 27 % of 1024 px; still 64 steps under the mouse.
+    m_slider->setMinimumWidth(64);
     m_spin->setRange(hardMin, hardMax);
     m_spin->setDecimals(decimals);
     m_spin->setSuffix(suffix);
     m_spin->setKeyboardTracking(false);
     m_spin->setAccelerated(true);
     m_spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-    m_spin->setMinimumWidth(96);
+    fitSpinBox();
     layout->addWidget(m_slider, 1);
     layout->addWidget(m_spin);
 
@@ -58,6 +63,26 @@ SliderSpin::SliderSpin(double softMin, double softMax, bool logarithmic, double 
     });
     connect(m_slider, &QSlider::sliderPressed, this, &SliderSpin::interactionStarted);
     connect(m_slider, &QSlider::sliderReleased, this, &SliderSpin::interactionFinished);
+}
+
+void SliderSpin::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange)
+        fitSpinBox();
+}
+
+void SliderSpin::fitSpinBox()
+{
+    // The sweep's ends, as the box writes them (the locale's decimal separator, the decimals, the
+    // suffix): a value typed beyond them may scroll in the box, every value the slider gives fits.
+    QString widest;
+    for (const double v : {m_softMin, m_softMax}) {
+        const QString t = m_spin->textFromValue(v) + m_spin->suffix();
+        if (m_spin->fontMetrics().horizontalAdvance(t) > m_spin->fontMetrics().horizontalAdvance(widest))
+            widest = t;
+    }
+    fitSpinBoxTo(*m_spin, widest);
 }
 
 double SliderSpin::value() const { return m_spin->value(); }

@@ -23,12 +23,18 @@ public:
     QSlider* slider() const { return m_slider; }
     QDoubleSpinBox* spinBox() const { return m_spin; }
 
+protected:
+    /// FontChange (presentation mode): the spin box's width follows the font.
+    void changeEvent(QEvent* event) override;
+
 signals:
     void valueEdited(double value);   ///< by the user, through either widget
     void interactionStarted();        ///< the slider was grabbed
     void interactionFinished();       ///< the slider was released
 
 private:
+    /// The spin box as wide as the widest value of the slider's sweep with its suffix needs.
+    void fitSpinBox();
     int toSlider(double v) const;
     double fromSlider(int pos) const;
 

@@ -119,7 +119,7 @@
     </message>
     <message>
         <source>obstacle.syntax</source>
-        <translation>'%1' není bezletová zóna (pište circle:CX,CY,R nebo polygon:X1,Y1;X2,Y2;X3,Y3…, v km)</translation>
+        <translation>&apos;%1&apos; není bezletová zóna (pište circle:CX,CY,R nebo polygon:X1,Y1;X2,Y2;X3,Y3…, v km)</translation>
     </message>
     <message>
         <source>obstacle.too-many</source>
@@ -2034,7 +2034,7 @@
     </message>
     <message>
         <source>auto: T/4, T/2, 3T/4, T</source>
-        <translation>automaticky: T/4, T/2, 3T/4, T</translation>
+        <translation>výchozí T/4, T/2, 3T/4, T</translation>
     </message>
     <message>
         <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>

@@ -11,6 +11,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTest>
 
 #include <catch2/catch.hpp>
@@ -101,6 +103,12 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
                                        .arg(languageCode(language), QLatin1String(presentation ? "presentation" : "plain"));
             w.resetToDefaultScenario();
             save(w, prefix + QStringLiteral("default.png"));
+            // The scenario's controls scrolled to their end: the overlays and the wavefront times.
+            if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("scenarioScroll"))) {
+                scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+                save(w, prefix + QStringLiteral("default-scrolled.png"));
+                scroll->verticalScrollBar()->setValue(0);
+            }
             // In the narrow layout the other panels are tabs of the side bar: each one shown.
             for (const char* dock : {"resultsDock", "timePlotDock"}) {
                 auto* d = w.findChild<QDockWidget*>(QLatin1String(dock));

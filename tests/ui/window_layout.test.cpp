@@ -7,12 +7,16 @@
 #include "language.h"
 #include "plane_view.h"
 #include "results_panel.h"
+#include "slider_spin.h"
 #include "test_support.h"
 #include "time_plot.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QDockWidget>
 #include <QFontInfo>
+#include <QFontMetrics>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTest>
@@ -50,6 +54,41 @@ QString widest(const QWidget* root, int width)
                        .arg(QString::fromLatin1(c->metaObject()->className()), c->objectName(), c->property("title").toString())
                        .arg(std::max(c->minimumSizeHint().width(), c->minimumWidth()));
     return out.join(QStringLiteral("; "));
+}
+
+/// The room a line edit gives its text (pixels): its contents less its text margins and the
+/// margin QLineEdit keeps on either side (2 px, qlineedit_p.h), less a pixel for the cursor.
+int textRoom(const QLineEdit& edit)
+{
+    const QMargins m = edit.textMargins();
+    return edit.contentsRect().width() - m.left() - m.right() - 2 * 2 - 1;
+}
+
+/// The spin boxes shown under `root` whose text (value and suffix, in their font) is wider than
+/// the room of their edit field, and the line edits whose text, or placeholder while empty, is.
+QStringList clippedBoxes(const QWidget* root)
+{
+    QStringList out;
+    const auto check = [&out](const QWidget* w, const QLineEdit& edit, const QString& text) {
+        const int need = QFontMetrics(edit.font()).horizontalAdvance(text);
+        if (need > textRoom(edit))
+            out << QStringLiteral("%1 %2 \"%3\": %4 px in %5 px")
+                       .arg(QString::fromLatin1(w->metaObject()->className()),
+                            w->objectName().isEmpty() && w->parentWidget() ? w->parentWidget()->objectName() : w->objectName(), text)
+                       .arg(need)
+                       .arg(textRoom(edit));
+    };
+    for (const QAbstractSpinBox* box : root->findChildren<QAbstractSpinBox*>()) {
+        const auto* edit = box->findChild<QLineEdit*>();
+        if (box->isVisible() && edit)
+            check(box, *edit, box->text());
+    }
+    for (const QLineEdit* edit : root->findChildren<QLineEdit*>()) {
+        if (!edit->isVisible() || qobject_cast<const QAbstractSpinBox*>(edit->parentWidget()))
+            continue;
+        check(edit, *edit, edit->text().isEmpty() ? edit->placeholderText() : edit->text());
+    }
+    return out;
 }
 
 /// The pixel extents of an axis' tick labels, in the order along the axis.
@@ -208,4 +247,37 @@ TEST_CASE("Window layout: crossing 1400 px rearranges the panels both ways", "[u
     CHECK(w.window.dockWidgetArea(scenario) == Qt::LeftDockWidgetArea);
     CHECK(w.window.dockWidgetArea(results) == Qt::RightDockWidgetArea);
     CHECK_FALSE(w.panel().narrow());
+}
+
+TEST_CASE("Window layout: every spin box and line edit of the panels shows its text whole, plain and on a projector",
+          "[ui][window][layout]")
+{
+    ui::test::IsolatedSettings settings;
+    const Language language = GENERATE(Language::English, Language::Czech);
+    REQUIRE(applyLanguage(language));
+    const QSize size = GENERATE(QSize(1024, 768), QSize(1280, 800), QSize(1920, 1080));
+    const bool presentation = GENERATE(false, true);
+    INFO(languageCode(language).toStdString() << " " << size.width() << "x" << size.height() << (presentation ? " presentation" : " normal"));
+    {
+        MainWindow w;
+        w.setPresentationMode(presentation);
+        for (const char* experiment : {"", "experiment_vortex-caustic", "experiment_double-gyre-later", "experiment_sea-breeze"}) {
+            INFO("experiment " << (*experiment ? experiment : "default"));
+            if (*experiment) {
+                auto* a = w.findChild<QAction*>(QLatin1String(experiment));
+                REQUIRE(a);
+                a->trigger();
+            } else {
+                w.resetToDefaultScenario();
+            }
+            w.findChild<QDockWidget*>(QStringLiteral("scenarioDock"))->raise(); // a tab of the side bar
+            showAt(w, size);
+            // The airspeed's box is the one a projector clipped ("10,00 km/h"): it is shown, and fits.
+            REQUIRE(w.controlPanel()->airspeedControl()->spinBox()->isVisible());
+            const QStringList clipped = clippedBoxes(w.controlPanel());
+            INFO("clipped: " << clipped.join(QStringLiteral("; ")).toStdString());
+            CHECK(clipped.isEmpty());
+        }
+    }
+    applyLanguage(Language::English);
 }
