@@ -414,6 +414,7 @@ void MainWindow::buildEditMenu()
     // The no-fly zones (the plane's context menu has them too).
     edit->addSeparator();
     edit->addAction(m_plane->addCircleZoneAction());
+    edit->addAction(m_plane->drawCircleZoneAction());
     edit->addAction(m_plane->addPolygonZoneAction());
     edit->addAction(m_plane->deleteZoneAction());
     edit->addAction(m_plane->clearZonesAction());

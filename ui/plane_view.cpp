@@ -1296,6 +1296,16 @@ PlaneView::Hit PlaneView::hit(const QPointF& pixel) const
 
 void PlaneView::mousePressEvent(QMouseEvent* event)
 {
+    if (m_drawingCircle) {
+        if (event->button() == Qt::LeftButton) {
+            const Vec2 p = coordOf(event->position());
+            m_circleDraft = CircleZone{p, 0.0};
+            m_draftCursor = p;
+            updateDraft();
+        }
+        event->accept();
+        return;
+    }
     if (m_drawingPolygon) {
         if (event->button() == Qt::LeftButton) {
             // A corner at each click; one within a few pixels of the last adds nothing.
@@ -1350,7 +1360,7 @@ void PlaneView::dragZone(const Vec2& p)
             return;
         CircleZone c = *grabbed;
         // No smaller than 4 pixels: a radius of zero (or less) is no zone.
-        const double least = 4.0 * m_s * xAxis->range().size() / std::max(1, axisRect()->width());
+        const double least = leastRadius();
         c.radius = (p - c.center).norm();
         if (!(c.radius >= least)) {
             c.radius = least;
@@ -1384,6 +1394,19 @@ void PlaneView::mouseMoveEvent(QMouseEvent* event)
 {
     const Vec2 p = coordOf(event->position());
     emit cursorMoved(QPointF(p.x(), p.y()));
+    if (m_drawingCircle) {
+        if (m_circleDraft && (event->buttons() & Qt::LeftButton)) {
+            m_circleDraft->radius = (p - m_circleDraft->center).norm();
+            m_draftCursor = p;
+            updateDraft();
+            emit status(tr("Radius %1 km; release to add the no-fly zone, Esc to cancel")
+                            .arg(model::formatReadable(m_circleDraft->radius)),
+                        false);
+        }
+        setCursor(Qt::CrossCursor);
+        event->accept();
+        return;
+    }
     if (m_drawingPolygon) {
         m_draftCursor = p;
         updateDraft();
@@ -1414,6 +1437,17 @@ void PlaneView::mouseMoveEvent(QMouseEvent* event)
 
 void PlaneView::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_swallowRelease && event->button() == Qt::LeftButton) {
+        m_swallowRelease = false; // the press began a circle that Esc cancelled
+        event->accept();
+        return;
+    }
+    if (m_drawingCircle) {
+        if (event->button() == Qt::LeftButton && m_circleDraft)
+            finishCircleZone(coordOf(event->position()));
+        event->accept();
+        return;
+    }
     if (m_drawingPolygon) {
         event->accept();
         return;
@@ -1445,12 +1479,17 @@ void PlaneView::mouseDoubleClickEvent(QMouseEvent* event)
         event->accept();
         return;
     }
+    if (m_drawingCircle) {
+        // The second press of a double-click starts a circle again, as a press does.
+        mousePressEvent(event);
+        return;
+    }
     QCustomPlot::mouseDoubleClickEvent(event);
 }
 
 void PlaneView::contextMenuEvent(QContextMenuEvent* event)
 {
-    if (m_drawingPolygon || m_drag != Drag::None) {
+    if (m_drawingPolygon || m_drawingCircle || m_drag != Drag::None) {
         event->accept();
         return;
     }
@@ -1462,6 +1501,7 @@ void PlaneView::contextMenuEvent(QContextMenuEvent* event)
         menu.addAction(m_deleteZone);
     } else {
         menu.addAction(m_addCircle);
+        menu.addAction(m_drawCircle);
         menu.addAction(m_addPolygon);
     }
     menu.addAction(m_clearZones);
@@ -1481,6 +1521,12 @@ void PlaneView::leaveEvent(QEvent* event)
 
 void PlaneView::keyPressEvent(QKeyEvent* event)
 {
+    if (m_drawingCircle && event->key() == Qt::Key_Escape) {
+        m_swallowRelease = m_circleDraft.has_value(); // the button is down from the press to the release
+        cancelCircleZone();
+        event->accept();
+        return;
+    }
     if (m_drawingPolygon) {
         switch (event->key()) {
         case Qt::Key_Return:
@@ -1534,6 +1580,9 @@ void PlaneView::createZoneActions()
     m_addPolygon = new QAction(this);
     m_addPolygon->setObjectName(QStringLiteral("addPolygonZone"));
     connect(m_addPolygon, &QAction::triggered, this, &PlaneView::beginPolygonZone);
+    m_drawCircle = new QAction(this);
+    m_drawCircle->setObjectName(QStringLiteral("drawCircleZone"));
+    connect(m_drawCircle, &QAction::triggered, this, &PlaneView::beginCircleZone);
     m_deleteZone = new QAction(this);
     m_deleteZone->setObjectName(QStringLiteral("deleteZone"));
     m_deleteZone->setShortcut(QKeySequence::Delete);
@@ -1560,6 +1609,8 @@ void PlaneView::retranslateZoneActions()
     };
     describe(m_addCircle, tr("Add &circular no-fly zone"),
              tr("Adds a circular no-fly zone in the middle of the view, or the free spot nearest to it; drag its rim to resize it"));
+    describe(m_drawCircle, tr("Dra&w circular no-fly zone"),
+             tr("Draws a circular no-fly zone: press at its centre and drag to its radius, release to add it, Esc to cancel"));
     describe(m_addPolygon, tr("Add &polygon no-fly zone"),
              tr("Draws a polygon no-fly zone: click its corners, double-click or press Enter to finish, Esc to cancel"));
     describe(m_deleteZone, tr("&Delete no-fly zone"), tr("Deletes the selected no-fly zone (click a zone to select it)"));
@@ -1573,6 +1624,7 @@ void PlaneView::updateZoneActions()
     m_clearZones->setEnabled(count > 0);
     m_addCircle->setEnabled(count < kMaxObstacles);
     m_addPolygon->setEnabled(count < kMaxObstacles);
+    m_drawCircle->setEnabled(count < kMaxObstacles);
 }
 
 void PlaneView::selectZone(int index)
@@ -1594,6 +1646,7 @@ void PlaneView::selectZone(int index)
 void PlaneView::addCircleZone()
 {
     cancelPolygonZone();
+    cancelCircleZone();
     Obstacles zones = m_doc->state().obstacles;
     zones.shapes.push_back(model::newCircleZone(m_doc->state(), visibleBox()));
     if (const auto refused = m_doc->setObstacles(zones, tr("Add circular no-fly zone"))) {
@@ -1611,6 +1664,7 @@ void PlaneView::beginPolygonZone()
                     true);
         return;
     }
+    cancelCircleZone();
     selectZone(-1);
     m_drawingPolygon = true;
     m_draft.clear();
@@ -1649,6 +1703,67 @@ void PlaneView::cancelPolygonZone()
     emit status(QString(), false); // the drawing's hint goes
 }
 
+void PlaneView::beginCircleZone()
+{
+    if (static_cast<int>(m_doc->state().obstacles.size()) >= kMaxObstacles) {
+        emit status(tr("No zone added: %1").arg(model::diagnosticText(Diagnostic(DiagnosticCode::TooManyObstacles,
+                                                                                  {static_cast<std::int64_t>(kMaxObstacles)}))),
+                    true);
+        return;
+    }
+    cancelPolygonZone();
+    selectZone(-1);
+    m_drawingCircle = true;
+    m_circleDraft.reset();
+    m_draftCursor.reset();
+    setFocus();
+    setCursor(Qt::CrossCursor);
+    updateDraft();
+    emit status(tr("Press at the centre of the no-fly zone and drag to its radius; Esc to cancel"), false);
+}
+
+double PlaneView::leastRadius() const
+{
+    return 4.0 * m_s * xAxis->range().size() / std::max(1, axisRect()->width());
+}
+
+bool PlaneView::finishCircleZone(const Vec2& p)
+{
+    if (!m_drawingCircle || !m_circleDraft)
+        return false;
+    CircleZone circle = *m_circleDraft;
+    circle.radius = (p - circle.center).norm();
+    m_circleDraft.reset();
+    m_draftCursor.reset();
+    if (!(circle.radius >= leastRadius())) {
+        updateDraft();
+        emit status(tr("No zone added: drag from the centre outwards to give the zone its radius"), true);
+        return false;
+    }
+    Obstacles zones = m_doc->state().obstacles;
+    zones.shapes.push_back(circle);
+    if (const auto refused = m_doc->setObstacles(zones, tr("Draw circular no-fly zone"))) {
+        updateDraft();
+        emit status(tr("No zone added: %1").arg(model::diagnosticText(*refused)), true);
+        return false;
+    }
+    m_drawingCircle = false;
+    updateDraft();
+    selectZone(static_cast<int>(zones.size()) - 1);
+    return true;
+}
+
+void PlaneView::cancelCircleZone()
+{
+    if (!m_drawingCircle)
+        return;
+    m_drawingCircle = false;
+    m_circleDraft.reset();
+    m_draftCursor.reset();
+    updateDraft();
+    emit status(QString(), false); // the drawing's hint goes
+}
+
 void PlaneView::deleteSelectedZone()
 {
     const int index = m_zones->selected();
@@ -1663,6 +1778,7 @@ void PlaneView::deleteSelectedZone()
 void PlaneView::clearZones()
 {
     cancelPolygonZone();
+    cancelCircleZone();
     if (m_doc->state().obstacles.empty())
         return;
     selectZone(-1);
@@ -1674,7 +1790,8 @@ void PlaneView::updateDraft()
     if (m_drawingPolygon)
         m_draftItem->setCorners(m_draft, m_draftCursor);
     else
-        m_draftItem->setCorners({}, std::nullopt);
+        m_draftItem->setCorners({}, m_drawingCircle ? m_draftCursor : std::nullopt);
+    m_draftItem->setCircle(m_drawingCircle ? m_circleDraft : std::nullopt);
     updateAccessibleDescription();
     refresh(false);
 }
@@ -1686,7 +1803,13 @@ void PlaneView::updateAccessibleDescription()
     QString text;
     const int index = m_zones->selected();
     const Obstacles& zones = m_doc->state().obstacles;
-    if (m_drawingPolygon) {
+    if (m_drawingCircle && m_circleDraft) {
+        text = tr("Drawing a circular no-fly zone: centre (%1, %2) km, radius %3 km. Release to add it, Esc to cancel.")
+                   .arg(model::formatReadable(m_circleDraft->center.x()), model::formatReadable(m_circleDraft->center.y()),
+                        model::formatReadable(m_circleDraft->radius));
+    } else if (m_drawingCircle) {
+        text = tr("Drawing a circular no-fly zone: press at its centre and drag to its radius, Esc to cancel.");
+    } else if (m_drawingPolygon) {
         text = tr("Drawing a polygon no-fly zone, corners so far: %1. Click to add a corner, double-click or press Enter "
                   "to finish, Backspace to take the last corner back, Esc to cancel.")
                    .arg(m_draft.size());

@@ -87,6 +87,7 @@ public:
     /// polygon zone, delete the selected zone (Delete while the plane has the focus), clear all.
     QAction* addCircleZoneAction() const { return m_addCircle; }
     QAction* addPolygonZoneAction() const { return m_addPolygon; }
+    QAction* drawCircleZoneAction() const { return m_drawCircle; }
     QAction* deleteZoneAction() const { return m_deleteZone; }
     QAction* clearZonesAction() const { return m_clearZones; }
     /// Adds a circle a tenth of the view's shorter side across at the view's centre, or at the
@@ -100,6 +101,15 @@ public:
     bool finishPolygonZone();
     void cancelPolygonZone();
     bool drawingPolygon() const { return m_drawingPolygon; }
+    /// Starts drawing a circle by mouse: a press on the plane sets its centre, the drag its radius
+    /// (drawn as it goes), the release adds it as one undo step and selects it; Esc cancels, before
+    /// the press or during the drag. A release within a few pixels of the centre adds nothing, the
+    /// status says to drag, and the drawing goes on.
+    void beginCircleZone();
+    void cancelCircleZone();
+    bool drawingCircle() const { return m_drawingCircle; }
+    /// The circle being drawn, from the press to the release (none before the press).
+    const std::optional<CircleZone>& circleDraft() const { return m_circleDraft; }
     const std::vector<Vec2>& polygonDraft() const { return m_draft; }
     void deleteSelectedZone();
     void clearZones();
@@ -230,6 +240,10 @@ private:
     void updateZoneActions();
     /// The polygon being drawn, with the segment to the mouse, on the moving layer.
     void updateDraft();
+    /// Adds the circle drawn, ending at the mouse at `p` (km); false when nothing was added.
+    bool finishCircleZone(const Vec2& p);
+    /// The least radius of a zone drawn or resized by mouse: 4 pixels of the style (km).
+    double leastRadius() const;
     /// The plane's accessible description: the selected zone and how to edit it, or the drawing.
     void updateAccessibleDescription();
     /// Schedules a redraw: of the dynamic layer only (paths, markers: what moves during a drag of
@@ -292,8 +306,12 @@ private:
     bool m_drawingPolygon = false;
     std::vector<Vec2> m_draft;       ///< the corners of the polygon being drawn (km)
     std::optional<Vec2> m_draftCursor;
+    bool m_drawingCircle = false;
+    std::optional<CircleZone> m_circleDraft; ///< the circle being drawn, from the press on
+    bool m_swallowRelease = false;           ///< the drawing of a circle was cancelled with the button down
     QAction* m_addCircle = nullptr;
     QAction* m_addPolygon = nullptr;
+    QAction* m_drawCircle = nullptr;
     QAction* m_deleteZone = nullptr;
     QAction* m_clearZones = nullptr;
     std::optional<double> m_animationTime;

@@ -761,17 +761,37 @@ ZoneDraft::ZoneDraft(QCPAxis* keyAxis, QCPAxis* valueAxis)
 
 void ZoneDraft::draw(QCPPainter* painter)
 {
-    if (m_corners.empty())
-        return;
     const QCPAxis* x = keyAxis();
     const QCPAxis* y = valueAxis();
+    const double s = m_sizeScale;
+    if (m_circle) {
+        // The circle, its centre's handle and the radius from it to the mouse (due east of it
+        // when the radius is all there is).
+        const QPointF c(x->coordToPixel(m_circle->center.x()), y->coordToPixel(m_circle->center.y()));
+        const double rx = std::abs(x->coordToPixel(m_circle->center.x() + m_circle->radius) - c.x());
+        const double ry = std::abs(y->coordToPixel(m_circle->center.y() + m_circle->radius) - c.y());
+        QColor tint = NoFlyZones::fillColor();
+        tint.setAlpha(tint.alpha() / 2);
+        painter->setPen(QPen(NoFlyZones::outlineColor(), 2.0 * s, Qt::DashLine));
+        painter->setBrush(tint);
+        painter->drawEllipse(c, rx, ry);
+        const QPointF rim = m_cursor ? QPointF(x->coordToPixel(m_cursor->x()), y->coordToPixel(m_cursor->y()))
+                                     : QPointF(c.x() + rx, c.y());
+        painter->setPen(QPen(NoFlyZones::outlineColor(), 1.5 * s));
+        painter->drawLine(c, rim);
+        painter->setBrush(Qt::white);
+        const double h = 4.0 * s;
+        painter->drawRect(QRectF(c.x() - h, c.y() - h, 2 * h, 2 * h));
+        return;
+    }
+    if (m_corners.empty())
+        return;
     QPolygonF line;
     for (const Vec2& p : m_corners)
         line << QPointF(x->coordToPixel(p.x()), y->coordToPixel(p.y()));
     const qsizetype corners = line.size();
     if (m_cursor)
         line << QPointF(x->coordToPixel(m_cursor->x()), y->coordToPixel(m_cursor->y()));
-    const double s = m_sizeScale;
     if (line.size() >= 3) {
         QColor tint = NoFlyZones::fillColor();
         tint.setAlpha(tint.alpha() / 2);

@@ -310,6 +310,8 @@ public:
         m_corners = std::move(corners);
         m_cursor = cursor;
     }
+    /// A circle being drawn instead of a polygon (none: the corners are drawn).
+    void setCircle(std::optional<CircleZone> circle) { m_circle = circle; }
     void setSizeScale(double s) { m_sizeScale = s; }
 
 protected:
@@ -319,6 +321,7 @@ protected:
 private:
     std::vector<Vec2> m_corners;
     std::optional<Vec2> m_cursor;
+    std::optional<CircleZone> m_circle;
     double m_sizeScale = 1.0;
 };
 

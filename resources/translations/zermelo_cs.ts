@@ -2991,6 +2991,38 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
         <source>The plane: the wind, the start A, the target B and the paths; no-fly zones: %1.</source>
         <translation>Rovina: vítr, start A, cíl B a dráhy; bezletových zón: %1.</translation>
     </message>
+    <message>
+        <source>Radius %1 km; release to add the no-fly zone, Esc to cancel</source>
+        <translation>Poloměr %1 km; uvolněním tlačítka zónu přidáte, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>Dra&amp;w circular no-fly zone</source>
+        <translation>Nakreslit kruhovou bezletovou zónu &amp;tažením</translation>
+    </message>
+    <message>
+        <source>Draws a circular no-fly zone: press at its centre and drag to its radius, release to add it, Esc to cancel</source>
+        <translation>Nakreslí kruhovou bezletovou zónu: stiskněte tlačítko v jejím středu a táhněte na její poloměr, uvolněním ji přidáte, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>Press at the centre of the no-fly zone and drag to its radius; Esc to cancel</source>
+        <translation>Stiskněte tlačítko ve středu bezletové zóny a táhněte na její poloměr; Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>No zone added: drag from the centre outwards to give the zone its radius</source>
+        <translation>Zóna nepřidána: táhněte od středu ven, tím zóně dáte poloměr</translation>
+    </message>
+    <message>
+        <source>Draw circular no-fly zone</source>
+        <translation>Nakreslit kruhovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Drawing a circular no-fly zone: centre (%1, %2) km, radius %3 km. Release to add it, Esc to cancel.</source>
+        <translation>Kreslí se kruhová bezletová zóna: střed (%1, %2) km, poloměr %3 km. Uvolněním tlačítka ji přidáte, Esc kreslení zruší.</translation>
+    </message>
+    <message>
+        <source>Drawing a circular no-fly zone: press at its centre and drag to its radius, Esc to cancel.</source>
+        <translation>Kreslí se kruhová bezletová zóna: stiskněte tlačítko v jejím středu a táhněte na její poloměr, Esc kreslení zruší.</translation>
+    </message>
 </context>
 <context>
     <name>zermelo::ui::ResultsPanel</name>

@@ -1,6 +1,8 @@
-// The no-fly zones in the window: added through the actions, moved, resized and reshaped by the
+// The no-fly zones in the window: added through the actions, drawn by mouse (a circle by press and
+// drag, a polygon by its corners), moved, resized and reshaped by the
 // mouse, deleted, each gesture one undo step that undo and redo restore exactly; edits that would
 // make a zone invalid are refused with the state unchanged; the legend and the exports show them.
+#include "core_text.h"
 #include "test_support.h"
 
 #include <zermelo/base/obstacles.hpp>
@@ -332,7 +334,8 @@ TEST_CASE("No-fly zones: the actions and the plane describe themselves to assist
 {
     Window w;
     PlaneView& view = w.view();
-    for (QAction* a : {view.addCircleZoneAction(), view.addPolygonZoneAction(), view.deleteZoneAction(), view.clearZonesAction()}) {
+    for (QAction* a : {view.addCircleZoneAction(), view.drawCircleZoneAction(), view.addPolygonZoneAction(), view.deleteZoneAction(),
+                       view.clearZonesAction()}) {
         CHECK_FALSE(a->text().isEmpty());
         CHECK_FALSE(a->toolTip().isEmpty());
         CHECK_FALSE(a->statusTip().isEmpty());
@@ -458,4 +461,132 @@ TEST_CASE("No-fly zones: Ctrl+Z and Ctrl+Shift+Z on the plane undo and redo a zo
     CHECK(w.doc().state().obstacles == added);
     QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     CHECK(w.doc().state().obstacles.empty());
+}
+
+TEST_CASE("No-fly zones: a circle drawn by mouse, centre at the press and radius to the release, one undo step",
+          "[ui][zones][draw]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    QUndoStack& undo = *w.doc().undoStack();
+    REQUIRE_FALSE(w.doc().setObstacles(twoZones(), QStringLiteral("zones")));
+    const Obstacles before = w.doc().state().obstacles;
+    const int steps0 = undo.count();
+    QAction* draw = view.drawCircleZoneAction();
+    REQUIRE(draw);
+    CHECK(w.window.findChild<QAction*>(QStringLiteral("drawCircleZone")) == draw);
+    REQUIRE(draw->isEnabled());
+    draw->trigger();
+    REQUIRE(view.drawingCircle());
+    CHECK_FALSE(view.circleDraft());
+    CHECK(view.accessibleDescription().contains(QStringLiteral("circular no-fly zone")));
+
+    // Pressed over the square zone: while drawing, a press is the new circle's centre, not a grab.
+    const QPoint centre = view.pixelOf(Vec2(1.1, 1.1));
+    const Vec2 centreKm = view.coordOf(QPointF(centre));
+    const QPoint to = centre + QPoint(48, -36); // 60 px from the centre
+    QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, centre);
+    REQUIRE(view.circleDraft());
+    CHECK(view.circleDraft()->center == centreKm);
+    // The radius follows the mouse, and nothing is pushed before the release.
+    constexpr int steps = 6;
+    for (int k = 1; k <= steps; ++k) {
+        const QPoint at = centre + (to - centre) * k / steps;
+        QTest::mouseMove(&view, at);
+        REQUIRE(view.circleDraft());
+        CHECK(view.circleDraft()->radius == Approx((view.coordOf(QPointF(at)) - centreKm).norm()).epsilon(1e-12));
+        CHECK(w.doc().state().obstacles == before);
+        CHECK(undo.count() == steps0);
+    }
+    CHECK(view.accessibleDescription().contains(QStringLiteral("radius")));
+
+    SECTION("the release adds it, selected, in one undo step")
+    {
+        QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, to);
+        CHECK_FALSE(view.drawingCircle());
+        REQUIRE(w.doc().state().obstacles.size() == 3);
+        CHECK(w.doc().state().obstacles.shapes[0] == before.shapes[0]);
+        CHECK(w.doc().state().obstacles.shapes[1] == before.shapes[1]);
+        const CircleZone drawn = circleAt(w.doc(), 2);
+        CHECK(drawn.center == centreKm);
+        CHECK(drawn.radius == Approx((view.coordOf(QPointF(to)) - centreKm).norm()).epsilon(1e-12));
+        // 60 pixels at the axis' scale (1 km = 1 km on both axes).
+        const double kmPerPixel = view.xAxis->range().size() / view.axisRect()->width();
+        CHECK(drawn.radius == Approx(60.0 * kmPerPixel).epsilon(0.03));
+        CHECK(view.selectedZone() == 2);
+        CHECK(undo.count() == steps0 + 1);
+        CHECK(undo.text(undo.count() - 1) == QStringLiteral("Draw circular no-fly zone"));
+        const Obstacles after = w.doc().state().obstacles;
+        undo.undo();
+        CHECK(w.doc().state().obstacles == before);
+        undo.redo();
+        CHECK(w.doc().state().obstacles == after);
+    }
+    SECTION("Esc during the drag cancels it: nothing added, and the release does nothing")
+    {
+        const Box box = view.visibleBox();
+        QTest::keyClick(&view, Qt::Key_Escape);
+        CHECK_FALSE(view.drawingCircle());
+        CHECK_FALSE(view.circleDraft());
+        QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, to);
+        CHECK(w.doc().state().obstacles == before);
+        CHECK(undo.count() == steps0);
+        CHECK(view.visibleBox().xMin == box.xMin); // the release did not pan
+        CHECK(view.visibleBox().yMin == box.yMin);
+    }
+    SECTION("a click without a drag adds nothing and says why; Esc before a press cancels")
+    {
+        QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, to);
+        const int steps1 = undo.count();
+        REQUIRE(w.doc().state().obstacles.size() == 3);
+        draw->trigger();
+        QSignalSpy status(&view, &PlaneView::status);
+        QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.pixelOf(Vec2(-2.0, -2.0)));
+        CHECK(view.drawingCircle());
+        CHECK(w.doc().state().obstacles.size() == 3);
+        CHECK(undo.count() == steps1);
+        REQUIRE(status.count() >= 1);
+        CHECK(status.last().at(1).toBool());
+        CHECK(status.last().at(0).toString().contains(QStringLiteral("radius")));
+        QTest::keyClick(&view, Qt::Key_Escape);
+        CHECK_FALSE(view.drawingCircle());
+        CHECK(undo.count() == steps1);
+    }
+}
+
+TEST_CASE("No-fly zones: a polygon drawn crossing itself is refused with the core's reason, and the drawing goes on",
+          "[ui][zones][draw]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    QUndoStack& undo = *w.doc().undoStack();
+    const int steps0 = undo.count();
+    view.addPolygonZoneAction()->trigger();
+    // A bow tie: its second and fourth edges cross.
+    for (const Vec2& c : {Vec2(0.6, -1.8), Vec2(1.8, -0.6), Vec2(1.8, -1.8), Vec2(0.6, -0.6)})
+        QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.pixelOf(c));
+    REQUIRE(view.polygonDraft().size() == 4);
+    Obstacles bowTie;
+    bowTie.shapes.push_back(PolygonZone{view.polygonDraft()});
+    const auto refusal = validateObstacles(bowTie);
+    REQUIRE(refusal);
+    QSignalSpy status(&view, &PlaneView::status);
+    QTest::keyClick(&view, Qt::Key_Return);
+    CHECK(view.drawingPolygon());
+    CHECK(w.doc().state().obstacles.empty());
+    CHECK(undo.count() == steps0);
+    REQUIRE(status.count() >= 1);
+    CHECK(status.last().at(1).toBool());
+    CHECK(status.last().at(0).toString().contains(diagnosticText(*refusal)));
+    // All but the first corner taken back and the square's others given round it: a simple quadrilateral.
+    for (int k = 0; k < 3; ++k)
+        QTest::keyClick(&view, Qt::Key_Backspace);
+    REQUIRE(view.polygonDraft().size() == 1);
+    for (const Vec2& c : {Vec2(1.8, -1.8), Vec2(1.8, -0.6), Vec2(0.6, -0.6)})
+        QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.pixelOf(c));
+    QTest::keyClick(&view, Qt::Key_Enter);
+    CHECK_FALSE(view.drawingPolygon());
+    REQUIRE(w.doc().state().obstacles.size() == 1);
+    CHECK(polygonAt(w.doc(), 0).vertices.size() == 4);
+    CHECK(undo.count() == steps0 + 1);
 }

@@ -170,6 +170,14 @@ TEST_CASE("Screenshots of no-fly zones", "[.screenshot-zones]")
             QTest::mouseMove(&view, view.pixelOf(Vec2(-1.3, -0.8)));
             save(w, prefix + QStringLiteral("drawing.png"));
             view.cancelPolygonZone();
+            // A circle being drawn: pressed at its centre, the mouse held at its rim.
+            view.drawCircleZoneAction()->trigger();
+            const QPoint centre = view.pixelOf(Vec2(-1.6, -1.5));
+            QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, centre);
+            QTest::mouseMove(&view, centre + QPoint(40, -25));
+            save(w, prefix + QStringLiteral("drawing-circle.png"));
+            QTest::keyClick(&view, Qt::Key_Escape);
+            QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, -25));
             // The disk over A: the scenario is refused as the core refuses it.
             Obstacles over = zones;
             over.shapes[0] = CircleZone{Vec2(-1.8, 0.7), 0.45};
