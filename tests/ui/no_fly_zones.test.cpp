@@ -590,3 +590,71 @@ TEST_CASE("No-fly zones: a polygon drawn crossing itself is refused with the cor
     CHECK(polygonAt(w.doc(), 0).vertices.size() == 4);
     CHECK(undo.count() == steps0 + 1);
 }
+
+TEST_CASE("No-fly zones: a zone's drag asks for the time-to-go map on the coarse grid only, the full grid on release",
+          "[ui][zones][drag][map]")
+{
+    Window w;
+    PlaneView& view = w.view();
+    ScenarioDocument& doc = w.doc();
+    REQUIRE_FALSE(doc.setObstacles(twoZones(), QStringLiteral("zones")));
+    Overlays o = doc.state().overlays;
+    o.timeToGo = true;
+    doc.setOverlays(o);
+    REQUIRE(doc.waitForIdle(120000));
+    const OverlayTuning& tuning = doc.overlayTuning();
+    REQUIRE(tuning.mapCoarsening > 1);
+    REQUIRE(doc.mapResults().map);
+    const GridSpec full = doc.mapResults().map->grid;
+    CHECK(std::max(full.nx, full.ny) == tuning.mapCells);
+    const ScenarioDocument::MapWork before = doc.mapWork();
+    CHECK(before.requestedFull >= 1);
+    CHECK(before.computedFull >= 1);
+
+    // The circle dragged by its inside: every move edits the zones (and so the map's input).
+    const QPoint from = view.pixelOf(Vec2(-1.1, -1.1));
+    const QPoint to = from + QPoint(60, -40);
+    QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, from);
+    constexpr int moves = 6;
+    for (int k = 1; k <= moves; ++k) {
+        QTest::mouseMove(&view, from + (to - from) * k / moves);
+        const ScenarioDocument::MapWork now = doc.mapWork();
+        INFO("move " << k);
+        // Each move's handler asked for a coarse map and returned: no full map was asked for or
+        // computed since the press, and none at all on the window's thread.
+        CHECK(now.requestedCoarse == before.requestedCoarse + k);
+        CHECK(now.requestedFull == before.requestedFull);
+        CHECK(now.computedFull == before.computedFull);
+        CHECK(now.computedOnOwnThread == 0);
+    }
+    const CircleZone moved = circleAt(doc, 0);
+    CHECK(moved.center != Vec2(-1.0, -1.2));
+    // Still held: what the drag shows is the coarse map, a grid of mapCoarsening times fewer cells a side.
+    REQUIRE(doc.waitForIdle(120000));
+    REQUIRE(doc.mapResults().map);
+    const GridSpec coarse = doc.mapResults().map->grid;
+    CHECK(std::max(coarse.nx, coarse.ny) == tuning.mapCells / tuning.mapCoarsening);
+    CHECK(doc.mapWork().computedFull == before.computedFull);
+    CHECK(doc.mapWork().computedCoarse > before.computedCoarse);
+
+    QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, to);
+    CHECK(doc.mapWork().requestedFull == before.requestedFull + 1);
+    REQUIRE(doc.waitForIdle(120000));
+    REQUIRE(doc.mapResults().map);
+    CHECK(doc.mapResults().map->grid.nx == full.nx);
+    CHECK(doc.mapResults().map->grid.ny == full.ny);
+    CHECK(doc.mapWork().computedFull == before.computedFull + 1);
+    CHECK(doc.mapWork().computedOnOwnThread == 0);
+    // The full map is the one of the zone where it was released: NaN inside it, finite just outside.
+    const CircleZone released = circleAt(doc, 0);
+    const TimeToGoMap& map = *doc.mapResults().map;
+    int inside = 0, insideNaN = 0;
+    for (int j = 0; j < map.grid.ny; ++j)
+        for (int i = 0; i < map.grid.nx; ++i)
+            if ((map.grid.cellCentre(i, j) - released.center).norm() < 0.8 * released.radius) {
+                ++inside;
+                insideNaN += std::isnan(map.at(i, j)) ? 1 : 0;
+            }
+    CHECK(inside > 10);
+    CHECK(insideNaN == inside);
+}

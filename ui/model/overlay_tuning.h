@@ -60,7 +60,8 @@ struct OverlayTuning {
     /// About this many isochrones, at round levels below the map's largest time.
     int isochroneLevels = 8;
     /// During a drag the map's fan has this many times fewer rays and samples (a quarter of the
-    /// work: it keeps up with the mouse; the full fan follows on release).
+    /// work: it keeps up with the mouse; the full fan follows on release). Among no-fly zones,
+    /// where the map is the grid solver's, its grid has this many times fewer cells a side.
     int mapCoarsening = 2;
 
     // The caustic and the cut locus, from a fan with Jacobi fields.

@@ -722,12 +722,22 @@ void ScenarioDocument::startMap()
     // place: the map is the time from A leaving at the departure, T(A → x), from the fan from A
     // (core/MATH.md § Fans and baselines in time).
     const bool fromStart = timeVarying();
-    const GridSpec grid = viewGrid(m_state.view, m_tuning.mapCells);
     const int levels = m_tuning.isochroneLevels;
     // During a drag a fan of half the rays and samples keeps up (refined on release, see endInteraction).
     m_mapCoarse = interacting();
     const int coarsening = m_mapCoarse ? m_tuning.mapCoarsening : 1;
-    m_mapJob.start([scenario, grid, levels, coarsening, fromStart](const std::atomic<bool>& cancel) {
+    // Among no-fly zones the map is the grid's, which has no rays or samples to thin (timeToGoMap):
+    // during a drag its grid has that many times fewer cells a side instead, so a quarter of the
+    // cells its Dijkstra settles.
+    const int cells = scenario.obstacles.empty() ? m_tuning.mapCells : std::max(8, m_tuning.mapCells / coarsening);
+    const GridSpec grid = viewGrid(m_state.view, cells);
+    ++(m_mapCoarse ? m_mapRequestsCoarse : m_mapRequestsFull);
+    const std::shared_ptr<MapCounters> counters = m_mapCounters;
+    const QThread* own = thread();
+    m_mapJob.start([scenario, grid, levels, coarsening, fromStart, counters, own](const std::atomic<bool>& cancel) {
+        ++(coarsening > 1 ? counters->coarse : counters->full);
+        if (QThread::currentThread() == own)
+            ++counters->onOwnThread;
         MapResults r;
         r.fromStart = fromStart;
         r.depart = scenario.depart;
@@ -748,6 +758,17 @@ void ScenarioDocument::startMap()
         return r;
     });
     updateBusy();
+}
+
+ScenarioDocument::MapWork ScenarioDocument::mapWork() const
+{
+    MapWork w;
+    w.requestedFull = m_mapRequestsFull;
+    w.requestedCoarse = m_mapRequestsCoarse;
+    w.computedFull = m_mapCounters->full.load();
+    w.computedCoarse = m_mapCounters->coarse.load();
+    w.computedOnOwnThread = m_mapCounters->onOwnThread.load();
+    return w;
 }
 
 void ScenarioDocument::startTheory()

@@ -19,6 +19,7 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -152,6 +153,14 @@ public:
     /// The time-to-go map of the view from the fan into B (in a wind that changes with time the
     /// time from A, from the fan from A: MapResults::fromStart).
     const MapResults& mapResults() const { return m_map; }
+    /// The time-to-go maps asked for and computed so far, on the full grid (or fan) and on the
+    /// coarse one of a drag, and how many of them were computed on the document's own thread
+    /// (none: they run in the background). Counts of calls, for the tests of a drag's work.
+    struct MapWork {
+        int requestedFull = 0, requestedCoarse = 0;
+        int computedFull = 0, computedCoarse = 0, computedOnOwnThread = 0;
+    };
+    MapWork mapWork() const;
     const TheoryResults& theory() const { return m_theory; }
     const CorridorResults& corridor() const { return m_corridor; }
     /// The first reason an overlay that is switched on could not be computed (None when all were;
@@ -272,6 +281,11 @@ private:
     BackwardResults m_backward;
     MapResults m_map;
     bool m_mapCoarse = false;
+    struct MapCounters {
+        std::atomic<int> full{0}, coarse{0}, onOwnThread{0};
+    };
+    int m_mapRequestsFull = 0, m_mapRequestsCoarse = 0;
+    std::shared_ptr<MapCounters> m_mapCounters = std::make_shared<MapCounters>();
     TheoryResults m_theory;
     bool m_theoryCoarse = false;
     CorridorResults m_corridor;
