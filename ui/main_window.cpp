@@ -358,19 +358,12 @@ void MainWindow::buildFileMenu()
     library->setObjectName(QStringLiteral("libraryMenu"));
     library->setToolTipsVisible(true);
     {
-        // The bundled files; the experiments' titles and descriptions in the current language.
-        const std::vector<model::Experiment> known = model::experiments();
+        // The bundled files, their titles and descriptions in the current language.
         for (const model::LibraryEntry& entry : model::libraryScenarios()) {
-            QString title = entry.title, description = entry.description;
-            for (const model::Experiment& e : known)
-                if (e.name == entry.name) {
-                    title = e.state.title;
-                    description = e.description;
-                }
-            QAction* a = library->addAction(title);
+            QAction* a = library->addAction(entry.title);
             a->setObjectName(QStringLiteral("library_%1").arg(entry.name));
-            a->setToolTip(description);
-            a->setStatusTip(description);
+            a->setToolTip(entry.description);
+            a->setStatusTip(entry.description);
             connect(a, &QAction::triggered, m_files, [this, path = entry.path] { m_files->open(path); });
         }
     }

@@ -36,8 +36,11 @@ bool ScenarioFileController::open(const QString& path)
     setCurrentFile(bundled ? QString() : path);
     if (!bundled)
         remember(path);
-    emit succeeded(r.state->description.isEmpty() ? tr("Opened %1").arg(model::displayName(path))
-                                                   : tr("Opened %1: %2").arg(model::displayName(path), r.state->description));
+    // A bundled file says what it is in the current language (its file has the English words).
+    const std::optional<model::LibraryEntry> entry = bundled ? model::libraryEntry(path) : std::nullopt;
+    const QString description = entry ? entry->description : r.state->description;
+    emit succeeded(description.isEmpty() ? tr("Opened %1").arg(model::displayName(path))
+                                         : tr("Opened %1: %2").arg(model::displayName(path), description));
     return true;
 }
 

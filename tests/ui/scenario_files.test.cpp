@@ -1,6 +1,7 @@
 // Scenario files in the window: save and load, refusals that leave the open scenario alone, recent
 // files, drag-and-drop, and the bundled library.
 #include "experiments.h"
+#include "language.h"
 #include "main_window.h"
 #include "scenario_file.h"
 #include "test_support.h"
@@ -11,6 +12,8 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QJsonObject>
+#include <QStatusBar>
 #include <QMenu>
 #include <QMimeData>
 #include <QUndoStack>
@@ -349,4 +352,35 @@ TEST_CASE("Scenario library: write resources/scenarios from the experiments", "[
         QString error;
         REQUIRE(writeScenarioFile(e.state, dir.filePath(e.name + QStringLiteral(".json")), &error));
     }
+}
+
+TEST_CASE("Scenario library: in Czech the menu and the status line describe a bundled file in Czech", "[ui][files][library][translation]")
+{
+    ui::test::IsolatedSettings settings;
+    REQUIRE(applyLanguage(Language::Czech));
+    {
+        MainWindow w;
+        w.show();
+        const std::vector<Experiment> czech = experiments();
+        for (const Experiment& e : czech) {
+            const QString path = QStringLiteral(":/scenarios/%1.json").arg(e.name);
+            INFO(path.toStdString());
+            // The file's own words, read here from its JSON: English.
+            QFile file(path);
+            REQUIRE(file.open(QIODevice::ReadOnly));
+            const QString english = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("description")).toString();
+            REQUIRE_FALSE(english.isEmpty());
+            REQUIRE(e.description != english); // translated, so the check below can tell them apart
+            auto* action = w.findChild<QAction*>(QStringLiteral("library_%1").arg(e.name));
+            REQUIRE(action);
+            CHECK(action->statusTip() == e.description);
+            CHECK(action->toolTip() == e.description);
+            action->trigger();
+            const QString status = w.statusBar()->currentMessage();
+            INFO(status.toStdString());
+            CHECK(status.contains(e.description));
+            CHECK_FALSE(status.contains(english));
+        }
+    }
+    REQUIRE(applyLanguage(Language::English));
 }

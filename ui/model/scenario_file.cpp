@@ -109,26 +109,49 @@ bool writeScenarioFile(const ScenarioState& state, const QString& path, QString*
     return true;
 }
 
+namespace {
+
+/// The library's file `info` with its words in the current language (LibraryEntry).
+LibraryEntry readEntry(const QFileInfo& info, const std::vector<Experiment>& known)
+{
+    LibraryEntry e;
+    e.name = info.completeBaseName();
+    e.path = kLibraryPrefix + info.fileName();
+    const auto experiment = std::find_if(known.begin(), known.end(), [&e](const Experiment& x) { return x.name == e.name; });
+    if (experiment != known.end()) {
+        e.title = experiment->state.title;
+        e.description = experiment->description;
+        return e;
+    }
+    QFile file(e.path);
+    if (file.open(QIODevice::ReadOnly)) {
+        const QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
+        e.title = o.value(QStringLiteral("title")).toString();
+        e.description = o.value(QStringLiteral("description")).toString();
+    }
+    if (e.title.isEmpty())
+        e.title = e.name;
+    return e;
+}
+
+} // namespace
+
+std::optional<LibraryEntry> libraryEntry(const QString& path)
+{
+    const QFileInfo info(path);
+    if (!path.startsWith(kLibraryPrefix) || !info.isFile())
+        return std::nullopt;
+    return readEntry(info, experiments());
+}
+
 std::vector<LibraryEntry> libraryScenarios()
 {
     std::vector<LibraryEntry> out;
-    const QDir dir(kLibraryPrefix);
-    for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
-        LibraryEntry e;
-        e.name = info.completeBaseName();
-        e.path = kLibraryPrefix + info.fileName();
-        QFile file(e.path);
-        if (file.open(QIODevice::ReadOnly)) {
-            const QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
-            e.title = o.value(QStringLiteral("title")).toString();
-            e.description = o.value(QStringLiteral("description")).toString();
-        }
-        if (e.title.isEmpty())
-            e.title = e.name;
-        out.push_back(e);
-    }
-    // The experiments' order (the seed's first), then anything else by name.
     const std::vector<Experiment> all = experiments();
+    const QDir dir(kLibraryPrefix);
+    for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        out.push_back(readEntry(info, all));
+    // The experiments' order (the seed's first), then anything else by name.
     const auto rank = [&all](const LibraryEntry& e) {
         const auto it = std::find_if(all.begin(), all.end(), [&](const Experiment& x) { return x.name == e.name; });
         return static_cast<std::size_t>(it - all.begin());

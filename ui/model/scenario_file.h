@@ -35,12 +35,18 @@ bool writeScenarioFile(const ScenarioState& state, const QString& path, QString*
 struct LibraryEntry {
     QString name;        ///< the file name without .json, e.g. "seed-h1-x-axis"
     QString path;        ///< ":/scenarios/seed-h1-x-axis.json"
-    QString title;       ///< the file's "title"
-    QString description; ///< the file's one-line "description"
+    /// The title and the one-line description in the current language: the experiment's of the
+    /// same name (experiments()), else the file's "title" and "description" as written.
+    QString title;
+    QString description;
 };
 
 /// The bundled scenarios, sorted by name (library order: the seed's experiments first).
 std::vector<LibraryEntry> libraryScenarios();
+
+/// The bundled file at `path` (":/scenarios/NAME.json") as libraryScenarios() lists it, or none
+/// for a path outside the library.
+std::optional<LibraryEntry> libraryEntry(const QString& path);
 
 /// A path to an existing file as given, else the bundled scenario of that name
 /// (":/scenarios/NAME.json"), else std::nullopt.
