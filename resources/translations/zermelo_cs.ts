@@ -119,7 +119,7 @@
     </message>
     <message>
         <source>obstacle.syntax</source>
-        <translation>'%1' není bezletová zóna (pište circle:CX,CY,R nebo polygon:X1,Y1;X2,Y2;X3,Y3…, v km)</translation>
+        <translation>&apos;%1&apos; není bezletová zóna (pište circle:CX,CY,R nebo polygon:X1,Y1;X2,Y2;X3,Y3…, v km)</translation>
     </message>
     <message>
         <source>obstacle.too-many</source>
@@ -2042,7 +2042,7 @@
     </message>
     <message>
         <source>auto: T/4, T/2, 3T/4, T</source>
-        <translation>automaticky: T/4, T/2, 3T/4, T</translation>
+        <translation>výchozí T/4, T/2, 3T/4, T</translation>
     </message>
     <message>
         <source>Times in hours, separated by commas; empty for quarters of the optimal time</source>
@@ -2998,6 +2998,38 @@ Klávesy: šipky posun, + a − zvětšení, Home výchozí pohled.</translation
     <message>
         <source>The plane: the wind, the start A, the target B and the paths; no-fly zones: %1.</source>
         <translation>Rovina: vítr, start A, cíl B a dráhy; bezletových zón: %1.</translation>
+    </message>
+    <message>
+        <source>Radius %1 km; release to add the no-fly zone, Esc to cancel</source>
+        <translation>Poloměr %1 km; uvolněním tlačítka zónu přidáte, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>Dra&amp;w circular no-fly zone</source>
+        <translation>Nakreslit kruhovou bezletovou zónu &amp;tažením</translation>
+    </message>
+    <message>
+        <source>Draws a circular no-fly zone: press at its centre and drag to its radius, release to add it, Esc to cancel</source>
+        <translation>Nakreslí kruhovou bezletovou zónu: stiskněte tlačítko v jejím středu a táhněte na její poloměr, uvolněním ji přidáte, Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>Press at the centre of the no-fly zone and drag to its radius; Esc to cancel</source>
+        <translation>Stiskněte tlačítko ve středu bezletové zóny a táhněte na její poloměr; Esc kreslení zruší</translation>
+    </message>
+    <message>
+        <source>No zone added: drag from the centre outwards to give the zone its radius</source>
+        <translation>Zóna nepřidána: táhněte od středu ven, tím zóně dáte poloměr</translation>
+    </message>
+    <message>
+        <source>Draw circular no-fly zone</source>
+        <translation>Nakreslit kruhovou bezletovou zónu</translation>
+    </message>
+    <message>
+        <source>Drawing a circular no-fly zone: centre (%1, %2) km, radius %3 km. Release to add it, Esc to cancel.</source>
+        <translation>Kreslí se kruhová bezletová zóna: střed (%1, %2) km, poloměr %3 km. Uvolněním tlačítka ji přidáte, Esc kreslení zruší.</translation>
+    </message>
+    <message>
+        <source>Drawing a circular no-fly zone: press at its centre and drag to its radius, Esc to cancel.</source>
+        <translation>Kreslí se kruhová bezletová zóna: stiskněte tlačítko v jejím středu a táhněte na její poloměr, Esc kreslení zruší.</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTest>
 
 #include <catch2/catch.hpp>
@@ -101,6 +103,12 @@ TEST_CASE("Screenshots for the projector", "[.screenshot-projector]")
                                        .arg(languageCode(language), QLatin1String(presentation ? "presentation" : "plain"));
             w.resetToDefaultScenario();
             save(w, prefix + QStringLiteral("default.png"));
+            // The scenario's controls scrolled to their end: the overlays and the wavefront times.
+            if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("scenarioScroll"))) {
+                scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+                save(w, prefix + QStringLiteral("default-scrolled.png"));
+                scroll->verticalScrollBar()->setValue(0);
+            }
             // In the narrow layout the other panels are tabs of the side bar: each one shown.
             for (const char* dock : {"resultsDock", "timePlotDock"}) {
                 auto* d = w.findChild<QDockWidget*>(QLatin1String(dock));
@@ -172,6 +180,14 @@ TEST_CASE("Screenshots of no-fly zones", "[.screenshot-zones]")
             QTest::mouseMove(&view, view.pixelOf(Vec2(-1.3, -0.8)));
             save(w, prefix + QStringLiteral("drawing.png"));
             view.cancelPolygonZone();
+            // A circle being drawn: pressed at its centre, the mouse held at its rim.
+            view.drawCircleZoneAction()->trigger();
+            const QPoint centre = view.pixelOf(Vec2(-1.6, -1.5));
+            QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, centre);
+            QTest::mouseMove(&view, centre + QPoint(40, -25));
+            save(w, prefix + QStringLiteral("drawing-circle.png"));
+            QTest::keyClick(&view, Qt::Key_Escape);
+            QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, -25));
             // The disk over A: the scenario is refused as the core refuses it.
             Obstacles over = zones;
             over.shapes[0] = CircleZone{Vec2(-1.8, 0.7), 0.45};
