@@ -438,7 +438,7 @@ private:
     }
 
     /// The ray of parameter sigma flown for time s (an exact shot at a fine tolerance).
-    std::optional<JacobiState> shoot(const Fan& fan, double sigma, double s, double* t0 = nullptr,
+    std::optional<JacobiState> shoot(const Fan& fan, double sigma, double s, double relTol, double* t0 = nullptr,
                                      std::vector<JacobiState>* samples = nullptr, int count = 0)
     {
         namespace odeint = boost::numeric::odeint;
@@ -449,7 +449,7 @@ private:
         if (t0)
             *t0 = start;
         const JacobiRhs<Field> rhs{&m_field, m_V, 1.0, m_clock};
-        JacobiDopri5 stepper(JacobiErrorChecker(1e-13 * m_scale, 1e-12));
+        JacobiDopri5 stepper(JacobiErrorChecker(0.1 * relTol * m_scale, relTol));
         double now = 0.0, dt = std::min(std::max(s, 1e-12), 0.05 * m_scale / m_speed);
         std::size_t steps = 0;
         const auto advance = [&](double to) {
@@ -538,8 +538,10 @@ private:
         }
         const EventSpec& ev = m_events[static_cast<std::size_t>(event)];
         const Vec2 scale = residualScale(ev);
+        // Shots at 1e-9 until close, then at the fine tolerance (as the front's Newton).
+        double relTol = 1e-9;
         for (int it = 0; it < 16; ++it) {
-            const auto st = shoot(fan, sigma, s);
+            const auto st = shoot(fan, sigma, s, relTol);
             if (!st)
                 return std::nullopt;
             const RayPoint p = derive(*st);
@@ -547,6 +549,10 @@ private:
             Mat2 d;
             residual(ev, p, g, d);
             const double miss = std::max(std::abs(g.x()) / scale.x(), std::abs(g.y()) / scale.y());
+            if (relTol > 1e-12 && miss <= 1e-6) {
+                relTol = 1e-12;
+                continue; // the same point once more at the fine tolerance
+            }
             if (miss <= 1e-12) {
                 EventRoot r;
                 r.event = event;
@@ -567,7 +573,7 @@ private:
                 sigma = std::clamp(sigma, fan.lo, fan.hi);
             if (!(s >= 0.0) || s > 1.05 * fan.longest)
                 return std::nullopt;
-            if (it == 15 && miss <= 1e-9) {
+            if (it == 15 && miss <= 1e-9 && relTol <= 1e-12) {
                 EventRoot r;
                 r.event = event;
                 r.sigma = sigma - step.x();
@@ -588,7 +594,7 @@ private:
         std::vector<JacobiState> samples;
         double t0 = 0.0;
         const int count = 256;
-        if (!shoot(fan, root.sigma, root.s, &t0, &samples, count))
+        if (!shoot(fan, root.sigma, root.s, 1e-10, &t0, &samples, count))
             return stop(ZoneCertificateGap::Failed);
         const RayPoint end = derive(samples.back());
         const double when = t0 + root.s;
