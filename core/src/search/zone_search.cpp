@@ -164,14 +164,22 @@ public:
                 m_corners.emplace_back();
             }
         }
-        for (const auto& shape : m_zones.shapes) {
+        for (std::size_t z = 0; z < m_zones.size(); ++z) {
+            const auto& shape = m_zones.shapes[z];
             Bounding b;
             if (const auto* c = std::get_if<CircleZone>(&shape)) {
                 b.centre = c->center;
                 b.radius = c->radius;
+                b.convex = true;
             } else {
                 const auto& v = std::get<PolygonZone>(shape).vertices;
                 b.polygon = true;
+                const auto& ccw = m_polygons[z];
+                const std::size_t n = ccw.size();
+                b.convex = true;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (cross2(ccw[i] - ccw[(i + n - 1) % n], ccw[(i + 1) % n] - ccw[i]) < 0.0)
+                        b.convex = false;
                 b.centre = Vec2::Zero();
                 for (const Vec2& q : v)
                     b.centre += q / static_cast<double>(v.size());
@@ -861,6 +869,24 @@ private:
         return b.polygon ? shapeClearance(m_zones.shapes[z], p) : far;
     }
 
+    /// Whether the least clearance from zone z over the piece [ta, tb] of a ray is at an end of
+    /// it, so that the golden section (which takes the clearance unimodal there) would find no
+    /// lower value: the distance from a circle or a convex polygon is convex along a line, so on a
+    /// piece this short it is unimodal, and then falling just before tb (or rising just after ta)
+    /// puts its least value at that end. The probes lie within the golden section's own final
+    /// bracket (0.618^40 of the piece) of the end. A polygon that is not convex is left to the
+    /// golden section.
+    template <class ClearanceAt>
+    bool monotoneInPiece(std::size_t z, double ta, double tb, double ca, double cb, const ClearanceAt& clearanceAt) const
+    {
+        if (!m_bounding[z].convex)
+            return false;
+        const double eps = 1e-9 * (tb - ta);
+        if (cb <= ca)
+            return clearanceAt(z, tb - eps) > cb;
+        return clearanceAt(z, ta + eps) > ca;
+    }
+
     /// Traces the free extremal from p0 at heading beta0, leaving at t0 (h after the departure),
     /// for `duration`, stopping where it enters a zone. Along it the least clearance from each zone
     /// and the closest approach to B are refined by golden section on the dense output wherever
@@ -950,7 +976,8 @@ private:
                     double tLow = cPrev[z] < cb ? ta : tb;
                     const double bound = 0.5 * (cPrev[z] + cb - len);
                     const Touch& known = r.zone[z];
-                    if (bound < 2.0 * m_delta && (bound < known.clear || bound < m_tol)) {
+                    if (bound < 2.0 * m_delta && (bound < known.clear || bound < m_tol)
+                        && !monotoneInPiece(z, ta, tb, cPrev[z], cb, clearanceAt)) {
                         const auto [tm, fm] = goldenMinimum([&](double t) { return clearanceAt(z, t); }, ta, tb, 40);
                         if (fm < lowest) {
                             lowest = fm;
@@ -965,6 +992,8 @@ private:
                         else
                             for (int k = 0; k < 60; ++k) {
                                 const double mid = 0.5 * (lo + hi);
+                                if (mid <= lo || mid >= hi)
+                                    break; // neighbouring doubles: nothing left to halve
                                 (clearanceAt(z, mid) < 0.0 ? hi : lo) = mid;
                             }
                         if (hi < entry) {
@@ -1137,6 +1166,7 @@ private:
         Vec2 centre{0.0, 0.0};
         double radius = 0.0;
         bool polygon = false;
+        bool convex = false; ///< a circle or a convex polygon: its distance is convex along a line
     };
     std::vector<Bounding> m_bounding; ///< each zone's circle: itself, or the one round the polygon
     std::vector<std::vector<Vec2>> m_polygons;
