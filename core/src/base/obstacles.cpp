@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -16,13 +17,13 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/// The distance from p to the segment a–b.
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b)
+/// The square of the distance from p to the segment a–b.
+double segmentDistance2(const Vec2& p, const Vec2& a, const Vec2& b)
 {
     const Vec2 d = b - a;
     const double len2 = d.squaredNorm();
     const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + s * d)).norm();
+    return (p - (a + s * d)).squaredNorm();
 }
 
 /// Even–odd rule (the same as the winding rule for a simple polygon).
@@ -44,9 +45,12 @@ bool insidePolygon(const std::vector<Vec2>& v, const Vec2& p)
 
 double polygonClearance(const std::vector<Vec2>& v, const Vec2& p)
 {
-    double d = std::numeric_limits<double>::infinity();
+    // The least square, then one root: the root is monotone and correctly rounded, so this is
+    // the least of the edges' distances exactly.
+    double d2 = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
-        d = std::min(d, segmentDistance(p, v[j], v[i]));
+        d2 = std::min(d2, segmentDistance2(p, v[j], v[i]));
+    const double d = std::sqrt(d2);
     return insidePolygon(v, p) ? -d : d;
 }
 
