@@ -955,15 +955,20 @@ private:
             const double tEnd = std::min(t1, duration);
             const Vec2 pEnd = place(tEnd);
             // Pieces of at most m_delta, or of half the distance to the nearest zone or to B
-            // where that is more (clearance is 1-Lipschitz: nothing is missed in between).
-            double nearest = dPrev;
-            for (double c : cPrev)
-                nearest = std::min(nearest, std::abs(c));
-            const double piece = std::max(m_delta, 0.5 * nearest);
-            const int m = std::clamp(static_cast<int>(std::ceil((pEnd - pPrev).norm() / piece)), 1, 256);
+            // where that is more (clearance is 1-Lipschitz: nothing is missed in between), that
+            // distance taken again at the start of every piece: a long step that closes in on a
+            // zone is cut finer as it comes nearer.
+            const double chord = (pEnd - pPrev).norm();
             bool stopped = false;
-            for (int i = 1; i <= m && !stopped; ++i) {
-                const double ta = tPrev + (tEnd - tPrev) * (i - 1) / m, tb = tPrev + (tEnd - tPrev) * i / m;
+            double ta = tPrev;
+            for (int i = 1; ta < tEnd && !stopped; ++i) {
+                double nearest = dPrev;
+                for (double c : cPrev)
+                    nearest = std::min(nearest, std::abs(c));
+                const double piece = std::max(m_delta, 0.5 * nearest);
+                const double left = chord * (tEnd - ta) / (tEnd - tPrev);
+                const int m = i >= 256 ? 1 : std::clamp(static_cast<int>(std::ceil(left / piece)), 1, 256);
+                const double tb = m == 1 ? tEnd : ta + (tEnd - ta) / m;
                 const Vec2 pb = place(tb);
                 const double len = 1.01 * (pb - pPrev).norm() + 1e-15;
                 // Zones: the earliest entry in this piece, and the least clearances.
@@ -1054,6 +1059,7 @@ private:
                 } else {
                     r.pEnd = pb;
                 }
+                ta = tb;
             }
             if (stopped)
                 break;
