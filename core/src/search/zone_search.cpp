@@ -32,6 +32,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// How much looser than the fine tolerance (relative 1e-10) the fans' rays are integrated: they
+/// only tell what each ray hits and how near it passes; the bisections that pin down an arrival
+/// or a graze integrate at the fine tolerance.
+constexpr double kScanLoosening = 100.0;
+
 Vec2 turnLeft(const Vec2& v) { return {-v.y(), v.x()}; }
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -78,6 +83,7 @@ struct Ray {
     std::vector<Touch> zone; ///< per zone: its least clearance before the stop
     Touch target;            ///< its closest approach to B
     double side = 0.0;       ///< which side of it B lies on there: cross(velocity, B − point)
+    bool fine = false;       ///< integrated at the fine tolerance (else the scan's)
 };
 
 /// The flight along a boundary from an entry point: the time u along it against the position on
@@ -612,7 +618,9 @@ private:
         Ray ray;
     };
 
-    Ray traceAt(const Source& s, double sigma, int own)
+    /// The ray of parameter sigma of a source: at the scan's tolerance for the fans and their
+    /// refinement, at the fine one (`fine`) for the bisections that find an arrival or a graze.
+    Ray traceAt(const Source& s, double sigma, int own, bool fine = false)
     {
         Vec2 p;
         double beta = 0.0, t0 = 0.0;
@@ -622,7 +630,7 @@ private:
             r.zone.assign(m_zones.size(), Touch{});
             return r;
         }
-        return trace(p, beta, t0, std::min(m_best.time, m_horizon) - t0, own);
+        return trace(p, beta, t0, std::min(m_best.time, m_horizon) - t0, own, fine);
     }
 
     /// Scans the fan of a source over sigma in [lo, hi] (periodic for headings): rays, refinement
@@ -718,7 +726,7 @@ private:
         double prevSigma = kNaN, prevClear = kNaN;
         for (int k = 0; k < 60 && !m_cut; ++k) {
             const double clear = out.ray.zone[zi].clear;
-            if (clear <= 1e-11 * m_scale || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
+            if ((clear <= 1e-11 * m_scale && out.ray.fine) || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
                 break;
             double next = 0.5 * (in.sigma + out.sigma);
             if (k % 2 == 0 && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
@@ -728,7 +736,7 @@ private:
                 if (secant > lo + margin && secant < hi - margin)
                     next = secant;
             }
-            FanRay m{next, traceAt(s, next, own)};
+            FanRay m{next, traceAt(s, next, own, true)};
             if (m.ray.failed)
                 return;
             if (m.ray.entered == z) {
@@ -738,6 +746,12 @@ private:
                 prevClear = clear;
                 out = std::move(m);
             }
+        }
+        if (!out.ray.fine) {
+            // The passing ray is still the fan's: its touch again at the fine tolerance.
+            out.ray = traceAt(s, out.sigma, own, true);
+            if (out.ray.failed || out.ray.entered == z)
+                return;
         }
         const Touch& touch = out.ray.zone[static_cast<std::size_t>(z)];
         if (!std::isfinite(touch.clear) || std::abs(touch.clear) > 1e-6 * m_scale || !isFinite(touch.p))
@@ -820,14 +834,15 @@ private:
         const auto signedMiss = [](const FanRay& r) { return r.ray.side > 0.0 ? r.ray.target.clear : -r.ray.target.clear; };
         double fa = signedMiss(a), fb = signedMiss(b);
         for (int k = 0; k < 60 && !m_cut; ++k) {
-            if (std::min(a.ray.target.clear, b.ray.target.clear) <= 1e-11 * m_scale
+            const FanRay& closer = a.ray.target.clear < b.ray.target.clear ? a : b;
+            if ((closer.ray.target.clear <= 1e-11 * m_scale && closer.ray.fine)
                 || std::abs(a.sigma - b.sigma) <= 1e-16 * (1.0 + std::abs(a.sigma)))
                 break;
             double next = b.sigma - fb * (b.sigma - a.sigma) / (fb - fa);
             const double lo = std::min(a.sigma, b.sigma), hi = std::max(a.sigma, b.sigma);
             if (!(next > lo && next < hi) || k % 4 == 3)
                 next = 0.5 * (a.sigma + b.sigma);
-            FanRay m{next, traceAt(s, next, own)};
+            FanRay m{next, traceAt(s, next, own, true)};
             if (m.ray.failed || !std::isfinite(m.ray.target.clear))
                 return;
             const double fm = signedMiss(m);
@@ -842,6 +857,12 @@ private:
         }
         if (b.ray.target.clear < a.ray.target.clear)
             std::swap(a, b);
+        if (!a.ray.fine) {
+            // The closest ray is still the fan's: its approach again at the fine tolerance.
+            a.ray = traceAt(s, a.sigma, own, true);
+            if (a.ray.failed)
+                return;
+        }
         const Touch& t = a.ray.target;
         if (!(t.clear <= 1e-8 * m_scale))
             return;
@@ -891,10 +912,12 @@ private:
     /// for `duration`, stopping where it enters a zone. Along it the least clearance from each zone
     /// and the closest approach to B are refined by golden section on the dense output wherever
     /// the samples allow a value below what is known. `own` is the zone the ray starts on: its
-    /// clearance counts only once the ray is away from it.
-    Ray trace(const Vec2& p0, double beta0, double t0, double duration, int own)
+    /// clearance counts only once the ray is away from it. `fine`: at the relative tolerance
+    /// 1e-10, else at the scan's 1e-8.
+    Ray trace(const Vec2& p0, double beta0, double t0, double duration, int own, bool fine)
     {
         Ray r;
+        r.fine = fine;
         r.zone.assign(m_zones.size(), Touch{});
         if (!(duration > 0.0))
             return r;
@@ -905,7 +928,7 @@ private:
             return r;
         }
         const HeadingVectorRhs<Field> rhs{&m_field, m_V, 1.0, m_sc.depart + t0};
-        auto stepper = denseDopri5(m_absTol, 1e-10);
+        auto stepper = fine ? denseDopri5(m_absTol, 1e-10) : denseDopri5(kScanLoosening * m_absTol, kScanLoosening * 1e-10);
         HeadingVectorState x{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
         const double speed = m_V + m_field.velocity(p0, m_sc.depart + t0).norm();
         stepper.initialize(x, 0.0, std::min(duration / 16.0, m_delta / speed));
