@@ -125,9 +125,10 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
     // The grid first: its route is a flyable path round the zones, so its time bounds the
     // optimum from above and is the search's horizon (with a margin for its quadrature); where
     // the search finds nothing within it, it searches again up to the automatic bound.
+    // On 128 cells a side, as the shooting solver's check in time: a wider stated resolution for
+    // 40 % of the work of 200 cells.
     GridRouteOptions go;
-    if (!scenario.field->stationary())
-        go.cells = 128;
+    go.cells = 128;
     go.solver.cancel = options.cancel;
     for (const PathSample& p : free.candidates.front().path)
         go.include.push_back(p.position());
