@@ -720,25 +720,37 @@ private:
     void graze(int id, const Source& s, int own, int z, FanRay in, FanRay out)
     {
         // The clearance of the rays that pass z falls about linearly to 0 at the grazing ray: a
-        // secant step through the last two of them, kept inside the bracket, alternating with
-        // halving, until the passing ray is within 1e-11 |AB| of z.
+        // secant step through the last two of them, kept inside the bracket, and halving where
+        // there are not two yet or the last secant step overshot into z, until the passing ray is
+        // within 1e-11 |AB| of z.
+        // A passing ray that still has no touch of z once the bracket has been cut 16 times (a
+        // ray from z's own boundary that does not come back near it, or one that stops at
+        // another zone first) is not closing in on a touch of z: the change is not one, and the
+        // final test below would say so after all 60 steps.
         const std::size_t zi = static_cast<std::size_t>(z);
         double prevSigma = kNaN, prevClear = kNaN;
+        bool overshot = false;
         for (int k = 0; k < 60 && !m_cut; ++k) {
             const double clear = out.ray.zone[zi].clear;
             if ((clear <= 1e-11 * m_scale && out.ray.fine) || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
                 break;
+            if (k == 16 && !std::isfinite(clear))
+                return;
             double next = 0.5 * (in.sigma + out.sigma);
-            if (k % 2 == 0 && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
+            bool bySecant = false;
+            if (!overshot && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
                 const double secant = out.sigma - clear * (out.sigma - prevSigma) / (clear - prevClear);
                 const double lo = std::min(in.sigma, out.sigma), hi = std::max(in.sigma, out.sigma);
                 const double margin = 1e-3 * (hi - lo);
-                if (secant > lo + margin && secant < hi - margin)
+                if (secant > lo + margin && secant < hi - margin) {
                     next = secant;
+                    bySecant = true;
+                }
             }
             FanRay m{next, traceAt(s, next, own, true)};
             if (m.ray.failed)
                 return;
+            overshot = bySecant && m.ray.entered == z;
             if (m.ray.entered == z) {
                 in = std::move(m);
             } else {
