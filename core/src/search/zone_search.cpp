@@ -964,7 +964,28 @@ private:
             cPrev[z] = clearance(z, p0);
         double dPrev = (p0 - m_B).norm();
         std::int64_t steps = 0;
+        // A touch keeps its clearance and time as it improves; its point and velocity are found
+        // once, before the stepper leaves the step that holds it (the wind's evaluation is the
+        // costly part, and a touch improves on most pieces while the ray closes in).
+        m_pendingTouch.assign(m_zones.size(), 0);
+        bool pendingTarget = false;
+        const auto resolveTouches = [&] {
+            for (std::size_t z = 0; z < m_zones.size(); ++z)
+                if (m_pendingTouch[z]) {
+                    m_pendingTouch[z] = 0;
+                    Touch& t = r.zone[z];
+                    if (std::isfinite(t.clear))
+                        at(t.t, t.p, t.v);
+                }
+            if (pendingTarget) {
+                pendingTarget = false;
+                Touch& t = r.target;
+                at(t.t, t.p, t.v);
+                r.side = cross2(t.v, m_B - t.p);
+            }
+        };
         while (tPrev < duration) {
+            resolveTouches();
             // Too far from B to reach it before the horizon by any path, through a zone's
             // boundary or not: nothing after this can matter.
             if (dPrev > m_speedBound * (duration - tPrev))
@@ -1048,8 +1069,8 @@ private:
                         Touch t;
                         t.clear = lowest;
                         t.t = tLow;
-                        at(tLow, t.p, t.v);
                         r.zone[z] = t;
+                        m_pendingTouch[z] = 1;
                     }
                     cPrev[z] = cb;
                 }
@@ -1081,9 +1102,8 @@ private:
                         Touch t;
                         t.clear = best;
                         t.t = tBest;
-                        at(tBest, t.p, t.v);
                         r.target = t;
-                        r.side = cross2(t.v, m_B - t.p);
+                        pendingTarget = true;
                     }
                     dPrev = de;
                 }
@@ -1100,6 +1120,7 @@ private:
                 break;
             tPrev = tEnd;
         }
+        resolveTouches();
         return r;
     }
 
@@ -1210,6 +1231,7 @@ private:
         bool convex = false; ///< a circle or a convex polygon: its distance is convex along a line
     };
     std::vector<Bounding> m_bounding; ///< each zone's circle: itself, or the one round the polygon
+    std::vector<char> m_pendingTouch; ///< trace's: the touches whose point and velocity are still to be found
     std::vector<std::vector<Vec2>> m_polygons;
     std::vector<std::vector<char>> m_corners;
     std::vector<std::vector<double>> m_cornerLabel;
