@@ -32,6 +32,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// How much looser than the fine tolerance (relative 1e-10) the fans' rays are integrated: they
+/// only tell what each ray hits and how near it passes; the bisections that pin down an arrival
+/// or a graze integrate at the fine tolerance.
+constexpr double kScanLoosening = 100.0;
+
 Vec2 turnLeft(const Vec2& v) { return {-v.y(), v.x()}; }
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -78,6 +83,7 @@ struct Ray {
     std::vector<Touch> zone; ///< per zone: its least clearance before the stop
     Touch target;            ///< its closest approach to B
     double side = 0.0;       ///< which side of it B lies on there: cross(velocity, B − point)
+    bool fine = false;       ///< integrated at the fine tolerance (else the scan's)
 };
 
 /// The flight along a boundary from an entry point: the time u along it against the position on
@@ -151,14 +157,22 @@ public:
                 m_corners.emplace_back();
             }
         }
-        for (const auto& shape : m_zones.shapes) {
+        for (std::size_t z = 0; z < m_zones.size(); ++z) {
+            const auto& shape = m_zones.shapes[z];
             Bounding b;
             if (const auto* c = std::get_if<CircleZone>(&shape)) {
                 b.centre = c->center;
                 b.radius = c->radius;
+                b.convex = true;
             } else {
                 const auto& v = std::get<PolygonZone>(shape).vertices;
                 b.polygon = true;
+                const auto& ccw = m_polygons[z];
+                const std::size_t n = ccw.size();
+                b.convex = true;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (cross2(ccw[i] - ccw[(i + n - 1) % n], ccw[(i + 1) % n] - ccw[i]) < 0.0)
+                        b.convex = false;
                 b.centre = Vec2::Zero();
                 for (const Vec2& q : v)
                     b.centre += q / static_cast<double>(v.size());
@@ -623,7 +637,9 @@ private:
         Ray ray;
     };
 
-    Ray traceAt(const Source& s, double sigma, int own)
+    /// The ray of parameter sigma of a source: at the scan's tolerance for the fans and their
+    /// refinement, at the fine one (`fine`) for the bisections that find an arrival or a graze.
+    Ray traceAt(const Source& s, double sigma, int own, bool fine = false)
     {
         Vec2 p;
         double beta = 0.0, t0 = 0.0;
@@ -633,7 +649,7 @@ private:
             r.zone.assign(m_zones.size(), Touch{});
             return r;
         }
-        return trace(p, beta, t0, std::min(m_best.time, m_horizon) - t0, own);
+        return trace(p, beta, t0, std::min(m_best.time, m_horizon) - t0, own, fine);
     }
 
     /// Scans the fan of a source over sigma in [lo, hi] (periodic for headings): rays, refinement
@@ -723,25 +739,37 @@ private:
     void graze(int id, const Source& s, int own, int z, FanRay in, FanRay out)
     {
         // The clearance of the rays that pass z falls about linearly to 0 at the grazing ray: a
-        // secant step through the last two of them, kept inside the bracket, alternating with
-        // halving, until the passing ray is within 1e-11 |AB| of z.
+        // secant step through the last two of them, kept inside the bracket, and halving where
+        // there are not two yet or the last secant step overshot into z, until the passing ray is
+        // within 1e-11 |AB| of z.
+        // A passing ray that still has no touch of z once the bracket has been cut 16 times (a
+        // ray from z's own boundary that does not come back near it, or one that stops at
+        // another zone first) is not closing in on a touch of z: the change is not one, and the
+        // final test below would say so after all 60 steps.
         const std::size_t zi = static_cast<std::size_t>(z);
         double prevSigma = kNaN, prevClear = kNaN;
+        bool overshot = false;
         for (int k = 0; k < 60 && !m_cut; ++k) {
             const double clear = out.ray.zone[zi].clear;
-            if (clear <= 1e-11 * m_scale || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
+            if ((clear <= 1e-11 * m_scale && out.ray.fine) || std::abs(in.sigma - out.sigma) <= 1e-15 * (1.0 + std::abs(out.sigma)))
                 break;
+            if (k == 16 && !std::isfinite(clear))
+                return;
             double next = 0.5 * (in.sigma + out.sigma);
-            if (k % 2 == 0 && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
+            bool bySecant = false;
+            if (!overshot && std::isfinite(prevClear) && std::isfinite(clear) && prevClear != clear) {
                 const double secant = out.sigma - clear * (out.sigma - prevSigma) / (clear - prevClear);
                 const double lo = std::min(in.sigma, out.sigma), hi = std::max(in.sigma, out.sigma);
                 const double margin = 1e-3 * (hi - lo);
-                if (secant > lo + margin && secant < hi - margin)
+                if (secant > lo + margin && secant < hi - margin) {
                     next = secant;
+                    bySecant = true;
+                }
             }
-            FanRay m{next, traceAt(s, next, own)};
+            FanRay m{next, traceAt(s, next, own, true)};
             if (m.ray.failed)
                 return;
+            overshot = bySecant && m.ray.entered == z;
             if (m.ray.entered == z) {
                 in = std::move(m);
             } else {
@@ -749,6 +777,12 @@ private:
                 prevClear = clear;
                 out = std::move(m);
             }
+        }
+        if (!out.ray.fine) {
+            // The passing ray is still the fan's: its touch again at the fine tolerance.
+            out.ray = traceAt(s, out.sigma, own, true);
+            if (out.ray.failed || out.ray.entered == z)
+                return;
         }
         const Touch& touch = out.ray.zone[static_cast<std::size_t>(z)];
         if (!std::isfinite(touch.clear) || std::abs(touch.clear) > 1e-6 * m_scale || !isFinite(touch.p))
@@ -831,14 +865,15 @@ private:
         const auto signedMiss = [](const FanRay& r) { return r.ray.side > 0.0 ? r.ray.target.clear : -r.ray.target.clear; };
         double fa = signedMiss(a), fb = signedMiss(b);
         for (int k = 0; k < 60 && !m_cut; ++k) {
-            if (std::min(a.ray.target.clear, b.ray.target.clear) <= 1e-11 * m_scale
+            const FanRay& closer = a.ray.target.clear < b.ray.target.clear ? a : b;
+            if ((closer.ray.target.clear <= 1e-11 * m_scale && closer.ray.fine)
                 || std::abs(a.sigma - b.sigma) <= 1e-16 * (1.0 + std::abs(a.sigma)))
                 break;
             double next = b.sigma - fb * (b.sigma - a.sigma) / (fb - fa);
             const double lo = std::min(a.sigma, b.sigma), hi = std::max(a.sigma, b.sigma);
             if (!(next > lo && next < hi) || k % 4 == 3)
                 next = 0.5 * (a.sigma + b.sigma);
-            FanRay m{next, traceAt(s, next, own)};
+            FanRay m{next, traceAt(s, next, own, true)};
             if (m.ray.failed || !std::isfinite(m.ray.target.clear))
                 return;
             const double fm = signedMiss(m);
@@ -853,6 +888,12 @@ private:
         }
         if (b.ray.target.clear < a.ray.target.clear)
             std::swap(a, b);
+        if (!a.ray.fine) {
+            // The closest ray is still the fan's: its approach again at the fine tolerance.
+            a.ray = traceAt(s, a.sigma, own, true);
+            if (a.ray.failed)
+                return;
+        }
         const Touch& t = a.ray.target;
         if (!(t.clear <= 1e-8 * m_scale))
             return;
@@ -880,14 +921,34 @@ private:
         return b.polygon ? shapeClearance(m_zones.shapes[z], p) : far;
     }
 
+    /// Whether the least clearance from zone z over the piece [ta, tb] of a ray is at an end of
+    /// it, so that the golden section (which takes the clearance unimodal there) would find no
+    /// lower value: the distance from a circle or a convex polygon is convex along a line, so on a
+    /// piece this short it is unimodal, and then falling just before tb (or rising just after ta)
+    /// puts its least value at that end. The probes lie within the golden section's own final
+    /// bracket (0.618^40 of the piece) of the end. A polygon that is not convex is left to the
+    /// golden section.
+    template <class ClearanceAt>
+    bool monotoneInPiece(std::size_t z, double ta, double tb, double ca, double cb, const ClearanceAt& clearanceAt) const
+    {
+        if (!m_bounding[z].convex)
+            return false;
+        const double eps = 1e-9 * (tb - ta);
+        if (cb <= ca)
+            return clearanceAt(z, tb - eps) > cb;
+        return clearanceAt(z, ta + eps) > ca;
+    }
+
     /// Traces the free extremal from p0 at heading beta0, leaving at t0 (h after the departure),
     /// for `duration`, stopping where it enters a zone. Along it the least clearance from each zone
     /// and the closest approach to B are refined by golden section on the dense output wherever
     /// the samples allow a value below what is known. `own` is the zone the ray starts on: its
-    /// clearance counts only once the ray is away from it.
-    Ray trace(const Vec2& p0, double beta0, double t0, double duration, int own)
+    /// clearance counts only once the ray is away from it. `fine`: at the relative tolerance
+    /// 1e-10, else at the scan's 1e-8.
+    Ray trace(const Vec2& p0, double beta0, double t0, double duration, int own, bool fine)
     {
         Ray r;
+        r.fine = fine;
         r.zone.assign(m_zones.size(), Touch{});
         if (!(duration > 0.0))
             return r;
@@ -898,7 +959,7 @@ private:
             return r;
         }
         const HeadingVectorRhs<Field> rhs{&m_field, m_V, 1.0, m_sc.depart + t0};
-        auto stepper = denseDopri5(m_absTol, 1e-10);
+        auto stepper = fine ? denseDopri5(m_absTol, 1e-10) : denseDopri5(kScanLoosening * m_absTol, kScanLoosening * 1e-10);
         HeadingVectorState x{p0.x(), p0.y(), std::cos(beta0), std::sin(beta0)};
         const double speed = m_V + m_field.velocity(p0, m_sc.depart + t0).norm();
         stepper.initialize(x, 0.0, std::min(duration / 16.0, m_delta / speed));
@@ -922,7 +983,28 @@ private:
             cPrev[z] = clearance(z, p0);
         double dPrev = (p0 - m_B).norm();
         std::int64_t steps = 0;
+        // A touch keeps its clearance and time as it improves; its point and velocity are found
+        // once, before the stepper leaves the step that holds it (the wind's evaluation is the
+        // costly part, and a touch improves on most pieces while the ray closes in).
+        m_pendingTouch.assign(m_zones.size(), 0);
+        bool pendingTarget = false;
+        const auto resolveTouches = [&] {
+            for (std::size_t z = 0; z < m_zones.size(); ++z)
+                if (m_pendingTouch[z]) {
+                    m_pendingTouch[z] = 0;
+                    Touch& t = r.zone[z];
+                    if (std::isfinite(t.clear))
+                        at(t.t, t.p, t.v);
+                }
+            if (pendingTarget) {
+                pendingTarget = false;
+                Touch& t = r.target;
+                at(t.t, t.p, t.v);
+                r.side = cross2(t.v, m_B - t.p);
+            }
+        };
         while (tPrev < duration) {
+            resolveTouches();
             // Too far from B to reach it before the horizon by any path, through a zone's
             // boundary or not: nothing after this can matter.
             if (dPrev > m_speedBound * (duration - tPrev))
@@ -948,15 +1030,20 @@ private:
             const double tEnd = std::min(t1, duration);
             const Vec2 pEnd = place(tEnd);
             // Pieces of at most m_delta, or of half the distance to the nearest zone or to B
-            // where that is more (clearance is 1-Lipschitz: nothing is missed in between).
-            double nearest = dPrev;
-            for (double c : cPrev)
-                nearest = std::min(nearest, std::abs(c));
-            const double piece = std::max(m_delta, 0.5 * nearest);
-            const int m = std::clamp(static_cast<int>(std::ceil((pEnd - pPrev).norm() / piece)), 1, 256);
+            // where that is more (clearance is 1-Lipschitz: nothing is missed in between), that
+            // distance taken again at the start of every piece: a long step that closes in on a
+            // zone is cut finer as it comes nearer.
+            const double chord = (pEnd - pPrev).norm();
             bool stopped = false;
-            for (int i = 1; i <= m && !stopped; ++i) {
-                const double ta = tPrev + (tEnd - tPrev) * (i - 1) / m, tb = tPrev + (tEnd - tPrev) * i / m;
+            double ta = tPrev;
+            for (int i = 1; ta < tEnd && !stopped; ++i) {
+                double nearest = dPrev;
+                for (double c : cPrev)
+                    nearest = std::min(nearest, std::abs(c));
+                const double piece = std::max(m_delta, 0.5 * nearest);
+                const double left = chord * (tEnd - ta) / (tEnd - tPrev);
+                const int m = i >= 256 ? 1 : std::clamp(static_cast<int>(std::ceil(left / piece)), 1, 256);
+                const double tb = m == 1 ? tEnd : ta + (tEnd - ta) / m;
                 const Vec2 pb = place(tb);
                 const double len = 1.01 * (pb - pPrev).norm() + 1e-15;
                 // Zones: the earliest entry in this piece, and the least clearances.
@@ -969,7 +1056,8 @@ private:
                     double tLow = cPrev[z] < cb ? ta : tb;
                     const double bound = 0.5 * (cPrev[z] + cb - len);
                     const Touch& known = r.zone[z];
-                    if (bound < 2.0 * m_delta && (bound < known.clear || bound < m_tol)) {
+                    if (bound < 2.0 * m_delta && (bound < known.clear || bound < m_tol)
+                        && !monotoneInPiece(z, ta, tb, cPrev[z], cb, clearanceAt)) {
                         const auto [tm, fm] = goldenMinimum([&](double t) { return clearanceAt(z, t); }, ta, tb, 40);
                         if (fm < lowest) {
                             lowest = fm;
@@ -984,6 +1072,8 @@ private:
                         else
                             for (int k = 0; k < 60; ++k) {
                                 const double mid = 0.5 * (lo + hi);
+                                if (mid <= lo || mid >= hi)
+                                    break; // neighbouring doubles: nothing left to halve
                                 (clearanceAt(z, mid) < 0.0 ? hi : lo) = mid;
                             }
                         if (hi < entry) {
@@ -998,8 +1088,8 @@ private:
                         Touch t;
                         t.clear = lowest;
                         t.t = tLow;
-                        at(tLow, t.p, t.v);
                         r.zone[z] = t;
+                        m_pendingTouch[z] = 1;
                     }
                     cPrev[z] = cb;
                 }
@@ -1031,9 +1121,8 @@ private:
                         Touch t;
                         t.clear = best;
                         t.t = tBest;
-                        at(tBest, t.p, t.v);
                         r.target = t;
-                        r.side = cross2(t.v, m_B - t.p);
+                        pendingTarget = true;
                     }
                     dPrev = de;
                 }
@@ -1044,11 +1133,13 @@ private:
                 } else {
                     r.pEnd = pb;
                 }
+                ta = tb;
             }
             if (stopped)
                 break;
             tPrev = tEnd;
         }
+        resolveTouches();
         return r;
     }
 
@@ -1156,8 +1247,10 @@ private:
         Vec2 centre{0.0, 0.0};
         double radius = 0.0;
         bool polygon = false;
+        bool convex = false; ///< a circle or a convex polygon: its distance is convex along a line
     };
     std::vector<Bounding> m_bounding; ///< each zone's circle: itself, or the one round the polygon
+    std::vector<char> m_pendingTouch; ///< trace's: the touches whose point and velocity are still to be found
     std::vector<std::vector<Vec2>> m_polygons;
     std::vector<std::vector<char>> m_corners;
     std::vector<std::vector<double>> m_cornerLabel;
