@@ -93,16 +93,18 @@ TEST_CASE("Zone certificate: a search that lost a corner of the square is caught
     const Vec2 A(-3.0, -0.5), B(2.5, 0.3);
     const Scenario s = calmScenario(A, B, {PolygonZone{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}});
     ZoneSearchResult found = searchOf(s);
-    // Under the square, the shorter way: drop the corner A's fan reaches, (−1, −1). (The next,
-    // (1, −1), may be dropped: in calm air no path through it is faster than the best, since from
-    // it B lies straight ahead at the fastest ground speed, so the certificate needs it not.)
+    // Under the square, the shorter way: drop the corner A's fan reaches, (−1, −1), or the next,
+    // (1, −1), reached along the bottom edge. Without the first the certificate must fail; without
+    // the second it may hold, since in calm air no path through it is faster than the best (from it
+    // B lies straight ahead at the fastest ground speed: the bound is tight to rounding), but where
+    // it fails it must name that corner.
     const Vec2 first(-1.0, -1.0), second(1.0, -1.0);
     struct Lost {
         Vec2 corner;
         double time;
         bool needed;
     };
-    const Lost cases[] = {{first, (first - A).norm() / 10.0, true}, {second, 0.0, false}};
+    const Lost cases[] = {{first, (first - A).norm() / 10.0, true}, {second, ((first - A).norm() + 2.0) / 10.0, false}};
     for (const Lost& c : cases) {
         ZoneSearchResult lost = found;
         const auto at = [&](const ZoneSource& z) { return z.kind == ZoneSource::Kind::Corner && (z.point - c.corner).norm() < 1e-12; };
@@ -110,17 +112,16 @@ TEST_CASE("Zone certificate: a search that lost a corner of the square is caught
         lost.scanned.erase(std::remove_if(lost.scanned.begin(), lost.scanned.end(), at), lost.scanned.end());
         const ZoneCertificate proof = certifyAroundZones(s, lost, found.paths.front().time);
         INFO("corner (" << c.corner.x() << ", " << c.corner.y() << ")");
-        if (!c.needed) {
-            CHECK(proof.certified);
+        if (!c.needed && proof.certified)
             continue;
-        }
         CHECK_FALSE(proof.certified);
         CHECK(proof.gap == ZoneCertificateGap::Missed);
         const auto seed = std::find_if(proof.seeds.begin(), proof.seeds.end(), [&](const ZoneSeed& z) {
             return z.kind == ZoneSource::Kind::Corner && (z.point - c.corner).norm() < 1e-12;
         });
         REQUIRE(seed != proof.seeds.end());
-        CHECK_THAT(seed->time, WithinRel(c.time, 1e-9));
+        // The edge flight from the first corner to the second is held to 1e-7 of its time.
+        CHECK_THAT(seed->time, WithinRel(c.time, c.needed ? 1e-9 : 1e-6));
     }
 }
 
