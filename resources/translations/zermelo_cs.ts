@@ -1485,6 +1485,10 @@
         <translation>Přesně: každá extremála je známa analyticky</translation>
     </message>
     <message>
+        <source>Certified: no faster path round the zones (the fans of %1 extremals from A, the corners and the boundaries are complete up to %2 h)</source>
+        <translation>Ověřeno: rychlejší cesta kolem zón není (vějíře %1 extremál z A, rohů a okrajů jsou úplné až do %2 h)</translation>
+    </message>
+    <message>
         <source>Certified: no faster path (the front of %1 extremals from A is complete up to %2 h)</source>
         <translation>Ověřeno: rychlejší cesta není (čelo %1 extremál z A je úplné až do %2 h)</translation>
     </message>

@@ -50,6 +50,16 @@ TEST_CASE("Result text: the global check, one sentence for each way the optimum 
         CHECK(text.contains(QLatin1String("117")));
         CHECK(text.contains(QLatin1String("0.8575 h")));
     }
+    SECTION("round no-fly zones, certified: the fans round the zones, not A's front alone")
+    {
+        Solution s = certifiedByFront();
+        s.check.aroundZones = true;
+        const QString text = globalCheckText(s);
+        CHECK(text.startsWith(QLatin1String("Certified: no faster path round the zones")));
+        CHECK(text.contains(QLatin1String("117")));
+        CHECK(text.contains(QLatin1String("0.8575 h")));
+        CHECK_FALSE(text.contains(QLatin1String("the front of")));
+    }
     SECTION("the grid alone never certifies: an independent check with its gap")
     {
         Solution s = solved(0.8);

@@ -143,6 +143,11 @@ QString globalCheckText(const Solution& s)
         return diagnosticText(c.note());
     if (c.method == CheckMethod::ClosedForm && c.certified)
         return ResultText::tr("Exact: every extremal is known in closed form");
+    if (c.method == CheckMethod::Front && c.certified && c.aroundZones)
+        return ResultText::tr("Certified: no faster path round the zones (the fans of %1 extremals from A, the corners "
+                              "and the boundaries are complete up to %2 h)")
+            .arg(c.rays)
+            .arg(hours(c.certifiedUpTo));
     if (c.method == CheckMethod::Front && c.certified)
         return ResultText::tr("Certified: no faster path (the front of %1 extremals from A is complete up to %2 h)")
             .arg(c.rays)
