@@ -177,7 +177,7 @@ Solution solveWithZones(const Scenario& scenario, const SolverOptions& options)
             checked = std::move(proof->checked);
             slack += proof->slack; // the lateness in the fans not checked again
         }
-        proof = detail::certifyAroundZones(scenario, found, best, {}, checked);
+        proof = detail::certifyAroundZones(scenario, found, best, {}, checked, options.cancel);
         if (proof->certified || proof->seeds.empty() || ++rounds > 3)
             break;
         seeds.insert(seeds.end(), proof->seeds.begin(), proof->seeds.end());

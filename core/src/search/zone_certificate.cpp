@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -96,8 +97,9 @@ template <class Field>
 class Certifier {
 public:
     Certifier(const Scenario& sc, const Field& field, const ZoneSearchResult& found, double best, const ZoneCertificateBudget& budget,
-              const std::vector<ZoneSource>& skip)
-        : m_sc(sc), m_field(field), m_found(found), m_skip(skip), m_budget(budget), m_V(sc.airspeed), m_B(sc.target)
+              const std::vector<ZoneSource>& skip, const std::atomic<bool>* cancel)
+        : m_sc(sc), m_field(field), m_found(found), m_skip(skip), m_cancel(cancel), m_budget(budget), m_V(sc.airspeed),
+          m_B(sc.target)
     {
         m_scale = std::max((sc.target - sc.start).norm(), 1e-9);
         m_speed = zoneSpeedBound(sc);
@@ -405,7 +407,7 @@ private:
 
     bool trace(const Fan& fan, CertRay& ray)
     {
-        if (++m_rays > m_budget.rays)
+        if (++m_rays > m_budget.rays || (m_cancel && m_cancel->load(std::memory_order_relaxed)))
             return stop(ZoneCertificateGap::Budget);
         JacobiState s0{};
         if (!initialState(fan, ray.sigma, s0, ray.t0)) {
@@ -1089,6 +1091,7 @@ private:
     const Field& m_field;
     const ZoneSearchResult& m_found;
     const std::vector<ZoneSource>& m_skip;
+    const std::atomic<bool>* m_cancel;
     ZoneCertificateBudget m_budget;
     double m_V, m_scale = 1.0, m_speed = 1.0, m_best = kInfinity, m_clock = 0.0;
     Vec2 m_B;
@@ -1108,11 +1111,12 @@ private:
 } // namespace
 
 ZoneCertificate certifyAroundZones(const Scenario& scenario, const ZoneSearchResult& found, double best,
-                                   const ZoneCertificateBudget& budget, const std::vector<ZoneSource>& checked)
+                                   const ZoneCertificateBudget& budget, const std::vector<ZoneSource>& checked,
+                                   const std::atomic<bool>* cancel)
 {
     return withConcreteField(*scenario.field, [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
-        Certifier<Field> c(scenario, field, found, best, budget, checked);
+        Certifier<Field> c(scenario, field, found, best, budget, checked, cancel);
         return c.run();
     });
 }

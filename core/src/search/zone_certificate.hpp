@@ -7,6 +7,7 @@
 
 #include "zermelo/base/scenario.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -62,7 +63,9 @@ struct ZoneCertificate {
 /// reaches B faster, under the assumptions of core/MATH.md § The certificate round the zones.
 /// `checked`: the fans an earlier certificate of the same scenario checked whole, with a best time
 /// no better (ZoneCertificate::checked), skipped.
+/// `cancel`, when set, stops it (Budget) at its next ray.
 ZoneCertificate certifyAroundZones(const Scenario& scenario, const ZoneSearchResult& found, double best,
-                                   const ZoneCertificateBudget& budget = {}, const std::vector<ZoneSource>& checked = {});
+                                   const ZoneCertificateBudget& budget = {}, const std::vector<ZoneSource>& checked = {},
+                                   const std::atomic<bool>* cancel = nullptr);
 
 } // namespace zermelo::detail
