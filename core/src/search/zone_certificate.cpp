@@ -219,8 +219,9 @@ private:
         const double tol = 1e-14 * (1.0 + std::abs(a.time));
         return a.kind == b.kind && a.zone == b.zone && a.index == b.index && a.orientation == b.orientation
             && a.q0 == b.q0 && std::abs(a.time - b.time) <= tol && (a.point - b.point).norm() <= 1e-14 * (1.0 + a.point.norm())
-            && b.duration() <= a.duration() + tol && a.u.size() >= b.u.size()
-            && std::equal(b.u.begin(), b.u.end(), a.u.begin()) && std::equal(b.q.begin(), b.q.end(), a.q.begin());
+            && b.duration() <= a.duration() + tol && a.flight.u.size() >= b.flight.u.size()
+            && std::equal(b.flight.u.begin(), b.flight.u.end(), a.flight.u.begin())
+            && std::equal(b.flight.q.begin(), b.flight.q.end(), a.flight.q.begin());
     }
 
     static ZoneCertificate fail(ZoneCertificate out, ZoneCertificateGap gap)
@@ -247,18 +248,19 @@ private:
     /// The boundary point at position q of an Arc or Edge source, and its track direction.
     void boundaryFrame(const ZoneSource& s, double q, Vec2& point, Vec2& track) const
     {
+        BoundaryPiece piece;
+        piece.orientation = s.orientation;
         if (s.kind == ZoneSource::Kind::Arc) {
             const auto& c = std::get<CircleZone>(m_sc.obstacles.shapes[static_cast<std::size_t>(s.zone)]);
-            const Vec2 n(std::cos(q), std::sin(q));
-            point = c.center + c.radius * n;
-            track = s.orientation * leftOf(n);
-            return;
+            piece.center = c.center;
+            piece.radius = c.radius;
+        } else {
+            const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
+            piece.circle = false;
+            piece.a = v[static_cast<std::size_t>(s.index)];
+            piece.b = v[(static_cast<std::size_t>(s.index) + 1) % v.size()];
         }
-        const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
-        const Vec2 a = v[static_cast<std::size_t>(s.index)], b = v[(static_cast<std::size_t>(s.index) + 1) % v.size()];
-        const Vec2 e = (b - a).normalized();
-        point = a + e * q;
-        track = s.orientation * e;
+        piece.frame(q, point, track);
     }
 
     /// The heading that holds the boundary's track at time u of a flight (NaN where it cannot).
@@ -347,7 +349,7 @@ private:
         // (core/MATH.md § The certificate round the zones, assumption 5).
         std::vector<Vec2> from;
         if (boundary) {
-            for (double u : src.u) {
+            for (double u : src.flight.u) {
                 Vec2 p, track;
                 boundaryFrame(src, src.along(u), p, track);
                 from.push_back(p);
@@ -392,7 +394,7 @@ private:
         fan.ds = fan.longest / fan.slabs;
         const int count = boundary
             ? (src.kind == ZoneSource::Kind::Arc
-                   ? std::max(8, static_cast<int>(std::ceil(48.0 * std::abs(src.q.back() - src.q.front()) / kTwoPi)))
+                   ? std::max(8, static_cast<int>(std::ceil(48.0 * std::abs(src.flight.q.back() - src.flight.q.front()) / kTwoPi)))
                    : 12)
             : 64;
         for (int k = 0; k <= count; ++k) {
@@ -645,16 +647,17 @@ private:
             const int sense = n.x() * end.v.y() - n.y() * end.v.x() > 0.0 ? 1 : -1;
             const double theta = std::atan2(n.y(), n.x());
             for (const ZoneSource& s : m_found.scanned) {
-                if (s.kind != ZoneSource::Kind::Arc || s.zone != ev.zone || s.orientation != sense || s.q.size() < 2)
+                if (s.kind != ZoneSource::Kind::Arc || s.zone != ev.zone || s.orientation != sense || s.flight.q.size() < 2)
                     continue;
                 double ahead = wrapAngle(sense * (theta - s.q0));
                 if (ahead > kTwoPi - 1e-6)
                     ahead = 0.0;
-                const double swept = std::abs(s.q.back() - s.q.front());
+                const double swept = std::abs(s.flight.q.back() - s.flight.q.front());
                 if (ahead > swept + 1e-9)
                     continue;
-                if (s.time + passTime(s, ahead) <= when + late)
-                    return matched(s.time + passTime(s, ahead) - when);
+                const double pass = s.time + passTime(s, ahead);
+                if (pass <= when + late)
+                    return matched(pass - when);
             }
             return missed(fan, root, when, ev.p + ev.r * n, ZoneSource::Kind::Arc, ev.zone, -1, sense, theta);
         }
@@ -665,10 +668,10 @@ private:
         const int sense = end.v.dot(ev.e) > 0.0 ? 1 : -1;
         for (const ZoneSource& s : m_found.scanned) {
             if (s.kind != ZoneSource::Kind::Edge || s.zone != ev.zone || s.index != ev.index || s.orientation != sense
-                || s.q.size() < 2)
+                || s.flight.q.size() < 2)
                 continue;
             const double ahead = sense * (along - s.q0);
-            if (ahead < -1e-9 * ev.r || ahead > std::abs(s.q.back() - s.q.front()) + 1e-9 * ev.r)
+            if (ahead < -1e-9 * ev.r || ahead > std::abs(s.flight.q.back() - s.flight.q.front()) + 1e-9 * ev.r)
                 continue;
             const double pass = s.time + passTime(s, std::max(ahead, 0.0));
             if (pass <= when + late)
@@ -712,15 +715,7 @@ private:
     }
 
     /// The time after its start at which a flight has gone `ahead` along its boundary.
-    static double passTime(const ZoneSource& s, double ahead)
-    {
-        double lo = 0.0, hi = s.duration();
-        for (int k = 0; k < 80; ++k) {
-            const double mid = 0.5 * (lo + hi);
-            (std::abs(s.along(mid) - s.q0) < ahead ? lo : hi) = mid;
-        }
-        return hi;
-    }
+    static double passTime(const ZoneSource& s, double ahead) { return s.flight.timeAt(s.q0 + s.orientation * ahead); }
 
     // --- cells ---------------------------------------------------------------------------------
 

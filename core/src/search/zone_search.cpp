@@ -86,15 +86,6 @@ struct Ray {
     bool fine = false;       ///< integrated at the fine tolerance (else the scan's)
 };
 
-/// The flight along a boundary from an entry point: the time u along it against the position on
-/// it (an angle for a circle, the distance from the edge's first corner for an edge).
-struct BoundaryFlight {
-    std::vector<double> u, q, dq; ///< times, positions, d(position)/du
-    bool reachesCorner = false;   ///< an edge flown to its far corner
-    double along(double uu) const { return hermiteAlong(u, q, dq, uu); }
-    double duration() const { return u.empty() ? 0.0 : u.back(); }
-};
-
 enum class SourceKind { Start, Corner, Arc, Edge };
 
 struct Source {
@@ -219,10 +210,7 @@ public:
             z.orientation = src.orientation;
             z.q0 = src.q0;
             z.point = src.point;
-            z.u = std::vector<double>(src.flight.u);
-            z.q = std::vector<double>(src.flight.q);
-            z.dq = std::vector<double>(src.flight.dq);
-            z.reachesCorner = src.flight.reachesCorner;
+            z.flight = BoundaryFlight(src.flight);
             out.scanned.push_back(std::move(z));
         }
         out.rays = m_rays;
@@ -504,23 +492,26 @@ private:
         return a + (b - a).normalized() * q;
     }
 
-    /// The boundary point of an arc or edge source at position q, its track direction and the
-    /// zone's outward normal there.
-    void boundaryFrame(const Source& s, double q, Vec2& point, Vec2& track) const
+    /// The boundary an arc or edge source flies along, in its sense.
+    BoundaryPiece piece(const Source& s) const
     {
+        BoundaryPiece b;
+        b.orientation = s.orientation;
         if (s.kind == SourceKind::Arc) {
             const auto& c = std::get<CircleZone>(m_zones.shapes[static_cast<std::size_t>(s.zone)]);
-            const Vec2 n(std::cos(q), std::sin(q));
-            point = c.center + c.radius * n;
-            track = s.orientation * turnLeft(n);
-        } else {
-            const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
-            const Vec2 a = v[static_cast<std::size_t>(s.index)], b = v[(static_cast<std::size_t>(s.index) + 1) % v.size()];
-            const Vec2 e = (b - a).normalized();
-            point = a + e * q;
-            track = s.orientation * e;
+            b.center = c.center;
+            b.radius = c.radius;
+            return b;
         }
+        const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
+        b.circle = false;
+        b.a = v[static_cast<std::size_t>(s.index)];
+        b.b = v[(static_cast<std::size_t>(s.index) + 1) % v.size()];
+        return b;
     }
+
+    /// The boundary point of an arc or edge source at position q and its track direction.
+    void boundaryFrame(const Source& s, double q, Vec2& point, Vec2& track) const { piece(s).frame(q, point, track); }
 
     /// The ground speed along the track at a boundary point at clock time t (≤ 0: not flyable).
     double trackSpeed(const Vec2& p, const Vec2& track, double clock) const
@@ -538,72 +529,18 @@ private:
     /// time runs out.
     void flyBoundary(Source& s)
     {
-        BoundaryFlight& f = s.flight;
-        const double radius = s.kind == SourceKind::Arc
-            ? std::get<CircleZone>(m_zones.shapes[static_cast<std::size_t>(s.zone)]).radius
-            : 1.0;
-        double length = kInf;
-        if (s.kind == SourceKind::Edge) {
-            const auto& v = m_polygons[static_cast<std::size_t>(s.zone)];
-            length = (v[(static_cast<std::size_t>(s.index) + 1) % v.size()] - v[static_cast<std::size_t>(s.index)]).norm();
-        }
-        const double end = s.kind == SourceKind::Arc ? kInf : (s.orientation > 0 ? length : 0.0);
-        const double dq = s.kind == SourceKind::Arc ? kTwoPi / 720.0 : length / 200.0;
         const double tMax = std::min(m_best.time, m_horizon) - s.time;
-        const auto rate = [&](double q, double u) {
-            Vec2 p, track;
-            boundaryFrame(s, q, p, track);
+        const auto speed = [&](const Vec2& p, const Vec2& track, double u) {
             const double g = trackSpeed(p, track, m_sc.depart + s.time + u);
-            return g > 1e-9 * m_V ? s.orientation * g / radius : kNaN;
+            return g > 1e-9 * m_V ? g : kNaN;
         };
-        double q = s.q0, u = 0.0;
-        double r = rate(q, u);
-        if (!std::isfinite(r))
-            return;
-        f.u.push_back(0.0);
-        f.q.push_back(q);
-        f.dq.push_back(r);
-        while (u < tMax && f.u.size() < 20000) {
-            double h = dq / std::abs(r);
-            if (s.kind == SourceKind::Edge) {
-                const double left = std::abs(end - q);
-                if (left <= 1e-12 * length) {
-                    f.reachesCorner = true;
-                    break;
-                }
-                if (std::abs(r) * h > left)
-                    h = left / std::abs(r);
-            }
-            h = std::min(h, tMax - u);
-            const double k1 = r, k2 = rate(q + 0.5 * h * k1, u + 0.5 * h), k3 = rate(q + 0.5 * h * k2, u + 0.5 * h);
-            const double k4 = rate(q + h * k3, u + h);
-            if (!std::isfinite(k2) || !std::isfinite(k3) || !std::isfinite(k4))
-                break;
-            double qn = q + h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
-            if (s.kind == SourceKind::Edge && (qn - end) * s.orientation > 0.0)
-                qn = end;
-            if (s.kind == SourceKind::Arc && std::abs(qn - s.q0) >= kTwoPi)
-                break;
-            Vec2 p, track;
-            boundaryFrame(s, qn, p, track);
-            bool blocked = false;
+        const auto blocked = [&](const Vec2& p) {
             for (std::size_t z = 0; z < m_zones.size(); ++z)
                 if (static_cast<int>(z) != s.zone && shapeClearance(m_zones.shapes[z], p) < -m_tol)
-                    blocked = true;
-            if (blocked)
-                break;
-            const double rn = rate(qn, u + h);
-            if (!std::isfinite(rn))
-                break;
-            q = qn;
-            u += h;
-            r = rn;
-            f.u.push_back(u);
-            f.q.push_back(q);
-            f.dq.push_back(r);
-        }
-        if (s.kind == SourceKind::Edge && std::abs(end - q) <= 1e-12 * length)
-            f.reachesCorner = true;
+                    return true;
+            return false;
+        };
+        s.flight = detail::flyBoundary(piece(s), s.q0, tMax, speed, blocked);
     }
 
     // --- fans ----------------------------------------------------------------------------------
@@ -1289,22 +1226,6 @@ double zoneSpeedBound(const Scenario& sc)
                 wMax = std::max(wMax, w);
         }
     return sc.airspeed + 1.5 * wMax;
-}
-
-double hermiteAlong(const std::vector<double>& u, const std::vector<double>& q, const std::vector<double>& dq, double uu)
-{
-    if (u.size() < 2)
-        return q.empty() ? kNaN : q.front();
-    const auto it = std::upper_bound(u.begin(), u.end(), uu);
-    const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - u.begin()), 1, u.size() - 1) - 1;
-    const double h = u[i + 1] - u[i];
-    if (h <= 0.0)
-        return q[i];
-    const double s = std::clamp((uu - u[i]) / h, 0.0, 1.0);
-    // Cubic Hermite on the values and rates of the Runge–Kutta nodes.
-    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-    return h00 * q[i] + h10 * h * dq[i] + h01 * q[i + 1] + h11 * h * dq[i + 1];
 }
 
 ZoneSearchResult searchAroundZones(const Scenario& scenario, double horizon, int pathSamples, const ZoneBudget& budget,

@@ -3,6 +3,8 @@
 // boundaries), each scanned by a fan of free extremals. Not part of the public API.
 #pragma once
 
+#include "flights/boundary_flight.hpp"
+
 #include "zermelo/base/scenario.hpp"
 #include "zermelo/base/solution.hpp"
 #include "zermelo/search/solver.hpp"
@@ -24,10 +26,6 @@ struct ZoneBudget {
 /// path covers a distance d in less than d / S.
 double zoneSpeedBound(const Scenario& scenario);
 
-/// The cubic Hermite interpolant through the values q and rates dq at the times u, at uu (clamped
-/// to the ends): the position along a boundary flight at time uu after its start.
-double hermiteAlong(const std::vector<double>& u, const std::vector<double>& q, const std::vector<double>& dq, double uu);
-
 /// A source whose fan the search scanned (core/MATH.md § The search round the zones): A, a
 /// polygon's corner, or a flight along a circle (Arc) or an edge (Edge), as the certificate of the
 /// search (zone_certificate.hpp) reads it.
@@ -41,11 +39,10 @@ struct ZoneSource {
     int orientation = 1;  ///< Arc: +1 counter-clockwise; Edge: +1 from the edge's first corner
     double q0 = 0.0;      ///< Arc: the entry angle (rad); Edge: the entry's distance from the first corner (km)
     Vec2 point{kNaN, kNaN};
-    /// Arc, Edge: the flight, times u after `time` against positions q (angle or distance) and rates.
-    std::vector<double> u, q, dq;
-    bool reachesCorner = false;
-    double along(double uu) const { return hermiteAlong(u, q, dq, uu); }
-    double duration() const { return u.empty() ? 0.0 : u.back(); }
+    /// Arc, Edge: the flight, times u after `time` against positions q (angle or distance).
+    BoundaryFlight flight;
+    double along(double uu) const { return flight.along(uu); }
+    double duration() const { return flight.duration(); }
 };
 
 /// An event the search is told of (by its certificate, which found it): the ray of parameter
